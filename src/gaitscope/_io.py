@@ -1,0 +1,49 @@
+"""Atomic file writing: a file is either fully written or untouched."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+from gaitscope.exceptions import GaitScopeError
+
+
+@contextlib.contextmanager
+def atomic_path(target: str | Path, *, overwrite: bool = True) -> Iterator[Path]:
+    """Yield a temporary path beside ``target``; move it into place only on success.
+
+    Parameters
+    ----------
+    target
+        Final path of the file.
+    overwrite
+        When False and ``target`` exists, raise :class:`GaitScopeError` before writing.
+    """
+    target = Path(target)
+    if not overwrite and target.exists():
+        raise GaitScopeError(f"{target}: already exists; pass --force to overwrite it")
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        yield tmp
+        os.replace(tmp, target)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def write_bytes_atomic(target: str | Path, data: bytes, *, overwrite: bool = True) -> Path:
+    """Write ``data`` to ``target`` atomically and return the path."""
+    with atomic_path(target, overwrite=overwrite) as tmp:
+        tmp.write_bytes(data)
+    return Path(target)
+
+
+def write_text_atomic(target: str | Path, text: str, *, overwrite: bool = True) -> Path:
+    """Write ``text`` (UTF-8) to ``target`` atomically and return the path."""
+    return write_bytes_atomic(target, text.encode("utf-8"), overwrite=overwrite)

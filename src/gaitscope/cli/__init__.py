@@ -1,0 +1,53 @@
+"""The ``gaitscope`` command line.
+
+Every command lives in its own module and registers itself on :data:`app`. User errors
+(:class:`~gaitscope.exceptions.GaitScopeError`) are printed as one message and exit with
+status 2; nothing the user did wrong shows a traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Annotated
+
+import typer
+
+from gaitscope._version import __version__
+from gaitscope.cli import _info  # noqa: F401  (registers commands)
+from gaitscope.cli._app import app, err_console
+from gaitscope.exceptions import GaitScopeError
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"gaitscope {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="Show the version.")
+    ] = False,
+) -> None:
+    """GaitScope: read, calibrate, orient and analyse body-worn IMU gait recordings."""
+
+
+def run(argv: list[str] | None = None) -> int:
+    """Run the CLI with ``argv`` and return the exit status (0 ok, 2 user error)."""
+    try:
+        app(args=argv, prog_name="gaitscope")
+    except SystemExit as exc:  # click's own handling: usage errors exit 2
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    except GaitScopeError as exc:
+        err_console.print(f"[bold red]error:[/bold red] {exc}", highlight=False, soft_wrap=True)
+        return 2
+    return 0
+
+
+def main() -> None:
+    """Console-script entry point."""
+    sys.exit(run())
+
+
+__all__ = ["app", "main", "run"]

@@ -1,0 +1,64 @@
+"""The typer application object and what every command shares: console, errors, progress."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import sys
+import threading
+from collections.abc import Iterator
+from typing import Any
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+app = typer.Typer(
+    name="gaitscope",
+    help="GaitScope: read, calibrate, orient and analyse body-worn IMU gait recordings.",
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    add_completion=False,
+)
+console = Console()
+err_console = Console(stderr=True)
+
+#: Seconds a read may take before a progress bar appears.
+PROGRESS_DELAY_S = 1.0
+
+
+def print_json(obj: Any) -> None:
+    """Print exactly one JSON object on stdout."""
+    sys.stdout.write(json.dumps(obj, indent=2, default=str) + "\n")
+
+
+@contextlib.contextmanager
+def delayed_progress(description: str, enabled: bool = True) -> Iterator[None]:
+    """Show an indeterminate progress bar if the block runs longer than PROGRESS_DELAY_S."""
+    if not enabled:
+        yield
+        return
+    progress = Progress(
+        SpinnerColumn(),
+        TextColumn("{task.description}"),
+        BarColumn(),
+        TimeElapsedColumn(),
+        console=err_console,
+        transient=True,
+    )
+    started = threading.Event()
+
+    def start() -> None:
+        progress.start()
+        progress.add_task(description, total=None)
+        started.set()
+
+    timer = threading.Timer(PROGRESS_DELAY_S, start)
+    timer.daemon = True
+    timer.start()
+    try:
+        yield
+    finally:
+        timer.cancel()
+        if started.is_set():
+            progress.stop()

@@ -1,0 +1,95 @@
+"""``gaitscope info`` and ``gaitscope devices``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.table import Table
+
+from gaitscope.cli._app import app, console, delayed_progress, print_json
+from gaitscope.devices import list_devices
+from gaitscope.readers import list_sd_recordings, read
+from gaitscope.recording import Recording
+
+DeviceOption = Annotated[
+    str | None, typer.Option("--device", "-d", help="Device id or YAML description (detected if omitted).")
+]
+RecordingOption = Annotated[
+    int, typer.Option("--recording", help="Which recording of a card image holding several (0-based).")
+]
+
+
+def load(file: Path, device: str | None, recording: int = 0, quiet: bool = False) -> Recording:
+    """Read a recording with a progress bar when it takes long."""
+    with delayed_progress(f"Reading {file.name}", enabled=not quiet):
+        return read(file, device, recording=recording)
+
+
+def _print_summary(rec: Recording) -> None:
+    s = rec.summary()
+    console.print(f"[bold]{s['file']}[/bold]")
+    console.print(
+        f"device [cyan]{rec.device.name}[/cyan] ({s['format']}), {s['fs']:g} Hz, "
+        f"{s['n_samples']} samples, {s['duration_s']:.2f} s"
+        + (f", started {s['start_time']}" if s["start_time"] else "")
+    )
+    if rec.metadata.prefix or rec.metadata.file_id is not None:
+        console.print(f"file prefix {rec.metadata.prefix!r}, file number {rec.metadata.file_id}")
+    table = Table("unit", "sensor", "axes", "raw unit", "unit")
+    for unit in s["units"]:
+        for k, sensor in enumerate(unit["sensors"]):
+            table.add_row(
+                unit["label"] if k == 0 else "",
+                sensor["id"],
+                " ".join(sensor["axes"]),
+                sensor["raw_unit"],
+                sensor["unit"],
+            )
+    console.print(table)
+    if rec.warnings:
+        console.print(f"[yellow]{len(rec.warnings)} warning(s):[/yellow]")
+        for w in rec.warnings:
+            console.print(f"  [yellow]•[/yellow] [bold]{w.kind}[/bold]: {w.message}")
+    else:
+        console.print("[green]no quality warnings[/green]")
+
+
+@app.command()
+def info(
+    file: Annotated[Path, typer.Argument(help="Recording to describe.")],
+    device: DeviceOption = None,
+    recording: RecordingOption = 0,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Describe a recording: device, rate, duration, units, sensors and quality warnings."""
+    rec = load(file, device, recording, quiet=as_json)
+    if as_json:
+        summary = rec.summary()
+        if rec.metadata.format == "gaitwatch-sd":
+            summary["recordings_on_card"] = [h.to_dict() for h in list_sd_recordings(file)]
+        print_json(summary)
+    else:
+        _print_summary(rec)
+        if rec.metadata.header.get("recordings_on_card", 1) > 1:
+            console.print(
+                f"the card holds {rec.metadata.header['recordings_on_card']} recordings; "
+                "choose one with --recording N"
+            )
+
+
+@app.command()
+def devices(
+    extra: Annotated[list[Path] | None, typer.Argument(help="Extra device YAML files to check.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """List the known device descriptions (built-in ones and the files given)."""
+    specs = list_devices(list(extra or []))
+    if as_json:
+        print_json({"devices": [d.model_dump(mode="json") for d in specs]})
+        return
+    table = Table("id", "name", "format", "units")
+    for d in specs:
+        table.add_row(d.id, d.name, d.format.kind, ", ".join(d.unit_ids))
+    console.print(table)

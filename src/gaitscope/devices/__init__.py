@@ -1,0 +1,38 @@
+"""Device descriptions: which units, sensors and channels an IMU system has.
+
+Built-in descriptions (``gaitwatch``, ``ecnsole``, ``wagyromag``, ``generic-csv``) live in
+``specs/*.yaml``; users pass their own YAML file. See ``docs/devices.md`` for the schema.
+"""
+
+from gaitscope.devices._registry import builtin_devices, list_devices, load_device, parse_device
+from gaitscope.devices._spec import (
+    SENSOR_LABELS,
+    AxisSource,
+    BodyPosition,
+    CsvFormat,
+    DeviceSpec,
+    GaitWatchFormat,
+    Multiplexed,
+    MuxRange,
+    SensorSpec,
+    TimeColumn,
+    UnitSpec,
+)
+
+__all__ = [
+    "SENSOR_LABELS",
+    "AxisSource",
+    "BodyPosition",
+    "CsvFormat",
+    "DeviceSpec",
+    "GaitWatchFormat",
+    "Multiplexed",
+    "MuxRange",
+    "SensorSpec",
+    "TimeColumn",
+    "UnitSpec",
+    "builtin_devices",
+    "list_devices",
+    "load_device",
+    "parse_device",
+]

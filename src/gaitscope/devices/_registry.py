@@ -1,0 +1,74 @@
+"""Loading device descriptions: the built-in ones and user YAML files."""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib import resources
+from pathlib import Path
+
+import yaml
+from pydantic import ValidationError
+
+from gaitscope.devices._spec import DeviceSpec
+from gaitscope.exceptions import DeviceError
+
+_SPEC_PACKAGE = "gaitscope.devices.specs"
+
+
+def _format_validation_error(source: str, error: ValidationError) -> str:
+    lines = [f"{source}: invalid device description"]
+    for item in error.errors():
+        where = ".".join(str(p) for p in item["loc"]) or "(top level)"
+        lines.append(f"  - {where}: {item['msg']}")
+    return "\n".join(lines)
+
+
+def parse_device(text: str, source: str = "<device>") -> DeviceSpec:
+    """Validate a device description given as YAML text; errors name the field."""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise DeviceError(f"{source}: not valid YAML ({exc})") from None
+    if not isinstance(data, dict):
+        raise DeviceError(f"{source}: a device description must be a YAML mapping")
+    try:
+        return DeviceSpec.model_validate(data)
+    except ValidationError as exc:
+        raise DeviceError(_format_validation_error(source, exc)) from None
+
+
+@cache
+def _builtin_specs() -> dict[str, DeviceSpec]:
+    specs: dict[str, DeviceSpec] = {}
+    for entry in sorted(resources.files(_SPEC_PACKAGE).iterdir(), key=lambda e: e.name):
+        if entry.name.endswith(".yaml"):
+            spec = parse_device(entry.read_text(encoding="utf-8"), f"built-in {entry.name}")
+            specs[spec.id] = spec
+    return specs
+
+
+def builtin_devices() -> dict[str, DeviceSpec]:
+    """The built-in device descriptions by id."""
+    return dict(_builtin_specs())
+
+
+def load_device(device: str | Path | DeviceSpec) -> DeviceSpec:
+    """Return a device description from a built-in id, a YAML path, or a spec (returned as is)."""
+    if isinstance(device, DeviceSpec):
+        return device
+    text = str(device)
+    builtins = _builtin_specs()
+    if text in builtins:
+        return builtins[text]
+    path = Path(text)
+    if path.suffix.lower() in {".yaml", ".yml"} or path.exists():
+        if not path.is_file():
+            raise DeviceError(f"{path}: device description file not found")
+        return parse_device(path.read_text(encoding="utf-8"), str(path))
+    known = ", ".join(sorted(builtins))
+    raise DeviceError(f"unknown device {text!r}; built-in devices are: {known} (or give a YAML file)")
+
+
+def list_devices(extra: list[str | Path] | None = None) -> list[DeviceSpec]:
+    """Built-in devices followed by the user device files in ``extra``."""
+    return list(_builtin_specs().values()) + [load_device(p) for p in extra or []]

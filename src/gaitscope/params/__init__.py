@@ -1,0 +1,5 @@
+"""Typed parameter specifications shared by every algorithm, the CLI and the web app."""
+
+from gaitscope.params._spec import ParamSpec, ParamType, defaults, validate_params
+
+__all__ = ["ParamSpec", "ParamType", "defaults", "validate_params"]

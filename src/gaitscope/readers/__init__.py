@@ -1,0 +1,49 @@
+"""Readers: turn files into :class:`~gaitscope.recording.Recording` objects.
+
+``read(path)`` recognises the device from the content; pass ``device`` (a built-in id, a YAML
+path or a :class:`~gaitscope.devices.DeviceSpec`) to skip detection.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from gaitscope.devices import DeviceSpec, load_device
+from gaitscope.exceptions import ReadError
+from gaitscope.readers._csv import read_csv
+from gaitscope.readers._detect import detect_device
+from gaitscope.readers._gaitwatch import read_gaitwatch
+from gaitscope.readers._gaitwatch_header import GaitWatchHeader
+from gaitscope.readers._gaitwatch_sd import list_sd_recordings
+from gaitscope.recording import Recording
+
+
+def read(path: str | Path, device: str | Path | DeviceSpec | None = None, *, recording: int = 0) -> Recording:
+    """Read a recording.
+
+    Parameters
+    ----------
+    path
+        The file (GaitWatch ``.mat`` or card image, ECnsole / Wagyromag / any CSV).
+    device
+        Device id, YAML description path or spec; detected from the content when None.
+    recording
+        Which recording of a card image holding several (0-based).
+
+    Raises
+    ------
+    ReadError
+        With a message naming the file, the location and what was expected.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise ReadError(path, "no such file")
+    if path.is_dir():
+        raise ReadError(path, "is a directory, not a recording")
+    spec = detect_device(path) if device is None else load_device(device)
+    if spec.format.kind == "gaitwatch":
+        return read_gaitwatch(path, spec, recording)
+    return read_csv(path, spec)
+
+
+__all__ = ["GaitWatchHeader", "ReadError", "detect_device", "list_sd_recordings", "read"]
