@@ -14,10 +14,12 @@ from gaitscope.readers import list_sd_recordings, read
 from gaitscope.recording import Recording
 
 DeviceOption = Annotated[
-    str | None, typer.Option("--device", "-d", help="Device id or YAML description (detected if omitted).")
+    str | None,
+    typer.Option("--device", "-d", help="Device id or YAML description (detected if omitted)."),
 ]
 RecordingOption = Annotated[
-    int, typer.Option("--recording", help="Which recording of a card image holding several (0-based).")
+    int,
+    typer.Option("--recording", help="Which recording of a card image holding several (0-based)."),
 ]
 
 
@@ -81,7 +83,9 @@ def info(
 
 @app.command()
 def devices(
-    extra: Annotated[list[Path] | None, typer.Argument(help="Extra device YAML files to check.")] = None,
+    extra: Annotated[
+        list[Path] | None, typer.Argument(help="Extra device YAML files to check.")
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """List the known device descriptions (built-in ones and the files given)."""

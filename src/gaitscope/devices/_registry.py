@@ -66,7 +66,9 @@ def load_device(device: str | Path | DeviceSpec) -> DeviceSpec:
             raise DeviceError(f"{path}: device description file not found")
         return parse_device(path.read_text(encoding="utf-8"), str(path))
     known = ", ".join(sorted(builtins))
-    raise DeviceError(f"unknown device {text!r}; built-in devices are: {known} (or give a YAML file)")
+    raise DeviceError(
+        f"unknown device {text!r}; built-in devices are: {known} (or give a YAML file)"
+    )
 
 
 def list_devices(extra: list[str | Path] | None = None) -> list[DeviceSpec]:

@@ -18,7 +18,9 @@ from gaitscope.readers._gaitwatch_sd import list_sd_recordings
 from gaitscope.recording import Recording
 
 
-def read(path: str | Path, device: str | Path | DeviceSpec | None = None, *, recording: int = 0) -> Recording:
+def read(
+    path: str | Path, device: str | Path | DeviceSpec | None = None, *, recording: int = 0
+) -> Recording:
     """Read a recording.
 
     Parameters

@@ -7,7 +7,9 @@ device needs a YAML file and no code.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -29,26 +31,38 @@ class ChannelTable:
 
     columns: Sequence[NDArray[np.number]]
     names: Sequence[str] | None = None
+    matrix: NDArray[np.number] | None = None
+
+    def index(self, ref: int | str) -> int | None:
+        """0-based position of column ``ref``, or None when the file has no such column."""
+        if isinstance(ref, int):
+            return ref - 1 if 1 <= ref <= len(self.columns) else None
+        if self.names is None or ref not in self.names:
+            return None
+        return list(self.names).index(ref)
 
     def find(self, ref: int | str) -> NDArray[np.number] | None:
         """The column ``ref`` refers to, or None when the file has no such column."""
-        if isinstance(ref, int):
-            return self.columns[ref - 1] if 1 <= ref <= len(self.columns) else None
-        if self.names is None:
-            return None
-        try:
-            return self.columns[list(self.names).index(ref)]
-        except ValueError:
-            return None
+        i = self.index(ref)
+        return None if i is None else self.columns[i]
+
+    def take(self, refs: Sequence[int | str]) -> NDArray[np.number]:
+        """(N, len(refs)) array of the given columns (all must exist)."""
+        idx = [i for i in (self.index(r) for r in refs) if i is not None]
+        if len(idx) != len(refs):
+            raise KeyError(f"columns missing among {list(refs)}")
+        if self.matrix is not None:
+            return self.matrix[:, idx]
+        return np.column_stack([self.columns[i] for i in idx])
 
 
 def _axes_values(
     path: Path, table: ChannelTable, unit: str, sensor: str, spec: SensorSpec
 ) -> NDArray[np.number] | None:
     assert spec.axes is not None
-    cols = {axis: table.find(src.channel) for axis, src in spec.axes.items()}
-    missing = [str(spec.axes[a].channel) for a, c in cols.items() if c is None]
-    if missing and spec.optional and len(missing) == len(cols):
+    refs = [src.channel for src in spec.axes.values()]
+    missing = [str(r) for r in refs if table.index(r) is None]
+    if missing and spec.optional and len(missing) == len(refs):
         return None
     if missing:
         raise ReadError(
@@ -56,10 +70,12 @@ def _axes_values(
             f"{unit} {sensor}: column(s) {', '.join(missing)} required by the device description "
             "are not in the file",
         )
-    return np.column_stack([cols[a] for a in spec.axes])
+    return table.take(refs)
 
 
-def _spike_flag(unit: str, sensor: str, axes: tuple[str, ...], mask: NDArray[np.bool_]) -> QualityFlag:
+def _spike_flag(
+    unit: str, sensor: str, axes: tuple[str, ...], mask: NDArray[np.bool_]
+) -> QualityFlag:
     idx = np.flatnonzero(mask.any(axis=1))
     return QualityFlag(
         kind="mag_spikes",
@@ -75,6 +91,69 @@ def _spike_flag(unit: str, sensor: str, axes: tuple[str, ...], mask: NDArray[np.
     )
 
 
+@dataclass
+class _SensorResult:
+    array: SensorArray
+    flags: list[QualityFlag]
+    spikes: NDArray[np.bool_] | None
+    native: dict[str, NativeSamples]
+
+
+def _read_sensor(
+    path: Path,
+    table: ChannelTable,
+    time: NDArray[np.float64],
+    unit: str,
+    sensor: str,
+    spec: SensorSpec,
+) -> _SensorResult | None:
+    """Raw array, quality flags, spike mask and native samples of one sensor (None if absent)."""
+    flags: list[QualityFlag] = []
+    mask: NDArray[np.bool_] | None = None
+    native: dict[str, NativeSamples] = {}
+    if spec.multiplexed is not None:
+        stream = table.find(spec.multiplexed.channel)
+        if stream is None:
+            raise ReadError(
+                path, f"{unit} {sensor}: channel {spec.multiplexed.channel} not in the file"
+            )
+        demux = demultiplex(stream, time, spec.multiplexed)
+        values: NDArray[np.number] = demux.grid
+        native = dict(demux.native)
+        if demux.n_dropped:
+            flags.append(
+                QualityFlag(
+                    kind="dropped_values",
+                    message=(
+                        f"{unit} {sensor}: {demux.n_dropped} multiplexed value(s) in no axis range "
+                        "were dropped"
+                    ),
+                    unit=unit,
+                    sensor=sensor,
+                    count=demux.n_dropped,
+                )
+            )
+        if spec.detect_spikes:
+            mask = native_spikes_on_grid(demux, time.shape[0], spec.multiplexed.resample)
+    else:
+        found = _axes_values(path, table, unit, sensor, spec)
+        if found is None:
+            return None
+        values = found
+        if spec.detect_spikes:
+            mask = np.column_stack([hampel_mask(values[:, i]) for i in range(values.shape[1])])
+    axes = spec.axis_names
+    flags.extend(check_sensor(unit, sensor, axes, values, spec))
+    if mask is not None:
+        for i in range(len(axes)):
+            if np.all(values[:, i] == values[0, i]):  # a dead channel has no spikes
+                mask[:, i] = False
+        if mask.any():
+            flags.append(_spike_flag(unit, sensor, axes, mask))
+    array = SensorArray(unit=unit, sensor=sensor, axes=axes, values=values, raw_unit=spec.raw_unit)
+    return _SensorResult(array=array, flags=flags, spikes=mask, native=native)
+
+
 def assemble(
     path: Path,
     device: DeviceSpec,
@@ -86,61 +165,30 @@ def assemble(
     start_time: datetime | None = None,
     warnings: list[QualityFlag] | None = None,
 ) -> Recording:
-    """Build a recording from file columns according to ``device``."""
-    warnings = list(warnings or [])
+    """Build a recording from file columns according to ``device``.
+
+    Sensors are processed on a thread pool (the numba kernels and large numpy operations
+    release the GIL); results are collected in device order, so the output is deterministic.
+    """
+    jobs = [
+        (unit.id, sensor, spec) for unit in device.units for sensor, spec in unit.sensors.items()
+    ]
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        futures = [pool.submit(_read_sensor, path, table, time, *job) for job in jobs]
+        results = [f.result() for f in futures]
+    all_flags = list(warnings or [])
     sensors: dict[tuple[str, str], SensorArray] = {}
     spikes: dict[tuple[str, str], NDArray[np.bool_]] = {}
     native: dict[tuple[str, str, str], NativeSamples] = {}
-    n = time.shape[0]
-    for unit in device.units:
-        for sensor, spec in unit.sensors.items():
-            mask: NDArray[np.bool_] | None = None
-            if spec.multiplexed is not None:
-                stream = table.find(spec.multiplexed.channel)
-                if stream is None:
-                    raise ReadError(
-                        path, f"{unit.id} {sensor}: channel {spec.multiplexed.channel} not in the file"
-                    )
-                demux = demultiplex(stream, time, spec.multiplexed)
-                values: NDArray[np.number] = demux.grid
-                for axis, samples in demux.native.items():
-                    native[(unit.id, sensor, axis)] = samples
-                if demux.n_dropped:
-                    warnings.append(
-                        QualityFlag(
-                            kind="dropped_values",
-                            message=(
-                                f"{unit.id} {sensor}: {demux.n_dropped} multiplexed value(s) in no "
-                                "axis range were dropped"
-                            ),
-                            unit=unit.id,
-                            sensor=sensor,
-                            count=demux.n_dropped,
-                        )
-                    )
-                if spec.detect_spikes:
-                    mask = native_spikes_on_grid(demux, n, spec.multiplexed.resample)
-            else:
-                found = _axes_values(path, table, unit.id, sensor, spec)
-                if found is None:
-                    continue
-                values = found
-                if spec.detect_spikes:
-                    mask = np.column_stack(
-                        [hampel_mask(values[:, i]) for i in range(values.shape[1])]
-                    )
-            axes = spec.axis_names
-            warnings.extend(check_sensor(unit.id, sensor, axes, values, spec))
-            if mask is not None:
-                dead = {i for i, a in enumerate(axes) if np.all(values[:, i] == values[0, i])}
-                for i in dead:
-                    mask[:, i] = False
-                spikes[(unit.id, sensor)] = mask
-                if mask.any():
-                    warnings.append(_spike_flag(unit.id, sensor, axes, mask))
-            sensors[(unit.id, sensor)] = SensorArray(
-                unit=unit.id, sensor=sensor, axes=axes, values=values, raw_unit=spec.raw_unit
-            )
+    for (unit, sensor, _), result in zip(jobs, results, strict=True):
+        if result is None:
+            continue
+        sensors[(unit, sensor)] = result.array
+        all_flags.extend(result.flags)
+        if result.spikes is not None:
+            spikes[(unit, sensor)] = result.spikes
+        for axis, samples in result.native.items():
+            native[(unit, sensor, axis)] = samples
     return Recording(
         device,
         time,
@@ -148,7 +196,7 @@ def assemble(
         metadata,
         fs,
         start_time=start_time,
-        warnings=warnings,
+        warnings=all_flags,
         spikes=spikes,
         native=native,
     )

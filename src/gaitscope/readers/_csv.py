@@ -40,7 +40,9 @@ def _split(line: str, delimiter: str) -> list[str]:
     return cells
 
 
-def _locate_bad_cell(path: Path, lines: list[str], first_line: int, fmt: CsvFormat, names: list[str]) -> None:
+def _locate_bad_cell(
+    path: Path, lines: list[str], first_line: int, fmt: CsvFormat, names: list[str]
+) -> None:
     for k, line in enumerate(lines):
         if not line.strip():
             continue
@@ -53,11 +55,15 @@ def _locate_bad_cell(path: Path, lines: list[str], first_line: int, fmt: CsvForm
                 float(cell)
             except ValueError:
                 raise ReadError(
-                    path, f"column {name!r}: {cell!r} is not a number; expected numeric cells", where
+                    path,
+                    f"column {name!r}: {cell!r} is not a number; expected numeric cells",
+                    where,
                 ) from None
 
 
-def parse_table(path: Path, text: str, fmt: CsvFormat) -> tuple[list[str], NDArray[np.float64], int]:
+def parse_table(
+    path: Path, text: str, fmt: CsvFormat
+) -> tuple[list[str], NDArray[np.float64], int]:
     """Column names, (N, k) values and the file line number of the first data row."""
     lines = text.splitlines()
     pos = fmt.skip_rows
@@ -89,7 +95,9 @@ def parse_table(path: Path, text: str, fmt: CsvFormat) -> tuple[list[str], NDArr
         _locate_bad_cell(path, body, pos + 1, fmt, names)
     if not np.all(np.isfinite(values)):
         r, c = np.argwhere(~np.isfinite(values))[0]
-        raise ReadError(path, f"column {names[c]!r} holds a non-finite value", f"line {pos + 1 + r}")
+        raise ReadError(
+            path, f"column {names[c]!r} holds a non-finite value", f"line {pos + 1 + r}"
+        )
     return names, values, pos + 1
 
 
@@ -109,18 +117,33 @@ def read_csv(path: Path, device: DeviceSpec) -> Recording:
     if fmt.time is not None:
         t_col = ChannelTable(columns=list(values.T), names=names).find(fmt.time.column)
         if t_col is None:
-            raise ReadError(path, f"time column {fmt.time.column!r} is not in the file (columns: {', '.join(names)})")
-        t_index = names.index(fmt.time.column) if isinstance(fmt.time.column, str) else fmt.time.column - 1
+            raise ReadError(
+                path,
+                f"time column {fmt.time.column!r} is not in the file (columns: {', '.join(names)})",
+            )
+        t_index = (
+            names.index(fmt.time.column)
+            if isinstance(fmt.time.column, str)
+            else fmt.time.column - 1
+        )
         others = np.delete(values, t_index, axis=1)
         resolved = resolve_time(
-            path, t_col, fmt.time, others, first_line, device.sampling_rate_hz, fmt.max_gap_s
+            path,
+            np.asarray(t_col, dtype=np.float64),
+            fmt.time,
+            others,
+            first_line,
+            device.sampling_rate_hz,
+            fmt.max_gap_s,
         )
         values = values[resolved.keep]
         time, fs = resolved.time, resolved.fs
         flags.extend(resolved.flags)
     else:
         if device.sampling_rate_hz is None:
-            raise ReadError(path, f"device {device.id!r} gives neither a time column nor a sampling rate")
+            raise ReadError(
+                path, f"device {device.id!r} gives neither a time column nor a sampling rate"
+            )
         fs = device.sampling_rate_hz
         time = np.arange(values.shape[0]) / fs
     metadata = Metadata(

@@ -57,7 +57,7 @@ def read_gaitwatch(path: Path, device: DeviceSpec, recording_index: int = 0) -> 
         prefix=header.prefix or None,
         header=header_dict,
     )
-    table = ChannelTable(columns=[values[:, c] for c in range(values.shape[1])])
+    table = ChannelTable(columns=[values[:, c] for c in range(values.shape[1])], matrix=values)
     return assemble(
         path,
         device,

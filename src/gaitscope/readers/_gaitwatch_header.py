@@ -84,7 +84,9 @@ class GaitWatchHeader:
             raise ReadError(path, f"NChannels is {self.n_channels}; expected 1 to 64", where)
         if self.samp_freq not in SAMPLING_RATES_HZ:
             rates = ", ".join(map(str, SAMPLING_RATES_HZ))
-            raise ReadError(path, f"SampFreq is {self.samp_freq}; expected one of {rates} Hz", where)
+            raise ReadError(
+                path, f"SampFreq is {self.samp_freq}; expected one of {rates} Hz", where
+            )
         if self.n_values % self.n_channels:
             raise ReadError(
                 path,

@@ -108,7 +108,9 @@ def _load_v5(path: Path) -> tuple[dict[str, Any], NDArray[Any]]:
     except Exception as exc:
         raise ReadError(path, f"not a readable MATLAB file ({exc})") from None
     if "data" not in mat or "FileHeader" not in mat:
-        raise ReadError(path, "a GaitWatch .mat file must hold the variables 'data' and 'FileHeader'")
+        raise ReadError(
+            path, "a GaitWatch .mat file must hold the variables 'data' and 'FileHeader'"
+        )
     fh = mat["FileHeader"]
     if fh.dtype.names is None:
         raise ReadError(path, "'FileHeader' is not a struct")

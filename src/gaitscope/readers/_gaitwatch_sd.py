@@ -98,7 +98,8 @@ def read_sd_values(
         raise ReadError(
             path,
             f"header inconsistent with the data: NSamples {header.n_values} values do not fit in "
-            f"blocks {header.first_block + 1}-{header.last_block} ({n_data_blocks * VALUES_PER_BLOCK} values)",
+            f"blocks {header.first_block + 1}-{header.last_block} "
+            f"({n_data_blocks * VALUES_PER_BLOCK} values)",
             where,
         )
     warnings: list[QualityFlag] = []

@@ -43,7 +43,9 @@ def resample(
     return np.asarray(out)
 
 
-def demultiplex(stream: NDArray[np.number], time: NDArray[np.float64], spec: Multiplexed) -> DemuxResult:
+def demultiplex(
+    stream: NDArray[np.number], time: NDArray[np.float64], spec: Multiplexed
+) -> DemuxResult:
     """Split a multiplexed channel into axes and resample each onto ``time``."""
     v = stream.astype(np.float64)
     assigned = np.zeros(v.shape[0], dtype=bool)
@@ -77,8 +79,9 @@ def native_spikes_on_grid(result: DemuxResult, n: int, kind: str) -> NDArray[np.
     """Detect spikes on each axis's native samples and flag the grid samples they affect.
 
     A native spike at stream position ``i_k`` influences the resampled signal between its
-    neighbours: the positions strictly between ``i_{k-1}`` and ``i_{k+1}`` for linear and between ``i_{k-2}`` and ``i_{k+2}`` for a
-    cubic spline (whose ringing beyond two knots is below 7 % of the spike).
+    neighbours: the positions strictly between ``i_{k-1}`` and ``i_{k+1}`` for linear
+    resampling, and between ``i_{k-2}`` and ``i_{k+2}`` for a cubic spline (whose ringing
+    beyond two knots is below 7 % of the spike).
     """
     reach = 1 if kind == "linear" else 2
     mask = np.zeros((n, len(result.axes)), dtype=bool)

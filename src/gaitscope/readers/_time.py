@@ -157,7 +157,9 @@ def resolve_time(
     else:
         positive = steps[steps > 0]
         if positive.size == 0:
-            raise ReadError(path, "cannot tell the sampling rate: fewer than two distinct time stamps")
+            raise ReadError(
+                path, "cannot tell the sampling rate: fewer than two distinct time stamps"
+            )
         fs = float(f"{1.0 / float(np.median(positive)):.6g}")
     period = 1.0 / fs
     gaps = np.flatnonzero(steps > GAP_FACTOR * period)

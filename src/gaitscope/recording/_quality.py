@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.devices import SensorSpec
@@ -10,55 +13,78 @@ from gaitscope.recording._flags import QualityFlag
 
 #: Minimum run of identical samples at a channel's extreme to call it clipping.
 CLIP_MIN_RUN = 3
-#: A channel is checked for clipping only when it takes at least this many distinct values
+#: An integer channel is checked for clipping only when it spans at least this many counts
 #: (a channel that barely moves sits at its extremes naturally, e.g. quantised rest noise).
-CLIP_MIN_DISTINCT = 64
-#: How steep (in robust standard deviations of the first difference) the approach to a
-#: plateau must be for the plateau to count as clipping rather than a still pose.
+CLIP_MIN_SPAN = 64
+#: How steep (in robust standard deviations of the first difference, at least one count) the
+#: approach to a plateau must be for the plateau to count as clipping rather than a still pose.
 CLIP_APPROACH_SIGMAS = 6.0
 
 
-def dead_axes(values: NDArray[np.floating]) -> list[int]:
+def dead_axes(values: NDArray[Any]) -> list[int]:
     """Columns that hold one constant value over the whole recording."""
     if values.shape[0] < 2:
         return []
     return [i for i in range(values.shape[1]) if np.all(values[:, i] == values[0, i])]
 
 
-def _plateau_clips(x: NDArray[np.floating], level: float) -> NDArray[np.bool_]:
-    """Samples in runs of >= CLIP_MIN_RUN at ``level`` entered by a steep step."""
-    at = x == level
+@njit(cache=True, nogil=True)
+def _plateau_runs(x: NDArray[np.number], level: float, min_run: int) -> NDArray[np.int64]:
+    """(start, stop) pairs of runs of at least ``min_run`` samples equal to ``level``."""
+    out = np.empty((x.shape[0] // max(min_run, 1) + 1, 2), dtype=np.int64)
+    n_runs = 0
+    i = 0
+    n = x.shape[0]
+    while i < n:
+        if x[i] == level:
+            j = i
+            while j < n and x[j] == level:
+                j += 1
+            if j - i >= min_run:
+                out[n_runs, 0] = i
+                out[n_runs, 1] = j
+                n_runs += 1
+            i = j
+        else:
+            i += 1
+    return out[:n_runs]
+
+
+def _clipped(x: NDArray[np.number], integer: bool) -> NDArray[np.bool_]:
+    """Samples in runs at the channel's extreme that are entered by a steep step."""
     mask = np.zeros(x.shape[0], dtype=bool)
-    if at.sum() < CLIP_MIN_RUN:
+    lo, hi = float(x.min()), float(x.max())
+    if integer and hi - lo < CLIP_MIN_SPAN:
         return mask
-    if np.unique(x).size < CLIP_MIN_DISTINCT:
+    runs = [r for level in (hi, lo) for r in _plateau_runs(x, level, CLIP_MIN_RUN) if r[0] > 0]
+    if not runs:
         return mask
-    d = np.diff(x)
-    step_sigma = max(1.4826 * float(np.median(np.abs(d - np.median(d)))), 1.0)
-    edges = np.flatnonzero(np.diff(np.concatenate(([0], at.view(np.int8), [0]))))
-    for start, stop in zip(edges[::2], edges[1::2], strict=True):
-        if stop - start >= CLIP_MIN_RUN and start > 0:
-            if abs(x[start] - x[start - 1]) > CLIP_APPROACH_SIGMAS * step_sigma:
-                mask[start:stop] = True
+    d = np.diff(x.astype(np.float64))
+    sigma = max(1.4826 * float(np.median(np.abs(d - np.median(d)))), 1.0 if integer else 0.0)
+    for start, stop in runs:
+        if abs(float(x[start]) - float(x[start - 1])) > CLIP_APPROACH_SIGMAS * sigma:
+            mask[start:stop] = True
     return mask
 
 
-def saturation_mask(values: NDArray[np.floating], spec: SensorSpec) -> NDArray[np.bool_]:
+def saturation_mask(values: NDArray[np.number], spec: SensorSpec) -> NDArray[np.bool_]:
     """(N, k) mask of samples at the converter limits or clipped at an extreme."""
     mask = np.zeros(values.shape, dtype=bool)
+    integer = values.dtype.kind in "iu"
     for i in range(values.shape[1]):
-        x = values[:, i]
-        if x.shape[0] == 0 or np.all(x == x[0]):
+        x = np.ascontiguousarray(values[:, i])
+        if x.shape[0] == 0 or x.min() == x.max() or (not integer and not np.isfinite(x).all()):
             continue
         if spec.adc_range is not None:
             lo, hi = spec.adc_range
-            mask[:, i] |= (x <= lo) | (x >= hi)
-        mask[:, i] |= _plateau_clips(x, float(x.max())) | _plateau_clips(x, float(x.min()))
+            if x.min() <= lo or x.max() >= hi:
+                mask[:, i] |= (x <= lo) | (x >= hi)
+        mask[:, i] |= _clipped(x, integer)
     return mask
 
 
 def check_sensor(
-    unit: str, sensor: str, axes: tuple[str, ...], values: NDArray[np.floating], spec: SensorSpec
+    unit: str, sensor: str, axes: tuple[str, ...], values: NDArray[np.number], spec: SensorSpec
 ) -> list[QualityFlag]:
     """Dead-channel and saturation flags for one sensor."""
     flags: list[QualityFlag] = []

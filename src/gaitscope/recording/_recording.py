@@ -165,7 +165,9 @@ class Recording:
 
     def dead_channels(self) -> set[tuple[str, str, str]]:
         """(unit, sensor, axis) of every channel that is constant over the whole recording."""
-        return {(w.unit or "", w.sensor or "", a) for w in self.flags("dead_channel") for a in w.axes}
+        return {
+            (w.unit or "", w.sensor or "", a) for w in self.flags("dead_channel") for a in w.axes
+        }
 
     # -- description -------------------------------------------------------------------
     def summary(self) -> dict[str, Any]:

@@ -54,8 +54,9 @@ class SensorArray:
         try:
             return self.values[:, self.axes.index(axis)]
         except ValueError:
+            have = ", ".join(self.axes)
             raise GaitScopeError(
-                f"{self.unit}/{self.sensor} has no axis {axis!r}; its axes are {', '.join(self.axes)}"
+                f"{self.unit}/{self.sensor} has no axis {axis!r}; its axes are {have}"
             ) from None
 
     def __len__(self) -> int:

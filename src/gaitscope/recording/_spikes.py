@@ -8,6 +8,8 @@ flat stretches (local MAD 0) do not flag quantisation noise.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
@@ -16,24 +18,48 @@ from numpy.typing import NDArray
 MAD_TO_SIGMA = 1.4826
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _moving_median(x: NDArray[np.float64], half: int) -> NDArray[np.float64]:
+    """Median of ``x[i-half : i+half+1]`` (shrunk at the ends), by a sorted sliding window."""
     n = x.shape[0]
     out = np.empty(n)
-    buf = np.empty(2 * half + 1)
+    width = 2 * half + 1
+    win = np.empty(width)
+    m = 0
+    for j in range(min(half, n)):  # window of sample 0 holds x[0 .. half-1] plus x[half]
+        v = x[j]
+        k = m
+        while k > 0 and win[k - 1] > v:
+            win[k] = win[k - 1]
+            k -= 1
+        win[k] = v
+        m += 1
     for i in range(n):
-        lo = max(0, i - half)
-        hi = min(n, i + half + 1)
-        m = hi - lo
-        for j in range(m):
-            buf[j] = x[lo + j]
-        s = np.sort(buf[:m])
-        out[i] = 0.5 * (s[(m - 1) // 2] + s[m // 2])
+        enter = i + half
+        if enter < n:  # insert x[enter]
+            v = x[enter]
+            k = m
+            while k > 0 and win[k - 1] > v:
+                win[k] = win[k - 1]
+                k -= 1
+            win[k] = v
+            m += 1
+        leave = i - half - 1
+        if leave >= 0:  # remove x[leave]
+            v = x[leave]
+            k = 0
+            while win[k] != v:
+                k += 1
+            while k < m - 1:
+                win[k] = win[k + 1]
+                k += 1
+            m -= 1
+        out[i] = 0.5 * (win[(m - 1) // 2] + win[m // 2])
     return out
 
 
 def hampel_mask(
-    x: NDArray[np.floating],
+    x: NDArray[Any],
     half_window: int = 5,
     n_sigmas: float = 4.0,
     global_floor: float = 1.0,
