@@ -1,0 +1,53 @@
+"""Sensor calibration: raw counts → physical units.
+
+Models (``docs/conventions.md``): :class:`TwoPointCalibration`, :class:`GyroCalibration`,
+:class:`EllipsoidCalibration`, :class:`MatrixCalibration`, :class:`FullImuCalibration`,
+:class:`LookupCalibration` and :class:`IdentityCalibration`. Calibration files hold one model
+per unit and sensor; a :class:`CalibrationSet` is a folder of them for one device.
+
+>>> from gaitscope.calibration import load_set
+>>> cal = load_set("gaitwatch-lab-2014").get("left_shank", "acc")
+>>> cal.k, cal.b                                            # doctest: +SKIP
+(array([0.000445, 0.000449]), array([-5.59, -5.36]))
+"""
+
+from gaitscope.calibration._ellipsoid import EllipsoidCalibration
+from gaitscope.calibration._files import calibration_text, read_calibration_file
+from gaitscope.calibration._full_imu import FullImuCalibration
+from gaitscope.calibration._gyro import GyroCalibration
+from gaitscope.calibration._identity import IdentityCalibration
+from gaitscope.calibration._lookup import LookupCalibration
+from gaitscope.calibration._matrix import MatrixCalibration
+from gaitscope.calibration._model import Calibration, CalibrationInfo, calibration_from_dict
+from gaitscope.calibration._quality import CalibrationQuality
+from gaitscope.calibration._sets import (
+    CalibrationSet,
+    list_sets,
+    load_set,
+    save_calibration,
+    shipped_root,
+    user_root,
+)
+from gaitscope.calibration._two_point import TwoPointCalibration
+
+__all__ = [
+    "Calibration",
+    "CalibrationInfo",
+    "CalibrationQuality",
+    "CalibrationSet",
+    "EllipsoidCalibration",
+    "FullImuCalibration",
+    "GyroCalibration",
+    "IdentityCalibration",
+    "LookupCalibration",
+    "MatrixCalibration",
+    "TwoPointCalibration",
+    "calibration_from_dict",
+    "calibration_text",
+    "list_sets",
+    "load_set",
+    "read_calibration_file",
+    "save_calibration",
+    "shipped_root",
+    "user_root",
+]
