@@ -134,14 +134,18 @@ def _read_sensor(
                 )
             )
         if spec.detect_spikes:
-            mask = native_spikes_on_grid(demux, time.shape[0], spec.multiplexed.resample)
+            floor = 1.0 if spec.raw_unit == "counts" else 0.0
+            mask = native_spikes_on_grid(demux, time.shape[0], spec.multiplexed.resample, floor)
     else:
         found = _axes_values(path, table, unit, sensor, spec)
         if found is None:
             return None
         values = found
         if spec.detect_spikes:
-            mask = np.column_stack([hampel_mask(values[:, i]) for i in range(values.shape[1])])
+            floor = 1.0 if spec.raw_unit == "counts" else 0.0
+            mask = np.column_stack(
+                [hampel_mask(values[:, i], floor=floor) for i in range(values.shape[1])]
+            )
     axes = spec.axis_names
     flags.extend(check_sensor(unit, sensor, axes, values, spec))
     if mask is not None:

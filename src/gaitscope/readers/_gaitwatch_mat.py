@@ -50,8 +50,9 @@ def _text(value: Any) -> str:
 
 def _names(value: Any, n_channels: int) -> tuple[str, ...]:
     arr = np.asarray(value)
-    if arr.dtype.kind in "iu" and arr.ndim == 2:  # v7.3 char matrix, stored transposed
-        arr = np.array(["".join(chr(int(c)) for c in col if c) for col in arr.T])
+    if arr.dtype.kind in "iuf" and arr.ndim == 2:  # v7.3 char matrix: one row per channel
+        rows = arr if arr.shape[0] == n_channels or arr.shape[1] != n_channels else arr.T
+        arr = np.array(["".join(chr(int(c)) for c in row if c) for row in rows])
     if arr.dtype.kind == "O":
         return tuple(_text(v) for v in arr.ravel())
     if arr.dtype.kind in "US":

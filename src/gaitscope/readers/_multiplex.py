@@ -75,7 +75,9 @@ def demultiplex(
     )
 
 
-def native_spikes_on_grid(result: DemuxResult, n: int, kind: str) -> NDArray[np.bool_]:
+def native_spikes_on_grid(
+    result: DemuxResult, n: int, kind: str, floor: float = 1.0
+) -> NDArray[np.bool_]:
     """Detect spikes on each axis's native samples and flag the grid samples they affect.
 
     A native spike at stream position ``i_k`` influences the resampled signal between its
@@ -90,7 +92,7 @@ def native_spikes_on_grid(result: DemuxResult, n: int, kind: str) -> NDArray[np.
         values = result.native[axis].values
         if idx.shape[0] < 8:
             continue
-        spikes = np.flatnonzero(hampel_mask(values))
+        spikes = np.flatnonzero(hampel_mask(values, floor=floor))
         for k in spikes:
             lo = idx[k - reach] + 1 if k >= reach else 0
             hi = idx[k + reach] if k + reach < idx.shape[0] else n

@@ -16,7 +16,7 @@ CLIP_MIN_RUN = 3
 #: An integer channel is checked for clipping only when it spans at least this many counts
 #: (a channel that barely moves sits at its extremes naturally, e.g. quantised rest noise).
 CLIP_MIN_SPAN = 64
-#: How steep (in robust standard deviations of the first difference, at least one count) the
+#: How steep (in robust standard deviations of the second difference, at least one count) the
 #: approach to a plateau must be for the plateau to count as clipping rather than a still pose.
 CLIP_APPROACH_SIGMAS = 6.0
 
@@ -59,8 +59,10 @@ def _clipped(x: NDArray[np.number], integer: bool) -> NDArray[np.bool_]:
     runs = [r for level in (hi, lo) for r in _plateau_runs(x, level, CLIP_MIN_RUN) if r[0] > 0]
     if not runs:
         return mask
-    d = np.diff(x.astype(np.float64))
-    sigma = max(1.4826 * float(np.median(np.abs(d - np.median(d)))), 1.0 if integer else 0.0)
+    # Noise level from the second difference: small for smooth motion, so a swing that stops
+    # dead at the converter's or sensor's limit stands out.
+    d2 = np.diff(x.astype(np.float64), 2)
+    sigma = max(1.4826 * float(np.median(np.abs(d2 - np.median(d2)))), 1.0 if integer else 0.0)
     for start, stop in runs:
         if abs(float(x[start]) - float(x[start - 1])) > CLIP_APPROACH_SIGMAS * sigma:
             mask[start:stop] = True

@@ -1,9 +1,10 @@
 """Spike detection with a Hampel (moving median / MAD) filter.
 
 A sample is a spike when it differs from the median of its neighbourhood by more than
-``n_sigmas`` robust standard deviations. The robust deviation is the larger of the local
-MAD (scaled by 1.4826) and ``global_floor`` times the signal-wide MAD of the residual, so that
-flat stretches (local MAD 0) do not flag quantisation noise.
+``n_sigmas`` robust standard deviations. The deviation used is the larger of the local MAD
+(scaled by 1.4826) and the signal's white-noise level estimated from its second difference,
+``1.4826·median|Δ²x| / √6``. The floor matters: on a steady trend the window median equals
+the sample itself, so the local MAD collapses to zero and plain Hampel filters flag noise.
 """
 
 from __future__ import annotations
@@ -58,11 +59,19 @@ def _moving_median(x: NDArray[np.float64], half: int) -> NDArray[np.float64]:
     return out
 
 
+def noise_sigma(x: NDArray[Any]) -> float:
+    """White-noise standard deviation of ``x`` from its second difference (robust)."""
+    d2 = np.diff(np.asarray(x, dtype=np.float64), 2)
+    if d2.size == 0:
+        return 0.0
+    return MAD_TO_SIGMA * float(np.median(np.abs(d2))) / np.sqrt(6.0)
+
+
 def hampel_mask(
     x: NDArray[Any],
     half_window: int = 5,
-    n_sigmas: float = 4.0,
-    global_floor: float = 1.0,
+    n_sigmas: float = 5.0,
+    floor: float = 0.0,
 ) -> NDArray[np.bool_]:
     """Flag spikes in a 1-D signal.
 
@@ -74,9 +83,9 @@ def hampel_mask(
         Neighbours on each side used for the median (window ``2*half_window+1``).
     n_sigmas
         Threshold in robust standard deviations.
-    global_floor
-        Lower bound of the local deviation, as a multiple of the whole signal's robust
-        deviation from its moving median.
+    floor
+        Smallest deviation treated as noise, in the unit of ``x`` (one count for raw counts,
+        so that a clean quantised signal does not flag single-count steps).
 
     Returns
     -------
@@ -88,6 +97,5 @@ def hampel_mask(
     med = _moving_median(x, half_window)
     resid = np.abs(x - med)
     local = MAD_TO_SIGMA * _moving_median(resid, half_window)
-    floor = global_floor * MAD_TO_SIGMA * float(np.median(resid))
-    sigma = np.maximum(local, max(floor, 1e-12))
+    sigma = np.maximum(local, max(noise_sigma(x), floor, 1e-12))
     return np.asarray(resid > n_sigmas * sigma)

@@ -1,0 +1,5 @@
+"""``python -m gaitscope`` runs the command line."""
+
+from gaitscope.cli import main
+
+main()
