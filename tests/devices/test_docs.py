@@ -1,0 +1,36 @@
+"""docs/devices.md documents every field of the device-description schema."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pydantic import BaseModel
+
+from gaitscope import devices
+
+DOC = Path(__file__).resolve().parents[2] / "docs" / "devices.md"
+MODELS = [
+    devices.DeviceSpec,
+    devices.CsvFormat,
+    devices.Detection,
+    devices.GaitWatchFormat,
+    devices.TimeColumn,
+    devices.UnitSpec,
+    devices.SensorSpec,
+    devices.AxisSource,
+    devices.Multiplexed,
+    devices.MuxRange,
+    devices.BodyPosition,
+]
+
+
+def test_every_schema_field_is_documented() -> None:
+    text = DOC.read_text()
+    model: type[BaseModel]
+    missing = [
+        f"{model.__name__}.{name}"
+        for model in MODELS
+        for name in model.model_fields
+        if name != "kind" and f"`{name}`" not in text
+    ]
+    assert not missing, f"document these fields in docs/devices.md: {missing}"
