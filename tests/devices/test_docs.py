@@ -9,7 +9,7 @@ from pydantic import BaseModel
 from gaitscope import devices
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "devices.md"
-MODELS = [
+MODELS: list[type[BaseModel]] = [
     devices.DeviceSpec,
     devices.CsvFormat,
     devices.Detection,
@@ -26,7 +26,6 @@ MODELS = [
 
 def test_every_schema_field_is_documented() -> None:
     text = DOC.read_text()
-    model: type[BaseModel]
     missing = [
         f"{model.__name__}.{name}"
         for model in MODELS
