@@ -1,17 +1,23 @@
-"""Data export: signals with units and metadata to CSV, Parquet, HDF5 and MAT."""
+"""Export: signals with units and metadata (CSV, Parquet, HDF5, MAT) and figures (matplotlib)."""
 
+from gaitscope.exports._decimate import minmax_decimate
+from gaitscope.exports._figures import FIGURE_FORMATS, figure_format, render_layout
 from gaitscope.exports._raw import raw_signal_id, raw_table, recording_metadata
 from gaitscope.exports._table import Column, SignalTable
 from gaitscope.exports._writers import DATA_FORMATS, data_format, matlab_name, write_table
 
 __all__ = [
     "DATA_FORMATS",
+    "FIGURE_FORMATS",
     "Column",
     "SignalTable",
     "data_format",
+    "figure_format",
     "matlab_name",
+    "minmax_decimate",
     "raw_signal_id",
     "raw_table",
     "recording_metadata",
+    "render_layout",
     "write_table",
 ]

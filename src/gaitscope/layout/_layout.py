@@ -1,0 +1,238 @@
+"""The figure layout model: tabs of 1×1 … 3×3 plot grids, each cell an ordered signal list.
+
+Pure data, JSON-serialisable and validated. The JSON form is shared by the CLI, the web app
+and workspaces::
+
+    {"figures": [{"number": 1, "rows": 2, "cols": 2,
+                  "cells": [["right_shank/pitch/kf", "right_shank/pitch/acc"],
+                            ["left_shank/pitch/kf"], [], ["trunk/yaw/ekf"]]}]}
+
+Cells are in row-major order. Figure numbers are kept when a figure is deleted (as in the
+2014 GUI: deleting "Figure 2" of three leaves "Figure 1" and "Figure 3"). Operations return a
+new layout; the old one is unchanged.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from gaitscope.exceptions import GaitScopeError
+
+MAX_ROWS = 3
+MAX_COLS = 3
+#: Messages of the 2014 GUI, kept word for word.
+INVALID_DIMENSIONS = "Figure's dimensions are invalid"
+MISSING_FIELDS = "You must enter values for all required fields"
+
+
+class LayoutError(GaitScopeError):
+    """An invalid layout or layout operation."""
+
+
+class Figure(BaseModel):
+    """One tab: ``rows`` × ``cols`` cells (row-major), each an ordered list of signal ids."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    number: int | None = Field(default=None, ge=1)
+    rows: int = 1
+    cols: int = 1
+    cells: tuple[tuple[str, ...], ...] = ((),)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _default_cells(cls, data: Any) -> Any:
+        if isinstance(data, dict) and "cells" not in data:
+            rows, cols = data.get("rows", 1), data.get("cols", 1)
+            if isinstance(rows, int) and isinstance(cols, int) and rows > 0 and cols > 0:
+                data = {**data, "cells": [[] for _ in range(rows * cols)]}
+        return data
+
+    @model_validator(mode="after")
+    def _check(self) -> Figure:
+        try:
+            check_dimensions(self.rows, self.cols)
+        except LayoutError as exc:
+            raise ValueError(f"{exc} ({self.rows}x{self.cols}; rows and cols are 1 to 3)") from None
+        if len(self.cells) != self.rows * self.cols:
+            raise ValueError(
+                f"figure {self.number}: {len(self.cells)} cells for {self.rows}x{self.cols} "
+                f"(expected {self.rows * self.cols}, row-major)"
+            )
+        return self
+
+    @property
+    def title(self) -> str:
+        """ "Figure 3"."""
+        return f"Figure {self.number}"
+
+    def cell(self, row: int, col: int) -> tuple[str, ...]:
+        """Signals of the cell at (row, col), 0-based."""
+        return self.cells[row * self.cols + col]
+
+
+def check_dimensions(rows: Any, cols: Any) -> tuple[int, int]:
+    """Validate figure dimensions with the 2014 GUI's messages."""
+    if rows is None or cols is None or rows == "" or cols == "":
+        raise LayoutError(MISSING_FIELDS)
+    try:
+        r, c = int(rows), int(cols)
+    except (TypeError, ValueError):
+        raise LayoutError(INVALID_DIMENSIONS) from None
+    if r != float(rows) or c != float(cols) or not (1 <= r <= MAX_ROWS and 1 <= c <= MAX_COLS):
+        raise LayoutError(INVALID_DIMENSIONS)
+    return r, c
+
+
+class Layout(BaseModel):
+    """An unlimited list of figures (tabs)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    figures: tuple[Figure, ...] = ()
+
+    @model_validator(mode="after")
+    def _number(self) -> Layout:
+        numbers: list[int] = []
+        fixed = []
+        for fig in self.figures:
+            n = fig.number if fig.number is not None else max(numbers, default=0) + 1
+            if n in numbers:
+                raise ValueError(f"figure number {n} appears twice")
+            numbers.append(n)
+            fixed.append(fig if fig.number == n else fig.model_copy(update={"number": n}))
+        object.__setattr__(self, "figures", tuple(fixed))
+        return self
+
+    # -- construction ----------------------------------------------------------------
+    @classmethod
+    def parse(cls, data: Any, source: str = "layout") -> Layout:
+        """Validate a JSON-like mapping; errors name the figure and the problem."""
+        try:
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            problems = "; ".join(
+                f"{'.'.join(str(p) for p in e['loc']) or '(top level)'}: {e['msg']}"
+                for e in exc.errors()
+            )
+            raise LayoutError(f"{source}: invalid layout: {problems}") from None
+
+    @classmethod
+    def load(cls, path: str | Path) -> Layout:
+        """Read a layout JSON file."""
+        path = Path(path)
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise LayoutError(f"{path}: layout file not found") from None
+        except json.JSONDecodeError as exc:
+            raise LayoutError(f"{path}: not valid JSON ({exc})") from None
+        return cls.parse(data, str(path))
+
+    def to_json(self) -> dict[str, Any]:
+        """The JSON form (cells as lists)."""
+        return {
+            "figures": [
+                {
+                    "number": f.number,
+                    "rows": f.rows,
+                    "cols": f.cols,
+                    "cells": [list(c) for c in f.cells],
+                }
+                for f in self.figures
+            ]
+        }
+
+    # -- queries ---------------------------------------------------------------------
+    def figure(self, number: int) -> Figure:
+        """The figure with this number."""
+        for f in self.figures:
+            if f.number == number:
+                return f
+        have = ", ".join(str(f.number) for f in self.figures) or "none"
+        raise LayoutError(f"there is no Figure {number} (figures: {have})")
+
+    def signal_ids(self) -> list[str]:
+        """Every signal id used, in order of first appearance."""
+        seen: dict[str, None] = {}
+        for f in self.figures:
+            for cell in f.cells:
+                for sid in cell:
+                    seen.setdefault(sid)
+        return list(seen)
+
+    def check_signals(self, known: Iterable[str]) -> None:
+        """Raise naming the figure and cell of any signal id not in ``known``."""
+        known_set = set(known)
+        for f in self.figures:
+            for k, cell in enumerate(f.cells):
+                for sid in cell:
+                    if sid not in known_set:
+                        raise LayoutError(f"{f.title}, cell {k + 1}: unknown signal id {sid!r}")
+
+    # -- operations (each returns a new layout) --------------------------------------
+    def _replace(self, number: int, figure: Figure) -> Layout:
+        return Layout(figures=tuple(figure if f.number == number else f for f in self.figures))
+
+    def add_figure(self, rows: Any = 1, cols: Any = 1) -> Layout:
+        """Append a figure numbered one above the highest number in use."""
+        r, c = check_dimensions(rows, cols)
+        number = max((f.number or 0 for f in self.figures), default=0) + 1
+        new = Figure(number=number, rows=r, cols=c, cells=tuple(() for _ in range(r * c)))
+        return Layout(figures=(*self.figures, new))
+
+    def delete_figure(self, number: int) -> Layout:
+        """Remove a figure; the others keep their numbers."""
+        self.figure(number)
+        return Layout(figures=tuple(f for f in self.figures if f.number != number))
+
+    def set_dimensions(self, number: int, rows: Any, cols: Any) -> Layout:
+        """Resize a figure; cells that still exist (same row and column) keep their signals."""
+        r, c = check_dimensions(rows, cols)
+        old = self.figure(number)
+        cells = tuple(
+            old.cell(i, j) if i < old.rows and j < old.cols else ()
+            for i in range(r)
+            for j in range(c)
+        )
+        return self._replace(number, Figure(number=number, rows=r, cols=c, cells=cells))
+
+    def _cells(self, fig: Figure, cells: Sequence[int]) -> list[int]:
+        if not cells:
+            raise LayoutError("select at least one cell")
+        bad = [k for k in cells if not 0 <= k < len(fig.cells)]
+        if bad:
+            raise LayoutError(f"{fig.title} has cells 0 to {len(fig.cells) - 1}; got {bad}")
+        return list(cells)
+
+    def add_signals(self, number: int, cells: Sequence[int], ids: Sequence[str]) -> Layout:
+        """Append signals (not already there) to each chosen cell (0-based, row-major)."""
+        fig = self.figure(number)
+        chosen = self._cells(fig, cells)
+        new_cells = [
+            tuple(list(cell) + [s for s in ids if s not in cell]) if k in chosen else cell
+            for k, cell in enumerate(fig.cells)
+        ]
+        return self._replace(number, fig.model_copy(update={"cells": tuple(new_cells)}))
+
+    def remove_signals(
+        self, number: int, cells: Sequence[int], ids: Sequence[str] | None = None
+    ) -> Layout:
+        """Remove the given signals (all when None) from each chosen cell."""
+        fig = self.figure(number)
+        chosen = self._cells(fig, cells)
+        drop = None if ids is None else set(ids)
+        new_cells = [
+            tuple(s for s in cell if drop is not None and s not in drop) if k in chosen else cell
+            for k, cell in enumerate(fig.cells)
+        ]
+        return self._replace(number, fig.model_copy(update={"cells": tuple(new_cells)}))
+
+    def reset(self) -> Layout:
+        """One empty 1×1 figure, "Figure 1"."""
+        return Layout(figures=(Figure(number=1),))
