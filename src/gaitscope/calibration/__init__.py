@@ -12,6 +12,7 @@ per unit and sensor; a :class:`CalibrationSet` is a folder of them for one devic
 """
 
 from gaitscope.calibration._ellipsoid import EllipsoidCalibration
+from gaitscope.calibration._ellipsoid_fit import ELLIPSOID_PARAMS, fit_ellipsoid
 from gaitscope.calibration._files import calibration_text, read_calibration_file
 from gaitscope.calibration._full_imu import FullImuCalibration
 from gaitscope.calibration._gyro import GyroCalibration
@@ -28,9 +29,18 @@ from gaitscope.calibration._sets import (
     shipped_root,
     user_root,
 )
+from gaitscope.calibration._static import (
+    STATIC_PARAMS,
+    StaticDetection,
+    StaticInterval,
+    detect_static,
+    detect_static_details,
+)
 from gaitscope.calibration._two_point import TwoPointCalibration
 
 __all__ = [
+    "ELLIPSOID_PARAMS",
+    "STATIC_PARAMS",
     "Calibration",
     "CalibrationInfo",
     "CalibrationQuality",
@@ -41,9 +51,14 @@ __all__ = [
     "IdentityCalibration",
     "LookupCalibration",
     "MatrixCalibration",
+    "StaticDetection",
+    "StaticInterval",
     "TwoPointCalibration",
     "calibration_from_dict",
     "calibration_text",
+    "detect_static",
+    "detect_static_details",
+    "fit_ellipsoid",
     "list_sets",
     "load_set",
     "read_calibration_file",
