@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 from gaitscope.devices import CsvFormat, DeviceSpec
 from gaitscope.exceptions import ReadError
 from gaitscope.readers._assemble import ChannelTable, assemble
-from gaitscope.readers._hashing import sha256_file
+from gaitscope.readers._hashing import start_sha256
 from gaitscope.readers._time import resolve_time
 from gaitscope.recording import Metadata, QualityFlag, Recording
 
@@ -111,6 +111,7 @@ def read_csv(path: Path, device: DeviceSpec) -> Recording:
     """Read a delimited text recording following ``device``."""
     fmt = device.format
     assert isinstance(fmt, CsvFormat)
+    digest = start_sha256(path)
     text = read_text(path)
     names, values, first_line = parse_table(path, text, fmt)
     flags: list[QualityFlag] = []
@@ -148,7 +149,7 @@ def read_csv(path: Path, device: DeviceSpec) -> Recording:
         time = np.arange(values.shape[0]) / fs
     metadata = Metadata(
         source=path,
-        sha256=sha256_file(path),
+        sha256=digest.result(),
         format="csv",
         header={"columns": names, "first_data_line": first_line},
     )

@@ -12,7 +12,7 @@ from gaitscope.readers._assemble import ChannelTable, assemble
 from gaitscope.readers._gaitwatch_header import GaitWatchHeader
 from gaitscope.readers._gaitwatch_mat import read_mat_values
 from gaitscope.readers._gaitwatch_sd import read_sd_values
-from gaitscope.readers._hashing import sha256_file
+from gaitscope.readers._hashing import start_sha256
 from gaitscope.recording import Metadata, QualityFlag, Recording
 
 
@@ -29,6 +29,7 @@ def read_gaitwatch(path: Path, device: DeviceSpec, recording_index: int = 0) -> 
         head = f.read(128)
     if not head:
         raise ReadError(path, "the file is empty")
+    digest = start_sha256(path)
     n_on_card = 1
     if is_mat_file(head):
         header, values, warnings = read_mat_values(path)
@@ -51,7 +52,7 @@ def read_gaitwatch(path: Path, device: DeviceSpec, recording_index: int = 0) -> 
     header_dict["recording_index"] = recording_index
     metadata = Metadata(
         source=path,
-        sha256=sha256_file(path),
+        sha256=digest.result(),
         format=kind,
         file_id=header.file_number,
         prefix=header.prefix or None,

@@ -1,9 +1,12 @@
-"""SHA-256 of files, streamed."""
+"""SHA-256 of files, streamed, optionally on a background thread while the file is parsed."""
 
 from __future__ import annotations
 
 import hashlib
+from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
+
+_POOL = ThreadPoolExecutor(max_workers=1, thread_name_prefix="gaitscope-sha256")
 
 
 def sha256_file(path: str | Path, chunk_size: int = 1 << 22) -> str:
@@ -13,3 +16,8 @@ def sha256_file(path: str | Path, chunk_size: int = 1 << 22) -> str:
         while chunk := f.read(chunk_size):
             h.update(chunk)
     return h.hexdigest()
+
+
+def start_sha256(path: str | Path) -> Future[str]:
+    """Start hashing ``path`` in the background (hashlib releases the GIL on large blocks)."""
+    return _POOL.submit(sha256_file, path)
