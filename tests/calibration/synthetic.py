@@ -94,3 +94,29 @@ def random_symmetric_gain(
     for i, j in ((0, 1), (0, 2), (1, 2)):
         S[i, j] = S[j, i] = gain * rng.uniform(-skew, skew)
     return S
+
+
+def turn_session(
+    angles_deg: list[float],
+    rest_s: float = 2.0,
+    turn_s: float = 1.5,
+    fs: float = FS,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[int, int]]]:
+    """True rate (°/s) of turns by ``angles_deg`` with rests between; time (s) and turn intervals.
+
+    Each turn follows a raised-cosine rate profile, so its integral is exactly the angle.
+    """
+    rate = [np.zeros(int(rest_s * fs))]
+    turns = []
+    pos = rate[0].size
+    n = int(turn_s * fs)
+    for angle in angles_deg:
+        u = np.arange(n) / n
+        profile = 1 - np.cos(2 * np.pi * u)  # mean 1 over the turn
+        rate.append(angle / turn_s * profile)
+        turns.append((pos, pos + n))
+        pos += n
+        rate.append(np.zeros(int(rest_s * fs)))
+        pos += rate[-1].size
+    w = np.concatenate(rate)
+    return np.arange(w.size) / fs, w, turns

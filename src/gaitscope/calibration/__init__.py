@@ -16,6 +16,7 @@ from gaitscope.calibration._ellipsoid_fit import ELLIPSOID_PARAMS, fit_ellipsoid
 from gaitscope.calibration._files import calibration_text, read_calibration_file
 from gaitscope.calibration._full_imu import FullImuCalibration
 from gaitscope.calibration._gyro import GyroCalibration
+from gaitscope.calibration._gyro_fit import GYRO_PARAMS, fit_gyro
 from gaitscope.calibration._identity import IdentityCalibration
 from gaitscope.calibration._lookup import LookupCalibration
 from gaitscope.calibration._matrix import MatrixCalibration
@@ -36,10 +37,11 @@ from gaitscope.calibration._static import (
     detect_static,
     detect_static_details,
 )
-from gaitscope.calibration._two_point import TwoPointCalibration
+from gaitscope.calibration._two_point import TwoPointCalibration, fit_two_point
 
 __all__ = [
     "ELLIPSOID_PARAMS",
+    "GYRO_PARAMS",
     "STATIC_PARAMS",
     "Calibration",
     "CalibrationInfo",
@@ -59,6 +61,8 @@ __all__ = [
     "detect_static",
     "detect_static_details",
     "fit_ellipsoid",
+    "fit_gyro",
+    "fit_two_point",
     "list_sets",
     "load_set",
     "read_calibration_file",

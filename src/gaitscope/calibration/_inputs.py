@@ -65,10 +65,14 @@ def sample_times(
 
 
 def nominal_rate(t: NDArray[np.float64]) -> float:
-    """Typical sampling rate (Hz) of sample times ``t``: the inverse of the median step."""
-    if t.shape[0] < 2:
+    """Mean sampling rate (Hz) of sample times ``t``: samples per second over the recording.
+
+    The mean, not the median step: bursty loggers deliver samples in quick bursts separated by
+    long pauses, and the median step would overstate the rate several times.
+    """
+    if t.shape[0] < 2 or t[-1] <= t[0]:
         return 1.0
-    return float(1.0 / np.median(np.diff(t)))
+    return float((t.shape[0] - 1) / (t[-1] - t[0]))
 
 
 def saturated(

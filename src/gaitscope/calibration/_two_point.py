@@ -6,14 +6,24 @@ Model (docs/conventions.md): ``a = k·raw + b`` in g, per axis; the inverse is
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from gaitscope.calibration._model import Calibration, per_axis, register_model
+from gaitscope.calibration._identifiability import autocorrelation_inflation
+from gaitscope.calibration._inputs import as_samples, saturated
+from gaitscope.calibration._model import Calibration, CalibrationInfo, per_axis, register_model
+from gaitscope.calibration._quality import CalibrationQuality, Verdict
+from gaitscope.calibration._static import (
+    StaticInterval,
+    detect_static_details,
+    intervals_from_pairs,
+)
+from gaitscope.exceptions import CalibrationError
 
 
 @register_model
@@ -51,3 +61,180 @@ class TwoPointCalibration(Calibration):
         """Read ``{axis: {k, b}}``."""
         p = per_axis(parameters, axes, ("k", "b"), where)
         return cls(axes=axes, k=p["k"], b=p["b"], **common)
+
+
+def _extremes(
+    intervals: list[StaticInterval], column: int
+) -> tuple[list[StaticInterval], list[StaticInterval]]:
+    """Intervals of the position with the highest and with the lowest level on ``column``."""
+    by_position: dict[int, list[StaticInterval]] = {}
+    for iv in intervals:
+        by_position.setdefault(iv.position, []).append(iv)
+    levels = {p: np.mean([iv.level[column] for iv in ivs]) for p, ivs in by_position.items()}
+    hi = max(levels, key=lambda q: levels[q])
+    lo = min(levels, key=lambda q: levels[q])
+    return by_position[hi], by_position[lo]
+
+
+def _level(x: NDArray[np.float64], ivs: list[StaticInterval]) -> tuple[float, float, float]:
+    """Pooled level, its standard error and the spread between repeated intervals."""
+    samples = np.concatenate([x[iv.start : iv.stop] for iv in ivs])
+    level = float(samples.mean())
+    se = float(samples.std() / np.sqrt(samples.size) * autocorrelation_inflation(samples - level))
+    means = np.array([x[iv.start : iv.stop].mean() for iv in ivs])
+    repeat = float(means.std(ddof=1)) if means.size > 1 else 0.0
+    return level, se, repeat
+
+
+def fit_two_point(
+    samples: ArrayLike,
+    fs: float | None = None,
+    *,
+    time: ArrayLike | None = None,
+    axes: tuple[str, ...] | None = None,
+    signs: ArrayLike | None = None,
+    intervals: list[StaticInterval] | list[tuple[int, int]] | None = None,
+    positions: dict[str, tuple[tuple[int, int], tuple[int, int]]] | None = None,
+    params: dict[str, Any] | None = None,
+    adc_range: tuple[float, float] | None = None,
+) -> TwoPointCalibration:
+    """Fit ``a = k·raw + b`` (g) per axis from two static positions: axis up (+1 g) and down.
+
+    For every axis, the static position with the highest level and the one with the lowest are
+    taken (repeated visits of a position are pooled). With ``s`` the axis sign of the device
+    description, ``k = 2s/(r_hi − r_lo)`` and ``b = −k·(r_hi + r_lo)/2``.
+
+    Parameters
+    ----------
+    samples
+        (N,) or (N, k) raw samples (counts) of one or more 1-axis accelerometers of a unit.
+    fs
+        Sampling rate in Hz; or give ``time`` (seconds).
+    axes
+        Axis names of the columns (default x, y, z...).
+    signs
+        Axis signs from the device description (default all +1).
+    intervals
+        Static intervals to use instead of detected ones ((start, stop) pairs or intervals).
+    positions
+        Per axis, the two intervals to use: ``{"x": ((start, stop), (start, stop))}`` (either
+        order); overrides the automatic choice for those axes.
+    params
+        Static detection parameters (:data:`STATIC_PARAMS`).
+    adc_range
+        Converter limits; saturated samples are never static.
+
+    Returns
+    -------
+    TwoPointCalibration
+        With the quality report (levels, standard errors of k and b, repeatability and, for
+        units with two or more axes, the calibrated norm at every axis's two positions).
+    """
+    x = as_samples(samples, "two-point fit")
+    n_axes = x.shape[1]
+    names = tuple(axes) if axes is not None else ("x", "y", "z", "w")[:n_axes]
+    if len(names) != n_axes:
+        raise CalibrationError(f"two-point fit: {len(names)} axis names for {n_axes} columns")
+    s = np.ones(n_axes) if signs is None else np.asarray(signs, dtype=np.float64).ravel()
+    if s.shape != (n_axes,) or not np.all(np.abs(s) == 1):
+        raise CalibrationError(
+            f"two-point fit: expected {n_axes} axis signs of +1 or -1, got {signs!r}"
+        )
+    n_saturated = int(saturated(x, adc_range).sum())
+    if intervals is not None:
+        ivs = intervals_from_pairs(intervals, x, "two-point fit")
+        detection = None
+    else:
+        detection = detect_static_details(x, fs, time=time, params=params, adc_range=adc_range)
+        ivs = detection.intervals
+    k = np.empty(n_axes)
+    b = np.empty(n_axes)
+    se_k = {}
+    se_b = {}
+    repeat = {}
+    chosen: dict[str, list[list[StaticInterval]]] = {}
+    for j, axis in enumerate(names):
+        if positions is not None and axis in positions:
+            given = intervals_from_pairs(list(positions[axis]), x, f"two-point fit, axis {axis}")
+            given.sort(key=lambda iv: iv.level[j])
+            lo_ivs, hi_ivs = [given[0]], [given[-1]]
+        else:
+            n_pos = len({iv.position for iv in ivs})
+            if n_pos < 2:
+                raise CalibrationError(
+                    f"two-point fit, axis {axis}: found {n_pos} static position(s), need two: "
+                    f"record the unit at rest with the {axis} axis pointing straight up, then "
+                    f"straight down (upside down), a few seconds each"
+                    + (f"; {n_saturated} sample(s) were saturated" if n_saturated else "")
+                )
+            hi_ivs, lo_ivs = _extremes(ivs, j)
+        r_hi, se_hi, rep_hi = _level(x[:, j], hi_ivs)
+        r_lo, se_lo, rep_lo = _level(x[:, j], lo_ivs)
+        span = r_hi - r_lo
+        noise = max(se_hi, se_lo, 1e-12) * 100
+        if span <= noise:
+            raise CalibrationError(
+                f"two-point fit, axis {axis}: the two positions read the same ({r_hi:.6g} and "
+                f"{r_lo:.6g}); record the {axis} axis pointing straight up and straight down"
+            )
+        k[j] = 2.0 * s[j] / span
+        b[j] = -k[j] * (r_hi + r_lo) / 2.0
+        se_k[axis] = abs(k[j]) * float(np.hypot(se_hi, se_lo)) / span
+        se_b[axis] = abs(k[j]) * float(np.hypot(r_lo * se_hi, r_hi * se_lo)) / span
+        repeat[axis] = abs(k[j]) * max(rep_hi, rep_lo)
+        chosen[axis] = [hi_ivs, lo_ivs]
+    cal = TwoPointCalibration(axes=names, physical_unit="g", k=k, b=b)
+    warnings = []
+    norms: dict[str, list[float]] = {}
+    resid = None
+    if n_axes >= 2:
+        # at an axis's up/down positions the unit's other axes are horizontal: |a| should be 1 g
+        for axis, pair in chosen.items():
+            norms[axis] = [
+                float(np.linalg.norm(cal.apply(x[iv.start : iv.stop]).mean(axis=0)))
+                for group in pair
+                for iv in group
+            ]
+        dev = np.array([n - 1.0 for v in norms.values() for n in v])
+        resid = float(np.sqrt(np.mean(dev**2)))
+        if np.abs(dev).max() > 0.05:
+            warnings.append(
+                "at the up/down positions the calibrated norm is off by up to "
+                f"{np.abs(dev).max():.2f} g: the axes were not vertical in those positions, or the "
+                "unit moved"
+            )
+    worst_repeat = max(repeat.values())
+    if worst_repeat > 0.01:
+        warnings.append(f"repeated visits of a position differ by {worst_repeat:.3f} g")
+    verdict: Verdict = "good" if not warnings else "acceptable" if (resid or 0) < 0.1 else "poor"
+    summary = "; ".join(
+        f"{axis}: up {np.mean([iv.level[j] for iv in chosen[axis][0]]):.6g}, down "
+        f"{np.mean([iv.level[j] for iv in chosen[axis][1]]):.6g}"
+        for j, axis in enumerate(names)
+    )
+    if resid is not None:
+        summary += f"; norm at the positions within {resid:.3g} g RMS of 1 g"
+    quality = CalibrationQuality(
+        verdict=verdict,
+        summary=summary,
+        positions_used=len({iv.position for iv in ivs}) if positions is None else 2,
+        samples_used=int(sum(iv.n_samples for pair in chosen.values() for g in pair for iv in g)),
+        standard_errors={"k": se_k, "b": se_b},
+        residual_rms=resid,
+        residual_unit="g" if resid is not None else None,
+        saturated_samples=n_saturated,
+        warnings=tuple(warnings),
+        details={
+            "positions": {
+                axis: {
+                    "up": [iv.to_dict() for iv in pair[0]],
+                    "down": [iv.to_dict() for iv in pair[1]],
+                }
+                for axis, pair in chosen.items()
+            },
+            "norm_at_positions": norms,
+            "repeatability_g": repeat,
+            "detection": None if detection is None else detection.to_dict(),
+        },
+    )
+    return dataclasses.replace(cal, quality=quality, info=CalibrationInfo(sensor="acc"))
