@@ -1,0 +1,12 @@
+"""The GaitScope web app's server (FastAPI): ``gaitscope open`` runs it with uvicorn.
+
+The API lives under ``/api`` (one router per resource in :mod:`gaitscope.server.api.routes`);
+every other path serves the built front end (``static/``, built from ``web/`` by
+``make install``). Recordings are held in memory, one session each; processing runs in worker
+threads with progress streamed as server-sent events.
+"""
+
+from gaitscope.server.config import Settings, new_token
+from gaitscope.server.main import create_app
+
+__all__ = ["Settings", "create_app", "new_token"]

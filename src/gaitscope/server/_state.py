@@ -1,0 +1,58 @@
+"""What one running server holds: settings, devices, sessions, jobs, the selected device."""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass, field
+
+from gaitscope.devices import DeviceSpec, builtin_devices, load_device
+from gaitscope.exceptions import DeviceError
+from gaitscope.server._jobs import JobRunner
+from gaitscope.server._sessions import SessionStore
+from gaitscope.server.config import Settings
+
+#: Device selected when the app starts and nothing says otherwise.
+DEFAULT_DEVICE = "gaitwatch"
+
+
+@dataclass
+class AppState:
+    """The server's state (one per :func:`~gaitscope.server.main.create_app`)."""
+
+    settings: Settings
+    sessions: SessionStore = field(default_factory=SessionStore)
+    jobs: JobRunner = field(default_factory=JobRunner)
+    device_id: str = DEFAULT_DEVICE
+    initial_session_id: str | None = None
+    _user_devices: dict[str, tuple[DeviceSpec, str]] = field(default_factory=dict)
+    _lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def __post_init__(self) -> None:
+        for path in self.settings.device_files:
+            spec = load_device(path)
+            self._user_devices[spec.id] = (spec, path.name)
+
+    def devices(self) -> list[tuple[DeviceSpec, str]]:
+        """Every known device with where it comes from ("built-in" or the file name)."""
+        out = [(spec, "built-in") for spec in builtin_devices().values()]
+        builtin_ids = {spec.id for spec, _ in out}
+        out += [v for k, v in self._user_devices.items() if k not in builtin_ids]
+        return out
+
+    def device(self, device_id: str) -> DeviceSpec:
+        """A known device by id; :class:`DeviceError` naming the known ones."""
+        for spec, _ in self.devices():
+            if spec.id == device_id:
+                return spec
+        known = ", ".join(spec.id for spec, _ in self.devices())
+        raise DeviceError(f"unknown device {device_id!r}; known devices: {known}")
+
+    def select_device(self, device_id: str) -> DeviceSpec:
+        """Switch the selected device; loaded sessions and running jobs are dropped."""
+        spec = self.device(device_id)
+        with self._lock:
+            self.jobs.cancel_all()
+            self.sessions.clear()
+            self.device_id = spec.id
+            self.initial_session_id = None
+        return spec

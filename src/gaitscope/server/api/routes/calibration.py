@@ -1,0 +1,60 @@
+"""``/api/calibration``: the calibration sets and their files, for the calibration options."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from gaitscope.exceptions import GaitScopeError
+from gaitscope.server._processing import calibration_roots
+from gaitscope.server.deps import StateDep
+from gaitscope.server.schemas import CalibrationEntryOut, CalibrationSetOut
+
+router = APIRouter(tags=["calibration"])
+
+
+@router.get("/calibration/sets")
+def list_calibration_sets(state: StateDep, device: str | None = None) -> list[CalibrationSetOut]:
+    """Every calibration set the server sees (its folder, the user's, the shipped ones), with
+    each file's model and parameters."""
+    from gaitscope.calibration import list_sets
+
+    out = []
+    for cal_set in list_sets(device, roots=calibration_roots(state.settings)):
+        entries, errors = [], []
+        for unit, sensor in cal_set.keys():  # noqa: SIM118 (a method, not a dict)
+            path = cal_set.files[(unit, sensor)]
+            try:
+                cal = cal_set.get(unit, sensor)
+            except GaitScopeError as exc:
+                errors.append(str(exc))
+                continue
+            d = cal.to_dict()
+            entries.append(
+                CalibrationEntryOut(
+                    set_id=cal_set.id,
+                    set_label=cal_set.label or cal_set.id,
+                    unit=unit,
+                    sensor=sensor,
+                    file=str(path.resolve()),
+                    file_name=path.name,
+                    model=d["model"],
+                    axes=list(d["axes"]),
+                    physical_unit=d["physical_unit"],
+                    parameters=d["parameters"],
+                    created=d.get("created"),
+                    source=d.get("source"),
+                    notes=d.get("notes") or "",
+                )
+            )
+        out.append(
+            CalibrationSetOut(
+                id=cal_set.id,
+                device=cal_set.device,
+                label=cal_set.label or cal_set.id,
+                description=cal_set.description,
+                origin=cal_set.origin,
+                entries=entries,
+                errors=errors,
+            )
+        )
+    return out

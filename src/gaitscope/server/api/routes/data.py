@@ -1,0 +1,58 @@
+"""``/api/sessions/{id}/data``: signal samples for one plot, as binary arrays."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Response
+
+from gaitscope.exceptions import GaitScopeError
+from gaitscope.server._binary import MEDIA_TYPE, encode_series
+from gaitscope.server._downsample import MAX_POINTS, MIN_POINTS, choose_indices, visible_range
+from gaitscope.server.deps import SessionDep
+
+router = APIRouter(tags=["data"])
+
+#: Largest number of signals in one request (a plot cell).
+MAX_SIGNALS = 32
+
+
+@router.get(
+    "/sessions/{session_id}/data",
+    response_class=Response,
+    responses={200: {"content": {MEDIA_TYPE: {}}, "description": "Binary series (see _binary)."}},
+)
+def get_data(
+    session: SessionDep,
+    ids: Annotated[list[str], Query(description="Signal ids, one per series.")],
+    t0: Annotated[float | None, Query(description="Start of the visible range, s.")] = None,
+    t1: Annotated[float | None, Query(description="End of the visible range, s.")] = None,
+    n: Annotated[int, Query(ge=MIN_POINTS, le=MAX_POINTS, description="Points per signal.")] = 2000,
+) -> Response:
+    """Samples of ``ids`` between ``t0`` and ``t1``, min–max-LTTB-downsampled to about ``n``
+    points per signal (all samples when the range holds fewer)."""
+    if not ids:
+        raise GaitScopeError("give at least one signal id (ids=...)")
+    if len(ids) > MAX_SIGNALS:
+        raise GaitScopeError(f"at most {MAX_SIGNALS} signals per request; got {len(ids)}")
+    if t0 is not None and t1 is not None and not t0 < t1:
+        raise GaitScopeError(f"the visible range must have t0 < t1; got t0={t0}, t1={t1}")
+    looked_up = [session.signal(i) for i in ids]
+    time = session.recording.time
+    window = visible_range(time, t0, t1)
+    values = [v for _, v, _ in looked_up]
+    indices = choose_indices(time, values, window, n)
+    count = (window.stop or 0) - (window.start or 0)
+    header = {
+        "signals": [info.to_json() for _, _, info in looked_up],
+        "t0": None if t0 is None else float(t0),
+        "t1": None if t1 is None else float(t1),
+        "samples_in_range": int(count),
+        "downsampled": bool(indices.shape[0] < count),
+        "duration_s": float(session.recording.duration),
+        "full_range": [float(time[0]), float(time[-1])] if time.size else [0.0, 0.0],
+    }
+    if any(t is not time and t.shape != time.shape for t, _, _ in looked_up):
+        raise GaitScopeError("signals on different time axes cannot be plotted together")
+    body = encode_series(time, values, indices, header)
+    return Response(content=body, media_type=MEDIA_TYPE, headers={"Cache-Control": "no-store"})
