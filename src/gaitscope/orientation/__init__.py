@@ -1,0 +1,72 @@
+"""Orientation estimation: the GaitWatch lab's algorithms (fixed), Madgwick, Mahony, VQF and more.
+
+Every algorithm is registered once with typed parameters (:func:`list_algorithms`); the
+processing pipeline and the GUI run any of them, built-in or plugin, on one body unit with
+:func:`apply`. :func:`estimate_angle` and :func:`estimate` run them on plain arrays, and
+:func:`tune` fits their parameters to a reference with Nelder–Mead.
+
+>>> from gaitscope import orientation
+>>> [a.name for a in orientation.list_algorithms(kind="angle")][:4]
+['acc', 'gyro', 'int', 'hpf']
+"""
+
+from gaitscope.orientation._apply import apply
+from gaitscope.orientation._estimate import estimate, estimate_angle
+from gaitscope.orientation._heading import tilt_compensated_heading, unwrap_degrees
+from gaitscope.orientation._integration import integrate_rate
+from gaitscope.orientation._kalman import gated_kalman_angle, kalman_angle
+from gaitscope.orientation._motion import motion_marker
+from gaitscope.orientation._quaternion import (
+    change_frame,
+    euler_to_quat,
+    quat_conjugate,
+    quat_from_acc_mag,
+    quat_multiply,
+    quat_rotate,
+    quat_to_euler,
+)
+from gaitscope.orientation._registry import (
+    ENTRY_POINT_GROUP,
+    AlgorithmInfo,
+    get_algorithm,
+    list_algorithms,
+    plugin_errors,
+    register,
+    reload_plugins,
+)
+from gaitscope.orientation._signals import Orientation, SegmentOrientation, SegmentSignals
+from gaitscope.orientation._tilt import leg_pitch, tilt_from_acc
+from gaitscope.orientation._tune import TuneResult, tune
+
+__all__ = [
+    "ENTRY_POINT_GROUP",
+    "AlgorithmInfo",
+    "Orientation",
+    "SegmentOrientation",
+    "SegmentSignals",
+    "TuneResult",
+    "apply",
+    "change_frame",
+    "estimate",
+    "estimate_angle",
+    "euler_to_quat",
+    "gated_kalman_angle",
+    "get_algorithm",
+    "integrate_rate",
+    "kalman_angle",
+    "leg_pitch",
+    "list_algorithms",
+    "motion_marker",
+    "plugin_errors",
+    "quat_conjugate",
+    "quat_from_acc_mag",
+    "quat_multiply",
+    "quat_rotate",
+    "quat_to_euler",
+    "register",
+    "reload_plugins",
+    "tilt_compensated_heading",
+    "tilt_from_acc",
+    "tune",
+    "unwrap_degrees",
+]

@@ -1,0 +1,70 @@
+"""``double_kf`` ("Double KF"): trunk heading recomputed with KF pitch and roll, then filtered.
+
+The lab's trunk yaw: pitch and roll from :mod:`kf <gaitscope.orientation._kf>` de-rotate the
+magnetometer (smoother than the accelerometer's), the heading is unwrapped, and a second
+Kalman filter fuses it with the gyroscope Z rate.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope.orientation._heading import tilt_compensated_heading, unwrap_degrees
+from gaitscope.orientation._kalman import kalman_angle
+from gaitscope.orientation._kf import PARAMS, TRUNK_DEFAULTS
+from gaitscope.orientation._registry import register
+from gaitscope.orientation._signals import AngleInputs, SegmentOrientation, SegmentSignals
+from gaitscope.orientation._tilt import tilt_from_acc
+from gaitscope.orientation._unit import angle_result, need
+
+
+def double_kf_yaw(
+    gyr: NDArray[np.float64],
+    acc: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]],
+    mag: NDArray[np.float64],
+    fs: float,
+    params: dict[str, Any],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """(yaw, KF pitch, KF roll) in degrees from gyr (N, 3) °/s, acc components, mag (N, 3)."""
+    pitch_acc, roll_acc = tilt_from_acc(*acc)
+    pitch, _ = kalman_angle(gyr[:, 1], pitch_acc, fs, params["alpha"], params["beta"])
+    roll, _ = kalman_angle(gyr[:, 0], roll_acc, fs, params["alpha"], params["beta"])
+    heading = unwrap_degrees(tilt_compensated_heading(mag[:, 0], mag[:, 1], mag[:, 2], pitch, roll))
+    yaw, _ = kalman_angle(gyr[:, 2], heading, fs, params["yaw_alpha"], params["yaw_beta"])
+    return yaw, pitch, roll
+
+
+def _estimate_angle(inputs: AngleInputs, params: dict[str, Any]) -> NDArray[np.float64]:
+    acc = inputs.need_acc(("x", "y", "z"))
+    yaw, _, _ = double_kf_yaw(
+        inputs.need("gyr"), (acc["x"], acc["y"], acc["z"]), inputs.need("mag"), inputs.fs, params
+    )
+    return yaw
+
+
+@register(
+    name="double_kf",
+    label="Double KF",
+    kind="angle",
+    requires=("acc", "gyr", "mag"),
+    params=PARAMS,
+    outputs=("yaw",),
+    segments=("trunk", "foot", "rig", "body"),
+    segment_defaults={"trunk": TRUNK_DEFAULTS},
+    help=(
+        "Trunk heading: the magnetometer is de-rotated with Kalman-filtered pitch and roll, "
+        "and the continuous heading is fused with the gyroscope Z rate by a second Kalman "
+        "filter (the lab's 'Double KF')."
+    ),
+    estimate_angle=_estimate_angle,
+)
+def _apply_double_kf(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrientation:
+    for sensor in ("acc", "gyr", "mag"):
+        need("double_kf", signals, sensor, ("x", "y", "z"))
+    acc = (signals.axis("acc", "x"), signals.axis("acc", "y"), signals.axis("acc", "z"))
+    yaw, _, _ = double_kf_yaw(signals.vector("gyr"), acc, signals.vector("mag"), signals.fs, params)
+    inputs = [signals.axis(s, a) for s in ("acc", "gyr", "mag") for a in ("x", "y", "z")]
+    return angle_result("double_kf", signals, params, {"yaw": yaw}, inputs)

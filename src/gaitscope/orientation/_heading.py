@@ -1,0 +1,54 @@
+"""Tilt-compensated magnetic heading and continuous (unwrapped) angles.
+
+Notes
+-----
+The magnetometer sample is de-rotated by roll and pitch into the horizontal plane,
+``m_h = Ry(θ)·Rx(φ)·m``, and the heading is ``ψ = atan2(−m_hy, m_hx)``: 0 facing magnetic
+north, +90° facing east (NED, ``docs/conventions.md``).
+
+The lab's trunk code computed ``atan2(h_x', h_y')`` from ``h_x' = −h_x cos θ + …`` on a
+magnetometer whose z axis had been calibrated with the wrong sign (it passed ``−h_z``), and made
+the result "continuous" by adding ±360° whenever two samples differed by more than 250° — a
+rule that misses a wrap when the heading changes fast and adds false jumps when the signal is
+noisy near ±180°. GaitScope unwraps: each sample moves by the shortest rotation from the
+previous valid one, so the heading is continuous for any rate below half a turn per sample.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+
+def tilt_compensated_heading(
+    mag_x: ArrayLike,
+    mag_y: ArrayLike,
+    mag_z: ArrayLike,
+    pitch: ArrayLike,
+    roll: ArrayLike,
+) -> NDArray[np.float64]:
+    """Magnetic heading in degrees, in (−180°, 180°].
+
+    Parameters
+    ----------
+    mag_x, mag_y, mag_z
+        (N,) calibrated magnetic field in body axes (any unit).
+    pitch, roll
+        (N,) pitch and roll in degrees (ZYX, e.g. from :func:`tilt_from_acc`).
+    """
+    mx, my, mz = (np.asarray(v, dtype=np.float64) for v in (mag_x, mag_y, mag_z))
+    th = np.radians(np.asarray(pitch, dtype=np.float64))
+    ph = np.radians(np.asarray(roll, dtype=np.float64))
+    sth, cth, sph, cph = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
+    mhx = cth * mx + sth * sph * my + sth * cph * mz
+    mhy = cph * my - sph * mz
+    return np.degrees(np.arctan2(-mhy, mhx))
+
+
+def unwrap_degrees(angle: ArrayLike) -> NDArray[np.float64]:
+    """Remove 360° jumps from an angle signal; NaN samples stay NaN and are skipped."""
+    values = np.array(angle, dtype=np.float64)
+    ok = np.isfinite(values)
+    if np.any(ok):
+        values[ok] = np.unwrap(values[ok], period=360.0)
+    return values

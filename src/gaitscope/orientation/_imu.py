@@ -1,0 +1,103 @@
+"""Inputs and outputs shared by the 3-D estimators (SI units, NED internally).
+
+Every 3-D kernel works in NED; :func:`finish` expresses the result in the requested frame. The
+initial orientation comes from the first sample whose accelerometer (and magnetometer, when
+given) is usable.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope.orientation._inputs import as_triad, finite_rows, same_length, usable_vectors
+from gaitscope.orientation._quaternion import change_frame, quat_from_acc_mag
+from gaitscope.orientation._signals import Orientation, check_frame, check_fs
+
+
+@dataclass(frozen=True)
+class ImuInputs:
+    """Checked 3-D inputs: arrays (N, 3), usability masks and the initial NED quaternion."""
+
+    gyr: NDArray[np.float64]
+    acc: NDArray[np.float64]
+    mag: NDArray[np.float64] | None
+    fs: float
+    gyr_ok: NDArray[np.bool_]
+    acc_ok: NDArray[np.bool_]
+    mag_ok: NDArray[np.bool_]
+    q0: NDArray[np.float64]
+
+    @property
+    def dt(self) -> float:
+        """Sampling period in s."""
+        return 1.0 / self.fs
+
+    @property
+    def n_samples(self) -> int:
+        """Number of samples N."""
+        return int(self.gyr.shape[0])
+
+    @property
+    def mag_or_empty(self) -> NDArray[np.float64]:
+        """The magnetometer, or an (N, 3) zero array when there is none (for kernels)."""
+        return self.mag if self.mag is not None else np.zeros_like(self.acc)
+
+    @property
+    def skipped(self) -> NDArray[np.bool_]:
+        """Samples where an input was NaN or had zero norm."""
+        bad = ~self.gyr_ok | ~self.acc_ok
+        if self.mag is not None:
+            bad |= ~self.mag_ok
+        return bad
+
+
+def prepare_imu(owner: str, gyr: Any, acc: Any, mag: Any, fs: Any) -> ImuInputs:
+    """Check shapes, lengths, NaN and zero-norm samples; compute the initial orientation."""
+    rate = check_fs(fs, owner)
+    g = as_triad(owner, "gyr", gyr)
+    a = as_triad(owner, "acc", acc)
+    m = None if mag is None else as_triad(owner, "mag", mag)
+    same_length(owner, gyr=g, acc=a, mag=m)
+    gyr_ok = finite_rows(g)
+    acc_ok = usable_vectors(owner, "acc", a)
+    mag_ok = usable_vectors(owner, "mag", m) if m is not None else np.ones_like(acc_ok)
+    both = acc_ok & mag_ok
+    if not np.any(both):
+        raise_no_common(owner)
+    i = int(np.flatnonzero(both)[0])
+    q0 = quat_from_acc_mag(a[i], None if m is None else m[i])
+    return ImuInputs(g, a, m, rate, gyr_ok, acc_ok, mag_ok, q0)
+
+
+def raise_no_common(owner: str) -> None:
+    """No sample has both a usable accelerometer and magnetometer."""
+    from gaitscope.exceptions import GaitScopeError
+
+    raise GaitScopeError(
+        f"{owner}: no sample has both a usable accelerometer and magnetometer; the initial "
+        "orientation is undefined"
+    )
+
+
+def finish(
+    name: str,
+    quat_ned: NDArray[np.float64],
+    frame: str,
+    params: dict[str, Any],
+    imu: ImuInputs,
+    extra: dict[str, NDArray[Any]] | None = None,
+) -> Orientation:
+    """Express NED quaternions in ``frame`` and wrap them with flags and extras."""
+    check_frame(frame)
+    return Orientation(
+        quat=change_frame(quat_ned, "NED", frame),
+        frame=frame,
+        algorithm=name,
+        params=dict(params),
+        extra=dict(extra or {}),
+        flags={"skipped": imu.skipped},
+    )

@@ -1,0 +1,99 @@
+"""Checks shared by the lower-level entry points: shapes, lengths, NaN and zero-norm samples.
+
+Every problem is a :class:`~gaitscope.exceptions.GaitScopeError` naming the input and what was
+expected. NaN samples are not errors: they are reported as masks so the algorithms can skip
+them and flag them.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope.exceptions import GaitScopeError
+from gaitscope.orientation._signals import sensor_name
+
+
+def as_series(owner: str, name: str, values: Any) -> NDArray[np.float64]:
+    """``values`` as a 1-D float64 array; raise naming ``name`` otherwise."""
+    try:
+        arr = np.asarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise GaitScopeError(
+            f"{owner}: {name} must be numeric; got {type(values).__name__}"
+        ) from None
+    if arr.ndim != 1:
+        raise GaitScopeError(f"{owner}: {name} must be a 1-D array (N,); got shape {arr.shape}")
+    return arr
+
+
+def as_triad(owner: str, name: str, values: Any) -> NDArray[np.float64]:
+    """``values`` as a C-contiguous (N, 3) float64 array; raise naming ``name`` otherwise."""
+    try:
+        arr = np.ascontiguousarray(values, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise GaitScopeError(
+            f"{owner}: {name} must be numeric; got {type(values).__name__}"
+        ) from None
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise GaitScopeError(f"{owner}: {name} must be an (N, 3) array; got shape {arr.shape}")
+    return arr
+
+
+def same_length(owner: str, **arrays: NDArray[Any] | None) -> int:
+    """The common length of the given arrays; raise naming the two that differ."""
+    first: tuple[str, int] | None = None
+    for name, arr in arrays.items():
+        if arr is None:
+            continue
+        if first is None:
+            first = (name, arr.shape[0])
+        elif arr.shape[0] != first[1]:
+            raise GaitScopeError(
+                f"{owner}: {name} has {arr.shape[0]} samples but {first[0]} has {first[1]}; "
+                "the inputs must have the same length"
+            )
+    if first is None:
+        raise GaitScopeError(f"{owner}: no input signals given")
+    return first[1]
+
+
+def finite_rows(arr: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """True where every component of a sample is finite."""
+    if arr.ndim == 1:
+        return np.isfinite(arr)
+    return np.all(np.isfinite(arr), axis=1)
+
+
+def usable_vectors(owner: str, sensor: str, arr: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Samples of a 3-axis sensor that are finite with a non-zero norm.
+
+    Raises
+    ------
+    GaitScopeError
+        When no sample is usable (a dead or disconnected sensor): its direction is undefined.
+    """
+    ok = finite_rows(arr)
+    norm = np.linalg.norm(np.where(ok[:, None], arr, 0.0), axis=1)
+    scale = np.max(norm) if norm.size else 0.0
+    ok &= norm > 1e-9 * max(scale, 1e-300)
+    if arr.shape[0] and not np.any(ok):
+        raise GaitScopeError(
+            f"{owner}: the {sensor_name(sensor)} has zero norm or NaN in every sample "
+            f"({arr.shape[0]} samples); its direction is undefined (dead or unplugged sensor?)"
+        )
+    return ok
+
+
+def first_valid(values: NDArray[np.float64], default: float = 0.0) -> float:
+    """First finite value of a 1-D array (``default`` when there is none)."""
+    idx = np.flatnonzero(np.isfinite(values))
+    return float(values[idx[0]]) if idx.size else default
+
+
+def nan_variance(values: NDArray[np.float64]) -> float:
+    """Variance of the finite samples (0 when fewer than two)."""
+    finite = values[np.isfinite(values)]
+    return float(np.var(finite)) if finite.size > 1 else 0.0

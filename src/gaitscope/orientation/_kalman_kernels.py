@@ -1,0 +1,113 @@
+"""numba kernels of the lab's two-state (angle, gyroscope bias) Kalman filter.
+
+State x = (angle, bias), prediction ``angle ← angle + (ω − bias)·dt`` with
+Φ = [[1, −dt], [0, 1]], measurement H = [1, 0]. The covariance is kept as its three distinct
+entries (p11, p12, p22), so one sample costs a few multiplications and one division.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+
+@njit(cache=True)
+def kf_series(
+    rate: NDArray[np.float64],
+    meas: NDArray[np.float64],
+    dt: float,
+    r: float,
+    q11: float,
+    q22: float,
+    angle0: float,
+    bias0: float,
+    angle_out: NDArray[np.float64],
+    bias_out: NDArray[np.float64],
+) -> None:
+    """Run the filter; NaN rates skip the prediction, NaN measurements the correction.
+
+    ``angle_out`` is NaN where the rate was NaN (the rotation over that sample is unknown).
+    """
+    a = angle0
+    b = bias0
+    p11 = 1.0
+    p12 = 0.0
+    p22 = 1.0
+    dt2 = dt * dt
+    for i in range(rate.shape[0]):
+        w = rate[i]
+        have_rate = w == w
+        if have_rate:
+            a += (w - b) * dt
+            p11 = p11 - 2.0 * dt * p12 + dt2 * p22 + q11
+            p12 = p12 - dt * p22
+            p22 = p22 + q22
+        z = meas[i]
+        if z == z:
+            s = p11 + r
+            if s > 0.0:
+                inv = 1.0 / s
+                k1 = p11 * inv
+                k2 = p12 * inv
+                v = z - a
+                a += k1 * v
+                b += k2 * v
+                p22 -= p12 * k2
+                p12 -= p11 * k2
+                p11 -= p11 * k1
+        angle_out[i] = a if have_rate else np.nan
+        bias_out[i] = b
+
+
+@njit(cache=True)
+def gated_kf_series(
+    rate: NDArray[np.float64],
+    meas: NDArray[np.float64],
+    moving: NDArray[np.bool_],
+    dt: float,
+    r_rest: float,
+    r_motion: float,
+    q11_rest: float,
+    q22_rest: float,
+    q11_motion: float,
+    q22_motion: float,
+    angle0: float,
+    bias0: float,
+    angle_out: NDArray[np.float64],
+    bias_out: NDArray[np.float64],
+) -> None:
+    """The same filter with (R, Q) switched per sample by the motion marker ``moving``."""
+    a = angle0
+    b = bias0
+    p11 = 1.0
+    p12 = 0.0
+    p22 = 1.0
+    dt2 = dt * dt
+    for i in range(rate.shape[0]):
+        if moving[i]:
+            r, q11, q22 = r_motion, q11_motion, q22_motion
+        else:
+            r, q11, q22 = r_rest, q11_rest, q22_rest
+        w = rate[i]
+        have_rate = w == w
+        if have_rate:
+            a += (w - b) * dt
+            p11 = p11 - 2.0 * dt * p12 + dt2 * p22 + q11
+            p12 = p12 - dt * p22
+            p22 = p22 + q22
+        z = meas[i]
+        if z == z:
+            s = p11 + r
+            if s > 0.0:
+                inv = 1.0 / s
+                k1 = p11 * inv
+                k2 = p12 * inv
+                v = z - a
+                a += k1 * v
+                b += k2 * v
+                p22 -= p12 * k2
+                p12 -= p11 * k2
+                p11 -= p11 * k1
+        angle_out[i] = a if have_rate else np.nan
+        bias_out[i] = b

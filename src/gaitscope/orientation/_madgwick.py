@@ -1,0 +1,124 @@
+"""``madgwick`` ("Madgwick"): Madgwick's gradient-descent AHRS (own implementation).
+
+S. Madgwick, "An efficient orientation filter for inertial and inertial/magnetic sensor
+arrays" (2010), as in the x-io reference code: ``q̇ = ½ q ⊗ ω − β ∇f/‖∇f‖`` with one
+normalised gradient step per sample on the gravity and Earth-field residuals, the field's
+horizontal and vertical components re-estimated from the measurement. Runs in NED (the
+accelerometer's downward direction is the reference), then is expressed in the requested frame.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+from gaitscope.orientation._imu import finish, prepare_imu
+from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._qmath import gradient, qnormalize, unit3
+from gaitscope.orientation._registry import register
+from gaitscope.orientation._signals import Orientation
+from gaitscope.params import ParamSpec
+
+PARAMS = (
+    ParamSpec(
+        name="beta",
+        label="Beta",
+        default=0.1,
+        min=0.0,
+        max=10.0,
+        unit="rad/s",
+        help=(
+            "Gradient-descent gain: how fast the accelerometer and magnetometer correct the "
+            "gyroscope. Madgwick's best common value on BROAD was 0.12."
+        ),
+    ),
+)
+
+
+@njit(cache=True)
+def madgwick_series(
+    gyr: NDArray[np.float64],
+    acc: NDArray[np.float64],
+    mag: NDArray[np.float64],
+    gyr_ok: NDArray[np.bool_],
+    acc_ok: NDArray[np.bool_],
+    mag_ok: NDArray[np.bool_],
+    use_mag: bool,
+    beta: float,
+    dt: float,
+    q0: NDArray[np.float64],
+    out: NDArray[np.float64],
+) -> None:
+    """Run the filter in NED; ``acc`` is specific force (any unit), ``gyr`` rad/s."""
+    w, x, y, z = q0[0], q0[1], q0[2], q0[3]
+    for i in range(gyr.shape[0]):
+        if not gyr_ok[i]:
+            out[i, 0] = out[i, 1] = out[i, 2] = out[i, 3] = np.nan
+            continue
+        gx, gy, gz = gyr[i, 0], gyr[i, 1], gyr[i, 2]
+        dw = 0.5 * (-x * gx - y * gy - z * gz)
+        dx = 0.5 * (w * gx + y * gz - z * gy)
+        dy = 0.5 * (w * gy - x * gz + z * gx)
+        dz = 0.5 * (w * gz + x * gy - y * gx)
+        if acc_ok[i]:
+            ax, ay, az = unit3(-acc[i, 0], -acc[i, 1], -acc[i, 2])
+            with_mag = use_mag and mag_ok[i]
+            mx, my, mz = 0.0, 0.0, 0.0
+            if with_mag:
+                mx, my, mz = unit3(mag[i, 0], mag[i, 1], mag[i, 2])
+            s0, s1, s2, s3 = gradient(w, x, y, z, ax, ay, az, mx, my, mz, with_mag)
+            n = math.sqrt(s0 * s0 + s1 * s1 + s2 * s2 + s3 * s3)
+            if n > 0.0:
+                k = beta / n
+                dw -= k * s0
+                dx -= k * s1
+                dy -= k * s2
+                dz -= k * s3
+        w, x, y, z = qnormalize(w + dw * dt, x + dx * dt, y + dy * dt, z + dz * dt)
+        out[i, 0] = w
+        out[i, 1] = x
+        out[i, 2] = y
+        out[i, 3] = z
+
+
+def estimate_madgwick(
+    gyr: Any, acc: Any, mag: Any, fs: float, frame: str, params: dict[str, Any]
+) -> Orientation:
+    """Madgwick AHRS on SI arrays (gyr rad/s, acc m/s², mag any unit or None)."""
+    imu = prepare_imu("algorithm 'madgwick'", gyr, acc, mag, fs)
+    out = np.empty((imu.n_samples, 4))
+    madgwick_series(
+        imu.gyr,
+        imu.acc,
+        imu.mag_or_empty,
+        imu.gyr_ok,
+        imu.acc_ok,
+        imu.mag_ok,
+        imu.mag is not None,
+        float(params["beta"]),
+        imu.dt,
+        imu.q0,
+        out,
+    )
+    return finish("madgwick", out, frame, params, imu)
+
+
+register(
+    name="madgwick",
+    label="Madgwick",
+    kind="orientation",
+    requires=("acc", "gyr"),
+    optional=("mag",),
+    params=PARAMS,
+    outputs=("yaw", "pitch", "roll"),
+    help=(
+        "Madgwick's gradient-descent filter: the gyroscope integration is pulled towards the "
+        "accelerometer's gravity and the magnetometer's north by a fixed gain beta. Without a "
+        "magnetometer the heading is relative (6-D)."
+    ),
+    estimate=estimate_madgwick,
+)(orientation_runner("madgwick"))

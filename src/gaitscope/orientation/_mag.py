@@ -1,0 +1,44 @@
+"""``mag`` ("Mag"): continuous tilt-compensated heading from the accelerometer and magnetometer."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope.orientation._heading import tilt_compensated_heading, unwrap_degrees
+from gaitscope.orientation._registry import register
+from gaitscope.orientation._signals import AngleInputs, SegmentOrientation, SegmentSignals
+from gaitscope.orientation._tilt import tilt_from_acc
+from gaitscope.orientation._unit import acc_angles, angle_result, mag_heading, need
+
+
+def _estimate_angle(inputs: AngleInputs, params: dict[str, Any]) -> NDArray[np.float64]:
+    acc = inputs.need_acc(("x", "y", "z"))
+    mag = inputs.need("mag")
+    pitch, roll = tilt_from_acc(acc["x"], acc["y"], acc["z"])
+    return unwrap_degrees(tilt_compensated_heading(mag[:, 0], mag[:, 1], mag[:, 2], pitch, roll))
+
+
+@register(
+    name="mag",
+    label="Mag",
+    kind="angle",
+    requires=("acc", "mag"),
+    outputs=("yaw",),
+    segments=("trunk", "foot", "rig", "body"),
+    help=(
+        "Magnetic heading: the magnetometer de-rotated by the accelerometer's pitch and roll, "
+        "0° facing magnetic north, positive turning east; unwrapped so it is continuous. "
+        "Disturbed by nearby iron and by accelerations."
+    ),
+    estimate_angle=_estimate_angle,
+)
+def _apply_mag(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrientation:
+    need("mag", signals, "acc", ("x", "y", "z"))
+    need("mag", signals, "mag", ("x", "y", "z"))
+    tilt = acc_angles(signals)
+    yaw = mag_heading(signals, tilt["pitch"], tilt["roll"])
+    inputs = [signals.axis(s, a) for s in ("acc", "mag") for a in ("x", "y", "z")]
+    return angle_result("mag", signals, params, {"yaw": yaw}, inputs)

@@ -1,0 +1,55 @@
+"""Unit-level runner of the 3-D algorithms: lab units in, SI to the estimator, angles out."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from gaitscope.constants import STANDARD_GRAVITY
+from gaitscope.orientation._registry import UnitRunner, get_algorithm
+from gaitscope.orientation._signals import Orientation, SegmentOrientation, SegmentSignals
+from gaitscope.orientation._unit import need
+
+DEG = math.pi / 180.0
+
+
+def to_segment_orientation(
+    name: str, signals: SegmentSignals, params: dict[str, Any], result: Orientation
+) -> SegmentOrientation:
+    """Wrap an :class:`Orientation` as the unit-level result (angles in NED ZYX degrees)."""
+    angles = result.body_angles_deg
+    return SegmentOrientation(
+        algorithm=name,
+        angles={k: angles[k] for k in ("yaw", "pitch", "roll")},
+        quat=result.quat,
+        frame=result.frame,
+        extra=dict(result.extra),
+        flags=dict(result.flags),
+        params=dict(params),
+        segment=signals.segment,
+        fs=signals.fs,
+    )
+
+
+def orientation_runner(name: str) -> UnitRunner:
+    """The ``apply`` of a registered 3-D algorithm whose ``estimate`` takes SI arrays."""
+
+    def run(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrientation:
+        need(name, signals, "acc", ("x", "y", "z"))
+        need(name, signals, "gyr", ("x", "y", "z"))
+        info = get_algorithm(name)
+        assert info.estimate is not None
+        mag = signals.vector("mag") if signals.has("mag", ("x", "y", "z")) else None
+        result = info.estimate(
+            signals.vector("gyr") * DEG,
+            signals.vector("acc") * STANDARD_GRAVITY,
+            mag,
+            signals.fs,
+            signals.frame,
+            params,
+        )
+        return to_segment_orientation(name, signals, params, result)
+
+    run.__name__ = f"_apply_{name}"
+    run.__doc__ = f"Run {name!r} on one unit (acc g → m/s², gyr °/s → rad/s)."
+    return run

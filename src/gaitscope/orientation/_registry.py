@@ -1,0 +1,307 @@
+"""The orientation-algorithm registry: built-ins and third-party plugins, declared once.
+
+Every algorithm is an :class:`AlgorithmInfo`: its name, the label the GUI shows, what it needs,
+its typed parameters (:class:`gaitscope.params.ParamSpec`), what it outputs and the function
+that runs it on one body unit. Built-ins register with :func:`register`; other packages add
+algorithms through the entry-point group ``gaitscope.orientation`` (each entry point loads an
+:class:`AlgorithmInfo`, or any object with the same attributes and an ``apply`` method). Plugins
+are discovered lazily, the first time the registry is asked, and appear in the CLI, the
+pipeline and the web app like built-ins.
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+import warnings
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from importlib.metadata import entry_points
+from typing import TYPE_CHECKING, Any, Literal
+
+from gaitscope.exceptions import ParameterError
+from gaitscope.params import ParamSpec, validate_params
+
+if TYPE_CHECKING:
+    from gaitscope.orientation._signals import SegmentOrientation, SegmentSignals
+
+#: Entry-point group third-party orientation algorithms register under.
+ENTRY_POINT_GROUP = "gaitscope.orientation"
+
+AlgorithmKind = Literal["angle", "orientation"]
+UnitRunner = Callable[["SegmentSignals", dict[str, Any]], "SegmentOrientation"]
+
+_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
+_BUILTINS: dict[str, AlgorithmInfo] = {}
+_PLUGINS: dict[str, AlgorithmInfo] | None = None
+_PLUGIN_ERRORS: list[str] = []
+
+
+@dataclass(frozen=True)
+class AlgorithmInfo:
+    """Everything GaitScope knows about one orientation algorithm.
+
+    Attributes
+    ----------
+    name
+        Identifier (``"kf"``), used in configs, the CLI and :func:`apply`.
+    label
+        What the GUI shows ("KF", "EKF", "HPF", "A.Int"...).
+    kind
+        ``"angle"`` (single angles: legs, arms, per-axis trunk) or ``"orientation"`` (3-D).
+    requires
+        Sensors it needs: ``("gyr",)``, ``("acc", "gyr")``...
+    params
+        Typed parameters, declared once.
+    outputs
+        Signals it gives: angle names (``pitch``, ``roll``, ``yaw``) and extras (``motion``).
+    help
+        One paragraph for the GUI and ``gaitscope algorithms``.
+    segments
+        Segment kinds it suits (``shank``, ``thigh``, ``arm``, ``trunk``, ``foot``, ``rig``,
+        ``body``); empty means any.
+    optional
+        Sensors it uses when present (``("mag",)``).
+    segment_defaults
+        Segment kind → parameter defaults that differ from the specs' (the lab's KF used
+        alpha 1000 / beta 0.001 on legs but 100 / 0.01 for trunk pitch and roll).
+    apply
+        ``apply(signals, params) -> SegmentOrientation``: runs it on one unit with validated
+        parameters. Use :func:`gaitscope.orientation.apply` rather than calling it directly.
+    estimate
+        For ``orientation`` algorithms: ``estimate(gyr, acc, mag, fs, frame, params) ->
+        Orientation`` on SI arrays (rad/s, m/s²), used by :func:`~gaitscope.orientation.estimate`.
+    estimate_angle
+        For ``angle`` algorithms: ``estimate_angle(fs, rate, angle, acc, mag, params) ->
+        ndarray`` in degrees, used by :func:`~gaitscope.orientation.estimate_angle`.
+    offline
+        True for non-causal algorithms (they use future samples).
+    source
+        ``"gaitscope"`` for built-ins, else the distribution that provided the plugin.
+    """
+
+    name: str
+    label: str
+    kind: AlgorithmKind
+    requires: tuple[str, ...]
+    params: tuple[ParamSpec, ...] = ()
+    outputs: tuple[str, ...] = ()
+    help: str = ""
+    segments: tuple[str, ...] = ()
+    optional: tuple[str, ...] = ()
+    segment_defaults: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
+    apply: UnitRunner | None = field(default=None, compare=False, repr=False)
+    estimate: Callable[..., Any] | None = field(default=None, compare=False, repr=False)
+    estimate_angle: Callable[..., Any] | None = field(default=None, compare=False, repr=False)
+    offline: bool = False
+    source: str = "gaitscope"
+
+    def __post_init__(self) -> None:
+        if not _NAME.match(self.name):
+            raise ValueError(f"algorithm name {self.name!r} must match {_NAME.pattern}")
+        if self.kind not in ("angle", "orientation"):
+            raise ValueError(f"{self.name}: kind must be 'angle' or 'orientation'")
+        names = [p.name for p in self.params]
+        for segment, values in self.segment_defaults.items():
+            unknown = sorted(set(values) - set(names))
+            if unknown:
+                raise ValueError(f"{self.name}: segment {segment!r} sets unknown {unknown}")
+            validate_params(self.params, values, owner=f"{self.name} defaults for {segment}")
+
+    def applies_to(self, segment: str) -> bool:
+        """Whether the algorithm suits ``segment`` (always True when ``segments`` is empty)."""
+        return not self.segments or segment in self.segments
+
+    def spec(self, name: str) -> ParamSpec:
+        """The parameter called ``name``; raises :class:`ParameterError` naming the known ones."""
+        for p in self.params:
+            if p.name == name:
+                return p
+        known = ", ".join(p.name for p in self.params) or "none"
+        raise ParameterError(f"algorithm {self.name!r} has no parameter {name!r}; known: {known}")
+
+    def defaults_for(self, segment: str) -> dict[str, Any]:
+        """Default parameters on ``segment`` (the specs' defaults, then the segment's own)."""
+        values = {p.name: p.default for p in self.params}
+        values.update(self.segment_defaults.get(segment, {}))
+        return values
+
+    def validate(self, params: Mapping[str, Any] | None, segment: str = "body") -> dict[str, Any]:
+        """``params`` checked against the specs, completed with the segment's defaults."""
+        merged = self.defaults_for(segment)
+        merged.update(params or {})
+        return validate_params(self.params, merged, owner=f"algorithm {self.name!r}")
+
+    def to_json(self) -> dict[str, Any]:
+        """What the web app renders: plain JSON types, parameter specs as dicts."""
+        return {
+            "name": self.name,
+            "label": self.label,
+            "kind": self.kind,
+            "requires": list(self.requires),
+            "optional": list(self.optional),
+            "params": [p.model_dump(mode="json") for p in self.params],
+            "outputs": list(self.outputs),
+            "help": self.help,
+            "segments": list(self.segments),
+            "segment_defaults": {k: dict(v) for k, v in self.segment_defaults.items()},
+            "offline": self.offline,
+            "source": self.source,
+        }
+
+
+def register(
+    *,
+    name: str,
+    label: str,
+    kind: AlgorithmKind,
+    requires: tuple[str, ...],
+    params: tuple[ParamSpec, ...] = (),
+    outputs: tuple[str, ...] = (),
+    help: str = "",
+    segments: tuple[str, ...] = (),
+    optional: tuple[str, ...] = (),
+    segment_defaults: Mapping[str, Mapping[str, Any]] | None = None,
+    estimate: Callable[..., Any] | None = None,
+    estimate_angle: Callable[..., Any] | None = None,
+    offline: bool = False,
+) -> Callable[[UnitRunner], UnitRunner]:
+    """Decorator registering a built-in algorithm's unit-level runner.
+
+    >>> @register(name="demo", label="Demo", kind="angle", requires=("gyr",))  # doctest: +SKIP
+    ... def _apply_demo(signals, params): ...
+    """
+
+    def decorate(run: UnitRunner) -> UnitRunner:
+        if name in _BUILTINS:
+            raise ValueError(f"orientation algorithm {name!r} is registered twice")
+        _BUILTINS[name] = AlgorithmInfo(
+            name=name,
+            label=label,
+            kind=kind,
+            requires=requires,
+            params=params,
+            outputs=outputs,
+            help=help,
+            segments=segments,
+            optional=optional,
+            segment_defaults=dict(segment_defaults or {}),
+            apply=run,
+            estimate=estimate,
+            estimate_angle=estimate_angle,
+            offline=offline,
+        )
+        return run
+
+    return decorate
+
+
+def _builtins() -> dict[str, AlgorithmInfo]:
+    importlib.import_module("gaitscope.orientation._builtins")
+    return _BUILTINS
+
+
+def _as_info(obj: Any, entry_name: str, source: str) -> AlgorithmInfo:
+    """Turn what a plugin entry point loaded into an :class:`AlgorithmInfo`."""
+    if isinstance(obj, AlgorithmInfo):
+        info = obj
+    else:
+        run = getattr(obj, "apply", None)
+        if not callable(run):
+            raise TypeError("it has no callable 'apply(signals, params)'")
+        params = tuple(
+            p if isinstance(p, ParamSpec) else ParamSpec(**p) for p in getattr(obj, "params", ())
+        )
+        info = AlgorithmInfo(
+            name=getattr(obj, "name", entry_name),
+            label=getattr(obj, "label", entry_name),
+            kind=getattr(obj, "kind", "angle"),
+            requires=tuple(getattr(obj, "requires", ())),
+            params=params,
+            outputs=tuple(getattr(obj, "outputs", ())),
+            help=getattr(obj, "help", ""),
+            segments=tuple(getattr(obj, "segments", ())),
+            optional=tuple(getattr(obj, "optional", ())),
+            segment_defaults=dict(getattr(obj, "segment_defaults", {})),
+            apply=run,
+            estimate=getattr(obj, "estimate", None),
+            estimate_angle=getattr(obj, "estimate_angle", None),
+            offline=bool(getattr(obj, "offline", False)),
+        )
+    if info.apply is None:
+        raise TypeError("it has no 'apply(signals, params)'")
+    return AlgorithmInfo(**{**info.__dict__, "source": source})
+
+
+def _discover(eps: Iterable[Any]) -> dict[str, AlgorithmInfo]:
+    found: dict[str, AlgorithmInfo] = {}
+    builtins = _builtins()
+    for ep in eps:
+        source = getattr(getattr(ep, "dist", None), "name", None) or ep.value
+        try:
+            info = _as_info(ep.load(), ep.name, str(source))
+        except Exception as exc:  # a broken plugin must not break the built-ins
+            message = f"orientation plugin {ep.name!r} ({ep.value}) could not be loaded: {exc}"
+            _PLUGIN_ERRORS.append(message)
+            warnings.warn(message, RuntimeWarning, stacklevel=3)
+            continue
+        if info.name in builtins or info.name in found:
+            message = f"orientation plugin {ep.name!r} ({ep.value}) reuses the name {info.name!r}"
+            _PLUGIN_ERRORS.append(message + "; ignored")
+            warnings.warn(message + "; ignored", RuntimeWarning, stacklevel=3)
+            continue
+        found[info.name] = info
+    return found
+
+
+def _plugins() -> dict[str, AlgorithmInfo]:
+    global _PLUGINS
+    if _PLUGINS is None:
+        _PLUGIN_ERRORS.clear()
+        _PLUGINS = _discover(entry_points(group=ENTRY_POINT_GROUP))
+    return _PLUGINS
+
+
+def reload_plugins() -> list[AlgorithmInfo]:
+    """Forget the discovered plugins and look for them again; return the ones found."""
+    global _PLUGINS
+    _PLUGINS = None
+    return list(_plugins().values())
+
+
+def plugin_errors() -> list[str]:
+    """Messages about plugins that could not be loaded (empty when all loaded)."""
+    _plugins()
+    return list(_PLUGIN_ERRORS)
+
+
+def list_algorithms(
+    kind: AlgorithmKind | None = None, segment: str | None = None
+) -> list[AlgorithmInfo]:
+    """All known algorithms (built-ins first, then plugins), optionally filtered.
+
+    Parameters
+    ----------
+    kind
+        Keep only ``"angle"`` or ``"orientation"`` algorithms.
+    segment
+        Keep only algorithms suited to this segment kind.
+    """
+    every = [*_builtins().values(), *_plugins().values()]
+    return [
+        a
+        for a in every
+        if (kind is None or a.kind == kind) and (segment is None or a.applies_to(segment))
+    ]
+
+
+def get_algorithm(name: str) -> AlgorithmInfo:
+    """The algorithm called ``name``; raises :class:`ParameterError` listing the known ones."""
+    builtins = _builtins()
+    if name in builtins:
+        return builtins[name]
+    plugins = _plugins()
+    if name in plugins:
+        return plugins[name]
+    known = ", ".join([*builtins, *plugins])
+    raise ParameterError(f"unknown orientation algorithm {name!r}; known: {known}")
