@@ -120,3 +120,79 @@ def turn_session(
         pos += rate[-1].size
     w = np.concatenate(rate)
     return np.arange(w.size) / fs, w, turns
+
+
+def _pose_with_axis_up(axis: int, up: bool) -> Rotation:
+    """Body→NED rotation with body ``axis`` pointing up (``up``) or down."""
+    target = np.zeros(3)
+    target[axis] = 1.0 if up else -1.0
+    rot, _ = Rotation.align_vectors([[0.0, 0.0, -1.0]], [target])  # body axis → earth up
+    return rot
+
+
+def ferraris_session(
+    fs: float = FS,
+    rest_s: float = 3.0,
+    move_s: float = 1.5,
+    turn_s: float = 4.0,
+    turn_deg: float = 360.0,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], dict[str, tuple[int, int]]]:
+    """True specific force (g) and body rate (°/s) of a Ferraris session, and its sections.
+
+    Six rests (each axis up, then down), then a turn of ``turn_deg`` about each axis while it
+    points up. Between poses the unit moves smoothly (geodesic, raised-cosine speed), so the
+    gyroscope sees the transitions too.
+    """
+    f_up = np.array([0.0, 0.0, -1.0])
+    acc: list[NDArray[np.float64]] = []
+    gyr: list[NDArray[np.float64]] = []
+    sections: dict[str, tuple[int, int]] = {}
+    pos = 0
+    current = _pose_with_axis_up(0, True)
+
+    def rest(name: str | None) -> None:
+        nonlocal pos
+        n = int(rest_s * fs)
+        acc.append(np.repeat(current.inv().apply(f_up)[None, :], n, axis=0))
+        gyr.append(np.zeros((n, 3)))
+        if name:
+            sections[name] = (pos + int(0.2 * fs), pos + n - int(0.2 * fs))
+        pos += n
+
+    def move(target: Rotation) -> None:
+        nonlocal pos, current
+        n = int(move_s * fs)
+        v = (current.inv() * target).as_rotvec()
+        u = np.arange(n) / n
+        frac = 0.5 - 0.5 * np.cos(np.pi * u)
+        speed = 0.5 * np.pi * np.sin(np.pi * u) / move_s
+        path = current * Rotation.from_rotvec(frac[:, None] * v)
+        acc.append(path.inv().apply(f_up))
+        gyr.append(np.degrees(speed[:, None] * v[None, :]))
+        current = target
+        pos += n
+
+    def turn(axis: int, name: str) -> None:
+        nonlocal pos
+        n = int(turn_s * fs)
+        u = np.arange(n) / n
+        e = np.eye(3)[axis]
+        angle = np.radians(turn_deg) * (u - np.sin(2 * np.pi * u) / (2 * np.pi))
+        rate = np.degrees(np.radians(turn_deg) / turn_s * (1 - np.cos(2 * np.pi * u)))
+        path = current * Rotation.from_rotvec(angle[:, None] * e)
+        acc.append(path.inv().apply(f_up))
+        gyr.append(rate[:, None] * e)
+        sections[name] = (pos, pos + n)
+        pos += n
+
+    rest(None)
+    for axis in range(3):
+        for up, tag in ((True, "p"), (False, "a")):
+            move(_pose_with_axis_up(axis, up))
+            rest(f"{'xyz'[axis]}_{tag}")
+    for axis in range(3):
+        move(_pose_with_axis_up(axis, True))
+        rest(None)
+        turn(axis, f"{'xyz'[axis]}_rot")
+        rest(None)
+    return np.concatenate(acc), np.concatenate(gyr), sections

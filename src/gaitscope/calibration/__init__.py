@@ -13,6 +13,12 @@ per unit and sensor; a :class:`CalibrationSet` is a folder of them for one devic
 
 from gaitscope.calibration._ellipsoid import EllipsoidCalibration
 from gaitscope.calibration._ellipsoid_fit import ELLIPSOID_PARAMS, fit_ellipsoid
+from gaitscope.calibration._ferraris import (
+    FERRARIS_PARAMS,
+    FERRARIS_SECTIONS,
+    FerrarisCalibration,
+    fit_ferraris,
+)
 from gaitscope.calibration._files import calibration_text, read_calibration_file
 from gaitscope.calibration._full_imu import FullImuCalibration
 from gaitscope.calibration._gyro import GyroCalibration
@@ -41,6 +47,8 @@ from gaitscope.calibration._two_point import TwoPointCalibration, fit_two_point
 
 __all__ = [
     "ELLIPSOID_PARAMS",
+    "FERRARIS_PARAMS",
+    "FERRARIS_SECTIONS",
     "GYRO_PARAMS",
     "STATIC_PARAMS",
     "Calibration",
@@ -48,6 +56,7 @@ __all__ = [
     "CalibrationQuality",
     "CalibrationSet",
     "EllipsoidCalibration",
+    "FerrarisCalibration",
     "FullImuCalibration",
     "GyroCalibration",
     "IdentityCalibration",
@@ -61,6 +70,7 @@ __all__ = [
     "detect_static",
     "detect_static_details",
     "fit_ellipsoid",
+    "fit_ferraris",
     "fit_gyro",
     "fit_two_point",
     "list_sets",

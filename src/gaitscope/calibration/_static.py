@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from gaitscope.calibration._inputs import as_samples, nominal_rate, sample_times, saturated
@@ -117,19 +118,52 @@ class StaticInterval:
         }
 
 
+@njit(cache=True)
+def _moving_std_1d(x: NDArray[np.float64], half: int) -> NDArray[np.float64]:
+    """Running sums about a shift re-anchored every window length (no cancellation drift)."""
+    n = x.shape[0]
+    out = np.empty(n)
+    width = 2 * half + 1
+    shift = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    lo = 0
+    hi = 0
+    for i in range(n):
+        new_lo = max(0, i - half)
+        new_hi = min(n, i + half + 1)
+        if i % width == 0:
+            shift = x[i]
+            s1 = 0.0
+            s2 = 0.0
+            for j in range(new_lo, new_hi):
+                d = x[j] - shift
+                s1 += d
+                s2 += d * d
+        else:
+            for j in range(hi, new_hi):
+                d = x[j] - shift
+                s1 += d
+                s2 += d * d
+            for j in range(lo, new_lo):
+                d = x[j] - shift
+                s1 -= d
+                s2 -= d * d
+        lo = new_lo
+        hi = new_hi
+        m = hi - lo
+        mean = s1 / m
+        var = s2 / m - mean * mean
+        out[i] = np.sqrt(var) if var > 0.0 else 0.0
+    return out
+
+
 def moving_std(x: NDArray[np.float64], half: int) -> NDArray[np.float64]:
     """Centred moving standard deviation of each column over ``2·half + 1`` samples."""
-    n = x.shape[0]
-    x = x - np.median(x, axis=0)
-    c1 = np.concatenate([np.zeros((1, x.shape[1])), np.cumsum(x, axis=0)])
-    c2 = np.concatenate([np.zeros((1, x.shape[1])), np.cumsum(x * x, axis=0)])
-    idx = np.arange(n)
-    lo = np.clip(idx - half, 0, n)
-    hi = np.clip(idx + half + 1, 0, n)
-    m = (hi - lo)[:, None].astype(np.float64)
-    mean = (c1[hi] - c1[lo]) / m
-    var = (c2[hi] - c2[lo]) / m - mean * mean
-    return np.sqrt(np.maximum(var, 0.0))
+    x = np.ascontiguousarray(x, dtype=np.float64)
+    return np.column_stack(
+        [_moving_std_1d(np.ascontiguousarray(x[:, j]), half) for j in range(x.shape[1])]
+    )
 
 
 def quantisation_step(x: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -147,10 +181,17 @@ def quantisation_step(x: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 def noise_floor(samples: NDArray[np.float64], half: int) -> NDArray[np.float64]:
-    """Per-axis noise floor: 5th percentile of the moving standard deviation."""
+    """Per-axis noise floor: 5th percentile of the moving standard deviation.
+
+    Never below half a quantisation step, nor below 1e-9 of the signal's spread (noise-free
+    synthetic data: the running sums' rounding is not movement).
+    """
     s = moving_std(samples, half)
     floor = np.percentile(s, 5, axis=0)
-    return np.asarray(np.maximum(floor, 0.5 * quantisation_step(samples)))
+    spread = np.max(np.abs(samples - np.median(samples, axis=0)), axis=0)
+    return np.asarray(
+        np.maximum(np.maximum(floor, 0.5 * quantisation_step(samples)), 1e-9 * spread)
+    )
 
 
 def robust_level(x: NDArray[np.float64]) -> NDArray[np.float64]:

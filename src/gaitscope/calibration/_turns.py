@@ -3,9 +3,10 @@
 Hand-made turns are separated by short, wobbly pauses rather than by rests on a table, and a
 slow turn at a steady rate looks "static" to a variance detector. Turns are therefore found by
 their activity: the rate, smoothed over ``smoothing_s`` and relative to the rest level, exceeds
-``activity_fraction`` of its 99th percentile; activity bursts closer than ``merge_gap_s`` form
-one turn, and each turn extends outwards until the smoothed rate is back at the rest level
-(within three robust standard deviations of the pauses' fluctuation, at most 5 % of the peak).
+``activity_fraction`` of its 99th percentile. Each burst extends outwards until the smoothed
+rate is back at the rest level (within three robust standard deviations of the pauses'
+fluctuation, at most 5 % of the peak); bursts in the same direction that never return to rest
+in between, or pause for less than ``merge_gap_s``, are one turn.
 The rest level is the most frequent smoothed rate (a histogram mode): the sensor spends its
 pauses there, whatever their length.
 """
@@ -96,25 +97,24 @@ def find_turns(
         return []
     active = np.abs(s) > params["activity_fraction"] * peak
     edges = np.flatnonzero(np.diff(np.concatenate(([0], active.view(np.int8), [0]))))
-    runs = [[int(a), int(b)] for a, b in zip(edges[::2], edges[1::2], strict=True)]
-    merged: list[list[int]] = []
-    for run in runs:
-        if merged and t[run[0]] - t[merged[-1][1] - 1] < params["merge_gap_s"]:
-            merged[-1][1] = run[1]
-        else:
-            merged.append(run)
-    turns = []
     calm = s[~active]
     # a turn ends where the smoothed rate is back within the pauses' own fluctuation
     floor = 3.0 * 1.4826 * float(np.median(np.abs(calm - np.median(calm)))) if calm.size else 0.0
     floor = min(max(floor, 1e-9 * peak), 0.05 * peak)
-    for k, (a, b) in enumerate(merged):
-        sign = np.sign(s[a:b].sum())
-        left = merged[k - 1][1] if k else 0
-        right = merged[k + 1][0] if k + 1 < len(merged) else x.shape[0]
-        while a > left and sign * s[a - 1] > floor:
+    spans: list[list[int]] = []
+    for a, b in zip(edges[::2], edges[1::2], strict=True):
+        sign = 1 if s[a:b].sum() >= 0 else -1
+        while a > 0 and sign * s[a - 1] > floor:
             a -= 1
-        while b < right and sign * s[b] > floor:
+        while b < x.shape[0] and sign * s[b] > floor:
             b += 1
-        turns.append(Turn(a, b))
-    return turns
+        # bursts that never come back to rest, or pause only briefly, are one turn
+        if (
+            spans
+            and spans[-1][2] == sign
+            and (a <= spans[-1][1] or t[a] - t[spans[-1][1] - 1] < params["merge_gap_s"])
+        ):
+            spans[-1][1] = max(spans[-1][1], int(b))
+        else:
+            spans.append([int(a), int(b), sign])
+    return [Turn(a, b) for a, b, _ in spans]

@@ -1,0 +1,419 @@
+"""Full six-degree-of-freedom IMU calibration (Ferraris et al., 1995), found automatically.
+
+Six static positions (each axis up, ``x_p``, and down, ``x_a``) and one known rotation about
+each axis (``x_rot``…) give, equation by equation as in Ferraris' paper (and imucal):
+
+- accelerometer bias ``b_a = diag(U_p + U_a)/2``, gains ``K_a = diag(‖rows of U_d‖)/(2g)`` and
+  misalignment ``R_a = K_a⁻¹·U_d/(2g)`` with ``U_d = U_p − U_a`` (columns: the mean raw vector
+  of each position);
+- gyroscope bias ``b_g`` (mean over the six rests) and sensitivity to acceleration
+  ``K_ga = (G_p − G_a)/(2g)``;
+- gyroscope gains and misalignment from the integrated, offset-free rotations
+  ``W = [∫ω_x, ∫ω_y, ∫ω_z]``: ``M = W·diag(Ω)⁻¹``, ``K_g = diag(‖rows of M‖)``, ``R_g = K_g⁻¹·M``.
+
+Here ``g = 1`` (accelerometer in g). Sections are detected automatically (or given): the static
+positions are the accelerometer's rests classified by the axis gravity lies along; the
+rotations are the gyroscope's activity bursts classified by the axis they turn about, the
+largest about each axis. The direction of each rotation (the sign of ``Ω``) is read from the
+data with the device description's axis sign, so ``R_g`` carries that sign.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from gaitscope.calibration._full_imu import FullImuCalibration
+from gaitscope.calibration._inputs import as_samples, sample_times, saturated
+from gaitscope.calibration._quality import CalibrationQuality, Verdict
+from gaitscope.calibration._static import detect_static_details
+from gaitscope.calibration._turns import TURN_PARAMS, find_turns, rest_level, smooth
+from gaitscope.exceptions import CalibrationError
+from gaitscope.params import ParamSpec, validate_params
+
+#: Section names, as imucal and Ferraris name them.
+FERRARIS_SECTIONS = ("x_p", "x_a", "y_p", "y_a", "z_p", "z_a", "x_rot", "y_rot", "z_rot")
+STATIC_SECTIONS = FERRARIS_SECTIONS[:6]
+ROTATION_SECTIONS = FERRARIS_SECTIONS[6:]
+
+#: Parameters of :func:`fit_ferraris` (rest detection: :data:`STATIC_PARAMS`).
+FERRARIS_PARAMS: tuple[ParamSpec, ...] = (
+    *TURN_PARAMS,
+    ParamSpec(
+        name="rotation_deg",
+        label="Known rotation",
+        default=360.0,
+        min=1.0,
+        max=7200.0,
+        unit="deg",
+        help="Angle of the rotation about each axis (Ferraris: one full turn).",
+    ),
+    ParamSpec(
+        name="min_axis_alignment",
+        label="Position alignment",
+        default=0.9,
+        min=0.5,
+        max=1.0,
+        help=(
+            "A rest is a Ferraris position when gravity lies along one axis: that axis' share of "
+            "the (roughly calibrated) reading must be at least this."
+        ),
+    ),
+)
+
+_AXES = ("x", "y", "z")
+
+
+def _section_list(value: Any, name: str, n: int) -> list[tuple[int, int]]:
+    """One (start, stop) pair, a list of them, or imucal's {start, end} mapping."""
+    if isinstance(value, Mapping) or (
+        isinstance(value, (list, tuple)) and len(value) == 2 and np.isscalar(value[0])
+    ):
+        return [_section_pair(value, name, n)]
+    if isinstance(value, (list, tuple)) and value:
+        return [_section_pair(v, name, n) for v in value]
+    raise CalibrationError(f"Ferraris section {name!r}: expected (start, stop), got {value!r}")
+
+
+def _section_pair(value: Any, name: str, n: int) -> tuple[int, int]:
+    if isinstance(value, Mapping):
+        value = (value.get("start"), value.get("end", value.get("stop")))
+    try:
+        start, stop = (int(value[0]), int(value[1]))
+    except (TypeError, ValueError, IndexError):
+        raise CalibrationError(
+            f"Ferraris section {name!r}: expected (start, stop), got {value!r}"
+        ) from None
+    if not 0 <= start < stop <= n:
+        raise CalibrationError(
+            f"Ferraris section {name!r}: ({start}, {stop}) is outside the {n} samples"
+        )
+    return start, stop
+
+
+def _auto_static(
+    acc: NDArray[np.float64],
+    gyr: NDArray[np.float64],
+    t: NDArray[np.float64],
+    signs: NDArray[np.float64],
+    min_alignment: float,
+    static_params: dict[str, Any] | None,
+    adc_range: tuple[float, float] | None,
+) -> dict[str, list[tuple[int, int]]]:
+    # both sensors still: a turn about the vertical leaves the accelerometer unchanged
+    det = detect_static_details(np.column_stack([acc, gyr]), time=t, params=static_params)
+    if adc_range is not None:
+        sat = saturated(acc, adc_range)
+        det = dataclasses.replace(
+            det, intervals=[iv for iv in det.intervals if not sat[iv.start : iv.stop].any()]
+        )
+    if not det.intervals:
+        raise CalibrationError(
+            "Ferraris calibration: no static position found; rest the unit on each of its six "
+            "faces for a few seconds (each axis straight up, then straight down)"
+        )
+    levels = np.array([iv.level[:3] for iv in det.intervals])
+    centre = (levels.max(axis=0) + levels.min(axis=0)) / 2
+    half = (levels.max(axis=0) - levels.min(axis=0)) / 2
+    half[half == 0] = 1.0
+    u = (levels - centre) / half * signs
+    u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
+    found: dict[str, list[tuple[int, int]]] = {name: [] for name in STATIC_SECTIONS}
+    for iv, direction in zip(det.intervals, u, strict=True):
+        j = int(np.argmax(np.abs(direction)))
+        if abs(direction[j]) >= min_alignment:
+            name = f"{_AXES[j]}_{'p' if direction[j] > 0 else 'a'}"
+            found[name].append((iv.start, iv.stop))
+    missing = [name for name, ivs in found.items() if not ivs]
+    if missing:
+        words = ", ".join(
+            f"{name[0]} axis pointing {'up' if name.endswith('p') else 'down'}" for name in missing
+        )
+        raise CalibrationError(
+            f"Ferraris calibration: no static position with the {words} (found "
+            f"{len(det.intervals)} rest(s)); rest the unit on each of its six faces, each axis straight up and down"
+        )
+    return found
+
+
+def _pose_change_deg(
+    acc_cal: NDArray[np.float64], t: NDArray[np.float64], start: int, stop: int
+) -> float:
+    """Angle (°) between the gravity directions just before and just after a movement."""
+    before = acc_cal[(t >= t[start] - 0.3) & (t < t[start])]
+    after = acc_cal[(t > t[stop - 1]) & (t <= t[stop - 1] + 0.3)]
+    if before.shape[0] == 0 or after.shape[0] == 0:
+        return 180.0
+    u, v = before.mean(axis=0), after.mean(axis=0)
+    cos = float(u @ v / (np.linalg.norm(u) * np.linalg.norm(v) + 1e-300))
+    return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
+
+
+#: A full-turn rotation ends in the pose it started from, within this angle (°).
+MAX_POSE_CHANGE_DEG = 15.0
+
+
+def _auto_rotations(
+    gyr_free: NDArray[np.float64],
+    acc_cal: NDArray[np.float64],
+    t: NDArray[np.float64],
+    params: dict[str, Any],
+) -> tuple[dict[str, tuple[int, int]], list[dict[str, Any]]]:
+    speed = np.linalg.norm(gyr_free, axis=1)
+    level = rest_level(smooth(speed, t, params["smoothing_s"]))
+    turns = find_turns(speed, t, level, params)
+    full_turn = params["rotation_deg"] % 360.0 == 0.0
+    found: dict[str, tuple[int, int]] = {}
+    best = {axis: 0.0 for axis in _AXES}
+    listing = []
+    for turn in turns:
+        w = _integral(gyr_free, t, turn.start, turn.stop)
+        j = int(np.argmax(np.abs(w)))
+        change = _pose_change_deg(acc_cal, t, turn.start, turn.stop)
+        listing.append(
+            {
+                "start": turn.start,
+                "stop": turn.stop,
+                "integral": w.tolist(),
+                "axis": _AXES[j],
+                "pose_change_deg": change,
+            }
+        )
+        # full turns end where they began; a move between two positions does not
+        if full_turn and change > MAX_POSE_CHANGE_DEG:
+            continue
+        if abs(w[j]) > best[_AXES[j]]:
+            best[_AXES[j]] = abs(w[j])
+            found[f"{_AXES[j]}_rot"] = (turn.start, turn.stop)
+    missing = [name for name in ROTATION_SECTIONS if name not in found]
+    if missing:
+        axes = ", ".join(name[0] for name in missing)
+        raise CalibrationError(
+            f"Ferraris calibration: no rotation about the {axes} axis found ({len(turns)} "
+            f"movement(s) seen); turn the unit by {params['rotation_deg']:g}° about each of its "
+            "axes, resting before and after"
+        )
+    return found, listing
+
+
+def _integral(
+    x: NDArray[np.float64], t: NDArray[np.float64], start: int, stop: int
+) -> NDArray[np.float64]:
+    lo, hi = max(start - 1, 0), min(stop + 1, x.shape[0])
+    y, tt = x[lo:hi], t[lo:hi]
+    return np.asarray(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(tt)[:, None], axis=0))
+
+
+@dataclass(frozen=True, eq=False)
+class FerrarisCalibration:
+    """Result of :func:`fit_ferraris`: the accelerometer and gyroscope ``full_imu`` models.
+
+    Attributes
+    ----------
+    acc
+        Accelerometer model, ``a = R_a⁻¹·K_a⁻¹·(raw − b_a)`` in g.
+    gyr
+        Gyroscope model, ``ω = R_g⁻¹·K_g⁻¹·(raw − b_g − K_ga·a)`` in °/s.
+    sections
+        The sections used, by name: lists of (start, stop) sample indices (stop exclusive);
+        a static position may have been visited more than once.
+    quality
+        The quality report.
+    """
+
+    acc: FullImuCalibration
+    gyr: FullImuCalibration
+    sections: dict[str, list[tuple[int, int]]]
+    quality: CalibrationQuality = field(default_factory=CalibrationQuality)
+
+    def apply(
+        self, acc_raw: ArrayLike, gyr_raw: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Calibrated acceleration (g) and angular rate (°/s), both (N, 3)."""
+        acc = self.acc.apply(acc_raw)
+        return acc, self.gyr.apply(gyr_raw, acc=acc)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-friendly: both models, the sections and the quality report."""
+        return {
+            "model": "full_imu",
+            "acc": self.acc.to_dict(),
+            "gyr": self.gyr.to_dict(),
+            "sections": {k: [list(p) for p in v] for k, v in self.sections.items()},
+            "quality": self.quality.to_dict(),
+        }
+
+
+def fit_ferraris(
+    acc_raw: ArrayLike,
+    gyr_raw: ArrayLike,
+    fs: float | None = None,
+    *,
+    time: ArrayLike | None = None,
+    sections: Mapping[str, Any] | None = None,
+    rotation_deg: float | Mapping[str, float] | None = None,
+    acc_signs: ArrayLike | None = None,
+    gyr_signs: ArrayLike | None = None,
+    params: dict[str, Any] | None = None,
+    static_params: dict[str, Any] | None = None,
+    acc_range: tuple[float, float] | None = None,
+    gyr_range: tuple[float, float] | None = None,
+) -> FerrarisCalibration:
+    """Ferraris calibration of a unit with a 3-axis accelerometer and gyroscope.
+
+    Parameters
+    ----------
+    acc_raw, gyr_raw
+        (N, 3) raw samples (x, y, z), on the same time base.
+    fs
+        Sampling rate in Hz; or give ``time`` (seconds).
+    sections
+        Sections to use instead of detected ones: ``{"x_p": (start, stop), ...}`` for all nine
+        names of :data:`FERRARIS_SECTIONS` (a list of pairs for a position visited more than
+        once; imucal's ``{"start", "end"}`` mappings work too).
+    rotation_deg
+        The rotations' angle (default 360°). A mapping ``{"x_rot": -360, ...}`` gives a signed
+        angle per rotation (imucal's ``expected_angle``); a single number lets the data decide
+        each rotation's direction.
+    acc_signs, gyr_signs
+        Axis signs of the device description (default all +1).
+    params
+        See :data:`FERRARIS_PARAMS`.
+    static_params
+        Rest detection parameters (:data:`STATIC_PARAMS`).
+    acc_range, gyr_range
+        Converter limits; saturated rests are never used, a saturated rotation is refused.
+    """
+    acc = as_samples(acc_raw, "Ferraris accelerometer", n_axes=3)
+    gyr = as_samples(gyr_raw, "Ferraris gyroscope", n_axes=3)
+    if acc.shape[0] != gyr.shape[0]:
+        raise CalibrationError(
+            f"Ferraris calibration: {acc.shape[0]} accelerometer samples but {gyr.shape[0]} "
+            "gyroscope samples; give both sensors on the same time base"
+        )
+    n = acc.shape[0]
+    t = sample_times(n, fs, time, "Ferraris calibration")
+    given = dict(params or {})
+    signed: dict[str, float] = {}
+    if isinstance(rotation_deg, Mapping):
+        signed = {k: float(v) for k, v in rotation_deg.items()}
+    elif rotation_deg is not None:
+        given["rotation_deg"] = rotation_deg
+    p = validate_params(FERRARIS_PARAMS, given, "Ferraris calibration")
+    s_acc = np.ones(3) if acc_signs is None else np.asarray(acc_signs, dtype=np.float64)
+    s_gyr = np.ones(3) if gyr_signs is None else np.asarray(gyr_signs, dtype=np.float64)
+
+    if sections is not None:
+        missing = [name for name in FERRARIS_SECTIONS if name not in sections]
+        if missing:
+            raise CalibrationError(f"Ferraris sections missing: {', '.join(missing)}")
+        static = {name: _section_list(sections[name], name, n) for name in STATIC_SECTIONS}
+        rot = {name: _section_list(sections[name], name, n)[0] for name in ROTATION_SECTIONS}
+        listing: list[dict[str, Any]] = []
+    else:
+        static = _auto_static(acc, gyr, t, s_acc, p["min_axis_alignment"], static_params, acc_range)
+
+    def mean_of(x: NDArray[np.float64], ivs: list[tuple[int, int]]) -> NDArray[np.float64]:
+        return np.asarray(np.concatenate([x[a:b] for a, b in ivs]).mean(axis=0))
+
+    U_p = np.column_stack([mean_of(acc, static[f"{a}_p"]) for a in _AXES])
+    U_a = np.column_stack([mean_of(acc, static[f"{a}_a"]) for a in _AXES])
+    b_a = np.diag(U_p + U_a) / 2.0
+    U_d = U_p - U_a
+    K_a = np.diag(np.sqrt(np.diag(U_d @ U_d.T)) / 2.0)
+    R_a = np.linalg.inv(K_a) @ U_d / 2.0
+    acc_model = FullImuCalibration(axes=_AXES, physical_unit="g", K=K_a, R=R_a, b=b_a)
+
+    b_g = np.concatenate(
+        [np.concatenate([gyr[a:b] for a, b in static[name]]) for name in STATIC_SECTIONS]
+    ).mean(axis=0)
+    G_p = np.column_stack([mean_of(gyr, static[f"{a}_p"]) for a in _AXES])
+    G_a = np.column_stack([mean_of(gyr, static[f"{a}_a"]) for a in _AXES])
+    K_ga = (G_p - G_a) / 2.0
+    acc_cal = acc_model.apply(acc)
+    gyr_free = gyr - b_g - acc_cal @ K_ga.T
+    if sections is None:
+        rot, listing = _auto_rotations(gyr_free, acc_cal, t, p)
+    sat = saturated(gyr, gyr_range)
+    W = np.empty((3, 3))
+    omega = np.empty(3)
+    for j, name in enumerate(ROTATION_SECTIONS):
+        a, b = rot[name]
+        if sat[a:b].any():
+            raise CalibrationError(
+                f"Ferraris calibration: the rotation about {_AXES[j]} (samples {a}–{b}) saturates "
+                "the gyroscope; turn more slowly"
+            )
+        W[:, j] = _integral(gyr_free, t, a, b)
+        if name in signed:
+            omega[j] = signed[name]
+        else:
+            omega[j] = np.sign(W[j, j]) * s_gyr[j] * p["rotation_deg"]
+    M = W @ np.linalg.inv(np.diag(omega))
+    K_g = np.diag(np.sqrt(np.diag(M @ M.T)))
+    R_g = np.linalg.inv(K_g) @ M
+    gyr_model = FullImuCalibration(
+        axes=_AXES, physical_unit="deg/s", K=K_g, R=R_g, b=b_g, K_ga=K_ga
+    )
+
+    # quality: calibrated norm at every rest, the rotations' angles about every axis
+    rest_norms = {
+        name: [float(np.linalg.norm(acc_model.apply(acc[a:b]).mean(axis=0))) for a, b in ivs]
+        for name, ivs in static.items()
+    }
+    dev = np.array([v - 1.0 for vs in rest_norms.values() for v in vs])
+    resid = float(np.sqrt(np.mean(dev**2)))
+    rot_angles = {}
+    for name in ROTATION_SECTIONS:
+        a, b = rot[name]
+        rate = gyr_model.apply(gyr[a:b], acc=acc_cal[a:b])
+        rot_angles[name] = _integral(rate, t[a:b], 0, b - a).tolist()
+    misalign = {
+        "acc_deg": [float(np.degrees(np.arccos(min(1.0, abs(R_a[i, i]))))) for i in range(3)],
+        "gyr_deg": [float(np.degrees(np.arccos(min(1.0, abs(R_g[i, i]))))) for i in range(3)],
+    }
+    warnings = []
+    if np.abs(dev).max() > 0.02:
+        warnings.append(
+            f"the calibrated rests differ from 1 g by up to {100 * np.abs(dev).max():.1f} %: a "
+            "position was not level, or the unit moved"
+        )
+    if max(misalign["acc_deg"] + misalign["gyr_deg"]) > 5.0:
+        warnings.append(
+            "an axis is misaligned by more than 5°: check that the unit lay flat on each face"
+        )
+    verdict: Verdict = (
+        "good" if not warnings and resid < 0.005 else "acceptable" if resid < 0.02 else "poor"
+    )
+    quality = CalibrationQuality(
+        verdict=verdict,
+        summary=(
+            f"6 static positions ({sum(len(v) for v in static.values())} rest(s)) and 3 rotations "
+            f"of {p['rotation_deg']:g}°; calibrated rests within {100 * resid:.2g} % RMS of 1 g"
+        ),
+        positions_used=6,
+        samples_used=int(sum(b - a for ivs in static.values() for a, b in ivs)),
+        residual_rms=resid,
+        residual_unit="g",
+        saturated_samples=int(sat.sum() + saturated(acc, acc_range).sum()),
+        warnings=tuple(warnings),
+        details={
+            "rest_norms_g": rest_norms,
+            "rotation_angles_deg": rot_angles,
+            "misalignment": misalign,
+            "movements": listing,
+        },
+    )
+    used = {name: list(ivs) for name, ivs in static.items()}
+    used.update({name: [pair] for name, pair in rot.items()})
+    return FerrarisCalibration(
+        acc=acc_model.with_info(sensor="acc"),  # type: ignore[arg-type]
+        gyr=gyr_model.with_info(sensor="gyr"),  # type: ignore[arg-type]
+        sections=used,
+        quality=quality,
+    )
