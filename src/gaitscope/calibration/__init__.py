@@ -21,6 +21,7 @@ from gaitscope.calibration._ferraris import (
 )
 from gaitscope.calibration._files import calibration_text, read_calibration_file
 from gaitscope.calibration._full_imu import FullImuCalibration
+from gaitscope.calibration._geomag import GeomagneticField, geomagnetic_field, local_field
 from gaitscope.calibration._gyro import GyroCalibration
 from gaitscope.calibration._gyro_fit import GYRO_PARAMS, fit_gyro
 from gaitscope.calibration._identity import IdentityCalibration
@@ -58,6 +59,7 @@ __all__ = [
     "EllipsoidCalibration",
     "FerrarisCalibration",
     "FullImuCalibration",
+    "GeomagneticField",
     "GyroCalibration",
     "IdentityCalibration",
     "LookupCalibration",
@@ -73,8 +75,10 @@ __all__ = [
     "fit_ferraris",
     "fit_gyro",
     "fit_two_point",
+    "geomagnetic_field",
     "list_sets",
     "load_set",
+    "local_field",
     "read_calibration_file",
     "save_calibration",
     "shipped_root",

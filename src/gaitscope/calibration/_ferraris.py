@@ -136,7 +136,8 @@ def _auto_static(
         )
         raise CalibrationError(
             f"Ferraris calibration: no static position with the {words} (found "
-            f"{len(det.intervals)} rest(s)); rest the unit on each of its six faces, each axis straight up and down"
+            f"{len(det.intervals)} rest(s)); rest the unit on each of its six faces, each axis "
+            "straight up and down"
         )
     return found
 
