@@ -25,6 +25,7 @@ from gaitscope.calibration._geomag import GeomagneticField, geomagnetic_field, l
 from gaitscope.calibration._gyro import GyroCalibration
 from gaitscope.calibration._gyro_fit import GYRO_PARAMS, fit_gyro
 from gaitscope.calibration._identity import IdentityCalibration
+from gaitscope.calibration._lab_matlab import import_lab_folder, read_lab_matlab
 from gaitscope.calibration._lookup import LookupCalibration
 from gaitscope.calibration._matrix import MatrixCalibration
 from gaitscope.calibration._model import Calibration, CalibrationInfo, calibration_from_dict
@@ -76,10 +77,12 @@ __all__ = [
     "fit_gyro",
     "fit_two_point",
     "geomagnetic_field",
+    "import_lab_folder",
     "list_sets",
     "load_set",
     "local_field",
     "read_calibration_file",
+    "read_lab_matlab",
     "save_calibration",
     "shipped_root",
     "user_root",
