@@ -62,12 +62,20 @@ def test_gaitwatch_lab_set_holds_the_published_tables() -> None:
     np.testing.assert_array_equal(mag.b, [14.84, 102.43, -42.04])
 
 
-def test_gaitwatch_set_matches_the_device_description() -> None:
+@pytest.mark.parametrize("device_id", ["gaitwatch", "ecnsole", "wagyromag"])
+def test_shipped_sets_match_the_device_descriptions(device_id: str) -> None:
     """Every calibrated sensor has an entry, with the device's axes, model and gain sign."""
-    device = load_device("gaitwatch")
+    device = load_device(device_id)
     cal_set = load_set(device.calibration_set or "")
+    assert cal_set.device == device_id
     for unit in device.units:
         for sensor, spec in unit.sensors.items():
+            if spec.calibration == "none":
+                assert not cal_set.has(unit.id, sensor)
+                continue
+            assert cal_set.has(unit.id, sensor)
+            if "parameters_from" in cal_set.files[(unit.id, sensor)].read_text():
+                continue  # read from the data folder at run time (test_shipped_sets.py)
             cal = cal_set.get(unit.id, sensor)
             assert cal.model == spec.calibration
             assert cal.axes == spec.axis_names

@@ -24,6 +24,9 @@ from gaitscope.exceptions import CalibrationError
 
 #: Environment variable naming the real-data folder (``$GAITSCOPE_DATA``).
 DATA_ENV = "GAITSCOPE_DATA"
+#: Where the data folder is when ``$GAITSCOPE_DATA`` is not set (as the Makefile and the data
+#: README say: ``../shared/data`` from the project root, the working directory).
+DEFAULT_DATA_DIR = Path("..") / "shared" / "data"
 #: File suffixes a calibration file may have.
 SUFFIXES = (".yaml", ".yml", ".json")
 
@@ -53,6 +56,8 @@ def expand_path(text: str, base: Path, data_dir: Path | None, where: str) -> Pat
         if name == DATA_ENV and data_dir is not None:
             return str(data_dir)
         value = os.environ.get(name)
+        if value is None and name == DATA_ENV and DEFAULT_DATA_DIR.is_dir():
+            return str(DEFAULT_DATA_DIR.resolve())
         if value is None:
             raise CalibrationError(
                 f"{where}: the parameters are read from {text!r}, but ${name} is not set; set "
