@@ -1,0 +1,157 @@
+"""The body: which segment model drives each unit, the calibration jig before it, the signals.
+
+A unit's ``segment`` in the device description chooses its model (``shank``, ``thigh``,
+``arm``, ``trunk``, ``foot``), its ``side`` the leg or arm. With a calibration part, the units
+first sit on the jig (:mod:`._maneuvers`), then are carried to the body and strapped on
+(``mount``: a smooth rotation and translation from the jig's level pose to the unit's
+standing pose); from then on the body model drives them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from gaitscope.devices import UnitSpec
+from gaitscope.exceptions import ParameterError
+from gaitscope.simulate._arms import arm_kinematics
+from gaitscope.simulate._curves import smoothstep
+from gaitscope.simulate._feet import foot_kinematics
+from gaitscope.simulate._gait import Gait
+from gaitscope.simulate._jets import FloatArray, Jet
+from gaitscope.simulate._kinematics import UnitKinematics
+from gaitscope.simulate._legs import shank_kinematics, thigh_kinematics
+from gaitscope.simulate._maneuvers import Segment, axis_angle_of, evaluate_segments
+from gaitscope.simulate._pressure import pressure_loads
+from gaitscope.simulate._rotations import (
+    Motion,
+    euler_from_matrix,
+    specific_force_g,
+    to_body,
+)
+from gaitscope.simulate._trunk import trunk_kinematics
+
+SEGMENTS = ("shank", "thigh", "arm", "trunk", "foot")
+#: Where the calibration jig sits (NED, m): on a table 80 cm above the floor.
+JIG_POINT_M = np.array([-1.0, 0.5, -0.8])
+#: Seconds to carry a unit from the jig to the body and strap it on.
+MOUNT_S = 4.0
+
+
+@dataclass(frozen=True)
+class BodySettings:
+    """Body parameters: forward trunk lean and arm swing amplitude (°)."""
+
+    trunk_lean_deg: float = 5.0
+    arm_swing_deg: float = 15.0
+
+
+def check_unit(unit: UnitSpec) -> None:
+    """Raise :class:`ParameterError` for a unit the simulator has no model for."""
+    if unit.segment not in SEGMENTS:
+        raise ParameterError(
+            f"unit {unit.id!r}: the simulator has no model for segment {unit.segment!r}; it "
+            f"simulates {', '.join(SEGMENTS)} units"
+        )
+    if unit.segment != "trunk" and unit.side not in ("left", "right"):
+        raise ParameterError(f"unit {unit.id!r}: a {unit.segment} unit needs side left or right")
+
+
+def body_kinematics(unit: UnitSpec, gait: Gait, body: BodySettings) -> UnitKinematics:
+    """The unit driven by its segment's model."""
+    check_unit(unit)
+    if unit.segment == "shank":
+        return shank_kinematics(gait, unit.side)
+    if unit.segment == "thigh":
+        return thigh_kinematics(gait, unit.side)
+    if unit.segment == "arm":
+        return arm_kinematics(gait, unit.side, body.arm_swing_deg, body.trunk_lean_deg)
+    if unit.segment == "trunk":
+        return trunk_kinematics(gait, body.trunk_lean_deg)
+    return foot_kinematics(gait, unit.side)
+
+
+def jig_kinematics(time: FloatArray, segments: list[Segment]) -> tuple[UnitKinematics, list[dict]]:
+    """A unit on the calibration jig (at ``JIG_POINT_M``), and the segments' intervals."""
+    jig = evaluate_segments(segments, time)
+    n = time.shape[0]
+    position = Jet(np.broadcast_to(JIG_POINT_M, (n, 3)).copy(), np.zeros((n, 3)), np.zeros((n, 3)))
+    psi, theta, phi = euler_from_matrix(jig.motion.R)
+    return UnitKinematics(jig.motion, position, np.vstack([psi, theta, phi])), jig.intervals
+
+
+def with_jig(
+    body: UnitKinematics, time: FloatArray, segments: list[Segment], t_body: float
+) -> tuple[UnitKinematics, list[dict]]:
+    """The unit on the jig until the chain ends, then mounted (until ``t_body``), then ``body``.
+
+    The mount rotates the unit from the jig's final pose to its standing pose at ``t_body``
+    about a fixed axis while carrying it from the jig to its place on the body.
+    """
+    i_body = int(np.searchsorted(time, t_body))
+    if i_body >= time.shape[0]:
+        raise ParameterError("the recording ends before the units are mounted on the body")
+    R_stand = body.motion.R[i_body]
+    t_mount = t_body - MOUNT_S
+    # The jig chain starts and ends level; the mount goes from level to the standing pose.
+    axis, angle = axis_angle_of(R_stand)
+    chain = [*segments, Segment("mount", MOUNT_S, axis, angle, "mount on the body", angle > 0)]
+    before = time < t_body
+    idx = np.flatnonzero(before)
+    jig, intervals = jig_kinematics(time[idx], chain)
+    # Translation from the jig to the body during the mount.
+    p_body = body.position.v[i_body]
+    tau = (Jet.time(time[idx]) - t_mount) * (1.0 / MOUNT_S)
+    s = tau.apply(smoothstep).col()
+    delta = p_body - JIG_POINT_M
+    pos = Jet(JIG_POINT_M + s.v * delta, s.d1 * delta, s.d2 * delta)
+    R = body.motion.R.copy()
+    omega = body.motion.omega.copy()
+    alpha = body.motion.alpha.copy()
+    R[idx], omega[idx], alpha[idx] = jig.motion.R, jig.motion.omega, jig.motion.alpha
+    position = Jet(body.position.v.copy(), body.position.d1.copy(), body.position.d2.copy())
+    position.v[idx], position.d1[idx], position.d2[idx] = pos.v, pos.d1, pos.d2
+    euler = body.euler.copy()
+    euler[:, idx] = jig.euler
+    # Keep the yaw continuous where the body model takes over.
+    if idx.size and i_body < time.shape[0]:
+        jump = euler[0, i_body] - euler[0, i_body - 1]
+        euler[0, idx] += 2.0 * np.pi * np.round(jump / (2.0 * np.pi))
+    extras = dict(body.extras)
+    return UnitKinematics(Motion(R, omega, alpha), position, euler, extras), intervals
+
+
+def sensor_signals(
+    kin: UnitKinematics,
+    unit: UnitSpec,
+    field_ned: FloatArray,
+    on_floor: FloatArray,
+    envelope: FloatArray,
+) -> dict[str, FloatArray]:
+    """True values of every simulated sensor of the unit, in the device's axis order and the
+    sensors' display units (g, deg/s, G; pressure cell loads in body weights)."""
+    out: dict[str, FloatArray] = {}
+    index = {"x": 0, "y": 1, "z": 2}
+    for sensor, spec in unit.sensors.items():
+        axes = spec.axis_names
+        if sensor == "acc":
+            vec = specific_force_g(kin.motion, kin.position.d2)
+        elif sensor == "gyr":
+            vec = np.rad2deg(kin.motion.omega)
+        elif sensor == "mag":
+            vec = to_body(kin.motion, field_ned)
+        elif sensor == "pressure":
+            if "cycle_phase" not in kin.extras:
+                raise ParameterError(f"unit {unit.id!r}: pressure cells need a foot unit")
+            out[sensor] = pressure_loads(kin.extras["cycle_phase"], envelope, on_floor)
+            continue
+        else:
+            continue
+        try:
+            out[sensor] = vec[:, [index[a] for a in axes]]
+        except KeyError:
+            raise ParameterError(
+                f"unit {unit.id!r} {sensor}: axes {', '.join(axes)} are not body axes x, y, z"
+            ) from None
+    return out

@@ -1,0 +1,160 @@
+"""Feet: initial contact, foot flat, heel off, push-off plantarflexion and swing.
+
+The foot is a rigid body whose stance rolls over two rockers, then swings to the next
+landing point:
+
+* **heel rocker** (initial contact → foot flat, phase 0 … ``FOOT_FLAT``): the heel point
+  stays where it landed while the foot's pitch goes from ``+18°`` (toes up) to 0;
+* **foot flat** (… ``HEEL_OFF``): the foot does not move;
+* **forefoot rocker** (heel off → toe off at ``TOE_OFF``): the metatarsal heads stay put while
+  the heel rises (pitch to ``−55°``, plantarflexion);
+* **swing** (toe off → next initial contact): the sensor follows the quintic that joins the
+  toe-off state to the next landing state with equal position, velocity and acceleration,
+  lifted by a clearance bump; the foot's yaw turns smoothly to the next landing heading and
+  the foot inverts slightly (a few degrees of roll).
+
+Pitch is a C² quintic spline of the gait phase that is exactly 0 during foot flat, so the
+rockers join without jumps in velocity or acceleration. Landing points come from the walking
+path (:meth:`WalkPlan.landing_points`). While the walker stands (envelope 0) the foot rests
+flat beside the centreline; starting and stopping blend the two.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope.simulate._curves import QuinticSpline, bump, quintic_hermite, smoothstep
+from gaitscope.simulate._gait import FOOT_HALF_WIDTH_M, HEEL_OFF, TOE_OFF, Gait, side_sign
+from gaitscope.simulate._jets import FloatArray, Jet, blend, where
+from gaitscope.simulate._kinematics import UnitKinematics, from_euler
+from gaitscope.simulate._rotations import attach, euler_motion
+
+#: Foot pitch (°) over the gait cycle: knots (phase, value, d/dphase, d²/dphase²).
+FOOT_PITCH = QuinticSpline.through(
+    [
+        (0.00, 18.0, -60.0, 0.0),
+        (0.12, 0.0, 0.0, 0.0),
+        (HEEL_OFF, 0.0, 0.0, 0.0),
+        (TOE_OFF, -55.0, -80.0, 0.0),
+        (0.75, -15.0, 350.0, 0.0),
+        (0.88, 22.0, 80.0, 0.0),
+    ]
+)
+#: Distance from the heel contact point to the metatarsal pivot (m).
+TOE_PIVOT_M = 0.19
+#: The insole's IMU from the heel contact point, in foot axes (m): 1.5 cm above the sole.
+SENSOR_FROM_HEEL_M = np.array([0.10, 0.0, -0.015])
+#: Foot progression angle (toe out, °).
+TOE_OUT_DEG = 6.0
+#: Extra lift of the sensor at mid-swing (m).
+SWING_CLEARANCE_M = 0.04
+#: Largest foot inversion in swing (°).
+SWING_INVERSION_DEG = 4.0
+#: Standing heel position behind the centreline point (m).
+STAND_HEEL_BEHIND_M = 0.05
+
+
+def _const(values: FloatArray) -> Jet:
+    return Jet.constant(values)
+
+
+def _pivot_state(pivot: FloatArray, yaw: FloatArray, pitch: Jet, lever: FloatArray) -> Jet:
+    """Sensor position jet for a foot rotating in pitch about a fixed floor point."""
+    zero = _const(np.zeros_like(pitch.v))
+    motion = euler_motion(_const(yaw), pitch, zero)
+    return attach(_const(pivot), motion, lever)
+
+
+def foot_kinematics(gait: Gait, side: str) -> UnitKinematics:
+    """The foot (insole) unit of one side.
+
+    Extras: ``cycle`` (gait cycle number of every sample) and ``cycle_phase`` (phase within it),
+    used by the pressure model.
+    """
+    sign = side_sign(side)
+    deg = np.deg2rad(1.0)
+    phase = gait.leg_phase(side)
+    cycle = np.floor(phase.v).astype(np.int64)
+    u = phase - cycle
+    k0 = int(cycle.min())
+    cycles = np.arange(k0, int(cycle.max()) + 2)
+    heel_points, headings = gait.plan.landing_points(side, cycles)
+    foot_yaw = headings + sign * TOE_OUT_DEG * deg
+    ef = np.column_stack([np.cos(foot_yaw), np.sin(foot_yaw), np.zeros_like(foot_yaw)])
+    toe_points = heel_points + TOE_PIVOT_M * ef
+    heel_lever = SENSOR_FROM_HEEL_M
+    toe_lever = SENSOR_FROM_HEEL_M - np.array([TOE_PIVOT_M, 0.0, 0.0])
+    j = cycle - k0
+
+    pitch = u.apply(FOOT_PITCH) * deg
+    in_heel = u.v < HEEL_OFF
+    in_toe = (u.v >= HEEL_OFF) & (u.v < TOE_OFF)
+    in_swing = u.v >= TOE_OFF
+    n = u.v.shape[0]
+    pos = Jet(np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3)))
+    yaw = _const(foot_yaw[j])
+    roll = _const(np.zeros(n))
+
+    def fill(mask: NDArray[np.bool_], part: Jet) -> None:
+        pos.v[mask], pos.d1[mask], pos.d2[mask] = part.v, part.d1, part.d2
+
+    for mask, points, lever in (
+        (in_heel, heel_points, heel_lever),
+        (in_toe, toe_points, toe_lever),
+    ):
+        idx = np.flatnonzero(mask)
+        if idx.size:
+            fill(mask, _pivot_state(points[j[idx]], foot_yaw[j[idx]], pitch.take(idx), lever))
+
+    idx = np.flatnonzero(in_swing)
+    if idx.size:
+        jj = j[idx]
+        span = 1.0 - TOE_OFF
+
+        # Boundary states as functions of the phase (d/du), then of s = (u − TOE_OFF)/span.
+        def phase_state(points: FloatArray, yaws: FloatArray, at: float, lever: FloatArray) -> Jet:
+            f, df, ddf = FOOT_PITCH(np.full(idx.size, at))
+            pitch_u = Jet(f * deg, df * deg, ddf * deg)
+            state = _pivot_state(points, yaws, pitch_u, lever)
+            return Jet(state.v, state.d1 * span, state.d2 * span * span)
+
+        start = phase_state(toe_points[jj], foot_yaw[jj], TOE_OFF, toe_lever)
+        end = phase_state(heel_points[jj + 1], foot_yaw[jj + 1], 0.0, heel_lever)
+        s = (u.take(idx) - TOE_OFF) * (1.0 / span)
+        f, df, ddf = quintic_hermite(s.v, (start.v, start.d1, start.d2), (end.v, end.d1, end.d2))
+        lift, dlift, ddlift = bump(s.v)
+        f[:, 2] -= SWING_CLEARANCE_M * lift
+        df[:, 2] -= SWING_CLEARANCE_M * dlift
+        ddf[:, 2] -= SWING_CLEARANCE_M * ddlift
+        fill(in_swing, s.col().compose(f, df, ddf))
+        turn = s.apply(smoothstep)
+        swing_yaw = turn * (foot_yaw[jj + 1] - foot_yaw[jj]) + foot_yaw[jj]
+        swing_roll = s.apply(bump) * (sign * SWING_INVERSION_DEG * deg)
+        yaw = where(in_swing, _scatter(swing_yaw, idx, n), yaw)
+        roll = where(in_swing, _scatter(swing_roll, idx, n), roll)
+
+    # Standing: flat beside the centreline, heading plus toe-out; blended by the envelope.
+    stand_yaw = gait.heading + sign * TOE_OUT_DEG * deg
+    zero = _const(np.zeros(n))
+    heel_stand = attach(
+        gait.centre,
+        euler_motion(gait.heading, zero, zero),
+        np.array([-STAND_HEEL_BEHIND_M, sign * FOOT_HALF_WIDTH_M, 0.0]),
+    )
+    pos_stand = attach(heel_stand, euler_motion(stand_yaw, zero, zero), heel_lever)
+    a = gait.envelope
+    yaw = blend(a, yaw, stand_yaw)
+    pitch = pitch * a
+    roll = roll * a
+    position = blend(a, pos, pos_stand)
+    motion = euler_motion(yaw, pitch, roll)
+    return from_euler(
+        yaw, pitch, roll, position, motion, cycle=cycle.astype(np.float64), cycle_phase=u.v
+    )
+
+
+def _scatter(part: Jet, idx: NDArray[np.intp], n: int) -> Jet:
+    out = Jet(np.zeros(n), np.zeros(n), np.zeros(n))
+    out.v[idx], out.d1[idx], out.d2[idx] = part.v, part.d1, part.d2
+    return out

@@ -1,0 +1,96 @@
+"""Thighs and shanks: sagittal pitch curves of a normal gait cycle, and the leg chain.
+
+Pitch θ is the rotation about the segment's Y axis (right); positive swings the distal end
+forward (docs/conventions.md). Over a gait cycle (0 = initial contact) the thigh goes from
+about +25° at initial contact to about −10° at toe off (60 % of the cycle) and back; the knee
+flexes about 18° in loading response and peaks at about 60° in swing; the shank pitch is
+``thigh − knee flexion`` exactly (so the truth's knee angle is their difference).
+
+Key points are typical adult values (after Winter's normative sagittal kinematics) read at a
+dozen phases; the curves are the first ten harmonics of a periodic spline through them.
+Their oscillation around the cycle mean scales with the stride length (thigh with the square
+root of stride/1.25 m, the knee with its 0.3 power), and with the gait amplitude (start,
+stop, turns).
+
+The leg chain: hip joint (pelvis ± half the hip width) → thigh (length ``THIGH_LENGTH_M``)
+→ knee → shank. The legs' yaw is the pelvis yaw; they have no roll.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from gaitscope.simulate._curves import FourierCurve
+from gaitscope.simulate._gait import REFERENCE_STRIDE_M, Gait, side_sign
+from gaitscope.simulate._jets import Jet
+from gaitscope.simulate._kinematics import UnitKinematics, from_euler
+from gaitscope.simulate._rotations import attach, euler_motion
+
+#: Thigh pitch (°) over the gait cycle.
+THIGH_PITCH = FourierCurve.through(
+    [
+        (0.00, 25.0), (0.10, 23.0), (0.20, 16.0), (0.30, 7.0), (0.40, -1.0), (0.50, -9.0),
+        (0.55, -11.0), (0.60, -10.0), (0.65, -6.0), (0.72, 4.0), (0.80, 17.0), (0.87, 25.0),
+        (0.93, 27.0), (0.97, 26.0),
+    ]
+)  # fmt: skip
+#: Knee flexion (°) over the gait cycle.
+KNEE_FLEXION = FourierCurve.through(
+    [
+        (0.00, 3.0), (0.05, 10.0), (0.14, 18.0), (0.25, 13.0), (0.38, 6.0), (0.45, 7.0),
+        (0.52, 14.0), (0.60, 38.0), (0.66, 53.0), (0.72, 60.0), (0.78, 55.0), (0.85, 38.0),
+        (0.92, 16.0), (0.97, 4.0),
+    ]
+)  # fmt: skip
+#: Standing pose (°).
+STAND_THIGH_DEG = 3.0
+STAND_KNEE_DEG = 4.0
+#: Thigh length, hip to knee (m).
+THIGH_LENGTH_M = 0.43
+#: Sensor positions in segment axes (m): thigh unit from the hip, shank unit from the knee,
+#: on the lateral side (Y is multiplied by the side's sign).
+THIGH_SENSOR_M = np.array([0.04, 0.07, 0.22])
+SHANK_SENSOR_M = np.array([0.03, 0.05, 0.16])
+
+
+def _curve_scales(gait: Gait) -> tuple[float, float]:
+    ratio = gait.settings.stride_m / REFERENCE_STRIDE_M
+    thigh = float(np.clip(np.sqrt(ratio), 0.6, 1.25))
+    return thigh, thigh**0.6
+
+
+def leg_angles(gait: Gait, side: str) -> tuple[Jet, Jet]:
+    """Thigh pitch and knee flexion jets (rad) of one leg."""
+    thigh_scale, knee_scale = _curve_scales(gait)
+    phase = gait.leg_phase(side)
+    thigh = phase.apply(THIGH_PITCH.scaled(thigh_scale))
+    knee = phase.apply(KNEE_FLEXION.scaled(knee_scale))
+    amp = gait.amplitude
+    thigh = (thigh - STAND_THIGH_DEG) * amp + STAND_THIGH_DEG
+    knee = (knee - STAND_KNEE_DEG) * amp + STAND_KNEE_DEG
+    return thigh * np.deg2rad(1.0), knee * np.deg2rad(1.0)
+
+
+def _lever(base: np.ndarray, side: str) -> np.ndarray:
+    return base * np.array([1.0, side_sign(side), 1.0])
+
+
+def thigh_kinematics(gait: Gait, side: str) -> UnitKinematics:
+    """The thigh unit of one leg."""
+    thigh, knee = leg_angles(gait, side)
+    zero = Jet.constant(np.zeros_like(thigh.v))
+    motion = euler_motion(gait.pelvis_yaw, thigh, zero)
+    sensor = attach(gait.hip(side), motion, _lever(THIGH_SENSOR_M, side))
+    return from_euler(gait.pelvis_yaw, thigh, zero, sensor, motion, knee_flexion=knee.v)
+
+
+def shank_kinematics(gait: Gait, side: str) -> UnitKinematics:
+    """The shank unit of one leg (shank pitch = thigh pitch − knee flexion)."""
+    thigh, knee = leg_angles(gait, side)
+    shank = thigh - knee
+    zero = Jet.constant(np.zeros_like(thigh.v))
+    thigh_motion = euler_motion(gait.pelvis_yaw, thigh, zero)
+    knee_joint = attach(gait.hip(side), thigh_motion, np.array([0.0, 0.0, THIGH_LENGTH_M]))
+    motion = euler_motion(gait.pelvis_yaw, shank, zero)
+    sensor = attach(knee_joint, motion, _lever(SHANK_SENSOR_M, side))
+    return from_euler(gait.pelvis_yaw, shank, zero, sensor, motion, knee_flexion=knee.v)
