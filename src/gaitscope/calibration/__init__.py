@@ -11,6 +11,13 @@ per unit and sensor; a :class:`CalibrationSet` is a folder of them for one devic
 (array([0.000445, 0.000449]), array([-5.59, -5.36]))
 """
 
+from gaitscope.calibration._apply import (
+    CalibratedArray,
+    CalibratedRecording,
+    CalibratedUnit,
+    calibrate_recording,
+    calibrate_unit,
+)
 from gaitscope.calibration._ellipsoid import EllipsoidCalibration
 from gaitscope.calibration._ellipsoid_fit import ELLIPSOID_PARAMS, fit_ellipsoid
 from gaitscope.calibration._ferraris import (
@@ -53,6 +60,9 @@ __all__ = [
     "FERRARIS_SECTIONS",
     "GYRO_PARAMS",
     "STATIC_PARAMS",
+    "CalibratedArray",
+    "CalibratedRecording",
+    "CalibratedUnit",
     "Calibration",
     "CalibrationInfo",
     "CalibrationQuality",
@@ -68,6 +78,8 @@ __all__ = [
     "StaticDetection",
     "StaticInterval",
     "TwoPointCalibration",
+    "calibrate_recording",
+    "calibrate_unit",
     "calibration_from_dict",
     "calibration_text",
     "detect_static",
