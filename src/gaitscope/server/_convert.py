@@ -50,6 +50,7 @@ def device_out(spec: DeviceSpec, source: str) -> DeviceOut:
         description=spec.description,
         sampling_rate_hz=spec.sampling_rate_hz,
         source=source,
+        calibration_set=spec.calibration_set,
         units=units,
     )
 

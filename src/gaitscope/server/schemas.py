@@ -56,6 +56,7 @@ class DeviceOut(_Out):
     description: str
     sampling_rate_hz: float | None
     source: str = Field(description="'built-in' or the device file's name.")
+    calibration_set: str | None = Field(description="Default calibration set id.")
     units: list[UnitOut]
 
 

@@ -4,21 +4,19 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from gaitscope.server.api.routes import (
-    algorithms,
-    app_info,
-    calibration,
-    data,
-    devices,
-    exports,
-    files,
-    jobs,
-    sessions,
-    workspaces,
-)
+from gaitscope.server.api.routes.algorithms import router as algorithms
+from gaitscope.server.api.routes.app_info import router as app_info
+from gaitscope.server.api.routes.calibration import router as calibration
+from gaitscope.server.api.routes.data import router as data
+from gaitscope.server.api.routes.devices import router as devices
+from gaitscope.server.api.routes.exports import router as exports
+from gaitscope.server.api.routes.files import router as files
+from gaitscope.server.api.routes.jobs import router as jobs
+from gaitscope.server.api.routes.sessions import router as sessions
+from gaitscope.server.api.routes.workspaces import router as workspaces
 
 api_router = APIRouter(prefix="/api")
-for module in (
+for router in (
     app_info,
     devices,
     algorithms,
@@ -30,4 +28,4 @@ for module in (
     workspaces,
     calibration,
 ):
-    api_router.include_router(module.router)
+    api_router.include_router(router)

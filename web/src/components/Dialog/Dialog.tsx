@@ -1,0 +1,90 @@
+import { useEffect, useId, useRef, type ReactNode } from "react";
+
+interface DialogProps {
+  title: string;
+  onClose?: () => void;
+  children: ReactNode;
+  footer?: ReactNode;
+  role?: "dialog" | "alertdialog";
+  wide?: boolean;
+}
+
+/** A modal dialog: labelled by its title, Escape closes it, focus moves into it. */
+export function Dialog({ title, onClose, children, footer, role = "dialog", wide }: DialogProps) {
+  const id = useId();
+  const box = useRef<HTMLDivElement>(null);
+  useEffect(() => {
+    const el = box.current;
+    if (!el) return;
+    const preferred = el.querySelector<HTMLElement>("[data-autofocus]");
+    const first = el.querySelector<HTMLElement>("input, select, button, [tabindex='0']");
+    (preferred ?? first)?.focus();
+  }, []);
+  return (
+    <div
+      className="backdrop"
+      onKeyDown={(e) => {
+        if (e.key === "Escape" && onClose) {
+          e.stopPropagation();
+          onClose();
+        }
+      }}
+    >
+      <div ref={box} role={role} aria-modal="true" aria-labelledby={id} className={wide ? "dialog wide" : "dialog"}>
+        <h2 id={id} className="dialog-title">
+          {title}
+        </h2>
+        <div className="dialog-body">{children}</div>
+        {footer && <div className="dialog-footer">{footer}</div>}
+      </div>
+    </div>
+  );
+}
+
+export function ErrorDialog({ message, onClose, title = "Error" }: { message: string; onClose: () => void; title?: string }) {
+  return (
+    <Dialog
+      title={title}
+      role="alertdialog"
+      onClose={onClose}
+      footer={
+        <button data-autofocus onClick={onClose}>
+          OK
+        </button>
+      }
+    >
+      <p className="error-message">{message}</p>
+    </Dialog>
+  );
+}
+
+/** A yes/no question; "No" is the default (focused) answer. */
+export function ConfirmDialog({
+  title,
+  message,
+  onYes,
+  onNo,
+}: {
+  title: string;
+  message: string;
+  onYes: () => void;
+  onNo: () => void;
+}) {
+  return (
+    <Dialog
+      title={title}
+      role="alertdialog"
+      onClose={onNo}
+      footer={
+        <>
+          <button onClick={onYes}>Yes</button>
+          <button data-autofocus onClick={onNo}>
+            No
+          </button>
+        </>
+      }
+    >
+      <p>{message}</p>
+    </Dialog>
+  );
+}

@@ -1,0 +1,15 @@
+import { useEffect, useRef } from "react";
+import Plotly from "plotly.js-dist-min";
+import type { Plot3DProps } from "./Plot3D";
+
+/** plotly.js behind Plot3D (its own chunk; never in the app's main bundle). */
+export default function Plotly3D({ data, layout, height = 420, label }: Plot3DProps) {
+  const el = useRef<HTMLDivElement>(null);
+  useEffect(() => {
+    const node = el.current;
+    if (!node) return;
+    void Plotly.react(node, data as Plotly.Data[], { height, margin: { l: 0, r: 0, t: 0, b: 0 }, ...layout }, { displaylogo: false, responsive: true });
+    return () => Plotly.purge(node);
+  }, [data, layout, height]);
+  return <div ref={el} role="figure" aria-label={label} className="plot3d" />;
+}

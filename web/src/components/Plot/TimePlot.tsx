@@ -1,0 +1,303 @@
+import { useEffect, useMemo, useRef, useState } from "react";
+import uPlot from "uplot";
+import "uplot/dist/uPlot.min.css";
+import { api } from "../../api/client";
+import type { Series } from "../../lib/binary";
+import {
+  clampRange,
+  formatValue,
+  legendLabel,
+  needsRefine,
+  panBy,
+  toAligned,
+  zoomAround,
+  type Loaded,
+  type Range,
+} from "../../lib/plotData";
+
+export const PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"];
+
+export interface Markers {
+  /** Sample indices (into the recording) drawn as markers. */
+  flagged: ReadonlySet<number>;
+  /** Called with the recording sample index of a clicked point. */
+  onToggle: (index: number) => void;
+}
+
+interface TimePlotProps {
+  sessionId: string;
+  ids: string[];
+  /** Visible time range shared by the plots of a tab (null: everything). */
+  view: Range | null;
+  onView: (view: Range | null) => void;
+  fullRange: Range;
+  syncKey: string;
+  height: number;
+  label: string;
+  markers?: Markers;
+  onError?: (message: string) => void;
+}
+
+function lowerBound(a: ArrayLike<number>, v: number): number {
+  let lo = 0;
+  let hi = a.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (a[mid] < v) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/**
+ * One uPlot time-series chart fed by the server's binary data: drag or wheel to zoom, Shift+wheel
+ * or arrow keys to pan, double click (or 0) to reset; the legend is the data cursor (the value
+ * of every plotted signal at the cursor). Zooming asks the server for finer data.
+ */
+export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, height, label, markers, onError }: TimePlotProps) {
+  const box = useRef<HTMLDivElement>(null);
+  const plot = useRef<uPlot | null>(null);
+  const programmatic = useRef(false);
+  const viewRef = useRef(view);
+  viewRef.current = view;
+  const onViewRef = useRef(onView);
+  onViewRef.current = onView;
+  const markersRef = useRef(markers);
+  markersRef.current = markers;
+  const [width, setWidth] = useState(0);
+  const [series, setSeries] = useState<Series | null>(null);
+  const seriesRef = useRef<Series | null>(null);
+  seriesRef.current = series;
+  const [loaded, setLoaded] = useState<Loaded | null>(null);
+  const [busy, setBusy] = useState(false);
+  const key = ids.join("|");
+  const perRequest = Math.min(4000, Math.max(400, Math.round(width * 2)));
+
+  useEffect(() => {
+    const el = box.current;
+    if (!el) return;
+    const ro = new ResizeObserver(() => setWidth(Math.floor(el.clientWidth)));
+    ro.observe(el);
+    setWidth(Math.floor(el.clientWidth));
+    return () => ro.disconnect();
+  }, []);
+
+  // Fetch (again) when the signals change or the view needs finer data.
+  useEffect(() => {
+    if (!ids.length || width === 0) return;
+    const current: Range = view ?? fullRange;
+    const sameSignals = series !== null && series.header.signals.map((s) => s.id).join("|") === key;
+    if (sameSignals && !needsRefine(current, loaded, perRequest, series.time)) return;
+    const controller = new AbortController();
+    const timer = setTimeout(() => {
+      const span = current[1] - current[0];
+      const wanted: Range | null =
+        view === null ? null : clampRange([current[0] - span * 0.25, current[1] + span * 0.25], fullRange);
+      setBusy(true);
+      api
+        .data(sessionId, ids, wanted, wanted === null ? perRequest : perRequest * 1.5, controller.signal)
+        .then((s) => {
+          setSeries(s);
+          setLoaded({ range: wanted ?? fullRange, downsampled: s.header.downsampled, points: s.header.n });
+          setBusy(false);
+        })
+        .catch((e: Error) => {
+          if (e.name !== "AbortError") {
+            setBusy(false);
+            onError?.(e.message);
+          }
+        });
+    }, sameSignals ? 60 : 0);
+    return () => {
+      clearTimeout(timer);
+      controller.abort();
+    };
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [sessionId, key, view?.[0], view?.[1], width, perRequest]);
+
+  const units = useMemo(() => {
+    const out: string[] = [];
+    for (const s of series?.header.signals ?? []) if (s.unit && !out.includes(s.unit)) out.push(s.unit);
+    return out.join(", ");
+  }, [series]);
+
+  // Create the chart once the first data arrive (and again when the signals change).
+  const signalsKey = series ? series.header.signals.map((s) => s.id).join("|") : "";
+  useEffect(() => {
+    const el = box.current;
+    const s = seriesRef.current;
+    if (!el || !s || width === 0) return;
+    const target = el.querySelector<HTMLDivElement>(".uplot-host")!;
+    const opts: uPlot.Options = {
+      width,
+      height,
+      cursor: {
+        sync: { key: syncKey, setSeries: false },
+        drag: { x: true, y: false, setScale: true },
+        bind: { dblclick: () => () => null },
+      },
+      legend: { live: true },
+      scales: { x: { time: false }, y: { auto: true } },
+      axes: [
+        { label: "Time (s)", size: 36, labelSize: 14 },
+        { label: units, size: 60, labelSize: 14 },
+      ],
+      series: [
+        { label: "Time (s)", value: (_u, v) => (v === null || v === undefined ? "—" : v.toFixed(3)) },
+        ...s.header.signals.map((sig, k) => ({
+          label: legendLabel(sig.name, sig.unit),
+          stroke: PALETTE[k % PALETTE.length],
+          width: 1,
+          value: (_u: uPlot, v: number | null) => formatValue(v),
+          points: { show: false },
+        })),
+      ],
+      hooks: {
+        setScale: [
+          (u, scaleKey) => {
+            if (scaleKey !== "x" || programmatic.current) return;
+            const { min, max } = u.scales.x;
+            if (min === undefined || max === undefined) return;
+            onViewRef.current([min, max]);
+          },
+        ],
+        draw: [
+          (u) => {
+            const m = markersRef.current;
+            const cur = seriesRef.current;
+            if (m && cur && m.flagged.size) {
+              const ctx = u.ctx;
+              ctx.save();
+              ctx.fillStyle = "rgba(214, 39, 40, 0.9)";
+              ctx.strokeStyle = "#fff";
+              for (const idx of m.flagged) {
+                const at = lowerBound(cur.index, idx);
+                if (at >= cur.index.length || cur.index[at] !== idx) continue;
+                const x = u.valToPos(cur.time[at], "x", true);
+                const y = u.valToPos(cur.values[0][at], "y", true);
+                if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
+                ctx.beginPath();
+                ctx.arc(x, y, 4 * devicePixelRatio, 0, 2 * Math.PI);
+                ctx.fill();
+                ctx.stroke();
+              }
+              ctx.restore();
+            }
+            const host = box.current;
+            if (host) host.dataset.paints = String(Number(host.dataset.paints ?? "0") + 1);
+          },
+        ],
+      },
+    };
+    programmatic.current = true;
+    const u = new uPlot(opts, toAligned(s) as uPlot.AlignedData, target);
+    const v = viewRef.current;
+    if (v) u.setScale("x", { min: v[0], max: v[1] });
+    programmatic.current = false;
+    plot.current = u;
+    const over = u.over;
+    const wheel = (e: WheelEvent) => {
+      e.preventDefault();
+      const cur = viewRef.current ?? fullRange;
+      if (e.shiftKey || Math.abs(e.deltaX) > Math.abs(e.deltaY)) {
+        onViewRef.current(panBy(cur, (e.shiftKey ? e.deltaY : e.deltaX) > 0 ? 0.1 : -0.1, fullRange));
+      } else {
+        const center = u.posToVal(e.offsetX, "x");
+        onViewRef.current(zoomAround(cur, center, e.deltaY > 0 ? 1.25 : 0.8, fullRange));
+      }
+    };
+    let downAt: [number, number] | null = null;
+    const down = (e: MouseEvent) => (downAt = [e.clientX, e.clientY]);
+    const click = (e: MouseEvent) => {
+      const m = markersRef.current;
+      const cur = seriesRef.current;
+      if (!m || !cur || !downAt || Math.hypot(e.clientX - downAt[0], e.clientY - downAt[1]) > 4) return;
+      const idx = u.cursor.idx;
+      if (idx === null || idx === undefined) return;
+      m.onToggle(cur.index[idx]);
+    };
+    const dbl = () => onViewRef.current(null);
+    over.addEventListener("wheel", wheel, { passive: false });
+    over.addEventListener("mousedown", down);
+    over.addEventListener("click", click);
+    over.addEventListener("dblclick", dbl);
+    return () => {
+      over.removeEventListener("wheel", wheel);
+      u.destroy();
+      plot.current = null;
+    };
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [signalsKey, width > 0, height, syncKey, units]);
+
+  // New data for the same signals: swap them in, keep the view.
+  useEffect(() => {
+    const u = plot.current;
+    if (!u || !series) return;
+    programmatic.current = true;
+    u.setData(toAligned(series) as uPlot.AlignedData, false);
+    const v = viewRef.current ?? fullRange;
+    u.setScale("x", { min: v[0], max: v[1] });
+    programmatic.current = false;
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [series]);
+
+  // The shared view moved (another plot of the tab, a button, the keyboard).
+  useEffect(() => {
+    const u = plot.current;
+    if (!u) return;
+    const v = view ?? fullRange;
+    if (u.scales.x.min === v[0] && u.scales.x.max === v[1]) return;
+    programmatic.current = true;
+    u.setScale("x", { min: v[0], max: v[1] });
+    programmatic.current = false;
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [view?.[0], view?.[1]]);
+
+  useEffect(() => {
+    const u = plot.current;
+    if (u && width > 0) u.setSize({ width, height });
+  }, [width, height]);
+
+  useEffect(() => {
+    plot.current?.redraw(false);
+  }, [markers?.flagged]);
+
+  const onKey = (e: React.KeyboardEvent) => {
+    const cur = view ?? fullRange;
+    const mid = (cur[0] + cur[1]) / 2;
+    const actions: Record<string, () => void> = {
+      ArrowLeft: () => onView(panBy(cur, -0.1, fullRange)),
+      ArrowRight: () => onView(panBy(cur, 0.1, fullRange)),
+      "+": () => onView(zoomAround(cur, mid, 0.8, fullRange)),
+      "=": () => onView(zoomAround(cur, mid, 0.8, fullRange)),
+      "-": () => onView(zoomAround(cur, mid, 1.25, fullRange)),
+      "0": () => onView(null),
+      Home: () => onView(null),
+    };
+    const action = actions[e.key];
+    if (action) {
+      e.preventDefault();
+      action();
+    }
+  };
+
+  return (
+    <div
+      ref={box}
+      className="timeplot"
+      role="figure"
+      aria-label={label}
+      tabIndex={0}
+      onKeyDown={onKey}
+      data-state={series ? "ready" : "loading"}
+      data-downsampled={series?.header.downsampled ? "true" : "false"}
+      data-points={series?.header.n ?? 0}
+      data-view={view ? `${view[0]},${view[1]}` : ""}
+    >
+      {!ids.length && <div className="empty-cell">(empty)</div>}
+      {ids.length > 0 && !series && <div className="empty-cell">Loading…</div>}
+      {busy && series && <div className="plot-busy" aria-hidden="true" />}
+      <div className="uplot-host" />
+    </div>
+  );
+}
