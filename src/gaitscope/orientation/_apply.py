@@ -9,7 +9,11 @@ import numpy as np
 
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.orientation._registry import get_algorithm
-from gaitscope.orientation._signals import SegmentOrientation, SegmentSignals, sensor_name
+from gaitscope.orientation._signals import (
+    SegmentOrientation,
+    SegmentSignals,
+    a_sensor,
+)
 
 
 def apply(
@@ -50,7 +54,7 @@ def apply(
     for sensor in info.requires:
         if not segment.axes(sensor):
             raise GaitScopeError(
-                f"algorithm {name!r} needs a {sensor_name(sensor)}; {segment.owner} has "
+                f"algorithm {name!r} needs {a_sensor(sensor)}; {segment.owner} has "
                 f"{segment.describe()}"
             )
     values = info.validate(params, segment.segment)

@@ -3,8 +3,15 @@
 S. Madgwick, "An efficient orientation filter for inertial and inertial/magnetic sensor
 arrays" (2010), as in the x-io reference code: ``q̇ = ½ q ⊗ ω − β ∇f/‖∇f‖`` with one
 normalised gradient step per sample on the gravity and Earth-field residuals, the field's
-horizontal and vertical components re-estimated from the measurement. Runs in NED (the
-accelerometer's downward direction is the reference), then is expressed in the requested frame.
+horizontal and vertical components re-estimated from the measurement.
+
+Notes
+-----
+Madgwick's objective is written for an earth frame with z up (North-West-Up) and uses the
+non-homogeneous form ``1 − 2(x² + y²)`` of the rotation matrix, so running it in NED with the
+accelerometer negated is close to, but not exactly, the published filter. The kernel therefore
+runs in NWU like the reference code (and reproduces its output to rounding error); the result
+is then expressed in the requested frame.
 """
 
 from __future__ import annotations
@@ -19,9 +26,13 @@ from numpy.typing import NDArray
 from gaitscope.orientation._imu import finish, prepare_imu
 from gaitscope.orientation._orientation_unit import orientation_runner
 from gaitscope.orientation._qmath import gradient, qnormalize, unit3
+from gaitscope.orientation._quaternion import quat_multiply
 from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
+
+#: Quaternion of R_NWU←NED = diag(1, −1, −1): 180° about x (its own inverse).
+NWU_FROM_NED = np.array([0.0, 1.0, 0.0, 0.0])
 
 PARAMS = (
     ParamSpec(
@@ -49,11 +60,16 @@ def madgwick_series(
     mag_ok: NDArray[np.bool_],
     use_mag: bool,
     beta: float,
+    acc_sign: float,
     dt: float,
     q0: NDArray[np.float64],
     out: NDArray[np.float64],
 ) -> None:
-    """Run the filter in NED; ``acc`` is specific force (any unit), ``gyr`` rad/s."""
+    """Run the filter; ``gyr`` rad/s, ``acc`` times ``acc_sign`` is the reference's "up".
+
+    With ``acc_sign = +1`` (specific force) the earth frame is North-West-Up, as in Madgwick's
+    code; ``q0`` and the output are in that frame.
+    """
     w, x, y, z = q0[0], q0[1], q0[2], q0[3]
     for i in range(gyr.shape[0]):
         if not gyr_ok[i]:
@@ -65,7 +81,7 @@ def madgwick_series(
         dy = 0.5 * (w * gy - x * gz + z * gx)
         dz = 0.5 * (w * gz + x * gy - y * gx)
         if acc_ok[i]:
-            ax, ay, az = unit3(-acc[i, 0], -acc[i, 1], -acc[i, 2])
+            ax, ay, az = unit3(acc_sign * acc[i, 0], acc_sign * acc[i, 1], acc_sign * acc[i, 2])
             with_mag = use_mag and mag_ok[i]
             mx, my, mz = 0.0, 0.0, 0.0
             if with_mag:
@@ -100,11 +116,12 @@ def estimate_madgwick(
         imu.mag_ok,
         imu.mag is not None,
         float(params["beta"]),
+        1.0,
         imu.dt,
-        imu.q0,
+        quat_multiply(NWU_FROM_NED, imu.q0),
         out,
     )
-    return finish("madgwick", out, frame, params, imu)
+    return finish("madgwick", quat_multiply(NWU_FROM_NED, out), frame, params, imu)
 
 
 register(

@@ -143,8 +143,9 @@ def change_frame(q: ArrayLike, source: str, target: str) -> NDArray[np.float64]:
     q = np.asarray(q, dtype=np.float64)
     if source == target:
         return q
-    # ENU←NED is a 180° rotation: its own inverse, so one product converts either way.
-    return quat_multiply(ENU_FROM_NED, q)
+    # ENU←NED is a 180° rotation, its own inverse; the conjugate keeps round trips exact
+    # (q, not −q).
+    return quat_multiply(ENU_FROM_NED if target == "ENU" else quat_conjugate(ENU_FROM_NED), q)
 
 
 def quat_from_acc_mag(acc: ArrayLike, mag: ArrayLike | None) -> NDArray[np.float64]:

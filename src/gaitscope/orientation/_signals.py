@@ -28,6 +28,12 @@ def sensor_name(sensor: str) -> str:
     return _SENSOR_NAMES.get(sensor, sensor)
 
 
+def a_sensor(sensor: str) -> str:
+    """The sensor's name with its article ("an accelerometer", "a gyroscope")."""
+    name = sensor_name(sensor)
+    return ("an " if name[:1] in "aeiou" else "a ") + name
+
+
 def check_frame(frame: str) -> str:
     """Return ``frame`` if it is "NED" or "ENU"; raise naming the allowed ones otherwise."""
     if frame not in FRAMES:

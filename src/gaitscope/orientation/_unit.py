@@ -18,7 +18,7 @@ from gaitscope.orientation._signals import (
     AngleInputs,
     SegmentOrientation,
     SegmentSignals,
-    sensor_name,
+    a_sensor,
 )
 from gaitscope.orientation._tilt import leg_pitch, tilt_from_acc
 
@@ -37,7 +37,7 @@ def missing(name: str, signals: SegmentSignals, what: str) -> GaitScopeError:
 def need(name: str, signals: SegmentSignals, sensor: str, axes: tuple[str, ...] = ()) -> None:
     """Raise :func:`missing` unless ``signals`` has ``sensor`` with ``axes``."""
     if not signals.has(sensor, axes):
-        what = f"a {sensor_name(sensor)}"
+        what = a_sensor(sensor)
         if axes:
             what += f" with axes {', '.join(axes)}"
         raise missing(name, signals, what)
