@@ -7,9 +7,9 @@ DEMO   := demo/GaitWatch_demo.mat
 export GAITSCOPE_DATA ?= $(abspath ../shared/data)
 export NUMBA_CACHE_DIR ?= $(abspath .numba-cache)
 
-.PHONY: install python-deps chromium demo test lint typecheck pytest benchmarks clean clean-numba
+.PHONY: install python-deps chromium web web-test api-types check-api-types demo test lint typecheck pytest benchmarks clean clean-numba
 
-install: python-deps chromium
+install: python-deps chromium web
 
 python-deps: $(STAMP)
 
@@ -25,11 +25,43 @@ chromium:
 	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq chromium; }
 
+# The web front end (web/): npm ci from the committed lock, then a build into the package's
+# server/static/ (served by `gaitscope open`); rebuilt only when the web sources change.
+WEB_DEPS    := web/node_modules/.installed
+WEB_STAMP   := src/gaitscope/server/static/.built
+WEB_SOURCES := $(shell find web/src web/public -type f 2>/dev/null) web/index.html \
+               web/package.json web/package-lock.json web/vite.config.ts web/tsconfig.json
+
+web: $(WEB_STAMP)
+
+$(WEB_DEPS): web/package.json web/package-lock.json
+	cd web && npm ci --no-audit --no-fund --loglevel=error
+	touch $(WEB_DEPS)
+
+$(WEB_STAMP): $(WEB_DEPS) $(WEB_SOURCES)
+	cd web && npm run --silent build
+	touch $(WEB_STAMP)
+
+# vitest, the TypeScript type check, and the API types generated from the OpenAPI schema.
+web-test: $(WEB_DEPS) check-api-types
+	cd web && npx vitest run && npx tsc --noEmit -p tsconfig.json
+
+api-types: $(STAMP) $(WEB_DEPS)
+	$(BIN)/python -m gaitscope.server.openapi web/openapi.json
+	cd web && npm run --silent gen:api
+
+check-api-types: $(STAMP) $(WEB_DEPS)
+	@tmp=$$(mktemp -d) && $(BIN)/python -m gaitscope.server.openapi $$tmp/openapi.json && \
+	  (cd web && npx openapi-typescript $$tmp/openapi.json -o $$tmp/schema.d.ts >/dev/null 2>&1) && \
+	  cmp -s $$tmp/openapi.json web/openapi.json && cmp -s $$tmp/schema.d.ts web/src/api/schema.d.ts || \
+	  { echo "web/openapi.json or web/src/api/schema.d.ts is out of date: run 'make api-types'"; \
+	    rm -rf $$tmp; exit 1; }; rm -rf $$tmp
+
 $(DEMO): $(STAMP)
 	$(BIN)/gaitscope simulate --device gaitwatch --duration 120 --seed 1 --out $(DEMO)
 
 demo: install $(DEMO)
-	$(BIN)/gaitscope info $(DEMO)
+	$(BIN)/gaitscope open $(DEMO)
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks
@@ -41,7 +73,7 @@ typecheck: $(STAMP)
 pytest: $(STAMP)
 	$(BIN)/pytest
 
-test: install lint typecheck pytest
+test: install lint typecheck web-test pytest
 
 benchmarks: $(STAMP)
 	$(BIN)/python benchmarks/bench_read.py
