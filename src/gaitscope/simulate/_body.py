@@ -142,9 +142,12 @@ def sensor_signals(
         elif sensor == "mag":
             vec = to_body(kin.motion, field_ned)
         elif sensor == "pressure":
-            if "cycle_phase" not in kin.extras:
-                raise ParameterError(f"unit {unit.id!r}: pressure cells need a foot unit")
-            out[sensor] = pressure_loads(kin.extras["cycle_phase"], envelope, on_floor)
+            phase = kin.extras.get("cycle_phase")
+            if phase is None:
+                if np.any(on_floor):
+                    raise ParameterError(f"unit {unit.id!r}: pressure cells need a foot unit")
+                phase = np.zeros(kin.n)  # on the jig: nothing presses the cells
+            out[sensor] = pressure_loads(phase, envelope, on_floor)
             continue
         else:
             continue

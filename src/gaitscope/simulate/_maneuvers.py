@@ -43,7 +43,7 @@ TURN_180_S = 2.0
 MOVE_BASE_S = 1.0
 MOVE_PER_180_S = 1.0
 #: Number of random rotations in a magnetometer session.
-RANDOM_ROTATIONS = 18
+RANDOM_ROTATIONS = 24
 
 _AXES = {
     "x": np.array([1.0, 0.0, 0.0]),
@@ -161,13 +161,13 @@ def gyro_turns(axes: tuple[str, ...], rotation_deg: float) -> list[Segment]:
 
 
 def random_rotations(rng: np.random.Generator, n: int = RANDOM_ROTATIONS) -> list[Segment]:
-    """Rotations about random axes (60–150° each, 1.2–2.5 s), then back to the start."""
+    """Rotations about random axes (90–170° each, 1.2–2.5 s), then back to the start."""
     out: list[Segment] = []
     R = np.eye(3)
     for _ in range(n):
         axis = rng.normal(size=3)
         axis /= np.linalg.norm(axis)
-        angle = float(rng.uniform(np.deg2rad(60.0), np.deg2rad(150.0)))
+        angle = float(rng.uniform(np.deg2rad(90.0), np.deg2rad(170.0)))
         out.append(
             Segment("random", float(rng.uniform(1.2, 2.5)), axis, angle, "random rotation", True)
         )

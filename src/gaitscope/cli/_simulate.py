@@ -1,0 +1,111 @@
+"""``gaitscope simulate``: write a synthetic recording in a device's native format, with truth."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from gaitscope.cli._app import app, console, delayed_progress
+from gaitscope.exceptions import ParameterError
+from gaitscope.simulate import SIMULATION_PARAMS, format_for, simulate
+
+_PARAM_NAMES = ", ".join(s.name for s in SIMULATION_PARAMS)
+_SET_HELP = (
+    "Any other simulation parameter as NAME=VALUE (repeatable), validated against its "
+    f"declaration: {_PARAM_NAMES}. See docs/simulator.md."
+)
+
+
+def _parse_sets(items: list[str]) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise ParameterError(
+                f"--set {item!r}: expected NAME=VALUE (parameters: {_PARAM_NAMES})"
+            )
+        out[name.strip()] = value.strip()
+    return out
+
+
+@app.command("simulate")
+def simulate_command(
+    out: Annotated[
+        Path, typer.Option("--out", "-o", help="File to write (.mat, .img/.sd/.bin, .csv).")
+    ],
+    device: Annotated[
+        str, typer.Option("--device", "-d", help="gaitwatch, ecnsole or a device YAML file.")
+    ] = "gaitwatch",
+    duration: Annotated[
+        float, typer.Option("--duration", help="Seconds of standing, walking and standing.")
+    ] = 60.0,
+    fmt: Annotated[
+        str | None,
+        typer.Option("--format", "-f", help="mat, mat73, sd or csv (default: from the extension)."),
+    ] = None,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of every random draw.")] = 0,
+    with_calibration: Annotated[
+        bool,
+        typer.Option(
+            "--with-calibration",
+            help="Start with calibration maneuvers (static poses, known turns, random rotations).",
+        ),
+    ] = False,
+    randomize_calibration: Annotated[
+        bool,
+        typer.Option(
+            "--randomize-calibration",
+            help="Draw lab-like calibration parameters instead of the device's default set.",
+        ),
+    ] = False,
+    cadence: Annotated[float | None, typer.Option("--cadence", help="Steps per minute.")] = None,
+    speed: Annotated[float | None, typer.Option("--speed", help="Walking speed (m/s).")] = None,
+    walkway: Annotated[
+        float | None, typer.Option("--walkway", help="Walkway length between turns (m).")
+    ] = None,
+    sets: Annotated[list[str] | None, typer.Option("--set", help=_SET_HELP)] = None,
+    no_truth: Annotated[
+        bool, typer.Option("--no-truth", help="Do not write the .truth.npz/.truth.json files.")
+    ] = False,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite existing files.")] = False,
+) -> None:
+    """Simulate a recording (walking with turns, optional calibration part) with ground truth."""
+    params: dict[str, object] = dict(_parse_sets(sets or []))
+    for name, value in (("cadence_spm", cadence), ("speed_m_s", speed), ("walkway_m", walkway)):
+        if value is not None:
+            params[name] = value
+    params["duration_s"] = duration
+    from gaitscope.devices import load_device
+
+    spec = load_device(device)
+    file_format = format_for(out, spec, fmt)
+    targets = (
+        [out] if no_truth else [out, out.with_suffix(".truth.npz"), out.with_suffix(".truth.json")]
+    )
+    if not force:
+        existing = [str(p) for p in targets if p.exists()]
+        if existing:
+            raise ParameterError(
+                f"{', '.join(existing)}: already exists; pass --force to overwrite"
+            )
+    with delayed_progress(f"Simulating {duration:g} s of {spec.name}"):
+        sim = simulate(
+            spec,
+            seed=seed,
+            with_calibration=with_calibration,
+            randomize_calibration=randomize_calibration,
+            **params,  # type: ignore[arg-type]
+        )
+        written = sim.write(out, file_format, truth=not no_truth)
+    truth = sim.truth
+    n_strides = sum(len(s) for s in truth.strides.values())
+    console.print(
+        f"simulated [cyan]{spec.name}[/cyan]: {sim.n_samples} samples at {sim.fs:g} Hz "
+        f"({sim.n_samples / sim.fs:.1f} s), {n_strides} strides, "
+        f"{len(truth.mag_spikes)} magnetometer spike(s), seed {seed}"
+        + (", with a calibration part" if with_calibration else "")
+    )
+    for path in written:
+        console.print(f"wrote {path}")

@@ -1,0 +1,156 @@
+"""The public entry point: determinism, parameter checking, the CLI."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gaitscope
+from gaitscope.cli import run
+from gaitscope.exceptions import GaitScopeError, ParameterError
+from gaitscope.params import ParamSpec
+from gaitscope.simulate import SIMULATION_PARAMS, GroundTruth, simulate
+
+
+def test_same_seed_same_recording_other_seed_other_recording() -> None:
+    a = simulate("gaitwatch", 12.0, seed=21, stand_start_s=2.0, stand_end_s=1.0)
+    b = simulate("gaitwatch", 12.0, seed=21, stand_start_s=2.0, stand_end_s=1.0)
+    c = simulate("gaitwatch", 12.0, seed=22, stand_start_s=2.0, stand_end_s=1.0)
+    assert a.table is not None and b.table is not None and c.table is not None
+    assert np.array_equal(a.table, b.table)
+    assert a.truth.mag_spikes == b.truth.mag_spikes and a.truth.events == b.truth.events
+    for unit in a.truth.angles:
+        assert np.array_equal(a.truth.angles[unit]["pitch"], b.truth.angles[unit]["pitch"])
+    assert not np.array_equal(a.table, c.table)
+    assert a.truth.event_times != c.truth.event_times  # the gait rhythm varies with the seed
+
+
+def test_sensor_options_do_not_reshuffle_the_motion() -> None:
+    a = simulate("gaitwatch", 12.0, seed=5, stand_start_s=2.0, stand_end_s=1.0)
+    b = simulate(
+        "gaitwatch",
+        12.0,
+        seed=5,
+        stand_start_s=2.0,
+        stand_end_s=1.0,
+        noise_scale=3.0,
+        mag_spikes_per_min=30.0,
+    )
+    assert a.truth.event_times == b.truth.event_times
+    assert np.array_equal(a.truth.signals["trunk"]["acc"], b.truth.signals["trunk"]["acc"])
+    assert not np.array_equal(a.table, b.table)  # type: ignore[arg-type]
+
+
+def test_every_parameter_is_declared_once() -> None:
+    names = [s.name for s in SIMULATION_PARAMS]
+    assert len(names) == len(set(names))
+    assert all(isinstance(s, ParamSpec) and s.help for s in SIMULATION_PARAMS)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"cadence_spm": 500.0}, "'cadence_spm'"),
+        ({"duration_s": 6.0}, "'duration_s' is 6 s"),
+        ({"wobble": 1.0}, "unknown parameter(s) wobble"),
+        ({"fs_hz": 120.0}, "GaitWatch records at 50, 100, 200, 400 Hz"),
+        ({"dropped_gaps": 2}, "apply to CSV devices only"),
+        ({"randomize_calibration": True, "calibration": "gaitwatch-lab-2014"}, "not both"),
+    ],
+)
+def test_bad_parameters_name_what_is_wrong(kwargs: dict, message: str) -> None:
+    with pytest.raises(GaitScopeError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        simulate("gaitwatch", **kwargs)
+
+
+def test_units_without_a_model_are_refused() -> None:
+    with pytest.raises(ParameterError, match="no model for segment 'rig'"):
+        simulate("wagyromag", 20.0)
+
+
+def test_other_sampling_rates(tmp_path: Path) -> None:
+    sim = simulate("gaitwatch", 10.0, seed=1, fs_hz=100.0, stand_start_s=1.0, stand_end_s=1.0)
+    assert sim.n_samples == 1000 and sim.header is not None and sim.header.samp_freq == 100
+    rec = sim.recording()
+    assert rec.fs == 100.0 and rec.n_samples == 1000
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "gaitscope", *args], capture_output=True, text=True, timeout=120
+    )
+
+
+def test_cli_writes_a_recording_and_its_truth(tmp_path: Path) -> None:
+    out = tmp_path / "demo" / "GaitWatch_demo.mat"
+    proc = _cli(
+        "simulate", "--device", "gaitwatch", "--duration", "20", "--seed", "1", "--out", str(out)
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert f"wrote {out}" in proc.stdout.replace("\n", "")
+    rec = gaitscope.read(out)
+    truth = GroundTruth.load(out)
+    assert rec.n_samples == truth.n_samples == 4000
+    assert truth.parameters["seed"] == 1
+
+
+def test_cli_options(tmp_path: Path) -> None:
+    out = tmp_path / "card.img"
+    args = ["--duration", "15", "--out", str(out), "--cadence", "90", "--speed", "0.8"]
+    args += ["--walkway", "6", "--randomize-calibration", "--set", "arm_swing_deg=5", "--no-truth"]
+    code = run(["simulate", *args])
+    assert code == 0
+    assert not out.with_suffix(".truth.npz").exists()
+    assert gaitscope.read(out).metadata.format == "gaitwatch-sd"
+    csv = tmp_path / "insoles.csv"
+    args = ["--device", "ecnsole", "--duration", "30", "--out", str(csv), "--with-calibration"]
+    args += ["--set", "dropped_gaps=1", "--set", "dead_imu=left"]
+    code = run(["simulate", *args])
+    assert code == 0
+    truth = GroundTruth.load(csv)
+    assert truth.maneuvers and truth.file_edits["dead_imus"] == ["left_foot"]
+    assert truth.parameters["with_calibration"] is True
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--device", "nosuch"], "unknown device 'nosuch'"),
+        (["--device", "ecnsole"], "format 'mat' does not suit it"),
+        (["--duration", "3"], "'duration_s'"),
+        (["--set", "oops"], "expected NAME=VALUE"),
+        (["--set", "noise_scale=loud"], "'noise_scale'"),
+        (["--format", "tiff"], "unknown format 'tiff'"),
+    ],
+)
+def test_cli_user_errors_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str], message: str
+) -> None:
+    assert run(["simulate", "--out", str(tmp_path / "x.mat"), *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err.replace("\n", "") and "Traceback" not in err
+
+
+def test_cli_refuses_to_overwrite_without_force(tmp_path: Path) -> None:
+    out = tmp_path / "x.mat"
+    assert run(["simulate", "--duration", "10", "--out", str(out), "--set", "stand_start_s=1"]) == 0
+    assert run(["simulate", "--duration", "10", "--out", str(out), "--set", "stand_start_s=1"]) == 2
+    assert (
+        run(
+            [
+                "simulate",
+                "--duration",
+                "10",
+                "--out",
+                str(out),
+                "--set",
+                "stand_start_s=1",
+                "--force",
+            ]
+        )
+        == 0
+    )
