@@ -1,0 +1,583 @@
+"""``gaitscope calibrate {acc1d,acc3d,gyro,mag,imu}`` and ``gaitscope calibration list|show``.
+
+The algorithm options of every command (``--window-s``, ``--threshold-factor``,
+``--max-standard-error``...) are generated from the fits' :class:`~gaitscope.params.ParamSpec`
+declarations, so the CLI, the web app and the documentation list the same parameters.
+Nothing is written when a fit refuses the data.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime as dt
+import functools
+import inspect
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Annotated, Any
+
+import numpy as np
+import typer
+from rich.table import Table
+
+from gaitscope._version import __version__
+from gaitscope.calibration import (
+    ELLIPSOID_PARAMS,
+    FERRARIS_PARAMS,
+    GYRO_PARAMS,
+    STATIC_PARAMS,
+    Calibration,
+    CalibrationSet,
+    FerrarisCalibration,
+    detect_static,
+    fit_ellipsoid,
+    fit_ferraris,
+    fit_gyro,
+    fit_two_point,
+    import_lab_folder,
+    list_sets,
+    load_set,
+    local_field,
+    save_calibration,
+    user_root,
+)
+from gaitscope.calibration._merge import merge_axes
+from gaitscope.cli._app import app, console, print_json
+from gaitscope.cli._info import DeviceOption, RecordingOption, load
+from gaitscope.constants import MUNICH_FIELD_GAUSS
+from gaitscope.exceptions import CalibrationError, ParameterError
+from gaitscope.params import ParamSpec
+from gaitscope.recording import Recording
+
+calibrate_app = typer.Typer(
+    help="Calibrate one sensor of one unit from a calibration recording; writes the file.",
+    no_args_is_help=True,
+)
+calibration_app = typer.Typer(help="List and show calibration sets.", no_args_is_help=True)
+app.add_typer(calibrate_app, name="calibrate")
+app.add_typer(calibration_app, name="calibration")
+
+_PY_TYPES: dict[str, type] = {"float": float, "int": int, "choice": str, "bool": bool}
+
+
+def _option_name(spec: ParamSpec) -> str:
+    return "--" + spec.name.replace("_", "-")
+
+
+def with_param_options(
+    **groups: Sequence[ParamSpec],
+) -> Callable[[Callable[..., None]], Callable[..., None]]:
+    """Add one CLI option per ParamSpec; the command receives ``params={group: {name: value}}``.
+
+    Only the options the user gave are passed on (validation and defaults come from the specs
+    in the fits), so ``--help`` shows each parameter's label, help, range and default.
+    """
+
+    def decorate(func: Callable[..., None]) -> Callable[..., None]:
+        base = inspect.signature(func, eval_str=True)
+        fixed = [p for p in base.parameters.values() if p.name != "params"]
+        owner: dict[str, list[str]] = {}
+        extra = []
+        for group, specs in groups.items():
+            for spec in specs:
+                owner.setdefault(spec.name, []).append(group)
+                if len(owner[spec.name]) > 1:
+                    continue  # shared by two fits (e.g. rotation_deg): one option feeds both
+                unit = f" {spec.unit}" if spec.unit and spec.unit != "raw" else ""
+                help_text = (
+                    f"{spec.label}: {spec.help} [{spec.range_text()}; default {spec.default}{unit}]"
+                )
+                option = typer.Option(
+                    _option_name(spec), help=help_text, rich_help_panel="Algorithm"
+                )
+                optional: Any = _PY_TYPES[spec.type] | None
+                annotation = Annotated[optional, option]
+                extra.append(
+                    inspect.Parameter(
+                        spec.name,
+                        inspect.Parameter.KEYWORD_ONLY,
+                        default=None,
+                        annotation=annotation,
+                    )
+                )
+
+        @functools.wraps(func)
+        def wrapper(**kwargs: Any) -> None:
+            params: dict[str, dict[str, Any]] = {group: {} for group in groups}
+            for name, group_names in owner.items():
+                value = kwargs.pop(name, None)
+                if value is not None:
+                    for group in group_names:
+                        params[group][name] = value
+            func(**kwargs, params=params)
+
+        wrapper.__signature__ = base.replace(parameters=fixed + extra)  # type: ignore[attr-defined]
+        wrapper.__annotations__ = {}
+        return wrapper
+
+    return decorate
+
+
+# -- shared options --------------------------------------------------------------------------
+FileArgument = Annotated[Path, typer.Argument(help="The calibration recording.")]
+UnitOption = Annotated[str, typer.Option("--unit", "-u", help="Unit id (e.g. left_shank, trunk).")]
+OutOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--out",
+        "-o",
+        help="Calibration set folder to write into (default: <user folder>/<device>-<prefix>).",
+    ),
+]
+ForceOption = Annotated[bool, typer.Option("--force", help="Overwrite an existing calibration.")]
+JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object.")]
+AxisOption = Annotated[
+    str | None,
+    typer.Option("--axis", "-a", help="Only this axis (default: every axis of the sensor)."),
+]
+
+
+def _sensor_spec(rec: Recording, unit: str, sensor: str) -> Any:
+    spec = rec.device.unit(unit)
+    if sensor not in spec.sensors:
+        have = ", ".join(spec.sensors)
+        raise CalibrationError(
+            f"unit {unit!r} of {rec.device.name} has no {sensor!r} sensor; it has: {have}"
+        )
+    return spec.sensors[sensor]
+
+
+def _raw(
+    rec: Recording, unit: str, sensor: str, axis: str | None = None
+) -> tuple[np.ndarray, tuple[str, ...]]:
+    arr = rec.raw(unit, sensor)
+    axes = arr.axes
+    if axis is not None:
+        if axis not in axes:
+            raise CalibrationError(
+                f"{unit} {sensor} has no axis {axis!r}; its axes are {', '.join(axes)}"
+            )
+        axes = (axis,)
+    values = np.column_stack([np.asarray(arr[a], dtype=np.float64) for a in axes])
+    return values, axes
+
+
+def _default_out(rec: Recording, file: Path) -> Path:
+    name = rec.metadata.prefix or file.stem
+    safe = (
+        "".join(c if c.isalnum() or c in "-_" else "-" for c in name).strip("-").lower()
+        or "session"
+    )
+    return user_root() / f"{rec.device.id}-{safe}"
+
+
+def _provenance(
+    cal: Calibration, rec: Recording, file: Path, unit: str, sensor: str, what: str
+) -> Calibration:
+    """The fit result with where it came from, and the recording's raw unit."""
+    when = rec.start_time.date().isoformat() if rec.start_time else dt.date.today().isoformat()
+    cal = dataclasses.replace(cal, raw_unit=rec.raw(unit, sensor).raw_unit)
+    return cal.with_info(
+        device=rec.device.id,
+        unit=unit,
+        sensor=sensor,
+        created=when,
+        source=file.name,
+        source_sha256=rec.metadata.sha256,
+        software=f"gaitscope {__version__}",
+        notes=what,
+    )
+
+
+def _adc(spec: Any) -> tuple[float, float] | None:
+    return None if spec.adc_range is None else (float(spec.adc_range[0]), float(spec.adc_range[1]))
+
+
+def _params_note(params: dict[str, dict[str, Any]]) -> str:
+    given = {k: v for group in params.values() for k, v in group.items()}
+    return ", ".join(f"{k}={v}" for k, v in sorted(given.items())) or "default parameters"
+
+
+def _report(
+    results: list[tuple[str, Calibration]],
+    written: list[Path],
+    as_json: bool,
+    file: Path,
+    unit: str,
+) -> None:
+    if as_json:
+        print_json(
+            {
+                "file": str(file),
+                "unit": unit,
+                "calibrations": [{"sensor": s, **c.to_dict()} for s, c in results],
+                "written": [str(p) for p in written],
+            }
+        )
+        return
+    for sensor, cal in results:
+        q = cal.quality
+        colour = {"good": "green", "acceptable": "yellow", "poor": "red"}.get(
+            q.verdict if q else "", "white"
+        )
+        console.print(f"[bold]{unit} {sensor}[/bold]: {cal.model} calibration")
+        for key, value in cal.parameters().items():
+            console.print(f"  {key}: {_fmt(value)}")
+        if q is not None:
+            console.print(f"  quality: [{colour}]{q.verdict}[/{colour}] — {q.summary}")
+            if q.standard_errors:
+                console.print(f"  standard errors: {_fmt(q.standard_errors)}")
+            if q.condition_number is not None:
+                console.print(f"  condition number: {q.condition_number:.3g}")
+            for warning in q.warnings:
+                console.print(f"  [yellow]•[/yellow] {warning}")
+    for path in written:
+        console.print(f"wrote {path}")
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_fmt(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_fmt(v) for v in value) + "]"
+    return str(value)
+
+
+def _save(
+    out: Path, rec: Recording, unit: str, items: list[tuple[str, Calibration]], force: bool
+) -> list[Path]:
+    return [
+        save_calibration(out, unit, sensor, cal, force=force, device=rec.device.id)
+        for sensor, cal in items
+    ]
+
+
+# -- commands --------------------------------------------------------------------------------
+@calibrate_app.command("acc1d")
+@with_param_options(static=STATIC_PARAMS)
+def calibrate_acc1d(
+    file: FileArgument,
+    unit: UnitOption,
+    axis: AxisOption = None,
+    device: DeviceOption = None,
+    recording: RecordingOption = 0,
+    out: OutOption = None,
+    force: ForceOption = False,
+    as_json: JsonOption = False,
+    *,
+    params: dict[str, dict[str, Any]],
+) -> None:
+    """One-axis accelerometers (two positions per axis: pointing up, then down)."""
+    rec = load(file, device, recording, quiet=as_json)
+    spec = _sensor_spec(rec, unit, "acc")
+    values, axes = _raw(rec, unit, "acc", axis)
+    cal: Calibration = fit_two_point(
+        values,
+        time=rec.time,
+        axes=axes,
+        signs=[spec.axis_sign(a) for a in axes],
+        params=params["static"],
+        adc_range=_adc(spec),
+    )
+    cal = _provenance(cal, rec, file, unit, "acc", f"two-point fit ({_params_note(params)})")
+    written = _save(out or _default_out(rec, file), rec, unit, [("acc", cal)], force)
+    _report([("acc", cal)], written, as_json, file, unit)
+
+
+@calibrate_app.command("acc3d")
+@with_param_options(static=STATIC_PARAMS, fit=ELLIPSOID_PARAMS)
+def calibrate_acc3d(
+    file: FileArgument,
+    unit: UnitOption,
+    device: DeviceOption = None,
+    recording: RecordingOption = 0,
+    out: OutOption = None,
+    force: ForceOption = False,
+    as_json: JsonOption = False,
+    *,
+    params: dict[str, dict[str, Any]],
+) -> None:
+    """Three-axis accelerometer: ellipsoid fit of the static positions (6 or more)."""
+    rec = load(file, device, recording, quiet=as_json)
+    spec = _sensor_spec(rec, unit, "acc")
+    values, axes = _raw(rec, unit, "acc")
+    rests = detect_static(values, time=rec.time, params=params["static"], adc_range=_adc(spec))
+    cal: Calibration = fit_ellipsoid(
+        values,
+        1.0,
+        intervals=rests,
+        signs=[spec.axis_sign(a) for a in axes],
+        params=params["fit"],
+        adc_range=_adc(spec),
+        sensor="acc",
+        physical_unit="g",
+        axes=axes,  # type: ignore[arg-type]
+    )
+    cal = _provenance(
+        cal, rec, file, unit, "acc", f"ellipsoid fit of {len(rests)} rests ({_params_note(params)})"
+    )
+    written = _save(out or _default_out(rec, file), rec, unit, [("acc", cal)], force)
+    _report([("acc", cal)], written, as_json, file, unit)
+
+
+@calibrate_app.command("gyro")
+@with_param_options(static=STATIC_PARAMS, fit=GYRO_PARAMS)
+def calibrate_gyro(
+    file: FileArgument,
+    unit: UnitOption,
+    axis: AxisOption = None,
+    device: DeviceOption = None,
+    recording: RecordingOption = 0,
+    out: OutOption = None,
+    force: ForceOption = False,
+    as_json: JsonOption = False,
+    *,
+    params: dict[str, dict[str, Any]],
+) -> None:
+    """Gyroscope bias and scale from rests and known turns (default 180°, --rotation-deg)."""
+    rec = load(file, device, recording, quiet=as_json)
+    spec = _sensor_spec(rec, unit, "gyr")
+    values, axes = _raw(rec, unit, "gyr", axis)
+    merged: Calibration | None = None
+    problems = []
+    for j, name in enumerate(axes):
+        try:
+            one = fit_gyro(
+                values[:, j],
+                time=rec.time,
+                sign=spec.axis_sign(name),
+                axis=name,
+                params=params["fit"],
+                static_params=params["static"],
+                adc_range=_adc(spec),
+            )
+        except CalibrationError as exc:
+            problems.append(f"axis {name}: {exc}")
+            continue
+        merged = one if merged is None else merge_axes(merged, one)
+    if problems:
+        hint = " Calibrate one axis at a time with --axis." if len(axes) > 1 else ""
+        raise CalibrationError(f"{unit} gyroscope: " + "; ".join(problems) + hint)
+    assert merged is not None
+    cal = _provenance(merged, rec, file, unit, "gyr", f"gyroscope fit ({_params_note(params)})")
+    written = _save(out or _default_out(rec, file), rec, unit, [("gyr", cal)], force)
+    _report([("gyr", cal)], written, as_json, file, unit)
+
+
+@calibrate_app.command("mag")
+@with_param_options(fit=ELLIPSOID_PARAMS)
+def calibrate_mag(
+    file: FileArgument,
+    unit: UnitOption,
+    field_gauss: Annotated[
+        float | None,
+        typer.Option(
+            "--field-gauss",
+            help=f"Local field intensity in gauss (default {MUNICH_FIELD_GAUSS}, Munich).",
+        ),
+    ] = None,
+    lat: Annotated[
+        float | None, typer.Option("--lat", help="Latitude (°) for the IGRF field.")
+    ] = None,
+    lon: Annotated[
+        float | None, typer.Option("--lon", help="Longitude (°, east positive).")
+    ] = None,
+    alt: Annotated[float, typer.Option("--alt", help="Altitude above the ellipsoid (km).")] = 0.0,
+    date: Annotated[
+        str | None,
+        typer.Option("--date", help="Date of the session, YYYY-MM-DD (default: the recording's)."),
+    ] = None,
+    device: DeviceOption = None,
+    recording: RecordingOption = 0,
+    out: OutOption = None,
+    force: ForceOption = False,
+    as_json: JsonOption = False,
+    *,
+    params: dict[str, dict[str, Any]],
+) -> None:
+    """Magnetometer: ellipsoid fit of every sample (flagged spikes left out)."""
+    if field_gauss is not None and (lat is not None or lon is not None):
+        raise ParameterError(
+            "give either --field-gauss or --lat/--lon (with --alt, --date), not both"
+        )
+    if (lat is None) != (lon is None):
+        raise ParameterError("--lat and --lon go together")
+    rec = load(file, device, recording, quiet=as_json)
+    spec = _sensor_spec(rec, unit, "mag")
+    if lat is not None and lon is not None:
+        when = date or (rec.start_time.date().isoformat() if rec.start_time else None)
+        norm = local_field(lat, lon, alt, when)
+        source = f"IGRF at {lat:g}°, {lon:g}°, {alt:g} km, {when or 'today'}: {norm:.6f} G"
+    else:
+        norm = MUNICH_FIELD_GAUSS if field_gauss is None else field_gauss
+        source = f"field {norm:g} G" + (" (the lab's Munich value)" if field_gauss is None else "")
+    values, axes = _raw(rec, unit, "mag")
+    spikes = rec.spike_mask(unit, "mag")
+    cal: Calibration = fit_ellipsoid(
+        values,
+        norm,
+        exclude=None if spikes is None else np.asarray(spikes).any(axis=1),
+        signs=[spec.axis_sign(a) for a in axes],
+        params=params["fit"],
+        adc_range=_adc(spec),
+        sensor="mag",
+        physical_unit="G",
+        axes=axes,  # type: ignore[arg-type]
+    )
+    cal = _provenance(
+        cal, rec, file, unit, "mag", f"ellipsoid fit, {source} ({_params_note(params)})"
+    )
+    written = _save(out or _default_out(rec, file), rec, unit, [("mag", cal)], force)
+    _report([("mag", cal)], written, as_json, file, unit)
+
+
+@calibrate_app.command("imu")
+@with_param_options(static=STATIC_PARAMS, fit=FERRARIS_PARAMS)
+def calibrate_imu(
+    file: FileArgument,
+    unit: UnitOption,
+    device: DeviceOption = None,
+    recording: RecordingOption = 0,
+    out: OutOption = None,
+    force: ForceOption = False,
+    as_json: JsonOption = False,
+    *,
+    params: dict[str, dict[str, Any]],
+) -> None:
+    """Full IMU (Ferraris): six static faces and one known turn about each axis (default 360°)."""
+    rec = load(file, device, recording, quiet=as_json)
+    acc_spec = _sensor_spec(rec, unit, "acc")
+    gyr_spec = _sensor_spec(rec, unit, "gyr")
+    acc, acc_axes = _raw(rec, unit, "acc")
+    gyr, gyr_axes = _raw(rec, unit, "gyr")
+    if acc_axes != ("x", "y", "z") or gyr_axes != ("x", "y", "z"):
+        raise CalibrationError(
+            f"unit {unit!r}: the full-IMU calibration needs a 3-axis accelerometer and gyroscope "
+            f"(it has acc {'/'.join(acc_axes)}, gyr {'/'.join(gyr_axes)}); use acc1d and gyro "
+            "instead"
+        )
+    result: FerrarisCalibration = fit_ferraris(
+        acc,
+        gyr,
+        time=rec.time,
+        acc_signs=[acc_spec.axis_sign(a) for a in acc_axes],
+        gyr_signs=[gyr_spec.axis_sign(a) for a in gyr_axes],
+        params=params["fit"],
+        static_params=params["static"],
+        acc_range=_adc(acc_spec),
+        gyr_range=_adc(gyr_spec),
+    )
+    note = f"Ferraris calibration ({_params_note(params)})"
+    items: list[tuple[str, Calibration]] = [
+        ("acc", _provenance(result.acc.with_info(), rec, file, unit, "acc", note)),
+        ("gyr", _provenance(result.gyr.with_info(), rec, file, unit, "gyr", note)),
+    ]
+    items = [(s, dataclasses.replace(c, quality=result.quality)) for s, c in items]
+    written = _save(out or _default_out(rec, file), rec, unit, items, force)
+    _report(items, written, as_json, file, unit)
+
+
+# -- calibration sets ------------------------------------------------------------------------
+RootsOption = Annotated[
+    list[Path] | None,
+    typer.Option("--calibration", "-c", help="Extra folder holding calibration sets (repeatable)."),
+]
+
+
+@calibration_app.command("list")
+def calibration_list(
+    device: Annotated[
+        str | None, typer.Option("--device", "-d", help="Only sets for this device id.")
+    ] = None,
+    roots: RootsOption = None,
+    as_json: JsonOption = False,
+) -> None:
+    """List the calibration sets: explicit folders, the user folder, then the shipped ones."""
+    sets = list_sets(device, roots=roots)
+    if as_json:
+        print_json({"sets": [s.summary() for s in sets], "user_folder": str(user_root())})
+        return
+    table = Table("id", "device", "origin", "entries", "label", "path")
+    for s in sets:
+        table.add_row(s.id, s.device, s.origin, str(len(s.files)), s.label, str(s.path))
+    console.print(table)
+    console.print(f"user folder: {user_root()}")
+
+
+def _entry_summary(cal_set: CalibrationSet, unit: str, sensor: str) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "unit": unit,
+        "sensor": sensor,
+        "file": str(cal_set.files[(unit, sensor)]),
+    }
+    try:
+        cal = cal_set.get(unit, sensor)
+    except CalibrationError as exc:
+        out["error"] = str(exc)
+        return out
+    out.update(cal.to_dict())
+    return out
+
+
+@calibration_app.command("show")
+def calibration_show(
+    set_id: Annotated[str, typer.Argument(help="Set id or folder.")],
+    unit: Annotated[str | None, typer.Option("--unit", "-u", help="Only this unit.")] = None,
+    sensor: Annotated[str | None, typer.Option("--sensor", "-s", help="Only this sensor.")] = None,
+    roots: RootsOption = None,
+    as_json: JsonOption = False,
+) -> None:
+    """Show the parameters and quality of a set's calibrations."""
+    cal_set = load_set(set_id, roots=roots)
+    every = cal_set.keys()
+    keys = [
+        k for k in every if (unit is None or k[0] == unit) and (sensor is None or k[1] == sensor)
+    ]
+    if unit is not None and not keys:
+        have = ", ".join(f"{u}/{s}" for u, s in every)
+        what = unit + (f"/{sensor}" if sensor else "")
+        raise CalibrationError(f"set {cal_set.id!r} has nothing for {what}; it has: {have}")
+    entries = [_entry_summary(cal_set, u, s) for u, s in keys]
+    if as_json:
+        print_json({**cal_set.summary(), "entries": entries})
+        return
+    console.print(
+        f"[bold]{cal_set.id}[/bold] ({cal_set.device}, {cal_set.origin}): {cal_set.label}"
+    )
+    if cal_set.description:
+        console.print(cal_set.description, highlight=False)
+    for entry in entries:
+        console.print(f"[bold]{entry['unit']} {entry['sensor']}[/bold]: {entry.get('model', '?')}")
+        if "error" in entry:
+            console.print(f"  [red]{entry['error']}[/red]")
+            continue
+        console.print(
+            f"  axes {', '.join(entry['axes'])}, {entry['raw_unit']} → {entry['physical_unit']}"
+        )
+        for key, value in entry["parameters"].items():
+            text = _fmt(value)
+            console.print(f"  {key}: {text if len(text) < 200 else text[:200] + '…'}")
+        q = entry.get("quality")
+        if q:
+            console.print(f"  quality: {q['verdict']} — {q['summary']}")
+        if entry.get("created") or entry.get("source"):
+            console.print(
+                f"  {entry.get('created') or ''} {entry.get('source') or ''}".rstrip(),
+                highlight=False,
+            )
+
+
+@calibration_app.command("import-lab")
+def calibration_import_lab(
+    folder: Annotated[Path, typer.Argument(help="Folder with the lab's *CalParams.mat files.")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="Calibration set folder to write.")],
+    device: Annotated[
+        str, typer.Option("--device", "-d", help="Device id of the files.")
+    ] = "gaitwatch",
+    force: ForceOption = False,
+) -> None:
+    """Migrate the lab's MATLAB calibration parameter files into a calibration set."""
+    for path in import_lab_folder(folder, out, force=force, device=device):
+        console.print(f"wrote {path}")
