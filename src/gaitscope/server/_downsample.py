@@ -48,7 +48,8 @@ def choose_indices(
 
     Returns
     -------
-    Sorted unique indices: the union of each signal's MinMaxLTTB choice.
+    Sorted unique indices: the union of each signal's MinMaxLTTB choice and of its extreme
+    samples in the window (so the y auto-scale of a downsampled plot equals the full data's).
     """
     start = window.start or 0
     stop = window.stop if window.stop is not None else time.shape[0]
@@ -68,4 +69,10 @@ def choose_indices(
         else:
             idx = MinMaxLTTBDownsampler().downsample(t, y, n_out=n_points)
         chosen.append(np.asarray(idx, dtype=np.int64))
+        if y.dtype.kind == "f":
+            finite = np.isfinite(y)
+            if finite.any():
+                chosen.append(np.array([np.nanargmin(y), np.nanargmax(y)], dtype=np.int64))
+        else:
+            chosen.append(np.array([np.argmin(y), np.argmax(y)], dtype=np.int64))
     return np.unique(np.concatenate(chosen)) + start

@@ -1,0 +1,31 @@
+"""Algorithms and calibration sets as the option dialogs see them (straight from the library)."""
+
+from __future__ import annotations
+
+from gaitscope.calibration import list_sets, load_set
+from gaitscope.orientation import get_algorithm, list_algorithms
+
+
+def test_algorithms_are_the_registry(client) -> None:
+    body = client.get("/api/algorithms").json()
+    assert [a["name"] for a in body] == [a.name for a in list_algorithms()]
+    for item in body:
+        info = get_algorithm(item["name"])
+        assert item["label"] == info.label
+        assert item["params"] == [p.model_dump(mode="json") for p in info.params]
+    kf = client.get("/api/algorithms/kf").json()
+    assert [p["label"] for p in kf["params"]][:2] == ["KF Alpha", "KF Beta"]
+    assert kf["segment_defaults"]["trunk"] == {"alpha": 100.0, "beta": 0.01}
+    r = client.get("/api/algorithms/nope")
+    assert r.status_code == 400 and "nope" in r.json()["detail"]
+
+
+def test_calibration_sets_with_their_parameters(client) -> None:
+    body = client.get("/api/calibration/sets", params={"device": "gaitwatch"}).json()
+    assert [s["id"] for s in body] == [s.id for s in list_sets("gaitwatch")]
+    lab = next(s for s in body if s["id"] == "gaitwatch-lab-2014")
+    entry = next(e for e in lab["entries"] if (e["unit"], e["sensor"]) == ("left_shank", "acc"))
+    cal = load_set("gaitwatch-lab-2014").get("left_shank", "acc")
+    assert entry["model"] == "two_point" and entry["axes"] == ["x", "z"]
+    assert entry["parameters"] == cal.to_dict()["parameters"]
+    assert entry["file_name"] == "left_shank.acc.yaml"
