@@ -159,39 +159,50 @@ def _pose_change_deg(
 MAX_POSE_CHANGE_DEG = 15.0
 
 
+#: A calibration turn is about one body axis: that axis' share of the integrated rotation.
+MIN_TURN_PURITY = 0.9
+#: Turns about one axis within this fraction of the largest one about it are used together.
+SAME_TURN_FRACTION = 0.75
+
+
 def _auto_rotations(
     gyr_free: NDArray[np.float64],
     acc_cal: NDArray[np.float64],
     t: NDArray[np.float64],
     params: dict[str, Any],
-) -> tuple[dict[str, tuple[int, int]], list[dict[str, Any]]]:
+) -> tuple[dict[str, list[tuple[int, int]]], list[dict[str, Any]]]:
+    """The turns about each axis: pure rotations about one body axis, of the largest angle.
+
+    Full turns (a multiple of 360°) must also end in the pose they started from, which tells
+    them from the moves between static positions.
+    """
     speed = np.linalg.norm(gyr_free, axis=1)
     level = rest_level(smooth(speed, t, params["smoothing_s"]))
     turns = find_turns(speed, t, level, params)
     full_turn = params["rotation_deg"] % 360.0 == 0.0
-    found: dict[str, tuple[int, int]] = {}
-    best = {axis: 0.0 for axis in _AXES}
+    candidates: dict[str, list[tuple[float, tuple[int, int]]]] = {
+        name: [] for name in ROTATION_SECTIONS
+    }
     listing = []
     for turn in turns:
         w = _integral(gyr_free, t, turn.start, turn.stop)
         j = int(np.argmax(np.abs(w)))
         change = _pose_change_deg(acc_cal, t, turn.start, turn.stop)
+        purity = float(abs(w[j]) / max(np.linalg.norm(w), 1e-300))
         listing.append(
             {
                 "start": turn.start,
                 "stop": turn.stop,
                 "integral": w.tolist(),
                 "axis": _AXES[j],
+                "purity": purity,
                 "pose_change_deg": change,
             }
         )
-        # full turns end where they began; a move between two positions does not
-        if full_turn and change > MAX_POSE_CHANGE_DEG:
+        if purity < MIN_TURN_PURITY or (full_turn and change > MAX_POSE_CHANGE_DEG):
             continue
-        if abs(w[j]) > best[_AXES[j]]:
-            best[_AXES[j]] = abs(w[j])
-            found[f"{_AXES[j]}_rot"] = (turn.start, turn.stop)
-    missing = [name for name in ROTATION_SECTIONS if name not in found]
+        candidates[f"{_AXES[j]}_rot"].append((abs(w[j]), (turn.start, turn.stop)))
+    missing = [name for name, c in candidates.items() if not c]
     if missing:
         axes = ", ".join(name[0] for name in missing)
         raise CalibrationError(
@@ -199,6 +210,10 @@ def _auto_rotations(
             f"movement(s) seen); turn the unit by {params['rotation_deg']:g}° about each of its "
             "axes, resting before and after"
         )
+    found = {}
+    for name, items in candidates.items():
+        biggest = max(m for m, _ in items)
+        found[name] = [pair for m, pair in items if m >= SAME_TURN_FRACTION * biggest]
     return found, listing
 
 
@@ -314,7 +329,7 @@ def fit_ferraris(
         if missing:
             raise CalibrationError(f"Ferraris sections missing: {', '.join(missing)}")
         static = {name: _section_list(sections[name], name, n) for name in STATIC_SECTIONS}
-        rot = {name: _section_list(sections[name], name, n)[0] for name in ROTATION_SECTIONS}
+        rot = {name: _section_list(sections[name], name, n) for name in ROTATION_SECTIONS}
         listing: list[dict[str, Any]] = []
     else:
         static = _auto_static(acc, gyr, t, s_acc, p["min_axis_alignment"], static_params, acc_range)
@@ -341,21 +356,21 @@ def fit_ferraris(
     if sections is None:
         rot, listing = _auto_rotations(gyr_free, acc_cal, t, p)
     sat = saturated(gyr, gyr_range)
-    W = np.empty((3, 3))
-    omega = np.empty(3)
+    # column j of M: raw integral per degree of rotation about axis j, averaged over its turns
+    M = np.empty((3, 3))
     for j, name in enumerate(ROTATION_SECTIONS):
-        a, b = rot[name]
-        if sat[a:b].any():
-            raise CalibrationError(
-                f"Ferraris calibration: the rotation about {_AXES[j]} (samples {a}–{b}) saturates "
-                "the gyroscope; turn more slowly"
-            )
-        W[:, j] = _integral(gyr_free, t, a, b)
-        if name in signed:
-            omega[j] = signed[name]
-        else:
-            omega[j] = np.sign(W[j, j]) * s_gyr[j] * p["rotation_deg"]
-    M = W @ np.linalg.inv(np.diag(omega))
+        per_degree = []
+        for a, b in rot[name]:
+            if sat[a:b].any():
+                raise CalibrationError(
+                    f"Ferraris calibration: the rotation about {_AXES[j]} (samples {a}–{b}) "
+                    "saturates the gyroscope; turn more slowly"
+                )
+            w = _integral(gyr_free, t, a, b)
+            # the turn's direction: given, or from the data and the device's axis sign
+            angle = signed.get(name, np.sign(w[j]) * s_gyr[j] * p["rotation_deg"])
+            per_degree.append(w / angle)
+        M[:, j] = np.mean(per_degree, axis=0)
     K_g = np.diag(np.sqrt(np.diag(M @ M.T)))
     R_g = np.linalg.inv(K_g) @ M
     gyr_model = FullImuCalibration(
@@ -369,11 +384,12 @@ def fit_ferraris(
     }
     dev = np.array([v - 1.0 for vs in rest_norms.values() for v in vs])
     resid = float(np.sqrt(np.mean(dev**2)))
-    rot_angles = {}
+    rot_angles: dict[str, list[list[float]]] = {}
     for name in ROTATION_SECTIONS:
-        a, b = rot[name]
-        rate = gyr_model.apply(gyr[a:b], acc=acc_cal[a:b])
-        rot_angles[name] = _integral(rate, t[a:b], 0, b - a).tolist()
+        rot_angles[name] = []
+        for a, b in rot[name]:
+            rate = gyr_model.apply(gyr[a:b], acc=acc_cal[a:b])
+            rot_angles[name].append(_integral(rate, t[a:b], 0, b - a).tolist())
     misalign = {
         "acc_deg": [float(np.degrees(np.arccos(min(1.0, abs(R_a[i, i]))))) for i in range(3)],
         "gyr_deg": [float(np.degrees(np.arccos(min(1.0, abs(R_g[i, i]))))) for i in range(3)],
@@ -394,8 +410,9 @@ def fit_ferraris(
     quality = CalibrationQuality(
         verdict=verdict,
         summary=(
-            f"6 static positions ({sum(len(v) for v in static.values())} rest(s)) and 3 rotations "
-            f"of {p['rotation_deg']:g}°; calibrated rests within {100 * resid:.2g} % RMS of 1 g"
+            f"6 static positions ({sum(len(v) for v in static.values())} rest(s)) and "
+            f"{sum(len(v) for v in rot.values())} turns of {p['rotation_deg']:g}° about the 3 axes; "
+            f"calibrated rests within {100 * resid:.2g} % RMS of 1 g"
         ),
         positions_used=6,
         samples_used=int(sum(b - a for ivs in static.values() for a, b in ivs)),
@@ -411,7 +428,7 @@ def fit_ferraris(
         },
     )
     used = {name: list(ivs) for name, ivs in static.items()}
-    used.update({name: [pair] for name, pair in rot.items()})
+    used.update({name: list(pairs) for name, pairs in rot.items()})
     return FerrarisCalibration(
         acc=acc_model.with_info(sensor="acc"),  # type: ignore[arg-type]
         gyr=gyr_model.with_info(sensor="gyr"),  # type: ignore[arg-type]
