@@ -1,0 +1,81 @@
+"""Steps of the user's flow, shared by the end-to-end tests (Playwright locators by role and
+accessible name, as a screen reader would find the controls)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from playwright.sync_api import Page, expect
+
+
+def menu(page: Page, title: str, item: str) -> None:
+    page.get_by_role("menuitem", name=title, exact=True).click()
+    page.get_by_role("menu", name=title).get_by_role("menuitem", name=item).click()
+
+
+def load_from_data_root(page: Page, root_name: str, parts: list[str]) -> None:
+    menu(page, "File", "Load data")
+    dialog = page.get_by_role("dialog", name="Load data")
+    expect(dialog.get_by_label("Load data from device")).to_be_disabled()
+    dialog.get_by_label("Data root").select_option(label=root_name)
+    for folder in parts[:-1]:
+        dialog.get_by_role("option", name=re.compile(rf"^{re.escape(folder)}\/")).click()
+    dialog.get_by_role("option", name=re.compile(rf"^{re.escape(parts[-1])}")).click()
+    dialog.get_by_role("button", name="Load", exact=True).click()
+    expect(dialog).to_be_hidden()
+
+
+def dismiss_error(page: Page, text: str) -> None:
+    alert = page.get_by_role("alertdialog", name="Error")
+    expect(alert).to_contain_text(text)
+    alert.get_by_role("button", name="OK").click()
+    expect(alert).to_be_hidden()
+
+
+def body_part(page: Page, label: str):
+    return page.get_by_role("group", name="Body diagram").get_by_role("checkbox", name=label)
+
+
+def listed_unit(page: Page, label: str):
+    return page.get_by_role("group", name="Selected units").get_by_role("checkbox", name=label)
+
+
+def check_signal(page: Page, group: str, name: str) -> None:
+    box = page.get_by_role("group", name=f"{group} signals").get_by_role("checkbox", name=name)
+    box.check()
+
+
+def set_figure_dimensions(page: Page, rows: str, cols: str) -> None:
+    page.get_by_role("button", name="Figure options").click()
+    dialog = page.get_by_role("dialog", name="Figure options")
+    dialog.get_by_label("Rows").fill(rows)
+    dialog.get_by_label("Columns").fill(cols)
+    dialog.get_by_role("button", name="OK").click()
+
+
+def put_signals(page: Page, cells: list[int], names: list[str]) -> None:
+    page.get_by_label("Selected signals").select_option(label=names)
+    for k in cells:
+        page.get_by_role("button", name=f"Cell {k}", exact=True).click()
+    page.get_by_role("button", name="Add signals").click()
+    for k in cells:
+        page.get_by_role("button", name=f"Cell {k}", exact=True).click()  # deselect
+
+
+def wait_painted(page: Page, figure: str, n_cells: int) -> None:
+    for k in range(1, n_cells + 1):
+        plot = page.get_by_role("figure", name=f"{figure}, cell {k}")
+        expect(plot).to_have_attribute("data-state", re.compile("ready|loading"))
+    page.wait_for_function(
+        "n => [...document.querySelectorAll('.plot-grid .timeplot')].filter(e => e.querySelector('canvas')).length >= n",
+        arg=n_cells,
+    )
+
+
+def download(page: Page, action) -> Path:
+    with page.expect_download() as info:
+        action()
+    d = info.value
+    path = Path(d.path())
+    return path.rename(path.with_name(d.suggested_filename))
