@@ -67,10 +67,11 @@ def wait_painted(page: Page, figure: str, n_cells: int) -> None:
     for k in range(1, n_cells + 1):
         plot = page.get_by_role("figure", name=f"{figure}, cell {k}")
         expect(plot).to_have_attribute("data-state", re.compile("ready|loading"))
-    page.wait_for_function(
-        "n => [...document.querySelectorAll('.plot-grid .timeplot')].filter(e => e.querySelector('canvas')).length >= n",
-        arg=n_cells,
+    script = (
+        "n => [...document.querySelectorAll('.plot-grid .timeplot')]"
+        ".filter(e => e.querySelector('canvas')).length >= n"
     )
+    page.wait_for_function(script, arg=n_cells)
 
 
 def download(page: Page, action) -> Path:

@@ -47,7 +47,7 @@ def test_ecnsole_recording(page, data_dir) -> None:
     ):
         page.get_by_role("group", name="Orientation").get_by_role("button", name="Options").click()
         dialog = page.get_by_role("dialog", name="Select orientation estimation algorithm")
-        dialog.get_by_label("KF Alpha").fill("200")
+        dialog.get_by_label("KF Alpha", exact=True).fill("200")
         dialog.get_by_role("button", name="OK").click()
         check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
         page.get_by_role("button", name="Next").click()

@@ -129,7 +129,7 @@ def test_whole_flow(page, sim_folder, tmp_path) -> None:
     page.get_by_role("group", name="Orientation").get_by_role("button", name="Options").click()
     dialog = page.get_by_role("dialog", name="Select orientation estimation algorithm")
     expect(dialog.get_by_role("tab", name="Right Shank")).to_have_attribute("aria-selected", "true")
-    alpha = dialog.get_by_label("KF Alpha")
+    alpha = dialog.get_by_label("KF Alpha", exact=True)
     expect(alpha).to_have_value("1000")
     alpha.fill("-5")
     expect(dialog.get_by_role("alert").first).to_contain_text("below the minimum")
