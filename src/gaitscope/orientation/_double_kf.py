@@ -18,7 +18,7 @@ from gaitscope.orientation._kf import PARAMS, TRUNK_DEFAULTS
 from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import AngleInputs, SegmentOrientation, SegmentSignals
 from gaitscope.orientation._tilt import tilt_from_acc
-from gaitscope.orientation._unit import angle_result, need
+from gaitscope.orientation._unit import acc_angles, angle_result, need
 
 
 def double_kf_yaw(
@@ -27,11 +27,15 @@ def double_kf_yaw(
     mag: NDArray[np.float64],
     fs: float,
     params: dict[str, Any],
+    tilt: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """(yaw, KF pitch, KF roll) in degrees from gyr (N, 3) °/s, acc components, mag (N, 3)."""
-    pitch_acc, roll_acc = tilt_from_acc(*acc)
+    """(yaw, KF pitch, KF roll) in degrees from gyr (N, 3) °/s, acc components, mag (N, 3).
+
+    ``tilt`` gives the accelerometer's (pitch, roll) when already computed.
+    """
+    pitch_acc, roll_acc = tilt if tilt is not None else tilt_from_acc(*acc)
     pitch, _ = kalman_angle(gyr[:, 1], pitch_acc, fs, params["alpha"], params["beta"])
-    roll, _ = kalman_angle(gyr[:, 0], roll_acc, fs, params["alpha"], params["beta"])
+    roll, _ = kalman_angle(gyr[:, 0], unwrap_degrees(roll_acc), fs, params["alpha"], params["beta"])
     heading = unwrap_degrees(tilt_compensated_heading(mag[:, 0], mag[:, 1], mag[:, 2], pitch, roll))
     yaw, _ = kalman_angle(gyr[:, 2], heading, fs, params["yaw_alpha"], params["yaw_beta"])
     return yaw, pitch, roll
@@ -65,6 +69,14 @@ def _apply_double_kf(signals: SegmentSignals, params: dict[str, Any]) -> Segment
     for sensor in ("acc", "gyr", "mag"):
         need("double_kf", signals, sensor, ("x", "y", "z"))
     acc = (signals.axis("acc", "x"), signals.axis("acc", "y"), signals.axis("acc", "z"))
-    yaw, _, _ = double_kf_yaw(signals.vector("gyr"), acc, signals.vector("mag"), signals.fs, params)
+    tilt = acc_angles(signals)
+    yaw, _, _ = double_kf_yaw(
+        signals.vector("gyr"),
+        acc,
+        signals.vector("mag"),
+        signals.fs,
+        params,
+        (tilt["pitch"], tilt["roll"]),
+    )
     inputs = [signals.axis(s, a) for s in ("acc", "gyr", "mag") for a in ("x", "y", "z")]
     return angle_result("double_kf", signals, params, {"yaw": yaw}, inputs)

@@ -162,17 +162,19 @@ def ekf_series(
             if obs[0] * xp[0] + obs[1] * xp[1] + obs[2] * xp[2] + obs[3] * xp[3] < 0.0:
                 for k in range(4):
                     obs[k] = -obs[k]
-            # H = I, R = alpha·I: K = P (P + R)⁻¹.
+            # H = I, R = alpha·I: K = P (P + R)⁻¹, and P − K P = alpha·K (P and (P + R)⁻¹
+            # commute), so the covariance update costs no further product.
             for r in range(4):
                 for c in range(4):
                     s[r, c] = pp[r, c] + (alpha if r == c else 0.0)
             _invert4(s, work, sinv)
             for r in range(4):
-                for c in range(4):
+                for c in range(r, 4):
                     acc_rc = 0.0
                     for k in range(4):
                         acc_rc += pp[r, k] * sinv[k, c]
                     gain[r, c] = acc_rc
+                    gain[c, r] = acc_rc
             for r in range(4):
                 acc_r = xp[r]
                 for c in range(4):
@@ -180,10 +182,7 @@ def ekf_series(
                 xs[r] = acc_r
             for r in range(4):
                 for c in range(4):
-                    acc_rc = pp[r, c]
-                    for k in range(4):
-                        acc_rc -= gain[r, k] * pp[k, c]
-                    p[r, c] = acc_rc
+                    p[r, c] = alpha * gain[r, c]
         else:
             for r in range(4):
                 xs[r] = xp[r]

@@ -17,6 +17,7 @@ previous valid one, so the heading is continuous for any rate below half a turn 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 
@@ -45,10 +46,29 @@ def tilt_compensated_heading(
     return np.degrees(np.arctan2(-mhy, mhx))
 
 
+@njit(cache=True)
+def _unwrap(values: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+    offset = 0.0
+    prev = np.nan
+    for i in range(values.shape[0]):
+        v = values[i]
+        if not np.isfinite(v):
+            out[i] = np.nan
+            continue
+        if prev == prev:
+            d = v + offset - prev
+            if d > 180.0 or d < -180.0:
+                offset -= 360.0 * np.floor((d + 180.0) / 360.0)
+        out[i] = v + offset
+        prev = out[i]
+
+
 def unwrap_degrees(angle: ArrayLike) -> NDArray[np.float64]:
-    """Remove 360° jumps from an angle signal; NaN samples stay NaN and are skipped."""
-    values = np.array(angle, dtype=np.float64)
-    ok = np.isfinite(values)
-    if np.any(ok):
-        values[ok] = np.unwrap(values[ok], period=360.0)
-    return values
+    """Remove 360° jumps from an angle signal; NaN samples stay NaN and are skipped.
+
+    Each valid sample moves by the shortest rotation (at most 180°) from the previous valid one.
+    """
+    values = np.ascontiguousarray(angle, dtype=np.float64)
+    out = np.empty_like(values)
+    _unwrap(values, out)
+    return out

@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.exceptions import GaitScopeError
@@ -60,11 +61,32 @@ def same_length(owner: str, **arrays: NDArray[Any] | None) -> int:
     return first[1]
 
 
+@njit(cache=True)
+def _row_checks(arr: NDArray[np.float64], finite: NDArray[np.bool_], norm: NDArray[np.float64]) -> float:
+    """Finite flag and norm of each row in one pass; returns the largest finite norm."""
+    largest = 0.0
+    for i in range(arr.shape[0]):
+        s = 0.0
+        ok = True
+        for k in range(arr.shape[1]):
+            v = arr[i, k]
+            if not np.isfinite(v):
+                ok = False
+            s += v * v
+        finite[i] = ok
+        norm[i] = np.sqrt(s) if ok else 0.0
+        if ok and norm[i] > largest:
+            largest = norm[i]
+    return largest
+
+
 def finite_rows(arr: NDArray[np.float64]) -> NDArray[np.bool_]:
     """True where every component of a sample is finite."""
     if arr.ndim == 1:
         return np.isfinite(arr)
-    return np.all(np.isfinite(arr), axis=1)
+    finite = np.empty(arr.shape[0], dtype=np.bool_)
+    _row_checks(np.ascontiguousarray(arr), finite, np.empty(arr.shape[0]))
+    return finite
 
 
 def usable_vectors(owner: str, sensor: str, arr: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -75,9 +97,9 @@ def usable_vectors(owner: str, sensor: str, arr: NDArray[np.float64]) -> NDArray
     GaitScopeError
         When no sample is usable (a dead or disconnected sensor): its direction is undefined.
     """
-    ok = finite_rows(arr)
-    norm = np.linalg.norm(np.where(ok[:, None], arr, 0.0), axis=1)
-    scale = np.max(norm) if norm.size else 0.0
+    ok = np.empty(arr.shape[0], dtype=np.bool_)
+    norm = np.empty(arr.shape[0])
+    scale = _row_checks(np.ascontiguousarray(arr), ok, norm)
     ok &= norm > 1e-9 * max(scale, 1e-300)
     if arr.shape[0] and not np.any(ok):
         raise GaitScopeError(
@@ -93,7 +115,24 @@ def first_valid(values: NDArray[np.float64], default: float = 0.0) -> float:
     return float(values[idx[0]]) if idx.size else default
 
 
+@njit(cache=True)
+def _nan_variance(values: NDArray[np.float64]) -> float:
+    n = 0
+    total = 0.0
+    for v in values:
+        if np.isfinite(v):
+            n += 1
+            total += v
+    if n < 2:
+        return 0.0
+    mean = total / n
+    acc = 0.0
+    for v in values:
+        if np.isfinite(v):
+            acc += (v - mean) * (v - mean)
+    return acc / n
+
+
 def nan_variance(values: NDArray[np.float64]) -> float:
-    """Variance of the finite samples (0 when fewer than two)."""
-    finite = values[np.isfinite(values)]
-    return float(np.var(finite)) if finite.size > 1 else 0.0
+    """Population variance of the finite samples (0 when fewer than two)."""
+    return float(_nan_variance(np.ascontiguousarray(values, dtype=np.float64)))

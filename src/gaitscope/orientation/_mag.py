@@ -11,7 +11,7 @@ from gaitscope.orientation._heading import tilt_compensated_heading, unwrap_degr
 from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import AngleInputs, SegmentOrientation, SegmentSignals
 from gaitscope.orientation._tilt import tilt_from_acc
-from gaitscope.orientation._unit import acc_angles, angle_result, mag_heading, need
+from gaitscope.orientation._unit import angle_result, need, observed_angles
 
 
 def _estimate_angle(inputs: AngleInputs, params: dict[str, Any]) -> NDArray[np.float64]:
@@ -38,7 +38,6 @@ def _estimate_angle(inputs: AngleInputs, params: dict[str, Any]) -> NDArray[np.f
 def _apply_mag(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrientation:
     need("mag", signals, "acc", ("x", "y", "z"))
     need("mag", signals, "mag", ("x", "y", "z"))
-    tilt = acc_angles(signals)
-    yaw = mag_heading(signals, tilt["pitch"], tilt["roll"])
+    yaw = observed_angles(signals)["yaw"]
     inputs = [signals.axis(s, a) for s in ("acc", "mag") for a in ("x", "y", "z")]
     return angle_result("mag", signals, params, {"yaw": yaw}, inputs)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from gaitscope.orientation._signals import check_frame
@@ -18,10 +19,34 @@ from gaitscope.orientation._signals import check_frame
 ENU_FROM_NED = np.array([0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0])
 
 
+@njit(cache=True)
+def _multiply_rows(p: NDArray[np.float64], q: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+    """Row-wise product of (N, 4) or (1, 4) arrays into (N, 4) ``out``."""
+    step_p = 1 if p.shape[0] > 1 else 0
+    step_q = 1 if q.shape[0] > 1 else 0
+    for i in range(out.shape[0]):
+        a = i * step_p
+        b = i * step_q
+        pw, px, py, pz = p[a, 0], p[a, 1], p[a, 2], p[a, 3]
+        qw, qx, qy, qz = q[b, 0], q[b, 1], q[b, 2], q[b, 3]
+        out[i, 0] = pw * qw - px * qx - py * qy - pz * qz
+        out[i, 1] = pw * qx + px * qw + py * qz - pz * qy
+        out[i, 2] = pw * qy - px * qz + py * qw + pz * qx
+        out[i, 3] = pw * qz + px * qy - py * qx + pz * qw
+
+
 def quat_multiply(p: ArrayLike, q: ArrayLike) -> NDArray[np.float64]:
     """Hamilton product ``p ⊗ q`` of (..., 4) arrays (broadcast)."""
     p = np.asarray(p, dtype=np.float64)
     q = np.asarray(q, dtype=np.float64)
+    if p.ndim <= 2 and q.ndim <= 2 and max(p.ndim, q.ndim) == 2:
+        p2 = np.ascontiguousarray(p.reshape(-1, 4))
+        q2 = np.ascontiguousarray(q.reshape(-1, 4))
+        n = max(p2.shape[0], q2.shape[0])
+        if p2.shape[0] in (1, n) and q2.shape[0] in (1, n):
+            out = np.empty((n, 4))
+            _multiply_rows(p2, q2, out)
+            return out
     pw, px, py, pz = np.moveaxis(p, -1, 0)
     qw, qx, qy, qz = np.moveaxis(q, -1, 0)
     return np.stack(

@@ -7,7 +7,7 @@ and :class:`Orientation` what the lower-level :func:`gaitscope.orientation.estim
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -127,6 +127,21 @@ class SegmentSignals:
             object.__setattr__(self, sensor, {a: axes[a] for a in AXES if a in axes})
         if length is None:
             raise GaitScopeError(f"{owner}: no acc, gyr or mag signals given")
+        object.__setattr__(self, "_derived", {})
+
+    def derived(self, key: str, compute: Callable[[], dict[str, NDArray[np.float64]]]) -> dict[str, NDArray[np.float64]]:
+        """Signals computed from these (e.g. the accelerometer's angles), computed once.
+
+        Several algorithms run on the same unit need the same intermediate angles; the inputs
+        are read-only, so the result is cached on the instance (read-only arrays too).
+        """
+        cache: dict[str, dict[str, NDArray[np.float64]]] = self.__dict__["_derived"]
+        if key not in cache:
+            values = compute()
+            for arr in values.values():
+                arr.setflags(write=False)
+            cache[key] = values
+        return dict(cache[key])
 
     @classmethod
     def from_arrays(

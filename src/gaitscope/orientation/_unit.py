@@ -44,7 +44,11 @@ def need(name: str, signals: SegmentSignals, sensor: str, axes: tuple[str, ...] 
 
 
 def acc_angles(signals: SegmentSignals) -> dict[str, NDArray[np.float64]]:
-    """Angles the accelerometer measures: pitch (X, Z), plus roll with a Y axis."""
+    """Angles the accelerometer measures: pitch (X, Z), plus roll with a Y axis (cached)."""
+    return signals.derived("acc_angles", lambda: _acc_angles(signals))
+
+
+def _acc_angles(signals: SegmentSignals) -> dict[str, NDArray[np.float64]]:
     if signals.has("acc", ("x", "y", "z")):
         pitch, roll = tilt_from_acc(
             signals.axis("acc", "x"), signals.axis("acc", "y"), signals.axis("acc", "z")
@@ -76,7 +80,11 @@ def has_heading(signals: SegmentSignals) -> bool:
 
 
 def observed_angles(signals: SegmentSignals) -> dict[str, NDArray[np.float64]]:
-    """Every angle the unit's accelerometer and magnetometer measure (degrees)."""
+    """Every angle the unit's accelerometer and magnetometer measure (degrees, cached)."""
+    return signals.derived("observed_angles", lambda: _observed_angles(signals))
+
+
+def _observed_angles(signals: SegmentSignals) -> dict[str, NDArray[np.float64]]:
     angles = acc_angles(signals)
     if "roll" in angles and has_heading(signals):
         angles["yaw"] = mag_heading(signals, angles["pitch"], angles["roll"])
