@@ -62,7 +62,9 @@ def same_length(owner: str, **arrays: NDArray[Any] | None) -> int:
 
 
 @njit(cache=True)
-def _row_checks(arr: NDArray[np.float64], finite: NDArray[np.bool_], norm: NDArray[np.float64]) -> float:
+def _row_checks(
+    arr: NDArray[np.float64], finite: NDArray[np.bool_], norm: NDArray[np.float64]
+) -> float:
     """Finite flag and norm of each row in one pass; returns the largest finite norm."""
     largest = 0.0
     for i in range(arr.shape[0]):

@@ -20,7 +20,9 @@ ENU_FROM_NED = np.array([0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0])
 
 
 @njit(cache=True)
-def _multiply_rows(p: NDArray[np.float64], q: NDArray[np.float64], out: NDArray[np.float64]) -> None:
+def _multiply_rows(
+    p: NDArray[np.float64], q: NDArray[np.float64], out: NDArray[np.float64]
+) -> None:
     """Row-wise product of (N, 4) or (1, 4) arrays into (N, 4) ``out``."""
     step_p = 1 if p.shape[0] > 1 else 0
     step_q = 1 if q.shape[0] > 1 else 0

@@ -129,7 +129,9 @@ class SegmentSignals:
             raise GaitScopeError(f"{owner}: no acc, gyr or mag signals given")
         object.__setattr__(self, "_derived", {})
 
-    def derived(self, key: str, compute: Callable[[], dict[str, NDArray[np.float64]]]) -> dict[str, NDArray[np.float64]]:
+    def derived(
+        self, key: str, compute: Callable[[], dict[str, NDArray[np.float64]]]
+    ) -> dict[str, NDArray[np.float64]]:
         """Signals computed from these (e.g. the accelerometer's angles), computed once.
 
         Several algorithms run on the same unit need the same intermediate angles; the inputs
