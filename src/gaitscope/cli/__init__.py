@@ -16,6 +16,7 @@ from gaitscope._version import __version__
 from gaitscope.cli import _convert, _info, _simulate  # noqa: F401  (registers commands)
 from gaitscope.cli import _calibrate  # noqa: F401  (registers `gaitscope calibrate`, `calibration`)
 from gaitscope.cli import _open  # noqa: F401  (registers `gaitscope open`)
+from gaitscope.cli import _orient  # noqa: F401  (registers `gaitscope algorithms`)
 from gaitscope.cli._app import app, err_console
 from gaitscope.exceptions import GaitScopeError
 
