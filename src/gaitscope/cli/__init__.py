@@ -13,7 +13,7 @@ from typing import Annotated
 import typer
 
 from gaitscope._version import __version__
-from gaitscope.cli import _convert, _info, _simulate  # noqa: F401  (registers commands)
+from gaitscope.cli import _convert, _info, _process, _simulate  # noqa: F401  (registers commands)
 from gaitscope.cli import _calibrate  # noqa: F401  (registers `gaitscope calibrate`, `calibration`)
 from gaitscope.cli import _open  # noqa: F401  (registers `gaitscope open`)
 from gaitscope.cli import _orient  # noqa: F401  (registers `gaitscope algorithms`)

@@ -1,0 +1,122 @@
+"""The signal catalogue of a processed recording: raw, calibrated, orientation, derived.
+
+Derived signals: the knee flexion angle per side (thigh pitch − shank pitch, for every
+orientation algorithm available on both segments), the total load per foot (sum of its
+pressure cells), the magnetometer spike flags (0/1) and the gated-KF motion marker (0/1).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from gaitscope.orientation import get_algorithm
+from gaitscope.pipeline import _naming as naming
+from gaitscope.pipeline._signal import Signal
+from gaitscope.recording import Recording
+
+if TYPE_CHECKING:
+    from gaitscope.pipeline._engine import UnitResult
+
+ANGLE_ORDER = ("pitch", "roll", "yaw")
+
+
+def _raw_signals(rec: Recording, unit: str, out: dict[str, Signal]) -> None:
+    spec = rec.device.unit(unit)
+    for sensor in rec.sensors(unit):
+        arr = rec.raw(unit, sensor)
+        for axis in arr.axes:
+            sid = naming.raw_id(unit, sensor, axis)
+            out[sid] = Signal(
+                sid, naming.sensor_name(spec, sensor, axis, False), "Raw data", arr.raw_unit,
+                rec.time, arr[axis], unit,
+            )  # fmt: skip
+
+
+def _spike_signals(rec: Recording, result: UnitResult, out: dict[str, Signal]) -> None:
+    spec = rec.device.unit(result.unit)
+    for sensor, mask in result.spikes.items():
+        axes = rec.raw(result.unit, sensor).axes
+        for i, axis in enumerate(axes):
+            sid = f"{result.unit}/{sensor}/{axis}/spikes"
+            base = naming.sensor_name(spec, sensor, axis, False)
+            label, rest = base.split("(", 1)
+            out[sid] = Signal(
+                sid, f"{label} spikes({rest}", "Raw data", "", rec.time,
+                mask[:, i].astype(np.uint8), result.unit,
+            )  # fmt: skip
+
+
+def _calibrated_signals(rec: Recording, result: UnitResult, out: dict[str, Signal]) -> None:
+    unit = result.unit
+    spec = rec.device.unit(unit)
+    for sensor, cal in result.calibrated.items():
+        for i, axis in enumerate(cal.axes):
+            sid = naming.cal_id(unit, sensor, axis)
+            out[sid] = Signal(
+                sid, naming.sensor_name(spec, sensor, axis, True), "Calibrated", cal.unit,
+                rec.time, cal.values[:, i], unit,
+            )  # fmt: skip
+        if sensor == "pressure":
+            sid = f"{unit}/load/total"
+            total = np.asarray(cal.values, dtype=np.float64).sum(axis=1)
+            out[sid] = Signal(
+                sid, f"Total load-{spec.label}", "Calibrated", cal.unit, rec.time, total, unit
+            )
+
+
+def _orientation_signals(rec: Recording, result: UnitResult, out: dict[str, Signal]) -> None:
+    unit = result.unit
+    label = rec.device.unit(unit).label
+    for name, orientation in result.orientation.items():
+        algo_label = get_algorithm(name).label
+        for angle in sorted(orientation.angles, key=lambda a: ANGLE_ORDER.index(a)):
+            sid = naming.angle_id(unit, angle, name)
+            out[sid] = Signal(
+                sid, naming.angle_name(label, angle, algo_label), "Orientation", "deg",
+                rec.time, orientation.angles[angle], unit,
+            )  # fmt: skip
+        if "motion" in orientation.extra:
+            sid = f"{unit}/motion/{name}"
+            out[sid] = Signal(
+                sid, f"Motion marker-{algo_label}-{label}", "Orientation", "", rec.time,
+                np.asarray(orientation.extra["motion"]).astype(np.uint8), unit,
+            )  # fmt: skip
+
+
+def _knee_signals(
+    rec: Recording, results: Mapping[str, UnitResult], out: dict[str, Signal]
+) -> None:
+    device = rec.device
+    for side in ("right", "left"):
+        thigh = next((u for u in device.units if u.side == side and u.segment == "thigh"), None)
+        shank = next((u for u in device.units if u.side == side and u.segment == "shank"), None)
+        if thigh is None or shank is None or thigh.id not in results or shank.id not in results:
+            continue
+        t_res, s_res = results[thigh.id].orientation, results[shank.id].orientation
+        for name in t_res:
+            if name in s_res and "pitch" in t_res[name].angles and "pitch" in s_res[name].angles:
+                sid = f"{side}_knee/flexion/{name}"
+                flexion = t_res[name].angles["pitch"] - s_res[name].angles["pitch"]
+                out[sid] = Signal(
+                    sid, f"Flexion-{get_algorithm(name).label}-{side.capitalize()} Knee",
+                    "Orientation", "deg", rec.time, flexion, f"{side}_knee",
+                )  # fmt: skip
+
+
+def build_catalogue(rec: Recording, results: Mapping[str, UnitResult]) -> dict[str, Signal]:
+    """Every signal of the processed units, in the order of the 2014 lists."""
+    raw: dict[str, Signal] = {}
+    cal: dict[str, Signal] = {}
+    ori: dict[str, Signal] = {}
+    for unit, result in results.items():
+        _raw_signals(rec, unit, raw)
+        _spike_signals(rec, result, raw)
+        _calibrated_signals(rec, result, cal)
+        _orientation_signals(rec, result, ori)
+    _knee_signals(rec, results, ori)
+    for signal in (*raw.values(), *cal.values(), *ori.values()):
+        signal.values.setflags(write=False)
+    return {**raw, **cal, **ori}

@@ -1,0 +1,88 @@
+"""The result of processing: the signal catalogue and per-unit outputs."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from gaitscope.exceptions import GaitScopeError
+from gaitscope.exports import Column, SignalTable, recording_metadata
+from gaitscope.pipeline import _naming as naming
+from gaitscope.pipeline._signal import GROUPS, Signal
+from gaitscope.recording import Recording
+
+if TYPE_CHECKING:
+    from gaitscope.pipeline._config import ProcessingPlan
+    from gaitscope.pipeline._engine import UnitResult
+
+
+@dataclass(frozen=True)
+class Result:
+    """Processed recording.
+
+    Attributes
+    ----------
+    recording
+        The source recording.
+    plan
+        The resolved configuration (every default written out).
+    units
+        Per-unit results (calibrated arrays, orientation outputs, spike masks).
+    signals
+        Every signal by id, in catalogue order (Raw data, Calibrated, Orientation).
+    """
+
+    recording: Recording
+    plan: ProcessingPlan
+    units: dict[str, UnitResult]
+    signals: dict[str, Signal]
+
+    def signal(self, signal_id: str) -> Signal:
+        """One signal; an unknown id raises naming the closest known ones."""
+        try:
+            return self.signals[signal_id]
+        except KeyError:
+            close = difflib.get_close_matches(signal_id, list(self.signals), n=3)
+            hint = f"; did you mean {', '.join(close)}?" if close else ""
+            raise GaitScopeError(f"unknown signal id {signal_id!r}{hint}") from None
+
+    def select(self, ids: Sequence[str] | None = None) -> list[Signal]:
+        """Signals by id (all when None), checking every id."""
+        if ids is None:
+            return list(self.signals.values())
+        return [self.signal(i) for i in ids]
+
+    def catalogue(self) -> list[dict[str, Any]]:
+        """JSON-friendly list of every signal (id, name, group, unit)."""
+        return [s.describe() for s in self.signals.values()]
+
+    def groups(self) -> dict[str, list[Signal]]:
+        """Signals by group, in the 2014 order."""
+        return {g: [s for s in self.signals.values() if s.group == g] for g in GROUPS}
+
+    def lab_names(self, ids: Sequence[str] | None = None) -> dict[str, str]:
+        """The lab toolbox's MATLAB variable name of each signal (where it has one)."""
+        device = self.recording.device
+        names: dict[str, str] = {}
+        for s in self.select(ids):
+            parts = s.id.split("/")
+            if s.unit_id not in device.unit_ids:
+                continue
+            unit = device.unit(s.unit_id)
+            if len(parts) == 4 and parts[3] in ("raw", "cal"):
+                names[s.id] = naming.lab_sensor_variable(
+                    unit, parts[1], parts[2], parts[3] == "cal"
+                )
+            elif len(parts) == 3 and parts[1] in ("pitch", "roll", "yaw"):
+                names[s.id] = naming.lab_angle_variable(unit, parts[1], parts[2])
+        return names
+
+    def table(self, ids: Sequence[str] | None = None) -> SignalTable:
+        """The chosen signals as a table for export, with the processing settings."""
+        signals = self.select(ids)
+        meta = recording_metadata(self.recording)
+        meta["processing"] = self.plan.to_config().model_dump(mode="json")
+        columns = [Column(s.id, s.unit, s.values, s.name) for s in signals]
+        return SignalTable(time=self.recording.time, columns=columns, metadata=meta)

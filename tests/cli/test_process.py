@@ -1,0 +1,133 @@
+"""``gaitscope process`` and ``gaitscope signals``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+import scipy.io
+
+import gaitscope
+from gaitscope.cli import run
+from gaitscope.pipeline import ResultCache, process
+from gaitscope.simulate import simulate
+from tests.cli.test_cli import gaitscope_cli
+
+
+@pytest.fixture(scope="module")
+def walk(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    path = tmp_path_factory.mktemp("walk") / "walk.mat"
+    simulate("gaitwatch", 12.0, seed=7).write(path)
+    return path
+
+
+def test_signals_json(walk: Path) -> None:
+    proc = gaitscope_cli("signals", str(walk), "--json", "--units", "right_shank")
+    assert proc.returncode == 0, proc.stderr
+    listed = json.loads(proc.stdout)["signals"]
+    by_id = {s["id"]: s for s in listed}
+    assert by_id["right_shank/pitch/kf"] == {
+        "id": "right_shank/pitch/kf", "name": "Pitch-KF-Right Shank", "group": "Orientation",
+        "unit": "deg", "unit_id": "right_shank", "n_samples": 2400,
+    }  # fmt: skip
+    assert {s["unit_id"] for s in listed} == {"right_shank"}
+
+
+def test_process_to_every_data_format(tmp_path: Path, walk: Path) -> None:
+    ids = "right_shank/pitch/kf,trunk/yaw/ekf,right_shank/acc/x/cal"
+    expected = process(gaitscope.read(walk), cache=ResultCache())
+    for suffix in (".csv", ".parquet", ".h5", ".mat"):
+        out = tmp_path / f"walk{suffix}"
+        assert run(["process", str(walk), "--signals", ids, "--out", str(out)]) == 0
+        kf = expected.signal("right_shank/pitch/kf").values
+        if suffix == ".parquet":
+            table = pq.read_table(out)
+            assert table.column_names == ["time", *ids.split(",")]
+            assert table.schema.field("trunk/yaw/ekf").metadata[b"unit"] == b"deg"
+            meta = json.loads(table.schema.metadata[b"gaitscope"])
+            assert meta["processing"]["orientation"]["right_shank"]["kf"]["alpha"] == 1000
+            np.testing.assert_allclose(table.column("right_shank/pitch/kf").to_numpy(), kf)
+        elif suffix == ".mat":
+            mat = scipy.io.loadmat(out, squeeze_me=True)
+            np.testing.assert_allclose(mat["pitch_KF_right_shank"], kf)
+            assert "a_X_right_shank_1_C" in mat and "yaw_EKF_center_trunk" in mat
+        elif suffix == ".h5":
+            with h5py.File(out) as f:
+                np.testing.assert_allclose(f["right_shank/pitch/kf"][()], kf)
+        else:
+            data = np.loadtxt(out, delimiter=",", skiprows=2)
+            np.testing.assert_allclose(data[:, 1], kf, rtol=1e-9, atol=1e-7)
+
+
+def test_process_with_layout_figures_and_workspace(tmp_path: Path, walk: Path) -> None:
+    layout = tmp_path / "layout.json"
+    first = [["right_shank/pitch/kf", "right_shank/pitch/acc"], ["right_knee/flexion/kf"]]
+    figures = [{"rows": 2, "cols": 1, "cells": first}, {"cells": [["trunk/yaw/ekf"]]}]
+    layout.write_text(json.dumps({"figures": figures}))
+    figs = tmp_path / "figs"
+    ws = tmp_path / "ws.json"
+    args = [
+        "process",
+        str(walk),
+        "--layout",
+        str(layout),
+        "--figures",
+        str(figs),
+        "--workspace",
+        str(ws),
+    ]
+    assert run(args) == 0
+    assert sorted(p.name for p in figs.iterdir()) == ["figure_1.png", "figure_2.png"]
+    saved = json.loads(ws.read_text())
+    assert saved["layout"]["figures"][1]["cells"] == [["trunk/yaw/ekf"]]
+    pdf = tmp_path / "all.pdf"
+    assert (
+        run(
+            [
+                "process",
+                str(walk),
+                "--layout",
+                str(layout),
+                "--figures",
+                str(pdf),
+                "--format",
+                "pdf",
+            ]
+        )
+        == 0
+    )
+    assert pdf.read_bytes().startswith(b"%PDF")
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--signals", "right_shank/pitch/kfx"], "unknown signal id 'right_shank/pitch/kfx'"),
+        (["--units", "nose"], "has no unit 'nose'"),
+        (["--figures", "figs"], "--figures needs --layout"),
+        (["--format", "bmp", "--out", "x.csv"], "unknown figure format 'bmp'"),
+        (["--out", "x.xlsx"], "cannot tell the format"),
+        (["--calibration", "/nonexistent/set"], "no calibration set"),
+    ],
+)
+def test_user_errors_exit_2(tmp_path: Path, walk: Path, args: list[str], message: str) -> None:
+    args = [a if not a.startswith(("x.", "figs")) else str(tmp_path / a) for a in args]
+    proc = gaitscope_cli("process", str(walk), *args)
+    assert proc.returncode == 2, proc.stdout
+    assert message in proc.stderr.replace("\n", " ") and "Traceback" not in proc.stderr
+    assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+def test_invalid_layout_and_config(tmp_path: Path, walk: Path) -> None:
+    layout = tmp_path / "layout.json"
+    layout.write_text(json.dumps({"figures": [{"rows": 1, "cells": [["nope/pitch/kf"]]}]}))
+    out = tmp_path / "figs"
+    assert run(["process", str(walk), "--layout", str(layout), "--figures", str(out)]) == 2
+    assert not out.exists()
+    config = tmp_path / "cfg.yaml"
+    config.write_text("orientation:\n  right_shank: {kf: {alpha: -1}}\n")
+    assert run(["process", str(walk), "--config", str(config)]) == 2
