@@ -70,6 +70,7 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
   seriesRef.current = series;
   const [loaded, setLoaded] = useState<Loaded | null>(null);
   const [busy, setBusy] = useState(false);
+  const [fetches, setFetches] = useState(0);
   const key = ids.join("|");
   const perRequest = Math.min(4000, Math.max(400, Math.round(width * 2)));
 
@@ -98,6 +99,7 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
         .data(sessionId, ids, wanted, wanted === null ? perRequest : perRequest * 1.5, controller.signal)
         .then((s) => {
           setSeries(s);
+          setFetches((f) => f + 1);
           setLoaded({ range: wanted ?? fullRange, downsampled: s.header.downsampled, points: s.header.n });
           setBusy(false);
         })
@@ -292,6 +294,7 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
       data-state={series ? "ready" : "loading"}
       data-downsampled={series?.header.downsampled ? "true" : "false"}
       data-points={series?.header.n ?? 0}
+      data-fetches={fetches}
       data-view={view ? `${view[0]},${view[1]}` : ""}
     >
       {!ids.length && <div className="empty-cell">(empty)</div>}
