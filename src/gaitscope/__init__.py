@@ -2,13 +2,23 @@
 
 >>> import gaitscope
 >>> rec = gaitscope.read("GaitWatch_1301_030214_1110.mat")   # doctest: +SKIP
->>> rec.raw("right_shank", "acc").axes                          # doctest: +SKIP
-('x', 'z')
+>>> result = gaitscope.process(rec)                          # doctest: +SKIP
+>>> result.signal("right_shank/pitch/kf").name               # doctest: +SKIP
+'Pitch-KF-Right Shank'
 """
 
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
+from gaitscope.pipeline import ProcessingConfig, Result, process
 from gaitscope.readers import read
 from gaitscope.recording import Recording
 
-__all__ = ["GaitScopeError", "Recording", "__version__", "read"]
+__all__ = [
+    "GaitScopeError",
+    "ProcessingConfig",
+    "Recording",
+    "Result",
+    "__version__",
+    "process",
+    "read",
+]
