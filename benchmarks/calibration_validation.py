@@ -339,7 +339,7 @@ def real_accelerometers() -> None:
             "full_imu",
         ]
     )
-    _table(["session", "static data", "worst |norm − 1 g|", "model"], rows)
+    _table(["session", "static data", "worst deviation of the norm from 1 g", "model"], rows)
 
 
 def _imucal() -> tuple[
