@@ -36,7 +36,8 @@ SIGNALS = [f"Pitch-{a}-{u}" for u in UNITS for a in ALGOS]
 
 PAINTED_9 = """n => {
   const plots = [...document.querySelectorAll('.plot-grid .timeplot')];
-  return plots.length === n && plots.every(p => p.dataset.state === 'ready' && p.querySelector('canvas')
+  return plots.length === n && plots.every(p => p.dataset.state === 'ready'
+    && p.querySelector('canvas')
     && Number(p.dataset.paints || 0) > 0);
 }"""
 SETTLED = """([n, before]) => {
@@ -57,7 +58,8 @@ def timed_click(page, name: str, wait: str, arg) -> float:
     """ms from a click (in the page's clock) until ``wait`` holds."""
     page.evaluate(
         "name => { window.__t0 = performance.now(); "
-        "[...document.querySelectorAll('button')].find(b => b.textContent.trim() === name).click(); }",
+        "[...document.querySelectorAll('button')]"
+        ".find(b => b.textContent.trim() === name).click(); }",
         name,
     )
     page.wait_for_function(wait, arg=arg, timeout=30_000, polling="raf")
@@ -75,7 +77,8 @@ def server_side(url: str, session: str, ids: list[str]) -> None:
     json_bytes = len(
         json.dumps({"time": list(np.arange(N) / 200.0), "values": [[0.123456] * N] * len(ids)})
     )
-    print(f"data endpoint, 1 cell ({len(ids)} signals, 1 h): {statistics.median(times) * 1e3:.1f} ms, "
+    median_ms = statistics.median(times) * 1e3
+    print(f"data endpoint, 1 cell ({len(ids)} signals, 1 h): {median_ms:.1f} ms, "
           f"{len(body) / 1e3:.0f} kB binary vs {json_bytes / 1e6:.0f} MB as a full JSON list "
           f"(ratio {json_bytes / len(body):.0f}x)")  # fmt: skip
 
@@ -137,9 +140,11 @@ def main() -> None:
                 page.wait_for_timeout(300)
                 page.get_by_role("button", name="Reset zoom").click()
                 page.wait_for_timeout(300)
-            print(f"zoom repaint (9 plots, at the new range): median {statistics.median(zooms):.0f} ms, "
+            print(f"zoom repaint (9 plots, at the new range): median "
+                  f"{statistics.median(zooms):.0f} ms, "
                   f"max {max(zooms):.0f} ms")  # fmt: skip
-            print(f"pan repaint (9 plots, at the new range): median {statistics.median(pans):.0f} ms, "
+            print(f"pan repaint (9 plots, at the new range): median "
+                  f"{statistics.median(pans):.0f} ms, "
                   f"max {max(pans):.0f} ms")  # fmt: skip
             session_id = next(iter(srv.app.state.gaitscope.sessions._sessions))
             ids = ["right_shank/pitch/kf", "right_shank/pitch/acc", "right_shank/pitch/gyro"]
