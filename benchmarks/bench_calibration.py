@@ -37,11 +37,15 @@ def best_of(func: Callable[[], Any], repeat: int = 3) -> float:
 def main() -> None:
     t0 = time.perf_counter()
     rec = simulate("gaitwatch", duration_s=3600.0, seed=1).recording()
-    print(f"simulated and read a 1 h GaitWatch recording ({rec.n_samples} samples) in {time.perf_counter() - t0:.1f} s")
+    took = time.perf_counter() - t0
+    print(f"simulated and read a 1 h GaitWatch recording ({rec.n_samples} samples) in {took:.1f} s")
     calibrate_recording(rec, units=["trunk"])  # warm up
     t_all = best_of(lambda: calibrate_recording(rec))
     per_sample = t_all / rec.n_samples * 1e9
-    print(f"calibrate_recording, 7 units, 1 h at 200 Hz: {t_all * 1000:.0f} ms ({per_sample:.0f} ns per sample)")
+    print(
+        f"calibrate_recording, 7 units, 1 h at 200 Hz: {t_all * 1000:.0f} ms "
+        f"({per_sample:.0f} ns per sample)"
+    )
     acc = np.asarray(rec.raw("trunk", "acc").values, dtype=float)
     detect_static(acc[:1000], rec.fs)
     t_static = best_of(lambda: detect_static(acc, rec.fs))
@@ -60,14 +64,15 @@ def main() -> None:
 
     t_fd = best_of(finite_difference)
     print(
-        f"fit_ellipsoid, {mag.shape[0]} magnetometer samples, with standard errors: {t_fit * 1000:.1f} ms; "
-        f"the same LM fit with scipy's finite-difference Jacobian and no statistics: {t_fd * 1000:.1f} ms "
-        f"(ratio {t_fd / t_fit:.2f})"
+        f"fit_ellipsoid, {mag.shape[0]} magnetometer samples, with standard errors: "
+        f"{t_fit * 1000:.1f} ms; the same LM fit with scipy's finite-difference Jacobian and no "
+        f"statistics: {t_fd * 1000:.1f} ms (ratio {t_fd / t_fit:.2f})"
     )
     imu = simulate_calibration_session("gaitwatch", "trunk", "acc", "imu", seed=1).recording()
     a = np.asarray(imu.raw("trunk", "acc").values, dtype=float)
     g = np.asarray(imu.raw("trunk", "gyr").values, dtype=float)
-    t_fer = best_of(lambda: fit_ferraris(a, g, time=imu.time, rotation_deg=180.0, gyr_signs=[-1, 1, 1]))
+    signs = [-1, 1, 1]  # the trunk gyroscope's x axis counts the other way
+    t_fer = best_of(lambda: fit_ferraris(a, g, time=imu.time, rotation_deg=180.0, gyr_signs=signs))
     print(f"fit_ferraris with detected sections, {a.shape[0]} samples: {t_fer * 1000:.0f} ms")
 
 
