@@ -6,8 +6,10 @@ import numpy as np
 import pytest
 
 from gaitscope.exceptions import GaitScopeError, ParameterError
-from gaitscope.orientation import SegmentSignals, apply, estimate, estimate_angle
+from gaitscope.orientation import SegmentSignals, apply, estimate, estimate_angle, list_algorithms
 from tests.orientation.motion import static
+
+THREE_D = [a.name for a in list_algorithms(kind="orientation") if a.source == "gaitscope"]
 
 N = 300
 
@@ -85,7 +87,7 @@ def test_dead_sensor_is_an_error_but_single_zero_samples_are_skipped() -> None:
         estimate("ekf", fs=100, gyr=gyr, acc=acc, mag=np.full_like(mag, np.nan))
     acc[50] = 0.0
     mag[60] = 0.0
-    for name in ("madgwick", "mahony", "ekf", "complementary", "vqf", "offline_vqf", "kf3"):
+    for name in THREE_D:
         out = estimate(name, fs=100, gyr=gyr, acc=acc, mag=mag)
         assert out.flags["skipped"][[50, 60]].all() and out.flags["skipped"].sum() == 2
         assert np.isfinite(out.quat).all(), name

@@ -17,4 +17,5 @@ from gaitscope.orientation import (  # noqa: F401
     _mahony,
     _complementary,
     _vqf,
+    _vqf_magref,
 )

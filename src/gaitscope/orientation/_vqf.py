@@ -74,7 +74,8 @@ PARAMS = (
 )
 
 
-def _vqf_params(params: dict[str, Any]) -> dict[str, Any]:
+def vqf_params(params: dict[str, Any]) -> dict[str, Any]:
+    """VQF's keyword arguments from GaitScope's parameter names."""
     return {
         "tauAcc": float(params["tau_acc"]),
         "tauMag": float(params["tau_mag"]),
@@ -91,13 +92,14 @@ def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int, bool]]:
     return [(a, b, bool(mask[a])) for a, b in itertools.pairwise(bounds) if b > a]
 
 
-def _causal(
+def run_vqf(
     imu: ImuInputs, params: dict[str, Any]
 ) -> tuple[NDArray[np.float64], dict[str, NDArray[Any]]]:
+    """Causal VQF with NaN samples skipped: ENU quaternions (9-D with a magnetometer), extras."""
     n = imu.n_samples
     use_mag = imu.mag is not None
     key = "quat9D" if use_mag else "quat6D"
-    filt = VQF(imu.dt, **_vqf_params(params))
+    filt = VQF(imu.dt, **vqf_params(params))
     quat = np.full((n, 4), np.nan)
     bias = np.full((n, 3), np.nan)
     rest = np.zeros(n, dtype=bool)
@@ -128,7 +130,8 @@ def _causal(
     return quat, {"bias": bias, "rest": rest}
 
 
-def _bridged(values: NDArray[np.float64], ok: NDArray[np.bool_]) -> NDArray[np.float64]:
+def bridge_nan(values: NDArray[np.float64], ok: NDArray[np.bool_]) -> NDArray[np.float64]:
+    """``values`` with the rows where ``ok`` is False linearly interpolated."""
     if np.all(ok):
         return values
     idx = np.arange(values.shape[0])
@@ -143,7 +146,7 @@ def estimate_vqf(
 ) -> Orientation:
     """VQF (causal) on SI arrays (gyr rad/s, acc m/s², mag any unit or None)."""
     imu = prepare_imu("algorithm 'vqf'", gyr, acc, mag, fs)
-    quat_enu, extra = _causal(imu, params)
+    quat_enu, extra = run_vqf(imu, params)
     return finish("vqf", change_frame(quat_enu, "ENU", "NED"), frame, params, imu, extra)
 
 
@@ -156,11 +159,11 @@ def estimate_offline_vqf(
         quat = np.full((imu.n_samples, 4), np.nan)
         return finish("offline_vqf", quat, frame, params, imu)
     out = offlineVQF(
-        _bridged(imu.gyr, imu.gyr_ok),
-        _bridged(imu.acc, imu.acc_ok),
-        None if imu.mag is None else _bridged(imu.mag, imu.mag_ok),
+        bridge_nan(imu.gyr, imu.gyr_ok),
+        bridge_nan(imu.acc, imu.acc_ok),
+        None if imu.mag is None else bridge_nan(imu.mag, imu.mag_ok),
         imu.dt,
-        _vqf_params(params),
+        vqf_params(params),
     )
     quat = change_frame(out["quat9D" if imu.mag is not None else "quat6D"], "ENU", "NED")
     quat[~imu.gyr_ok] = np.nan
