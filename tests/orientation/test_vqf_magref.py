@@ -51,7 +51,7 @@ def test_rejects_a_field_that_differs_from_the_rest_reference() -> None:
 def test_a_changed_field_is_adopted_after_a_long_rest() -> None:
     # Disturbed from 40 s to the end: the last 20 s of rest in the new field exceed a 10 s
     # max_rejection, so the field seen at rest becomes the reference and is accepted again.
-    m, inside = disturbed_walk(40.0, 120.0)
+    m, _ = disturbed_walk(40.0, 120.0)
     out = estimate("vqf_magref", fs=FS, gyr=m.gyr, acc=m.acc, mag=m.mag, max_rejection=10.0)
     t = np.arange(m.quat.shape[0]) / FS
     accepted = out.extra["mag_accepted"]
