@@ -75,13 +75,14 @@ def fit_statistics(
     if dof <= 0 or np.any(scale == 0):
         return FitStatistics(np.full((p, p), np.inf), inf, np.inf, rms, dof, 1.0)
     js = jacobian / scale
-    sv = np.linalg.svd(js, compute_uv=False)
-    cond = float((sv[0] / sv[-1]) ** 2) if sv[-1] > 0 else np.inf
+    normal = js.T @ js
+    eig = np.linalg.eigvalsh(normal)
+    cond = float(eig[-1] / eig[0]) if eig[0] > 0 else np.inf
     if not np.isfinite(cond) or cond > 1e14:
         return FitStatistics(np.full((p, p), np.inf), inf, cond, rms, dof, 1.0)
     s2 = float(residuals @ residuals) / dof
     inflation = autocorrelation_inflation(residuals) if correlated else 1.0
-    cov_scaled = np.linalg.inv(js.T @ js)
+    cov_scaled = np.linalg.inv(normal)
     cov = cov_scaled / np.outer(scale, scale) * s2 * inflation**2
     se = np.sqrt(np.maximum(np.diag(cov), 0.0))
     return FitStatistics(cov, se, cond, rms, dof, inflation)
