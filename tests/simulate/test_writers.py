@@ -134,15 +134,20 @@ def test_truth_files_round_trip(calibrated_walk: Simulation, tmp_path: Path) -> 
     assert [p.name for p in files] == ["walk.mat", "walk.truth.npz", "walk.truth.json"]
     back = GroundTruth.load(tmp_path / "walk.mat")
     truth = calibrated_walk.truth
-    assert np.array_equal(back.time, truth.time)
+    assert np.array_equal(back.time, truth.time)  # float64 on disk
+    assert np.array_equal(back.pelvis_position, truth.pelvis_position)
+
+    def same(a: np.ndarray, b: np.ndarray) -> bool:  # float32 on disk
+        return np.array_equal(a, b.astype(np.float32).astype(np.float64))
+
     for unit in truth.angles:
         for name in ("yaw", "pitch", "roll"):
-            assert np.array_equal(back.angles[unit][name], truth.angles[unit][name])
+            assert same(back.angles[unit][name], truth.angles[unit][name])
     for unit, sensors in truth.signals.items():
         for sensor, values in sensors.items():
-            assert np.array_equal(back.signals[unit][sensor], values)
-    assert np.array_equal(back.quaternions["trunk"], truth.quaternions["trunk"])
-    assert np.array_equal(back.knee_flexion["left"], truth.knee_flexion["left"])
+            assert same(back.signals[unit][sensor], values)
+    assert same(back.quaternions["trunk"], truth.quaternions["trunk"])
+    assert same(back.knee_flexion["left"], truth.knee_flexion["left"])
     assert back.events == truth.events and back.strides == truth.strides
     assert back.calibration == truth.calibration and back.maneuvers == truth.maneuvers
     assert back.parameters["seed"] == 6 and back.parameters["with_calibration"] is True

@@ -22,10 +22,11 @@ from gaitscope.simulate._gait import Gait
 from gaitscope.simulate._jets import FloatArray, Jet
 from gaitscope.simulate._kinematics import UnitKinematics
 from gaitscope.simulate._legs import shank_kinematics, thigh_kinematics
-from gaitscope.simulate._maneuvers import Segment, axis_angle_of, evaluate_segments
+from gaitscope.simulate._maneuvers import Segment, segment_motion
 from gaitscope.simulate._pressure import pressure_loads
 from gaitscope.simulate._rotations import (
     Motion,
+    axis_angle_of,
     euler_from_matrix,
     specific_force_g,
     to_body,
@@ -72,54 +73,69 @@ def body_kinematics(unit: UnitSpec, gait: Gait, body: BodySettings) -> UnitKinem
     return foot_kinematics(gait, unit.side)
 
 
-def jig_kinematics(time: FloatArray, segments: list[Segment]) -> tuple[UnitKinematics, list[dict]]:
-    """A unit on the calibration jig (at ``JIG_POINT_M``), and the segments' intervals."""
-    jig = evaluate_segments(segments, time)
+def jig_kinematics(time: FloatArray, segments: list[Segment]) -> UnitKinematics:
+    """A unit on the calibration jig (at ``JIG_POINT_M``) moved through ``segments`` from t = 0."""
+    motion = segment_motion(segments, time)
     n = time.shape[0]
     position = Jet(np.broadcast_to(JIG_POINT_M, (n, 3)).copy(), np.zeros((n, 3)), np.zeros((n, 3)))
-    psi, theta, phi = euler_from_matrix(jig.motion.R)
-    return UnitKinematics(jig.motion, position, np.vstack([psi, theta, phi])), jig.intervals
+    psi, theta, phi = euler_from_matrix(motion.R)
+    return UnitKinematics(motion, position, np.vstack([psi, theta, phi]))
+
+
+@dataclass(frozen=True)
+class StandingPose:
+    """A unit's pose where the body model takes over from the jig: orientation (3, 3),
+    sensor position (3,) and yaw (rad, as the body model reports it)."""
+
+    R: FloatArray
+    position: FloatArray
+    yaw: float
+
+    @classmethod
+    def of(cls, kin: UnitKinematics) -> StandingPose:
+        """The pose at the first sample of ``kin``."""
+        return cls(kin.motion.R[0], kin.position.v[0], float(kin.euler[0, 0]))
+
+
+def mount_segments(segments: list[Segment], pose: StandingPose) -> list[Segment]:
+    """The jig chain followed by the mount: a rotation from level to the standing pose."""
+    axis, angle = axis_angle_of(pose.R)
+    return [*segments, Segment("mount", MOUNT_S, axis, angle, "mount on the body", angle > 0)]
 
 
 def with_jig(
-    body: UnitKinematics, time: FloatArray, segments: list[Segment], t_body: float
-) -> tuple[UnitKinematics, list[dict]]:
+    body: UnitKinematics,
+    time: FloatArray,
+    segments: list[Segment],
+    t_body: float,
+    pose: StandingPose,
+) -> UnitKinematics:
     """The unit on the jig until the chain ends, then mounted (until ``t_body``), then ``body``.
 
-    The mount rotates the unit from the jig's final pose to its standing pose at ``t_body``
-    about a fixed axis while carrying it from the jig to its place on the body.
+    ``segments`` ends level at ``t_body − MOUNT_S``; the mount rotates the unit to its
+    standing ``pose`` about a fixed axis while carrying it from the jig to the body. ``time``
+    may be any part of the recording.
     """
-    i_body = int(np.searchsorted(time, t_body))
-    if i_body >= time.shape[0]:
-        raise ParameterError("the recording ends before the units are mounted on the body")
-    R_stand = body.motion.R[i_body]
-    t_mount = t_body - MOUNT_S
-    # The jig chain starts and ends level; the mount goes from level to the standing pose.
-    axis, angle = axis_angle_of(R_stand)
-    chain = [*segments, Segment("mount", MOUNT_S, axis, angle, "mount on the body", angle > 0)]
-    before = time < t_body
-    idx = np.flatnonzero(before)
-    jig, intervals = jig_kinematics(time[idx], chain)
-    # Translation from the jig to the body during the mount.
-    p_body = body.position.v[i_body]
-    tau = (Jet.time(time[idx]) - t_mount) * (1.0 / MOUNT_S)
+    idx = np.flatnonzero(time < t_body)
+    if idx.size == 0:
+        return body
+    chain = mount_segments(segments, pose)
+    jig = jig_kinematics(time[idx], chain)
+    tau = (Jet.time(time[idx]) - (t_body - MOUNT_S)) * (1.0 / MOUNT_S)
     s = tau.apply(smoothstep).col()
-    delta = p_body - JIG_POINT_M
+    delta = pose.position - JIG_POINT_M
     pos = Jet(JIG_POINT_M + s.v * delta, s.d1 * delta, s.d2 * delta)
-    R = body.motion.R.copy()
-    omega = body.motion.omega.copy()
-    alpha = body.motion.alpha.copy()
+    R, omega, alpha = body.motion.R.copy(), body.motion.omega.copy(), body.motion.alpha.copy()
     R[idx], omega[idx], alpha[idx] = jig.motion.R, jig.motion.omega, jig.motion.alpha
     position = Jet(body.position.v.copy(), body.position.d1.copy(), body.position.d2.copy())
     position.v[idx], position.d1[idx], position.d2[idx] = pos.v, pos.d1, pos.d2
     euler = body.euler.copy()
-    euler[:, idx] = jig.euler
-    # Keep the yaw continuous where the body model takes over.
-    if idx.size and i_body < time.shape[0]:
-        jump = euler[0, i_body] - euler[0, i_body - 1]
-        euler[0, idx] += 2.0 * np.pi * np.round(jump / (2.0 * np.pi))
-    extras = dict(body.extras)
-    return UnitKinematics(Motion(R, omega, alpha), position, euler, extras), intervals
+    jig_euler = jig.euler.copy()
+    # Keep the yaw continuous where the body model takes over (the jig's yaw is wrapped).
+    end_yaw = float(euler_from_matrix(pose.R[None])[0][0])
+    jig_euler[0] += 2.0 * np.pi * np.round((pose.yaw - end_yaw) / (2.0 * np.pi))
+    euler[:, idx] = jig_euler
+    return UnitKinematics(Motion(R, omega, alpha), position, euler, dict(body.extras))
 
 
 def sensor_signals(

@@ -78,13 +78,20 @@ class FourierCurve:
     def __call__(self, u: FloatArray) -> Triple:
         """Value and first/second derivatives with respect to the phase ``u`` (cycles)."""
         u = np.asarray(u, dtype=np.float64)
-        n = np.arange(1, self.a.shape[0] + 1, dtype=np.float64)
-        w = 2.0 * np.pi * n
-        arg = np.multiply.outer(u, w)
-        c, s = np.cos(arg), np.sin(arg)
-        f = self.a0 + c @ self.a + s @ self.b
-        df = s @ (-self.a * w) + c @ (self.b * w)
-        ddf = c @ (-self.a * w * w) + s @ (-self.b * w * w)
+        # Powers of z = exp(2πiu) by recurrence: one complex exponential instead of 2K trig.
+        z = np.exp(2j * np.pi * u)
+        zn = np.ones_like(z)
+        f = np.full(u.shape, self.a0)
+        df = np.zeros(u.shape)
+        ddf = np.zeros(u.shape)
+        for n in range(1, self.a.shape[0] + 1):
+            zn = zn * z
+            c, s = zn.real, zn.imag
+            a, b = self.a[n - 1], self.b[n - 1]
+            w = 2.0 * np.pi * n
+            f += a * c + b * s
+            df += w * (b * c - a * s)
+            ddf -= w * w * (a * c + b * s)
         return f, df, ddf
 
     def scaled(self, factor: float) -> FourierCurve:

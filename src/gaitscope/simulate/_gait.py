@@ -24,9 +24,10 @@ Event phases of every leg cycle: initial contact 0, foot flat ``FOOT_FLAT``, hee
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Literal
+from typing import Any, Literal, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,6 +38,7 @@ from gaitscope.simulate._jets import FloatArray, Jet
 from gaitscope.simulate._rotations import Motion, attach, euler_motion
 
 Side = Literal["right", "left"]
+T = TypeVar("T")
 
 #: Phase (fraction of the gait cycle) of the events, from initial contact.
 FOOT_FLAT = 0.12
@@ -170,22 +172,30 @@ class WalkPlan:
         down = ((tj - (self.walk_stop_s - RAMP_S)) * (1.0 / RAMP_S)).apply(smoothstep)
         return up - down
 
+    def _turn_progress(self, t: FloatArray) -> tuple[Jet, NDArray[np.intp]]:
+        """Normalised time into the latest turn started at ``t`` (jet) and that turn's index
+        (−1 before the first turn). Turns never overlap, so only the latest can be active."""
+        t = np.asarray(t, dtype=np.float64)
+        starts = np.array([turn.start_s for turn in self.turns])
+        k = np.searchsorted(starts, t, side="right") - 1
+        start = np.where(k >= 0, starts[np.maximum(k, 0)] if starts.size else 0.0, np.inf)
+        x = (Jet.time(t) - start) * (1.0 / self.settings.turn_s)
+        x = Jet(np.where(k >= 0, x.v, -1.0), x.d1, x.d2)
+        return x, k
+
     def turning(self, t: FloatArray) -> Jet:
-        """Sum of the turns' C² bumps (1 at the middle of a turn, 0 outside turns)."""
-        tj = Jet.time(t)
-        out = Jet.constant(np.zeros_like(np.asarray(t, dtype=np.float64)))
-        for turn in self.turns:
-            out = out + ((tj - turn.start_s) * (1.0 / self.settings.turn_s)).apply(bump)
-        return out
+        """The current turn's C² bump (1 at the middle of a turn, 0 outside turns)."""
+        x, _ = self._turn_progress(t)
+        return x.apply(bump)
 
     def heading(self, t: FloatArray) -> Jet:
         """Walking direction (rad, NED yaw, unwrapped)."""
-        tj = Jet.time(t)
-        out = Jet.constant(np.full(np.shape(t), self.heading0_rad))
-        for turn in self.turns:
-            step = ((tj - turn.start_s) * (1.0 / self.settings.turn_s)).apply(smoothstep)
-            out = out + step * (turn.direction * np.pi)
-        return out
+        x, k = self._turn_progress(t)
+        directions = np.array([turn.direction for turn in self.turns], dtype=np.float64)
+        done = np.concatenate(([0.0], np.cumsum(directions))) * np.pi  # after j completed turns
+        current = np.where(k >= 0, directions[np.maximum(k, 0)] if directions.size else 0.0, 0.0)
+        step = x.apply(smoothstep)
+        return step * (current * np.pi) + (done[np.maximum(k, 0)] * (k >= 0) + self.heading0_rad)
 
     def speed(self, t: FloatArray) -> Jet:
         """Centreline walking speed (m/s)."""
@@ -357,6 +367,13 @@ class Gait:
     pelvis: Jet
     pelvis_yaw: Jet
     pelvis_motion: Motion
+    memo: dict[Any, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def cached(self, key: Any, make: Callable[[], T]) -> T:
+        """``make()``, computed once per evaluated gait (shared by the units of one body)."""
+        if key not in self.memo:
+            self.memo[key] = make()
+        return self.memo[key]
 
     @property
     def settings(self) -> GaitSettings:
@@ -370,7 +387,7 @@ class Gait:
     def hip(self, side: str) -> Jet:
         """(N, 3) position jet of one hip joint (NED, m)."""
         lever = np.array([0.0, side_sign(side) * HIP_HALF_WIDTH_M, 0.0])
-        return attach(self.pelvis, self.pelvis_motion, lever)
+        return self.cached(("hip", side), lambda: attach(self.pelvis, self.pelvis_motion, lever))
 
 
 def evaluate_gait(plan: WalkPlan, time: FloatArray) -> Gait:

@@ -24,7 +24,7 @@ from gaitscope.simulate._curves import FourierCurve
 from gaitscope.simulate._gait import REFERENCE_STRIDE_M, Gait, side_sign
 from gaitscope.simulate._jets import Jet
 from gaitscope.simulate._kinematics import UnitKinematics, from_euler
-from gaitscope.simulate._rotations import attach, euler_motion
+from gaitscope.simulate._rotations import Motion, attach, euler_motion
 
 #: Thigh pitch (°) over the gait cycle.
 THIGH_PITCH = FourierCurve.through(
@@ -61,6 +61,10 @@ def _curve_scales(gait: Gait) -> tuple[float, float]:
 
 def leg_angles(gait: Gait, side: str) -> tuple[Jet, Jet]:
     """Thigh pitch and knee flexion jets (rad) of one leg."""
+    return gait.cached(("leg_angles", side), lambda: _leg_angles(gait, side))
+
+
+def _leg_angles(gait: Gait, side: str) -> tuple[Jet, Jet]:
     thigh_scale, knee_scale = _curve_scales(gait)
     phase = gait.leg_phase(side)
     thigh = phase.apply(THIGH_PITCH.scaled(thigh_scale))
@@ -75,11 +79,17 @@ def _lever(base: np.ndarray, side: str) -> np.ndarray:
     return base * np.array([1.0, side_sign(side), 1.0])
 
 
+def _thigh_motion(gait: Gait, side: str) -> Motion:
+    thigh, _ = leg_angles(gait, side)
+    zero = Jet.constant(np.zeros_like(thigh.v))
+    return gait.cached(("thigh_motion", side), lambda: euler_motion(gait.pelvis_yaw, thigh, zero))
+
+
 def thigh_kinematics(gait: Gait, side: str) -> UnitKinematics:
     """The thigh unit of one leg."""
     thigh, knee = leg_angles(gait, side)
     zero = Jet.constant(np.zeros_like(thigh.v))
-    motion = euler_motion(gait.pelvis_yaw, thigh, zero)
+    motion = _thigh_motion(gait, side)
     sensor = attach(gait.hip(side), motion, _lever(THIGH_SENSOR_M, side))
     return from_euler(gait.pelvis_yaw, thigh, zero, sensor, motion, knee_flexion=knee.v)
 
@@ -89,8 +99,9 @@ def shank_kinematics(gait: Gait, side: str) -> UnitKinematics:
     thigh, knee = leg_angles(gait, side)
     shank = thigh - knee
     zero = Jet.constant(np.zeros_like(thigh.v))
-    thigh_motion = euler_motion(gait.pelvis_yaw, thigh, zero)
-    knee_joint = attach(gait.hip(side), thigh_motion, np.array([0.0, 0.0, THIGH_LENGTH_M]))
+    knee_joint = attach(
+        gait.hip(side), _thigh_motion(gait, side), np.array([0.0, 0.0, THIGH_LENGTH_M])
+    )
     motion = euler_motion(gait.pelvis_yaw, shank, zero)
     sensor = attach(knee_joint, motion, _lever(SHANK_SENSOR_M, side))
     return from_euler(gait.pelvis_yaw, shank, zero, sensor, motion, knee_flexion=knee.v)

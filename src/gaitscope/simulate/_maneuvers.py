@@ -212,49 +212,48 @@ def maneuver_segments(
     return body
 
 
-@dataclass(frozen=True)
-class JigMotion:
-    """The jig's motion evaluated on a time grid, and the segments' sample intervals."""
+def segment_motion(
+    segments: list[Segment], time: FloatArray, start: FloatArray | None = None
+) -> Motion:
+    """Orientation, exact rate and angular acceleration of a segment chain starting at t = 0.
 
-    motion: Motion
-    intervals: list[dict[str, Any]]
-
-
-def evaluate_segments(
-    segments: list[Segment], time: FloatArray, t0: float = 0.0, start: FloatArray | None = None
-) -> JigMotion:
-    """Orientation, exact rate and angular acceleration of a segment chain starting at ``t0``.
-
-    Samples before ``t0`` hold the start pose, samples after the chain's end its last pose.
+    ``time`` may be any subset of times (s); samples after the chain's end hold its last pose.
     """
     n = time.shape[0]
-    R = np.broadcast_to(np.eye(3) if start is None else start, (n, 3, 3)).copy()
+    R_k = np.eye(3) if start is None else np.array(start, dtype=np.float64)
+    R = np.broadcast_to(R_k, (n, 3, 3)).copy()
     omega = np.zeros((n, 3))
     alpha = np.zeros((n, 3))
-    R_k = np.eye(3) if start is None else start.copy()
-    t_k = t0
-    intervals: list[dict[str, Any]] = []
-    fs = 1.0 / float(np.median(np.diff(time))) if n > 1 else 1.0
+    t_k = 0.0
     for seg in segments:
         t_end = t_k + seg.duration_s
-        sel = (time >= t_k) & (time < t_end)
-        idx = np.flatnonzero(sel)
+        idx = np.flatnonzero((time >= t_k) & (time < t_end))
         if idx.size:
             tau = Jet.time(time[idx]) - t_k
-            s = (tau * (1.0 / seg.duration_s)).apply(smoothstep)
-            theta = s * seg.angle_rad
+            theta = (tau * (1.0 / seg.duration_s)).apply(smoothstep) * seg.angle_rad
             R[idx] = R_k @ axis_angle_matrix(seg.axis, theta.v)
             omega[idx] = np.outer(theta.d1, seg.axis)
             alpha[idx] = np.outer(theta.d2, seg.axis)
-        start_i = int(np.ceil((t_k - time[0]) * fs - 1e-9))
-        stop_i = int(np.ceil((t_end - time[0]) * fs - 1e-9))
+        R_k = R_k @ axis_angle_matrix(seg.axis, np.array([seg.angle_rad]))[0]
+        t_k = t_end
+    R[time >= t_k] = R_k
+    return Motion(R, omega, alpha)
+
+
+def segment_intervals(segments: list[Segment], fs: float, n: int) -> list[dict[str, Any]]:
+    """The truth's interval of every segment of a chain starting at sample 0 (rate ``fs``)."""
+    R_k = np.eye(3)
+    t_k = 0.0
+    out: list[dict[str, Any]] = []
+    for seg in segments:
+        t_end = t_k + seg.duration_s
         entry: dict[str, Any] = {
             "kind": seg.kind,
             "label": seg.label,
-            "start": max(start_i, 0),
-            "stop": min(stop_i, n),
-            "start_s": t_k,
-            "stop_s": t_end,
+            "start": min(int(np.ceil(t_k * fs - 1e-9)), n),
+            "stop": min(int(np.ceil(t_end * fs - 1e-9)), n),
+            "start_s": round(t_k, 9),
+            "stop_s": round(t_end, 9),
             "moving": seg.moving,
         }
         if seg.moving:
@@ -263,11 +262,9 @@ def evaluate_segments(
         R_k = R_k @ axis_angle_matrix(seg.axis, np.array([seg.angle_rad]))[0]
         if not seg.moving:
             entry["up_body"] = [float(v) for v in (R_k.T @ _UP_NED)]
-        intervals.append(entry)
+        out.append(entry)
         t_k = t_end
-    after = time >= t_k
-    R[after] = R_k
-    return JigMotion(Motion(R, omega, alpha), intervals)
+    return out
 
 
 def segments_duration(segments: list[Segment]) -> float:

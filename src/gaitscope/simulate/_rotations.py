@@ -19,6 +19,11 @@ from numpy.typing import NDArray
 
 from gaitscope.constants import STANDARD_GRAVITY
 from gaitscope.simulate._jets import FloatArray, Jet
+from gaitscope.simulate._rotation_kernels import (
+    attach_kernel,
+    euler_kernel,
+    rotate_transposed_kernel,
+)
 
 #: Gravity in the NED frame (m/s², pointing down).
 GRAVITY_NED = np.array([0.0, 0.0, STANDARD_GRAVITY])
@@ -66,31 +71,15 @@ def euler_motion(psi: Jet, theta: Jet, phi: Jet) -> Motion:
 
     and ``α`` its time derivative (product rule, using the angles' second derivatives).
     """
-    sth, cth = np.sin(theta.v), np.cos(theta.v)
-    sph, cph = np.sin(phi.v), np.cos(phi.v)
-    dps, dth, dph = psi.d1, theta.d1, phi.d1
-    aps, ath, aph = psi.d2, theta.d2, phi.d2
-    omega = np.empty((psi.v.shape[0], 3))
-    omega[:, 0] = dph - dps * sth
-    omega[:, 1] = dth * cph + dps * cth * sph
-    omega[:, 2] = -dth * sph + dps * cth * cph
-    alpha = np.empty_like(omega)
-    alpha[:, 0] = aph - aps * sth - dps * dth * cth
-    alpha[:, 1] = (
-        ath * cph
-        - dth * dph * sph
-        + aps * cth * sph
-        - dps * dth * sth * sph
-        + dps * dph * cth * cph
-    )
-    alpha[:, 2] = (
-        -ath * sph
-        - dth * dph * cph
-        + aps * cth * cph
-        - dps * dth * sth * cph
-        - dps * dph * cth * sph
-    )
-    return Motion(euler_matrix(psi.v, theta.v, phi.v), omega, alpha)
+
+    def c(x: FloatArray) -> FloatArray:
+        return np.ascontiguousarray(np.broadcast_to(x, psi.v.shape), dtype=np.float64)
+
+    R, omega, alpha = euler_kernel(
+        c(psi.v), c(psi.d1), c(psi.d2), c(theta.v), c(theta.d1), c(theta.d2),
+        c(phi.v), c(phi.d1), c(phi.d2),
+    )  # fmt: skip
+    return Motion(R, omega, alpha)
 
 
 def axis_angle_matrix(axis: FloatArray, angle: FloatArray) -> FloatArray:
@@ -211,31 +200,42 @@ def attach(origin: Jet, motion: Motion, lever: FloatArray | Jet) -> Jet:
     ``p̈ = ö + R(α×r + ω×(ω×r) + 2ω×ṙ + r̈)``.
     """
     w, a, R = motion.omega, motion.alpha, motion.R
-    dr: FloatArray | None = None
-    ddr: FloatArray | None = None
+    shape = w.shape
+
+    def c(x: FloatArray) -> FloatArray:
+        return np.ascontiguousarray(np.broadcast_to(x, shape), dtype=np.float64)
+
     if isinstance(lever, Jet):
-        r, dr, ddr = lever.v, lever.d1, lever.d2
+        r, dr, ddr, moving = c(lever.v), c(lever.d1), c(lever.d2), True
     else:
-        r = np.broadcast_to(np.asarray(lever, dtype=np.float64), w.shape)
-    wxr = np.cross(w, r)
-    vel_body = wxr if dr is None else wxr + dr
-    acc_body = np.cross(a, r) + np.cross(w, wxr)
-    if dr is not None and ddr is not None:
-        acc_body = acc_body + 2.0 * np.cross(w, dr) + ddr
-    return Jet(
-        origin.v + np.einsum("nij,nj->ni", R, r),
-        origin.d1 + np.einsum("nij,nj->ni", R, vel_body),
-        origin.d2 + np.einsum("nij,nj->ni", R, acc_body),
+        r = c(np.asarray(lever, dtype=np.float64))
+        dr = ddr = r
+        moving = False
+    p, v, acc = attach_kernel(
+        np.ascontiguousarray(R),
+        c(w),
+        c(a),
+        r,
+        dr,
+        ddr,
+        c(origin.v),
+        c(origin.d1),
+        c(origin.d2),
+        moving,
     )
+    return Jet(p, v, acc)
 
 
 def specific_force_g(motion: Motion, acceleration: FloatArray) -> FloatArray:
     """Accelerometer reading ``f = Rᵀ(a − g)`` in g, body axes (a level sensor at rest reads
     ``(0, 0, −1)``)."""
-    return np.einsum("nji,nj->ni", motion.R, acceleration - GRAVITY_NED) / GRAVITY_NED[2]
+    specific = np.ascontiguousarray(acceleration - GRAVITY_NED)
+    return rotate_transposed_kernel(np.ascontiguousarray(motion.R), specific) / GRAVITY_NED[2]
 
 
 def to_body(motion: Motion, vector_ned: FloatArray) -> FloatArray:
     """An earth-frame vector (3,) or (N, 3) expressed in body axes: ``Rᵀ·v``."""
-    v = np.broadcast_to(np.asarray(vector_ned, dtype=np.float64), motion.omega.shape)
-    return np.einsum("nji,nj->ni", motion.R, v)
+    v = np.ascontiguousarray(
+        np.broadcast_to(np.asarray(vector_ned, dtype=np.float64), motion.omega.shape)
+    )
+    return rotate_transposed_kernel(np.ascontiguousarray(motion.R), v)

@@ -20,15 +20,7 @@ import numpy as np
 from gaitscope.devices import DeviceSpec, load_device
 from gaitscope.exceptions import ParameterError
 from gaitscope.params import validate_params
-from gaitscope.simulate._body import (
-    MOUNT_S,
-    BodySettings,
-    body_kinematics,
-    check_unit,
-    jig_kinematics,
-    sensor_signals,
-    with_jig,
-)
+from gaitscope.simulate._body import MOUNT_S, BodySettings, check_unit
 from gaitscope.simulate._calibration import (
     SensorCalibration,
     default_calibrations,
@@ -39,16 +31,20 @@ from gaitscope.simulate._gait import (
     RAMP_S,
     GaitSettings,
     WalkPlan,
-    evaluate_gait,
     plan_walk,
 )
 from gaitscope.simulate._jets import FloatArray
-from gaitscope.simulate._kinematics import UnitKinematics
-from gaitscope.simulate._maneuvers import MANEUVER_KINDS, maneuver_segments, segments_duration
+from gaitscope.simulate._maneuvers import (
+    MANEUVER_KINDS,
+    Segment,
+    maneuver_segments,
+    segment_intervals,
+    segments_duration,
+)
+from gaitscope.simulate._motions import Motions, body_motions, jig_motions
 from gaitscope.simulate._native import csv_layout, gaitwatch_header, gaitwatch_table
 from gaitscope.simulate._params import CSV_ONLY, SIMULATION_PARAMS
 from gaitscope.simulate._pressure import load_to_counts
-from gaitscope.simulate._rotations import quaternion_from_matrix
 from gaitscope.simulate._sensors import (
     MuxResult,
     RawSensor,
@@ -91,7 +87,6 @@ def _round_list(x: FloatArray, digits: int = 6) -> list[float]:
 # -- raw counts -------------------------------------------------------------------------------
 def _raw_counts(
     device: DeviceSpec,
-    kins: dict[str, UnitKinematics],
     signals: dict[str, dict[str, FloatArray]],
     calibrations: dict[tuple[str, str], SensorCalibration],
     values: Mapping[str, Any],
@@ -162,27 +157,28 @@ def _raw_counts(
 
 
 # -- truth ------------------------------------------------------------------------------------
-def _kinematic_truth(
-    device: DeviceSpec, kins: dict[str, UnitKinematics], truth: GroundTruth
-) -> None:
+def _kinematic_truth(device: DeviceSpec, motions: Motions, truth: GroundTruth) -> None:
     pitch: dict[tuple[str, str], FloatArray] = {}
     for unit in device.units:
-        kin = kins[unit.id]
-        deg = np.rad2deg(kin.euler)
+        deg = np.rad2deg(motions.euler[unit.id])
         truth.angles[unit.id] = {"yaw": deg[0], "pitch": deg[1], "roll": deg[2]}
-        if unit.segment in ("trunk", "foot"):
-            truth.quaternions[unit.id] = quaternion_from_matrix(kin.motion.R)
+        if unit.id in motions.quaternions:
+            truth.quaternions[unit.id] = motions.quaternions[unit.id]
         if unit.segment in ("thigh", "shank"):
             pitch[(unit.side, unit.segment)] = deg[1]
     for side in ("right", "left"):
         if (side, "thigh") in pitch and (side, "shank") in pitch:
             truth.knee_flexion[side] = pitch[(side, "thigh")] - pitch[(side, "shank")]
+    if motions.pelvis is not None and motions.heading is not None:
+        truth.pelvis_position = motions.pelvis
+        truth.heading = np.rad2deg(motions.heading)
 
 
 def _gait_truth(plan: WalkPlan, fs: float, truth: GroundTruth, t_body: float, t_end: float) -> None:
     def sample(t: FloatArray) -> list[int]:
         return [int(i) for i in np.clip(np.rint(t * fs), 0, truth.n_samples - 1)]
 
+    turn_starts = np.array([turn.start_s for turn in plan.turns])
     for side in ("right", "left"):
         truth.events[side] = {}
         truth.event_times[side] = {}
@@ -200,10 +196,8 @@ def _gait_truth(plan: WalkPlan, fs: float, truth: GroundTruth, t_body: float, t_
             if cycles[i + 1] != cycles[i] + 1:
                 continue
             t0, t1 = float(t_ic[i]), float(t_ic[i + 1])
-            turning = any(
-                turn.start_s < t1 and turn.start_s + plan.settings.turn_s > t0
-                for turn in plan.turns
-            )
+            k = int(np.searchsorted(turn_starts, t1)) - 1  # latest turn starting before t1
+            turning = k >= 0 and turn_starts[k] + plan.settings.turn_s > t0
             strides.append(
                 {
                     "start": sample(np.array([t0]))[0],
@@ -272,8 +266,7 @@ def _assemble(
     device: DeviceSpec,
     time: FloatArray,
     fs: float,
-    kins: dict[str, UnitKinematics],
-    signals: dict[str, dict[str, FloatArray]],
+    motions: Motions,
     calibrations: dict[tuple[str, str], SensorCalibration],
     values: Mapping[str, Any],
     seed: int,
@@ -284,12 +277,13 @@ def _assemble(
     file_number: int,
     prefix: str,
 ) -> Simulation:
+    signals = motions.signals
     for unit_id, sensors in signals.items():
         for sensor, v in sensors.items():
             if sensor != "pressure":
                 truth.signals.setdefault(unit_id, {})[sensor] = v
-    _kinematic_truth(device, kins, truth)
-    raws = _raw_counts(device, kins, signals, calibrations, values, fs, seed, active_mag, truth)
+    _kinematic_truth(device, motions, truth)
+    raws = _raw_counts(device, signals, calibrations, values, fs, seed, active_mag, truth)
     n = time.shape[0]
     if device.format.kind == "gaitwatch":
         table, names = gaitwatch_table(device, n, raws)
@@ -455,44 +449,38 @@ def simulate(
         _stream(seed, "gait"),
         np.deg2rad(values["heading_deg"]),
     )
-    gait = evaluate_gait(plan, time)
     body = BodySettings(
         trunk_lean_deg=values["trunk_lean_deg"], arm_swing_deg=values["arm_swing_deg"]
     )
-    field = _field_ned(values)
-    on_floor = (time >= t_body).astype(np.float64)
-    kins: dict[str, UnitKinematics] = {}
-    signals: dict[str, dict[str, FloatArray]] = {}
-    maneuvers: list[dict[str, Any]] = []
-    for unit in spec.units:
-        kin = body_kinematics(unit, gait, body)
-        if with_calibration:
-            kin, maneuvers = with_jig(kin, time, segments, t_body)
-        kins[unit.id] = kin
-        signals[unit.id] = sensor_signals(kin, unit, field, on_floor, gait.envelope.v)
+    motions = body_motions(
+        spec,
+        plan,
+        time,
+        body,
+        _field_ned(values),
+        segments=segments if with_calibration else None,
+        t_body=t_body,
+    )
     truth = GroundTruth(device=spec.id, fs=fs, time=time)
-    truth.maneuvers = maneuvers
     if with_calibration:
+        t_mount = t_body - MOUNT_S
+        i_mount, i_body = int(np.ceil(t_mount * fs - 1e-9)), int(np.ceil(t_body * fs - 1e-9))
+        chain = [*segments, Segment("mount", MOUNT_S, label="mount on the body", moving=True)]
+        truth.maneuvers = segment_intervals(chain, fs, time.shape[0])
+        truth.maneuvers[-1].pop("axis", None)
+        truth.maneuvers[-1].pop("angle_deg", None)
         truth.activities.append(
-            {
-                "kind": "calibration",
-                "start": 0,
-                "stop": int(np.ceil((t_body - MOUNT_S) * fs)),
-                "start_s": 0.0,
-                "stop_s": t_body - MOUNT_S,
-            }
+            {"kind": "calibration", "start": 0, "stop": i_mount, "start_s": 0.0, "stop_s": t_mount}
         )
         truth.activities.append(
             {
                 "kind": "mount",
-                "start": int(np.ceil((t_body - MOUNT_S) * fs)),
-                "stop": int(np.ceil(t_body * fs)),
-                "start_s": t_body - MOUNT_S,
+                "start": i_mount,
+                "stop": i_body,
+                "start_s": t_mount,
                 "stop_s": t_body,
             }
         )
-    truth.pelvis_position = gait.pelvis.v
-    truth.heading = np.rad2deg(gait.heading.v)
     _gait_truth(plan, fs, truth, t_body, t_end)
     cal_source = (
         "random"
@@ -511,7 +499,7 @@ def simulate(
         spec, randomize_calibration, calibration, seed, values["mag_field_gauss"]
     )
     return _assemble(
-        spec, time, fs, kins, signals, calibrations, values, seed, truth,
+        spec, time, fs, motions, calibrations, values, seed, truth,
         active_mag=None, start_time=start_time, file_number=file_number, prefix=prefix,
     )  # fmt: skip
 
@@ -601,13 +589,9 @@ def simulate_calibration_session(
     )
     duration = segments_duration(segments) + 1.0
     time = np.arange(round(duration * fs), dtype=np.float64) / fs
-    jig, maneuvers = jig_kinematics(time, segments)
-    field = _field_ned(values)
-    off_floor = np.zeros_like(time)
-    kins = {u.id: jig for u in spec.units}
-    signals = {u.id: sensor_signals(jig, u, field, off_floor, off_floor) for u in spec.units}
+    motions = jig_motions(spec, time, segments, _field_ned(values))
     truth = GroundTruth(device=spec.id, fs=fs, time=time)
-    truth.maneuvers = maneuvers
+    truth.maneuvers = segment_intervals(segments, fs, time.shape[0])
     truth.activities = [
         {
             "kind": "calibration",
@@ -631,6 +615,6 @@ def simulate_calibration_session(
         spec, randomize_calibration, calibration, seed, values["mag_field_gauss"]
     )
     return _assemble(
-        spec, time, fs, kins, signals, calibrations, values, seed, truth,
+        spec, time, fs, motions, calibrations, values, seed, truth,
         active_mag=None, start_time=start_time, file_number=1, prefix="CAL",
     )  # fmt: skip

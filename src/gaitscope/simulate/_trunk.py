@@ -34,6 +34,10 @@ SHOULDER_M = np.array([0.0, 0.18, -0.45])
 
 def trunk_angles(gait: Gait, lean_deg: float) -> tuple[Jet, Jet, Jet]:
     """Yaw, pitch and roll jets (rad) of the trunk; ``lean_deg`` forward lean (°)."""
+    return gait.cached(("trunk_angles", lean_deg), lambda: _trunk_angles(gait, lean_deg))
+
+
+def _trunk_angles(gait: Gait, lean_deg: float) -> tuple[Jet, Jet, Jet]:
     amp = gait.amplitude
     cycle = gait.phase * (2.0 * np.pi)
     deg = np.deg2rad(1.0)
@@ -45,13 +49,15 @@ def trunk_angles(gait: Gait, lean_deg: float) -> tuple[Jet, Jet, Jet]:
 
 def trunk_motion(gait: Gait, lean_deg: float) -> Motion:
     """Orientation, body rate and angular acceleration of the trunk."""
-    return euler_motion(*trunk_angles(gait, lean_deg))
+    return gait.cached(
+        ("trunk_motion", lean_deg), lambda: euler_motion(*trunk_angles(gait, lean_deg))
+    )
 
 
 def trunk_kinematics(gait: Gait, lean_deg: float) -> UnitKinematics:
     """The trunk unit."""
     yaw, pitch, roll = trunk_angles(gait, lean_deg)
-    motion = euler_motion(yaw, pitch, roll)
+    motion = trunk_motion(gait, lean_deg)
     sensor = attach(gait.pelvis, motion, TRUNK_SENSOR_M)
     return from_euler(yaw, pitch, roll, sensor, motion)
 

@@ -5,9 +5,12 @@ recording's ``time``). Angles are in degrees, positions in metres, sensor signal
 sensor's display unit (g, deg/s, G, counts). Event and interval indices are 0-based sample
 indices of the recording; ``stop`` indices are exclusive.
 
-The ``.npz`` file holds every array under a path-like key (``angles/right_shank/pitch``);
-the ``.json`` file holds everything else, plus an ``arrays`` index naming each array's
-unit and shape, so either file can be read without GaitScope.
+The ``.npz`` file (uncompressed, for speed) holds every array under a path-like key
+(``angles/right_shank/pitch``): ``time``, ``pelvis_position`` and ``heading`` as float64, the
+others as float32 (a relative rounding of 6e-8, far below any sensor's resolution; the
+in-memory truth is float64). The ``.json`` file holds everything else, plus an ``arrays``
+index naming each array's unit, shape and type, so either file can be read without
+GaitScope.
 """
 
 from __future__ import annotations
@@ -24,6 +27,8 @@ from gaitscope.exceptions import GaitScopeError
 from gaitscope.simulate._jets import FloatArray
 
 TRUTH_FORMAT = "gaitscope-simulation-truth/1"
+#: Arrays stored in double precision (the rest are float32 on disk).
+FLOAT64_ARRAYS = ("time", "pelvis_position", "heading")
 
 
 @dataclass
@@ -177,11 +182,17 @@ class GroundTruth:
         npz_path = stem.with_name(stem.name + ".truth.npz")
         json_path = stem.with_name(stem.name + ".truth.json")
         arrays = self.arrays()
-        payload: dict[str, Any] = {k: v for k, (v, _) in arrays.items()}
+        payload: dict[str, Any] = {
+            k: np.asarray(v, dtype=np.float64 if k in FLOAT64_ARRAYS else np.float32)
+            for k, (v, _) in arrays.items()
+        }
         with atomic_path(npz_path, overwrite=overwrite) as tmp, open(tmp, "wb") as f:
-            np.savez_compressed(f, **payload)
+            np.savez(f, **payload)
         meta = self._metadata()
-        meta["arrays"] = {k: {"unit": u, "shape": list(v.shape)} for k, (v, u) in arrays.items()}
+        meta["arrays"] = {
+            k: {"unit": u, "shape": list(v.shape), "dtype": str(payload[k].dtype)}
+            for k, (v, u) in arrays.items()
+        }
         write_text_atomic(
             json_path, json.dumps(meta, indent=1, default=_json_default) + "\n", overwrite=overwrite
         )
@@ -210,7 +221,7 @@ class GroundTruth:
         truth = cls(device=meta["device"], fs=float(meta["fs"]), time=np.zeros(0))
         with np.load(npz_path) as z:
             for key in z.files:
-                _place(truth, key, np.asarray(z[key]))
+                _place(truth, key, np.asarray(z[key], dtype=np.float64))
         for key in (
             "events", "event_times", "strides", "activities", "calibration", "gyro_drift",
             "mag_spikes", "mag_dropped", "saturation", "maneuvers", "file_edits", "parameters",
