@@ -101,10 +101,12 @@ class _Space:
         for spec, log, v in zip(self.specs, self.log, x0, strict=True):
             if log:
                 steps.append(1.0)  # a factor e
+            elif v != 0:
+                steps.append(0.25 * abs(v))
             elif spec.min is not None and spec.max is not None:
-                steps.append(0.1 * (spec.max - spec.min))
+                steps.append(0.01 * (spec.max - spec.min))
             else:
-                steps.append(0.25 * abs(v) if v != 0 else 1.0)
+                steps.append(1.0)
         return np.vstack([x0, x0 + np.diag(steps)])
 
 
