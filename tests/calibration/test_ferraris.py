@@ -87,6 +87,21 @@ def test_missing_position_is_refused() -> None:
         fit_ferraris(acc, gyr, FS)
 
 
+def test_a_ferraris_result_is_saved_part_by_part(tmp_path: Path) -> None:
+    from gaitscope.calibration import load_set, save_calibration
+
+    acc, gyr, _ = _simulate(noise=1.0, seed=4)
+    cal = fit_ferraris(acc, gyr, FS)
+    with pytest.raises(CalibrationError, match=r"result\.acc, result\.gyr"):
+        save_calibration(tmp_path / "s", "imu", "acc", cal, device="generic-csv")  # type: ignore[arg-type]
+    save_calibration(tmp_path / "s", "imu", "acc", cal.acc, device="generic-csv")
+    save_calibration(tmp_path / "s", "imu", "gyr", cal.gyr)
+    s = load_set(tmp_path / "s")
+    acc_cal, gyr_cal = s.get("imu", "acc"), s.get("imu", "gyr")
+    a = acc_cal.apply(acc)
+    np.testing.assert_allclose(gyr_cal.apply(gyr, acc=a), cal.apply(acc, gyr)[1], atol=1e-9)  # type: ignore[call-arg]
+
+
 def test_mismatched_sensors_are_refused() -> None:
     with pytest.raises(CalibrationError, match="100 accelerometer samples but 90 gyroscope"):
         fit_ferraris(np.zeros((100, 3)), np.zeros((90, 3)), FS)

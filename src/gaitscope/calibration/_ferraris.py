@@ -411,8 +411,8 @@ def fit_ferraris(
         verdict=verdict,
         summary=(
             f"6 static positions ({sum(len(v) for v in static.values())} rest(s)) and "
-            f"{sum(len(v) for v in rot.values())} turns of {p['rotation_deg']:g}° about the 3 axes; "
-            f"calibrated rests within {100 * resid:.2g} % RMS of 1 g"
+            f"{sum(len(v) for v in rot.values())} turns of {p['rotation_deg']:g}° about the "
+            f"3 axes; calibrated rests within {100 * resid:.2g} % RMS of 1 g"
         ),
         positions_used=6,
         samples_used=int(sum(b - a for ivs in static.values() for a, b in ivs)),

@@ -329,6 +329,12 @@ def save_calibration(
     Path of the written file.
     """
     set_dir = Path(set_dir)
+    if not isinstance(result, Calibration):
+        raise CalibrationError(
+            f"save_calibration: expected one sensor's calibration, got {type(result).__name__}; "
+            "save a Ferraris result's accelerometer and gyroscope parts (result.acc, result.gyr) "
+            "one by one"
+        )
     device = device or result.info.device
     if (set_dir / SET_FILE).is_file():
         cal_set = _read_set(set_dir, "explicit", None)
