@@ -24,7 +24,7 @@ from gaitscope.calibration._ellipsoid_fit import _algebraic_start, _residuals
 from gaitscope.simulate import simulate, simulate_calibration_session
 
 
-def best_of(func: Callable[[], Any], repeat: int = 3) -> float:
+def best_of(func: Callable[[], Any], repeat: int = 5) -> float:
     """Best wall time of ``repeat`` runs, in seconds."""
     times = []
     for _ in range(repeat):
