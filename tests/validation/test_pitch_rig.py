@@ -35,3 +35,16 @@ def test_kalman_filters_fix_most_of_it(table: dict[str, dict[str, float]]) -> No
         assert row["kf"] < 0.6 * row["acc"]
         assert row["gyro"] > row["kf"]
         assert row["gated_kf"] < row["acc"]
+
+
+def test_lab_treadmill_results_are_read(data_dir: Path) -> None:
+    from gaitscope.validation._lab_results import lab_treadmill_results
+
+    results = lab_treadmill_results(
+        require(data_dir / "gaitwatch_lab_results" / "console_output.txt")
+    )
+    assert set(results) == {"acc", "kf", "leg_ekf"}
+    # 32 blocks (13 subjects, 2/4/6 km/h), left and right: 64 values per segment and method.
+    assert all(len(v) == 64 for segs in results.values() for v in segs.values())
+    # The file's first block: subject 01 at 2 km/h, left thigh (acc 12.9425, KF 2.1583).
+    assert results["acc"]["thigh"][0] == 12.9425 and results["kf"]["thigh"][0] == 2.1583

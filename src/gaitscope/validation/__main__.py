@@ -2,6 +2,7 @@
 
     .venv/bin/python -m gaitscope.validation broad [--tune]
     .venv/bin/python -m gaitscope.validation rig [--tune]
+    .venv/bin/python -m gaitscope.validation lab
 
 The data folder is ``$GAITSCOPE_DATA`` (default ``../shared/data``).
 """
@@ -17,7 +18,8 @@ import numpy as np
 
 from gaitscope.constants import STANDARD_GRAVITY
 from gaitscope.orientation import SegmentSignals, list_algorithms, tune
-from gaitscope.validation._broad import BroadTrial, evaluate_broad, load_broad
+from gaitscope.validation._broad import BroadTrial, data_root, evaluate_broad, load_broad
+from gaitscope.validation._lab_results import lab_treadmill_results
 from gaitscope.validation._pitch_rig import (
     RIG_ALGORITHMS,
     RMSE_OFFSET,
@@ -149,12 +151,24 @@ def rig(do_tune: bool) -> None:
         print(f"\ncommon {name}: {_fmt(common[name].params, RIG_TUNING[name])}")
 
 
+def lab(do_tune: bool) -> None:
+    path = data_root() / "gaitwatch_lab_results" / "console_output.txt"
+    results = lab_treadmill_results(path)
+    print("The lab's treadmill results (GaitWatch vs Qualisys), pitch RMSE in degrees,")
+    print("mean and range over subjects, speeds and sides:\n")
+    print("| method | thigh | shank | n |")
+    print("|---|---|---|---:|")
+    for method, segs in results.items():
+        cells = [f"{np.mean(v):.2f} ({min(v):.1f}–{max(v):.1f})" for v in segs.values()]
+        print(f"| {method} | {' | '.join(cells)} | {len(segs['thigh'])} |")
+
+
 def main(argv: Sequence[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m gaitscope.validation", description=__doc__)
-    parser.add_argument("dataset", choices=["broad", "rig"])
+    parser.add_argument("dataset", choices=["broad", "rig", "lab"])
     parser.add_argument("--tune", action="store_true", help="also tune parameters (slow)")
     args = parser.parse_args(argv)
-    {"broad": broad, "rig": rig}[args.dataset](args.tune)
+    {"broad": broad, "rig": rig, "lab": lab}[args.dataset](args.tune)
 
 
 if __name__ == "__main__":
