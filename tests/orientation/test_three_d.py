@@ -82,6 +82,7 @@ def test_kf3_euler_rates_handle_an_upside_down_sensor() -> None:
     assert rms(body_rates.quat) > 5 * rms(coupled.quat)
 
 
+@pytest.mark.realdata
 def test_vqf_wrapper_is_vqf_in_the_requested_frame(data_dir: Path) -> None:
     data = np.load(require(data_dir / "orientation" / "vqf_testdata" / "tests" / "imu_data.npz"))
     gyr, acc, mag = (np.ascontiguousarray(data[k], dtype=np.float64) for k in ("gyr", "acc", "mag"))
