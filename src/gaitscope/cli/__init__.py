@@ -13,10 +13,17 @@ from typing import Annotated
 import typer
 
 from gaitscope._version import __version__
-from gaitscope.cli import _convert, _info, _process, _simulate  # noqa: F401  (registers commands)
-from gaitscope.cli import _calibrate  # noqa: F401  (registers `gaitscope calibrate`, `calibration`)
-from gaitscope.cli import _open  # noqa: F401  (registers `gaitscope open`)
-from gaitscope.cli import _orient  # noqa: F401  (registers `gaitscope algorithms`)
+
+# Each command module registers its commands on `app` when imported.
+from gaitscope.cli import (  # noqa: F401
+    _calibrate,
+    _convert,
+    _info,
+    _open,
+    _orient,
+    _process,
+    _simulate,
+)
 from gaitscope.cli._app import app, err_console
 from gaitscope.exceptions import GaitScopeError
 
