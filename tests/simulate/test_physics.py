@@ -12,6 +12,8 @@ from gaitscope.devices import load_device
 from gaitscope.simulate import Simulation
 from gaitscope.simulate._body import BodySettings, body_kinematics
 from gaitscope.simulate._gait import GaitSettings, evaluate_gait, plan_walk
+from gaitscope.simulate._impacts import _wavelet
+from gaitscope.simulate._jets import Jet
 from gaitscope.simulate._rotations import specific_force_g
 
 
@@ -122,11 +124,11 @@ def test_magnetometer_sees_the_local_field(clean_walk: Simulation, insole_walk: 
 
 @pytest.mark.parametrize("unit", ["right_shank", "left_thigh", "right_arm", "trunk"])
 def test_walking_acceleration_is_the_trajectory_second_derivative(unit: str) -> None:
-    h = 0.001
+    h = 0.00025  # fine enough for the 15 Hz heel-strike shocks
     plan = plan_walk(GaitSettings(), 2.0, 38.0, (0.0, 40.0), np.random.default_rng(1))
-    time = np.arange(0.0, 40.0, h)
+    time = np.arange(4.0, 16.0, h)  # walking start, straight walking and the first turn
     gait = evaluate_gait(plan, time)
-    kin = body_kinematics(load_device("gaitwatch").unit(unit), gait, BodySettings())
+    kin = body_kinematics(load_device("gaitwatch").unit(unit), gait, BodySettings(impact_g=2.0))
     p = kin.position
     fd = np.gradient(np.gradient(p.v, h, axis=0), h, axis=0)
     inner = slice(10, -10)
@@ -139,14 +141,43 @@ def test_walking_acceleration_is_the_trajectory_second_derivative(unit: str) -> 
 
 
 def test_foot_acceleration_is_its_trajectory_second_derivative() -> None:
-    h = 0.0005
+    h = 0.00025
     plan = plan_walk(GaitSettings(), 2.0, 18.0, (0.0, 20.0), np.random.default_rng(2))
-    time = np.arange(0.0, 20.0, h)
+    time = np.arange(1.0, 11.0, h)
     gait = evaluate_gait(plan, time)
-    kin = body_kinematics(load_device("ecnsole").unit("right_foot"), gait, BodySettings())
+    kin = body_kinematics(
+        load_device("ecnsole").unit("right_foot"), gait, BodySettings(impact_g=2.0)
+    )
     p = kin.position
     fd = np.gradient(np.gradient(p.v, h, axis=0), h, axis=0)
     err = np.abs(fd - p.d2)[10:-10]
     # Quintic joins are C² (jerk jumps), so finite differences err by O(h) right at them.
     assert err.max() < 0.01 * np.abs(p.d2).max()
     assert np.median(err) < 1e-4
+
+
+def test_heel_strike_shock_derivatives_are_exact() -> None:
+    # Check the shock's jet on a 1 µs grid.
+    h = 1e-6
+    tau = np.arange(-0.002, 0.05, h)
+    w = _wavelet(Jet.time(tau))
+    inner = slice(5, -5)
+    assert np.abs(np.gradient(w.v, h) - w.d1)[inner].max() < 1e-6 * np.abs(w.d1).max()
+    assert np.abs(np.gradient(w.d1, h) - w.d2)[inner].max() < 1e-3 * np.abs(w.d2).max()
+    assert np.all(w.v[tau <= 0] == 0.0) and np.all(w.d2[tau <= 0] == 0.0)
+
+
+def test_heel_strike_shock_has_the_requested_peak() -> None:
+    h = 0.0005
+    plan = plan_walk(GaitSettings(), 2.0, 28.0, (0.0, 30.0), np.random.default_rng(3))
+    gait = evaluate_gait(plan, np.arange(0.0, 30.0, h))
+    shank = load_device("gaitwatch").unit("left_shank")
+    smooth = body_kinematics(shank, gait, BodySettings(impact_g=0.0)).position.d2
+    shaken = body_kinematics(shank, gait, BodySettings(impact_g=3.0)).position.d2
+    shock = np.linalg.norm(shaken - smooth, axis=1) / 9.80665
+    contacts = plan.event_times("left", "initial_contact")
+    steady = contacts[(contacts > 5.0) & (contacts < 25.0)]
+    for t0, amplitude in zip(steady, plan.amplitude(steady).v, strict=True):
+        window = (gait.time >= t0) & (gait.time < t0 + 0.1)
+        assert shock[window].max() == pytest.approx(3.0 * amplitude, rel=0.02)
+        assert np.all(shock[(gait.time > t0 - 0.3) & (gait.time < t0 - 0.01)] < 1e-6)

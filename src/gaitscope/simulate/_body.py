@@ -42,10 +42,12 @@ MOUNT_S = 4.0
 
 @dataclass(frozen=True)
 class BodySettings:
-    """Body parameters: forward trunk lean and arm swing amplitude (°)."""
+    """Body parameters: forward trunk lean and arm swing amplitude (°), heel-strike shock at
+    the shank (peak, g)."""
 
     trunk_lean_deg: float = 5.0
     arm_swing_deg: float = 15.0
+    impact_g: float = 0.0
 
 
 def check_unit(unit: UnitSpec) -> None:
@@ -63,14 +65,14 @@ def body_kinematics(unit: UnitSpec, gait: Gait, body: BodySettings) -> UnitKinem
     """The unit driven by its segment's model."""
     check_unit(unit)
     if unit.segment == "shank":
-        return shank_kinematics(gait, unit.side)
+        return shank_kinematics(gait, unit.side, body.impact_g)
     if unit.segment == "thigh":
-        return thigh_kinematics(gait, unit.side)
+        return thigh_kinematics(gait, unit.side, body.impact_g)
     if unit.segment == "arm":
         return arm_kinematics(gait, unit.side, body.arm_swing_deg, body.trunk_lean_deg)
     if unit.segment == "trunk":
         return trunk_kinematics(gait, body.trunk_lean_deg)
-    return foot_kinematics(gait, unit.side)
+    return foot_kinematics(gait, unit.side, body.impact_g)
 
 
 def jig_kinematics(time: FloatArray, segments: list[Segment]) -> UnitKinematics:

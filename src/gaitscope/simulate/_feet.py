@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 
 from gaitscope.simulate._curves import QuinticSpline, bump, quintic_hermite, smoothstep
 from gaitscope.simulate._gait import FOOT_HALF_WIDTH_M, HEEL_OFF, TOE_OFF, Gait, side_sign
+from gaitscope.simulate._impacts import impact_offset
 from gaitscope.simulate._jets import FloatArray, Jet, blend, where
 from gaitscope.simulate._kinematics import UnitKinematics, from_euler
 from gaitscope.simulate._rotations import attach, euler_motion
@@ -66,8 +67,8 @@ def _pivot_state(pivot: FloatArray, yaw: FloatArray, pitch: Jet, lever: FloatArr
     return attach(_const(pivot), motion, lever)
 
 
-def foot_kinematics(gait: Gait, side: str) -> UnitKinematics:
-    """The foot (insole) unit of one side.
+def foot_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinematics:
+    """The foot (insole) unit of one side (``impact_g``: heel-strike shock at the shank, g).
 
     Extras: ``cycle`` (gait cycle number of every sample) and ``cycle_phase`` (phase within it),
     used by the pressure model.
@@ -149,6 +150,9 @@ def foot_kinematics(gait: Gait, side: str) -> UnitKinematics:
     roll = roll * a
     position = blend(a, pos, pos_stand)
     motion = euler_motion(yaw, pitch, roll)
+    shock = impact_offset(gait, side, "foot", impact_g)
+    if shock is not None:
+        position = attach(position, motion, shock)
     return from_euler(
         yaw, pitch, roll, position, motion, cycle=cycle.astype(np.float64), cycle_phase=u.v
     )

@@ -13,7 +13,8 @@ root of stride/1.25 m, the knee with its 0.3 power), and with the gait amplitude
 stop, turns).
 
 The leg chain: hip joint (pelvis ± half the hip width) → thigh (length ``THIGH_LENGTH_M``)
-→ knee → shank. The legs' yaw is the pelvis yaw; they have no roll.
+→ knee → shank. The legs' yaw is the pelvis yaw; they have no roll. Each heel strike shakes
+the sensors briefly (:mod:`._impacts`).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ import numpy as np
 
 from gaitscope.simulate._curves import FourierCurve
 from gaitscope.simulate._gait import REFERENCE_STRIDE_M, Gait, side_sign
+from gaitscope.simulate._impacts import impact_offset, with_offset
 from gaitscope.simulate._jets import Jet
 from gaitscope.simulate._kinematics import UnitKinematics, from_euler
 from gaitscope.simulate._rotations import Motion, attach, euler_motion
@@ -85,17 +87,19 @@ def _thigh_motion(gait: Gait, side: str) -> Motion:
     return gait.cached(("thigh_motion", side), lambda: euler_motion(gait.pelvis_yaw, thigh, zero))
 
 
-def thigh_kinematics(gait: Gait, side: str) -> UnitKinematics:
-    """The thigh unit of one leg."""
+def thigh_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinematics:
+    """The thigh unit of one leg (``impact_g``: heel-strike shock at the shank, g)."""
     thigh, knee = leg_angles(gait, side)
     zero = Jet.constant(np.zeros_like(thigh.v))
     motion = _thigh_motion(gait, side)
-    sensor = attach(gait.hip(side), motion, _lever(THIGH_SENSOR_M, side))
+    lever = with_offset(_lever(THIGH_SENSOR_M, side), impact_offset(gait, side, "thigh", impact_g))
+    sensor = attach(gait.hip(side), motion, lever)
     return from_euler(gait.pelvis_yaw, thigh, zero, sensor, motion, knee_flexion=knee.v)
 
 
-def shank_kinematics(gait: Gait, side: str) -> UnitKinematics:
-    """The shank unit of one leg (shank pitch = thigh pitch − knee flexion)."""
+def shank_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinematics:
+    """The shank unit of one leg (shank pitch = thigh pitch − knee flexion; ``impact_g``:
+    peak heel-strike shock, g)."""
     thigh, knee = leg_angles(gait, side)
     shank = thigh - knee
     zero = Jet.constant(np.zeros_like(thigh.v))
@@ -103,5 +107,6 @@ def shank_kinematics(gait: Gait, side: str) -> UnitKinematics:
         gait.hip(side), _thigh_motion(gait, side), np.array([0.0, 0.0, THIGH_LENGTH_M])
     )
     motion = euler_motion(gait.pelvis_yaw, shank, zero)
-    sensor = attach(knee_joint, motion, _lever(SHANK_SENSOR_M, side))
+    lever = with_offset(_lever(SHANK_SENSOR_M, side), impact_offset(gait, side, "shank", impact_g))
+    sensor = attach(knee_joint, motion, lever)
     return from_euler(gait.pelvis_yaw, shank, zero, sensor, motion, knee_flexion=knee.v)

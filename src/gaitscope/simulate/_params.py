@@ -50,6 +50,11 @@ SIMULATION_PARAMS: tuple[ParamSpec, ...] = (
         help="Forward lean of the trunk (positive = stooped forward; a negative pitch).",
     ),
     ParamSpec(
+        name="impact_g", label="Heel-strike shock", default=2.0, min=0.0, max=10.0, unit="g",
+        help="Peak acceleration of the short vibration each heel strike causes at the shank "
+        "sensor (thigh 0.35x, foot 1.2x); 0 for perfectly smooth accelerations.",
+    ),
+    ParamSpec(
         name="heading_deg", label="Walkway direction", default=0.0, min=-180.0, max=180.0,
         unit="deg", help="Direction of the first straight walk (0 = north, 90 = east).",
     ),

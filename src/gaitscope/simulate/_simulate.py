@@ -450,7 +450,9 @@ def simulate(
         np.deg2rad(values["heading_deg"]),
     )
     body = BodySettings(
-        trunk_lean_deg=values["trunk_lean_deg"], arm_swing_deg=values["arm_swing_deg"]
+        trunk_lean_deg=values["trunk_lean_deg"],
+        arm_swing_deg=values["arm_swing_deg"],
+        impact_g=values["impact_g"],
     )
     motions = body_motions(
         spec,
