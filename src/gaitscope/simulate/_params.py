@@ -117,3 +117,23 @@ SIMULATION_PARAMS: tuple[ParamSpec, ...] = (
 
 #: Parameters that only CSV devices use.
 CSV_ONLY = ("dropped_gaps", "repeated_stamps", "dead_imu", "time_start_ms")
+
+
+def parameter_table() -> str:
+    """The Markdown table of :data:`SIMULATION_PARAMS` (docs/simulator.md embeds it)."""
+    lines = [
+        "| name | label | type | default | range | unit | what it does |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for s in SIMULATION_PARAMS:
+        if s.choices:
+            allowed = ", ".join(s.choices)
+        else:
+            lo = "-inf" if s.min is None else f"{s.min:g}"
+            hi = "inf" if s.max is None else f"{s.max:g}"
+            allowed = f"{lo} to {hi}"
+        default = f"{s.default:g}" if isinstance(s.default, float) else str(s.default)
+        lines.append(
+            f"| `{s.name}` | {s.label} | {s.type} | {default} | {allowed} | {s.unit} | {s.help} |"
+        )
+    return "\n".join(lines)
