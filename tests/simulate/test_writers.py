@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 
 import gaitscope
+from gaitscope.devices import load_device
 from gaitscope.exceptions import ParameterError
 from gaitscope.readers import list_sd_recordings
 from gaitscope.simulate import GroundTruth, Simulation, simulate, write_sd_card
-from gaitscope.simulate._csv_writer import ECNSOLE_COLUMNS
+from gaitscope.simulate._csv_writer import ECNSOLE_COLUMNS, column_order, write_csv
 
 
 def _assert_gaitwatch_roundtrip(sim: Simulation, rec: gaitscope.Recording) -> None:
@@ -168,3 +169,26 @@ def test_recording_uses_the_reader(noisy_walk: Simulation, tmp_path: Path) -> No
     rec = noisy_walk.recording(tmp_path / "kept.img")
     assert rec.metadata.format == "gaitwatch-sd" and (tmp_path / "kept.img").is_file()
     _assert_gaitwatch_roundtrip(noisy_walk, rec)
+
+
+def test_wagyromag_csv_writer_reads_back(tmp_path: Path) -> None:
+    device = load_device("wagyromag")
+    names = column_order(device)
+    assert names[0] == "Time" and {"Ax", "Gy", "Hz", "Angle", "Temp"} <= set(names)
+    n = 250
+    rng = np.random.default_rng(0)
+    columns = {name: rng.integers(0, 1024, n) for name in names}
+    columns["Time"] = np.arange(n) % 100
+    path = write_csv(
+        tmp_path / "rig.CSV", device, columns, preamble=("WAGYRO;10",), trailing_delimiter=True
+    )
+    lines = path.read_text().splitlines()
+    assert lines[0] == "WAGYRO;10" and lines[1].endswith(";") and lines[2].endswith(";")
+    rec = gaitscope.read(path)
+    assert rec.device.id == "wagyromag" and rec.n_samples == n
+    assert np.allclose(rec.time, np.arange(n) / 40.0)
+    spec = device.unit("imu").sensors["acc"]
+    assert spec.axes is not None
+    expected = np.column_stack([columns[str(src.channel)] for src in spec.axes.values()])
+    assert np.array_equal(np.asarray(rec.raw("imu", "acc")), expected)
+    assert np.array_equal(np.asarray(rec.raw("imu", "reference"))[:, 0], columns["Angle"])
