@@ -37,8 +37,10 @@ def test_gw02_time_wrap_and_gaps(data_dir: Path) -> None:
     assert gap.count == int(np.sum(steps_ms > 75))
     assert "150 ms" in gap.message and "250 ms" in gap.message
     assert rec.duration == pytest.approx(80, abs=1.5)
-    # Channel map: right foot is D, left foot is I.
-    np.testing.assert_array_equal(rec.raw("right_foot", "gyr")["y"], rows[:, 6])
+    # Channel map: right foot is D, left foot is I; body x is the chip's Y, body y its X
+    # (raw counts are never flipped; the signs live in the description).
+    np.testing.assert_array_equal(rec.raw("right_foot", "gyr")["x"], rows[:, 6])
+    np.testing.assert_array_equal(rec.raw("right_foot", "gyr")["y"], rows[:, 5])
     np.testing.assert_array_equal(rec.raw("left_foot", "acc")["z"], rows[:, 23])
     np.testing.assert_array_equal(rec.raw("left_foot", "pressure")["heel"], rows[:, 17])
     assert not rec.dead_channels()
@@ -63,6 +65,25 @@ def test_heel_cell_loads_first_at_contact(data_dir: Path) -> None:
         # For every heel strike, the next hallux onset follows within a stance (< 1 s).
         lead = [hallux_on[hallux_on > h][0] - h for h in heel_on if np.any(hallux_on > h)]
         assert np.median(lead) > 0 and np.mean(np.array(lead) < 20) > 0.9
+
+
+def test_insole_axes_follow_the_body_convention(data_dir: Path) -> None:
+    """Standing still: calibrated z reads -1 g (Z down); at push-off, toes down, x < 0."""
+    import gaitscope.pipeline as pipeline
+
+    rec = gaitscope.read(require(data_dir / "ecnsole" / "gw02.csv"))
+    res = pipeline.process(rec, {"orientation": {"right_foot": {"acc": {}}, "left_foot": {"acc": {}}}})
+    standing = rec.time < 3
+    for unit in ("right_foot", "left_foot"):
+        z = res.signal(f"{unit}/acc/z/cal").values
+        assert np.mean(z[standing]) == pytest.approx(-1.0, abs=0.05)
+        p = rec.raw(unit, "pressure")
+        hallux = p["hallux"] - np.percentile(p["hallux"], 20)
+        heel = p["heel"] - np.percentile(p["heel"], 20)
+        push = (rec.time > 15) & (rec.time < 62) & (hallux > 40) & (heel < 15)
+        pitch = res.signal(f"{unit}/pitch/acc").values
+        assert push.sum() > 50
+        assert np.mean(pitch[push]) < np.mean(pitch[standing]) - 3  # toes down at push-off
 
 
 def test_dead_imus_are_flagged_and_pressure_kept(data_dir: Path) -> None:

@@ -2,6 +2,14 @@
 # D (derecho) = right foot, I (izquierdo) = left foot. Time is milliseconds on a 16-bit
 # counter. Pressure cells PD1..PD4 are hallux, 1st metatarsal, 5th metatarsal and heel (the
 # heel cell, PD4/PI4, is the one that loads first at initial contact in the real recordings).
+# Axes: each insole's chip has X across the foot, Y along it and Z up, and the two insoles
+# are mirrored. Read off the real recordings (gw02.csv): standing, Z reads +1 g (so body
+# z = -Z); at push-off (hallux loaded, heel unloaded) the foot pitches toes-down and the
+# right insole's Y reading falls while the left's rises (so body x = +Y right, -Y left); the
+# largest gait rotation is about X, with opposite signs on the two feet. Hence, in body axes
+# (X forward, Y right, Z down): right x = +DY, y = +DX, z = -DZ; left x = -IY, y = -IX,
+# z = -IZ (both right-handed). The gyroscope and magnetometer are taken to share the
+# accelerometer's axes (one 9-axis board).
 # No automatic magnetometer spike detection: at 20 Hz a foot's field changes within one or two
 # samples during gait, and a Hampel filter flags those genuine changes.
 id: ecnsole
@@ -27,9 +35,9 @@ units:
     segment: foot
     body: {x: 0.42, y: 0.95, width: 0.08, height: 0.06}
     sensors:
-      acc: {axes: {x: {channel: ADX}, y: {channel: ADY}, z: {channel: ADZ}}, unit: g, calibration: ellipsoid}
-      gyr: {axes: {x: {channel: GDX}, y: {channel: GDY}, z: {channel: GDZ}}, unit: deg/s, calibration: gyro_bias_scale}
-      mag: {axes: {x: {channel: HDX}, y: {channel: HDY}, z: {channel: HDZ}}, unit: G, calibration: ellipsoid}
+      acc: {axes: {x: {channel: ADY}, y: {channel: ADX}, z: {channel: ADZ, sign: -1}}, unit: g, calibration: ellipsoid}
+      gyr: {axes: {x: {channel: GDY}, y: {channel: GDX}, z: {channel: GDZ, sign: -1}}, unit: deg/s, calibration: gyro_bias_scale}
+      mag: {axes: {x: {channel: HDY}, y: {channel: HDX}, z: {channel: HDZ, sign: -1}}, unit: G, calibration: ellipsoid}
       pressure:
         axes: {hallux: {channel: PD1}, met1: {channel: PD2}, met5: {channel: PD3}, heel: {channel: PD4}}
         unit: counts
@@ -40,9 +48,9 @@ units:
     segment: foot
     body: {x: 0.58, y: 0.95, width: 0.08, height: 0.06}
     sensors:
-      acc: {axes: {x: {channel: AIX}, y: {channel: AIY}, z: {channel: AIZ}}, unit: g, calibration: ellipsoid}
-      gyr: {axes: {x: {channel: GIX}, y: {channel: GIY}, z: {channel: GIZ}}, unit: deg/s, calibration: gyro_bias_scale}
-      mag: {axes: {x: {channel: HIX}, y: {channel: HIY}, z: {channel: HIZ}}, unit: G, calibration: ellipsoid}
+      acc: {axes: {x: {channel: AIY, sign: -1}, y: {channel: AIX, sign: -1}, z: {channel: AIZ, sign: -1}}, unit: g, calibration: ellipsoid}
+      gyr: {axes: {x: {channel: GIY, sign: -1}, y: {channel: GIX, sign: -1}, z: {channel: GIZ, sign: -1}}, unit: deg/s, calibration: gyro_bias_scale}
+      mag: {axes: {x: {channel: HIY, sign: -1}, y: {channel: HIX, sign: -1}, z: {channel: HIZ, sign: -1}}, unit: G, calibration: ellipsoid}
       pressure:
         axes: {hallux: {channel: PI1}, met1: {channel: PI2}, met5: {channel: PI3}, heel: {channel: PI4}}
         unit: counts

@@ -8,13 +8,13 @@ raw_unit: counts
 physical_unit: deg/s
 parameters:
   x:
-    k: 14.375
-    b: -71.9
-  y:
-    k: 14.375
+    k: -14.375
     b: -50.5
+  y:
+    k: -14.375
+    b: -71.9
   z:
-    k: 14.375
+    k: -14.375
     b: -58.9
 created: null
 source: 'ecnsole/gw02.csv (GaitScope real-data set, from aolivares/APA): the standing rests at its start

@@ -9,12 +9,12 @@ physical_unit: deg/s
 parameters:
   x:
     k: 14.375
-    b: -26.8
+    b: -33.4
   y:
     k: 14.375
-    b: -33.4
+    b: -26.8
   z:
-    k: 14.375
+    k: -14.375
     b: -82.8
 created: null
 source: 'ecnsole/gw02.csv (GaitScope real-data set, from aolivares/APA): the standing rests at its start

@@ -12,7 +12,7 @@ parameters:
   - [0.0, 271.4, 0.0]
   - [0.0, 0.0, 271.4]
   b: [0.0, 0.0, 0.0]
-  axis_signs: [1, 1, 1]
+  axis_signs: [1, 1, -1]
   norm: 0.482352
 created: null
 source: 'ecnsole/gw02.csv (GaitScope real-data set, from aolivares/APA): the standing rests at its start
