@@ -21,6 +21,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from gaitscope._validation import describe
 from gaitscope.exceptions import GaitScopeError
 
 MAX_ROWS = 3
@@ -116,11 +117,7 @@ class Layout(BaseModel):
         try:
             return cls.model_validate(data)
         except ValidationError as exc:
-            problems = "; ".join(
-                f"{'.'.join(str(p) for p in e['loc']) or '(top level)'}: {e['msg']}"
-                for e in exc.errors()
-            )
-            raise LayoutError(f"{source}: invalid layout: {problems}") from None
+            raise LayoutError(f"{source}: invalid layout: {describe(exc)}") from None
 
     @classmethod
     def load(cls, path: str | Path) -> Layout:

@@ -30,6 +30,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from gaitscope._validation import describe
 from gaitscope.devices import DeviceSpec
 from gaitscope.exceptions import GaitScopeError, ParameterError
 from gaitscope.orientation import get_algorithm
@@ -78,12 +79,8 @@ class ProcessingConfig(BaseModel):
         try:
             return cls.model_validate(data)
         except ValidationError as exc:
-            problems = "; ".join(
-                f"{'.'.join(str(p) for p in e['loc']) or '(top level)'}: {e['msg']}"
-                for e in exc.errors()
-            )
             raise GaitScopeError(
-                f"{source}: invalid processing configuration: {problems}"
+                f"{source}: invalid processing configuration: {describe(exc)}"
             ) from None
 
     def resolve(

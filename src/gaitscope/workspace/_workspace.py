@@ -17,6 +17,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from gaitscope._io import write_text_atomic
+from gaitscope._validation import describe
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.layout import Layout
@@ -95,10 +96,7 @@ class Workspace(BaseModel):
         try:
             ws = cls.model_validate(data)
         except ValidationError as exc:
-            problems = "; ".join(
-                f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors()
-            )
-            raise GaitScopeError(f"{path}: invalid workspace: {problems}") from None
+            raise GaitScopeError(f"{path}: invalid workspace: {describe(exc)}") from None
         return ws
 
     def locate_source(self, workspace_path: str | Path | None = None) -> Path:
