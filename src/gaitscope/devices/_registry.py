@@ -9,6 +9,7 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
+from gaitscope._validation import error_items
 from gaitscope.devices._spec import DeviceSpec
 from gaitscope.exceptions import DeviceError
 
@@ -17,9 +18,7 @@ _SPEC_PACKAGE = "gaitscope.devices.specs"
 
 def _format_validation_error(source: str, error: ValidationError) -> str:
     lines = [f"{source}: invalid device description"]
-    for item in error.errors():
-        where = ".".join(str(p) for p in item["loc"]) or "(top level)"
-        lines.append(f"  - {where}: {item['msg']}")
+    lines += [f"  - {item}" for item in error_items(error.errors())]
     return "\n".join(lines)
 
 
