@@ -38,6 +38,16 @@ from gaitscope.simulate._jets import FloatArray
 SUPPORTED_MODELS = ("two_point", "gyro_bias_scale", "ellipsoid", "none")
 
 
+def _times_matrix(x: FloatArray, M: FloatArray) -> FloatArray:
+    """Rows of ``x`` (N, k) multiplied by ``M`` (k, k): ``(M·xᵢ)ᵢ``, column by column (much
+    faster than a BLAS product for k = 3 and large N)."""
+    out = np.zeros_like(x)
+    for i in range(M.shape[0]):
+        for j in range(M.shape[1]):
+            out[:, i] += M[i, j] * x[:, j]
+    return out
+
+
 @dataclass(frozen=True)
 class SensorCalibration:
     """Calibration parameters of one sensor, in the conventions' terms.
@@ -81,7 +91,7 @@ class SensorCalibration:
             return x * self.k + self.b
         if self.model == "ellipsoid":
             assert self.S is not None and self.b is not None and self.signs is not None
-            return np.asarray((x * self.signs) @ self.S.T + self.b)
+            return _times_matrix(x * self.signs, self.S) + self.b
         return x.copy()
 
     def to_physical(self, raw: FloatArray) -> FloatArray:
@@ -95,7 +105,10 @@ class SensorCalibration:
             return (r - self.b) / self.k
         if self.model == "ellipsoid":
             assert self.S is not None and self.b is not None and self.signs is not None
-            return np.asarray(np.linalg.solve(self.S, (r - self.b).T).T * self.signs)
+            return (
+                _times_matrix(r - self.b, np.asarray(np.linalg.inv(self.S), dtype=np.float64))
+                * self.signs
+            )
         return r.copy()
 
     def parameters(self) -> dict[str, Any]:

@@ -163,6 +163,9 @@ class WalkPlan:
     path_time: FloatArray = field(repr=False)
     path_xy: FloatArray = field(repr=False)
     path_phase: FloatArray = field(repr=False)
+    _event_memo: dict[tuple[str, str], tuple[FloatArray, FloatArray]] = field(
+        default_factory=dict, repr=False, compare=False
+    )
 
     # -- analytic time functions ----------------------------------------------------------
     def envelope(self, t: FloatArray) -> Jet:
@@ -239,11 +242,19 @@ class WalkPlan:
 
         The event happens when the leg's phase ``φ + offset(side)`` equals ``k + phase(event)``.
         """
+        key = (side, event)
+        if key not in self._event_memo:
+            self._event_memo[key] = self._events(side, event)
+        t, envelope = self._event_memo[key]
+        return t[envelope >= min_envelope]
+
+    def _events(self, side: str, event: str) -> tuple[FloatArray, FloatArray]:
+        """Every occurrence of an event over the tabulated range, and the envelope there."""
         shift = EVENT_PHASES[event] - side_phase_offset(side)
         lo, hi = self.path_phase[0], self.path_phase[-1]
         k = np.arange(np.ceil(lo - shift), np.floor(hi - shift) + 1)
         t = self.time_of_phase(k + shift)
-        return t[self.envelope(t).v >= min_envelope]
+        return t, self.envelope(t).v
 
     def landing_points(self, side: str, cycles: NDArray[np.int64]) -> tuple[FloatArray, FloatArray]:
         """Heel contact points (K, 3) on the floor and headings (K,) of leg cycles ``cycles``.

@@ -121,13 +121,16 @@ def to_counts(
     if bias_dps is not None:
         x += bias_dps
     if noise_scale > 0.0 and model.noise_std > 0.0:
-        x += rng.normal(0.0, model.noise_std * noise_scale, x.shape)
+        noise = rng.standard_normal(x.shape)
+        noise *= model.noise_std * noise_scale
+        x += noise
     saturated = np.abs(x) > model.full_scale
-    x = np.clip(x, -model.full_scale, model.full_scale)
-    raw = np.rint(calibration.to_raw(x))
+    np.clip(x, -model.full_scale, model.full_scale, out=x)
+    raw = calibration.to_raw(x)
+    np.rint(raw, out=raw)
     lo, hi = _converter_range(spec)
     saturated |= (raw < lo) | (raw > hi)
-    raw = np.clip(raw, lo, hi)
+    np.clip(raw, lo, hi, out=raw)
     return RawSensor(raw.astype(np.int64), saturated)
 
 

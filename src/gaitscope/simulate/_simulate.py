@@ -158,9 +158,11 @@ def _raw_counts(
 
 # -- truth ------------------------------------------------------------------------------------
 def _kinematic_truth(device: DeviceSpec, motions: Motions, truth: GroundTruth) -> None:
+    """Angles (converted to degrees in place: ``motions`` is not used afterwards), quaternions,
+    knee flexion, pelvis and heading."""
     pitch: dict[tuple[str, str], FloatArray] = {}
     for unit in device.units:
-        deg = np.rad2deg(motions.euler[unit.id])
+        deg = np.rad2deg(motions.euler[unit.id], out=motions.euler[unit.id])
         truth.angles[unit.id] = {"yaw": deg[0], "pitch": deg[1], "roll": deg[2]}
         if unit.id in motions.quaternions:
             truth.quaternions[unit.id] = motions.quaternions[unit.id]
@@ -171,7 +173,7 @@ def _kinematic_truth(device: DeviceSpec, motions: Motions, truth: GroundTruth) -
             truth.knee_flexion[side] = pitch[(side, "thigh")] - pitch[(side, "shank")]
     if motions.pelvis is not None and motions.heading is not None:
         truth.pelvis_position = motions.pelvis
-        truth.heading = np.rad2deg(motions.heading)
+        truth.heading = np.rad2deg(motions.heading, out=motions.heading)
 
 
 def _gait_truth(plan: WalkPlan, fs: float, truth: GroundTruth, t_body: float, t_end: float) -> None:
