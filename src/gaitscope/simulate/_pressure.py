@@ -27,11 +27,13 @@ CELL_SPANS: dict[str, tuple[float, float, float, float]] = {
     "hallux": (0.25, TOE_OFF, 2.8, 1.2),
 }
 #: Peak load of each cell in walking, in body weights.
-LOAD_PEAK_BW: dict[str, float] = {"heel": 0.9, "met5": 0.35, "met1": 0.55, "hallux": 0.35}
+LOAD_PEAK_BW: dict[str, float] = {"heel": 0.9, "met5": 0.2, "met1": 0.55, "hallux": 0.35}
 #: Load of each cell while standing on both feet, in body weights.
 STAND_LOAD_BW: dict[str, float] = {"heel": 0.25, "met5": 0.08, "met1": 0.12, "hallux": 0.05}
-#: Sensor response: counts at saturation above the unloaded baseline, and the load scale.
-GAIN_COUNTS = 700.0
+#: Sensor response: counts at saturation above the unloaded baseline, and the load scale
+#: (set so that the counts match the real gw02.csv: standing heel ~120, walking heel peak
+#: ~300, first metatarsal ~220, hallux ~160, fifth metatarsal ~100).
+GAIN_COUNTS = 450.0
 SATURATION_BW = 0.8
 
 
