@@ -93,6 +93,12 @@ class Simulation:
         """Samples in the recording as read."""
         return self.truth.n_samples
 
+    def __repr__(self) -> str:
+        return (
+            f"Simulation(device={self.device.id!r}, fs={self.fs:g} Hz, "
+            f"n_samples={self.n_samples}, seed={self.truth.parameters.get('seed')})"
+        )
+
     def write(
         self,
         path: str | Path,

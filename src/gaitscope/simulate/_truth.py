@@ -132,6 +132,13 @@ class GroundTruth:
         """Number of samples N."""
         return int(self.time.shape[0])
 
+    def __repr__(self) -> str:
+        strides = sum(len(s) for s in self.strides.values())
+        return (
+            f"GroundTruth(device={self.device!r}, fs={self.fs:g} Hz, n_samples={self.n_samples}, "
+            f"units={list(self.angles)}, strides={strides}, maneuvers={len(self.maneuvers)})"
+        )
+
     # -- arrays ----------------------------------------------------------------------------
     def arrays(self) -> dict[str, tuple[FloatArray, str]]:
         """Every array by its file key, with its unit."""
