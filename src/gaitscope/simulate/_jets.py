@@ -101,19 +101,6 @@ class Jet:
         """The samples at ``index``."""
         return Jet(self.v[index], self.d1[index], self.d2[index])
 
-    def component(self, i: int) -> Jet:
-        """Component ``i`` of a vector signal."""
-        return Jet(self.v[:, i], self.d1[:, i], self.d2[:, i])
-
-
-def stack(parts: list[Jet]) -> Jet:
-    """Scalar signals stacked into a vector signal ``(N, len(parts))``."""
-    return Jet(
-        np.stack([p.v for p in parts], axis=-1),
-        np.stack([p.d1 for p in parts], axis=-1),
-        np.stack([p.d2 for p in parts], axis=-1),
-    )
-
 
 def where(condition: NDArray[np.bool_], a: Jet, b: Jet) -> Jet:
     """Sample-wise choice: ``a`` where ``condition`` holds, else ``b``."""
