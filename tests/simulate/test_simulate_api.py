@@ -67,6 +67,13 @@ def test_bad_parameters_name_what_is_wrong(kwargs: dict, message: str) -> None:
         simulate("gaitwatch", **kwargs)
 
 
+def test_insole_rates_must_give_whole_millisecond_steps() -> None:
+    with pytest.raises(ParameterError, match="whole number of them"):
+        simulate("ecnsole", 20.0, fs_hz=30.0)
+    sim = simulate("ecnsole", 20.0, fs_hz=25.0, stand_start_s=2.0, stand_end_s=1.0)
+    assert np.allclose(sim.recording().time, sim.truth.time) and sim.recording().fs == 25.0
+
+
 def test_units_without_a_model_are_refused() -> None:
     with pytest.raises(ParameterError, match="no model for segment 'rig'"):
         simulate("wagyromag", 20.0)

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from gaitscope.devices import DeviceSpec, load_device
+from gaitscope.devices import CsvFormat, DeviceSpec, load_device
 from gaitscope.exceptions import ParameterError
 from gaitscope.params import validate_params
 from gaitscope.simulate._body import MOUNT_S, BodySettings, check_unit
@@ -72,6 +72,14 @@ def _sampling_rate(device: DeviceSpec, fs_hz: float) -> float:
     if device.format.kind == "gaitwatch" and fs not in GAITWATCH_RATES_HZ:
         rates = ", ".join(map(str, GAITWATCH_RATES_HZ))
         raise ParameterError(f"parameter 'fs_hz' is {fs:g}; GaitWatch records at {rates} Hz")
+    fmt = device.format
+    if isinstance(fmt, CsvFormat) and fmt.time is not None and fmt.time.unit != "samples":
+        ticks = {"s": 1.0, "ms": 1e3, "us": 1e6}[fmt.time.unit] / fs
+        if abs(ticks - round(ticks)) > 1e-9:
+            raise ParameterError(
+                f"parameter 'fs_hz' is {fs:g}; device {device.id!r} stamps samples in whole "
+                f"{fmt.time.unit}, so the period must be a whole number of them (e.g. 20, 25 Hz)"
+            )
     return fs
 
 
