@@ -79,12 +79,19 @@ def test_missing_inputs_of_estimate_angle() -> None:
         estimate_angle("mag", fs=100, acc=np.ones((N, 2)), mag=np.ones((N, 3)))
 
 
-def test_dead_sensor_is_an_error_but_single_zero_samples_are_skipped() -> None:
+def test_zero_sensor_is_an_error_dead_sensor_gives_nan_and_zero_samples_are_skipped() -> None:
     gyr, acc, mag = imu()
-    with pytest.raises(GaitScopeError, match="accelerometer has zero norm or NaN in every sample"):
+    with pytest.raises(GaitScopeError, match="accelerometer has zero norm in every sample"):
         estimate("madgwick", fs=100, gyr=gyr, acc=np.zeros_like(acc), mag=mag)
-    with pytest.raises(GaitScopeError, match="magnetometer has zero norm or NaN in every sample"):
-        estimate("ekf", fs=100, gyr=gyr, acc=acc, mag=np.full_like(mag, np.nan))
+    with pytest.raises(GaitScopeError, match="magnetometer has zero norm in every sample"):
+        estimate("ekf", fs=100, gyr=gyr, acc=acc, mag=np.zeros_like(mag))
+    # A dead channel (all NaN, as calibration reports it) is not an error: flagged NaN output
+    # for a dead accelerometer, a 6-D result for a dead magnetometer.
+    for name in THREE_D:
+        dead_acc = estimate(name, fs=100, gyr=gyr, acc=np.full_like(acc, np.nan), mag=mag)
+        assert np.isnan(dead_acc.quat).all() and dead_acc.flags["skipped"].all()
+        dead_mag = estimate(name, fs=100, gyr=gyr, acc=acc, mag=np.full_like(mag, np.nan))
+        assert np.isfinite(dead_mag.quat).all() and dead_mag.flags["skipped"].all()
     acc[50] = 0.0
     mag[60] = 0.0
     for name in THREE_D:

@@ -30,6 +30,7 @@ class ImuInputs:
     acc_ok: NDArray[np.bool_]
     mag_ok: NDArray[np.bool_]
     q0: NDArray[np.float64]
+    mag_dead: bool = False
 
     @property
     def dt(self) -> float:
@@ -52,11 +53,18 @@ class ImuInputs:
         bad = ~self.gyr_ok | ~self.acc_ok
         if self.mag is not None:
             bad |= ~self.mag_ok
+        if self.mag_dead:
+            bad[:] = True
         return bad
 
 
 def prepare_imu(owner: str, gyr: Any, acc: Any, mag: Any, fs: Any) -> ImuInputs:
-    """Check shapes, lengths, NaN and zero-norm samples; compute the initial orientation."""
+    """Check shapes, lengths, NaN and zero-norm samples; compute the initial orientation.
+
+    Dead sensors (NaN in every sample, as calibration reports a dead channel) do not raise: a
+    dead magnetometer gives a 6-D result with every sample flagged; a dead accelerometer leaves
+    no reference for the attitude, so the result is NaN throughout (the gyroscope is masked).
+    """
     rate = check_fs(fs, owner)
     g = as_triad(owner, "gyr", gyr)
     a = as_triad(owner, "acc", acc)
@@ -64,13 +72,23 @@ def prepare_imu(owner: str, gyr: Any, acc: Any, mag: Any, fs: Any) -> ImuInputs:
     same_length(owner, gyr=g, acc=a, mag=m)
     gyr_ok = finite_rows(g)
     acc_ok = usable_vectors(owner, "acc", a)
-    mag_ok = usable_vectors(owner, "mag", m) if m is not None else np.ones_like(acc_ok)
+    mag_dead = False
+    if m is not None:
+        mag_ok = usable_vectors(owner, "mag", m)
+        if not np.any(mag_ok):
+            m, mag_ok, mag_dead = None, np.ones_like(acc_ok), True
+    else:
+        mag_ok = np.ones_like(acc_ok)
+    if not np.any(acc_ok):
+        g = np.full_like(g, np.nan)
+        gyr_ok = np.zeros_like(gyr_ok)
+        return ImuInputs(g, a, m, rate, gyr_ok, acc_ok, mag_ok, np.array([1.0, 0, 0, 0]), mag_dead)
     both = acc_ok & mag_ok
     if not np.any(both):
         raise_no_common(owner)
     i = int(np.flatnonzero(both)[0])
     q0 = quat_from_acc_mag(a[i], None if m is None else m[i])
-    return ImuInputs(g, a, m, rate, gyr_ok, acc_ok, mag_ok, q0)
+    return ImuInputs(g, a, m, rate, gyr_ok, acc_ok, mag_ok, q0, mag_dead)
 
 
 def raise_no_common(owner: str) -> None:

@@ -94,19 +94,24 @@ def finite_rows(arr: NDArray[np.float64]) -> NDArray[np.bool_]:
 def usable_vectors(owner: str, sensor: str, arr: NDArray[np.float64]) -> NDArray[np.bool_]:
     """Samples of a 3-axis sensor that are finite with a non-zero norm.
 
+    A sensor that is NaN in every sample (a dead channel, as calibration reports it) gives an
+    all-False mask; the caller decides what that means.
+
     Raises
     ------
     GaitScopeError
-        When no sample is usable (a dead or disconnected sensor): its direction is undefined.
+        When the sensor has finite samples but zero norm in all of them: its direction is
+        undefined (an unplugged sensor read as zeros).
     """
     ok = np.empty(arr.shape[0], dtype=np.bool_)
     norm = np.empty(arr.shape[0])
     scale = _row_checks(np.ascontiguousarray(arr), ok, norm)
+    finite = bool(np.any(ok))
     ok &= norm > 1e-9 * max(scale, 1e-300)
-    if arr.shape[0] and not np.any(ok):
+    if finite and not np.any(ok):
         raise GaitScopeError(
-            f"{owner}: the {sensor_name(sensor)} has zero norm or NaN in every sample "
-            f"({arr.shape[0]} samples); its direction is undefined (dead or unplugged sensor?)"
+            f"{owner}: the {sensor_name(sensor)} has zero norm in every sample "
+            f"({arr.shape[0]} samples); its direction is undefined (unplugged sensor?)"
         )
     return ok
 
