@@ -17,6 +17,9 @@ Defects of the lab's code fixed here:
   every sample is filtered;
 * a zero variance (a constant signal) made R or Q zero and the lab's code stop with an error;
   variances are floored at 1e-12 so a constant input gives a constant output.
+
+A measured angle that is NaN throughout (a dead accelerometer) gives NaN: without it the filter
+would be a gyroscope integration from an arbitrary 0.
 """
 
 from __future__ import annotations
@@ -56,6 +59,8 @@ def kalman_angle(
     """
     w = np.ascontiguousarray(rate, dtype=np.float64)
     z = np.ascontiguousarray(angle, dtype=np.float64)
+    if not np.isfinite(first_valid(z, np.nan)):
+        return np.full_like(w, np.nan), np.full_like(w, np.nan)
     var_w = max(nan_variance(w), MIN_VARIANCE)
     var_z = max(nan_variance(z), MIN_VARIANCE)
     out = np.empty_like(w)
@@ -88,6 +93,8 @@ def gated_kalman_angle(
     w = np.ascontiguousarray(rate, dtype=np.float64)
     z = np.ascontiguousarray(angle, dtype=np.float64)
     m = np.ascontiguousarray(moving, dtype=np.bool_)
+    if not np.isfinite(first_valid(z, np.nan)):
+        return np.full_like(w, np.nan), np.full_like(w, np.nan)
     var_w = max(nan_variance(w), MIN_VARIANCE)
     var_z = max(nan_variance(z), MIN_VARIANCE)
     out = np.empty_like(w)
