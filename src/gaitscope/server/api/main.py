@@ -6,6 +6,7 @@ from fastapi import APIRouter
 
 from gaitscope.server.api.routes.algorithms import router as algorithms
 from gaitscope.server.api.routes.app_info import router as app_info
+from gaitscope.server.api.routes.calibrate import router as calibrate
 from gaitscope.server.api.routes.calibration import router as calibration
 from gaitscope.server.api.routes.data import router as data
 from gaitscope.server.api.routes.devices import router as devices
@@ -27,5 +28,6 @@ for router in (
     exports,
     workspaces,
     calibration,
+    calibrate,
 ):
     api_router.include_router(router)

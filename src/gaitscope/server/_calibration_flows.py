@@ -1,0 +1,508 @@
+"""The calibration screens' fits: the library driven exactly as ``gaitscope calibrate`` does.
+
+Each flow takes one unit of a calibration recording (raw arrays as read, axis signs and
+converter limits from the device description) and returns the fitted model — or the
+library's refusal — with what the screens draw: the intervals the fit used (or that the
+user chose), the raw and calibrated signals, the static or field samples in 3-D.
+
+- ``acc1d``: :func:`~gaitscope.calibration.fit_two_point` on one axis (+1 g and −1 g rests).
+- ``acc3d``: :func:`~gaitscope.calibration.detect_static` then
+  :func:`~gaitscope.calibration.fit_ellipsoid` on the rests, reference norm 1 g.
+- ``gyro``: :func:`~gaitscope.calibration.fit_gyro` on one axis (rests and known turns).
+- ``mag``: :func:`~gaitscope.calibration.fit_ellipsoid` on every sample except flagged
+  spikes, reference norm the local field (typed in, or IGRF at a place and date).
+
+Without user intervals every call is the CLI's, so the numbers are those of the library.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime as dt
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope._version import __version__
+from gaitscope.calibration import (
+    GYRO_PARAMS,
+    Calibration,
+    EllipsoidCalibration,
+    detect_static_details,
+    fit_ellipsoid,
+    fit_gyro,
+    fit_two_point,
+    geomagnetic_field,
+)
+from gaitscope.calibration._static import StaticInterval, intervals_from_pairs
+from gaitscope.calibration._turns import find_turns, rest_level, smooth
+from gaitscope.constants import MUNICH_FIELD_GAUSS
+from gaitscope.devices import DeviceSpec, SensorSpec, UnitSpec
+from gaitscope.exceptions import CalibrationError, ParameterError
+from gaitscope.params import validate_params
+from gaitscope.recording import Recording
+from gaitscope.server._calibration_schemas import FieldChoice, FieldOut, FitRequest, Flow
+
+#: The sensor each flow calibrates.
+FLOW_SENSOR: dict[str, str] = {"acc1d": "acc", "acc3d": "acc", "gyro": "gyr", "mag": "mag"}
+FLOW_NAMES: dict[str, str] = {
+    "acc1d": "1-axis accelerometer",
+    "acc3d": "3-axis accelerometer",
+    "gyro": "gyroscope",
+    "mag": "magnetometer",
+}
+#: Times within this of a sample are that sample (round trips through JSON and the plots).
+TIME_TOLERANCE_S = 1e-9
+#: Most 3-D samples drawn (and used for the coverage picture).
+MAX_POINTS = 10_000
+
+
+@dataclass(frozen=True)
+class Span:
+    """An interval to draw: ``start`` ≤ i < ``stop``."""
+
+    kind: Literal["static", "rest", "turn"]
+    start: int
+    stop: int
+    level: tuple[float, ...] = ()
+    position: int | None = None
+    role: Literal["up", "down"] | None = None
+    angle_deg: float | None = None
+
+
+@dataclass
+class FlowOutcome:
+    """The result of one flow, before it is shaped for the screen.
+
+    Attributes
+    ----------
+    calibration
+        The model with provenance and the recording's raw unit; None when refused.
+    refusal
+        The library's message when it refused the data.
+    series
+        (name, unit, axes, (N, k) values) on the recording's time axis.
+    raw_points, calibrated_points
+        (M, 3) samples for the 3-D views (3-axis flows).
+    """
+
+    flow: Flow
+    unit: str
+    sensor: str
+    axes: tuple[str, ...]
+    raw_unit: str
+    physical_unit: str
+    calibration: Calibration | None = None
+    refusal: str | None = None
+    spans: list[Span] = field(default_factory=list)
+    edited: bool = False
+    positions: int | None = None
+    series: list[tuple[str, str, tuple[str, ...], NDArray[np.float64]]] = field(
+        default_factory=list
+    )
+    raw_points: NDArray[np.float64] | None = None
+    calibrated_points: NDArray[np.float64] | None = None
+    field: FieldOut | None = None
+    spread_relative: float | None = None
+    rotation_deg: float | None = None
+
+
+# -- which units each flow can calibrate ----------------------------------------------------
+def _flows_of(unit: UnitSpec) -> list[str]:
+    sensors = unit.sensors
+    out = []
+    acc = sensors.get("acc")
+    if acc is not None:
+        if acc.calibration == "two_point" or len(acc.axis_names) < 3:
+            out.append("acc1d")
+        if len(acc.axis_names) == 3:
+            out.append("acc3d")
+    if "gyr" in sensors:
+        out.append("gyro")
+    mag = sensors.get("mag")
+    if mag is not None and len(mag.axis_names) == 3:
+        out.append("mag")
+    return out
+
+
+def flow_units(device: DeviceSpec, rec: Recording | None = None) -> dict[str, list[str]]:
+    """Unit ids each flow can calibrate (those with data in ``rec`` when given)."""
+    out: dict[str, list[str]] = {f: [] for f in FLOW_SENSOR}
+    for unit in device.units:
+        for flow in _flows_of(unit):
+            if rec is None or rec.has(unit.id, FLOW_SENSOR[flow]):
+                out[flow].append(unit.id)
+    return out
+
+
+def _check_unit(rec: Recording, flow: str, unit: str) -> SensorSpec:
+    allowed = flow_units(rec.device, rec)[flow]
+    if unit not in allowed:
+        have = ", ".join(allowed) or "none"
+        raise ParameterError(
+            f"unit {unit!r} of this {rec.device.name} recording cannot be calibrated as a "
+            f"{FLOW_NAMES[flow]}; units that can: {have}"
+        )
+    return rec.device.unit(unit).sensors[FLOW_SENSOR[flow]]  # type: ignore[index]
+
+
+def _axis(spec: SensorSpec, axis: str | None, unit: str) -> str:
+    axes = spec.axis_names
+    if axis is None:
+        return axes[0]
+    if axis not in axes:
+        raise ParameterError(f"{unit} has no axis {axis!r}; its axes are {', '.join(axes)}")
+    return axis
+
+
+def _adc(spec: SensorSpec) -> tuple[float, float] | None:
+    return None if spec.adc_range is None else (float(spec.adc_range[0]), float(spec.adc_range[1]))
+
+
+def to_pairs(
+    time: NDArray[np.float64], spans: list[tuple[float, float]] | None, what: str
+) -> list[tuple[int, int]] | None:
+    """Intervals [t0, t1] in seconds → sample (start, stop) pairs, stop exclusive.
+
+    The pair holds every sample with ``t0 <= time <= t1``: an interval drawn from the
+    ``t0``/``t1`` of a detected interval (first and last sample times) gives it back exactly.
+    """
+    if spans is None:
+        return None
+    n = time.shape[0]
+    pairs = []
+    for t0, t1 in spans:
+        if not (np.isfinite(t0) and np.isfinite(t1) and t0 < t1):
+            raise ParameterError(f"{what} [{t0}, {t1}] s: expected t0 < t1 (seconds)")
+        start = int(np.searchsorted(time, t0 - TIME_TOLERANCE_S, side="left"))
+        stop = int(np.searchsorted(time, t1 + TIME_TOLERANCE_S, side="right"))
+        start, stop = min(max(start, 0), n), min(max(stop, 0), n)
+        if stop - start < 2:
+            raise ParameterError(
+                f"{what} [{t0:g}, {t1:g}] s holds {max(stop - start, 0)} sample(s) of the "
+                f"recording ({time[0]:g}–{time[-1]:g} s); expected at least 2"
+            )
+        pairs.append((start, stop))
+    return sorted(pairs)
+
+
+# -- provenance ----------------------------------------------------------------------------
+def _given(req: FitRequest) -> str:
+    given = {**req.static_params, **req.fit_params}
+    text = ", ".join(f"{k}={v}" for k, v in sorted(given.items())) or "default parameters"
+    if req.intervals is not None or req.rotations is not None:
+        text += "; intervals chosen in the app"
+    return text
+
+
+def with_provenance(
+    cal: Calibration, rec: Recording, display_name: str, unit: str, sensor: str, notes: str
+) -> Calibration:
+    """The fit result with where it came from and the recording's raw unit (as the CLI)."""
+    when = rec.start_time.date().isoformat() if rec.start_time else dt.date.today().isoformat()
+    cal = dataclasses.replace(cal, raw_unit=rec.raw(unit, sensor).raw_unit)
+    return cal.with_info(
+        device=rec.device.id,
+        unit=unit,
+        sensor=sensor,
+        created=when,
+        source=display_name,
+        source_sha256=rec.metadata.sha256,
+        software=f"gaitscope {__version__} (web app)",
+        notes=notes,
+    )
+
+
+# -- helpers ---------------------------------------------------------------------------------
+def _static_spans(ivs: list[StaticInterval], kind: Literal["static", "rest"]) -> list[Span]:
+    return [Span(kind, iv.start, iv.stop, tuple(iv.level), iv.position) for iv in ivs]
+
+
+def _interval(d: dict[str, Any]) -> StaticInterval:
+    return StaticInterval(
+        d["start"], d["stop"], tuple(d["level"]), tuple(d["spread"]), d["position"]
+    )
+
+
+def _thin(idx: NDArray[np.int64], limit: int = MAX_POINTS) -> NDArray[np.int64]:
+    if idx.size <= limit:
+        return idx
+    return idx[np.linspace(0, idx.size - 1, limit).astype(np.int64)]
+
+
+def _unsaturated(values: NDArray[np.float64], adc: tuple[float, float] | None) -> NDArray[np.bool_]:
+    if adc is None:
+        return np.ones(values.shape[0], dtype=bool)
+    return ~np.any((values <= adc[0]) | (values >= adc[1]), axis=1)
+
+
+def _raw(rec: Recording, unit: str, sensor: str) -> tuple[NDArray[np.float64], tuple[str, ...]]:
+    arr = rec.raw(unit, sensor)
+    return np.asarray(arr.values, dtype=np.float64), arr.axes
+
+
+def _outcome(
+    rec: Recording, req: FitRequest, spec: SensorSpec, axes: tuple[str, ...]
+) -> FlowOutcome:
+    return FlowOutcome(
+        flow=req.flow,
+        unit=req.unit,
+        sensor=FLOW_SENSOR[req.flow],
+        axes=axes,
+        raw_unit=rec.raw(req.unit, FLOW_SENSOR[req.flow]).raw_unit,
+        physical_unit=spec.unit,
+        edited=req.intervals is not None or req.rotations is not None,
+    )
+
+
+# -- the flows -------------------------------------------------------------------------------
+def _acc1d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
+    spec = _check_unit(rec, "acc1d", req.unit)
+    axis = _axis(spec, req.axis, req.unit)
+    raw, axes = _raw(rec, req.unit, "acc")
+    x = raw[:, [axes.index(axis)]]
+    adc = _adc(spec)
+    pairs = to_pairs(rec.time, req.intervals, "static interval")
+    out = _outcome(rec, req, spec, (axis,))
+    out.series.append((f"Raw accelerometer {axis.upper()}", out.raw_unit, (axis,), x))
+    try:
+        cal = fit_two_point(
+            x,
+            time=rec.time,
+            axes=(axis,),
+            signs=[spec.axis_sign(axis)],
+            intervals=pairs,
+            params=dict(req.static_params),
+            adc_range=adc,
+        )
+    except CalibrationError as exc:
+        out.refusal = str(exc)
+        cal = None
+    if pairs is not None:
+        ivs = intervals_from_pairs(pairs, x, "static intervals")
+    elif cal is not None and cal.quality is not None and cal.quality.details.get("detection"):
+        ivs = [_interval(d) for d in cal.quality.details["detection"]["intervals"]]
+    else:
+        ivs = detect_static_details(
+            x, time=rec.time, params=dict(req.static_params), adc_range=adc
+        ).intervals
+    roles: dict[tuple[int, int], Literal["up", "down"]] = {}
+    if cal is not None and cal.quality is not None:
+        chosen = cal.quality.details["positions"][axis]
+        for d in chosen["up"]:
+            roles[(d["start"], d["stop"])] = "up"
+        for d in chosen["down"]:
+            roles[(d["start"], d["stop"])] = "down"
+    out.spans = [
+        dataclasses.replace(s, role=roles.get((s.start, s.stop)))
+        for s in _static_spans(ivs, "static")
+    ]
+    out.positions = len({iv.position for iv in ivs})
+    if cal is not None:
+        out.calibration = with_provenance(
+            cal, rec, name, req.unit, "acc", f"two-point fit of axis {axis} ({_given(req)})"
+        )
+        out.series.append((f"Calibrated accelerometer {axis.upper()}", "g", (axis,), cal.apply(x)))
+    return out
+
+
+def _gyro(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
+    spec = _check_unit(rec, "gyro", req.unit)
+    axis = _axis(spec, req.axis, req.unit)
+    raw, axes = _raw(rec, req.unit, "gyr")
+    x = raw[:, axes.index(axis)]
+    adc = _adc(spec)
+    params = validate_params(GYRO_PARAMS, dict(req.fit_params), f"gyroscope {axis} fit")
+    rests = to_pairs(rec.time, req.intervals, "rest")
+    turns = to_pairs(rec.time, req.rotations, "turn")
+    out = _outcome(rec, req, spec, (axis,))
+    out.rotation_deg = float(params["rotation_deg"])
+    out.series.append((f"Raw gyroscope {axis.upper()}", out.raw_unit, (axis,), x[:, None]))
+    try:
+        cal = fit_gyro(
+            x,
+            time=rec.time,
+            static=rests,
+            rotations=turns,
+            sign=spec.axis_sign(axis),
+            axis=axis,
+            params=dict(req.fit_params),
+            static_params=dict(req.static_params),
+            adc_range=adc,
+        )
+    except CalibrationError as exc:
+        out.refusal = str(exc)
+        if rests is not None:
+            rest_ivs = intervals_from_pairs(rests, x[:, None], "rests")
+        else:
+            rest_ivs = detect_static_details(
+                x[:, None], time=rec.time, params=dict(req.static_params), adc_range=adc
+            ).intervals
+        out.spans = _static_spans(rest_ivs, "rest")
+        if turns is None:
+            level = rest_level(smooth(x, rec.time, params["smoothing_s"]))
+            turns = [(tn.start, tn.stop) for tn in find_turns(x, rec.time, level, params)]
+        out.spans += [Span("turn", a, b) for a, b in turns]
+        return out
+    assert cal.quality is not None and cal.angles_deg is not None
+    details = cal.quality.details
+    out.spans = [
+        Span("rest", d["start"], d["stop"], tuple(d["level"]), d["position"])
+        for d in details["rests"]
+    ]
+    out.spans += [
+        Span("turn", d["start"], d["stop"], angle_deg=float(a))
+        for d, a in zip(details["rotations"], cal.angles_deg, strict=True)
+    ]
+    out.spread_relative = details["spread_relative"]
+    out.calibration = with_provenance(
+        cal,
+        rec,
+        name,
+        req.unit,
+        "gyr",
+        f"gyroscope fit of axis {axis}, turns of {params['rotation_deg']:g}° ({_given(req)})",
+    )
+    rate = cal.apply(x)
+    steps = np.diff(rec.time) * 0.5 * (rate[1:] + rate[:-1])
+    angle = np.concatenate([[0.0], np.cumsum(steps)])
+    out.series.append((f"Calibrated gyroscope {axis.upper()}", "deg/s", (axis,), rate[:, None]))
+    out.series.append((f"Integrated angle {axis.upper()}", "deg", (axis,), angle[:, None]))
+    return out
+
+
+def _ellipsoid_points(
+    out: FlowOutcome, raw: NDArray[np.float64], idx: NDArray[np.int64], cal: Calibration | None
+) -> None:
+    idx = _thin(idx)
+    out.raw_points = raw[idx]
+    if cal is not None:
+        out.calibrated_points = cal.apply(raw[idx])
+
+
+def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
+    spec = _check_unit(rec, "acc3d", req.unit)
+    raw, axes = _raw(rec, req.unit, "acc")
+    adc = _adc(spec)
+    pairs = to_pairs(rec.time, req.intervals, "static interval")
+    out = _outcome(rec, req, spec, axes)
+    out.series.append(("Raw accelerometer", out.raw_unit, axes, raw))
+    if pairs is None:
+        ivs = detect_static_details(
+            raw, time=rec.time, params=dict(req.static_params), adc_range=adc
+        ).intervals
+    else:
+        ivs = intervals_from_pairs(pairs, raw, "static intervals")
+    out.spans = _static_spans(ivs, "static")
+    out.positions = len({iv.position for iv in ivs})
+    cal: EllipsoidCalibration | None = None
+    try:
+        cal = fit_ellipsoid(
+            raw,
+            1.0,
+            intervals=ivs,
+            signs=[spec.axis_sign(a) for a in axes],
+            params=dict(req.fit_params),
+            adc_range=adc,
+            sensor="acc",
+            physical_unit=spec.unit,
+            axes=axes,  # type: ignore[arg-type]
+        )
+    except CalibrationError as exc:
+        out.refusal = str(exc)
+    if ivs:
+        idx = np.concatenate([np.arange(iv.start, iv.stop) for iv in ivs])
+        idx = idx[_unsaturated(raw[idx], adc)]
+        _ellipsoid_points(out, raw, idx, cal)
+    if cal is not None:
+        out.calibration = with_provenance(
+            cal,
+            rec,
+            name,
+            req.unit,
+            "acc",
+            f"ellipsoid fit of {len(ivs)} rests ({_given(req)})",
+        )
+        out.series.append(("Calibrated accelerometer", spec.unit, axes, cal.apply(raw)))
+    return out
+
+
+def resolve_field(choice: FieldChoice | None, rec: Recording | None) -> FieldOut:
+    """The magnetometer's reference intensity: typed in, IGRF at a place, or the lab's."""
+    choice = choice or FieldChoice()
+    located = choice.lat is not None or choice.lon is not None
+    if choice.gauss is not None and located:
+        raise ParameterError("give either the field intensity or a location (lat, lon), not both")
+    if located:
+        if choice.lat is None or choice.lon is None:
+            raise ParameterError("a location needs both latitude and longitude")
+        when = choice.date or (
+            rec.start_time.date().isoformat() if rec is not None and rec.start_time else None
+        )
+        f = geomagnetic_field(choice.lat, choice.lon, choice.alt_km, when)
+        return FieldOut(
+            gauss=f.intensity_gauss,
+            source=(
+                f"IGRF at {choice.lat:g}°, {choice.lon:g}°, {choice.alt_km:g} km, "
+                f"{when or dt.date.today().isoformat()}: {f.intensity_gauss:.6f} G"
+            ),
+            inclination_deg=f.inclination_deg,
+            declination_deg=f.declination_deg,
+        )
+    if choice.gauss is not None:
+        return FieldOut(gauss=choice.gauss, source=f"field {choice.gauss:g} G (typed in)")
+    return FieldOut(gauss=MUNICH_FIELD_GAUSS, source=f"field {MUNICH_FIELD_GAUSS:g} G (the lab's)")
+
+
+def _mag(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
+    spec = _check_unit(rec, "mag", req.unit)
+    if req.intervals is not None:
+        raise ParameterError("the magnetometer fit uses every sample; it takes no intervals")
+    raw, axes = _raw(rec, req.unit, "mag")
+    adc = _adc(spec)
+    ref = resolve_field(req.field, rec)
+    out = _outcome(rec, req, spec, axes)
+    out.field = ref
+    out.series.append(("Raw magnetometer", out.raw_unit, axes, raw))
+    spikes = rec.spike_mask(req.unit, "mag")
+    excluded = None if spikes is None else np.asarray(spikes).any(axis=1)
+    cal: EllipsoidCalibration | None = None
+    try:
+        cal = fit_ellipsoid(
+            raw,
+            ref.gauss,
+            exclude=excluded,
+            signs=[spec.axis_sign(a) for a in axes],
+            params=dict(req.fit_params),
+            adc_range=adc,
+            sensor="mag",
+            physical_unit=spec.unit,
+            axes=axes,  # type: ignore[arg-type]
+        )
+    except CalibrationError as exc:
+        out.refusal = str(exc)
+    keep = _unsaturated(raw, adc) & (True if excluded is None else ~excluded)
+    _ellipsoid_points(out, raw, np.flatnonzero(keep), cal)
+    if cal is not None:
+        out.calibration = with_provenance(
+            cal, rec, name, req.unit, "mag", f"ellipsoid fit, {ref.source} ({_given(req)})"
+        )
+        out.series.append(("Calibrated magnetometer", spec.unit, axes, cal.apply(raw)))
+    return out
+
+
+_FLOWS = {"acc1d": _acc1d, "acc3d": _acc3d, "gyro": _gyro, "mag": _mag}
+
+
+def run_flow(rec: Recording, req: FitRequest, display_name: str) -> FlowOutcome:
+    """Run one calibration flow on ``rec``.
+
+    Raises
+    ------
+    ParameterError
+        For a unit, axis, interval or parameter the request gets wrong (a refusal of the data
+        by the library is not raised: it is the outcome's ``refusal``).
+    """
+    return _FLOWS[req.flow](rec, req, display_name)
