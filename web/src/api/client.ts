@@ -45,11 +45,11 @@ export class ApiError extends Error {
 
 const token = new URLSearchParams(window.location.search).get("token");
 
-function headers(extra: Record<string, string> = {}): Record<string, string> {
+export function headers(extra: Record<string, string> = {}): Record<string, string> {
   return token ? { ...extra, "X-GaitScope-Token": token } : extra;
 }
 
-async function failure(response: Response): Promise<ApiError> {
+export async function failure(response: Response): Promise<ApiError> {
   let message = `${response.status} ${response.statusText}`;
   try {
     const body = await response.json();
@@ -61,7 +61,7 @@ async function failure(response: Response): Promise<ApiError> {
   return new ApiError(message, response.status);
 }
 
-async function call<T>(method: string, path: string, body?: unknown): Promise<T> {
+export async function call<T>(method: string, path: string, body?: unknown): Promise<T> {
   const init: RequestInit = { method, headers: headers(body === undefined ? {} : { "Content-Type": "application/json" }) };
   if (body !== undefined) init.body = JSON.stringify(body);
   const response = await fetch(path, init);

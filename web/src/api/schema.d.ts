@@ -64,6 +64,206 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/calibrate/devices/{device_id}/flows": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Device Flows
+         * @description The units of a device each calibration flow can calibrate (empty: the flow is hidden).
+         */
+        get: operations["device_flows"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/field": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Local Field
+         * @description The geomagnetic field intensity at a place and date (IGRF).
+         */
+        get: operations["local_field"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/fits/{fit_id}/diff": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Diff Calibration
+         * @description What saving the fit would change in the chosen set (nothing is written).
+         */
+        post: operations["diff_calibration"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/fits/{fit_id}/save": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Save Fit
+         * @description Write the fit into the chosen calibration set (created when new).
+         */
+        post: operations["save_fit"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/options": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Calibration Options
+         * @description Every fit's parameters (the screens build their controls from them) and defaults.
+         */
+        get: operations["calibration_options"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/recordings": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Load Calibration Recording
+         * @description Read a calibration recording inside a data root (device files or public sessions).
+         */
+        post: operations["load_calibration_recording"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/recordings/upload": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Upload Calibration Recording
+         * @description Read an uploaded calibration recording (kept in the workspace folder's ``uploads``).
+         */
+        post: operations["upload_calibration_recording"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/recordings/{recording_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Calibration Recording
+         * @description A loaded calibration recording's description.
+         */
+        get: operations["get_calibration_recording"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/recordings/{recording_id}/fit": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Fit Calibration
+         * @description Detect the intervals (or take the user's), fit, and describe the result or refusal.
+         */
+        post: operations["fit_calibration"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/calibrate/sets": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Writable Sets
+         * @description The calibration sets the server may write into (its calibration folder).
+         */
+        get: operations["list_writable_sets"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/calibration/sets": {
         parameters: {
             query?: never;
@@ -572,6 +772,17 @@ export interface components {
             /** Y */
             y: number;
         };
+        /** Body_upload_calibration_recording */
+        Body_upload_calibration_recording: {
+            /** Device */
+            device?: string | null;
+            /**
+             * File
+             * Format: binary
+             * @description The calibration recording.
+             */
+            file: string;
+        };
         /** Body_upload_file */
         Body_upload_file: {
             /** Device */
@@ -582,6 +793,120 @@ export interface components {
              * @description The recording file.
              */
             file: string;
+        };
+        /**
+         * CalLoadRequest
+         * @description Body of ``POST /api/calibrate/recordings``: a file inside a data root.
+         */
+        CalLoadRequest: {
+            /**
+             * Device
+             * @description Device id; detected when omitted.
+             */
+            device?: string | null;
+            /** Path */
+            path: string;
+            /** Root */
+            root: number;
+        };
+        /**
+         * CalRecordingOut
+         * @description A loaded calibration recording.
+         */
+        CalRecordingOut: {
+            /** Device */
+            device: string;
+            /** Device Name */
+            device_name: string;
+            /** Duration S */
+            duration_s: number;
+            /** File Name */
+            file_name: string;
+            flows: components["schemas"]["FlowUnitsOut"];
+            /** Format */
+            format: string;
+            /** Fs */
+            fs: number;
+            /** Id */
+            id: string;
+            /** N Samples */
+            n_samples: number;
+            /** Start Date */
+            start_date: string | null;
+            /** Units */
+            units: components["schemas"]["CalUnitOut"][];
+        };
+        /**
+         * CalSensorOut
+         * @description A sensor of a calibration recording.
+         */
+        CalSensorOut: {
+            /** Axes */
+            axes: string[];
+            /**
+             * Calibration
+             * @description Calibration model the device description names.
+             */
+            calibration: string;
+            /** Id */
+            id: string;
+            /** Label */
+            label: string;
+            /** Raw Unit */
+            raw_unit: string;
+            /**
+             * Signs
+             * @description Axis signs of the device description.
+             */
+            signs: number[];
+            /**
+             * Unit
+             * @description Physical unit after calibration.
+             */
+            unit: string;
+        };
+        /**
+         * CalUnitOut
+         * @description A unit of a calibration recording.
+         */
+        CalUnitOut: {
+            /** Id */
+            id: string;
+            /** Label */
+            label: string;
+            /** Sensors */
+            sensors: components["schemas"]["CalSensorOut"][];
+        };
+        /**
+         * CalibrateOptionsOut
+         * @description The parameters of every fit (controls are generated from them) and the defaults.
+         */
+        CalibrateOptionsOut: {
+            /**
+             * Calibration Folder
+             * @description Where new calibration sets are created.
+             */
+            calibration_folder: string;
+            /**
+             * Default Field Gauss
+             * @description Local field used when none is given (G).
+             */
+            default_field_gauss: number;
+            /**
+             * Ellipsoid Params
+             * @description Ellipsoid fit (acc 3-axis, mag).
+             */
+            ellipsoid_params: components["schemas"]["ParamSpecOut"][];
+            /**
+             * Gyro Params
+             * @description Gyroscope turns and scale.
+             */
+            gyro_params: components["schemas"]["ParamSpecOut"][];
+            /**
+             * Static Params
+             * @description Quasi-static detection.
+             */
+            static_params: components["schemas"]["ParamSpecOut"][];
         };
         /**
          * CalibrationEntryOut
@@ -660,6 +985,48 @@ export interface components {
             };
         };
         /**
+         * CoverageOut
+         * @description Which directions the calibrated samples cover (the library's definition).
+         */
+        CoverageOut: {
+            /**
+             * Fraction
+             * @description Fraction of the sphere covered (quality.coverage).
+             */
+            fraction: number;
+            /** Grid */
+            grid: components["schemas"]["CoveragePointOut"][];
+            /**
+             * Missing Axes
+             * @description Axis directions never covered: '+x', '-z'…
+             */
+            missing_axes: string[];
+            /**
+             * Radius Deg
+             * @description A direction is covered within this angle.
+             */
+            radius_deg: number;
+            /**
+             * Samples
+             * @description Calibrated sample directions [x, y, z].
+             */
+            samples: number[][];
+        };
+        /**
+         * CoveragePointOut
+         * @description A test direction of the coverage sphere and whether a calibrated sample is near it.
+         */
+        CoveragePointOut: {
+            /** Covered */
+            covered: boolean;
+            /** X */
+            x: number;
+            /** Y */
+            y: number;
+            /** Z */
+            z: number;
+        };
+        /**
          * DataExportRequest
          * @description Body of ``POST /api/sessions/{id}/exports/data``.
          */
@@ -716,6 +1083,52 @@ export interface components {
             title: string;
             /** Units */
             units: components["schemas"]["UnitOut"][];
+        };
+        /**
+         * FieldChoice
+         * @description The magnetometer's reference field: typed in, or from a place and date (IGRF).
+         */
+        FieldChoice: {
+            /**
+             * Alt Km
+             * @description Altitude (km).
+             * @default 0
+             */
+            alt_km: number;
+            /**
+             * Date
+             * @description YYYY-MM-DD (default: the recording's).
+             */
+            date?: string | null;
+            /**
+             * Gauss
+             * @description Typed-in intensity (G).
+             */
+            gauss?: number | null;
+            /**
+             * Lat
+             * @description Latitude (°).
+             */
+            lat?: number | null;
+            /**
+             * Lon
+             * @description Longitude (°, east).
+             */
+            lon?: number | null;
+        };
+        /**
+         * FieldOut
+         * @description A reference field intensity and where it comes from.
+         */
+        FieldOut: {
+            /** Declination Deg */
+            declination_deg?: number | null;
+            /** Gauss */
+            gauss: number;
+            /** Inclination Deg */
+            inclination_deg?: number | null;
+            /** Source */
+            source: string;
         };
         /**
          * FigureExportRequest
@@ -788,10 +1201,197 @@ export interface components {
             /** Root Name */
             root_name: string;
         };
+        /**
+         * FitOut
+         * @description The outcome of one calibration: parameters and quality, or the library's refusal.
+         */
+        FitOut: {
+            /** Axes */
+            axes: string[];
+            calibrated_points?: components["schemas"]["PointCloudOut"] | null;
+            coverage?: components["schemas"]["CoverageOut"] | null;
+            /**
+             * Edited
+             * @description Intervals were given by the user.
+             */
+            edited: boolean;
+            field?: components["schemas"]["FieldOut"] | null;
+            /**
+             * Fit Id
+             * @description Id to save the parameters (null when refused).
+             */
+            fit_id: string | null;
+            /**
+             * Flow
+             * @enum {string}
+             */
+            flow: "acc1d" | "acc3d" | "gyro" | "mag";
+            /** Intervals */
+            intervals: components["schemas"]["IntervalOut"][];
+            /** Model */
+            model: string | null;
+            /** Parameters */
+            parameters: {
+                [key: string]: unknown;
+            } | null;
+            /** Physical Unit */
+            physical_unit: string;
+            /**
+             * Positions
+             * @description Distinct static positions (acc).
+             */
+            positions: number | null;
+            /** Quality */
+            quality: {
+                [key: string]: unknown;
+            } | null;
+            raw_points?: components["schemas"]["PointCloudOut"] | null;
+            /** Raw Unit */
+            raw_unit: string;
+            /**
+             * Refused
+             * @description The library's refusal: what to record instead.
+             */
+            refused: string | null;
+            /** Sensor */
+            sensor: string;
+            /** Series */
+            series: components["schemas"]["SeriesOut"][];
+            /** Spread Relative */
+            spread_relative?: number | null;
+            /** Standard Errors */
+            standard_errors: {
+                [key: string]: unknown;
+            } | null;
+            /** Summary */
+            summary: string;
+            /** Turns */
+            turns?: components["schemas"]["TurnOut"][];
+            /** Unit */
+            unit: string;
+            verdict: components["schemas"]["VerdictOut"];
+            /** Warnings */
+            warnings: string[];
+        };
+        /**
+         * FitRequest
+         * @description Body of ``POST /api/calibrate/recordings/{id}/fit``.
+         */
+        FitRequest: {
+            /**
+             * Axis
+             * @description acc1d and gyro: the axis to calibrate.
+             */
+            axis?: string | null;
+            /** @description mag: the reference field. */
+            field?: components["schemas"]["FieldChoice"] | null;
+            /**
+             * Fit Params
+             * @description gyro_params (gyro) or ellipsoid_params (acc3d, mag).
+             */
+            fit_params?: {
+                [key: string]: number | boolean | string;
+            };
+            /**
+             * Flow
+             * @enum {string}
+             */
+            flow: "acc1d" | "acc3d" | "gyro" | "mag";
+            /**
+             * Intervals
+             * @description Static intervals / rests [t0, t1] in s chosen by the user; detected if null.
+             */
+            intervals?: [
+                number,
+                number
+            ][] | null;
+            /**
+             * Rotations
+             * @description gyro: turns [t0, t1] in s chosen by the user; found if null.
+             */
+            rotations?: [
+                number,
+                number
+            ][] | null;
+            /**
+             * Static Params
+             * @description Quasi-static detection parameters (static_params).
+             */
+            static_params?: {
+                [key: string]: number | boolean | string;
+            };
+            /** Unit */
+            unit: string;
+        };
+        /**
+         * FlowUnitsOut
+         * @description Units that each calibration flow can calibrate (by unit id).
+         */
+        FlowUnitsOut: {
+            /**
+             * Acc1D
+             * @description Units with a 1-axis accelerometer (two-point).
+             */
+            acc1d: string[];
+            /**
+             * Acc3D
+             * @description Units with a 3-axis accelerometer.
+             */
+            acc3d: string[];
+            /**
+             * Gyro
+             * @description Units with a gyroscope.
+             */
+            gyro: string[];
+            /**
+             * Mag
+             * @description Units with a 3-axis magnetometer.
+             */
+            mag: string[];
+        };
         /** HTTPValidationError */
         HTTPValidationError: {
             /** Detail */
             detail?: components["schemas"]["ValidationError"][];
+        };
+        /**
+         * IntervalOut
+         * @description A static interval, rest or turn on the time axis.
+         */
+        IntervalOut: {
+            /**
+             * Angle Deg
+             * @description Turn: calibrated angle (°).
+             */
+            angle_deg?: number | null;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "static" | "rest" | "turn";
+            /**
+             * Level
+             * @description Raw level per axis.
+             */
+            level?: (number | null)[];
+            /**
+             * Position
+             * @description Distinct position it belongs to.
+             */
+            position?: number | null;
+            /**
+             * Role
+             * @description acc1d: ±1 g position.
+             */
+            role?: ("up" | "down") | null;
+            /** Start */
+            start: number;
+            /** Stop */
+            stop: number;
+            /** T0 */
+            t0: number;
+            /** T1 */
+            t1: number;
         };
         /**
          * JobOut
@@ -872,6 +1472,48 @@ export interface components {
             unit: string;
         };
         /**
+         * ParameterChange
+         * @description One parameter before and after saving.
+         */
+        ParameterChange: {
+            /** After */
+            after: number | null;
+            /** Before */
+            before: number | null;
+            /** Name */
+            name: string;
+        };
+        /**
+         * PointCloudOut
+         * @description 3-axis samples with the fitted surface: the ellipsoid (raw) or the sphere (calibrated).
+         */
+        PointCloudOut: {
+            /**
+             * Outlines
+             * @description Projected outline of the surface per plane (xy, xz, yz): [u values, v values].
+             */
+            outlines: {
+                [key: string]: number[][];
+            };
+            /** Unit */
+            unit: string;
+            /**
+             * Wire X
+             * @description Wireframe of the surface (null: break).
+             */
+            wire_x: (number | null)[];
+            /** Wire Y */
+            wire_y: (number | null)[];
+            /** Wire Z */
+            wire_z: (number | null)[];
+            /** X */
+            x: number[];
+            /** Y */
+            y: number[];
+            /** Z */
+            z: number[];
+        };
+        /**
          * QualityFlagOut
          * @description A quality finding of the reader.
          */
@@ -905,6 +1547,101 @@ export interface components {
             name: string;
         };
         /**
+         * SaveDiffOut
+         * @description What saving would change in the set's file for the unit and sensor.
+         */
+        SaveDiffOut: {
+            /** After Text */
+            after_text: string;
+            /** Before Text */
+            before_text: string;
+            /** Changes */
+            changes: components["schemas"]["ParameterChange"][];
+            /** File Exists */
+            file_exists: boolean;
+            /** File Name */
+            file_name: string;
+            /**
+             * Kept Axes
+             * @description Axes of the current file kept as they are.
+             */
+            kept_axes: string[];
+            /** Note */
+            note: string;
+            /**
+             * Overwrite Needed
+             * @description Saving replaces calibrated axes: confirm it.
+             */
+            overwrite_needed: boolean;
+            /** Set Exists */
+            set_exists: boolean;
+            /** Set Id */
+            set_id: string;
+            /** Unified Diff */
+            unified_diff: string;
+        };
+        /**
+         * SaveRequest
+         * @description Body of ``POST /api/calibrate/fits/{id}/save``.
+         */
+        SaveRequest: {
+            /**
+             * Label
+             * @description Label of a new set.
+             * @default
+             */
+            label: string;
+            /**
+             * New Set
+             * @description Name (id) of a new set: lower-case letters, digits, - and _.
+             */
+            new_set?: string | null;
+            /**
+             * Overwrite
+             * @description Confirm replacing calibrated axes.
+             * @default false
+             */
+            overwrite: boolean;
+            /**
+             * Set Id
+             * @description An existing writable set.
+             */
+            set_id?: string | null;
+        };
+        /**
+         * SaveTarget
+         * @description Where to save: an existing writable set, or a new one.
+         */
+        SaveTarget: {
+            /**
+             * Label
+             * @description Label of a new set.
+             * @default
+             */
+            label: string;
+            /**
+             * New Set
+             * @description Name (id) of a new set: lower-case letters, digits, - and _.
+             */
+            new_set?: string | null;
+            /**
+             * Set Id
+             * @description An existing writable set.
+             */
+            set_id?: string | null;
+        };
+        /**
+         * SavedOut
+         * @description The written calibration file, as the calibration options list it.
+         */
+        SavedOut: {
+            entry: components["schemas"]["CalibrationEntryOut"];
+            /** File Name */
+            file_name: string;
+            /** Set Id */
+            set_id: string;
+        };
+        /**
          * SensorOut
          * @description One sensor of a unit.
          */
@@ -923,6 +1660,25 @@ export interface components {
             raw_unit: string;
             /** Unit */
             unit: string;
+        };
+        /**
+         * SeriesOut
+         * @description Samples for one time plot (downsampled, extremes kept).
+         */
+        SeriesOut: {
+            /** Axes */
+            axes: string[];
+            /** Name */
+            name: string;
+            /** Time */
+            time: number[];
+            /** Unit */
+            unit: string;
+            /**
+             * Values
+             * @description One list per axis.
+             */
+            values: (number | null)[][];
         };
         /**
          * SessionOut
@@ -1031,6 +1787,25 @@ export interface components {
             unit: string;
         };
         /**
+         * TurnOut
+         * @description One gyroscope calibration turn.
+         */
+        TurnOut: {
+            /** Angle Deg */
+            angle_deg: number;
+            /**
+             * Error Deg
+             * @description |angle| minus the known rotation (°).
+             */
+            error_deg: number;
+            /** Number */
+            number: number;
+            /** T0 */
+            t0: number;
+            /** T1 */
+            t1: number;
+        };
+        /**
          * UnitOut
          * @description One body-worn unit of a device.
          */
@@ -1067,6 +1842,21 @@ export interface components {
             msg: string;
             /** Error Type */
             type: string;
+        };
+        /**
+         * VerdictOut
+         * @description The plain-language verdict.
+         */
+        VerdictOut: {
+            /** Headline */
+            headline: string;
+            /** Hints */
+            hints: string[];
+            /**
+             * Level
+             * @enum {string}
+             */
+            level: "good" | "acceptable" | "poor" | "refused";
         };
         /**
          * WorkspaceEntry
@@ -1107,6 +1897,25 @@ export interface components {
              * @default false
              */
             overwrite: boolean;
+        };
+        /**
+         * WritableSetOut
+         * @description A calibration set the server may write into (inside its calibration folder).
+         */
+        WritableSetOut: {
+            /** Device */
+            device: string;
+            /**
+             * Entries
+             * @description unit/sensor of each file.
+             */
+            entries: string[];
+            /** Folder */
+            folder: string;
+            /** Id */
+            id: string;
+            /** Label */
+            label: string;
         };
     };
     responses: never;
@@ -1184,6 +1993,335 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["AppOut"];
+                };
+            };
+        };
+    };
+    device_flows: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                device_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FlowUnitsOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    local_field: {
+        parameters: {
+            query: {
+                /** @description Latitude (°). */
+                lat: number;
+                /** @description Longitude (°, east positive). */
+                lon: number;
+                /** @description Altitude (km). */
+                alt_km?: number;
+                /** @description YYYY-MM-DD (default: today). */
+                date?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FieldOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    diff_calibration: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                fit_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SaveTarget"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SaveDiffOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    save_fit: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                fit_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["SaveRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SavedOut"];
+                };
+            };
+            /** @description Saving would overwrite; confirm with overwrite=true. */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    calibration_options: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CalibrateOptionsOut"];
+                };
+            };
+        };
+    };
+    load_calibration_recording: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CalLoadRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CalRecordingOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    upload_calibration_recording: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "multipart/form-data": components["schemas"]["Body_upload_calibration_recording"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CalRecordingOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    get_calibration_recording: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                recording_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CalRecordingOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    fit_calibration: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                recording_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["FitRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["FitOut"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    list_writable_sets: {
+        parameters: {
+            query?: {
+                device?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["WritableSetOut"][];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };

@@ -1,0 +1,55 @@
+/**
+ * The calibration screens' calls (`/api/calibrate`), typed from the OpenAPI schema like
+ * `client.ts`. A fit the library refuses is not an error: `FitResult.refused` holds its message.
+ */
+
+import type { components } from "./schema";
+import { call, failure, headers } from "./client";
+
+type S = components["schemas"];
+export type CalibrateOptions = S["CalibrateOptionsOut"];
+export type FlowUnits = S["FlowUnitsOut"];
+export type CalRecording = S["CalRecordingOut"];
+export type CalUnit = S["CalUnitOut"];
+export type FitRequest = S["FitRequest"];
+export type FitResult = S["FitOut"];
+export type FieldChoice = S["FieldChoice"];
+export type FieldResult = S["FieldOut"];
+export type Interval = S["IntervalOut"];
+export type SeriesData = S["SeriesOut"];
+export type PointCloud = S["PointCloudOut"];
+export type Coverage = S["CoverageOut"];
+export type Verdict = S["VerdictOut"];
+export type WritableSet = S["WritableSetOut"];
+export type SaveTarget = S["SaveTarget"];
+export type SaveDiff = S["SaveDiffOut"];
+export type Saved = S["SavedOut"];
+export type Flow = FitRequest["flow"];
+
+const enc = encodeURIComponent;
+
+export const calibrateApi = {
+  options: () => call<CalibrateOptions>("GET", "/api/calibrate/options"),
+  flows: (device: string) => call<FlowUnits>("GET", `/api/calibrate/devices/${enc(device)}/flows`),
+  load: (root: number, path: string, device?: string) =>
+    call<CalRecording>("POST", "/api/calibrate/recordings", { root, path, device: device ?? null }),
+  async upload(file: File, device?: string): Promise<CalRecording> {
+    const form = new FormData();
+    form.append("file", file, file.name);
+    if (device) form.append("device", device);
+    const response = await fetch("/api/calibrate/recordings/upload", { method: "POST", headers: headers(), body: form });
+    if (!response.ok) throw await failure(response);
+    return (await response.json()) as CalRecording;
+  },
+  fit: (recordingId: string, request: FitRequest) =>
+    call<FitResult>("POST", `/api/calibrate/recordings/${enc(recordingId)}/fit`, request),
+  field: (lat: number, lon: number, altKm: number, date: string | null) =>
+    call<FieldResult>(
+      "GET",
+      `/api/calibrate/field?lat=${lat}&lon=${lon}&alt_km=${altKm}${date ? `&date=${enc(date)}` : ""}`,
+    ),
+  sets: (device: string) => call<WritableSet[]>("GET", `/api/calibrate/sets?device=${enc(device)}`),
+  diff: (fitId: string, target: SaveTarget) => call<SaveDiff>("POST", `/api/calibrate/fits/${enc(fitId)}/diff`, target),
+  save: (fitId: string, target: SaveTarget, overwrite: boolean) =>
+    call<Saved>("POST", `/api/calibrate/fits/${enc(fitId)}/save`, { ...target, overwrite }),
+};
