@@ -1,0 +1,156 @@
+import { describe, expect, it } from "vitest";
+import {
+  addInterval,
+  changedFromDefaults,
+  formatNumber,
+  fromFit,
+  hitEdge,
+  hitInside,
+  intervalRequest,
+  mapPoint,
+  menuFlows,
+  moveEdge,
+  relativeChange,
+  removeInterval,
+  squareRanges,
+  type EditInterval,
+} from "./calibration";
+import type { ParamSpecLike } from "./params";
+
+const gaitwatch = { acc1d: ["right_shank"], acc3d: ["trunk"], gyro: ["trunk"], mag: ["trunk"] };
+const ecnsole = { acc1d: [], acc3d: ["right_foot"], gyro: ["right_foot"], mag: ["right_foot"] };
+
+describe("menuFlows", () => {
+  it("offers 1-axis and 3-axis for GaitWatch and hides 1-axis for ECnsole", () => {
+    expect(menuFlows("accelerometer", gaitwatch)).toEqual(["acc1d", "acc3d"]);
+    expect(menuFlows("accelerometer", ecnsole)).toEqual(["acc3d"]);
+    expect(menuFlows("gyroscope", ecnsole)).toEqual(["gyro"]);
+  });
+  it("offers every flow of the item when the device has none of them", () => {
+    expect(menuFlows("magnetometer", { acc1d: [], acc3d: [], gyro: [], mag: [] })).toEqual(["mag"]);
+    expect(menuFlows("accelerometer", null)).toEqual(["acc1d", "acc3d"]);
+  });
+});
+
+const rests: EditInterval[] = [
+  { kind: "rest", t0: 0, t1: 2 },
+  { kind: "turn", t0: 2.5, t1: 4 },
+  { kind: "rest", t0: 4.5, t1: 6 },
+];
+const px = (t: number) => t * 100; // 100 px per second
+
+describe("hit testing", () => {
+  it("finds the nearest edge within the tolerance", () => {
+    expect(hitEdge(rests, px, 203)).toEqual({ index: 0, edge: "t1" });
+    expect(hitEdge(rests, px, 248)).toEqual({ index: 1, edge: "t0" });
+    expect(hitEdge(rests, px, 225)).toBeNull(); // 25 px from both
+    expect(hitEdge(rests, px, 225, 30)).toEqual({ index: 0, edge: "t1" });
+  });
+  it("finds the interval under a time", () => {
+    expect(hitInside(rests, 3)).toBe(1);
+    expect(hitInside(rests, 2.2)).toBeNull();
+    expect(hitInside([{ kind: "static", t0: 0, t1: 10 }, { kind: "static", t0: 2, t1: 3 }], 2.5)).toBe(1);
+  });
+});
+
+describe("moveEdge", () => {
+  it("moves an edge and leaves the others", () => {
+    const out = moveEdge(rests, 0, "t1", 1.5, [0, 6], 0.01);
+    expect(out[0]).toEqual({ kind: "rest", t0: 0, t1: 1.5 });
+    expect(out[1]).toBe(rests[1]);
+    expect(rests[0].t1).toBe(2); // the input is not changed
+  });
+  it("stops at the neighbour of the same kind, the bounds and the other edge", () => {
+    expect(moveEdge(rests, 0, "t1", 5, [0, 6], 0.01)[0].t1).toBe(4.5); // crosses the turn, not the rest
+    expect(moveEdge(rests, 2, "t1", 9, [0, 6], 0.01)[2].t1).toBe(6);
+    expect(moveEdge(rests, 0, "t0", 3, [0, 6], 0.5)[0].t0).toBe(1.5);
+    expect(moveEdge(rests, 0, "t0", -3, [0, 6], 0.5)[0].t0).toBe(0);
+  });
+});
+
+describe("addInterval and removeInterval", () => {
+  it("adds a sorted interval in either drag direction, clipped to the free gap", () => {
+    const out = addInterval(rests, "rest", 4, 2.2, [0, 6], 0.1);
+    expect(out.map((iv) => [iv.kind, iv.t0, iv.t1])).toEqual([
+      ["rest", 0, 2],
+      ["rest", 2.2, 4],
+      ["turn", 2.5, 4],
+      ["rest", 4.5, 6],
+    ]);
+    const clipped = addInterval(rests, "rest", 2.2, 5.5, [0, 6], 0.1);
+    expect(clipped.find((iv) => iv.t0 === 2.2)?.t1).toBe(4.5);
+  });
+  it("refuses intervals starting inside another of the kind, or too short", () => {
+    expect(addInterval(rests, "rest", 1, 3, [0, 6], 0.1)).toEqual(rests);
+    expect(addInterval(rests, "rest", 2.1, 2.15, [0, 6], 0.1)).toEqual(rests);
+  });
+  it("removes by index", () => {
+    expect(removeInterval(rests, 1).map((iv) => iv.kind)).toEqual(["rest", "rest"]);
+  });
+});
+
+describe("intervalRequest", () => {
+  it("sends rests and turns for the gyroscope, static intervals for the accelerometers", () => {
+    expect(intervalRequest("gyro", rests)).toEqual({ intervals: [[0, 2], [4.5, 6]], rotations: [[2.5, 4]] });
+    const statics = fromFit([
+      { kind: "static", t0: 5, t1: 6, role: "up" },
+      { kind: "static", t0: 1, t1: 2 },
+    ]);
+    expect(statics[0]).toEqual({ kind: "static", t0: 1, t1: 2, role: null });
+    expect(intervalRequest("acc1d", statics)).toEqual({ intervals: [[1, 2], [5, 6]] });
+  });
+  it("sends nothing when the detected intervals are kept, or for the magnetometer", () => {
+    expect(intervalRequest("acc3d", null)).toEqual({});
+    expect(intervalRequest("mag", rests)).toEqual({});
+  });
+});
+
+describe("changedFromDefaults", () => {
+  const specs: ParamSpecLike[] = [
+    { name: "rotation_deg", label: "Known rotation", type: "float", default: 180 },
+    { name: "bias_estimator", label: "Bias", type: "choice", default: "mean", choices: ["mean", "mode"] },
+  ];
+  it("keeps only the values the user changed", () => {
+    expect(changedFromDefaults(specs, { rotation_deg: 180, bias_estimator: "mode" })).toEqual({ bias_estimator: "mode" });
+    expect(changedFromDefaults(specs, { rotation_deg: 360 })).toEqual({ rotation_deg: 360 });
+  });
+});
+
+describe("squareRanges", () => {
+  it("gives both axes the larger span, centred on each, so the scales are equal", () => {
+    const r = squareRanges([0, 10], [100, 102], 0);
+    expect(r.u).toEqual([0, 10]);
+    expect(r.v).toEqual([96, 106]);
+    const padded = squareRanges([-1, 1], [-3, 3], 0.1);
+    expect(padded.u[1] - padded.u[0]).toBeCloseTo(6.6, 12);
+    expect(padded.v[1] - padded.v[0]).toBeCloseTo(6.6, 12);
+  });
+  it("ignores non-finite values", () => {
+    expect(squareRanges([0, NaN, 2], [0, 2], 0)).toEqual({ u: [0, 2], v: [0, 2] });
+  });
+});
+
+describe("mapPoint", () => {
+  it("puts the axes where the map's labels are", () => {
+    expect(mapPoint(1, 0, 0)).toEqual([0, 0]);
+    expect(mapPoint(0, 2, 0)).toEqual([90, 0]);
+    expect(mapPoint(-1, 0, 0)[0]).toBeCloseTo(180, 12);
+    expect(mapPoint(0, 0, 5)[1]).toBeCloseTo(90, 12);
+    expect(mapPoint(0, 0, -1)[1]).toBeCloseTo(-90, 12);
+    const [lon, lat] = mapPoint(1, 1, Math.SQRT2);
+    expect(lon).toBeCloseTo(45, 12);
+    expect(lat).toBeCloseTo(45, 12);
+  });
+});
+
+describe("formatting", () => {
+  it("formats parameters and their changes", () => {
+    expect(formatNumber(0.000446601945)).toBe("4.46602e-4");
+    expect(formatNumber(-5.573352317)).toBe("-5.57335");
+    expect(formatNumber(11635.5067)).toBe("11635.5");
+    expect(formatNumber(null)).toBe("—");
+    expect(relativeChange(2, 2.002)).toBe("+0.100 %");
+    expect(relativeChange(-5, -5.5)).toBe("-10.00 %");
+    expect(relativeChange(null, 1)).toBe("");
+  });
+});

@@ -1,0 +1,218 @@
+/**
+ * Logic of the calibration screens, independent of React and of the plotting libraries: which
+ * flows a menu item offers, editing intervals on the time axis (drag an edge, add, remove),
+ * the fit request they make, square plot ranges with equal axes, the coverage map projection
+ * and number formatting.
+ */
+
+import type { ParamSpecLike, ParamValue } from "./params";
+
+export type Flow = "acc1d" | "acc3d" | "gyro" | "mag";
+export type IntervalKind = "static" | "rest" | "turn";
+
+/** The Calibration menu items and the flows each offers. */
+export const MENU_FLOWS: Record<string, Flow[]> = {
+  accelerometer: ["acc1d", "acc3d"],
+  gyroscope: ["gyro"],
+  magnetometer: ["mag"],
+};
+
+export const FLOW_LABELS: Record<Flow, string> = {
+  acc1d: "1-axis accelerometer",
+  acc3d: "3-axis accelerometer",
+  gyro: "Gyroscope",
+  mag: "Magnetometer",
+};
+
+/**
+ * The flows a menu item shows for a device: those with a unit to calibrate (a device without a
+ * 1-axis accelerometer, like ECnsole, hides "1-axis accelerometer"). When the device has none,
+ * every flow of the item is offered (the recording may be of another device).
+ */
+export function menuFlows(menu: string, units: Record<Flow, string[]> | null): Flow[] {
+  const all = MENU_FLOWS[menu] ?? [];
+  if (!units) return all;
+  const present = all.filter((f) => (units[f] ?? []).length > 0);
+  return present.length ? present : all;
+}
+
+/** An interval on the time axis (seconds, first and last sample times). */
+export interface EditInterval {
+  kind: IntervalKind;
+  t0: number;
+  t1: number;
+  role?: "up" | "down" | null;
+}
+
+export type Edge = "t0" | "t1";
+
+function sorted(list: EditInterval[]): EditInterval[] {
+  return [...list].sort((a, b) => a.t0 - b.t0 || a.t1 - b.t1);
+}
+
+/** The edge of an interval nearest to pixel `x` within `tolerance` pixels, or null. */
+export function hitEdge(
+  intervals: readonly EditInterval[],
+  toPixel: (t: number) => number,
+  x: number,
+  tolerance = 6,
+): { index: number; edge: Edge } | null {
+  let best: { index: number; edge: Edge } | null = null;
+  let bestDistance = tolerance;
+  intervals.forEach((iv, index) => {
+    for (const edge of ["t0", "t1"] as Edge[]) {
+      const d = Math.abs(toPixel(iv[edge]) - x);
+      if (d < bestDistance || (best === null && d <= tolerance)) {
+        bestDistance = d;
+        best = { index, edge };
+      }
+    }
+  });
+  return best;
+}
+
+/** Index of the interval containing time `t` (the shortest when several do), or null. */
+export function hitInside(intervals: readonly EditInterval[], t: number): number | null {
+  let best: number | null = null;
+  intervals.forEach((iv, i) => {
+    if (iv.t0 <= t && t <= iv.t1 && (best === null || iv.t1 - iv.t0 < intervals[best].t1 - intervals[best].t0)) best = i;
+  });
+  return best;
+}
+
+/**
+ * Move one edge of interval `index` to time `t`: kept inside `bounds`, at least `minWidth`
+ * wide, and not over its neighbours of the same kind. Returns a new list.
+ */
+export function moveEdge(
+  intervals: readonly EditInterval[],
+  index: number,
+  edge: Edge,
+  t: number,
+  bounds: [number, number],
+  minWidth: number,
+): EditInterval[] {
+  const iv = intervals[index];
+  const others = intervals.filter((o, i) => i !== index && o.kind === iv.kind);
+  let lo = bounds[0];
+  let hi = bounds[1];
+  for (const o of others) {
+    if (o.t1 <= iv.t0) lo = Math.max(lo, o.t1);
+    if (o.t0 >= iv.t1) hi = Math.min(hi, o.t0);
+  }
+  const next = { ...iv };
+  if (edge === "t0") next.t0 = Math.min(Math.max(t, lo), iv.t1 - minWidth);
+  else next.t1 = Math.max(Math.min(t, hi), iv.t0 + minWidth);
+  return intervals.map((o, i) => (i === index ? next : o));
+}
+
+/**
+ * Add an interval of `kind` between times `a` and `b` (either order), clipped to `bounds` and
+ * to the free gap between the intervals of that kind around its start. Unchanged when the
+ * gap leaves less than `minWidth`.
+ */
+export function addInterval(
+  intervals: readonly EditInterval[],
+  kind: IntervalKind,
+  a: number,
+  b: number,
+  bounds: [number, number],
+  minWidth: number,
+): EditInterval[] {
+  let t0 = Math.max(Math.min(a, b), bounds[0]);
+  let t1 = Math.min(Math.max(a, b), bounds[1]);
+  const same = intervals.filter((o) => o.kind === kind);
+  if (same.some((o) => o.t0 <= t0 && t0 <= o.t1)) return [...intervals];
+  for (const o of same) {
+    if (o.t1 < t0) continue;
+    if (o.t0 > t0) t1 = Math.min(t1, o.t0);
+  }
+  if (t1 - t0 < minWidth) return [...intervals];
+  return sorted([...intervals, { kind, t0, t1, role: null }]);
+}
+
+/** The list without interval `index`. */
+export function removeInterval(intervals: readonly EditInterval[], index: number): EditInterval[] {
+  return intervals.filter((_, i) => i !== index);
+}
+
+/** The intervals a fit response describes, for editing. */
+export function fromFit(intervals: readonly { kind: IntervalKind; t0: number; t1: number; role?: "up" | "down" | null }[]): EditInterval[] {
+  return sorted(intervals.map((iv) => ({ kind: iv.kind, t0: iv.t0, t1: iv.t1, role: iv.role ?? null })));
+}
+
+/** What a fit request carries for edited intervals: rests/static intervals and turns, [t0, t1]. */
+export function intervalRequest(
+  flow: Flow,
+  intervals: readonly EditInterval[] | null,
+): { intervals?: [number, number][] | null; rotations?: [number, number][] | null } {
+  if (intervals === null || flow === "mag") return {};
+  const pick = (k: IntervalKind) => sorted(intervals.filter((iv) => iv.kind === k)).map((iv) => [iv.t0, iv.t1] as [number, number]);
+  if (flow === "gyro") return { intervals: pick("rest"), rotations: pick("turn") };
+  return { intervals: pick("static") };
+}
+
+/** Parsed form values that differ from the specs' defaults (what the request needs to send). */
+export function changedFromDefaults(specs: readonly ParamSpecLike[], values: Record<string, ParamValue>): Record<string, ParamValue> {
+  const out: Record<string, ParamValue> = {};
+  for (const spec of specs) {
+    const v = values[spec.name];
+    if (v !== undefined && v !== spec.default) out[spec.name] = v;
+  }
+  return out;
+}
+
+/**
+ * Equal, square axis ranges holding every point of two coordinate lists (projections with
+ * equal axes): both ranges have the larger span, centred on each list's midrange, padded.
+ */
+export function squareRanges(
+  us: ArrayLike<number>,
+  vs: ArrayLike<number>,
+  pad = 0.05,
+): { u: [number, number]; v: [number, number] } {
+  const extent = (a: ArrayLike<number>): [number, number] => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (let i = 0; i < a.length; i++) {
+      const x = a[i];
+      if (!Number.isFinite(x)) continue;
+      if (x < lo) lo = x;
+      if (x > hi) hi = x;
+    }
+    return lo === Infinity ? [-1, 1] : [lo, hi];
+  };
+  const [u0, u1] = extent(us);
+  const [v0, v1] = extent(vs);
+  const half = (Math.max(u1 - u0, v1 - v0, 1e-12) / 2) * (1 + pad);
+  const uc = (u0 + u1) / 2;
+  const vc = (v0 + v1) / 2;
+  return { u: [uc - half, uc + half], v: [vc - half, vc + half] };
+}
+
+/**
+ * A direction on the coverage map: longitude (azimuth of x, y; 0° at +X, 90° at +Y) and
+ * latitude (elevation towards +Z), in degrees — an equirectangular map of the sphere.
+ */
+export function mapPoint(x: number, y: number, z: number): [number, number] {
+  const r = Math.hypot(x, y, z) || 1;
+  const lat = (Math.asin(Math.max(-1, Math.min(1, z / r))) * 180) / Math.PI;
+  const lon = (Math.atan2(y, x) * 180) / Math.PI;
+  return [lon, lat];
+}
+
+/** A number for the parameter tables: `digits` significant digits, exponent when tiny or huge. */
+export function formatNumber(v: number | null | undefined, digits = 6): string {
+  if (v === null || v === undefined || !Number.isFinite(v)) return "—";
+  const a = Math.abs(v);
+  if (a !== 0 && (a >= 1e6 || a < 1e-3)) return v.toExponential(digits - 1);
+  return Number(v.toPrecision(digits)).toString();
+}
+
+/** Relative change from `before` to `after` as "+0.12 %" (empty when either is missing). */
+export function relativeChange(before: number | null | undefined, after: number | null | undefined): string {
+  if (before === null || before === undefined || after === null || after === undefined) return "";
+  if (before === 0) return after === 0 ? "0 %" : "";
+  const r = (100 * (after - before)) / Math.abs(before);
+  return `${r >= 0 ? "+" : ""}${r.toFixed(Math.abs(r) < 0.1 ? 3 : 2)} %`;
+}
