@@ -82,9 +82,11 @@ def test_segment_defaults_are_the_labs() -> None:
     assert (gated["motion_alpha"], gated["motion_beta"]) == (10000.0, 1e-5)
     assert gated["threshold"] == 3.0
     ekf = get_algorithm("ekf").defaults_for("trunk")
-    assert ekf == {
+    lab = {k: ekf[k] for k in ("gyro_var_x", "gyro_var_y", "gyro_var_z", "alpha", "mu_gain")}
+    assert lab == {
         "gyro_var_x": 0.1, "gyro_var_y": 0.1, "gyro_var_z": 0.1, "alpha": 5.0, "mu_gain": 5.0,
     }  # fmt: skip
+    assert ekf["rest_bias_est"] is True  # GaitScope's addition, documented in docs/orientation.md
     assert get_algorithm("hpf").defaults_for("arm") == {"lower_freq": 0.2}
 
 

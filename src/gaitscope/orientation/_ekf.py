@@ -29,6 +29,19 @@ Defects of the lab's code fixed here:
    passes specific force, so the kernel uses −f as the measured downward direction.
 6. NaN samples skip the update (a NaN rate: the whole step, output NaN) instead of poisoning
    every later sample.
+7. **Observation started from the previous observation.** The lab's gradient-descent step
+   started from its own previous *observation*, not from the filter's estimate (Madgwick's
+   formulation steps from the latest estimate). That observation never saw the gyroscope
+   and, with μ ∝ ‖ω‖, froze whenever the unit was still, so the accelerometer and
+   magnetometer could not correct the drift at rest. The step now starts from the
+   gyroscope's prediction of the current orientation.
+
+GaitScope addition (``rest_bias_est``, on by default; off gives the lab's filter with the
+fixes above): the lab's filter has no gyroscope-bias state and relied on the calibration's
+bias, so any residual offset integrates into drift. During detected rests (rate and
+acceleration steady for ``rest_min_t``) the offset is estimated and subtracted
+(:mod:`gaitscope.orientation._rest_bias`). On BROAD this takes the tuned mean total error from
+7.0° to 3.7° (VALIDATION.md).
 """
 
 from __future__ import annotations
@@ -41,6 +54,7 @@ from gaitscope.orientation._ekf_kernel import ekf_series
 from gaitscope.orientation._imu import finish, prepare_imu
 from gaitscope.orientation._orientation_unit import orientation_runner
 from gaitscope.orientation._registry import register
+from gaitscope.orientation._rest_bias import new_state
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
 
@@ -85,6 +99,43 @@ PARAMS = (
             "(μ = mu_gain·‖½ q ⊗ ω̄‖·dt). Must exceed 1 for the observation to keep up."
         ),
     ),
+    ParamSpec(
+        name="rest_bias_est",
+        label="Rest bias estimation",
+        type="bool",
+        default=True,
+        help=(
+            "Estimate the gyroscope offset whenever the unit rests and subtract it (a GaitScope "
+            "addition; off reproduces the lab's filter)."
+        ),
+    ),
+    ParamSpec(
+        name="rest_gyr_th",
+        label="Rest rate threshold",
+        default=2.0,
+        min=0.01,
+        max=50.0,
+        unit="deg/s",
+        help="Largest bias-corrected angular rate still counted as rest.",
+    ),
+    ParamSpec(
+        name="rest_acc_th",
+        label="Rest acceleration threshold",
+        default=0.5,
+        min=0.001,
+        max=10.0,
+        unit="m/s^2",
+        help="Largest deviation of the accelerometer from its 0.5 s low-pass counted as rest.",
+    ),
+    ParamSpec(
+        name="rest_min_t",
+        label="Rest minimum duration",
+        default=1.5,
+        min=0.0,
+        max=60.0,
+        unit="s",
+        help="How long the unit must be still before the offset estimate follows the rate.",
+    ),
 )
 
 
@@ -108,6 +159,11 @@ def estimate_ekf(
         float(params["mu_gain"]),
         imu.dt,
         imu.q0,
+        new_state(imu.acc[0] if imu.acc.shape[0] else np.zeros(3)),
+        bool(params["rest_bias_est"]),
+        np.radians(float(params["rest_gyr_th"])),
+        float(params["rest_acc_th"]),
+        float(params["rest_min_t"]),
         out,
     )
     return finish("ekf", out, frame, params, imu)
@@ -124,7 +180,8 @@ register(
     help=(
         "The lab's quaternion extended Kalman filter (trunk): the gyroscope prediction is "
         "corrected towards a quaternion observed by gradient descent on gravity and the Earth "
-        "field. Fixed: Kalman gain inverse, initial state, magnetometer sign, quaternion sign."
+        "field. Fixed: Kalman gain inverse, initial state, magnetometer sign, quaternion sign, "
+        "observation start; optional rest-based gyroscope-bias estimation."
     ),
     estimate=estimate_ekf,
 )(orientation_runner("ekf"))

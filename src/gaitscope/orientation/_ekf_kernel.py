@@ -9,6 +9,7 @@ from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.orientation._qmath import gradient, qnormalize, unit3
+from gaitscope.orientation._rest_bias import update_rest_bias
 
 
 @njit(cache=True)
@@ -71,9 +72,17 @@ def ekf_series(
     mu_gain: float,
     dt: float,
     q0: NDArray[np.float64],
+    rest: NDArray[np.float64],
+    rest_bias: bool,
+    rest_gyr_th: float,
+    rest_acc_th: float,
+    rest_min_t: float,
     out: NDArray[np.float64],
 ) -> None:
-    """Run the EKF in NED; ``gyr`` rad/s, ``acc`` specific force, ``gyro_var`` in °/s."""
+    """Run the EKF in NED; ``gyr`` rad/s, ``acc`` specific force m/s², ``gyro_var`` °/s.
+
+    ``rest`` is the rest detector's state (see :mod:`._rest_bias`), used when ``rest_bias``.
+    """
     deg = math.pi / 180.0
     q = np.empty((4, 4))
     _process_noise((gyro_var[0] * deg) ** 2, (gyro_var[1] * deg) ** 2, (gyro_var[2] * deg) ** 2, q)
@@ -101,28 +110,23 @@ def ekf_series(
         if not gyr_ok[i]:
             out[i, 0] = out[i, 1] = out[i, 2] = out[i, 3] = np.nan
             continue
+        gx = gyr[i, 0]
+        gy = gyr[i, 1]
+        gz = gyr[i, 2]
+        if rest_bias and acc_ok[i]:
+            update_rest_bias(
+                rest, gx, gy, gz, acc[i, 0], acc[i, 1], acc[i, 2], dt,
+                rest_gyr_th, rest_acc_th, rest_min_t,
+            )  # fmt: skip
+        if rest_bias:
+            gx -= rest[0]
+            gy -= rest[1]
+            gz -= rest[2]
         # The lab's recursive smoothing of the rate: ω̄ ← (ω + ω̄) / 2.
-        wx = 0.5 * (gyr[i, 0] + wx)
-        wy = 0.5 * (gyr[i, 1] + wy)
-        wz = 0.5 * (gyr[i, 2] + wz)
+        wx = 0.5 * (gx + wx)
+        wy = 0.5 * (gy + wy)
+        wz = 0.5 * (gz + wz)
         correct = acc_ok[i]
-        if correct:
-            # Observation: one gradient-descent step from the previous observation,
-            # step μ = mu_gain·‖½ q_obs ⊗ ω̄‖·dt.
-            dx, dy, dz = unit3(-acc[i, 0], -acc[i, 1], -acc[i, 2])
-            with_mag = use_mag and mag_ok[i]
-            mx, my, mz = 0.0, 0.0, 0.0
-            if with_mag:
-                mx, my, mz = unit3(mag[i, 0], mag[i, 1], mag[i, 2])
-            g0, g1, g2, g3 = gradient(
-                obs[0], obs[1], obs[2], obs[3], dx, dy, dz, mx, my, mz, with_mag
-            )
-            gn = math.sqrt(g0 * g0 + g1 * g1 + g2 * g2 + g3 * g3)
-            if gn > 0.0:
-                mu = mu_gain * 0.5 * math.sqrt(wx * wx + wy * wy + wz * wz) * dt / gn
-                obs[0], obs[1], obs[2], obs[3] = qnormalize(
-                    obs[0] - mu * g0, obs[1] - mu * g1, obs[2] - mu * g2, obs[3] - mu * g3
-                )
         # Prediction: F = I + (dt/2)·Ω(ω̄).
         f[0, 0] = 1.0
         f[0, 1] = -h * wx
@@ -158,6 +162,21 @@ def ekf_series(
                     acc_rc += fp[r, k] * f[c, k]
                 pp[r, c] = acc_rc + q[r, c]
         if correct:
+            # Observation: one gradient-descent step from the gyroscope's prediction (as in
+            # Madgwick's formulation, from the latest estimate; the lab restarted it from its
+            # previous observation), step μ = mu_gain·‖½ q ⊗ ω̄‖·dt.
+            ow, ox, oy, oz = qnormalize(xp[0], xp[1], xp[2], xp[3])
+            dx, dy, dz = unit3(-acc[i, 0], -acc[i, 1], -acc[i, 2])
+            with_mag = use_mag and mag_ok[i]
+            mx, my, mz = 0.0, 0.0, 0.0
+            if with_mag:
+                mx, my, mz = unit3(mag[i, 0], mag[i, 1], mag[i, 2])
+            g0, g1, g2, g3 = gradient(ow, ox, oy, oz, dx, dy, dz, mx, my, mz, with_mag)
+            gn = math.sqrt(g0 * g0 + g1 * g1 + g2 * g2 + g3 * g3)
+            if gn > 0.0:
+                mu = mu_gain * 0.5 * math.sqrt(wx * wx + wy * wy + wz * wz) * dt / gn
+                ow, ox, oy, oz = qnormalize(ow - mu * g0, ox - mu * g1, oy - mu * g2, oz - mu * g3)
+            obs[0], obs[1], obs[2], obs[3] = ow, ox, oy, oz
             # The observed quaternion in the predicted one's hemisphere (q and −q are equal).
             if obs[0] * xp[0] + obs[1] * xp[1] + obs[2] * xp[2] + obs[3] * xp[3] < 0.0:
                 for k in range(4):
