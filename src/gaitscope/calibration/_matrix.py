@@ -53,7 +53,7 @@ class MatrixCalibration(Calibration):
         return np.asarray(self.K @ self.R)
 
     def _apply(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
-        return np.asarray(np.linalg.solve(self.forward_matrix, (raw - self.b).T).T)
+        return np.asarray((raw - self.b) @ np.linalg.inv(self.forward_matrix).T)
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.asarray(values @ self.forward_matrix.T + self.b)

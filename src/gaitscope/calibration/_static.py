@@ -118,7 +118,7 @@ class StaticInterval:
         }
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _moving_std_1d(x: NDArray[np.float64], half: int) -> NDArray[np.float64]:
     """Running sums about a shift re-anchored every window length (no cancellation drift)."""
     n = x.shape[0]

@@ -48,7 +48,7 @@ PARAMS = (
 )
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def complementary_series(
     gyr: NDArray[np.float64],
     acc: NDArray[np.float64],

@@ -12,7 +12,7 @@ from gaitscope.orientation._qmath import gradient, qnormalize, unit3
 from gaitscope.orientation._rest_bias import update_rest_bias
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _process_noise(sr: float, sp: float, sy: float, q: NDArray[np.float64]) -> None:
     """The lab's Q pattern from the roll, pitch and yaw gyroscope variances (rad²/s²)."""
     s = sr + sp + sy
@@ -37,7 +37,7 @@ def _process_noise(sr: float, sp: float, sy: float, q: NDArray[np.float64]) -> N
     q[3, 3] = s
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _invert4(a: NDArray[np.float64], work: NDArray[np.float64], out: NDArray[np.float64]) -> None:
     """Inverse of a symmetric positive-definite 4×4 matrix (Gauss–Jordan, no pivoting)."""
     for i in range(4):
@@ -58,7 +58,7 @@ def _invert4(a: NDArray[np.float64], work: NDArray[np.float64], out: NDArray[np.
                         out[r, j] -= f * out[c, j]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def ekf_series(
     gyr: NDArray[np.float64],
     acc: NDArray[np.float64],

@@ -37,16 +37,36 @@ def tilt_compensated_heading(
     pitch, roll
         (N,) pitch and roll in degrees (ZYX, e.g. from :func:`tilt_from_acc`).
     """
-    mx, my, mz = (np.asarray(v, dtype=np.float64) for v in (mag_x, mag_y, mag_z))
-    th = np.radians(np.asarray(pitch, dtype=np.float64))
-    ph = np.radians(np.asarray(roll, dtype=np.float64))
-    sth, cth, sph, cph = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
-    mhx = cth * mx + sth * sph * my + sth * cph * mz
-    mhy = cph * my - sph * mz
-    return np.degrees(np.arctan2(-mhy, mhx))
+    given = np.broadcast_arrays(
+        *(np.asarray(v, dtype=np.float64) for v in (mag_x, mag_y, mag_z, pitch, roll))
+    )
+    flat = [np.ascontiguousarray(v).reshape(-1) for v in given]
+    out = np.empty(flat[0].shape[0])
+    _heading(*flat, out)
+    return out.reshape(given[0].shape)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
+def _heading(
+    mx: NDArray[np.float64],
+    my: NDArray[np.float64],
+    mz: NDArray[np.float64],
+    pitch: NDArray[np.float64],
+    roll: NDArray[np.float64],
+    out: NDArray[np.float64],
+) -> None:
+    """Field projected on the horizontal plane (ZYX pitch, roll), then its heading."""
+    deg = np.pi / 180.0
+    for i in range(mx.shape[0]):
+        th = pitch[i] * deg
+        ph = roll[i] * deg
+        sth, cth, sph, cph = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
+        mhx = cth * mx[i] + sth * sph * my[i] + sth * cph * mz[i]
+        mhy = cph * my[i] - sph * mz[i]
+        out[i] = np.arctan2(-mhy, mhx) / deg
+
+
+@njit(cache=True, nogil=True)
 def _unwrap(values: NDArray[np.float64], out: NDArray[np.float64]) -> None:
     offset = 0.0
     prev = np.nan

@@ -61,7 +61,7 @@ def same_length(owner: str, **arrays: NDArray[Any] | None) -> int:
     return first[1]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _row_checks(
     arr: NDArray[np.float64], finite: NDArray[np.bool_], norm: NDArray[np.float64]
 ) -> float:
@@ -122,7 +122,7 @@ def first_valid(values: NDArray[np.float64], default: float = 0.0) -> float:
     return float(values[idx[0]]) if idx.size else default
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _nan_variance(values: NDArray[np.float64]) -> float:
     n = 0
     total = 0.0

@@ -7,7 +7,7 @@ from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _trapezoid_series(
     rate: NDArray[np.float64], dt: float, angle0: float, out: NDArray[np.float64]
 ) -> None:

@@ -12,7 +12,7 @@ from numba import njit
 from numpy.typing import NDArray
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def kf_series(
     rate: NDArray[np.float64],
     meas: NDArray[np.float64],
@@ -60,7 +60,7 @@ def kf_series(
         bias_out[i] = b
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def gated_kf_series(
     rate: NDArray[np.float64],
     meas: NDArray[np.float64],

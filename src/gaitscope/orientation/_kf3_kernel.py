@@ -9,13 +9,13 @@ from numba import njit
 from numpy.typing import NDArray
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _wrap(angle: float) -> float:
     """Angle in radians wrapped to (−π, π]."""
     return angle - 2.0 * math.pi * math.floor((angle + math.pi) / (2.0 * math.pi))
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _correct(
     k: int,
     z: float,
@@ -42,7 +42,7 @@ def _correct(
     p11[k] -= p11[k] * k1
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def kf3_series(
     gyr: NDArray[np.float64],
     pitch_meas: NDArray[np.float64],

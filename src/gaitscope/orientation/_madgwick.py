@@ -50,7 +50,7 @@ PARAMS = (
 )
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def madgwick_series(
     gyr: NDArray[np.float64],
     acc: NDArray[np.float64],

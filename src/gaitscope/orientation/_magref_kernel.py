@@ -9,7 +9,7 @@ from numba import njit
 from numpy.typing import NDArray
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def magref_heading(
     quat6: NDArray[np.float64],
     mag: NDArray[np.float64],

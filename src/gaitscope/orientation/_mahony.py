@@ -44,7 +44,7 @@ PARAMS = (
 )
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def mahony_series(
     gyr: NDArray[np.float64],
     acc: NDArray[np.float64],

@@ -23,7 +23,7 @@ _CHUNK_FRAMES = 4096
 NOISE_MEMORY = 0.98
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _decide(
     spectra: NDArray[np.float64],
     frame_ok: NDArray[np.bool_],

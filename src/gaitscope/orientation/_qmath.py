@@ -13,7 +13,7 @@ import math
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def qmul(
     aw: float, ax: float, ay: float, az: float, bw: float, bx: float, by: float, bz: float
 ) -> tuple[float, float, float, float]:
@@ -26,7 +26,7 @@ def qmul(
     )
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def qnormalize(w: float, x: float, y: float, z: float) -> tuple[float, float, float, float]:
     """Unit quaternion (identity for a zero quaternion)."""
     n = math.sqrt(w * w + x * x + y * y + z * z)
@@ -36,7 +36,7 @@ def qnormalize(w: float, x: float, y: float, z: float) -> tuple[float, float, fl
     return w * inv, x * inv, y * inv, z * inv
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def rotate(
     w: float, x: float, y: float, z: float, vx: float, vy: float, vz: float
 ) -> tuple[float, float, float]:
@@ -48,7 +48,7 @@ def rotate(
     )
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def unit3(x: float, y: float, z: float) -> tuple[float, float, float]:
     """Unit vector (zero stays zero)."""
     n = math.sqrt(x * x + y * y + z * z)
@@ -57,7 +57,7 @@ def unit3(x: float, y: float, z: float) -> tuple[float, float, float]:
     return x / n, y / n, z / n
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def earth_field(
     w: float, x: float, y: float, z: float, mx: float, my: float, mz: float
 ) -> tuple[float, float]:
@@ -66,7 +66,7 @@ def earth_field(
     return math.sqrt(hx * hx + hy * hy), hz
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def gradient(
     w: float,
     x: float,

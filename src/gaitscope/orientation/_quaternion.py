@@ -19,7 +19,7 @@ from gaitscope.orientation._signals import check_frame
 ENU_FROM_NED = np.array([0.0, math.sqrt(0.5), math.sqrt(0.5), 0.0])
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _multiply_rows(
     p: NDArray[np.float64], q: NDArray[np.float64], out: NDArray[np.float64]
 ) -> None:

@@ -29,7 +29,7 @@ def new_state(acc0: NDArray[np.float64]) -> NDArray[np.float64]:
     return state
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def update_rest_bias(
     state: NDArray[np.float64],
     gx: float,

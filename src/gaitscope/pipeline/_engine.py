@@ -6,7 +6,7 @@ import dataclasses
 import hashlib
 import os
 import threading
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -133,13 +133,19 @@ def _segment_signals(
     )
 
 
-def _process_unit(
-    rec: Recording,
-    cal_set: CalibrationSet | None,
-    plan: UnitPlan,
-    frame: str,
-    progress: Progress,
-) -> UnitResult:
+@dataclass(frozen=True)
+class _Calibrated:
+    """Stage 1 of a unit: its calibrated sensors and the signals the algorithms take."""
+
+    calibrated: dict[str, CalibratedArray]
+    spikes: dict[str, NDArray[np.bool_]]
+    signals: SegmentSignals
+    warnings: tuple[str, ...]
+
+
+def _calibrate(
+    rec: Recording, cal_set: CalibrationSet | None, plan: UnitPlan, frame: str, progress: Progress
+) -> _Calibrated:
     label = rec.device.unit(plan.unit).label.lower()
     progress.stage(f"Calibrating {label}")
     spikes = _spike_masks(rec, plan)
@@ -149,12 +155,18 @@ def _process_unit(
     calibrated = dict(unit_cal.signals)
     progress.advance()
     signals = _segment_signals(rec, plan, calibrated, frame)
-    orientation: dict[str, SegmentOrientation] = {}
-    for name, params in plan.algorithms:
-        progress.stage(f"Orienting {label} ({name})")
-        orientation[name] = apply(name, signals, params)
-        progress.advance()
-    return UnitResult(plan.unit, calibrated, orientation, spikes, tuple(unit_cal.warnings))
+    return _Calibrated(calibrated, spikes, signals, tuple(unit_cal.warnings))
+
+
+def _orient(
+    rec: Recording, plan: UnitPlan, name: str, params: dict[str, Any], signals: SegmentSignals,
+    progress: Progress,
+) -> SegmentOrientation:  # fmt: skip
+    label = rec.device.unit(plan.unit).label.lower()
+    progress.stage(f"Orienting {label} ({name})")
+    out = apply(name, signals, params)
+    progress.advance()
+    return out
 
 
 def process(
@@ -202,27 +214,52 @@ def process(
     tracker.check()
     sha = recording.metadata.sha256
 
-    def run(unit_plan: UnitPlan) -> UnitResult:
-        cal_set = sets[unit_plan.unit]
-        fingerprint = calibration_fingerprint(cal_set, recording, unit_plan.unit)
+    results: dict[str, UnitResult] = {}
+    todo: dict[str, tuple[UnitPlan, tuple[str, str]]] = {}
+    for unit, unit_plan in plan.units.items():
+        fingerprint = calibration_fingerprint(sets[unit], recording, unit)
         key = (sha, unit_plan.key(fingerprint, plan.frame))
         cached = cache.get(key)
         if cached is not None:
+            results[unit] = cached
             tracker.advance(1 + len(unit_plan.algorithms))
-            return cached
-        result = _process_unit(recording, cal_set, unit_plan, plan.frame, tracker)
-        cache.put(key, result)
-        return result
-
-    workers = min(len(plan.units), os.cpu_count() or 1)
-    with ThreadPoolExecutor(max_workers=max(workers, 1)) as pool:
-        futures = {u: pool.submit(run, p) for u, p in plan.units.items()}
+        else:
+            todo[unit] = (unit_plan, key)
+    # Two stages on one pool: each unit's calibration, then every (unit, algorithm) as its own
+    # task, so that one unit with many algorithms (the trunk) does not become the critical path.
+    # The numba kernels release the GIL.
+    n_tasks = sum(len(p.algorithms) for p, _ in todo.values())
+    workers = max(1, min(max(n_tasks, len(todo)), os.cpu_count() or 1))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
         try:
-            results = {u: f.result() for u, f in futures.items()}
+            stage1 = {
+                pool.submit(_calibrate, recording, sets[u], p, plan.frame, tracker): u
+                for u, (p, _) in todo.items()
+            }
+            calibrated: dict[str, _Calibrated] = {}
+            stage2: dict[str, list[tuple[str, Future[SegmentOrientation]]]] = {}
+            for done in as_completed(stage1):
+                unit = stage1[done]
+                cal = calibrated[unit] = done.result()
+                unit_plan = todo[unit][0]
+                stage2[unit] = [
+                    (
+                        name,
+                        pool.submit(_orient, recording, unit_plan, name, prm, cal.signals, tracker),
+                    )
+                    for name, prm in unit_plan.algorithms
+                ]
+            for unit, (_, key) in todo.items():
+                cal = calibrated[unit]
+                orientation = {name: f.result() for name, f in stage2[unit]}
+                result = UnitResult(unit, cal.calibrated, orientation, cal.spikes, cal.warnings)
+                cache.put(key, result)
+                results[unit] = result
         except BaseException:
             if cancel is not None:
                 cancel.set()
             raise
+    results = {u: results[u] for u in plan.units}
     tracker.check()
     signals = build_catalogue(recording, results)
     tracker.finish("Done")

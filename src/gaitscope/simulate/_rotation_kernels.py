@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 F = NDArray[np.float64]
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def euler_kernel(
     psi: F, dpsi: F, ddpsi: F, theta: F, dtheta: F, ddtheta: F, phi: F, dphi: F, ddphi: F
 ) -> tuple[F, F, F]:  # pragma: no cover - compiled
@@ -58,7 +58,7 @@ def euler_kernel(
     return R, omega, alpha
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def attach_kernel(
     R: F, w: F, a: F, r: F, dr: F, ddr: F, o: F, do: F, ddo: F, moving: bool
 ) -> tuple[F, F, F]:  # pragma: no cover - compiled
@@ -100,7 +100,7 @@ def attach_kernel(
     return p, v, acc
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def rotate_transposed_kernel(R: F, v: F) -> F:  # pragma: no cover - compiled
     """Rᵀ·v for every sample: earth-frame vectors (N, 3) into body axes."""
     n = R.shape[0]
