@@ -20,7 +20,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import least_squares
 
 from gaitscope.calibration._coverage import (
     AXES,
@@ -192,6 +191,8 @@ def _derived(theta: NDArray[np.float64], full: bool) -> NDArray[np.float64]:
 def _solve(v: NDArray[np.float64], full: bool, correlated: bool) -> _Solution:
     theta0 = _algebraic_start(v, full)
     try:
+        from scipy.optimize import least_squares  # lazy: 0.4 s to import
+
         res = least_squares(
             _residuals,
             theta0,

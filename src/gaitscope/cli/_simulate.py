@@ -9,7 +9,7 @@ import typer
 
 from gaitscope.cli._app import app, console, delayed_progress
 from gaitscope.exceptions import ParameterError
-from gaitscope.simulate import SIMULATION_PARAMS, format_for, simulate
+from gaitscope.simulate import SIMULATION_PARAMS
 
 _PARAM_NAMES = ", ".join(s.name for s in SIMULATION_PARAMS)
 _SET_HELP = (
@@ -80,6 +80,8 @@ def simulate_command(
     from gaitscope.devices import load_device
 
     spec = load_device(device)
+    from gaitscope.simulate import format_for, simulate
+
     file_format = format_for(out, spec, fmt)
     targets = (
         [out] if no_truth else [out, out.with_suffix(".truth.npz"), out.with_suffix(".truth.json")]

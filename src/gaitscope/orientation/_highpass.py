@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.signal import butter, sosfiltfilt
 
 #: Butterworth order of the lab's HPF.
 ORDER = 3
@@ -39,6 +38,8 @@ def highpass_angle(angle: ArrayLike, fs: float, lower_freq: float) -> NDArray[np
     if not np.all(ok):
         idx = np.arange(x.shape[0])
         x[~ok] = np.interp(idx[~ok], idx[ok], x[ok])
+    from scipy.signal import butter, sosfiltfilt  # lazy: scipy.signal is slow to import
+
     sos = butter(ORDER, lower_freq, btype="highpass", fs=fs, output="sos")
     padlen = min(3 * ORDER, x.shape[0] - 1)
     y = sosfiltfilt(sos, x, padtype="odd", padlen=padlen) + first if x.shape[0] > 1 else x.copy()

@@ -15,7 +15,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import minimize
 
 from gaitscope.exceptions import GaitScopeError, ParameterError
 from gaitscope.orientation._apply import apply
@@ -230,6 +229,8 @@ def tune(
 
     x0 = space.to_vector(start)
     initial_rmse = float(np.mean(per_recording({})))
+    from scipy.optimize import minimize  # lazy: scipy.optimize costs 0.4 s to import
+
     result = minimize(
         objective,
         x0,

@@ -12,7 +12,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.interpolate import CubicSpline
 
 from gaitscope.devices import Multiplexed
 from gaitscope.recording import NativeSamples, hampel_mask
@@ -37,6 +36,8 @@ def resample(
         return np.full(t_dst.shape[0], np.nan)
     if t_src.shape[0] < 4 or kind == "linear":
         return np.interp(t_dst, t_src, v_src)
+    from scipy.interpolate import CubicSpline  # lazy: scipy.interpolate costs 0.3 s to import
+
     out = CubicSpline(t_src, v_src, extrapolate=False)(t_dst)
     out[t_dst < t_src[0]] = v_src[0]
     out[t_dst > t_src[-1]] = v_src[-1]

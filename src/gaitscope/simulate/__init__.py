@@ -14,21 +14,64 @@ parameters), with white noise, gyroscope bias drift, saturation, magnetometer mu
 dropped values and spikes. See docs/simulator.md.
 """
 
-from gaitscope.simulate._calibration import (
-    LAB_RANGES,
-    SensorCalibration,
-    default_calibrations,
-    random_calibrations,
-)
-from gaitscope.simulate._csv_writer import write_csv
-from gaitscope.simulate._maneuvers import MANEUVER_KINDS
-from gaitscope.simulate._mat_writer import write_gaitwatch_mat
-from gaitscope.simulate._params import SIMULATION_PARAMS
-from gaitscope.simulate._sd_writer import write_sd_image
-from gaitscope.simulate._sensors import SENSOR_MODELS, SensorModel
-from gaitscope.simulate._simulate import simulate, simulate_calibration_session
-from gaitscope.simulate._simulation import FORMATS, Simulation, format_for, write_sd_card
-from gaitscope.simulate._truth import GroundTruth
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from gaitscope.simulate._calibration import (
+        LAB_RANGES,
+        SensorCalibration,
+        default_calibrations,
+        random_calibrations,
+    )
+    from gaitscope.simulate._csv_writer import write_csv
+    from gaitscope.simulate._maneuvers import MANEUVER_KINDS
+    from gaitscope.simulate._mat_writer import write_gaitwatch_mat
+    from gaitscope.simulate._params import SIMULATION_PARAMS
+    from gaitscope.simulate._sd_writer import write_sd_image
+    from gaitscope.simulate._sensors import SENSOR_MODELS, SensorModel
+    from gaitscope.simulate._simulate import simulate, simulate_calibration_session
+    from gaitscope.simulate._simulation import FORMATS, Simulation, format_for, write_sd_card
+    from gaitscope.simulate._truth import GroundTruth
+
+#: Where each public name lives. The modules load on first use (PEP 562): the kinematics
+#: build their curves and import scipy when imported, which commands that only need the
+#: parameter specs (the CLI's option list) should not pay for.
+_EXPORTS = {
+    "LAB_RANGES": "_calibration",
+    "SensorCalibration": "_calibration",
+    "default_calibrations": "_calibration",
+    "random_calibrations": "_calibration",
+    "write_csv": "_csv_writer",
+    "MANEUVER_KINDS": "_maneuvers",
+    "write_gaitwatch_mat": "_mat_writer",
+    "SIMULATION_PARAMS": "_params",
+    "write_sd_image": "_sd_writer",
+    "SENSOR_MODELS": "_sensors",
+    "SensorModel": "_sensors",
+    "simulate": "_simulate",
+    "simulate_calibration_session": "_simulate",
+    "FORMATS": "_simulation",
+    "Simulation": "_simulation",
+    "format_for": "_simulation",
+    "write_sd_card": "_simulation",
+    "GroundTruth": "_truth",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{_EXPORTS[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)
+
 
 __all__ = [
     "FORMATS",
