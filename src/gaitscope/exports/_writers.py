@@ -62,7 +62,15 @@ def _write_parquet(path: Path, table: SignalTable, _: Mapping[str, str] | None) 
         fields.append(pa.field(c.id, arr.type, metadata={"unit": c.unit, "label": c.label}))
         arrays.append(arr)
     schema = pa.schema(fields, metadata={"gaitscope": _metadata_json(table)})
-    pq.write_table(pa.Table.from_arrays(arrays, schema=schema), path, compression="zstd")
+    # Dictionary encoding only pays for integer channels; trying it on float signals costs
+    # a third of the write time for nothing.
+    integer = [f.name for f in fields if pa.types.is_integer(f.type)]
+    pq.write_table(
+        pa.Table.from_arrays(arrays, schema=schema),
+        path,
+        compression="zstd",
+        use_dictionary=integer or False,
+    )
 
 
 def _write_h5(path: Path, table: SignalTable, _: Mapping[str, str] | None) -> None:
