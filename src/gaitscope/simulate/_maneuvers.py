@@ -38,6 +38,18 @@ MANEUVER_KINDS: tuple[str, ...] = ("acc1d", "acc3d", "gyro", "mag", "imu", "full
 #: Seconds of each static pose, of each rest between turns, and of a turn of 180°.
 POSE_S = 4.0
 REST_S = 3.0
+#: Samples a pose and a rest hold at least: at low rates (ECnsole's 20 Hz) the poses and rests
+#: last longer, as a calibration protocol would ask, so that each level is averaged over as
+#: many samples as at 100 Hz.
+MIN_POSE_SAMPLES = 400
+MIN_REST_SAMPLES = 300
+
+
+def hold_times(fs: float) -> tuple[float, float, float]:
+    """(pose, rest, 180° turn) durations in seconds for a device sampled at ``fs`` Hz."""
+    return max(POSE_S, MIN_POSE_SAMPLES / fs), max(REST_S, MIN_REST_SAMPLES / fs), TURN_180_S
+
+
 TURN_180_S = 2.0
 #: Seconds of a transition between poses: fixed part plus a part proportional to its angle.
 MOVE_BASE_S = 1.0
@@ -101,7 +113,9 @@ def _up_label(u: FloatArray) -> str:
     return "up " + " ".join(names)
 
 
-def static_poses(up_directions: list[FloatArray], start: FloatArray | None = None) -> list[Segment]:
+def static_poses(
+    up_directions: list[FloatArray], start: FloatArray | None = None, pose_s: float = POSE_S
+) -> list[Segment]:
     """Static poses with the given body "up" directions, joined by smooth transitions."""
     R = np.eye(3) if start is None else start
     out: list[Segment] = []
@@ -111,7 +125,7 @@ def static_poses(up_directions: list[FloatArray], start: FloatArray | None = Non
             out.append(_move(R, target, "static", "move to the next pose"))
             R = target
         u = np.asarray(up, dtype=np.float64) / np.linalg.norm(up)
-        out.append(Segment("static", POSE_S, label=f"static pose, {_up_label(u)}"))
+        out.append(Segment("static", pose_s, label=f"static pose, {_up_label(u)}"))
     return out
 
 
@@ -138,13 +152,18 @@ def two_point_directions(axes: tuple[str, ...]) -> list[FloatArray]:
     return out
 
 
-def gyro_turns(axes: tuple[str, ...], rotation_deg: float) -> list[Segment]:
+def gyro_turns(
+    axes: tuple[str, ...],
+    rotation_deg: float,
+    rest_s: float = REST_S,
+    turn_180_s: float = TURN_180_S,
+) -> list[Segment]:
     """Rest, turn, rest, turn, rest about each axis (positive turns of ``rotation_deg``)."""
     out: list[Segment] = []
     angle = np.deg2rad(rotation_deg)
-    turn_s = TURN_180_S * max(rotation_deg / 180.0, 0.5)
+    turn_s = turn_180_s * max(rotation_deg / 180.0, 0.5)
     for a in axes:
-        out.append(Segment("static", REST_S, label="rest"))
+        out.append(Segment("static", rest_s, label="rest"))
         for _ in range(2):
             out.append(
                 Segment(
@@ -156,7 +175,7 @@ def gyro_turns(axes: tuple[str, ...], rotation_deg: float) -> list[Segment]:
                     True,
                 )
             )
-            out.append(Segment("static", REST_S, label="rest"))
+            out.append(Segment("static", rest_s, label="rest"))
     return out
 
 
@@ -184,26 +203,28 @@ def maneuver_segments(
     acc_axes: tuple[str, ...] = ("x", "y", "z"),
     gyro_axes: tuple[str, ...] = ("x", "y", "z"),
     rotation_deg: float = 180.0,
+    fs: float = 100.0,
 ) -> list[Segment]:
     """The segments of one calibration session (``acc1d``, ``acc3d``, ``gyro``, ``mag``,
     ``imu``) or of the ``full`` calibration part of a recording; starts and ends level."""
-    rest = [Segment("static", REST_S, label="rest")]
+    pose_s, rest_s, turn_180_s = hold_times(fs)
+    rest = [Segment("static", rest_s, label="rest")]
     if kind == "acc1d":
-        body = static_poses(two_point_directions(acc_axes))
+        body = static_poses(two_point_directions(acc_axes), pose_s=pose_s)
     elif kind == "acc3d":
-        body = static_poses([*spread_directions(), _LEVEL_UP])
+        body = static_poses([*spread_directions(), _LEVEL_UP], pose_s=pose_s)
     elif kind == "gyro":
-        body = gyro_turns(gyro_axes, rotation_deg)
+        body = gyro_turns(gyro_axes, rotation_deg, rest_s, turn_180_s)
     elif kind == "mag":
         body = rest + random_rotations(rng) + rest
     elif kind == "imu":
-        body = static_poses([*face_directions(), _LEVEL_UP]) + gyro_turns(
-            ("x", "y", "z"), rotation_deg
+        body = static_poses([*face_directions(), _LEVEL_UP], pose_s=pose_s) + gyro_turns(
+            ("x", "y", "z"), rotation_deg, rest_s, turn_180_s
         )
     elif kind == "full":
         body = (
-            static_poses([*spread_directions(), _LEVEL_UP])
-            + gyro_turns(("x", "y", "z"), rotation_deg)
+            static_poses([*spread_directions(), _LEVEL_UP], pose_s=pose_s)
+            + gyro_turns(("x", "y", "z"), rotation_deg, rest_s, turn_180_s)
             + random_rotations(rng)
             + rest
         )

@@ -436,7 +436,9 @@ def simulate(
         stride_cv=values["stride_cv"],
     )
     segments = (
-        maneuver_segments("full", _stream(seed, "maneuvers"), rotation_deg=values["rotation_deg"])
+        maneuver_segments(
+            "full", _stream(seed, "maneuvers"), rotation_deg=values["rotation_deg"], fs=fs
+        )
         if with_calibration
         else []
     )
@@ -598,6 +600,7 @@ def simulate_calibration_session(
         acc_axes=axes,
         gyro_axes=axes,
         rotation_deg=values["rotation_deg"],
+        fs=fs,
     )
     duration = segments_duration(segments) + 1.0
     time = np.arange(round(duration * fs), dtype=np.float64) / fs
