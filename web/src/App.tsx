@@ -14,7 +14,8 @@ import {
 import { CalibrationOptions, type CalibrationFiles } from "./components/CalibrationOptions/CalibrationOptions";
 import { ConfirmDialog, ErrorDialog } from "./components/Dialog/Dialog";
 import { FigureStructure } from "./components/FigureStructure/FigureStructure";
-import { CalibratePlaceholder, Help } from "./components/Help/Help";
+import { Calibration } from "./components/Calibration/Calibration";
+import { Help } from "./components/Help/Help";
 import { LoadData } from "./components/LoadData/LoadData";
 import { MagReview } from "./components/MagReview/MagReview";
 import { MenuBar, type Menu } from "./components/MainWindow/MenuBar";
@@ -540,8 +541,8 @@ export function App() {
         />
       )}
       {modal === "help" && <Help version={app?.version ?? ""} onClose={() => setModal(null)} />}
-      {modal !== null && typeof modal === "object" && (
-        <CalibratePlaceholder sensor={modal.calibrate} onClose={() => setModal(null)} />
+      {modal !== null && typeof modal === "object" && app && (
+        <Calibration sensor={modal.calibrate} device={device} app={app} onClose={() => setModal(null)} onError={fail} onSaved={setNotice} />
       )}
       {confirmBack && (
         <ConfirmDialog title="Back" message={BACK_QUESTION} onYes={doBack} onNo={() => setConfirmBack(false)} />

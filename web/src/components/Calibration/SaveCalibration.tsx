@@ -1,0 +1,185 @@
+import { useEffect, useState } from "react";
+import { calibrateApi, type SaveDiff, type SaveTarget, type Saved, type WritableSet } from "../../api/calibrate";
+import { formatNumber, relativeChange } from "../../lib/calibration";
+import { Dialog } from "../Dialog/Dialog";
+
+/**
+ * "Save parameters": choose a calibration set of the server's calibration folder or create
+ * one, see what changes in the file for the unit and sensor (parameters and file text), and
+ * confirm an overwrite explicitly.
+ */
+export function SaveCalibration({
+  fitId,
+  device,
+  unitLabel,
+  sensorLabel,
+  folder,
+  onSaved,
+  onCancel,
+  onError,
+}: {
+  fitId: string;
+  device: string;
+  unitLabel: string;
+  sensorLabel: string;
+  folder: string;
+  onSaved: (saved: Saved) => void;
+  onCancel: () => void;
+  onError: (message: string) => void;
+}) {
+  const [sets, setSets] = useState<WritableSet[] | null>(null);
+  const [mode, setMode] = useState<"existing" | "new">("new");
+  const [setId, setSetId] = useState("");
+  const [name, setName] = useState("");
+  const [label, setLabel] = useState("");
+  const [diff, setDiff] = useState<SaveDiff | null>(null);
+  const [problem, setProblem] = useState<string | null>(null);
+  const [overwrite, setOverwrite] = useState(false);
+  const [busy, setBusy] = useState(false);
+
+  useEffect(() => {
+    calibrateApi.sets(device).then(
+      (list) => {
+        setSets(list);
+        if (list.length) {
+          setMode("existing");
+          setSetId(list[0].id);
+        }
+      },
+      (e: Error) => onError(e.message),
+    );
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [device]);
+
+  const target: SaveTarget | null =
+    mode === "existing" ? (setId ? { set_id: setId, label: "" } : null) : name.trim() ? { new_set: name.trim(), label } : null;
+  const key = JSON.stringify(target);
+
+  useEffect(() => {
+    setDiff(null);
+    setProblem(null);
+    setOverwrite(false);
+    if (!target) return;
+    let stale = false;
+    const timer = setTimeout(() => {
+      calibrateApi.diff(fitId, target).then(
+        (d) => !stale && setDiff(d),
+        (e: Error) => !stale && setProblem(e.message),
+      );
+    }, 200);
+    return () => {
+      stale = true;
+      clearTimeout(timer);
+    };
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [fitId, key]);
+
+  const save = () => {
+    if (!target || !diff) return;
+    setBusy(true);
+    calibrateApi.save(fitId, target, overwrite).then(
+      (s) => {
+        setBusy(false);
+        onSaved(s);
+      },
+      (e: Error) => {
+        setBusy(false);
+        onError(e.message);
+      },
+    );
+  };
+  const ready = diff !== null && (!diff.overwrite_needed || overwrite);
+
+  return (
+    <Dialog
+      title="Save parameters"
+      onClose={onCancel}
+      wide
+      footer={
+        <>
+          {problem && <span className="field-error">{problem}</span>}
+          <button onClick={onCancel}>Cancel</button>
+          <button className="primary" disabled={!ready || busy} onClick={save}>
+            Save
+          </button>
+        </>
+      }
+    >
+      <p>
+        {sensorLabel} of {unitLabel}, into a calibration set of <code>{folder}</code>.
+      </p>
+      <div role="radiogroup" aria-label="Calibration set" className="choices">
+        <label>
+          <input type="radio" name="set-mode" checked={mode === "existing"} disabled={!sets?.length} onChange={() => setMode("existing")} />
+          Existing set{" "}
+          <select aria-label="Existing set" value={setId} disabled={mode !== "existing" || !sets?.length} onChange={(e) => setSetId(e.target.value)}>
+            {(sets ?? []).map((s) => (
+              <option key={s.id} value={s.id}>
+                {s.label === s.id ? s.id : `${s.label} (${s.id})`} — {s.entries.length} file(s)
+              </option>
+            ))}
+          </select>
+          {sets !== null && sets.length === 0 && <span className="empty"> none for {device} yet</span>}
+        </label>
+        <label>
+          <input type="radio" name="set-mode" checked={mode === "new"} onChange={() => setMode("new")} />
+          New set{" "}
+          <input
+            aria-label="New set name"
+            placeholder="e.g. gaitwatch-2024-05-02"
+            value={name}
+            disabled={mode !== "new"}
+            onChange={(e) => setName(e.target.value)}
+          />{" "}
+          <input aria-label="New set label" placeholder="label (optional)" value={label} disabled={mode !== "new"} onChange={(e) => setLabel(e.target.value)} />
+        </label>
+      </div>
+      {diff && (
+        <section className="save-diff" aria-label="Changes">
+          <p className={diff.overwrite_needed ? "save-note warning" : "save-note"} role="status">
+            {diff.note}
+          </p>
+          <table className="calibration-table" aria-label="Parameter changes">
+            <thead>
+              <tr>
+                <th>Parameter</th>
+                <th>Current file</th>
+                <th>New</th>
+                <th>Change</th>
+              </tr>
+            </thead>
+            <tbody>
+              {diff.changes.map((c) => (
+                <tr key={c.name}>
+                  <td>{c.name}</td>
+                  <td>{formatNumber(c.before, 8)}</td>
+                  <td>{formatNumber(c.after, 8)}</td>
+                  <td>{relativeChange(c.before, c.after)}</td>
+                </tr>
+              ))}
+            </tbody>
+          </table>
+          <details>
+            <summary>
+              File diff ({diff.set_id}/{diff.file_name})
+            </summary>
+            <pre className="unified-diff" aria-label="File diff">
+              {diff.unified_diff.split("\n").map((line, i) => (
+                <span key={i} className={line.startsWith("+") ? "add" : line.startsWith("-") ? "del" : ""}>
+                  {line}
+                  {"\n"}
+                </span>
+              ))}
+            </pre>
+          </details>
+          {diff.overwrite_needed && (
+            <label className="overwrite">
+              <input type="checkbox" checked={overwrite} onChange={(e) => setOverwrite(e.target.checked)} />
+              Overwrite the current calibration of {unitLabel} in {diff.set_id}
+            </label>
+          )}
+        </section>
+      )}
+    </Dialog>
+  );
+}
