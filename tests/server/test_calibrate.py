@@ -193,9 +193,35 @@ def test_acc3d_matches_the_truth(cal_client: TestClient, sim_root: Any) -> None:
     wire = wire[~np.isnan(wire).any(axis=1)]
     norms = np.linalg.norm(np.linalg.solve(S @ D, (wire - b).T), axis=0)
     np.testing.assert_allclose(norms, 1.0, atol=2e-3)
+    # the 3-D views show the samples the fit used (200 per rest): the coverage is the library's
+    assert len(cloud["x"]) == sum(min(200, v["stop"] - v["start"]) for v in out["intervals"])
+    covered = np.mean([g["covered"] for g in out["coverage"]["grid"]])
+    assert covered == out["coverage"]["fraction"] == out["quality"]["coverage"]
     # the calibrated static points are on the unit sphere
     cal = out["calibrated_points"]
     assert np.abs(np.linalg.norm([cal["x"], cal["y"], cal["z"]], axis=0) - 1).max() < 0.02
+
+
+def test_missing_positions_are_named(cal_client: TestClient, sim_root: Any) -> None:
+    """Without the poses with the unit upside down, the verdict asks for them."""
+    true = truth(sim_root[1], "acc3d")
+    S, b, D = np.array(true["S"]), np.array(true["b"]), np.diag(true["axis_signs"])
+    rec = load(cal_client, SESSIONS["acc3d"][0])
+    auto = fit(cal_client, rec, flow="acc3d", unit="trunk")
+    # the truth says which rests had Z pointing up (calibrated reading +1 g on z, within 30°)
+    up_z = [D @ np.linalg.solve(S, np.array(iv["level"]) - b) for iv in auto["intervals"]]
+    keep = [
+        [iv["t0"], iv["t1"]]
+        for iv, g in zip(auto["intervals"], up_z, strict=True)
+        if g[2] < np.cos(np.radians(30))
+    ]
+    assert 6 <= len(keep) < len(auto["intervals"])
+    out = fit(cal_client, rec, flow="acc3d", unit="trunk", intervals=keep)
+    assert out["refused"] is None
+    assert out["coverage"]["missing_axes"] == ["+z"]
+    assert out["verdict"]["headline"] == (
+        "Add positions with the unit upside down (Z axis pointing up)"
+    )
 
 
 def test_projection_outlines_bound_the_ellipsoid(cal_client: TestClient, sim_root: Any) -> None:

@@ -7,13 +7,17 @@ arrays, and against the published figures in VALIDATION.md (calibration section)
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
-from fastapi.testclient import TestClient
+
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    from fastapi.testclient import TestClient
 
 from gaitscope.calibration import detect_static, fit_ellipsoid, fit_gyro
 from gaitscope.constants import MUNICH_FIELD_GAUSS

@@ -8,12 +8,16 @@ parameters" lists and the pipeline accepts.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
-from fastapi.testclient import TestClient
+
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    from fastapi.testclient import TestClient
 
 from gaitscope.calibration import read_calibration_file
 from gaitscope.simulate import Simulation, simulate_calibration_session

@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 
 from gaitscope._version import __version__
 from gaitscope.calibration import (
+    ELLIPSOID_PARAMS,
     GYRO_PARAMS,
     Calibration,
     EllipsoidCalibration,
@@ -382,6 +383,24 @@ def _ellipsoid_points(
         out.calibrated_points = cal.apply(raw[idx])
 
 
+def _fitted_static(
+    raw: NDArray[np.float64],
+    ivs: list[StaticInterval],
+    adc: tuple[float, float] | None,
+    per_interval: int,
+) -> NDArray[np.int64]:
+    """The static samples the ellipsoid fit uses: per interval, ``per_interval`` evenly spread
+    unsaturated samples (as ``fit_ellipsoid`` picks them)."""
+    chosen = []
+    for iv in ivs:
+        idx = np.arange(iv.start, iv.stop)
+        idx = idx[_unsaturated(raw[idx], adc)]
+        if idx.size > per_interval:
+            idx = idx[np.linspace(0, idx.size - 1, per_interval).astype(np.int64)]
+        chosen.append(idx)
+    return np.concatenate(chosen) if chosen else np.zeros(0, dtype=np.int64)
+
+
 def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     spec = _check_unit(rec, "acc3d", req.unit)
     raw, axes = _raw(rec, req.unit, "acc")
@@ -413,9 +432,10 @@ def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     except CalibrationError as exc:
         out.refusal = str(exc)
     if ivs:
-        idx = np.concatenate([np.arange(iv.start, iv.stop) for iv in ivs])
-        idx = idx[_unsaturated(raw[idx], adc)]
-        _ellipsoid_points(out, raw, idx, cal)
+        per_interval = validate_params(ELLIPSOID_PARAMS, dict(req.fit_params), "ellipsoid fit")[
+            "samples_per_interval"
+        ]
+        _ellipsoid_points(out, raw, _fitted_static(raw, ivs, adc, per_interval), cal)
     if cal is not None:
         out.calibration = with_provenance(
             cal,
