@@ -158,3 +158,21 @@ def test_session_files_of_the_wrong_kind(client: TestClient, data_dir: Path) -> 
         },
     )
     assert r.status_code == 400 and "is named one of" in r.json()["detail"]
+
+
+def test_uploaded_session_files_are_recognised(client: TestClient, data_dir: Path) -> None:
+    for path, device in (
+        (NEXUS5, "android-phone"),
+        (f"{SUNSIDED}/tilt-sphere/hmc5883l_compass.mat", "sunsided-mpu6050-hmc5883l"),
+        (IMUCAL, "imucal-example"),
+    ):
+        file = require(data_dir / path)
+        with open(file, "rb") as f:
+            r = client.post(
+                "/api/calibrate/recordings/upload",
+                files={"file": (file.name, f, "application/octet-stream")},
+            )
+        assert r.status_code == 201, r.text
+        assert r.json()["device"] == device
+        if device == "android-phone":  # uploaded alone: no record.properties, so no date
+            assert r.json()["start_date"] is None and r.json()["n_samples"] == 1391

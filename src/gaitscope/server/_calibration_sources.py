@@ -10,8 +10,8 @@ of a GaitScope device (``$GAITSCOPE_DATA/calibration``; formats in the data READ
   the MPU6050's X axis is flipped: the description gives accelerometer and gyroscope X the
   sign −1 (as the library's validation does).
 - **Android** sensor logs (tyrex benchmarks, Nexus 5): ``accelerometer.txt`` (m/s²),
-  ``gyroscope.txt`` (rad/s), ``magnetometer.txt`` (µT) beside a ``record.properties``; time (s)
-  then x y z (further columns, Android's own bias estimate, are ignored).
+  ``gyroscope.txt`` (rad/s), ``magnetometer.txt`` (µT); time (s) then x y z (further columns,
+  Android's own bias estimate, are ignored); the date comes from ``record.properties`` beside.
 - **imucal**'s ``annotated_session.csv``: ``part, samples, acc_x..z, gyr_x..z`` in raw counts at
   204.8 Hz, rows grouped by section (sorted here by ``samples``).
 
@@ -240,6 +240,17 @@ def _is_hdf5(path: Path) -> bool:
     return head[512:520] == b"\x89HDF\r\n\x1a\n" or head[:8] == b"\x89HDF\r\n\x1a\n"
 
 
+def _numeric_columns(path: Path) -> int:
+    """Number of whitespace-separated numbers on the first line (0 if it is not all numbers)."""
+    with open(path, encoding="utf-8", errors="replace") as f:
+        cells = f.readline().split()
+    try:
+        [float(c) for c in cells]
+    except ValueError:
+        return 0
+    return len(cells)
+
+
 def _imucal_header(path: Path) -> bool:
     with open(path, encoding="utf-8", errors="replace") as f:
         first = f.readline()
@@ -251,7 +262,7 @@ def session_reader(path: Path) -> Callable[[Path], Recording] | None:
     name = path.name
     if name in SUNSIDED_FILES and _is_hdf5(path):
         return read_sunsided
-    if name in ANDROID_FILES and (path.parent / "record.properties").is_file():
+    if name in ANDROID_FILES and _numeric_columns(path) >= 4:
         return read_android
     if path.suffix.lower() == ".csv" and _imucal_header(path):
         return read_imucal
