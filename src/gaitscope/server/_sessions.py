@@ -17,8 +17,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope.devices import SENSOR_LABELS
 from gaitscope.exceptions import GaitScopeError
+from gaitscope.pipeline._naming import sensor_name
 from gaitscope.recording import Recording
 
 if TYPE_CHECKING:
@@ -64,9 +64,7 @@ def raw_signal_info(rec: Recording, signal_id: str) -> SignalInfo | None:
     arr = rec.raw(unit, sensor)
     if axis not in arr.axes:
         return None
-    label = rec.device.unit(unit).label
-    axis_text = f"{axis.upper()} axis" if axis in ("x", "y", "z") else axis
-    name = f"{SENSOR_LABELS.get(sensor, sensor)}({axis_text})-{label}"
+    name = sensor_name(rec.device.unit(unit), sensor, axis, calibrated=False)
     return SignalInfo(signal_id, name, "Raw data", arr.raw_unit, unit)
 
 
