@@ -94,10 +94,10 @@ def test_screens_before_processing(page, sim_folder) -> None:
     expect(listed_unit(page, "Right Thigh")).to_be_checked()  # state kept going back
     menu(page, "Calibration", "Calibrate magnetometer")
     expect(page.get_by_role("dialog", name="Calibrate magnetometer")).to_contain_text(
-        "not part of this version"
+        "Calibration recording"
     )
     page.get_by_role("dialog", name="Calibrate magnetometer").get_by_role(
-        "button", name="OK"
+        "button", name="Close"
     ).click()
     _switch_device(page, "ECnsole")
 
