@@ -377,7 +377,7 @@ def _gyro(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
 def _ellipsoid_points(
     out: FlowOutcome, raw: NDArray[np.float64], idx: NDArray[np.int64], cal: Calibration | None
 ) -> None:
-    idx = _thin(idx)
+    idx = _thin(idx[np.isfinite(raw[idx]).all(axis=1)])
     out.raw_points = raw[idx]
     if cal is not None:
         out.calibrated_points = cal.apply(raw[idx])

@@ -110,7 +110,7 @@ def resolve_target(settings: Settings, target: SaveTarget, device: str) -> Targe
             "'-' and '_' (no folders), e.g. gaitwatch-2024-05-02"
         )
     taken = {s.id for s in list_sets(roots=[folder])}
-    if name in taken or (folder / name).exists():
+    if name in taken or (folder / name).exists() or (folder / name).is_symlink():
         raise GaitScopeError(f"a calibration set {name!r} exists already; choose it or rename")
     return Target(name, folder / name, False, target.label.strip())
 
