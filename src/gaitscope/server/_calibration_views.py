@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from gaitscope.calibration import EllipsoidCalibration
 from gaitscope.devices import SENSOR_LABELS
 from gaitscope.recording import Recording
-from gaitscope.server._calibration_coverage import coverage, missing_axes, verdict
+from gaitscope.server._calibration_coverage import coverage, verdict
 from gaitscope.server._calibration_flows import FlowOutcome, flow_units
 from gaitscope.server._calibration_schemas import (
     CalRecordingOut,
@@ -163,14 +163,13 @@ def fit_out(outcome: FlowOutcome, rec: Recording, fit_id: str | None) -> FitOut:
     time = rec.time
     cal = outcome.calibration
     q = cal.quality if cal is not None else None
-    last = time.shape[0] - 1
     intervals = [
         IntervalOut(
             kind=s.kind,
             start=s.start,
             stop=s.stop,
             t0=float(time[s.start]),
-            t1=float(time[min(s.stop, last + 1) - 1]),
+            t1=float(time[s.stop - 1]),
             level=[float(v) if np.isfinite(v) else None for v in s.level],
             position=s.position,
             role=s.role,
@@ -202,7 +201,7 @@ def fit_out(outcome: FlowOutcome, rec: Recording, fit_id: str | None) -> FitOut:
                 outcome.calibrated_points, outcome.physical_unit, (norm * np.eye(3), np.zeros(3))
             )
             cover = coverage(outcome.calibrated_points, q.coverage if q is not None else None)
-            missing = missing_axes(outcome.calibrated_points / norm)
+            missing = cover.missing_axes
         else:
             raw_points = cloud(outcome.raw_points, outcome.raw_unit, None)
     quality = json_safe(q.to_dict()) if q is not None else None
