@@ -2,7 +2,8 @@
 
 * end to end, process start included, all units, default algorithms, written to Parquet:
   target under 3 s wall;
-* the ``process()`` call itself, warm: target under 1 s.
+* the ``process()`` call itself, warm: target under 1 s;
+* rendering a 3×3 figure of 1-hour signals to PNG (min–max decimation): "about a second".
 
     .venv/bin/python benchmarks/bench_process.py
 
@@ -18,6 +19,8 @@ import time
 from pathlib import Path
 
 import gaitscope
+from gaitscope.exports import render_layout
+from gaitscope.layout import Layout
 from gaitscope.pipeline import ResultCache, process
 from gaitscope.simulate import simulate
 
@@ -58,6 +61,23 @@ def main() -> None:
         t0 = time.perf_counter()
         subprocess.run(cmd, check=True, capture_output=True)
         wall.append(time.perf_counter() - t0)
+    result = process(rec)
+    ids = [
+        f"{u}/pitch/kf" for u in ("right_shank", "right_thigh", "left_shank", "left_thigh")
+    ] + ["right_knee/flexion/kf", "left_knee/flexion/kf", "trunk/yaw/ekf", "trunk/pitch/ekf",
+         "right_arm/pitch/hpf"]  # fmt: skip
+    layout = Layout.parse({"figures": [{"rows": 3, "cols": 3, "cells": [[i] for i in ids]}]})
+
+    def lookup(sid: str):  # type: ignore[no-untyped-def]
+        s = result.signal(sid)
+        return s.time, s.values, s.name, s.unit
+
+    render_layout(layout, lookup, CACHE / "fig.png", "png")  # warm matplotlib
+    figure = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        render_layout(layout, lookup, CACHE / "fig.png", "png")
+        figure.append(time.perf_counter() - t0)
     n = rec.n_samples
     print(f"1-hour GaitWatch recording: {n} samples x 7 units, default algorithms")
     print(
@@ -67,6 +87,10 @@ def main() -> None:
     print(
         f"  gaitscope process -> Parquet, wall: median {statistics.median(wall):.3f} s, "
         f"best {min(wall):.3f} s (target < 3 s)"
+    )
+    print(
+        f"  3x3 figure of 1-hour signals to PNG (A4, 150 dpi): median "
+        f"{statistics.median(figure):.3f} s (target about 1 s)"
     )
 
 

@@ -72,7 +72,8 @@ def test_insole_axes_follow_the_body_convention(data_dir: Path) -> None:
     import gaitscope.pipeline as pipeline
 
     rec = gaitscope.read(require(data_dir / "ecnsole" / "gw02.csv"))
-    res = pipeline.process(rec, {"orientation": {"right_foot": {"acc": {}}, "left_foot": {"acc": {}}}})
+    only_acc = {"orientation": {"right_foot": {"acc": {}}, "left_foot": {"acc": {}}}}
+    res = pipeline.process(rec, only_acc)
     standing = rec.time < 3
     for unit in ("right_foot", "left_foot"):
         z = res.signal(f"{unit}/acc/z/cal").values

@@ -40,9 +40,9 @@ def tilt_compensated_heading(
     given = np.broadcast_arrays(
         *(np.asarray(v, dtype=np.float64) for v in (mag_x, mag_y, mag_z, pitch, roll))
     )
-    flat = [np.ascontiguousarray(v).reshape(-1) for v in given]
-    out = np.empty(flat[0].shape[0])
-    _heading(*flat, out)
+    mx, my, mz, th, ph = (np.ascontiguousarray(v).reshape(-1) for v in given)
+    out = np.empty(mx.shape[0])
+    _heading(mx, my, mz, th, ph, out)
     return out.reshape(given[0].shape)
 
 
