@@ -34,15 +34,3 @@ export function Help({ version, onClose }: { version: string; onClose: () => voi
     </Dialog>
   );
 }
-
-/** The calibration screens arrive with the next issue; until then the menu items say so. */
-export function CalibratePlaceholder({ sensor, onClose }: { sensor: string; onClose: () => void }) {
-  return (
-    <Dialog title={`Calibrate ${sensor}`} onClose={onClose} footer={<button data-autofocus onClick={onClose}>OK</button>}>
-      <p>
-        The {sensor} calibration screen is not part of this version yet (it comes with the calibration issue). Meanwhile
-        use <code>gaitscope calibrate</code> on the command line; the sets it writes appear under Calibrated › Options.
-      </p>
-    </Dialog>
-  );
-}
