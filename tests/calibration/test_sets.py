@@ -194,3 +194,22 @@ def test_bad_files_are_named(tmp_path: Path) -> None:
     path.write_text("format: something-else\n")
     with pytest.raises(CalibrationError, match="not a GaitScope calibration file"):
         read_calibration_file(path)
+
+
+def test_forced_per_axis_save_keeps_the_other_axes(tmp_path: Path) -> None:
+    """Recalibrating a leg's X axis with force replaces X and keeps Z."""
+    from gaitscope.calibration import TwoPointCalibration, read_calibration_file, save_calibration
+
+    both = TwoPointCalibration(axes=("x", "z"), k=np.array([4.4e-4, 4.5e-4]), b=np.array([-5.5, -5.6]),
+                               physical_unit="g")  # fmt: skip
+    path = save_calibration(tmp_path / "set", "left_shank", "acc", both, device="gaitwatch")
+    new_x = TwoPointCalibration(
+        axes=("x",), k=np.array([4.6e-4]), b=np.array([-5.7]), physical_unit="g"
+    )
+    with pytest.raises(CalibrationError, match="already exists"):
+        save_calibration(tmp_path / "set", "left_shank", "acc", new_x)
+    save_calibration(tmp_path / "set", "left_shank", "acc", new_x, force=True)
+    saved = read_calibration_file(path)
+    assert saved.axes == ("x", "z")
+    np.testing.assert_allclose(saved.k, [4.6e-4, 4.5e-4])  # type: ignore[attr-defined]
+    np.testing.assert_allclose(saved.b, [-5.7, -5.6])  # type: ignore[attr-defined]

@@ -166,15 +166,13 @@ def import_lab_folder(
             "*_magCalParams.mat)"
         )
     written = []
-    seen: set[tuple[str, str]] = set()
     for path in files:
         cal = read_lab_matlab(path, device=device)
         assert cal.info.unit is not None and cal.info.sensor is not None
-        key = (cal.info.unit, cal.info.sensor)
-        # force replaces what was there before the import, never an axis imported just now
-        again = key in seen
+        # A forced per-axis save replaces only its own axes, so X then Z rebuild the file.
         written.append(
-            save_calibration(set_dir, *key, cal, force=force and not again, device=device)
+            save_calibration(
+                set_dir, cal.info.unit, cal.info.sensor, cal, force=force, device=device
+            )
         )
-        seen.add(key)
     return sorted(set(written))

@@ -306,7 +306,8 @@ def save_calibration(
 
     The set folder (and its ``set.yaml``, with the folder name as id) is created when missing.
     A per-axis calibration (two-point, gyroscope) of axes the existing file does not have is
-    merged into it; anything else that would replace an existing file needs ``force``. The
+    merged into it; anything else that would replace an existing file needs ``force`` — and a
+    forced per-axis calibration replaces only its own axes (the file's other axes are kept). The
     file is written atomically: it is either complete or untouched.
 
     Parameters
@@ -352,15 +353,14 @@ def save_calibration(
     target = set_dir / f"{entry_name(unit, sensor)}.{fmt}"
     existing = cal_set.files.get((unit, sensor))
     if existing is not None:
-        if not force:
-            old = read_calibration_file(existing)
-            merged = merge_axes(old, result)
-            if merged is None:
-                raise CalibrationError(
-                    f"{existing}: a calibration of {unit}/{sensor} already exists; pass --force "
-                    "(force=True) to overwrite it"
-                )
-            result = merged
+        old = read_calibration_file(existing)
+        merged = merge_axes(old, result, replace=force)
+        if merged is None and not force:
+            raise CalibrationError(
+                f"{existing}: a calibration of {unit}/{sensor} already exists; pass --force "
+                "(force=True) to overwrite it"
+            )
+        result = merged if merged is not None else result
         if existing != target:
             text = calibration_text(result, fmt)
             write_text_atomic(target, text, overwrite=False)

@@ -24,10 +24,7 @@ import numpy as np
 
 from gaitscope.calibration import (
     Calibration,
-    CalibrationQuality,
     CalibrationSet,
-    GyroCalibration,
-    TwoPointCalibration,
     calibration_text,
     list_sets,
     read_calibration_file,
@@ -115,36 +112,6 @@ def resolve_target(settings: Settings, target: SaveTarget, device: str) -> Targe
     return Target(name, folder / name, False, target.label.strip())
 
 
-def _quality_of(
-    quality: CalibrationQuality | None, axes: tuple[str, ...]
-) -> CalibrationQuality | None:
-    """The part of a (merged) quality report about ``axes`` only; None when it has none."""
-    if quality is None:
-        return None
-    parts = quality.details.get("by_axes")
-    if not isinstance(parts, dict):
-        return None  # one report for axes that are being replaced too
-    mine = {k: v for k, v in parts.items() if set(k.split("/")) <= set(axes)}
-    if len(mine) == 1:
-        return CalibrationQuality.from_dict(next(iter(mine.values())))
-    return None
-
-
-def _without_axes(old: Calibration, axes: set[str]) -> Calibration | None:
-    """A per-axis calibration with ``axes`` removed (None when nothing is left)."""
-    assert isinstance(old, TwoPointCalibration | GyroCalibration)
-    keep = [i for i, a in enumerate(old.axes) if a not in axes]
-    if not keep:
-        return None
-    kept = tuple(old.axes[i] for i in keep)
-    out = dataclasses.replace(
-        old, axes=kept, k=old.k[keep], b=old.b[keep], quality=_quality_of(old.quality, kept)
-    )
-    if isinstance(out, GyroCalibration):
-        out = dataclasses.replace(out, angles_deg=None)
-    return out
-
-
 @dataclass(frozen=True)
 class Plan:
     """What saving will write, and whether it replaces calibrated axes."""
@@ -174,14 +141,9 @@ def plan_save(settings: Settings, fit: StoredFit, target: SaveTarget) -> Plan:
         others = tuple(a for a in old.axes if a not in new.axes)
         note = f"axis {', '.join(new.axes)} is added to {existing.name}; its other axes are kept"
         return Plan(where, where.folder / name, existing, merged, False, others, note)
-    per_axis = isinstance(old, TwoPointCalibration | GyroCalibration) and type(old) is type(new)
-    rest = _without_axes(old, set(new.axes)) if per_axis else None
-    result = new
-    kept: tuple[str, ...] = ()
-    if rest is not None:
-        combined = merge_axes(rest, new)
-        if combined is not None:
-            result, kept = combined, rest.axes
+    replacing = merge_axes(old, new, replace=True)  # per-axis models keep their other axes
+    result = replacing if replacing is not None else new
+    kept = tuple(a for a in old.axes if a not in new.axes) if replacing is not None else ()
     replaced = [a for a in old.axes if a not in kept]
     note = (
         f"{existing.name} already calibrates {', '.join(replaced)}: saving replaces "
