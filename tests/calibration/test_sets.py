@@ -200,8 +200,8 @@ def test_forced_per_axis_save_keeps_the_other_axes(tmp_path: Path) -> None:
     """Recalibrating a leg's X axis with force replaces X and keeps Z."""
     from gaitscope.calibration import TwoPointCalibration, read_calibration_file, save_calibration
 
-    both = TwoPointCalibration(axes=("x", "z"), k=np.array([4.4e-4, 4.5e-4]), b=np.array([-5.5, -5.6]),
-                               physical_unit="g")  # fmt: skip
+    k, b = np.array([4.4e-4, 4.5e-4]), np.array([-5.5, -5.6])
+    both = TwoPointCalibration(axes=("x", "z"), k=k, b=b, physical_unit="g")
     path = save_calibration(tmp_path / "set", "left_shank", "acc", both, device="gaitwatch")
     new_x = TwoPointCalibration(
         axes=("x",), k=np.array([4.6e-4]), b=np.array([-5.7]), physical_unit="g"
