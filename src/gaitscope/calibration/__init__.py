@@ -18,6 +18,7 @@ from gaitscope.calibration._apply import (
     calibrate_recording,
     calibrate_unit,
 )
+from gaitscope.calibration._coverage import COVERAGE_RADIUS_DEG, fibonacci_sphere, unit_directions
 from gaitscope.calibration._ellipsoid import EllipsoidCalibration
 from gaitscope.calibration._ellipsoid_fit import ELLIPSOID_PARAMS, fit_ellipsoid
 from gaitscope.calibration._ferraris import (
@@ -34,11 +35,15 @@ from gaitscope.calibration._gyro_fit import GYRO_PARAMS, fit_gyro
 from gaitscope.calibration._identity import IdentityCalibration
 from gaitscope.calibration._lab_matlab import import_lab_folder, read_lab_matlab
 from gaitscope.calibration._lookup import LookupCalibration
+from gaitscope.calibration._mat_files import load_mat_arrays
 from gaitscope.calibration._matrix import MatrixCalibration
+from gaitscope.calibration._merge import merge_axes
 from gaitscope.calibration._model import Calibration, CalibrationInfo, calibration_from_dict
 from gaitscope.calibration._quality import CalibrationQuality
 from gaitscope.calibration._sets import (
+    SET_FILE,
     CalibrationSet,
+    create_set,
     list_sets,
     load_set,
     save_calibration,
@@ -51,14 +56,18 @@ from gaitscope.calibration._static import (
     StaticInterval,
     detect_static,
     detect_static_details,
+    intervals_from_pairs,
 )
+from gaitscope.calibration._turns import find_turns, rest_level, smooth
 from gaitscope.calibration._two_point import TwoPointCalibration, fit_two_point
 
 __all__ = [
+    "COVERAGE_RADIUS_DEG",
     "ELLIPSOID_PARAMS",
     "FERRARIS_PARAMS",
     "FERRARIS_SECTIONS",
     "GYRO_PARAMS",
+    "SET_FILE",
     "STATIC_PARAMS",
     "CalibratedArray",
     "CalibratedRecording",
@@ -82,20 +91,29 @@ __all__ = [
     "calibrate_unit",
     "calibration_from_dict",
     "calibration_text",
+    "create_set",
     "detect_static",
     "detect_static_details",
+    "fibonacci_sphere",
+    "find_turns",
     "fit_ellipsoid",
     "fit_ferraris",
     "fit_gyro",
     "fit_two_point",
     "geomagnetic_field",
     "import_lab_folder",
+    "intervals_from_pairs",
     "list_sets",
+    "load_mat_arrays",
     "load_set",
     "local_field",
+    "merge_axes",
     "read_calibration_file",
     "read_lab_matlab",
+    "rest_level",
     "save_calibration",
     "shipped_root",
+    "smooth",
+    "unit_directions",
     "user_root",
 ]

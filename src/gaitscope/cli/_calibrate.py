@@ -38,10 +38,10 @@ from gaitscope.calibration import (
     list_sets,
     load_set,
     local_field,
+    merge_axes,
     save_calibration,
     user_root,
 )
-from gaitscope.calibration._merge import merge_axes
 from gaitscope.cli._app import app, console, print_json
 from gaitscope.cli._info import DeviceOption, RecordingOption, load
 from gaitscope.constants import MUNICH_FIELD_GAUSS

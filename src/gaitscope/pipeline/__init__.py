@@ -10,6 +10,7 @@
 from gaitscope.pipeline._cache import ResultCache
 from gaitscope.pipeline._config import ProcessingConfig, ProcessingPlan, SpikeEdit, UnitPlan
 from gaitscope.pipeline._engine import DEFAULT_CACHE, UnitResult, process
+from gaitscope.pipeline._naming import angle_id, angle_name, cal_id, raw_id, sensor_name
 from gaitscope.pipeline._progress import ProgressCallback
 from gaitscope.pipeline._result import Result
 from gaitscope.pipeline._signal import GROUPS, Group, Signal
@@ -27,5 +28,10 @@ __all__ = [
     "SpikeEdit",
     "UnitPlan",
     "UnitResult",
+    "angle_id",
+    "angle_name",
+    "cal_id",
     "process",
+    "raw_id",
+    "sensor_name",
 ]

@@ -15,6 +15,7 @@ from gaitscope.readers._detect import detect_device
 from gaitscope.readers._gaitwatch import read_gaitwatch
 from gaitscope.readers._gaitwatch_header import GaitWatchHeader
 from gaitscope.readers._gaitwatch_sd import list_sd_recordings
+from gaitscope.readers._hashing import sha256_file
 from gaitscope.recording import Recording
 
 
@@ -48,4 +49,11 @@ def read(
     return read_csv(path, spec)
 
 
-__all__ = ["GaitWatchHeader", "ReadError", "detect_device", "list_sd_recordings", "read"]
+__all__ = [
+    "GaitWatchHeader",
+    "ReadError",
+    "detect_device",
+    "list_sd_recordings",
+    "read",
+    "sha256_file",
+]

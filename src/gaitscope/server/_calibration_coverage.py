@@ -13,8 +13,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope.calibration import Calibration
-from gaitscope.calibration._coverage import COVERAGE_RADIUS_DEG, fibonacci_sphere, unit_directions
+from gaitscope.calibration import (
+    COVERAGE_RADIUS_DEG,
+    Calibration,
+    fibonacci_sphere,
+    unit_directions,
+)
 from gaitscope.server._calibration_schemas import CoverageOut, CoveragePointOut, VerdictOut
 
 #: Calibrated sample directions sent for the coverage picture.

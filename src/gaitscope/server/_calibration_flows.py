@@ -31,14 +31,17 @@ from gaitscope.calibration import (
     GYRO_PARAMS,
     Calibration,
     EllipsoidCalibration,
+    StaticInterval,
     detect_static_details,
+    find_turns,
     fit_ellipsoid,
     fit_gyro,
     fit_two_point,
     geomagnetic_field,
+    intervals_from_pairs,
+    rest_level,
+    smooth,
 )
-from gaitscope.calibration._static import StaticInterval, intervals_from_pairs
-from gaitscope.calibration._turns import find_turns, rest_level, smooth
 from gaitscope.constants import MUNICH_FIELD_GAUSS
 from gaitscope.devices import DeviceSpec, SensorSpec, UnitSpec
 from gaitscope.exceptions import CalibrationError, ParameterError

@@ -23,16 +23,17 @@ from typing import Any
 import numpy as np
 
 from gaitscope.calibration import (
+    SET_FILE,
     Calibration,
     CalibrationSet,
     calibration_text,
+    create_set,
     list_sets,
+    merge_axes,
     read_calibration_file,
     save_calibration,
     user_root,
 )
-from gaitscope.calibration._merge import merge_axes
-from gaitscope.calibration._sets import SET_FILE, create_set
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.server._calibration_schemas import ParameterChange, SaveDiffOut, SaveTarget
 from gaitscope.server._calibration_store import StoredFit

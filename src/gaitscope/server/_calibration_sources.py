@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 
 from gaitscope.devices import DeviceSpec
 from gaitscope.exceptions import CalibrationError, ReadError
-from gaitscope.readers._hashing import sha256_file
+from gaitscope.readers import sha256_file
 from gaitscope.recording import Metadata, Recording, SensorArray
 from gaitscope.server._loading import read_recording
 from gaitscope.server._state import AppState
@@ -167,7 +167,7 @@ def _recording(
 
 def read_sunsided(path: Path) -> Recording:
     """One sensor of a sunsided set-1 session (MATLAB v7.3 buffer: time, x, y, z)."""
-    from gaitscope.calibration._mat_files import load_mat_arrays
+    from gaitscope.calibration import load_mat_arrays
 
     sensor, _ = SUNSIDED_FILES[path.name]
     try:

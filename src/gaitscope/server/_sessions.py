@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gaitscope.exceptions import GaitScopeError
-from gaitscope.pipeline._naming import sensor_name
+from gaitscope.pipeline import sensor_name
 from gaitscope.recording import Recording
 
 if TYPE_CHECKING:
