@@ -52,6 +52,9 @@ def test_minmax_decimation_keeps_the_envelope() -> None:
     np.testing.assert_array_equal(short_y, y[:10])
     y[5] = np.nan
     assert np.isfinite(minmax_decimate(t, y, 2000)[1]).all()
+    # Calibrated signals are column views of an (N, 3) array: not contiguous.
+    columns = np.column_stack([y, -y, y])
+    assert minmax_decimate(t, columns[:, 1], 2000)[1].min() == -25.0
 
 
 def test_pdf_has_one_page_per_figure(tmp_path: Path) -> None:

@@ -16,8 +16,8 @@ def minmax_decimate(
     NaN samples are dropped first (they are gaps in a plot anyway). Signals already shorter
     than ``n_out`` are returned as float64 copies.
     """
-    y = np.asarray(values, dtype=np.float64)
-    t = np.asarray(time, dtype=np.float64)
+    y = np.ascontiguousarray(values, dtype=np.float64)  # signals may be column views
+    t = np.ascontiguousarray(time, dtype=np.float64)
     finite = np.isfinite(y)
     if not finite.all():
         t, y = t[finite], y[finite]
