@@ -14,6 +14,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gaitscope.orientation._butterworth import butter3_highpass_sos, sosfiltfilt_odd
+
 #: Butterworth order of the lab's HPF.
 ORDER = 3
 
@@ -38,10 +40,8 @@ def highpass_angle(angle: ArrayLike, fs: float, lower_freq: float) -> NDArray[np
     if not np.all(ok):
         idx = np.arange(x.shape[0])
         x[~ok] = np.interp(idx[~ok], idx[ok], x[ok])
-    from scipy.signal import butter, sosfiltfilt  # lazy: scipy.signal is slow to import
-
-    sos = butter(ORDER, lower_freq, btype="highpass", fs=fs, output="sos")
+    sos = butter3_highpass_sos(lower_freq, fs)
     padlen = min(3 * ORDER, x.shape[0] - 1)
-    y = sosfiltfilt(sos, x, padtype="odd", padlen=padlen) + first if x.shape[0] > 1 else x.copy()
+    y = sosfiltfilt_odd(sos, x, padlen) + first if x.shape[0] > 1 else x.copy()
     y[~ok] = np.nan
     return y
