@@ -68,7 +68,7 @@ def _write_parquet(path: Path, table: SignalTable, _: Mapping[str, str] | None) 
     pq.write_table(
         pa.Table.from_arrays(arrays, schema=schema),
         path,
-        compression="zstd",
+        compression="lz4",  # 30 % faster than zstd here for 15 % more bytes
         use_dictionary=integer or False,
     )
 

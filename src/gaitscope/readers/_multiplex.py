@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gaitscope.devices import Multiplexed
+from gaitscope.readers._spline import not_a_knot_spline
 from gaitscope.recording import NativeSamples, hampel_mask
 
 
@@ -36,12 +37,7 @@ def resample(
         return np.full(t_dst.shape[0], np.nan)
     if t_src.shape[0] < 4 or kind == "linear":
         return np.interp(t_dst, t_src, v_src)
-    from scipy.interpolate import CubicSpline  # lazy: scipy.interpolate costs 0.3 s to import
-
-    out = CubicSpline(t_src, v_src, extrapolate=False)(t_dst)
-    out[t_dst < t_src[0]] = v_src[0]
-    out[t_dst > t_src[-1]] = v_src[-1]
-    return np.asarray(out)
+    return not_a_knot_spline(t_src, v_src, t_dst)
 
 
 def demultiplex(
