@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib
+import threading
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -17,6 +19,9 @@ from gaitscope.layout import Layout
 from gaitscope.pipeline import ProcessingConfig, Result, process
 from gaitscope.recording import Recording
 from gaitscope.workspace import Workspace
+
+#: Libraries the data writers import, loaded in the background when the format is known.
+_WRITER_MODULES = {"parquet": "pyarrow.parquet", "h5": "h5py", "mat": "scipy.io"}
 
 
 def _split(text: str | None) -> list[str] | None:
@@ -91,6 +96,12 @@ def process_command(
     """Calibrate, orient and export: data (CSV/Parquet/HDF5/MAT) and figures (from a layout)."""
     data_fmt = data_format(out) if out else None
     fig_fmt = figure_format(fmt)
+    if data_fmt in _WRITER_MODULES:
+        # Import the writer's library while the recording is read and processed (those run
+        # mostly in numba kernels that release the GIL): a third of a second for pyarrow.
+        threading.Thread(
+            target=importlib.import_module, args=(_WRITER_MODULES[data_fmt],), daemon=True
+        ).start()
     if figures is not None and layout is None:
         raise GaitScopeError("--figures needs --layout (the figure layout JSON)")
     the_layout = Layout.load(layout) if layout else None
