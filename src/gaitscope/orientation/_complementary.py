@@ -18,9 +18,8 @@ from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.orientation._imu import finish, prepare_imu
-from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._qmath import qmul, qnormalize, rotate, unit3
-from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
 
@@ -124,18 +123,14 @@ def estimate_complementary(
     return finish("complementary", out, frame, params, imu)
 
 
-register(
+register_orientation(
     name="complementary",
     label="Compl.",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
-    outputs=("yaw", "pitch", "roll"),
     help=(
         "Complementary filter: gyroscope integration corrected towards the accelerometer's "
         "vertical (time constant tau_acc) and, for the heading only, the magnetometer's north "
         "(tau_mag)."
     ),
     estimate=estimate_complementary,
-)(orientation_runner("complementary"))
+)

@@ -52,8 +52,7 @@ import numpy as np
 
 from gaitscope.orientation._ekf_kernel import ekf_series
 from gaitscope.orientation._imu import finish, prepare_imu
-from gaitscope.orientation._orientation_unit import orientation_runner
-from gaitscope.orientation._registry import register
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._rest_bias import new_state
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
@@ -169,14 +168,10 @@ def estimate_ekf(
     return finish("ekf", out, frame, params, imu)
 
 
-register(
+register_orientation(
     name="ekf",
     label="EKF",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
-    outputs=("yaw", "pitch", "roll"),
     help=(
         "The lab's quaternion extended Kalman filter (trunk): the gyroscope prediction is "
         "corrected towards a quaternion observed by gradient descent on gravity and the Earth "
@@ -184,4 +179,4 @@ register(
         "observation start; optional rest-based gyroscope-bias estimation."
     ),
     estimate=estimate_ekf,
-)(orientation_runner("ekf"))
+)

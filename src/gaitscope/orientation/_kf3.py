@@ -29,9 +29,8 @@ from gaitscope.orientation._inputs import first_valid, nan_variance
 from gaitscope.orientation._kalman import MIN_VARIANCE
 from gaitscope.orientation._kf import kalman_specs
 from gaitscope.orientation._kf3_kernel import kf3_series
-from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._quaternion import euler_to_quat
-from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.orientation._tilt import tilt_from_acc
 from gaitscope.params import ParamSpec
@@ -99,18 +98,14 @@ def estimate_kf3(
     return finish("kf3", quat, frame, params, imu)
 
 
-register(
+register_orientation(
     name="kf3",
     label="KF 3-D",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
-    outputs=("yaw", "pitch", "roll"),
     help=(
         "The lab's trunk filters as one orientation: Kalman-filtered pitch and roll, "
         "Double-KF heading (integrated yaw rate without a magnetometer), with Euler-angle "
         "rates so any mounting works."
     ),
     estimate=estimate_kf3,
-)(orientation_runner("kf3"))
+)

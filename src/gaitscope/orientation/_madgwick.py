@@ -24,10 +24,9 @@ from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.orientation._imu import finish, prepare_imu
-from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._qmath import gradient, qnormalize, unit3
 from gaitscope.orientation._quaternion import quat_multiply
-from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
 
@@ -124,18 +123,14 @@ def estimate_madgwick(
     return finish("madgwick", quat_multiply(NWU_FROM_NED, out), frame, params, imu)
 
 
-register(
+register_orientation(
     name="madgwick",
     label="Madgwick",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
-    outputs=("yaw", "pitch", "roll"),
     help=(
         "Madgwick's gradient-descent filter: the gyroscope integration is pulled towards the "
         "accelerometer's gravity and the magnetometer's north by a fixed gain beta. Without a "
         "magnetometer the heading is relative (6-D)."
     ),
     estimate=estimate_madgwick,
-)(orientation_runner("madgwick"))
+)

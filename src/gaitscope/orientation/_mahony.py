@@ -16,9 +16,8 @@ from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.orientation._imu import finish, prepare_imu
-from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._qmath import earth_field, qnormalize, unit3
-from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
 
@@ -142,12 +141,9 @@ def estimate_mahony(
     return finish("mahony", out, frame, params, imu, {"bias": bias})
 
 
-register(
+register_orientation(
     name="mahony",
     label="Mahony",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
     outputs=("yaw", "pitch", "roll", "bias"),
     help=(
@@ -156,4 +152,4 @@ register(
         "(bias-estimating) gain."
     ),
     estimate=estimate_mahony,
-)(orientation_runner("mahony"))
+)

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 from gaitscope.constants import STANDARD_GRAVITY
-from gaitscope.orientation._registry import UnitRunner, get_algorithm
+from gaitscope.orientation._registry import UnitRunner, get_algorithm, register
 from gaitscope.orientation._signals import Orientation, SegmentOrientation, SegmentSignals
 from gaitscope.orientation._unit import need
+from gaitscope.params import ParamSpec
 
 DEG = math.pi / 180.0
 
@@ -53,3 +55,33 @@ def orientation_runner(name: str) -> UnitRunner:
     run.__name__ = f"_apply_{name}"
     run.__doc__ = f"Run {name!r} on one unit (acc g → m/s², gyr °/s → rad/s)."
     return run
+
+
+def register_orientation(
+    *,
+    name: str,
+    label: str,
+    params: tuple[ParamSpec, ...],
+    help: str,
+    estimate: Callable[..., Any],
+    outputs: tuple[str, ...] = ("yaw", "pitch", "roll"),
+    offline: bool = False,
+) -> None:
+    """Register a 3-D filter that takes acc + gyr (+ optional mag) in SI arrays.
+
+    Every such filter shares its inputs, its 3-D kind and its unit-level runner
+    (:func:`orientation_runner`); only its name, label, parameters, help and ``estimate``
+    differ.
+    """
+    register(
+        name=name,
+        label=label,
+        kind="orientation",
+        requires=("acc", "gyr"),
+        optional=("mag",),
+        params=params,
+        outputs=outputs,
+        help=help,
+        estimate=estimate,
+        offline=offline,
+    )(orientation_runner(name))

@@ -23,9 +23,8 @@ from numpy.typing import NDArray
 from vqf import VQF, offlineVQF
 
 from gaitscope.orientation._imu import ImuInputs, finish, prepare_imu
-from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._quaternion import change_frame
-from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.params import ParamSpec
 
@@ -175,26 +174,20 @@ _HELP = (
     "Laidig & Seel's VQF (vqf package): inclination and heading corrections with time "
     "constants, gyroscope bias estimation in motion and at rest, magnetic disturbance rejection."
 )
-register(
+register_orientation(
     name="vqf",
     label="VQF",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
     outputs=("yaw", "pitch", "roll", "bias", "rest"),
     help=_HELP,
     estimate=estimate_vqf,
-)(orientation_runner("vqf"))
-register(
+)
+register_orientation(
     name="offline_vqf",
     label="Offline VQF",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
     outputs=("yaw", "pitch", "roll", "bias", "rest"),
     help=_HELP + " Non-causal variant: uses the whole recording (forward and backward).",
     estimate=estimate_offline_vqf,
     offline=True,
-)(orientation_runner("offline_vqf"))
+)

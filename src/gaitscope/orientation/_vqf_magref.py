@@ -34,9 +34,8 @@ from vqf import offlineVQF
 
 from gaitscope.orientation._imu import ImuInputs, finish, prepare_imu
 from gaitscope.orientation._magref_kernel import magref_heading
-from gaitscope.orientation._orientation_unit import orientation_runner
+from gaitscope.orientation._orientation_unit import register_orientation
 from gaitscope.orientation._quaternion import change_frame
-from gaitscope.orientation._registry import register
 from gaitscope.orientation._signals import Orientation
 from gaitscope.orientation._vqf import bridge_nan, run_vqf, vqf_params
 from gaitscope.params import ParamSpec
@@ -129,26 +128,20 @@ _HELP = (
     "corrects the heading only while the field matches the Earth field measured at rest "
     "(norm and dip tolerances), so indoor field distortions are rejected."
 )
-register(
+register_orientation(
     name="vqf_magref",
     label="VQF MagRef",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
     outputs=("yaw", "pitch", "roll", "bias", "rest", "mag_accepted"),
     help=_HELP,
     estimate=estimate_vqf_magref,
-)(orientation_runner("vqf_magref"))
-register(
+)
+register_orientation(
     name="offline_vqf_magref",
     label="Offline VQF MagRef",
-    kind="orientation",
-    requires=("acc", "gyr"),
-    optional=("mag",),
     params=PARAMS,
     outputs=("yaw", "pitch", "roll", "bias", "rest", "mag_accepted"),
     help=_HELP + " Non-causal: the inclination comes from offline VQF.",
     estimate=estimate_offline_vqf_magref,
     offline=True,
-)(orientation_runner("offline_vqf_magref"))
+)
