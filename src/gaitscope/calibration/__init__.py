@@ -40,6 +40,7 @@ from gaitscope.calibration._matrix import MatrixCalibration
 from gaitscope.calibration._merge import merge_axes
 from gaitscope.calibration._model import Calibration, CalibrationInfo, calibration_from_dict
 from gaitscope.calibration._quality import CalibrationQuality
+from gaitscope.calibration._session import SessionInputs, session_inputs, with_provenance
 from gaitscope.calibration._sets import (
     SET_FILE,
     CalibrationSet,
@@ -84,6 +85,7 @@ __all__ = [
     "IdentityCalibration",
     "LookupCalibration",
     "MatrixCalibration",
+    "SessionInputs",
     "StaticDetection",
     "StaticInterval",
     "TwoPointCalibration",
@@ -112,8 +114,10 @@ __all__ = [
     "read_lab_matlab",
     "rest_level",
     "save_calibration",
+    "session_inputs",
     "shipped_root",
     "smooth",
     "unit_directions",
     "user_root",
+    "with_provenance",
 ]

@@ -9,7 +9,6 @@ Nothing is written when a fit refuses the data.
 from __future__ import annotations
 
 import dataclasses
-import datetime as dt
 import functools
 import inspect
 from collections.abc import Callable, Sequence
@@ -20,7 +19,6 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from gaitscope._version import __version__
 from gaitscope.calibration import (
     ELLIPSOID_PARAMS,
     FERRARIS_PARAMS,
@@ -40,7 +38,9 @@ from gaitscope.calibration import (
     local_field,
     merge_axes,
     save_calibration,
+    session_inputs,
     user_root,
+    with_provenance,
 )
 from gaitscope.cli._app import app, console, print_json
 from gaitscope.cli._info import DeviceOption, RecordingOption, load
@@ -137,31 +137,6 @@ AxisOption = Annotated[
 ]
 
 
-def _sensor_spec(rec: Recording, unit: str, sensor: str) -> Any:
-    spec = rec.device.unit(unit)
-    if sensor not in spec.sensors:
-        have = ", ".join(spec.sensors)
-        raise CalibrationError(
-            f"unit {unit!r} of {rec.device.name} has no {sensor!r} sensor; it has: {have}"
-        )
-    return spec.sensors[sensor]
-
-
-def _raw(
-    rec: Recording, unit: str, sensor: str, axis: str | None = None
-) -> tuple[np.ndarray, tuple[str, ...]]:
-    arr = rec.raw(unit, sensor)
-    axes = arr.axes
-    if axis is not None:
-        if axis not in axes:
-            raise CalibrationError(
-                f"{unit} {sensor} has no axis {axis!r}; its axes are {', '.join(axes)}"
-            )
-        axes = (axis,)
-    values = np.column_stack([np.asarray(arr[a], dtype=np.float64) for a in axes])
-    return values, axes
-
-
 def _default_out(rec: Recording, file: Path) -> Path:
     name = rec.metadata.prefix or file.stem
     safe = (
@@ -169,28 +144,6 @@ def _default_out(rec: Recording, file: Path) -> Path:
         or "session"
     )
     return user_root() / f"{rec.device.id}-{safe}"
-
-
-def _provenance(
-    cal: Calibration, rec: Recording, file: Path, unit: str, sensor: str, what: str
-) -> Calibration:
-    """The fit result with where it came from, and the recording's raw unit."""
-    when = rec.start_time.date().isoformat() if rec.start_time else dt.date.today().isoformat()
-    cal = dataclasses.replace(cal, raw_unit=rec.raw(unit, sensor).raw_unit)
-    return cal.with_info(
-        device=rec.device.id,
-        unit=unit,
-        sensor=sensor,
-        created=when,
-        source=file.name,
-        source_sha256=rec.metadata.sha256,
-        software=f"gaitscope {__version__}",
-        notes=what,
-    )
-
-
-def _adc(spec: Any) -> tuple[float, float] | None:
-    return None if spec.adc_range is None else (float(spec.adc_range[0]), float(spec.adc_range[1]))
 
 
 def _params_note(params: dict[str, dict[str, Any]]) -> str:
@@ -271,17 +224,19 @@ def calibrate_acc1d(
 ) -> None:
     """One-axis accelerometers (two positions per axis: pointing up, then down)."""
     rec = load(file, device, recording, quiet=as_json)
-    spec = _sensor_spec(rec, unit, "acc")
-    values, axes = _raw(rec, unit, "acc", axis)
+    inputs = session_inputs(rec, unit, "acc", axis)
+    values, axes = inputs.values, inputs.axes
     cal: Calibration = fit_two_point(
         values,
         time=rec.time,
         axes=axes,
-        signs=[spec.axis_sign(a) for a in axes],
+        signs=list(inputs.signs),
         params=params["static"],
-        adc_range=_adc(spec),
+        adc_range=inputs.adc_range,
     )
-    cal = _provenance(cal, rec, file, unit, "acc", f"two-point fit ({_params_note(params)})")
+    cal = with_provenance(
+        cal, rec, file.name, unit, "acc", f"two-point fit ({_params_note(params)})"
+    )
     written = _save(out or _default_out(rec, file), rec, unit, [("acc", cal)], force)
     _report([("acc", cal)], written, as_json, file, unit)
 
@@ -301,22 +256,29 @@ def calibrate_acc3d(
 ) -> None:
     """Three-axis accelerometer: ellipsoid fit of the static positions (6 or more)."""
     rec = load(file, device, recording, quiet=as_json)
-    spec = _sensor_spec(rec, unit, "acc")
-    values, axes = _raw(rec, unit, "acc")
-    rests = detect_static(values, time=rec.time, params=params["static"], adc_range=_adc(spec))
+    inputs = session_inputs(rec, unit, "acc")
+    values, axes = inputs.values, inputs.axes
+    rests = detect_static(
+        values, time=rec.time, params=params["static"], adc_range=inputs.adc_range
+    )
     cal: Calibration = fit_ellipsoid(
         values,
         1.0,
         intervals=rests,
-        signs=[spec.axis_sign(a) for a in axes],
+        signs=list(inputs.signs),
         params=params["fit"],
-        adc_range=_adc(spec),
+        adc_range=inputs.adc_range,
         sensor="acc",
         physical_unit="g",
         axes=axes,  # type: ignore[arg-type]
     )
-    cal = _provenance(
-        cal, rec, file, unit, "acc", f"ellipsoid fit of {len(rests)} rests ({_params_note(params)})"
+    cal = with_provenance(
+        cal,
+        rec,
+        file.name,
+        unit,
+        "acc",
+        f"ellipsoid fit of {len(rests)} rests ({_params_note(params)})",
     )
     written = _save(out or _default_out(rec, file), rec, unit, [("acc", cal)], force)
     _report([("acc", cal)], written, as_json, file, unit)
@@ -338,8 +300,8 @@ def calibrate_gyro(
 ) -> None:
     """Gyroscope bias and scale from rests and known turns (default 180°, --rotation-deg)."""
     rec = load(file, device, recording, quiet=as_json)
-    spec = _sensor_spec(rec, unit, "gyr")
-    values, axes = _raw(rec, unit, "gyr", axis)
+    inputs = session_inputs(rec, unit, "gyr", axis)
+    spec, values, axes = inputs.spec, inputs.values, inputs.axes
     merged: Calibration | None = None
     problems = []
     for j, name in enumerate(axes):
@@ -351,7 +313,7 @@ def calibrate_gyro(
                 axis=name,
                 params=params["fit"],
                 static_params=params["static"],
-                adc_range=_adc(spec),
+                adc_range=inputs.adc_range,
             )
         except CalibrationError as exc:
             problems.append(f"axis {name}: {exc}")
@@ -361,7 +323,9 @@ def calibrate_gyro(
         hint = " Calibrate one axis at a time with --axis." if len(axes) > 1 else ""
         raise CalibrationError(f"{unit} gyroscope: " + "; ".join(problems) + hint)
     assert merged is not None
-    cal = _provenance(merged, rec, file, unit, "gyr", f"gyroscope fit ({_params_note(params)})")
+    cal = with_provenance(
+        merged, rec, file.name, unit, "gyr", f"gyroscope fit ({_params_note(params)})"
+    )
     written = _save(out or _default_out(rec, file), rec, unit, [("gyr", cal)], force)
     _report([("gyr", cal)], written, as_json, file, unit)
 
@@ -405,7 +369,7 @@ def calibrate_mag(
     if (lat is None) != (lon is None):
         raise ParameterError("--lat and --lon go together")
     rec = load(file, device, recording, quiet=as_json)
-    spec = _sensor_spec(rec, unit, "mag")
+    inputs = session_inputs(rec, unit, "mag")
     if lat is not None and lon is not None:
         when = date or (rec.start_time.date().isoformat() if rec.start_time else None)
         norm = local_field(lat, lon, alt, when)
@@ -413,21 +377,21 @@ def calibrate_mag(
     else:
         norm = MUNICH_FIELD_GAUSS if field_gauss is None else field_gauss
         source = f"field {norm:g} G" + (" (the lab's Munich value)" if field_gauss is None else "")
-    values, axes = _raw(rec, unit, "mag")
+    values, axes = inputs.values, inputs.axes
     spikes = rec.spike_mask(unit, "mag")
     cal: Calibration = fit_ellipsoid(
         values,
         norm,
         exclude=None if spikes is None else np.asarray(spikes).any(axis=1),
-        signs=[spec.axis_sign(a) for a in axes],
+        signs=list(inputs.signs),
         params=params["fit"],
-        adc_range=_adc(spec),
+        adc_range=inputs.adc_range,
         sensor="mag",
         physical_unit="G",
         axes=axes,  # type: ignore[arg-type]
     )
-    cal = _provenance(
-        cal, rec, file, unit, "mag", f"ellipsoid fit, {source} ({_params_note(params)})"
+    cal = with_provenance(
+        cal, rec, file.name, unit, "mag", f"ellipsoid fit, {source} ({_params_note(params)})"
     )
     written = _save(out or _default_out(rec, file), rec, unit, [("mag", cal)], force)
     _report([("mag", cal)], written, as_json, file, unit)
@@ -448,10 +412,9 @@ def calibrate_imu(
 ) -> None:
     """Full IMU (Ferraris): six static faces and one known turn about each axis (default 360°)."""
     rec = load(file, device, recording, quiet=as_json)
-    acc_spec = _sensor_spec(rec, unit, "acc")
-    gyr_spec = _sensor_spec(rec, unit, "gyr")
-    acc, acc_axes = _raw(rec, unit, "acc")
-    gyr, gyr_axes = _raw(rec, unit, "gyr")
+    acc_in, gyr_in = session_inputs(rec, unit, "acc"), session_inputs(rec, unit, "gyr")
+    acc, acc_axes = acc_in.values, acc_in.axes
+    gyr, gyr_axes = gyr_in.values, gyr_in.axes
     if acc_axes != ("x", "y", "z") or gyr_axes != ("x", "y", "z"):
         raise CalibrationError(
             f"unit {unit!r}: the full-IMU calibration needs a 3-axis accelerometer and gyroscope "
@@ -462,17 +425,17 @@ def calibrate_imu(
         acc,
         gyr,
         time=rec.time,
-        acc_signs=[acc_spec.axis_sign(a) for a in acc_axes],
-        gyr_signs=[gyr_spec.axis_sign(a) for a in gyr_axes],
+        acc_signs=list(acc_in.signs),
+        gyr_signs=list(gyr_in.signs),
         params=params["fit"],
         static_params=params["static"],
-        acc_range=_adc(acc_spec),
-        gyr_range=_adc(gyr_spec),
+        acc_range=acc_in.adc_range,
+        gyr_range=gyr_in.adc_range,
     )
     note = f"Ferraris calibration ({_params_note(params)})"
     items: list[tuple[str, Calibration]] = [
-        ("acc", _provenance(result.acc.with_info(), rec, file, unit, "acc", note)),
-        ("gyr", _provenance(result.gyr.with_info(), rec, file, unit, "gyr", note)),
+        ("acc", with_provenance(result.acc.with_info(), rec, file.name, unit, "acc", note)),
+        ("gyr", with_provenance(result.gyr.with_info(), rec, file.name, unit, "gyr", note)),
     ]
     items = [(s, dataclasses.replace(c, quality=result.quality)) for s, c in items]
     written = _save(out or _default_out(rec, file), rec, unit, items, force)

@@ -25,7 +25,6 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope._version import __version__
 from gaitscope.calibration import (
     ELLIPSOID_PARAMS,
     GYRO_PARAMS,
@@ -40,7 +39,9 @@ from gaitscope.calibration import (
     geomagnetic_field,
     intervals_from_pairs,
     rest_level,
+    session_inputs,
     smooth,
+    with_provenance,
 )
 from gaitscope.constants import MUNICH_FIELD_GAUSS
 from gaitscope.devices import DeviceSpec, SensorSpec, UnitSpec
@@ -161,10 +162,6 @@ def _axis(spec: SensorSpec, axis: str | None, unit: str) -> str:
     return axis
 
 
-def _adc(spec: SensorSpec) -> tuple[float, float] | None:
-    return None if spec.adc_range is None else (float(spec.adc_range[0]), float(spec.adc_range[1]))
-
-
 def to_pairs(
     time: NDArray[np.float64], spans: list[tuple[float, float]] | None, what: str
 ) -> list[tuple[int, int]] | None:
@@ -201,22 +198,11 @@ def _given(req: FitRequest) -> str:
     return text
 
 
-def with_provenance(
-    cal: Calibration, rec: Recording, display_name: str, unit: str, sensor: str, notes: str
+def _stamped(
+    cal: Calibration, rec: Recording, source: str, unit: str, sensor: str, notes: str
 ) -> Calibration:
-    """The fit result with where it came from and the recording's raw unit (as the CLI)."""
-    when = rec.start_time.date().isoformat() if rec.start_time else dt.date.today().isoformat()
-    cal = dataclasses.replace(cal, raw_unit=rec.raw(unit, sensor).raw_unit)
-    return cal.with_info(
-        device=rec.device.id,
-        unit=unit,
-        sensor=sensor,
-        created=when,
-        source=display_name,
-        source_sha256=rec.metadata.sha256,
-        software=f"gaitscope {__version__} (web app)",
-        notes=notes,
-    )
+    """The fit with its provenance, as the CLI writes it, made "(web app)"."""
+    return with_provenance(cal, rec, source, unit, sensor, notes, via="web app")
 
 
 # -- helpers ---------------------------------------------------------------------------------
@@ -242,11 +228,6 @@ def _unsaturated(values: NDArray[np.float64], adc: tuple[float, float] | None) -
     return ~np.any((values <= adc[0]) | (values >= adc[1]), axis=1)
 
 
-def _raw(rec: Recording, unit: str, sensor: str) -> tuple[NDArray[np.float64], tuple[str, ...]]:
-    arr = rec.raw(unit, sensor)
-    return np.asarray(arr.values, dtype=np.float64), arr.axes
-
-
 def _outcome(
     rec: Recording, req: FitRequest, spec: SensorSpec, axes: tuple[str, ...]
 ) -> FlowOutcome:
@@ -265,9 +246,9 @@ def _outcome(
 def _acc1d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     spec = _check_unit(rec, "acc1d", req.unit)
     axis = _axis(spec, req.axis, req.unit)
-    raw, axes = _raw(rec, req.unit, "acc")
+    inputs = session_inputs(rec, req.unit, "acc")
+    raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     x = raw[:, [axes.index(axis)]]
-    adc = _adc(spec)
     pairs = to_pairs(rec.time, req.intervals, "static interval")
     out = _outcome(rec, req, spec, (axis,))
     out.series.append((f"Raw accelerometer {axis.upper()}", out.raw_unit, (axis,), x))
@@ -305,7 +286,7 @@ def _acc1d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     ]
     out.positions = len({iv.position for iv in ivs})
     if cal is not None:
-        out.calibration = with_provenance(
+        out.calibration = _stamped(
             cal, rec, name, req.unit, "acc", f"two-point fit of axis {axis} ({_given(req)})"
         )
         out.series.append((f"Calibrated accelerometer {axis.upper()}", "g", (axis,), cal.apply(x)))
@@ -315,9 +296,9 @@ def _acc1d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
 def _gyro(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     spec = _check_unit(rec, "gyro", req.unit)
     axis = _axis(spec, req.axis, req.unit)
-    raw, axes = _raw(rec, req.unit, "gyr")
+    inputs = session_inputs(rec, req.unit, "gyr")
+    raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     x = raw[:, axes.index(axis)]
-    adc = _adc(spec)
     params = validate_params(GYRO_PARAMS, dict(req.fit_params), f"gyroscope {axis} fit")
     rests = to_pairs(rec.time, req.intervals, "rest")
     turns = to_pairs(rec.time, req.rotations, "turn")
@@ -361,7 +342,7 @@ def _gyro(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
         for d, a in zip(details["rotations"], cal.angles_deg, strict=True)
     ]
     out.spread_relative = details["spread_relative"]
-    out.calibration = with_provenance(
+    out.calibration = _stamped(
         cal,
         rec,
         name,
@@ -406,8 +387,8 @@ def _fitted_static(
 
 def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     spec = _check_unit(rec, "acc3d", req.unit)
-    raw, axes = _raw(rec, req.unit, "acc")
-    adc = _adc(spec)
+    inputs = session_inputs(rec, req.unit, "acc")
+    raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     pairs = to_pairs(rec.time, req.intervals, "static interval")
     out = _outcome(rec, req, spec, axes)
     out.series.append(("Raw accelerometer", out.raw_unit, axes, raw))
@@ -440,7 +421,7 @@ def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
         ]
         _ellipsoid_points(out, raw, _fitted_static(raw, ivs, adc, per_interval), cal)
     if cal is not None:
-        out.calibration = with_provenance(
+        out.calibration = _stamped(
             cal,
             rec,
             name,
@@ -483,8 +464,8 @@ def _mag(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     spec = _check_unit(rec, "mag", req.unit)
     if req.intervals is not None:
         raise ParameterError("the magnetometer fit uses every sample; it takes no intervals")
-    raw, axes = _raw(rec, req.unit, "mag")
-    adc = _adc(spec)
+    inputs = session_inputs(rec, req.unit, "mag")
+    raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     ref = resolve_field(req.field, rec)
     out = _outcome(rec, req, spec, axes)
     out.field = ref
@@ -509,7 +490,7 @@ def _mag(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     keep = _unsaturated(raw, adc) & (True if excluded is None else ~excluded)
     _ellipsoid_points(out, raw, np.flatnonzero(keep), cal)
     if cal is not None:
-        out.calibration = with_provenance(
+        out.calibration = _stamped(
             cal, rec, name, req.unit, "mag", f"ellipsoid fit, {ref.source} ({_given(req)})"
         )
         out.series.append(("Calibrated magnetometer", spec.unit, axes, cal.apply(raw)))
