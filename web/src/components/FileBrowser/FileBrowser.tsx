@@ -1,0 +1,156 @@
+import { useEffect, useState } from "react";
+import { api, type App, type FileListing } from "../../api/client";
+
+/** Accessible names of a file browser (tests and screen readers find the controls by them). */
+export interface BrowserNames {
+  group: string;
+  root: string;
+  list: string;
+}
+
+/**
+ * Files under the server's data roots: a root selector, the current folder's entries (folders
+ * open on click, files are chosen on click and opened on double click or Enter).
+ */
+export function FileBrowser({
+  app,
+  names,
+  busy,
+  onChoose,
+  onOpen,
+  onError,
+  head,
+}: {
+  app: App;
+  names: BrowserNames;
+  busy: boolean;
+  onChoose: (root: number, path: string | null) => void;
+  onOpen: (root: number, path: string) => void;
+  onError: (message: string) => void;
+  head?: React.ReactNode;
+}) {
+  const [root, setRoot] = useState(0);
+  const [listing, setListing] = useState<FileListing | null>(null);
+  const [chosen, setChosen] = useState<string | null>(null);
+
+  const choose = (path: string | null) => {
+    setChosen(path);
+    onChoose(root, path);
+  };
+  const browse = (path: string) => {
+    if (!app.roots.length) return;
+    api.listFiles(root, path).then(
+      (l) => {
+        setListing(l);
+        choose(null);
+      },
+      (e: Error) => onError(e.message),
+    );
+  };
+  // eslint-disable-next-line react-hooks/exhaustive-deps
+  useEffect(() => browse(""), [root]);
+
+  const parent = listing?.parent;
+  return (
+    <section className="browser" aria-label={names.group} role="group">
+      <div className="browser-head">
+        <label>
+          Folder{" "}
+          <select aria-label={names.root} value={root} disabled={busy} onChange={(e) => setRoot(Number(e.target.value))}>
+            {app.roots.map((r) => (
+              <option key={r.index} value={r.index}>
+                {r.name}
+              </option>
+            ))}
+          </select>
+        </label>
+        <span className="path">/{listing?.path}</span>
+        {head}
+      </div>
+      <ul role="listbox" aria-label={names.list} className="file-list">
+        {parent !== null && parent !== undefined && (
+          <li role="option" aria-selected={false} tabIndex={0} onClick={() => browse(parent)} onKeyDown={(e) => e.key === "Enter" && browse(parent)}>
+            ..
+          </li>
+        )}
+        {listing?.entries.map((entry) => (
+          <li
+            key={entry.path}
+            role="option"
+            tabIndex={0}
+            aria-selected={chosen === entry.path}
+            className={entry.kind}
+            onClick={() => (entry.kind === "dir" ? browse(entry.path) : choose(entry.path))}
+            onDoubleClick={() => entry.kind === "file" && onOpen(root, entry.path)}
+            onKeyDown={(e) => {
+              if (e.key !== "Enter") return;
+              if (entry.kind === "dir") browse(entry.path);
+              else onOpen(root, entry.path);
+            }}
+          >
+            {entry.name}
+            {entry.kind === "dir" ? "/" : ""}
+            {entry.size !== null && entry.size !== undefined && <span className="size">{(entry.size / 1024).toFixed(0)} kB</span>}
+          </li>
+        ))}
+        {listing && listing.entries.length === 0 && <li className="empty">(empty folder)</li>}
+      </ul>
+    </section>
+  );
+}
+
+/** A file input that refuses files above the server's upload limit with a clear message. */
+export function UploadInput({
+  app,
+  text,
+  name,
+  busy,
+  onFile,
+  onError,
+}: {
+  app: App;
+  text: string;
+  name: string;
+  busy: boolean;
+  onFile: (file: File) => void;
+  onError: (message: string) => void;
+}) {
+  return (
+    <label>
+      {text}{" "}
+      <input
+        type="file"
+        aria-label={name}
+        disabled={busy}
+        onChange={(e) => {
+          const f = e.target.files?.[0];
+          if (!f) return;
+          if (f.size > app.upload_limit_bytes) {
+            onError(`${f.name}: the file exceeds the server's upload limit of ${Math.round(app.upload_limit_bytes / 1e6)} MB`);
+            return;
+          }
+          onFile(f);
+        }}
+      />
+    </label>
+  );
+}
+
+/** Run a loading promise with a busy flag, reporting the result or the error message. */
+export function useLoader<T>(onLoaded: (value: T) => void, onError: (message: string) => void) {
+  const [busy, setBusy] = useState(false);
+  const run = (p: Promise<T>) => {
+    setBusy(true);
+    p.then(
+      (v) => {
+        setBusy(false);
+        onLoaded(v);
+      },
+      (e: Error) => {
+        setBusy(false);
+        onError(e.message);
+      },
+    );
+  };
+  return { busy, run };
+}
