@@ -78,3 +78,16 @@ def test_zooming_in_gives_finer_data(client, gaitwatch) -> None:
 def test_bad_data_requests(client, gaitwatch, params, status, says) -> None:
     r = client.get(f"/api/sessions/{gaitwatch['id']}/data", params=params)
     assert r.status_code == status and says in r.json()["detail"]
+
+
+def test_markers_are_always_sent(client, gaitwatch, rec) -> None:
+    """The plot's markers (explicit ``include`` and automatic spike flags) survive downsampling."""
+    mask = rec.spike_mask("trunk", "mag")
+    auto = set(np.flatnonzero(mask[:, 1]).tolist()) if mask is not None else set()
+    r = _get(client, gaitwatch["id"], n=16, include=[7, 123])
+    header, _, values = decode_series(r.content)
+    sent = set(header["index"].tolist())
+    assert header["downsampled"] is True
+    assert {7, 123} <= sent and auto <= sent
+    full = rec.raw("trunk", "mag")["y"].astype(np.float32)
+    np.testing.assert_array_equal(values[1], full[header["index"]])

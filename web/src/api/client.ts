@@ -113,9 +113,17 @@ export const api = {
   signals: (id: string) => call<Signal[]>("GET", `/api/sessions/${enc(id)}/signals`),
   catalogue: (id: string, config: ProcessingConfig) =>
     call<Signal[]>("POST", `/api/sessions/${enc(id)}/catalogue`, { config }),
-  async data(id: string, ids: string[], range: [number, number] | null, n: number, signal?: AbortSignal): Promise<Series> {
+  async data(
+    id: string,
+    ids: string[],
+    range: [number, number] | null,
+    n: number,
+    signal?: AbortSignal,
+    include?: Iterable<number>,
+  ): Promise<Series> {
     const q = new URLSearchParams();
     for (const s of ids) q.append("ids", s);
+    for (const i of include ?? []) q.append("include", String(i));
     if (range) {
       q.set("t0", String(range[0]));
       q.set("t1", String(range[1]));

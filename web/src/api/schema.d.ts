@@ -2747,6 +2747,8 @@ export interface operations {
                 t1?: number | null;
                 /** @description Points per signal. */
                 n?: number;
+                /** @description Sample indices always sent when in range (the plot's markers). */
+                include?: number[] | null;
             };
             header?: never;
             path: {

@@ -54,6 +54,9 @@ function lowerBound(a: ArrayLike<number>, v: number): number {
  * or arrow keys to pan, double click (or 0) to reset; the legend is the data cursor (the value
  * of every plotted signal at the cursor). Zooming asks the server for finer data.
  */
+/** Horizontal distance (CSS pixels) within which a click hits a drawn marker. */
+const MARKER_HIT_PX = 5;
+
 export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, height, label, markers, onError }: TimePlotProps) {
   const box = useRef<HTMLDivElement>(null);
   const plot = useRef<uPlot | null>(null);
@@ -96,7 +99,7 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
         view === null ? null : clampRange([current[0] - span * 0.25, current[1] + span * 0.25], fullRange);
       setBusy(true);
       api
-        .data(sessionId, ids, wanted, wanted === null ? perRequest : perRequest * 1.5, controller.signal)
+        .data(sessionId, ids, wanted, wanted === null ? perRequest : perRequest * 1.5, controller.signal, markersRef.current?.flagged)
         .then((s) => {
           setSeries(s);
           setFetches((f) => f + 1);
@@ -214,6 +217,24 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
       const m = markersRef.current;
       const cur = seriesRef.current;
       if (!m || !cur || !downAt || Math.hypot(e.clientX - downAt[0], e.clientY - downAt[1]) > 4) return;
+      // A click within a few pixels of a drawn marker toggles that sample, even if finer data
+      // arrived since it was drawn (the nearest loaded sample may then be another one).
+      const left = u.cursor.left ?? -1;
+      let nearest = -1;
+      let bestPx = MARKER_HIT_PX;
+      for (const flagged of m.flagged) {
+        const at = lowerBound(cur.index, flagged);
+        if (at >= cur.index.length || cur.index[at] !== flagged) continue;
+        const dx = Math.abs(u.valToPos(cur.time[at], "x") - left);
+        if (dx <= bestPx) {
+          bestPx = dx;
+          nearest = flagged;
+        }
+      }
+      if (nearest >= 0) {
+        m.onToggle(nearest);
+        return;
+      }
       const idx = u.cursor.idx;
       if (idx === null || idx === undefined) return;
       m.onToggle(cur.index[idx]);

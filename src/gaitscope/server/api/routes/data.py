@@ -4,14 +4,37 @@ from __future__ import annotations
 
 from typing import Annotated
 
+import numpy as np
 from fastapi import APIRouter, Query, Response
+from numpy.typing import NDArray
 
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.server._binary import MEDIA_TYPE, encode_series
 from gaitscope.server._downsample import MAX_POINTS, MIN_POINTS, choose_indices, visible_range
+from gaitscope.server._sessions import Session
 from gaitscope.server.deps import SessionDep
 
 router = APIRouter(tags=["data"])
+
+#: Largest number of explicit sample indices one request may ask to include.
+MAX_INCLUDE = 20_000
+
+
+def _marked(session: Session, ids: list[str], include: list[int] | None) -> NDArray[np.int64]:
+    """Samples a plot must show: the given ones and the automatic spike flags of its signals."""
+    if include is not None and len(include) > MAX_INCLUDE:
+        raise GaitScopeError(f"at most {MAX_INCLUDE} included samples; got {len(include)}")
+    parts = [np.asarray(include or [], dtype=np.int64)]
+    rec = session.recording
+    for sid in ids:
+        unit, sensor, axis = [*sid.split("/"), "", "", ""][:3]
+        if unit in rec.device.unit_ids and rec.has(unit, sensor):
+            mask = rec.spike_mask(unit, sensor)
+            axes = rec.raw(unit, sensor).axes
+            if mask is not None and axis in axes:
+                parts.append(np.flatnonzero(mask[:, axes.index(axis)]))
+    return np.unique(np.concatenate(parts))
+
 
 #: Largest number of signals in one request (a plot cell).
 MAX_SIGNALS = 32
@@ -28,6 +51,10 @@ def get_data(
     t0: Annotated[float | None, Query(description="Start of the visible range, s.")] = None,
     t1: Annotated[float | None, Query(description="End of the visible range, s.")] = None,
     n: Annotated[int, Query(ge=MIN_POINTS, le=MAX_POINTS, description="Points per signal.")] = 2000,
+    include: Annotated[
+        list[int] | None,
+        Query(description="Sample indices always sent when in range (the plot's markers)."),
+    ] = None,
 ) -> Response:
     """Samples of ``ids`` between ``t0`` and ``t1``, min–max-LTTB-downsampled to about ``n``
     points per signal (all samples when the range holds fewer)."""
@@ -42,6 +69,11 @@ def get_data(
     window = visible_range(time, t0, t1)
     values = [v for _, v, _ in looked_up]
     indices = choose_indices(time, values, window, n)
+    keep = _marked(session, ids, include)
+    if keep.size:
+        start, stop = window.start or 0, window.stop or time.shape[0]
+        keep = keep[(keep >= start) & (keep < stop)]
+        indices = np.union1d(indices, keep).astype(np.int64)
     count = (window.stop or 0) - (window.start or 0)
     header = {
         "signals": [info.to_json() for _, _, info in looked_up],
