@@ -215,10 +215,11 @@ def _ferraris_rows() -> list[list[Any]]:
             fs_gyr.extend(FULL_SCALE_COUNTS / np.abs(k))
             mis.append(_rows_deg(cal.gyr.R).max())  # the truth has no gyroscope misalignment
         name = "GaitWatch trunk" if device == "gaitwatch" else "ECnsole right foot (20 Hz)"
+        turns = "two" if device == "gaitwatch" else "four"  # the simulator's protocol at 20 Hz
         wa, wg = int(np.argmax(b_acc)), int(np.argmax(b_gyr))
         rows.append(
             [
-                f"{name} imu (Ferraris, 6 faces, two 180° turns per axis)",
+                f"{name} imu (Ferraris, 6 faces, {turns} 180° turns per axis)",
                 len(SEEDS),
                 f"acc {_pct(max(g_acc))}, gyr {_pct(max(g_gyr))}",
                 f"acc {1000 * b_acc[wa]:.2f} mg ({_pct(b_acc[wa] / fs_acc[wa])}), "

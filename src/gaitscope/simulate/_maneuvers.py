@@ -45,9 +45,14 @@ MIN_POSE_SAMPLES = 400
 MIN_REST_SAMPLES = 300
 
 
-def hold_times(fs: float) -> tuple[float, float, float]:
-    """(pose, rest, 180° turn) durations in seconds for a device sampled at ``fs`` Hz."""
-    return max(POSE_S, MIN_POSE_SAMPLES / fs), max(REST_S, MIN_REST_SAMPLES / fs), TURN_180_S
+#: Samples of turning about each axis a gyroscope session spans at least (in whole turns):
+#: at 20 Hz a 2 s turn has 40 samples, so four turns per axis instead of two.
+MIN_TURN_SAMPLES = 160
+
+
+def hold_times(fs: float) -> tuple[float, float]:
+    """(pose, rest) durations in seconds for a device sampled at ``fs`` Hz."""
+    return max(POSE_S, MIN_POSE_SAMPLES / fs), max(REST_S, MIN_REST_SAMPLES / fs)
 
 
 TURN_180_S = 2.0
@@ -156,15 +161,17 @@ def gyro_turns(
     axes: tuple[str, ...],
     rotation_deg: float,
     rest_s: float = REST_S,
-    turn_180_s: float = TURN_180_S,
+    fs: float | None = None,
 ) -> list[Segment]:
-    """Rest, turn, rest, turn, rest about each axis (positive turns of ``rotation_deg``)."""
+    """Rest, then turn and rest, at least twice (more at low ``fs``, see
+    ``MIN_TURN_SAMPLES``), about each axis (turns of +``rotation_deg``)."""
     out: list[Segment] = []
     angle = np.deg2rad(rotation_deg)
-    turn_s = turn_180_s * max(rotation_deg / 180.0, 0.5)
+    turn_s = TURN_180_S * max(rotation_deg / 180.0, 0.5)
+    n_turns = 2 if fs is None else max(2, int(np.ceil(MIN_TURN_SAMPLES / (turn_s * fs))))
     for a in axes:
         out.append(Segment("static", rest_s, label="rest"))
-        for _ in range(2):
+        for _ in range(n_turns):
             out.append(
                 Segment(
                     "rotation",
@@ -207,24 +214,24 @@ def maneuver_segments(
 ) -> list[Segment]:
     """The segments of one calibration session (``acc1d``, ``acc3d``, ``gyro``, ``mag``,
     ``imu``) or of the ``full`` calibration part of a recording; starts and ends level."""
-    pose_s, rest_s, turn_180_s = hold_times(fs)
+    pose_s, rest_s = hold_times(fs)
     rest = [Segment("static", rest_s, label="rest")]
     if kind == "acc1d":
         body = static_poses(two_point_directions(acc_axes), pose_s=pose_s)
     elif kind == "acc3d":
         body = static_poses([*spread_directions(), _LEVEL_UP], pose_s=pose_s)
     elif kind == "gyro":
-        body = gyro_turns(gyro_axes, rotation_deg, rest_s, turn_180_s)
+        body = gyro_turns(gyro_axes, rotation_deg, rest_s, fs)
     elif kind == "mag":
         body = rest + random_rotations(rng) + rest
     elif kind == "imu":
         body = static_poses([*face_directions(), _LEVEL_UP], pose_s=pose_s) + gyro_turns(
-            ("x", "y", "z"), rotation_deg, rest_s, turn_180_s
+            ("x", "y", "z"), rotation_deg, rest_s, fs
         )
     elif kind == "full":
         body = (
             static_poses([*spread_directions(), _LEVEL_UP], pose_s=pose_s)
-            + gyro_turns(("x", "y", "z"), rotation_deg, rest_s, turn_180_s)
+            + gyro_turns(("x", "y", "z"), rotation_deg, rest_s, fs)
             + random_rotations(rng)
             + rest
         )
