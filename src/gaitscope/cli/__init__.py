@@ -17,6 +17,7 @@ from gaitscope._version import __version__
 # Each command module registers its commands on `app` when imported.
 from gaitscope.cli import (  # noqa: F401
     _calibrate,
+    _calibration_sets,
     _convert,
     _info,
     _open,

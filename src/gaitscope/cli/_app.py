@@ -62,3 +62,14 @@ def delayed_progress(description: str, enabled: bool = True) -> Iterator[None]:
         timer.cancel()
         if started.is_set():
             progress.stop()
+
+
+def format_value(value: Any) -> str:
+    """Short text for a parameter value (floats to 6 significant digits, nested lists/dicts)."""
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {format_value(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, list):
+        return "[" + ", ".join(format_value(v) for v in value) + "]"
+    return str(value)

@@ -1,4 +1,4 @@
-"""``gaitscope calibrate {acc1d,acc3d,gyro,mag,imu}`` and ``gaitscope calibration list|show``.
+"""``gaitscope calibrate {acc1d,acc3d,gyro,mag,imu}``: one sensor of one unit, from a recording.
 
 The algorithm options of every command (``--window-s``, ``--threshold-factor``,
 ``--max-standard-error``...) are generated from the fits' :class:`~gaitscope.params.ParamSpec`
@@ -9,15 +9,11 @@ Nothing is written when a fit refuses the data.
 from __future__ import annotations
 
 import dataclasses
-import functools
-import inspect
-from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Annotated, Any
 
 import numpy as np
 import typer
-from rich.table import Table
 
 from gaitscope.calibration import (
     ELLIPSOID_PARAMS,
@@ -25,16 +21,12 @@ from gaitscope.calibration import (
     GYRO_PARAMS,
     STATIC_PARAMS,
     Calibration,
-    CalibrationSet,
     FerrarisCalibration,
     detect_static,
     fit_ellipsoid,
     fit_ferraris,
     fit_gyro,
     fit_two_point,
-    import_lab_folder,
-    list_sets,
-    load_set,
     local_field,
     merge_axes,
     save_calibration,
@@ -42,81 +34,18 @@ from gaitscope.calibration import (
     user_root,
     with_provenance,
 )
-from gaitscope.cli._app import app, console, print_json
+from gaitscope.cli._app import app, console, format_value, print_json
 from gaitscope.cli._info import DeviceOption, RecordingOption, load
+from gaitscope.cli._param_options import with_param_options
 from gaitscope.constants import MUNICH_FIELD_GAUSS
 from gaitscope.exceptions import CalibrationError, ParameterError
-from gaitscope.params import ParamSpec
 from gaitscope.recording import Recording
 
 calibrate_app = typer.Typer(
     help="Calibrate one sensor of one unit from a calibration recording; writes the file.",
     no_args_is_help=True,
 )
-calibration_app = typer.Typer(help="List and show calibration sets.", no_args_is_help=True)
 app.add_typer(calibrate_app, name="calibrate")
-app.add_typer(calibration_app, name="calibration")
-
-_PY_TYPES: dict[str, type] = {"float": float, "int": int, "choice": str, "bool": bool}
-
-
-def _option_name(spec: ParamSpec) -> str:
-    return "--" + spec.name.replace("_", "-")
-
-
-def with_param_options(
-    **groups: Sequence[ParamSpec],
-) -> Callable[[Callable[..., None]], Callable[..., None]]:
-    """Add one CLI option per ParamSpec; the command receives ``params={group: {name: value}}``.
-
-    Only the options the user gave are passed on (validation and defaults come from the specs
-    in the fits), so ``--help`` shows each parameter's label, help, range and default.
-    """
-
-    def decorate(func: Callable[..., None]) -> Callable[..., None]:
-        base = inspect.signature(func, eval_str=True)
-        fixed = [p for p in base.parameters.values() if p.name != "params"]
-        owner: dict[str, list[str]] = {}
-        extra = []
-        for group, specs in groups.items():
-            for spec in specs:
-                owner.setdefault(spec.name, []).append(group)
-                if len(owner[spec.name]) > 1:
-                    continue  # shared by two fits (e.g. rotation_deg): one option feeds both
-                unit = f" {spec.unit}" if spec.unit and spec.unit != "raw" else ""
-                help_text = (
-                    f"{spec.label}: {spec.help} [{spec.range_text()}; default {spec.default}{unit}]"
-                )
-                option = typer.Option(
-                    _option_name(spec), help=help_text, rich_help_panel="Algorithm"
-                )
-                optional: Any = _PY_TYPES[spec.type] | None
-                annotation = Annotated[optional, option]
-                extra.append(
-                    inspect.Parameter(
-                        spec.name,
-                        inspect.Parameter.KEYWORD_ONLY,
-                        default=None,
-                        annotation=annotation,
-                    )
-                )
-
-        @functools.wraps(func)
-        def wrapper(**kwargs: Any) -> None:
-            params: dict[str, dict[str, Any]] = {group: {} for group in groups}
-            for name, group_names in owner.items():
-                value = kwargs.pop(name, None)
-                if value is not None:
-                    for group in group_names:
-                        params[group][name] = value
-            func(**kwargs, params=params)
-
-        wrapper.__signature__ = base.replace(parameters=fixed + extra)  # type: ignore[attr-defined]
-        wrapper.__annotations__ = {}
-        return wrapper
-
-    return decorate
-
 
 # -- shared options --------------------------------------------------------------------------
 FileArgument = Annotated[Path, typer.Argument(help="The calibration recording.")]
@@ -175,27 +104,17 @@ def _report(
         )
         console.print(f"[bold]{unit} {sensor}[/bold]: {cal.model} calibration")
         for key, value in cal.parameters().items():
-            console.print(f"  {key}: {_fmt(value)}")
+            console.print(f"  {key}: {format_value(value)}")
         if q is not None:
             console.print(f"  quality: [{colour}]{q.verdict}[/{colour}] — {q.summary}")
             if q.standard_errors:
-                console.print(f"  standard errors: {_fmt(q.standard_errors)}")
+                console.print(f"  standard errors: {format_value(q.standard_errors)}")
             if q.condition_number is not None:
                 console.print(f"  condition number: {q.condition_number:.3g}")
             for warning in q.warnings:
                 console.print(f"  [yellow]•[/yellow] {warning}")
     for path in written:
         console.print(f"wrote {path}")
-
-
-def _fmt(value: Any) -> str:
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{k}: {_fmt(v)}" for k, v in value.items()) + "}"
-    if isinstance(value, list):
-        return "[" + ", ".join(_fmt(v) for v in value) + "]"
-    return str(value)
 
 
 def _save(
@@ -440,107 +359,3 @@ def calibrate_imu(
     items = [(s, dataclasses.replace(c, quality=result.quality)) for s, c in items]
     written = _save(out or _default_out(rec, file), rec, unit, items, force)
     _report(items, written, as_json, file, unit)
-
-
-# -- calibration sets ------------------------------------------------------------------------
-RootsOption = Annotated[
-    list[Path] | None,
-    typer.Option("--calibration", "-c", help="Extra folder holding calibration sets (repeatable)."),
-]
-
-
-@calibration_app.command("list")
-def calibration_list(
-    device: Annotated[
-        str | None, typer.Option("--device", "-d", help="Only sets for this device id.")
-    ] = None,
-    roots: RootsOption = None,
-    as_json: JsonOption = False,
-) -> None:
-    """List the calibration sets: explicit folders, the user folder, then the shipped ones."""
-    sets = list_sets(device, roots=roots)
-    if as_json:
-        print_json({"sets": [s.summary() for s in sets], "user_folder": str(user_root())})
-        return
-    table = Table("id", "device", "origin", "entries", "label", "path")
-    for s in sets:
-        table.add_row(s.id, s.device, s.origin, str(len(s.files)), s.label, str(s.path))
-    console.print(table)
-    console.print(f"user folder: {user_root()}")
-
-
-def _entry_summary(cal_set: CalibrationSet, unit: str, sensor: str) -> dict[str, Any]:
-    out: dict[str, Any] = {
-        "unit": unit,
-        "sensor": sensor,
-        "file": str(cal_set.files[(unit, sensor)]),
-    }
-    try:
-        cal = cal_set.get(unit, sensor)
-    except CalibrationError as exc:
-        out["error"] = str(exc)
-        return out
-    out.update(cal.to_dict())
-    return out
-
-
-@calibration_app.command("show")
-def calibration_show(
-    set_id: Annotated[str, typer.Argument(help="Set id or folder.")],
-    unit: Annotated[str | None, typer.Option("--unit", "-u", help="Only this unit.")] = None,
-    sensor: Annotated[str | None, typer.Option("--sensor", "-s", help="Only this sensor.")] = None,
-    roots: RootsOption = None,
-    as_json: JsonOption = False,
-) -> None:
-    """Show the parameters and quality of a set's calibrations."""
-    cal_set = load_set(set_id, roots=roots)
-    every = cal_set.keys()
-    keys = [
-        k for k in every if (unit is None or k[0] == unit) and (sensor is None or k[1] == sensor)
-    ]
-    if unit is not None and not keys:
-        have = ", ".join(f"{u}/{s}" for u, s in every)
-        what = unit + (f"/{sensor}" if sensor else "")
-        raise CalibrationError(f"set {cal_set.id!r} has nothing for {what}; it has: {have}")
-    entries = [_entry_summary(cal_set, u, s) for u, s in keys]
-    if as_json:
-        print_json({**cal_set.summary(), "entries": entries})
-        return
-    console.print(
-        f"[bold]{cal_set.id}[/bold] ({cal_set.device}, {cal_set.origin}): {cal_set.label}"
-    )
-    if cal_set.description:
-        console.print(cal_set.description, highlight=False)
-    for entry in entries:
-        console.print(f"[bold]{entry['unit']} {entry['sensor']}[/bold]: {entry.get('model', '?')}")
-        if "error" in entry:
-            console.print(f"  [red]{entry['error']}[/red]")
-            continue
-        console.print(
-            f"  axes {', '.join(entry['axes'])}, {entry['raw_unit']} → {entry['physical_unit']}"
-        )
-        for key, value in entry["parameters"].items():
-            text = _fmt(value)
-            console.print(f"  {key}: {text if len(text) < 200 else text[:200] + '…'}")
-        q = entry.get("quality")
-        if q:
-            console.print(f"  quality: {q['verdict']} — {q['summary']}")
-        if entry.get("created") or entry.get("source"):
-            console.print(
-                f"  {entry.get('created') or ''} {entry.get('source') or ''}".rstrip(),
-                highlight=False,
-            )
-
-
-@calibration_app.command("import-lab")
-def calibration_import_lab(
-    folder: Annotated[Path, typer.Argument(help="Folder with the lab's *CalParams.mat files.")],
-    out: Annotated[Path, typer.Option("--out", "-o", help="Calibration set folder to write.")],
-    device: Annotated[
-        str, typer.Option("--device", "-d", help="Device id of the files.")
-    ] = "gaitwatch",
-    force: ForceOption = False,
-) -> None:
-    """Migrate the lab's MATLAB calibration parameter files into a calibration set."""
-    for path in import_lab_folder(folder, out, force=force, device=device):
-        console.print(f"wrote {path}")
