@@ -26,13 +26,14 @@ if TYPE_CHECKING:
         default_calibrations,
         random_calibrations,
     )
+    from gaitscope.simulate._calibration_session import simulate_calibration_session
     from gaitscope.simulate._csv_writer import write_csv
     from gaitscope.simulate._maneuvers import MANEUVER_KINDS
     from gaitscope.simulate._mat_writer import write_gaitwatch_mat
     from gaitscope.simulate._params import SIMULATION_PARAMS
     from gaitscope.simulate._sd_writer import write_sd_image
     from gaitscope.simulate._sensors import SENSOR_MODELS, SensorModel
-    from gaitscope.simulate._simulate import simulate, simulate_calibration_session
+    from gaitscope.simulate._simulate import simulate
     from gaitscope.simulate._simulation import FORMATS, Simulation, format_for, write_sd_card
     from gaitscope.simulate._truth import GroundTruth
 
@@ -52,7 +53,7 @@ _EXPORTS = {
     "SENSOR_MODELS": "_sensors",
     "SensorModel": "_sensors",
     "simulate": "_simulate",
-    "simulate_calibration_session": "_simulate",
+    "simulate_calibration_session": "_calibration_session",
     "FORMATS": "_simulation",
     "Simulation": "_simulation",
     "format_for": "_simulation",

@@ -1,10 +1,11 @@
-"""``simulate`` and ``simulate_calibration_session``: the simulator's entry points.
+"""``simulate``: a walking recording, and the assembly shared with calibration sessions.
 
-Both assemble the same pipeline: kinematics of every unit (body model and/or calibration
-jig) → true sensor values → sensor models and inverse calibration → raw counts in the
-device's native layout, with the ground truth. Every random draw comes from a stream named
-after what it is for (``gait``, ``noise/<unit>/<sensor>`` …) seeded by ``seed``, so a seed
-gives the same recording and changing one option does not reshuffle the others.
+Both entry points (this and :mod:`._calibration_session`) run the same pipeline: kinematics
+of every unit (body model and/or calibration jig) → true sensor values → sensor models and
+inverse calibration → raw counts in the device's native layout, with the ground truth. Every
+random draw comes from a stream named after what it is for (``gait``, ``noise/<unit>/<sensor>``
+…) seeded by ``seed``, so a seed gives the same recording and changing one option does not
+reshuffle the others.
 """
 
 from __future__ import annotations
@@ -27,21 +28,18 @@ from gaitscope.simulate._calibration import (
     random_calibrations,
 )
 from gaitscope.simulate._gait import (
-    EVENT_PHASES,
     RAMP_S,
     GaitSettings,
-    WalkPlan,
     plan_walk,
 )
 from gaitscope.simulate._jets import FloatArray
 from gaitscope.simulate._maneuvers import (
-    MANEUVER_KINDS,
     Segment,
     maneuver_segments,
     segment_intervals,
     segments_duration,
 )
-from gaitscope.simulate._motions import Motions, body_motions, jig_motions
+from gaitscope.simulate._motions import Motions, body_motions
 from gaitscope.simulate._native import csv_layout, gaitwatch_header, gaitwatch_table
 from gaitscope.simulate._params import CSV_ONLY, SIMULATION_PARAMS
 from gaitscope.simulate._pressure import load_to_counts
@@ -55,6 +53,7 @@ from gaitscope.simulate._sensors import (
 )
 from gaitscope.simulate._simulation import Simulation
 from gaitscope.simulate._truth import GroundTruth
+from gaitscope.simulate._truth_fill import gait_truth, kinematic_truth, slice_truth
 
 GAITWATCH_RATES_HZ = (50, 100, 200, 400)
 
@@ -86,10 +85,6 @@ def _sampling_rate(device: DeviceSpec, fs_hz: float) -> float:
 def _field_ned(values: Mapping[str, Any]) -> FloatArray:
     inc = np.deg2rad(values["mag_inclination_deg"])
     return values["mag_field_gauss"] * np.array([np.cos(inc), 0.0, np.sin(inc)])
-
-
-def _round_list(x: FloatArray, digits: int = 6) -> list[float]:
-    return [round(float(v), digits) for v in x]
 
 
 # -- raw counts -------------------------------------------------------------------------------
@@ -165,113 +160,6 @@ def _raw_counts(
 
 
 # -- truth ------------------------------------------------------------------------------------
-def _kinematic_truth(device: DeviceSpec, motions: Motions, truth: GroundTruth) -> None:
-    """Angles (converted to degrees in place: ``motions`` is not used afterwards), quaternions,
-    knee flexion, pelvis and heading."""
-    pitch: dict[tuple[str, str], FloatArray] = {}
-    for unit in device.units:
-        deg = np.rad2deg(motions.euler[unit.id], out=motions.euler[unit.id])
-        truth.angles[unit.id] = {"yaw": deg[0], "pitch": deg[1], "roll": deg[2]}
-        if unit.id in motions.quaternions:
-            truth.quaternions[unit.id] = motions.quaternions[unit.id]
-        if unit.segment in ("thigh", "shank"):
-            pitch[(unit.side, unit.segment)] = deg[1]
-    for side in ("right", "left"):
-        if (side, "thigh") in pitch and (side, "shank") in pitch:
-            truth.knee_flexion[side] = pitch[(side, "thigh")] - pitch[(side, "shank")]
-    if motions.pelvis is not None and motions.heading is not None:
-        truth.pelvis_position = motions.pelvis
-        truth.heading = np.rad2deg(motions.heading, out=motions.heading)
-
-
-def _gait_truth(plan: WalkPlan, fs: float, truth: GroundTruth, t_body: float, t_end: float) -> None:
-    def sample(t: FloatArray) -> list[int]:
-        return [int(i) for i in np.clip(np.rint(t * fs), 0, truth.n_samples - 1)]
-
-    turn_starts = np.array([turn.start_s for turn in plan.turns])
-    for side in ("right", "left"):
-        truth.events[side] = {}
-        truth.event_times[side] = {}
-        for event in EVENT_PHASES:
-            t = plan.event_times(side, event)
-            t = t[(t >= 0) & (t < t_end)]
-            truth.events[side][event] = sample(t)
-            truth.event_times[side][event] = _round_list(t)
-        offset = 0.0 if side == "right" else 0.5
-        t_ic = np.asarray(truth.event_times[side]["initial_contact"])
-        cycles = np.rint(np.interp(t_ic, plan.path_time, plan.path_phase) + offset).astype(np.int64)
-        points, _ = plan.landing_points(side, cycles)
-        strides = []
-        for i in range(len(t_ic) - 1):
-            if cycles[i + 1] != cycles[i] + 1:
-                continue
-            t0, t1 = float(t_ic[i]), float(t_ic[i + 1])
-            k = int(np.searchsorted(turn_starts, t1)) - 1  # latest turn starting before t1
-            turning = k >= 0 and turn_starts[k] + plan.settings.turn_s > t0
-            strides.append(
-                {
-                    "start": sample(np.array([t0]))[0],
-                    "stop": sample(np.array([t1]))[0],
-                    "start_s": round(t0, 6),
-                    "stop_s": round(t1, 6),
-                    "duration_s": round(t1 - t0, 6),
-                    "length_m": round(float(np.linalg.norm((points[i + 1] - points[i])[:2])), 6),
-                    "turning": bool(turning),
-                }
-            )
-        truth.strides[side] = strides
-    marks = [("stand", t_body)]
-    marks.append(("walk", plan.walk_start_s))
-    for turn in plan.turns:
-        marks += [("turn", turn.start_s), ("walk", turn.start_s + plan.settings.turn_s)]
-    marks.append(("stand", plan.walk_stop_s))
-    for (kind, t0), (_, t1) in zip(marks, [*marks[1:], ("end", t_end)], strict=True):
-        if t1 > t0:
-            truth.activities.append(
-                {
-                    "kind": kind,
-                    "start": int(np.ceil(t0 * fs - 1e-9)),
-                    "stop": min(int(np.ceil(t1 * fs - 1e-9)), truth.n_samples),
-                    "start_s": round(t0, 6),
-                    "stop_s": round(t1, 6),
-                }
-            )
-
-
-def _slice_truth(truth: GroundTruth, keep: np.ndarray) -> None:
-    """Keep only the rows a CSV file holds; re-index events and intervals to them."""
-    truth.time = truth.time[keep]
-    for unit in truth.angles:
-        truth.angles[unit] = {k: v[keep] for k, v in truth.angles[unit].items()}
-    truth.quaternions = {k: v[keep] for k, v in truth.quaternions.items()}
-    truth.knee_flexion = {k: v[keep] for k, v in truth.knee_flexion.items()}
-    truth.signals = {u: {s: v[keep] for s, v in d.items()} for u, d in truth.signals.items()}
-    truth.pressure_load = {k: v[keep] for k, v in truth.pressure_load.items()}
-    if truth.pelvis_position is not None:
-        truth.pelvis_position = truth.pelvis_position[keep]
-    if truth.heading is not None:
-        truth.heading = truth.heading[keep]
-
-    def remap(i: int) -> int:
-        return int(min(np.searchsorted(keep, i), keep.shape[0] - 1))
-
-    for side, events in truth.events.items():
-        for name in events:
-            events[name] = [
-                int(np.argmin(np.abs(truth.time - t))) for t in truth.event_times[side][name]
-            ]
-    for strides in truth.strides.values():
-        for s in strides:
-            s["start"], s["stop"] = remap(s["start"]), remap(s["stop"])
-    for item in [*truth.activities, *truth.maneuvers]:
-        item["start"], item["stop"] = remap(item["start"]), min(remap(item["stop"]), keep.shape[0])
-    for sensors in truth.saturation.values():
-        for info in sensors.values():
-            kept = np.searchsorted(keep, np.asarray(info["samples"], dtype=np.int64))
-            info["samples"] = sorted({int(k) for k in kept if k < keep.shape[0]})
-
-
-# -- assembly ---------------------------------------------------------------------------------
 def _assemble(
     device: DeviceSpec,
     time: FloatArray,
@@ -292,7 +180,7 @@ def _assemble(
         for sensor, v in sensors.items():
             if sensor != "pressure":
                 truth.signals.setdefault(unit_id, {})[sensor] = v
-    _kinematic_truth(device, motions, truth)
+    kinematic_truth(device, motions, truth)
     raws = _raw_counts(device, signals, calibrations, values, fs, seed, active_mag, truth)
     n = time.shape[0]
     if device.format.kind == "gaitwatch":
@@ -319,7 +207,7 @@ def _assemble(
     )
     truth.file_edits = layout.edits
     if layout.keep.shape[0] != n:
-        _slice_truth(truth, layout.keep)
+        slice_truth(truth, layout.keep)
     preamble = ("WAGYRO;10",) if device.id == "wagyromag" else ()
     return Simulation(device, fs, truth, columns=layout.columns, preamble=preamble)
 
@@ -495,7 +383,7 @@ def simulate(
                 "stop_s": t_body,
             }
         )
-    _gait_truth(plan, fs, truth, t_body, t_end)
+    gait_truth(plan, fs, truth, t_body, t_end)
     cal_source = (
         "random"
         if randomize_calibration
@@ -515,121 +403,4 @@ def simulate(
     return _assemble(
         spec, time, fs, motions, calibrations, values, seed, truth,
         active_mag=None, start_time=start_time, file_number=file_number, prefix=prefix,
-    )  # fmt: skip
-
-
-_KIND_SENSORS = {
-    "acc1d": ("acc",),
-    "acc3d": ("acc",),
-    "gyro": ("gyr",),
-    "mag": ("mag",),
-    "imu": ("acc", "gyr"),
-}
-
-
-def simulate_calibration_session(
-    device: str | Path | DeviceSpec,
-    unit: str,
-    sensor: str,
-    kind: str,
-    *,
-    seed: int = 0,
-    randomize_calibration: bool = True,
-    calibration: Any = None,
-    rotation_deg: float = 180.0,
-    noise_scale: float = 1.0,
-    start_time: datetime | None = None,
-    **params: Any,
-) -> Simulation:
-    """Simulate a calibration session: every unit on the jig, moved for one calibration.
-
-    Parameters
-    ----------
-    device
-        Device id, YAML description or spec.
-    unit, sensor
-        The unit and sensor the session calibrates (checked to exist; the truth's ``focus``).
-    kind
-        ``acc1d`` (±1 g two-point poses on each of the sensor's axes), ``acc3d`` (twelve
-        well-spread static poses), ``gyro`` (rests and two known turns of ``rotation_deg``
-        about each axis), ``mag`` (random rotations covering the sphere) or ``imu`` (six
-        faces and one turn about each axis: a Ferraris session).
-    seed
-        Seed of every random draw.
-    randomize_calibration
-        Draw the true parameters within lab-like ranges (default), else use the device's
-        default set (or ``calibration``).
-    rotation_deg
-        Angle of each known turn (°).
-    noise_scale
-        Multiplies the sensors' white noise.
-    **params
-        Other :data:`SIMULATION_PARAMS` (``gyro_drift_dps``, ``mag_spikes_per_min`` …).
-
-    Returns
-    -------
-    Simulation
-        ``truth.calibration[unit][sensor]`` holds the true parameters, ``truth.maneuvers``
-        the intervals (static poses with their ``up_body`` direction, turns with axis and
-        angle).
-    """
-    spec = load_device(device)
-    unit_spec = spec.unit(unit)
-    if sensor not in unit_spec.sensors:
-        raise ParameterError(
-            f"unit {unit!r} has no {sensor!r} sensor; it has {', '.join(unit_spec.sensors)}"
-        )
-    if kind not in _KIND_SENSORS:
-        raise ParameterError(
-            f"unknown calibration kind {kind!r}; expected one of {', '.join(_KIND_SENSORS)}"
-        )
-    if sensor not in _KIND_SENSORS[kind]:
-        raise ParameterError(
-            f"a {kind!r} session calibrates {' or '.join(_KIND_SENSORS[kind])}, not {sensor!r}"
-        )
-    assert kind in MANEUVER_KINDS
-    for u in spec.units:
-        check_unit(u)
-    given = {"rotation_deg": rotation_deg, "noise_scale": noise_scale, **params}
-    values = _validated(spec, given)
-    fs = _sampling_rate(spec, values["fs_hz"])
-    axes = spec.unit(unit).sensors[sensor].axis_names
-    segments = maneuver_segments(
-        kind,
-        _stream(seed, "maneuvers"),
-        acc_axes=axes,
-        gyro_axes=axes,
-        rotation_deg=values["rotation_deg"],
-        fs=fs,
-    )
-    duration = segments_duration(segments) + 1.0
-    time = np.arange(round(duration * fs), dtype=np.float64) / fs
-    motions = jig_motions(spec, time, segments, _field_ned(values))
-    truth = GroundTruth(device=spec.id, fs=fs, time=time)
-    truth.maneuvers = segment_intervals(segments, fs, time.shape[0])
-    truth.activities = [
-        {
-            "kind": "calibration",
-            "start": 0,
-            "stop": time.shape[0],
-            "start_s": 0.0,
-            "stop_s": duration,
-        }
-    ]
-    truth.focus = {"unit": unit, "sensor": sensor, "kind": kind}
-    truth.parameters = {
-        **values,
-        "seed": seed,
-        "randomize_calibration": randomize_calibration,
-        "calibration_source": "random"
-        if randomize_calibration
-        else str(getattr(calibration, "id", calibration) or spec.calibration_set),
-        "fs": fs,
-    }
-    calibrations = _calibrations(
-        spec, randomize_calibration, calibration, seed, values["mag_field_gauss"]
-    )
-    return _assemble(
-        spec, time, fs, motions, calibrations, values, seed, truth,
-        active_mag=None, start_time=start_time, file_number=1, prefix="CAL",
     )  # fmt: skip
