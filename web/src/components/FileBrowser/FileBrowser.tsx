@@ -1,4 +1,4 @@
-import { useEffect, useState } from "react";
+import { useEffect, useRef, useState } from "react";
 import { api, type App, type FileListing } from "../../api/client";
 
 /** Accessible names of a file browser (tests and screen readers find the controls by them). */
@@ -37,14 +37,19 @@ export function FileBrowser({
     setChosen(path);
     onChoose(root, path);
   };
+  // Only the latest listing request may update the view: switching roots (or folders)
+  // quickly must not let a slower, older answer overwrite the newer one.
+  const latest = useRef(0);
   const browse = (path: string) => {
     if (!app.roots.length) return;
+    const request = ++latest.current;
     api.listFiles(root, path).then(
       (l) => {
+        if (request !== latest.current) return;
         setListing(l);
         choose(null);
       },
-      (e: Error) => onError(e.message),
+      (e: Error) => request === latest.current && onError(e.message),
     );
   };
   // eslint-disable-next-line react-hooks/exhaustive-deps
