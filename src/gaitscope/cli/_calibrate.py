@@ -127,6 +127,24 @@ def _save(
 
 
 # -- commands --------------------------------------------------------------------------------
+def _finish(
+    rec: Recording,
+    file: Path,
+    unit: str,
+    results: list[tuple[str, Calibration]],
+    note: str | None,
+    out: Path | None,
+    force: bool,
+    as_json: bool,
+) -> None:
+    """Stamp the fits with their provenance (unless ``note`` is None: already stamped), save
+    them into the set and report them."""
+    if note is not None:
+        results = [(s, with_provenance(c, rec, file.name, unit, s, note)) for s, c in results]
+    written = _save(out or _default_out(rec, file), rec, unit, results, force)
+    _report(results, written, as_json, file, unit)
+
+
 @calibrate_app.command("acc1d")
 @with_param_options(static=STATIC_PARAMS)
 def calibrate_acc1d(
@@ -153,11 +171,16 @@ def calibrate_acc1d(
         params=params["static"],
         adc_range=inputs.adc_range,
     )
-    cal = with_provenance(
-        cal, rec, file.name, unit, "acc", f"two-point fit ({_params_note(params)})"
+    _finish(
+        rec,
+        file,
+        unit,
+        [("acc", cal)],
+        f"two-point fit ({_params_note(params)})",
+        out,
+        force,
+        as_json,
     )
-    written = _save(out or _default_out(rec, file), rec, unit, [("acc", cal)], force)
-    _report([("acc", cal)], written, as_json, file, unit)
 
 
 @calibrate_app.command("acc3d")
@@ -191,16 +214,8 @@ def calibrate_acc3d(
         physical_unit="g",
         axes=axes,  # type: ignore[arg-type]
     )
-    cal = with_provenance(
-        cal,
-        rec,
-        file.name,
-        unit,
-        "acc",
-        f"ellipsoid fit of {len(rests)} rests ({_params_note(params)})",
-    )
-    written = _save(out or _default_out(rec, file), rec, unit, [("acc", cal)], force)
-    _report([("acc", cal)], written, as_json, file, unit)
+    note = f"ellipsoid fit of {len(rests)} rests ({_params_note(params)})"
+    _finish(rec, file, unit, [("acc", cal)], note, out, force, as_json)
 
 
 @calibrate_app.command("gyro")
@@ -242,11 +257,16 @@ def calibrate_gyro(
         hint = " Calibrate one axis at a time with --axis." if len(axes) > 1 else ""
         raise CalibrationError(f"{unit} gyroscope: " + "; ".join(problems) + hint)
     assert merged is not None
-    cal = with_provenance(
-        merged, rec, file.name, unit, "gyr", f"gyroscope fit ({_params_note(params)})"
+    _finish(
+        rec,
+        file,
+        unit,
+        [("gyr", merged)],
+        f"gyroscope fit ({_params_note(params)})",
+        out,
+        force,
+        as_json,
     )
-    written = _save(out or _default_out(rec, file), rec, unit, [("gyr", cal)], force)
-    _report([("gyr", cal)], written, as_json, file, unit)
 
 
 @calibrate_app.command("mag")
@@ -309,11 +329,16 @@ def calibrate_mag(
         physical_unit="G",
         axes=axes,  # type: ignore[arg-type]
     )
-    cal = with_provenance(
-        cal, rec, file.name, unit, "mag", f"ellipsoid fit, {source} ({_params_note(params)})"
+    _finish(
+        rec,
+        file,
+        unit,
+        [("mag", cal)],
+        f"ellipsoid fit, {source} ({_params_note(params)})",
+        out,
+        force,
+        as_json,
     )
-    written = _save(out or _default_out(rec, file), rec, unit, [("mag", cal)], force)
-    _report([("mag", cal)], written, as_json, file, unit)
 
 
 @calibrate_app.command("imu")
@@ -357,5 +382,4 @@ def calibrate_imu(
         ("gyr", with_provenance(result.gyr.with_info(), rec, file.name, unit, "gyr", note)),
     ]
     items = [(s, dataclasses.replace(c, quality=result.quality)) for s, c in items]
-    written = _save(out or _default_out(rec, file), rec, unit, items, force)
-    _report(items, written, as_json, file, unit)
+    _finish(rec, file, unit, items, None, out, force, as_json)
