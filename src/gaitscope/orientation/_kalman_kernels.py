@@ -2,7 +2,8 @@
 
 State x = (angle, bias), prediction ``angle ← angle + (ω − bias)·dt`` with
 Φ = [[1, −dt], [0, 1]], measurement H = [1, 0]. The covariance is kept as its three distinct
-entries (p11, p12, p22), so one sample costs a few multiplications and one division.
+entries (p11, p12, p22), so one sample costs a few multiplications and one division. The
+plain filter and the gated one share :func:`_step`; they differ only in where (R, Q) come from.
 """
 
 from __future__ import annotations
@@ -10,6 +11,41 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _step(
+    a: float,
+    b: float,
+    p11: float,
+    p12: float,
+    p22: float,
+    w: float,
+    z: float,
+    dt: float,
+    r: float,
+    q11: float,
+    q22: float,
+) -> tuple[float, float, float, float, float]:
+    """One prediction (skipped for a NaN rate) and correction (skipped for a NaN angle)."""
+    if w == w:
+        a += (w - b) * dt
+        p11 = p11 - 2.0 * dt * p12 + dt * dt * p22 + q11
+        p12 = p12 - dt * p22
+        p22 = p22 + q22
+    if z == z:
+        s = p11 + r
+        if s > 0.0:
+            inv = 1.0 / s
+            k1 = p11 * inv
+            k2 = p12 * inv
+            v = z - a
+            a += k1 * v
+            b += k2 * v
+            p22 -= p12 * k2
+            p12 -= p11 * k2
+            p11 -= p11 * k1
+    return a, b, p11, p12, p22
 
 
 @njit(cache=True, nogil=True)
@@ -29,34 +65,11 @@ def kf_series(
 
     ``angle_out`` is NaN where the rate was NaN (the rotation over that sample is unknown).
     """
-    a = angle0
-    b = bias0
-    p11 = 1.0
-    p12 = 0.0
-    p22 = 1.0
-    dt2 = dt * dt
+    a, b, p11, p12, p22 = angle0, bias0, 1.0, 0.0, 1.0
     for i in range(rate.shape[0]):
         w = rate[i]
-        have_rate = w == w
-        if have_rate:
-            a += (w - b) * dt
-            p11 = p11 - 2.0 * dt * p12 + dt2 * p22 + q11
-            p12 = p12 - dt * p22
-            p22 = p22 + q22
-        z = meas[i]
-        if z == z:
-            s = p11 + r
-            if s > 0.0:
-                inv = 1.0 / s
-                k1 = p11 * inv
-                k2 = p12 * inv
-                v = z - a
-                a += k1 * v
-                b += k2 * v
-                p22 -= p12 * k2
-                p12 -= p11 * k2
-                p11 -= p11 * k1
-        angle_out[i] = a if have_rate else np.nan
+        a, b, p11, p12, p22 = _step(a, b, p11, p12, p22, w, meas[i], dt, r, q11, q22)
+        angle_out[i] = a if w == w else np.nan
         bias_out[i] = b
 
 
@@ -78,36 +91,13 @@ def gated_kf_series(
     bias_out: NDArray[np.float64],
 ) -> None:
     """The same filter with (R, Q) switched per sample by the motion marker ``moving``."""
-    a = angle0
-    b = bias0
-    p11 = 1.0
-    p12 = 0.0
-    p22 = 1.0
-    dt2 = dt * dt
+    a, b, p11, p12, p22 = angle0, bias0, 1.0, 0.0, 1.0
     for i in range(rate.shape[0]):
         if moving[i]:
             r, q11, q22 = r_motion, q11_motion, q22_motion
         else:
             r, q11, q22 = r_rest, q11_rest, q22_rest
         w = rate[i]
-        have_rate = w == w
-        if have_rate:
-            a += (w - b) * dt
-            p11 = p11 - 2.0 * dt * p12 + dt2 * p22 + q11
-            p12 = p12 - dt * p22
-            p22 = p22 + q22
-        z = meas[i]
-        if z == z:
-            s = p11 + r
-            if s > 0.0:
-                inv = 1.0 / s
-                k1 = p11 * inv
-                k2 = p12 * inv
-                v = z - a
-                a += k1 * v
-                b += k2 * v
-                p22 -= p12 * k2
-                p12 -= p11 * k2
-                p11 -= p11 * k1
-        angle_out[i] = a if have_rate else np.nan
+        a, b, p11, p12, p22 = _step(a, b, p11, p12, p22, w, meas[i], dt, r, q11, q22)
+        angle_out[i] = a if w == w else np.nan
         bias_out[i] = b
