@@ -70,6 +70,10 @@ def _write_parquet(path: Path, table: SignalTable, _: Mapping[str, str] | None) 
         path,
         compression="lz4",  # 30 % faster than zstd here for 15 % more bytes
         use_dictionary=integer or False,
+        # Statistics only for the time axis (readers filter time ranges with them); computing
+        # them for 90 signal columns cost a tenth of the write. Large pages: fewer headers.
+        write_statistics=["time"],
+        data_page_size=8 << 20,
     )
 
 
