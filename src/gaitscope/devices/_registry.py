@@ -10,6 +10,7 @@ import yaml
 from pydantic import ValidationError
 
 from gaitscope._validation import error_items
+from gaitscope._yaml import load_yaml
 from gaitscope.devices._spec import DeviceSpec
 from gaitscope.exceptions import DeviceError
 
@@ -25,7 +26,7 @@ def _format_validation_error(source: str, error: ValidationError) -> str:
 def parse_device(text: str, source: str = "<device>") -> DeviceSpec:
     """Validate a device description given as YAML text; errors name the field."""
     try:
-        data = yaml.safe_load(text)
+        data = load_yaml(text)
     except yaml.YAMLError as exc:
         raise DeviceError(f"{source}: not valid YAML ({exc})") from None
     if not isinstance(data, dict):

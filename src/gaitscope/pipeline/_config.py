@@ -31,6 +31,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from gaitscope._validation import describe
+from gaitscope._yaml import load_yaml
 from gaitscope.devices import DeviceSpec
 from gaitscope.exceptions import GaitScopeError, ParameterError
 from gaitscope.orientation import get_algorithm
@@ -68,7 +69,7 @@ class ProcessingConfig(BaseModel):
         if not path.is_file():
             raise GaitScopeError(f"{path}: configuration file not found")
         try:
-            data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+            data = load_yaml(path.read_text(encoding="utf-8")) or {}
         except yaml.YAMLError as exc:
             raise GaitScopeError(f"{path}: not valid YAML/JSON ({exc})") from None
         return cls.parse(data, str(path))
