@@ -7,6 +7,7 @@ status 2; nothing the user did wrong shows a traceback.
 
 from __future__ import annotations
 
+import os
 import sys
 from typing import Annotated
 
@@ -57,8 +58,20 @@ def run(argv: list[str] | None = None) -> int:
 
 
 def main() -> None:
-    """Console-script entry point."""
-    sys.exit(run())
+    """Console-script entry point.
+
+    Ends the process without Python's teardown once the command is done and its output is
+    flushed (as mypy does): freeing a one-hour recording's gigabyte of arrays object by
+    object took 0.4 s, which the operating system does at no cost when the process ends.
+    Every file the command writes is complete and closed (atomically renamed) by then.
+    """
+    code = run()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (BrokenPipeError, ValueError):  # output closed by the reader (e.g. `| head`)
+        pass
+    os._exit(code)
 
 
 __all__ = ["app", "main", "run"]
