@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from gaitscope.calibration._affine import affine
 from gaitscope.calibration._model import Calibration, array, number, register_model
 from gaitscope.exceptions import CalibrationError
 
@@ -62,8 +63,8 @@ class EllipsoidCalibration(Calibration):
         return None if self.quality is None else self.quality.coverage
 
     def _apply(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
-        # One 3x3 inverse and a matrix product: a batched solve per sample is 20x slower.
-        return np.asarray(((raw - self.b) @ np.linalg.inv(self.S).T) * self.signs)
+        # One 3x3 inverse and a product: a batched solve per sample is 20x slower.
+        return affine(raw, np.linalg.inv(self.S) * self.signs[:, None], self.b)
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.asarray((values * self.signs) @ self.S.T + self.b)

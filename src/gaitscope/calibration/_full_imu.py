@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gaitscope.calibration._affine import affine
 from gaitscope.calibration._matrix import MatrixCalibration
 from gaitscope.calibration._model import array, register_model
 from gaitscope.exceptions import CalibrationError
@@ -56,7 +57,7 @@ class FullImuCalibration(MatrixCalibration):
                     f"({arr.shape[0]}, 3) in g"
                 )
             assert self.K_ga is not None
-            arr = arr - acc_arr @ self.K_ga.T
+            arr = arr - affine(acc_arr, self.K_ga)
         out = self._apply(arr)
         return out[:, 0] if squeeze else out
 

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from gaitscope.calibration._affine import affine
 from gaitscope.calibration._model import Calibration, array, register_model
 from gaitscope.exceptions import CalibrationError
 
@@ -53,7 +54,7 @@ class MatrixCalibration(Calibration):
         return np.asarray(self.K @ self.R)
 
     def _apply(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
-        return np.asarray((raw - self.b) @ np.linalg.inv(self.forward_matrix).T)
+        return affine(raw, np.linalg.inv(self.forward_matrix), self.b)
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.asarray(values @ self.forward_matrix.T + self.b)
