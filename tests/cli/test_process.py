@@ -63,6 +63,17 @@ def test_process_to_every_data_format(tmp_path: Path, walk: Path) -> None:
             np.testing.assert_allclose(data[:, 1], kf, rtol=1e-9, atol=1e-7)
 
 
+def test_precision_option(tmp_path: Path, walk: Path) -> None:
+    ids = "right_shank/pitch/kf,right_shank/acc/x/raw"
+    for precision, dtype in ((None, np.float32), ("float64", np.float64)):
+        out = tmp_path / f"{precision}.parquet"
+        extra = ["--precision", precision] if precision else []
+        assert run(["process", str(walk), "--signals", ids, "--out", str(out), *extra]) == 0
+        table = pq.read_table(out)
+        assert table.column("right_shank/pitch/kf").to_numpy().dtype == dtype
+        assert table.column("right_shank/acc/x/raw").to_numpy().dtype == np.int16
+
+
 def test_process_with_layout_figures_and_workspace(tmp_path: Path, walk: Path) -> None:
     layout = tmp_path / "layout.json"
     first = [["right_shank/pitch/kf", "right_shank/pitch/acc"], ["right_knee/flexion/kf"]]
@@ -112,6 +123,7 @@ def test_process_with_layout_figures_and_workspace(tmp_path: Path, walk: Path) -
         (["--format", "bmp", "--out", "x.csv"], "unknown figure format 'bmp'"),
         (["--out", "x.xlsx"], "cannot tell the format"),
         (["--calibration", "/nonexistent/set"], "no calibration set"),
+        (["--out", "x.parquet", "--precision", "half"], "unknown precision 'half'"),
     ],
 )
 def test_user_errors_exit_2(tmp_path: Path, walk: Path, args: list[str], message: str) -> None:

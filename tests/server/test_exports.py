@@ -105,6 +105,7 @@ def test_other_data_formats(client, gaitwatch, fmt: str, magic: bytes) -> None:
         ({"ids": ["nope"]}, "unknown signal id"),
         ({"ids": [A, A]}, "exported once"),
         ({"ids": []}, "invalid request"),
+        ({"ids": [A], "format": "parquet", "precision": "half"}, "precision"),
     ],
 )
 def test_bad_data_exports(client, gaitwatch, body, says) -> None:

@@ -4,6 +4,7 @@ import {
   saveDownload,
   type Algorithm,
   type App as AppInfo,
+  type DataExport,
   type Device,
   type Job,
   type ProcessingConfig,
@@ -339,11 +340,11 @@ export function App() {
       .finally(() => setBusy(false));
   };
 
-  const exportData = (format: string) => {
+  const exportData = (format: string, precision: DataExport["precision"]) => {
     if (!session) return;
     setBusy(true);
     api
-      .exportData(session.id, { ids: orderedSelected, format, lab_names: true })
+      .exportData(session.id, { ids: orderedSelected, format, lab_names: true, precision })
       .then(
         (d) => {
           saveDownload(d);

@@ -14,7 +14,13 @@ from rich.table import Table
 from gaitscope.cli._app import app, console, err_console, print_json
 from gaitscope.cli._info import DeviceOption, RecordingOption, load
 from gaitscope.exceptions import GaitScopeError
-from gaitscope.exports import data_format, figure_format, render_layout, write_table
+from gaitscope.exports import (
+    data_format,
+    figure_format,
+    render_layout,
+    storage_precision,
+    write_table,
+)
 from gaitscope.layout import Layout
 from gaitscope.pipeline import ProcessingConfig, Result, process
 from gaitscope.recording import Recording
@@ -77,6 +83,14 @@ def process_command(
     out: Annotated[
         Path | None, typer.Option("--out", "-o", help="Data output: .csv, .parquet, .h5 or .mat.")
     ] = None,
+    precision: Annotated[
+        str | None,
+        typer.Option(
+            "--precision",
+            help="Storage of floating-point signals: float32 or float64 "
+            "(default: float32 in Parquet and HDF5, float64 in CSV and MAT).",
+        ),
+    ] = None,
     layout: Annotated[Path | None, typer.Option("--layout", help="Figure layout JSON.")] = None,
     figures: Annotated[
         Path | None,
@@ -95,6 +109,8 @@ def process_command(
 ) -> None:
     """Calibrate, orient and export: data (CSV/Parquet/HDF5/MAT) and figures (from a layout)."""
     data_fmt = data_format(out) if out else None
+    if data_fmt is not None:
+        precision = storage_precision(data_fmt, precision)
     fig_fmt = figure_format(fmt)
     if data_fmt in _WRITER_MODULES:
         # Import the writer's library while the recording is read and processed (those run
@@ -116,7 +132,7 @@ def process_command(
     if out is not None:
         table = result.table(ids)
         names = result.lab_names(ids) if data_fmt == "mat" else None
-        write_table(out, table, data_fmt, mat_names=names, overwrite=force)
+        write_table(out, table, data_fmt, mat_names=names, overwrite=force, precision=precision)
         console.print(f"wrote {out} ({len(table.columns)} signals x {rec.n_samples} samples)")
     if the_layout is not None and figures is not None:
 

@@ -4,11 +4,21 @@ from gaitscope.exports._decimate import minmax_decimate
 from gaitscope.exports._figures import FIGURE_FORMATS, figure_format, render_layout
 from gaitscope.exports._raw import raw_signal_id, raw_table, recording_metadata
 from gaitscope.exports._table import Column, SignalTable
-from gaitscope.exports._writers import DATA_FORMATS, data_format, matlab_name, write_table
+from gaitscope.exports._writers import (
+    DATA_FORMATS,
+    DEFAULT_PRECISION,
+    PRECISIONS,
+    data_format,
+    matlab_name,
+    storage_precision,
+    write_table,
+)
 
 __all__ = [
     "DATA_FORMATS",
+    "DEFAULT_PRECISION",
     "FIGURE_FORMATS",
+    "PRECISIONS",
     "Column",
     "SignalTable",
     "data_format",
@@ -19,5 +29,6 @@ __all__ = [
     "raw_table",
     "recording_metadata",
     "render_layout",
+    "storage_precision",
     "write_table",
 ]

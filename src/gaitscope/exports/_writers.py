@@ -10,6 +10,12 @@ Every format carries the units and the metadata:
   ``unit`` and ``label`` attributes, the metadata JSON in the root attribute ``gaitscope``;
 * MAT (v5): one variable per signal (a MATLAB identifier derived from the id, or a name
   given by ``mat_names``), ``time``, a ``units`` struct and the ``metadata`` JSON string.
+
+Floating-point signals are stored as float64 or float32 (``precision``). The default is float32
+for Parquet and HDF5 — lossless for signals derived from 16-bit samples, 40 % smaller and
+twice as fast to write — and float64 for CSV (printed with 10 significant digits; 7 for
+float32) and MAT (MATLAB's ``double``, what the lab's scripts expect). The time axis is always
+float64; the metadata records the precision (``float_precision``).
 """
 
 from __future__ import annotations
@@ -21,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from gaitscope._io import atomic_path
 from gaitscope._version import __version__
@@ -28,6 +35,10 @@ from gaitscope.exceptions import GaitScopeError
 from gaitscope.exports._table import SignalTable
 
 DATA_FORMATS = ("csv", "parquet", "h5", "mat")
+#: Storage precisions of floating-point signals.
+PRECISIONS = ("float32", "float64")
+#: Each format's precision when none is asked for.
+DEFAULT_PRECISION = {"csv": "float64", "parquet": "float32", "h5": "float32", "mat": "float64"}
 _SUFFIXES = {
     ".csv": "csv",
     ".parquet": "parquet",
@@ -45,36 +56,70 @@ def _metadata_json(table: SignalTable) -> str:
 def _write_csv(path: Path, table: SignalTable, _: Mapping[str, str] | None) -> None:
     header = ["time [s]"] + [f"{c.id} [{c.unit}]" for c in table.columns]
     data = np.column_stack([table.time] + [c.values.astype(np.float64) for c in table.columns])
+    digits = 7 if table.metadata.get("float_precision") == "float32" else 10
+    fmt = ["%.10g"] + [f"%.{digits}g"] * len(table.columns)  # time keeps 10 digits
     with open(path, "w", encoding="utf-8", newline="") as f:
         f.write(f"# gaitscope-metadata: {_metadata_json(table)}\n")
         f.write(",".join(header) + "\n")
-        np.savetxt(f, data, delimiter=",", fmt="%.10g")
+        np.savetxt(f, data, delimiter=",", fmt=fmt)
+
+
+#: Rows per Parquet row group (11 minutes at 200 Hz): each group is converted and encoded
+#: on its own, so writing never holds a second copy of the whole table.
+PARQUET_ROW_GROUP = 1 << 17
+
+
+def _arrow_array(values: NDArray[Any]) -> Any:
+    """A pyarrow array viewing ``values`` (1-D numeric or boolean) without a copy.
+
+    ``pa.array`` would do, but on its first call it imports pandas (a third of a second) to
+    ask whether the input is a pandas object.
+    """
+    import pyarrow as pa
+
+    arr = np.ascontiguousarray(values)
+    if arr.dtype == np.bool_:
+        bits = np.packbits(arr, bitorder="little")
+        return pa.Array.from_buffers(pa.bool_(), arr.shape[0], [None, pa.py_buffer(bits)])
+    kind = pa.from_numpy_dtype(arr.dtype)
+    return pa.Array.from_buffers(kind, arr.shape[0], [None, pa.py_buffer(arr)])
 
 
 def _write_parquet(path: Path, table: SignalTable, _: Mapping[str, str] | None) -> None:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    fields = [pa.field("time", pa.float64(), metadata={"unit": "s", "label": "Time"})]
-    arrays = [pa.array(table.time)]
+    # Non-nullable: missing samples are NaN, never Parquet nulls, and a column without
+    # definition levels encodes a tenth faster.
+    fields = [
+        pa.field("time", pa.float64(), nullable=False, metadata={"unit": "s", "label": "Time"})
+    ]
     for c in table.columns:
-        arr = pa.array(c.values)
-        fields.append(pa.field(c.id, arr.type, metadata={"unit": c.unit, "label": c.label}))
-        arrays.append(arr)
+        kind = pa.from_numpy_dtype(table.stored(c, 0, 0).dtype)
+        meta = {"unit": c.unit, "label": c.label}
+        fields.append(pa.field(c.id, kind, nullable=False, metadata=meta))
     schema = pa.schema(fields, metadata={"gaitscope": _metadata_json(table)})
-    # Dictionary encoding only pays for integer channels; trying it on float signals costs
-    # a third of the write time for nothing.
+    # Integer channels (raw counts, flags) are delta-encoded: a third of dictionary + LZ4's
+    # size in half its time. Float signals barely compress (LZ4 saved 11 % of their bytes for
+    # 35 % more write time), so they are stored plain. Both encodings are in every reader.
     integer = [f.name for f in fields if pa.types.is_integer(f.type)]
-    pq.write_table(
-        pa.Table.from_arrays(arrays, schema=schema),
+    n = table.time.shape[0]
+    with pq.ParquetWriter(
         path,
-        compression="lz4",  # 30 % faster than zstd here for 15 % more bytes
-        use_dictionary=integer or False,
+        schema,
+        compression="none",
+        use_dictionary=False,
+        column_encoding=dict.fromkeys(integer, "DELTA_BINARY_PACKED") or None,
         # Statistics only for the time axis (readers filter time ranges with them); computing
         # them for 90 signal columns cost a tenth of the write. Large pages: fewer headers.
         write_statistics=["time"],
         data_page_size=8 << 20,
-    )
+    ) as writer:
+        for start in range(0, max(n, 1), PARQUET_ROW_GROUP):
+            stop = min(start + PARQUET_ROW_GROUP, n)
+            arrays = [_arrow_array(table.time[start:stop])]
+            arrays += [_arrow_array(table.stored(c, start, stop)) for c in table.columns]
+            writer.write_table(pa.Table.from_arrays(arrays, schema=schema))
 
 
 def _write_h5(path: Path, table: SignalTable, _: Mapping[str, str] | None) -> None:
@@ -85,7 +130,9 @@ def _write_h5(path: Path, table: SignalTable, _: Mapping[str, str] | None) -> No
         t = f.create_dataset("time", data=table.time)
         t.attrs["unit"] = "s"
         for c in table.columns:
-            ds = f.create_dataset(c.id, data=c.values, compression="gzip", compression_opts=4)
+            ds = f.create_dataset(
+                c.id, data=table.stored(c), compression="gzip", compression_opts=4
+            )
             ds.attrs["unit"] = c.unit
             ds.attrs["label"] = c.label
 
@@ -107,7 +154,7 @@ def _write_mat(path: Path, table: SignalTable, names: Mapping[str, str] | None) 
         name = (names or {}).get(c.id) or matlab_name(c.id)
         if name in variables:
             raise GaitScopeError(f"two signals map to the MATLAB variable name {name!r}")
-        variables[name] = c.values.reshape(-1, 1)
+        variables[name] = table.stored(c).reshape(-1, 1)
         units[name] = c.unit
     variables["units"] = units
     variables["metadata"] = _metadata_json(table)
@@ -141,6 +188,17 @@ def data_format(path: str | Path, format: str | None = None) -> str:
     return _SUFFIXES[suffix]
 
 
+def storage_precision(format: str, precision: str | None = None) -> str:
+    """The precision floating-point signals get in ``format``: ``precision`` or the default."""
+    if precision is None:
+        return DEFAULT_PRECISION[format]
+    if precision not in PRECISIONS:
+        raise GaitScopeError(
+            f"unknown precision {precision!r}; expected one of {', '.join(PRECISIONS)}"
+        )
+    return precision
+
+
 def write_table(
     path: str | Path,
     table: SignalTable,
@@ -148,9 +206,16 @@ def write_table(
     *,
     mat_names: Mapping[str, str] | None = None,
     overwrite: bool = True,
+    precision: str | None = None,
 ) -> Path:
-    """Write ``table`` to ``path`` atomically (never half-written) and return the path."""
+    """Write ``table`` to ``path`` atomically (never half-written) and return the path.
+
+    ``precision`` ("float32" or "float64") is how floating-point signals are stored; ``None``
+    takes the format's default (:data:`DEFAULT_PRECISION`).
+    """
     fmt = data_format(path, format)
+    if storage_precision(fmt, precision) == "float32":
+        table = table.with_float32()
     with atomic_path(path, overwrite=overwrite) as tmp:
         _WRITERS[fmt](tmp, table, mat_names)
     return Path(path)

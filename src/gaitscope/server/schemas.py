@@ -244,6 +244,11 @@ class DataExportRequest(BaseModel):
     ids: list[str] = Field(min_length=1)
     format: str = "csv"
     lab_names: bool = Field(default=True, description="MAT: use the lab toolbox's variable names.")
+    precision: Literal["float32", "float64"] | None = Field(
+        default=None,
+        description="Storage of floating-point signals; null: the format's default "
+        "(float32 in Parquet and HDF5, float64 in CSV and MAT).",
+    )
 
 
 # -- workspaces -------------------------------------------------------------------------------

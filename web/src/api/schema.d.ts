@@ -1044,6 +1044,11 @@ export interface components {
              * @default true
              */
             lab_names: boolean;
+            /**
+             * Precision
+             * @description Storage of floating-point signals; null: the format's default (float32 in Parquet and HDF5, float64 in CSV and MAT).
+             */
+            precision?: ("float32" | "float64") | null;
         };
         /**
          * DeviceChoice

@@ -1,5 +1,8 @@
 import { useState } from "react";
+import type { DataExport } from "../../api/client";
 import { Dialog } from "../Dialog/Dialog";
+
+type Precision = NonNullable<DataExport["precision"]>;
 
 export const DATA_FORMATS: [string, string][] = [
   ["csv", "CSV"],
@@ -16,11 +19,12 @@ export function ExportData({
   busy,
 }: {
   count: number;
-  onExport: (format: string) => void;
+  onExport: (format: string, precision: Precision | null) => void;
   onCancel: () => void;
   busy: boolean;
 }) {
   const [format, setFormat] = useState("csv");
+  const [precision, setPrecision] = useState<Precision | "">("");
   return (
     <Dialog
       title="Export data"
@@ -28,7 +32,7 @@ export function ExportData({
       footer={
         <>
           <button onClick={onCancel}>Cancel</button>
-          <button data-autofocus disabled={busy || count === 0} onClick={() => onExport(format)}>
+          <button data-autofocus disabled={busy || count === 0} onClick={() => onExport(format, precision || null)}>
             Export
           </button>
         </>
@@ -43,6 +47,14 @@ export function ExportData({
               {label}
             </option>
           ))}
+        </select>
+      </label>
+      <label>
+        Numbers{" "}
+        <select value={precision} onChange={(e) => setPrecision(e.target.value as Precision | "")}>
+          <option value="">Format default (float32 in Parquet and HDF5, float64 in CSV and MAT)</option>
+          <option value="float32">float32 (7 significant digits, half the size)</option>
+          <option value="float64">float64 (16 significant digits)</option>
         </select>
       </label>
       {busy && <p role="status">Writing…</p>}

@@ -118,5 +118,5 @@ def export_data(request: DataExportRequest, session: SessionDep, state: StateDep
         names = session.result.lab_names([i for i in request.ids if i in session.result.signals])
     name = f"{_stem(session)}_signals{_DATA_SUFFIX[fmt]}"
     with scratch_folder(state.settings) as folder:
-        path = write_table(folder / name, table, fmt, mat_names=names)
+        path = write_table(folder / name, table, fmt, mat_names=names, precision=request.precision)
         return _download(path.read_bytes(), name, fmt)
