@@ -57,7 +57,7 @@ def main() -> None:
     ]
     subprocess.run(cmd, check=True, capture_output=True)  # warm the OS file cache
     wall = []
-    for _ in range(3):
+    for _ in range(7):  # this VM's first touches of fresh memory vary by ±0.5 s: take 7
         t0 = time.perf_counter()
         subprocess.run(cmd, check=True, capture_output=True)
         wall.append(time.perf_counter() - t0)
@@ -86,7 +86,7 @@ def main() -> None:
     )
     print(
         f"  gaitscope process -> Parquet, wall: median {statistics.median(wall):.3f} s, "
-        f"best {min(wall):.3f} s (target < 3 s)"
+        f"best {min(wall):.3f} s, worst {max(wall):.3f} s (target < 3 s)"
     )
     print(
         f"  3x3 figure of 1-hour signals to PNG (A4, 150 dpi): median "

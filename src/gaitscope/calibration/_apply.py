@@ -170,7 +170,12 @@ def calibrate_unit(
         cal = _model_for(recording, calibration_set, unit, sensor)
         raw = recording.raw(unit, sensor)
         order = [cal.axes.index(a) for a in raw.axes]  # calibration columns in recording order
-        raw_cal_order = np.asarray(raw.values, dtype=np.float64)[:, np.argsort(order)]
+        same_order = order == sorted(order)
+        # No permutation copies when the orders agree (they do for every built-in device):
+        # each one is a fresh (N, k) array, and fresh memory is what a long recording costs.
+        raw_cal_order = np.asarray(raw.values, dtype=np.float64)
+        if not same_order:
+            raw_cal_order = raw_cal_order[:, np.argsort(order)]
         if isinstance(cal, FullImuCalibration) and cal.needs_acceleration:
             if "acc" not in out.signals:
                 raise CalibrationError(
@@ -180,7 +185,9 @@ def calibrate_unit(
             values = cal.apply(raw_cal_order, acc=out.signals["acc"].values)
         else:
             values = cal.apply(raw_cal_order)
-        values = np.array(values[:, order], dtype=np.float64)
+        values = values if same_order else values[:, order]
+        if values.dtype != np.float64 or np.may_share_memory(values, raw.values):
+            values = np.array(values, dtype=np.float64)  # edited in place below: never the raw
         display = spec.sensors[sensor].unit  # type: ignore[index]
         if cal.physical_unit != display:
             values *= unit_factor(cal.physical_unit, display, f"{unit}/{sensor}")
