@@ -49,14 +49,14 @@ function lowerBound(a: ArrayLike<number>, v: number): number {
   return lo;
 }
 
+/** Horizontal distance (CSS pixels) within which a click hits a drawn marker. */
+const MARKER_HIT_PX = 5;
+
 /**
  * One uPlot time-series chart fed by the server's binary data: drag or wheel to zoom, Shift+wheel
  * or arrow keys to pan, double click (or 0) to reset; the legend is the data cursor (the value
  * of every plotted signal at the cursor). Zooming asks the server for finer data.
  */
-/** Horizontal distance (CSS pixels) within which a click hits a drawn marker. */
-const MARKER_HIT_PX = 5;
-
 export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, height, label, markers, onError }: TimePlotProps) {
   const box = useRef<HTMLDivElement>(null);
   const plot = useRef<uPlot | null>(null);
@@ -217,9 +217,11 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
       const m = markersRef.current;
       const cur = seriesRef.current;
       if (!m || !cur || !downAt || Math.hypot(e.clientX - downAt[0], e.clientY - downAt[1]) > 4) return;
+      // Everything from the click itself and the series the markers were drawn from: uPlot's
+      // cursor index can be stale after new data arrives, and then names another sample.
+      const left = e.offsetX;
       // A click within a few pixels of a drawn marker toggles that sample, even if finer data
       // arrived since it was drawn (the nearest loaded sample may then be another one).
-      const left = u.cursor.left ?? -1;
       let nearest = -1;
       let bestPx = MARKER_HIT_PX;
       for (const flagged of m.flagged) {
@@ -231,13 +233,15 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
           nearest = flagged;
         }
       }
-      if (nearest >= 0) {
-        m.onToggle(nearest);
-        return;
+      if (nearest < 0) {
+        const n = cur.time.length;
+        if (n === 0) return;
+        const t = u.posToVal(left, "x");
+        let at = Math.min(lowerBound(cur.time, t), n - 1);
+        if (at > 0 && Math.abs(cur.time[at - 1] - t) < Math.abs(cur.time[at] - t)) at -= 1;
+        nearest = cur.index[at];
       }
-      const idx = u.cursor.idx;
-      if (idx === null || idx === undefined) return;
-      m.onToggle(cur.index[idx]);
+      m.onToggle(nearest);
     };
     const dbl = () => onViewRef.current(null);
     over.addEventListener("wheel", wheel, { passive: false });
