@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import re
 
+import pyarrow.parquet as pq
 import pytest
 from playwright.sync_api import expect
 
@@ -230,4 +231,10 @@ def test_whole_flow(page, sim_folder, tmp_path) -> None:
     header = next(csv.reader([lines[1]]))
     assert header[0] == "time [s]" and "right_shank/pitch/kf [deg]" in header and len(header) == 6
     assert len(lines) - 2 == 60 * 200
+    menu(page, "File", "Export data")
+    dialog.get_by_label("Format").select_option("parquet")
+    dialog.get_by_label("Numbers").select_option("float64")
+    parquet = download(page, lambda: dialog.get_by_role("button", name="Export").click())
+    table = pq.read_table(parquet)
+    assert table.schema.field("right_shank/pitch/kf").type == "double" and table.num_rows == 12000
     _switch_device(page, "ECnsole")

@@ -52,7 +52,7 @@ export function ExportData({
       <label>
         Numbers{" "}
         <select value={precision} onChange={(e) => setPrecision(e.target.value as Precision | "")}>
-          <option value="">Format default (float32 in Parquet and HDF5, float64 in CSV and MAT)</option>
+          <option value="">Default (float32 in Parquet and HDF5, float64 in CSV and MAT)</option>
           <option value="float32">float32 (7 significant digits, half the size)</option>
           <option value="float64">float64 (16 significant digits)</option>
         </select>
