@@ -91,6 +91,8 @@ export function App() {
   const [notice, setNotice] = useState<string | null>(null);
   const [busy, setBusy] = useState(false);
   const stopEvents = useRef<(() => void) | null>(null);
+  // Cancel clicked before the server has answered with the job: sent as soon as it does.
+  const cancelRequested = useRef(false);
 
   const device = devices.find((d) => d.id === (session?.device ?? deviceId)) ?? devices[0];
   const fail = useCallback((message: string) => setError(message), []);
@@ -232,10 +234,12 @@ export function App() {
   // -- processing ----------------------------------------------------------------------------
   const run = (s: Session, cfg: ProcessingConfig, next: Screen) => {
     setJob(null);
+    cancelRequested.current = false;
     setScreen("processing");
     api.startJob(s.id, cfg).then(
       (started) => {
         setJob(started);
+        if (cancelRequested.current) api.cancelJob(started.id).catch((e: Error) => fail(e.message));
         stopEvents.current = api.jobEvents(
           started.id,
           (update) => {
@@ -257,6 +261,11 @@ export function App() {
         setScreen("data");
       },
     );
+  };
+
+  const cancelProcessing = () => {
+    if (job) api.cancelJob(job.id).catch((e: Error) => fail(e.message));
+    else cancelRequested.current = true;
   };
 
   const finished = (s: Session, next: Screen) => {
@@ -472,7 +481,7 @@ export function App() {
           />
         )}
         {screen === "processing" && (
-          <Processing job={job} onCancel={() => job && api.cancelJob(job.id).catch((e: Error) => fail(e.message))} />
+          <Processing job={job} onCancel={cancelProcessing} />
         )}
         {screen === "figures" && (
           <FigureStructure layout={layout} onChange={setLayout} signals={figureSignals} onBack={back} onNext={figuresNext} onError={fail} />
