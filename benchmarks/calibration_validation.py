@@ -373,6 +373,7 @@ def gyroscopes() -> None:
         204.8,
         sections=sections,
         rotation_deg={k: -360.0 for k in ("x_rot", "y_rot", "z_rot")},
+        params={"turn_rest_s": 0},  # imucal's method: one gyroscope offset
     )
     print(
         "imucal session, Ferraris with **detected** sections vs imucal's published "

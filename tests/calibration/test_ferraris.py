@@ -139,6 +139,7 @@ def test_reproduces_imucal_with_its_sections(data_dir: Path) -> None:
         204.8,
         sections=sections,
         rotation_deg={k: -360.0 for k in ("x_rot", "y_rot", "z_rot")},
+        params={"turn_rest_s": 0},  # imucal's method: one gyroscope offset, the positions' mean
     )
     np.testing.assert_allclose(cal.acc.K / IMUCAL_G, snap["K_a"], rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(cal.acc.R, snap["R_a"], atol=1e-9)

@@ -100,6 +100,32 @@ def test_trunk_ferraris() -> None:
     assert np.degrees(np.abs(cal.gyr.R - np.diag(np.diag(cal.gyr.R))).max()) < 0.05
 
 
+def test_ecnsole_ferraris_follows_the_gyroscope_drift_to_each_turn() -> None:
+    """20 Hz insole: the bias drifts between positions and turns; each turn's own rest fixes it.
+
+    With one offset for the session (the positions' mean, ``turn_rest_s=0``) this seed's
+    gyroscope misalignment is 0.052°, over the 0.05° target.
+    """
+    sim = simulate_calibration_session("ecnsole", "right_foot", "acc", "imu", seed=5)
+    rec = sim.recording()
+    sa, sg = (rec.device.unit("right_foot").sensors[s] for s in ("acc", "gyr"))
+
+    def misalignment_deg(turn_rest_s: float) -> float:
+        cal = fit_ferraris(
+            np.asarray(rec.raw("right_foot", "acc").values, float),
+            np.asarray(rec.raw("right_foot", "gyr").values, float),
+            time=rec.time,
+            rotation_deg=180.0,
+            acc_signs=[sa.axis_sign(a) for a in "xyz"],
+            gyr_signs=[sg.axis_sign(a) for a in "xyz"],
+            params={"turn_rest_s": turn_rest_s},
+        )
+        return float(np.degrees(np.abs(cal.gyr.R - np.diag(np.diag(cal.gyr.R))).max()))
+
+    assert misalignment_deg(0.0) > 0.05
+    assert misalignment_deg(10.0) < 0.04
+
+
 def test_default_set_recovers_a_simulated_walk() -> None:
     """A walk simulated with the shipped lab tables calibrates back to its truth (noise level)."""
     from gaitscope.calibration import calibrate_recording

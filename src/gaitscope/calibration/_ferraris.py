@@ -32,7 +32,7 @@ from gaitscope.calibration._full_imu import FullImuCalibration
 from gaitscope.calibration._inputs import as_samples, sample_times, saturated
 from gaitscope.calibration._quality import CalibrationQuality, Verdict
 from gaitscope.calibration._static import detect_static_details
-from gaitscope.calibration._turns import TURN_PARAMS, find_turns, rest_level, smooth
+from gaitscope.calibration._turns import TURN_PARAMS, Turn, find_turns, rest_level, smooth
 from gaitscope.exceptions import CalibrationError
 from gaitscope.params import ParamSpec, validate_params
 
@@ -52,6 +52,19 @@ FERRARIS_PARAMS: tuple[ParamSpec, ...] = (
         max=7200.0,
         unit="deg",
         help="Angle of the rotation about each axis (Ferraris: one full turn).",
+    ),
+    ParamSpec(
+        name="turn_rest_s",
+        label="Rest per turn",
+        default=10.0,
+        min=0.0,
+        max=600.0,
+        unit="s",
+        help=(
+            "The gyroscope offset under each turn is measured again on up to this much rest on "
+            "either side of it, since the bias drifts between the positions and the turns; 0 "
+            "uses the six positions' mean, as Ferraris and imucal do."
+        ),
     ),
     ParamSpec(
         name="min_axis_alignment",
@@ -165,20 +178,28 @@ MIN_TURN_PURITY = 0.9
 SAME_TURN_FRACTION = 0.75
 
 
+def _movements(
+    gyr_free: NDArray[np.float64], t: NDArray[np.float64], params: dict[str, Any]
+) -> list[Turn]:
+    """Every movement of the session (turns and moves between positions), from the rate."""
+    speed = np.linalg.norm(gyr_free, axis=1)
+    level = rest_level(smooth(speed, t, params["smoothing_s"]))
+    return find_turns(speed, t, level, params)
+
+
 def _auto_rotations(
     gyr_free: NDArray[np.float64],
     acc_cal: NDArray[np.float64],
     t: NDArray[np.float64],
+    turns: list[Turn],
     params: dict[str, Any],
 ) -> tuple[dict[str, list[tuple[int, int]]], list[dict[str, Any]]]:
-    """The turns about each axis: pure rotations about one body axis, of the largest angle.
+    """The turns about each axis among the ``turns`` (movements): pure rotations about one
+    body axis, of the largest angle.
 
     Full turns (a multiple of 360°) must also end in the pose they started from, which tells
     them from the moves between static positions.
     """
-    speed = np.linalg.norm(gyr_free, axis=1)
-    level = rest_level(smooth(speed, t, params["smoothing_s"]))
-    turns = find_turns(speed, t, level, params)
     full_turn = params["rotation_deg"] % 360.0 == 0.0
     candidates: dict[str, list[tuple[float, tuple[int, int]]]] = {
         name: [] for name in ROTATION_SECTIONS
@@ -215,6 +236,25 @@ def _auto_rotations(
         biggest = max(m for m, _ in items)
         found[name] = [pair for m, pair in items if m >= SAME_TURN_FRACTION * biggest]
     return found, listing
+
+
+def _rest_beside(
+    moving: NDArray[np.bool_], t: NDArray[np.float64], start: int, stop: int, max_s: float
+) -> NDArray[np.int64]:
+    """Indices of the rest on both sides of the section [start, stop): the still samples next
+    to it, up to ``max_s`` seconds on each side, up to the neighbouring movements."""
+    n = t.shape[0]
+    lo = int(np.searchsorted(t, t[start] - max_s))
+    before = np.flatnonzero(moving[lo:start])
+    first = lo + (int(before[-1]) + 1 if before.size else 0)
+    hi = int(np.searchsorted(t, t[min(stop, n) - 1] + max_s, side="right"))
+    after = np.flatnonzero(moving[stop:hi])
+    last = stop + (int(after[0]) if after.size else max(hi - stop, 0))
+    return np.concatenate([np.arange(first, start), np.arange(stop, last)])
+
+
+#: Fewest rest samples beside a turn for its own offset (else the positions' mean is used).
+MIN_TURN_REST_SAMPLES = 10
 
 
 def _integral(
@@ -353,8 +393,18 @@ def fit_ferraris(
     K_ga = (G_p - G_a) / 2.0
     acc_cal = acc_model.apply(acc)
     gyr_free = gyr - b_g - acc_cal @ K_ga.T
+    moves = _movements(gyr_free, t, p)
     if sections is None:
-        rot, listing = _auto_rotations(gyr_free, acc_cal, t, p)
+        rot, listing = _auto_rotations(gyr_free, acc_cal, t, moves, p)
+    moving = np.zeros(n, dtype=bool)
+    for m in moves:
+        moving[m.start : m.stop] = True
+    # rests are still by the static detector too (a hand-held pause is quiet but not still)
+    still = np.zeros(n, dtype=bool)
+    for iv in detect_static_details(
+        np.column_stack([acc, gyr]), time=t, params=static_params
+    ).intervals:
+        still[iv.start : iv.stop] = True
     sat = saturated(gyr, gyr_range)
     # column j of M: raw integral per degree of rotation about axis j, averaged over its turns
     M = np.empty((3, 3))
@@ -367,6 +417,11 @@ def fit_ferraris(
                     "saturates the gyroscope; turn more slowly"
                 )
             w = _integral(gyr_free, t, a, b)
+            rest = _rest_beside(moving, t, a, b, p["turn_rest_s"])
+            rest = rest[still[rest]]
+            if p["turn_rest_s"] > 0 and rest.size >= MIN_TURN_REST_SAMPLES:
+                # the offset the bias drifted to since the positions, over the turn's duration
+                w = w - gyr_free[rest].mean(axis=0) * (t[min(b, n - 1)] - t[max(a - 1, 0)])
             # the turn's direction: given, or from the data and the device's axis sign
             angle = signed.get(name, np.sign(w[j]) * s_gyr[j] * p["rotation_deg"])
             per_degree.append(w / angle)
