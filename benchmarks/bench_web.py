@@ -1,9 +1,10 @@
 """The web app in Debian's Chromium on a 1-hour 200 Hz GaitWatch recording (720,000 samples).
 
 Measures (issue 6 targets): the app shell loading (< 1 s); from pressing "Next" on the
-figure-structure screen to a painted 3×3 tab (< 1 s); a zoom and a pan repaint including the
-refined data (< 100 ms each); and, server side, one plot cell's binary downsampled response
-against sending the same samples as a JSON list (the reference the binary form replaces).
+figure-structure screen to a painted 3×3 tab (< 1 s); a zoom and a pan repaint (< 100 ms
+each), and how long after a zoom the finer data for the new range are painted; and, server
+side, one plot cell's binary downsampled response against sending the same samples as a JSON
+list (the reference the binary form replaces).
 
     .venv/bin/python benchmarks/bench_web.py
 """
@@ -45,6 +46,22 @@ SETTLED = """([n, before]) => {
   return plots.length === n && plots.every((p, k) => Number(p.dataset.paints) > before[k]
     && !p.querySelector('.plot-busy') && p.dataset.view !== '');
 }"""
+
+
+WATCH_FETCHES = """() => {
+  window.__lastFetch = null;
+  window.__fetchObserver?.disconnect();
+  window.__fetchObserver = new MutationObserver(() => { window.__lastFetch = performance.now(); });
+  window.__fetchObserver.observe(document.querySelector('.plot-grid'),
+    { subtree: true, attributes: true, attributeFilter: ['data-fetches'] });
+}"""
+
+
+def fetches(page) -> list[int]:
+    return page.evaluate(
+        "() => [...document.querySelectorAll('.plot-grid .timeplot')]"
+        ".map(p => Number(p.dataset.fetches || 0))"
+    )
 
 
 def paints(page) -> list[int]:
@@ -132,7 +149,7 @@ def main() -> None:
             paint = timed_click(page, "Next", PAINTED_9, 9)
             print(f"Next on figure structure -> painted 3x3 tab: {paint:.0f} ms")
             page.wait_for_timeout(500)
-            zooms, pans = [], []
+            zooms, pans, refined = [], [], []
             for _ in range(4):
                 zooms.append(timed_click(page, "Zoom in", SETTLED, [9, paints(page)]))
                 page.wait_for_timeout(300)
@@ -140,9 +157,26 @@ def main() -> None:
                 page.wait_for_timeout(300)
                 page.get_by_role("button", name="Reset zoom").click()
                 page.wait_for_timeout(300)
+            # zooming deeper, step by step: where the loaded samples no longer suffice, a plot
+            # asks for finer data; time from the click until the last of them is painted
+            for _ in range(8):
+                before = fetches(page)
+                page.evaluate(WATCH_FETCHES)
+                timed_click(page, "Zoom in", SETTLED, [9, paints(page)])
+                page.wait_for_timeout(1000)
+                last = page.evaluate("() => window.__lastFetch && window.__lastFetch - window.__t0")
+                n_refined = sum(a > b for a, b in zip(fetches(page), before, strict=True))
+                if last is not None:
+                    refined.append((float(last), n_refined))
+            page.get_by_role("button", name="Reset zoom").click()
             print(f"zoom repaint (9 plots, at the new range): median "
                   f"{statistics.median(zooms):.0f} ms, "
                   f"max {max(zooms):.0f} ms")  # fmt: skip
+            if refined:
+                print(f"zoom -> finer data painted ({len(refined)} of 8 deeper zooms asked "
+                      f"for them, up to {max(n for _, n in refined)} of 9 plots): median "
+                      f"{statistics.median(t for t, _ in refined):.0f} ms, "
+                      f"max {max(t for t, _ in refined):.0f} ms")  # fmt: skip
             print(f"pan repaint (9 plots, at the new range): median "
                   f"{statistics.median(pans):.0f} ms, "
                   f"max {max(pans):.0f} ms")  # fmt: skip
