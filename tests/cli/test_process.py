@@ -131,6 +131,7 @@ def test_user_errors_exit_2(tmp_path: Path, walk: Path, args: list[str], message
     proc = gaitscope_cli("process", str(walk), *args)
     assert proc.returncode == 2, proc.stdout
     assert message in proc.stderr.replace("\n", " ") and "Traceback" not in proc.stderr
+    assert proc.stderr.startswith("error: ")  # the message alone: no progress-bar residue
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 

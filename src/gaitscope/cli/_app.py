@@ -34,8 +34,9 @@ def print_json(obj: Any) -> None:
 
 @contextlib.contextmanager
 def delayed_progress(description: str, enabled: bool = True) -> Iterator[None]:
-    """Show an indeterminate progress bar if the block runs longer than PROGRESS_DELAY_S."""
-    if not enabled:
+    """Show an indeterminate progress bar if the block runs longer than PROGRESS_DELAY_S
+    (on a terminal only: in logs and pipes it would leave a blank line)."""
+    if not enabled or not err_console.is_terminal:
         yield
         return
     progress = Progress(

@@ -45,6 +45,7 @@ def run_with_progress(rec: Recording, config: ProcessingConfig, quiet: bool = Fa
         TimeElapsedColumn(),
         console=err_console,
         transient=True,
+        disable=not err_console.is_terminal,  # no stray blank line in logs and pipes
     ) as bar:
         task = bar.add_task("Processing", total=1.0)
 
