@@ -31,7 +31,7 @@ from numpy.typing import ArrayLike, NDArray
 from gaitscope.calibration._full_imu import FullImuCalibration
 from gaitscope.calibration._inputs import as_samples, sample_times, saturated
 from gaitscope.calibration._quality import CalibrationQuality, Verdict
-from gaitscope.calibration._static import detect_static_details
+from gaitscope.calibration._static import StaticDetection, detect_static_details
 from gaitscope.calibration._turns import TURN_PARAMS, Turn, find_turns, rest_level, smooth
 from gaitscope.exceptions import CalibrationError
 from gaitscope.params import ParamSpec, validate_params
@@ -111,15 +111,13 @@ def _section_pair(value: Any, name: str, n: int) -> tuple[int, int]:
 
 def _auto_static(
     acc: NDArray[np.float64],
-    gyr: NDArray[np.float64],
-    t: NDArray[np.float64],
+    det: StaticDetection,
     signs: NDArray[np.float64],
     min_alignment: float,
-    static_params: dict[str, Any] | None,
     adc_range: tuple[float, float] | None,
 ) -> dict[str, list[tuple[int, int]]]:
-    # both sensors still: a turn about the vertical leaves the accelerometer unchanged
-    det = detect_static_details(np.column_stack([acc, gyr]), time=t, params=static_params)
+    """The six positions among the rests ``det`` (both sensors still: a turn about the
+    vertical leaves the accelerometer unchanged)."""
     if adc_range is not None:
         sat = saturated(acc, adc_range)
         det = dataclasses.replace(
@@ -364,6 +362,7 @@ def fit_ferraris(
     s_acc = np.ones(3) if acc_signs is None else np.asarray(acc_signs, dtype=np.float64)
     s_gyr = np.ones(3) if gyr_signs is None else np.asarray(gyr_signs, dtype=np.float64)
 
+    still_rests = detect_static_details(np.column_stack([acc, gyr]), time=t, params=static_params)
     if sections is not None:
         missing = [name for name in FERRARIS_SECTIONS if name not in sections]
         if missing:
@@ -372,7 +371,7 @@ def fit_ferraris(
         rot = {name: _section_list(sections[name], name, n) for name in ROTATION_SECTIONS}
         listing: list[dict[str, Any]] = []
     else:
-        static = _auto_static(acc, gyr, t, s_acc, p["min_axis_alignment"], static_params, acc_range)
+        static = _auto_static(acc, still_rests, s_acc, p["min_axis_alignment"], acc_range)
 
     def mean_of(x: NDArray[np.float64], ivs: list[tuple[int, int]]) -> NDArray[np.float64]:
         return np.asarray(np.concatenate([x[a:b] for a, b in ivs]).mean(axis=0))
@@ -401,9 +400,7 @@ def fit_ferraris(
         moving[m.start : m.stop] = True
     # rests are still by the static detector too (a hand-held pause is quiet but not still)
     still = np.zeros(n, dtype=bool)
-    for iv in detect_static_details(
-        np.column_stack([acc, gyr]), time=t, params=static_params
-    ).intervals:
+    for iv in still_rests.intervals:
         still[iv.start : iv.stop] = True
     sat = saturated(gyr, gyr_range)
     # column j of M: raw integral per degree of rotation about axis j, averaged over its turns
