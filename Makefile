@@ -57,8 +57,11 @@ check-api-types: $(STAMP) $(WEB_DEPS)
 	  { echo "web/openapi.json or web/src/api/schema.d.ts is out of date: run 'make api-types'"; \
 	    rm -rf $$tmp; exit 1; }; rm -rf $$tmp
 
+# Processing the demo once compiles the numba kernels into their cache (≈ 10 s, once), so the
+# app's first "Next" takes a second rather than ten.
 $(DEMO): $(STAMP)
 	$(BIN)/gaitscope simulate --device gaitwatch --duration 120 --seed 1 --out $(DEMO)
+	$(BIN)/gaitscope process $(DEMO)
 
 demo: install $(DEMO)
 	$(BIN)/gaitscope open $(DEMO)
