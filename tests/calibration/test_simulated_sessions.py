@@ -126,6 +126,28 @@ def test_ecnsole_ferraris_follows_the_gyroscope_drift_to_each_turn() -> None:
     assert misalignment_deg(10.0) < 0.04
 
 
+def test_ferraris_with_slow_turns(monkeypatch: pytest.MonkeyPatch) -> None:
+    """10 s per 180°: the steady middle of a turn about the vertical looks like a rest to a
+    variance detector; taken as a position it corrupted the gyroscope bias (the session was
+    refused, "no rotation about the z axis found")."""
+    import gaitscope.simulate._maneuvers as maneuvers
+
+    monkeypatch.setattr(maneuvers, "TURN_180_S", 10.0)  # the protocol's turn duration
+    sim = simulate_calibration_session("gaitwatch", "trunk", "acc", "imu", seed=1)
+    rec = sim.recording()
+    sg = rec.device.unit("trunk").sensors["gyr"]
+    cal = fit_ferraris(
+        np.asarray(rec.raw("trunk", "acc").values, float),
+        np.asarray(rec.raw("trunk", "gyr").values, float),
+        time=rec.time,
+        rotation_deg=180.0,
+        gyr_signs=[sg.axis_sign(a) for a in "xyz"],
+    )
+    k = np.array([sim.truth.calibration["trunk"]["gyr"]["parameters"][a]["k"] for a in "xyz"])
+    np.testing.assert_allclose(np.diag(cal.gyr.K), np.abs(k), rtol=3e-3)
+    assert np.degrees(np.abs(cal.gyr.R - np.diag(np.diag(cal.gyr.R))).max()) < 0.05
+
+
 def test_default_set_recovers_a_simulated_walk() -> None:
     """A walk simulated with the shipped lab tables calibrates back to its truth (noise level)."""
     from gaitscope.calibration import calibrate_recording

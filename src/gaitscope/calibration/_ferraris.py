@@ -109,6 +109,30 @@ def _section_pair(value: Any, name: str, n: int) -> tuple[int, int]:
     return start, stop
 
 
+#: A "rest" whose gyroscope level is further from the rests' median than this many noise
+#: deviations, and this many times the rests' own spread of levels (the gyroscope's sensitivity
+#: to gravity moves them pose by pose), is a slow steady turn, not a rest.
+STEADY_TURN_NOISE_FACTOR = 20.0
+STEADY_TURN_SPREAD_FACTOR = 10.0
+
+
+def _without_steady_turns(det: StaticDetection) -> StaticDetection:
+    """The rests of ``det`` (columns: accelerometer x, y, z, gyroscope x, y, z) without the
+    steady rotations a variance detector takes for rests (a slow turn about the vertical
+    leaves the accelerometer unchanged and the rate constant)."""
+    if len(det.intervals) < 3:
+        return det
+    rates = np.array([iv.level[3:] for iv in det.intervals])
+    centre = np.median(rates, axis=0)
+    spread = np.median(np.abs(rates - centre), axis=0)
+    limit = np.maximum(
+        STEADY_TURN_NOISE_FACTOR * np.asarray(det.noise[3:]), STEADY_TURN_SPREAD_FACTOR * spread
+    )
+    steady = np.any(np.abs(rates - centre) > limit, axis=1)
+    keep = [iv for iv, turning in zip(det.intervals, steady, strict=True) if not turning]
+    return dataclasses.replace(det, intervals=keep)
+
+
 def _auto_static(
     acc: NDArray[np.float64],
     det: StaticDetection,
@@ -362,7 +386,9 @@ def fit_ferraris(
     s_acc = np.ones(3) if acc_signs is None else np.asarray(acc_signs, dtype=np.float64)
     s_gyr = np.ones(3) if gyr_signs is None else np.asarray(gyr_signs, dtype=np.float64)
 
-    still_rests = detect_static_details(np.column_stack([acc, gyr]), time=t, params=static_params)
+    still_rests = _without_steady_turns(
+        detect_static_details(np.column_stack([acc, gyr]), time=t, params=static_params)
+    )
     if sections is not None:
         missing = [name for name in FERRARIS_SECTIONS if name not in sections]
         if missing:
