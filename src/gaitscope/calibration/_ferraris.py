@@ -9,18 +9,18 @@ each axis (``x_rot``…) give, equation by equation as in Ferraris' paper (and i
 - gyroscope bias ``b_g`` (mean over the six rests) and sensitivity to acceleration
   ``K_ga = (G_p − G_a)/(2g)``;
 - gyroscope gains and misalignment from the integrated, offset-free rotations
-  ``W = [∫ω_x, ∫ω_y, ∫ω_z]``: ``M = W·diag(Ω)⁻¹``, ``K_g = diag(‖rows of M‖)``, ``R_g = K_g⁻¹·M``.
+  ``W = [∫ω_x, ∫ω_y, ∫ω_z]``: ``M = W·diag(Ω)⁻¹``, ``K_g = diag(‖rows of M‖)``, ``R_g = K_g⁻¹·M``
+  — each turn's offset measured again on the still rest beside it (``turn_rest_s``), since the
+  bias drifts between the positions and the turns.
 
-Here ``g = 1`` (accelerometer in g). Sections are detected automatically (or given): the static
-positions are the accelerometer's rests classified by the axis gravity lies along; the
-rotations are the gyroscope's activity bursts classified by the axis they turn about, the
-largest about each axis. The direction of each rotation (the sign of ``Ω``) is read from the
-data with the device description's axis sign, so ``R_g`` carries that sign.
+Here ``g = 1`` (accelerometer in g). Sections are detected automatically
+(:mod:`gaitscope.calibration._ferraris_sections`) or given. The direction of each rotation
+(the sign of ``Ω``) is read from the data with the device description's axis sign, so ``R_g``
+carries that sign.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -28,18 +28,25 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from gaitscope.calibration._ferraris_sections import (
+    AXES,
+    FERRARIS_SECTIONS,
+    ROTATION_SECTIONS,
+    STATIC_SECTIONS,
+    auto_rotations,
+    auto_static,
+    movements,
+    rest_beside,
+    section_list,
+    without_steady_turns,
+)
 from gaitscope.calibration._full_imu import FullImuCalibration
 from gaitscope.calibration._inputs import as_samples, sample_times, saturated
 from gaitscope.calibration._quality import CalibrationQuality, Verdict
-from gaitscope.calibration._static import StaticDetection, detect_static_details
-from gaitscope.calibration._turns import TURN_PARAMS, Turn, find_turns, rest_level, smooth
+from gaitscope.calibration._static import detect_static_details
+from gaitscope.calibration._turns import TURN_PARAMS, integrate_section, trapezoid
 from gaitscope.exceptions import CalibrationError
 from gaitscope.params import ParamSpec, validate_params
-
-#: Section names, as imucal and Ferraris name them.
-FERRARIS_SECTIONS = ("x_p", "x_a", "y_p", "y_a", "z_p", "z_a", "x_rot", "y_rot", "z_rot")
-STATIC_SECTIONS = FERRARIS_SECTIONS[:6]
-ROTATION_SECTIONS = FERRARIS_SECTIONS[6:]
 
 #: Parameters of :func:`fit_ferraris` (rest detection: :data:`STATIC_PARAMS`).
 FERRARIS_PARAMS: tuple[ParamSpec, ...] = (
@@ -79,212 +86,8 @@ FERRARIS_PARAMS: tuple[ParamSpec, ...] = (
     ),
 )
 
-_AXES = ("x", "y", "z")
-
-
-def _section_list(value: Any, name: str, n: int) -> list[tuple[int, int]]:
-    """One (start, stop) pair, a list of them, or imucal's {start, end} mapping."""
-    if isinstance(value, Mapping) or (
-        isinstance(value, (list, tuple)) and len(value) == 2 and np.isscalar(value[0])
-    ):
-        return [_section_pair(value, name, n)]
-    if isinstance(value, (list, tuple)) and value:
-        return [_section_pair(v, name, n) for v in value]
-    raise CalibrationError(f"Ferraris section {name!r}: expected (start, stop), got {value!r}")
-
-
-def _section_pair(value: Any, name: str, n: int) -> tuple[int, int]:
-    if isinstance(value, Mapping):
-        value = (value.get("start"), value.get("end", value.get("stop")))
-    try:
-        start, stop = (int(value[0]), int(value[1]))
-    except (TypeError, ValueError, IndexError):
-        raise CalibrationError(
-            f"Ferraris section {name!r}: expected (start, stop), got {value!r}"
-        ) from None
-    if not 0 <= start < stop <= n:
-        raise CalibrationError(
-            f"Ferraris section {name!r}: ({start}, {stop}) is outside the {n} samples"
-        )
-    return start, stop
-
-
-#: A "rest" whose gyroscope level is further from the rests' median than this many noise
-#: deviations, and this many times the rests' own spread of levels (the gyroscope's sensitivity
-#: to gravity moves them pose by pose), is a slow steady turn, not a rest.
-STEADY_TURN_NOISE_FACTOR = 20.0
-STEADY_TURN_SPREAD_FACTOR = 10.0
-
-
-def _without_steady_turns(det: StaticDetection) -> StaticDetection:
-    """The rests of ``det`` (columns: accelerometer x, y, z, gyroscope x, y, z) without the
-    steady rotations a variance detector takes for rests (a slow turn about the vertical
-    leaves the accelerometer unchanged and the rate constant)."""
-    if len(det.intervals) < 3:
-        return det
-    rates = np.array([iv.level[3:] for iv in det.intervals])
-    centre = np.median(rates, axis=0)
-    spread = np.median(np.abs(rates - centre), axis=0)
-    limit = np.maximum(
-        STEADY_TURN_NOISE_FACTOR * np.asarray(det.noise[3:]), STEADY_TURN_SPREAD_FACTOR * spread
-    )
-    steady = np.any(np.abs(rates - centre) > limit, axis=1)
-    keep = [iv for iv, turning in zip(det.intervals, steady, strict=True) if not turning]
-    return dataclasses.replace(det, intervals=keep)
-
-
-def _auto_static(
-    acc: NDArray[np.float64],
-    det: StaticDetection,
-    signs: NDArray[np.float64],
-    min_alignment: float,
-    adc_range: tuple[float, float] | None,
-) -> dict[str, list[tuple[int, int]]]:
-    """The six positions among the rests ``det`` (both sensors still: a turn about the
-    vertical leaves the accelerometer unchanged)."""
-    if adc_range is not None:
-        sat = saturated(acc, adc_range)
-        det = dataclasses.replace(
-            det, intervals=[iv for iv in det.intervals if not sat[iv.start : iv.stop].any()]
-        )
-    if not det.intervals:
-        raise CalibrationError(
-            "Ferraris calibration: no static position found; rest the unit on each of its six "
-            "faces for a few seconds (each axis straight up, then straight down)"
-        )
-    levels = np.array([iv.level[:3] for iv in det.intervals])
-    centre = (levels.max(axis=0) + levels.min(axis=0)) / 2
-    half = (levels.max(axis=0) - levels.min(axis=0)) / 2
-    half[half == 0] = 1.0
-    u = (levels - centre) / half * signs
-    u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
-    found: dict[str, list[tuple[int, int]]] = {name: [] for name in STATIC_SECTIONS}
-    for iv, direction in zip(det.intervals, u, strict=True):
-        j = int(np.argmax(np.abs(direction)))
-        if abs(direction[j]) >= min_alignment:
-            name = f"{_AXES[j]}_{'p' if direction[j] > 0 else 'a'}"
-            found[name].append((iv.start, iv.stop))
-    missing = [name for name, ivs in found.items() if not ivs]
-    if missing:
-        words = ", ".join(
-            f"{name[0]} axis pointing {'up' if name.endswith('p') else 'down'}" for name in missing
-        )
-        raise CalibrationError(
-            f"Ferraris calibration: no static position with the {words} (found "
-            f"{len(det.intervals)} rest(s)); rest the unit on each of its six faces, each axis "
-            "straight up and down"
-        )
-    return found
-
-
-def _pose_change_deg(
-    acc_cal: NDArray[np.float64], t: NDArray[np.float64], start: int, stop: int
-) -> float:
-    """Angle (°) between the gravity directions just before and just after a movement."""
-    before = acc_cal[(t >= t[start] - 0.3) & (t < t[start])]
-    after = acc_cal[(t > t[stop - 1]) & (t <= t[stop - 1] + 0.3)]
-    if before.shape[0] == 0 or after.shape[0] == 0:
-        return 180.0
-    u, v = before.mean(axis=0), after.mean(axis=0)
-    cos = float(u @ v / (np.linalg.norm(u) * np.linalg.norm(v) + 1e-300))
-    return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
-
-
-#: A full-turn rotation ends in the pose it started from, within this angle (°).
-MAX_POSE_CHANGE_DEG = 15.0
-
-
-#: A calibration turn is about one body axis: that axis' share of the integrated rotation.
-MIN_TURN_PURITY = 0.9
-#: Turns about one axis within this fraction of the largest one about it are used together.
-SAME_TURN_FRACTION = 0.75
-
-
-def _movements(
-    gyr_free: NDArray[np.float64], t: NDArray[np.float64], params: dict[str, Any]
-) -> list[Turn]:
-    """Every movement of the session (turns and moves between positions), from the rate."""
-    speed = np.linalg.norm(gyr_free, axis=1)
-    level = rest_level(smooth(speed, t, params["smoothing_s"]))
-    return find_turns(speed, t, level, params)
-
-
-def _auto_rotations(
-    gyr_free: NDArray[np.float64],
-    acc_cal: NDArray[np.float64],
-    t: NDArray[np.float64],
-    turns: list[Turn],
-    params: dict[str, Any],
-) -> tuple[dict[str, list[tuple[int, int]]], list[dict[str, Any]]]:
-    """The turns about each axis among the ``turns`` (movements): pure rotations about one
-    body axis, of the largest angle.
-
-    Full turns (a multiple of 360°) must also end in the pose they started from, which tells
-    them from the moves between static positions.
-    """
-    full_turn = params["rotation_deg"] % 360.0 == 0.0
-    candidates: dict[str, list[tuple[float, tuple[int, int]]]] = {
-        name: [] for name in ROTATION_SECTIONS
-    }
-    listing = []
-    for turn in turns:
-        w = _integral(gyr_free, t, turn.start, turn.stop)
-        j = int(np.argmax(np.abs(w)))
-        change = _pose_change_deg(acc_cal, t, turn.start, turn.stop)
-        purity = float(abs(w[j]) / max(np.linalg.norm(w), 1e-300))
-        listing.append(
-            {
-                "start": turn.start,
-                "stop": turn.stop,
-                "integral": w.tolist(),
-                "axis": _AXES[j],
-                "purity": purity,
-                "pose_change_deg": change,
-            }
-        )
-        if purity < MIN_TURN_PURITY or (full_turn and change > MAX_POSE_CHANGE_DEG):
-            continue
-        candidates[f"{_AXES[j]}_rot"].append((abs(w[j]), (turn.start, turn.stop)))
-    missing = [name for name, c in candidates.items() if not c]
-    if missing:
-        axes = ", ".join(name[0] for name in missing)
-        raise CalibrationError(
-            f"Ferraris calibration: no rotation about the {axes} axis found ({len(turns)} "
-            f"movement(s) seen); turn the unit by {params['rotation_deg']:g}° about each of its "
-            "axes, resting before and after"
-        )
-    found = {}
-    for name, items in candidates.items():
-        biggest = max(m for m, _ in items)
-        found[name] = [pair for m, pair in items if m >= SAME_TURN_FRACTION * biggest]
-    return found, listing
-
-
-def _rest_beside(
-    moving: NDArray[np.bool_], t: NDArray[np.float64], start: int, stop: int, max_s: float
-) -> NDArray[np.int64]:
-    """Indices of the rest on both sides of the section [start, stop): the still samples next
-    to it, up to ``max_s`` seconds on each side, up to the neighbouring movements."""
-    n = t.shape[0]
-    lo = int(np.searchsorted(t, t[start] - max_s))
-    before = np.flatnonzero(moving[lo:start])
-    first = lo + (int(before[-1]) + 1 if before.size else 0)
-    hi = int(np.searchsorted(t, t[min(stop, n) - 1] + max_s, side="right"))
-    after = np.flatnonzero(moving[stop:hi])
-    last = stop + (int(after[0]) if after.size else max(hi - stop, 0))
-    return np.concatenate([np.arange(first, start), np.arange(stop, last)])
-
-
 #: Fewest rest samples beside a turn for its own offset (else the positions' mean is used).
 MIN_TURN_REST_SAMPLES = 10
-
-
-def _integral(
-    x: NDArray[np.float64], t: NDArray[np.float64], start: int, stop: int
-) -> NDArray[np.float64]:
-    lo, hi = max(start - 1, 0), min(stop + 1, x.shape[0])
-    y, tt = x[lo:hi], t[lo:hi]
-    return np.asarray(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(tt)[:, None], axis=0))
 
 
 @dataclass(frozen=True, eq=False)
@@ -386,41 +189,41 @@ def fit_ferraris(
     s_acc = np.ones(3) if acc_signs is None else np.asarray(acc_signs, dtype=np.float64)
     s_gyr = np.ones(3) if gyr_signs is None else np.asarray(gyr_signs, dtype=np.float64)
 
-    still_rests = _without_steady_turns(
+    still_rests = without_steady_turns(
         detect_static_details(np.column_stack([acc, gyr]), time=t, params=static_params)
     )
     if sections is not None:
         missing = [name for name in FERRARIS_SECTIONS if name not in sections]
         if missing:
             raise CalibrationError(f"Ferraris sections missing: {', '.join(missing)}")
-        static = {name: _section_list(sections[name], name, n) for name in STATIC_SECTIONS}
-        rot = {name: _section_list(sections[name], name, n) for name in ROTATION_SECTIONS}
+        static = {name: section_list(sections[name], name, n) for name in STATIC_SECTIONS}
+        rot = {name: section_list(sections[name], name, n) for name in ROTATION_SECTIONS}
         listing: list[dict[str, Any]] = []
     else:
-        static = _auto_static(acc, still_rests, s_acc, p["min_axis_alignment"], acc_range)
+        static = auto_static(acc, still_rests, s_acc, p["min_axis_alignment"], acc_range)
 
     def mean_of(x: NDArray[np.float64], ivs: list[tuple[int, int]]) -> NDArray[np.float64]:
         return np.asarray(np.concatenate([x[a:b] for a, b in ivs]).mean(axis=0))
 
-    U_p = np.column_stack([mean_of(acc, static[f"{a}_p"]) for a in _AXES])
-    U_a = np.column_stack([mean_of(acc, static[f"{a}_a"]) for a in _AXES])
+    U_p = np.column_stack([mean_of(acc, static[f"{a}_p"]) for a in AXES])
+    U_a = np.column_stack([mean_of(acc, static[f"{a}_a"]) for a in AXES])
     b_a = np.diag(U_p + U_a) / 2.0
     U_d = U_p - U_a
     K_a = np.diag(np.sqrt(np.diag(U_d @ U_d.T)) / 2.0)
     R_a = np.linalg.inv(K_a) @ U_d / 2.0
-    acc_model = FullImuCalibration(axes=_AXES, physical_unit="g", K=K_a, R=R_a, b=b_a)
+    acc_model = FullImuCalibration(axes=AXES, physical_unit="g", K=K_a, R=R_a, b=b_a)
 
     b_g = np.concatenate(
         [np.concatenate([gyr[a:b] for a, b in static[name]]) for name in STATIC_SECTIONS]
     ).mean(axis=0)
-    G_p = np.column_stack([mean_of(gyr, static[f"{a}_p"]) for a in _AXES])
-    G_a = np.column_stack([mean_of(gyr, static[f"{a}_a"]) for a in _AXES])
+    G_p = np.column_stack([mean_of(gyr, static[f"{a}_p"]) for a in AXES])
+    G_a = np.column_stack([mean_of(gyr, static[f"{a}_a"]) for a in AXES])
     K_ga = (G_p - G_a) / 2.0
     acc_cal = acc_model.apply(acc)
     gyr_free = gyr - b_g - acc_cal @ K_ga.T
-    moves = _movements(gyr_free, t, p)
+    moves = movements(gyr_free, t, p)
     if sections is None:
-        rot, listing = _auto_rotations(gyr_free, acc_cal, t, moves, p)
+        rot, listing = auto_rotations(gyr_free, acc_cal, t, moves, p)
     moving = np.zeros(n, dtype=bool)
     for m in moves:
         moving[m.start : m.stop] = True
@@ -436,11 +239,11 @@ def fit_ferraris(
         for a, b in rot[name]:
             if sat[a:b].any():
                 raise CalibrationError(
-                    f"Ferraris calibration: the rotation about {_AXES[j]} (samples {a}–{b}) "
+                    f"Ferraris calibration: the rotation about {AXES[j]} (samples {a}–{b}) "
                     "saturates the gyroscope; turn more slowly"
                 )
-            w = _integral(gyr_free, t, a, b)
-            rest = _rest_beside(moving, t, a, b, p["turn_rest_s"])
+            w = integrate_section(gyr_free, t, a, b)
+            rest = rest_beside(moving, t, a, b, p["turn_rest_s"])
             rest = rest[still[rest]]
             if p["turn_rest_s"] > 0 and rest.size >= MIN_TURN_REST_SAMPLES:
                 # the offset the bias drifted to since the positions, over the turn's duration
@@ -451,9 +254,7 @@ def fit_ferraris(
         M[:, j] = np.mean(per_degree, axis=0)
     K_g = np.diag(np.sqrt(np.diag(M @ M.T)))
     R_g = np.linalg.inv(K_g) @ M
-    gyr_model = FullImuCalibration(
-        axes=_AXES, physical_unit="deg/s", K=K_g, R=R_g, b=b_g, K_ga=K_ga
-    )
+    gyr_model = FullImuCalibration(axes=AXES, physical_unit="deg/s", K=K_g, R=R_g, b=b_g, K_ga=K_ga)
 
     # quality: calibrated norm at every rest, the rotations' angles about every axis
     rest_norms = {
@@ -467,7 +268,7 @@ def fit_ferraris(
         rot_angles[name] = []
         for a, b in rot[name]:
             rate = gyr_model.apply(gyr[a:b], acc=acc_cal[a:b])
-            rot_angles[name].append(_integral(rate, t[a:b], 0, b - a).tolist())
+            rot_angles[name].append(trapezoid(rate, t[a:b]).tolist())
     misalign = {
         "acc_deg": [float(np.degrees(np.arccos(min(1.0, abs(R_a[i, i]))))) for i in range(3)],
         "gyr_deg": [float(np.degrees(np.arccos(min(1.0, abs(R_g[i, i]))))) for i in range(3)],

@@ -27,7 +27,14 @@ from gaitscope.calibration._static import (
     detect_static_details,
     intervals_from_pairs,
 )
-from gaitscope.calibration._turns import TURN_PARAMS, Turn, find_turns, rest_level, smooth
+from gaitscope.calibration._turns import (
+    TURN_PARAMS,
+    Turn,
+    find_turns,
+    rest_level,
+    smooth,
+    trapezoid,
+)
 from gaitscope.exceptions import CalibrationError
 from gaitscope.params import ParamSpec, validate_params
 
@@ -119,8 +126,7 @@ def _integrate(
     tt = t[lo:hi]
     span = tt[-1] - tt[0]
     bias = b0 + (b1 - b0) * ((tt - tt[0]) / span if span > 0 else 0.0)
-    y = x[lo:hi] - bias
-    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(tt)))
+    return float(trapezoid(x[lo:hi] - bias, tt))
 
 
 def _rests(

@@ -64,6 +64,23 @@ class Turn:
         return {"start": self.start, "stop": self.stop}
 
 
+def trapezoid(y: NDArray[np.float64], t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Trapezoid integral of ``y`` (N,) or (N, k) over its true sample times ``t``."""
+    dt = np.diff(t)
+    if y.ndim > 1:
+        dt = dt[:, None]
+    return np.asarray(np.sum(0.5 * (y[1:] + y[:-1]) * dt, axis=0))
+
+
+def integrate_section(
+    x: NDArray[np.float64], t: NDArray[np.float64], start: int, stop: int
+) -> NDArray[np.float64]:
+    """:func:`trapezoid` over a section [start, stop) and the sample on each side of it (where
+    the rate leaves and returns to rest)."""
+    lo, hi = max(start - 1, 0), min(stop + 1, x.shape[0])
+    return trapezoid(x[lo:hi], t[lo:hi])
+
+
 def smooth(x: NDArray[np.float64], t: NDArray[np.float64], width_s: float) -> NDArray[np.float64]:
     """Moving average over ``width_s`` seconds of true time (irregular samples welcome)."""
     if width_s <= 0:
