@@ -33,14 +33,11 @@ class SignalTable:
         The signals, each (N,).
     metadata
         JSON-friendly description (source file, SHA-256, device, processing settings...).
-    float32
-        Whether writers store float64 signals as float32 (see :meth:`with_float32`).
     """
 
     time: NDArray[np.float64]
     columns: list[Column]
     metadata: dict[str, Any] = field(default_factory=dict)
-    float32: bool = False
 
     def __post_init__(self) -> None:
         n = self.time.shape[0]
@@ -58,7 +55,12 @@ class SignalTable:
         0.0001° on an angle of 1000°. Integer and boolean signals are unchanged. Nothing is
         copied here: writers convert slice by slice (:meth:`stored`).
         """
-        return replace(self, metadata={**self.metadata, "float_precision": "float32"}, float32=True)
+        return replace(self, metadata={**self.metadata, "float_precision": "float32"})
+
+    @property
+    def float32(self) -> bool:
+        """Whether writers store the float64 signals as float32 (the metadata says so)."""
+        return bool(self.metadata.get("float_precision") == "float32")
 
     def stored(self, column: Column, start: int = 0, stop: int | None = None) -> NDArray[Any]:
         """Samples ``start:stop`` of ``column`` in their storage type (a new array if converted)."""

@@ -12,10 +12,11 @@ Every format carries the units and the metadata:
   given by ``mat_names``), ``time``, a ``units`` struct and the ``metadata`` JSON string.
 
 Floating-point signals are stored as float64 or float32 (``precision``). The default is float32
-for Parquet and HDF5 — lossless for signals derived from 16-bit samples, 40 % smaller and
-twice as fast to write — and float64 for CSV (printed with 10 significant digits; 7 for
-float32) and MAT (MATLAB's ``double``, what the lab's scripts expect). The time axis is always
-float64; the metadata records the precision (``float_precision``).
+for Parquet and HDF5 — its rounding is far below one count of a 16-bit converter, and the
+one-hour GaitWatch export is 213 MB instead of 406 MB and 0.6 s faster to write — and float64
+for CSV (printed with 10 significant digits; 7 for float32) and MAT (MATLAB's ``double``, what
+the lab's scripts expect). The time axis is always float64; the metadata records the precision
+(``float_precision``).
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ def _metadata_json(table: SignalTable) -> str:
 def _write_csv(path: Path, table: SignalTable, _: Mapping[str, str] | None) -> None:
     header = ["time [s]"] + [f"{c.id} [{c.unit}]" for c in table.columns]
     data = np.column_stack([table.time] + [c.values.astype(np.float64) for c in table.columns])
-    digits = 7 if table.metadata.get("float_precision") == "float32" else 10
+    digits = 7 if table.float32 else 10
     fmt = ["%.10g"] + [f"%.{digits}g"] * len(table.columns)  # time keeps 10 digits
     with open(path, "w", encoding="utf-8", newline="") as f:
         f.write(f"# gaitscope-metadata: {_metadata_json(table)}\n")
