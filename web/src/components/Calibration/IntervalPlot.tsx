@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useRef, useState } from "react";
+import { useEffect, useMemo, useRef } from "react";
 import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
 import type { SeriesData } from "../../api/calibrate";
@@ -14,6 +14,7 @@ import {
 } from "../../lib/calibration";
 import { formatValue, zoomAround, type Range } from "../../lib/plotData";
 import { PALETTE } from "../Plot/TimePlot";
+import { useElementWidth } from "../../hooks/useElementWidth";
 
 /** What dragging on an editable plot does. */
 export type EditMode = "adjust" | "remove" | `add-${IntervalKind}`;
@@ -64,7 +65,7 @@ export function IntervalPlot({
 }: IntervalPlotProps) {
   const box = useRef<HTMLDivElement>(null);
   const plot = useRef<uPlot | null>(null);
-  const [width, setWidth] = useState(0);
+  const width = useElementWidth(box);
   const shown = useRef<EditInterval[]>([...intervals]);
   const drag = useRef<
     { index: number; edge: Edge } | { add: IntervalKind; from: number; base: EditInterval[] } | null
@@ -89,15 +90,6 @@ export function IntervalPlot({
     shown.current = [...intervals];
     plot.current?.redraw(false);
   }, [intervals]);
-
-  useEffect(() => {
-    const el = box.current;
-    if (!el) return;
-    const ro = new ResizeObserver(() => setWidth(Math.floor(el.clientWidth)));
-    ro.observe(el);
-    setWidth(Math.floor(el.clientWidth));
-    return () => ro.disconnect();
-  }, []);
 
   useEffect(() => {
     const el = box.current;
@@ -230,7 +222,12 @@ export function IntervalPlot({
       plot.current = null;
     };
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [series, width, height, editable, minWidth]);
+  }, [series, width > 0, height, editable, minWidth]);
+
+  useEffect(() => {
+    const u = plot.current;
+    if (u && width > 0) u.setSize({ width, height });
+  }, [width, height]);
 
   useEffect(() => {
     const u = plot.current;

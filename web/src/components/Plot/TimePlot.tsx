@@ -7,6 +7,7 @@ import {
   clampRange,
   formatValue,
   legendLabel,
+  nearestIndex,
   needsRefine,
   panBy,
   toAligned,
@@ -14,6 +15,7 @@ import {
   type Loaded,
   type Range,
 } from "../../lib/plotData";
+import { useElementWidth } from "../../hooks/useElementWidth";
 
 export const PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"];
 
@@ -49,6 +51,12 @@ function lowerBound(a: ArrayLike<number>, v: number): number {
   return lo;
 }
 
+/** Position of recording sample `sample` in the loaded series, -1 when it is not loaded. */
+function loadedAt(cur: Series, sample: number): number {
+  const at = lowerBound(cur.index, sample);
+  return at < cur.index.length && cur.index[at] === sample ? at : -1;
+}
+
 /** Horizontal distance (CSS pixels) within which a click hits a drawn marker. */
 const MARKER_HIT_PX = 5;
 
@@ -67,7 +75,7 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
   onViewRef.current = onView;
   const markersRef = useRef(markers);
   markersRef.current = markers;
-  const [width, setWidth] = useState(0);
+  const width = useElementWidth(box);
   const [series, setSeries] = useState<Series | null>(null);
   const seriesRef = useRef<Series | null>(null);
   seriesRef.current = series;
@@ -76,15 +84,6 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
   const [fetches, setFetches] = useState(0);
   const key = ids.join("|");
   const perRequest = Math.min(4000, Math.max(400, Math.round(width * 2)));
-
-  useEffect(() => {
-    const el = box.current;
-    if (!el) return;
-    const ro = new ResizeObserver(() => setWidth(Math.floor(el.clientWidth)));
-    ro.observe(el);
-    setWidth(Math.floor(el.clientWidth));
-    return () => ro.disconnect();
-  }, []);
 
   // Fetch (again) when the signals change or the view needs finer data.
   useEffect(() => {
@@ -176,8 +175,8 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
               ctx.fillStyle = "rgba(214, 39, 40, 0.9)";
               ctx.strokeStyle = "#fff";
               for (const idx of m.flagged) {
-                const at = lowerBound(cur.index, idx);
-                if (at >= cur.index.length || cur.index[at] !== idx) continue;
+                const at = loadedAt(cur, idx);
+                if (at < 0) continue;
                 const x = u.valToPos(cur.time[at], "x", true);
                 const y = u.valToPos(cur.values[0][at], "y", true);
                 if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
@@ -225,8 +224,8 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
       let nearest = -1;
       let bestPx = MARKER_HIT_PX;
       for (const flagged of m.flagged) {
-        const at = lowerBound(cur.index, flagged);
-        if (at >= cur.index.length || cur.index[at] !== flagged) continue;
+        const at = loadedAt(cur, flagged);
+        if (at < 0) continue;
         const dx = Math.abs(u.valToPos(cur.time[at], "x") - left);
         if (dx <= bestPx) {
           bestPx = dx;
@@ -234,11 +233,8 @@ export function TimePlot({ sessionId, ids, view, onView, fullRange, syncKey, hei
         }
       }
       if (nearest < 0) {
-        const n = cur.time.length;
-        if (n === 0) return;
-        const t = u.posToVal(left, "x");
-        let at = Math.min(lowerBound(cur.time, t), n - 1);
-        if (at > 0 && Math.abs(cur.time[at - 1] - t) < Math.abs(cur.time[at] - t)) at -= 1;
+        const at = nearestIndex(cur.time, u.posToVal(left, "x"));
+        if (at < 0) return;
         nearest = cur.index[at];
       }
       m.onToggle(nearest);
