@@ -10,13 +10,15 @@ import numpy as np
 import pytest
 
 from gaitscope.calibration import (
+    FerrarisCalibration,
     detect_static,
     fit_ellipsoid,
     fit_ferraris,
     fit_gyro,
     fit_two_point,
 )
-from gaitscope.simulate import simulate_calibration_session
+from gaitscope.recording import Recording
+from gaitscope.simulate import Simulation, simulate_calibration_session
 
 FULL_SCALE = 65536.0  # counts of an int16 converter
 
@@ -79,25 +81,43 @@ def test_trunk_ellipsoid(kind: str, sensor: str) -> None:
     assert np.abs(_skew_deg(cal.S) - _skew_deg(S)).max() < 0.05
 
 
-def test_trunk_ferraris() -> None:
-    sim = simulate_calibration_session("gaitwatch", "trunk", "acc", "imu", seed=14)
-    rec = sim.recording()
-    truth = sim.truth.calibration["trunk"]
-    sg = rec.device.unit("trunk").sensors["gyr"]
-    cal = fit_ferraris(
-        np.asarray(rec.raw("trunk", "acc").values, float),
-        np.asarray(rec.raw("trunk", "gyr").values, float),
+def _ferraris(
+    rec: Recording, unit: str, *, acc_signs: bool = False, **params: float
+) -> FerrarisCalibration:
+    """Ferraris fit of a simulated session with the device's gyroscope (and, if asked,
+    accelerometer) axis signs; the GaitWatch truth folds the accelerometer's into ``S``."""
+    sensors = rec.device.unit(unit).sensors
+    return fit_ferraris(
+        np.asarray(rec.raw(unit, "acc").values, float),
+        np.asarray(rec.raw(unit, "gyr").values, float),
         time=rec.time,
         rotation_deg=180.0,
-        gyr_signs=[sg.axis_sign(a) for a in "xyz"],
+        acc_signs=[sensors["acc"].axis_sign(a) for a in "xyz"] if acc_signs else None,
+        gyr_signs=[sensors["gyr"].axis_sign(a) for a in "xyz"],
+        params=dict(params),
     )
-    pa = truth["acc"]["parameters"]
+
+
+def _gyro_misalignment_deg(cal: FerrarisCalibration) -> float:
+    """Largest off-diagonal term of the gyroscope's R, in degrees (the truth has none)."""
+    R = cal.gyr.R
+    return float(np.degrees(np.abs(R - np.diag(np.diag(R))).max()))
+
+
+def _gyro_gains(sim: Simulation, unit: str) -> np.ndarray:
+    return np.array([sim.truth.calibration[unit]["gyr"]["parameters"][a]["k"] for a in "xyz"])
+
+
+def test_trunk_ferraris() -> None:
+    sim = simulate_calibration_session("gaitwatch", "trunk", "acc", "imu", seed=14)
+    cal = _ferraris(sim.recording(), "trunk")
+    pa = sim.truth.calibration["trunk"]["acc"]["parameters"]
     forward = np.array(pa["S"]) * np.array(pa["axis_signs"])
     np.testing.assert_allclose(cal.acc.forward_matrix, forward, atol=1e-3 * np.diag(forward).min())
-    k = np.array([truth["gyr"]["parameters"][a]["k"] for a in "xyz"])
+    k = _gyro_gains(sim, "trunk")
     np.testing.assert_allclose(np.diag(cal.gyr.K), np.abs(k), rtol=1e-3)
     np.testing.assert_array_equal(np.sign(np.diag(cal.gyr.R)), np.sign(k))
-    assert np.degrees(np.abs(cal.gyr.R - np.diag(np.diag(cal.gyr.R))).max()) < 0.05
+    assert _gyro_misalignment_deg(cal) < 0.05
 
 
 def test_ecnsole_ferraris_follows_the_gyroscope_drift_to_each_turn() -> None:
@@ -106,24 +126,11 @@ def test_ecnsole_ferraris_follows_the_gyroscope_drift_to_each_turn() -> None:
     With one offset for the session (the positions' mean, ``turn_rest_s=0``) this seed's
     gyroscope misalignment is 0.052°, over the 0.05° target.
     """
-    sim = simulate_calibration_session("ecnsole", "right_foot", "acc", "imu", seed=5)
-    rec = sim.recording()
-    sa, sg = (rec.device.unit("right_foot").sensors[s] for s in ("acc", "gyr"))
-
-    def misalignment_deg(turn_rest_s: float) -> float:
-        cal = fit_ferraris(
-            np.asarray(rec.raw("right_foot", "acc").values, float),
-            np.asarray(rec.raw("right_foot", "gyr").values, float),
-            time=rec.time,
-            rotation_deg=180.0,
-            acc_signs=[sa.axis_sign(a) for a in "xyz"],
-            gyr_signs=[sg.axis_sign(a) for a in "xyz"],
-            params={"turn_rest_s": turn_rest_s},
-        )
-        return float(np.degrees(np.abs(cal.gyr.R - np.diag(np.diag(cal.gyr.R))).max()))
-
-    assert misalignment_deg(0.0) > 0.05
-    assert misalignment_deg(10.0) < 0.04
+    rec = simulate_calibration_session("ecnsole", "right_foot", "acc", "imu", seed=5).recording()
+    one_offset = _ferraris(rec, "right_foot", acc_signs=True, turn_rest_s=0.0)
+    per_turn = _ferraris(rec, "right_foot", acc_signs=True, turn_rest_s=10.0)
+    assert _gyro_misalignment_deg(one_offset) > 0.05
+    assert _gyro_misalignment_deg(per_turn) < 0.04
 
 
 def test_ferraris_with_slow_turns(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -134,18 +141,9 @@ def test_ferraris_with_slow_turns(monkeypatch: pytest.MonkeyPatch) -> None:
 
     monkeypatch.setattr(maneuvers, "TURN_180_S", 10.0)  # the protocol's turn duration
     sim = simulate_calibration_session("gaitwatch", "trunk", "acc", "imu", seed=1)
-    rec = sim.recording()
-    sg = rec.device.unit("trunk").sensors["gyr"]
-    cal = fit_ferraris(
-        np.asarray(rec.raw("trunk", "acc").values, float),
-        np.asarray(rec.raw("trunk", "gyr").values, float),
-        time=rec.time,
-        rotation_deg=180.0,
-        gyr_signs=[sg.axis_sign(a) for a in "xyz"],
-    )
-    k = np.array([sim.truth.calibration["trunk"]["gyr"]["parameters"][a]["k"] for a in "xyz"])
-    np.testing.assert_allclose(np.diag(cal.gyr.K), np.abs(k), rtol=3e-3)
-    assert np.degrees(np.abs(cal.gyr.R - np.diag(np.diag(cal.gyr.R))).max()) < 0.05
+    cal = _ferraris(sim.recording(), "trunk")
+    np.testing.assert_allclose(np.diag(cal.gyr.K), np.abs(_gyro_gains(sim, "trunk")), rtol=3e-3)
+    assert _gyro_misalignment_deg(cal) < 0.05
 
 
 def test_default_set_recovers_a_simulated_walk() -> None:

@@ -139,8 +139,10 @@ def test_invalid_layout_and_config(tmp_path: Path, walk: Path) -> None:
     layout = tmp_path / "layout.json"
     layout.write_text(json.dumps({"figures": [{"rows": 1, "cells": [["nope/pitch/kf"]]}]}))
     out = tmp_path / "figs"
-    assert run(["process", str(walk), "--layout", str(layout), "--figures", str(out)]) == 2
+    proc = gaitscope_cli("process", str(walk), "--layout", str(layout), "--figures", str(out))
+    assert proc.returncode == 2 and "nope/pitch/kf" in proc.stderr
     assert not out.exists()
     config = tmp_path / "cfg.yaml"
     config.write_text("orientation:\n  right_shank: {kf: {alpha: -1}}\n")
-    assert run(["process", str(walk), "--config", str(config)]) == 2
+    proc = gaitscope_cli("process", str(walk), "--config", str(config))
+    assert proc.returncode == 2 and "'alpha'" in proc.stderr and "below the minimum" in proc.stderr

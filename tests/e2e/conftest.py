@@ -31,14 +31,10 @@ pytestmark = pytest.mark.browser
 
 
 def write_gaitwatch_recording(folder: Path) -> Path:
-    """A simulated 60 s GaitWatch walk (the simulator), else a spec-built synthetic file."""
-    path = folder / SIM_NAME
-    try:
-        from gaitscope.simulate import simulate
-    except ImportError:
-        from tests.readers.gaitwatch_files import smooth_data, write_mat_v5
+    """A simulated 60 s GaitWatch walk."""
+    from gaitscope.simulate import simulate
 
-        return write_mat_v5(path, smooth_data(12000))
+    path = folder / SIM_NAME
     simulate("gaitwatch", duration_s=60, seed=1).write(path)
     return path
 

@@ -42,44 +42,41 @@ def test_ecnsole_recording(page, data_dir) -> None:
     ).to_be_visible()
     check_signal(page, "Raw data", re.compile(r"^Pressure\([Hh]eel\)-Right Foot"))
     check_signal(page, "Raw data", re.compile(r"^Pressure\([Hh]eel\)-Left Foot"))
-    if pytest.importorskip(
-        "gaitscope.pipeline", reason="gaitscope.pipeline is not in the tree yet"
-    ):
-        page.get_by_role("group", name="Orientation").get_by_role("button", name="Options").click()
-        dialog = page.get_by_role("dialog", name="Select orientation estimation algorithm")
-        dialog.get_by_label("KF Alpha", exact=True).fill("200")
-        dialog.get_by_role("button", name="OK").click()
-        check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
-        page.get_by_role("button", name="Next").click()
-        expect(page.get_by_role("heading", name="Set structure of figures")).to_be_visible(
-            timeout=60_000
-        )
-        set_figure_dimensions(page, "1", "2")
-        put_signals(
-            page,
-            [1],
-            [
-                s
-                for s in page.get_by_label("Selected signals").locator("option").all_inner_texts()
-                if "Pressure" in s
-            ],
-        )
-        put_signals(page, [2], ["Pitch-KF-Right Foot"])
-        page.get_by_role("button", name="Next").click()
-        wait_painted(page, "Figure 1", 2)
-        page.get_by_role("button", name="Zoom in").click()
-        page.shots("results")
-        menu(page, "File", "Save figure as")
-        dialog = page.get_by_role("dialog", name="Save figure as")
-        png = download(page, lambda: dialog.get_by_role("button", name="Save").click())
-        assert png.read_bytes()[:4] == b"\x89PNG"
-        menu(page, "File", "Export data")
-        exported = download(
-            page,
-            lambda: (
-                page.get_by_role("dialog", name="Export data")
-                .get_by_role("button", name="Export")
-                .click()
-            ),
-        )
-        assert "right_foot/pitch/kf [deg]" in exported.read_text().splitlines()[1]
+    page.get_by_role("group", name="Orientation").get_by_role("button", name="Options").click()
+    dialog = page.get_by_role("dialog", name="Select orientation estimation algorithm")
+    dialog.get_by_label("KF Alpha", exact=True).fill("200")
+    dialog.get_by_role("button", name="OK").click()
+    check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
+    page.get_by_role("button", name="Next").click()
+    expect(page.get_by_role("heading", name="Set structure of figures")).to_be_visible(
+        timeout=60_000
+    )
+    set_figure_dimensions(page, "1", "2")
+    put_signals(
+        page,
+        [1],
+        [
+            s
+            for s in page.get_by_label("Selected signals").locator("option").all_inner_texts()
+            if "Pressure" in s
+        ],
+    )
+    put_signals(page, [2], ["Pitch-KF-Right Foot"])
+    page.get_by_role("button", name="Next").click()
+    wait_painted(page, "Figure 1", 2)
+    page.get_by_role("button", name="Zoom in").click()
+    page.shots("results")
+    menu(page, "File", "Save figure as")
+    dialog = page.get_by_role("dialog", name="Save figure as")
+    png = download(page, lambda: dialog.get_by_role("button", name="Save").click())
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    menu(page, "File", "Export data")
+    exported = download(
+        page,
+        lambda: (
+            page.get_by_role("dialog", name="Export data")
+            .get_by_role("button", name="Export")
+            .click()
+        ),
+    )
+    assert "right_foot/pitch/kf [deg]" in exported.read_text().splitlines()[1]

@@ -120,7 +120,6 @@ def _switch_device(page, name: str) -> None:
 
 def test_whole_flow(page, sim_folder, tmp_path) -> None:
     """Process with a changed KF parameter, two figures (2×2, 1×3), results, zoom, save, export."""
-    pytest.importorskip("gaitscope.pipeline", reason="gaitscope.pipeline is not in the tree yet")
     _load_and_review(page, sim_folder)
     _select_units(page)
     orientation = page.get_by_role("group", name="Orientation signals")
@@ -199,7 +198,7 @@ def test_whole_flow(page, sim_folder, tmp_path) -> None:
         page.get_by_role("figure", name=f"Figure 1, cell {k}").get_attribute("data-view")
         for k in range(1, 5)
     }
-    assert len(views) == 1 and views != {""}  # the x axes of the tab move together
+    assert len(views) == 1 and not views & {None, ""}  # the x axes of the tab move together
     page.get_by_role("figure", name="Figure 1, cell 2").locator(".u-over").hover(
         position={"x": 200, "y": 60}
     )

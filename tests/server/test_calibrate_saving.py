@@ -13,13 +13,16 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")
     from fastapi.testclient import TestClient
 
+import gaitscope
 from gaitscope.calibration import read_calibration_file
+from gaitscope.pipeline import ResultCache, process
 from gaitscope.simulate import Simulation, simulate_calibration_session
 from tests.server.test_calibrate import SESSIONS, fit, load, make_client, truth, write_sessions
 
@@ -208,13 +211,24 @@ def test_refused_and_unknown_fits_save_nothing(client: TestClient, folder: Path)
 def test_the_pipeline_accepts_the_saved_file(client: TestClient, sim_root: Any) -> None:
     out = acc1d_fit(client, "x")
     z = acc1d_fit(client, "z")
-    post(client, out["fit_id"], "save", new_set="walk-set")
-    entry = post(client, z["fit_id"], "save", set_id="walk-set").json()["entry"]
+    assert post(client, out["fit_id"], "save", new_set="walk-set").status_code == 201
+    saved = post(client, z["fit_id"], "save", set_id="walk-set")
+    assert saved.status_code == 201, saved.text
+    entry = saved.json()["entry"]
     session = client.post("/api/sessions", json={"root": 0, "path": SESSIONS["acc1d"][0]}).json()
     config = {"units": ["left_shank"], "calibration_files": {"left_shank": {"acc": entry["file"]}}}
     r = client.post(f"/api/sessions/{session['id']}/catalogue", json={"config": config})
     assert r.status_code == 200, r.text
-    assert any(s["group"] == "Calibrated" for s in r.json())
+    assert {"left_shank/acc/x/cal", "left_shank/acc/z/cal"} <= {s["id"] for s in r.json()}
+    # the pipeline calibrates with the saved parameters, not the device's default set
+    rec = gaitscope.read(sim_root[0] / SESSIONS["acc1d"][0])
+    saved_cal = read_calibration_file(entry["file"])
+    raw = rec.raw("left_shank", "acc")
+    expected = saved_cal.apply(raw.values)[:, list(saved_cal.axes).index("x")]
+    with_file = process(rec, config, cache=ResultCache()).signal("left_shank/acc/x/cal").values
+    default = process(rec, {"units": ["left_shank"]}, cache=ResultCache())
+    np.testing.assert_allclose(with_file, expected, rtol=1e-12)
+    assert np.abs(default.signal("left_shank/acc/x/cal").values - with_file).max() > 1e-4
 
 
 def test_without_a_calibration_dir_the_user_folder_is_used(

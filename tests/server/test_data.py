@@ -83,7 +83,8 @@ def test_bad_data_requests(client, gaitwatch, params, status, says) -> None:
 def test_markers_are_always_sent(client, gaitwatch, rec) -> None:
     """The plot's markers (explicit ``include`` and automatic spike flags) survive downsampling."""
     mask = rec.spike_mask("trunk", "mag")
-    auto = set(np.flatnonzero(mask[:, 1]).tolist()) if mask is not None else set()
+    assert mask is not None and mask[:, 1].any()  # the fixture's spike on y is flagged
+    auto = set(np.flatnonzero(mask[:, 1]).tolist())
     r = _get(client, gaitwatch["id"], n=16, include=[7, 123])
     header, _, values = decode_series(r.content)
     sent = set(header["index"].tolist())
