@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+from typing import Any
+
 from gaitscope.devices import SENSOR_LABELS, DeviceSpec
 from gaitscope.server._sessions import Session
 from gaitscope.server.schemas import (
     BodyBox,
+    CalibrationEntryOut,
     DeviceOut,
     QualityFlagOut,
     SensorOut,
@@ -90,4 +94,25 @@ def session_out(session: Session) -> SessionOut:
         processed=session.result is not None,
         workspace_layout=session.workspace_layout,
         workspace_config=session.workspace_config,
+    )
+
+
+def calibration_entry_out(
+    set_id: str, set_label: str, unit: str, sensor: str, path: Path, model: dict[str, Any]
+) -> CalibrationEntryOut:
+    """One calibration file of a set, from its model's ``to_dict()``."""
+    return CalibrationEntryOut(
+        set_id=set_id,
+        set_label=set_label or set_id,
+        unit=unit,
+        sensor=sensor,
+        file=str(path.resolve()),
+        file_name=path.name,
+        model=model["model"],
+        axes=list(model["axes"]),
+        physical_unit=model["physical_unit"],
+        parameters=model["parameters"],
+        created=model.get("created"),
+        source=model.get("source"),
+        notes=model.get("notes") or "",
     )

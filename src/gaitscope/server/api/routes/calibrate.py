@@ -49,12 +49,13 @@ from gaitscope.server._calibration_schemas import (
 from gaitscope.server._calibration_sources import read_calibration_recording
 from gaitscope.server._calibration_store import CalibrationStore, calibration_store
 from gaitscope.server._calibration_views import fit_out, recording_out
+from gaitscope.server._convert import calibration_entry_out
 from gaitscope.server._loading import store_upload
 from gaitscope.server._paths import inside
 from gaitscope.server._sessions import NotFoundError
 from gaitscope.server.api.routes.files import data_root
 from gaitscope.server.deps import StateDep
-from gaitscope.server.schemas import CalibrationEntryOut, ParamSpecOut
+from gaitscope.server.schemas import ParamSpecOut
 
 router = APIRouter(prefix="/calibrate", tags=["calibrate"])
 
@@ -182,22 +183,6 @@ def save_fit(fit_id: str, request: SaveRequest, state: StateDep, store: StoreDep
         target, path = save(state.settings, fit, request, request.overwrite)
     except OverwriteNotConfirmedError as exc:
         raise HTTPException(status_code=409, detail=str(exc)) from None
-    d = read_calibration_file(path).to_dict()
-    set_id = target.set_id
-    label = next((s.label for s in writable_sets(state.settings) if s.id == set_id), "") or set_id
-    entry = CalibrationEntryOut(
-        set_id=set_id,
-        set_label=label,
-        unit=fit.unit,
-        sensor=fit.sensor,
-        file=str(path.resolve()),
-        file_name=path.name,
-        model=d["model"],
-        axes=list(d["axes"]),
-        physical_unit=d["physical_unit"],
-        parameters=d["parameters"],
-        created=d.get("created"),
-        source=d.get("source"),
-        notes=d.get("notes") or "",
-    )
-    return SavedOut(set_id=set_id, file_name=path.name, entry=entry)
+    model = read_calibration_file(path).to_dict()
+    entry = calibration_entry_out(target.set_id, target.label, fit.unit, fit.sensor, path, model)
+    return SavedOut(set_id=target.set_id, file_name=path.name, entry=entry)

@@ -5,9 +5,10 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from gaitscope.exceptions import GaitScopeError
+from gaitscope.server._convert import calibration_entry_out
 from gaitscope.server._processing import calibration_roots
 from gaitscope.server.deps import StateDep
-from gaitscope.server.schemas import CalibrationEntryOut, CalibrationSetOut
+from gaitscope.server.schemas import CalibrationSetOut
 
 router = APIRouter(tags=["calibration"])
 
@@ -28,23 +29,8 @@ def list_calibration_sets(state: StateDep, device: str | None = None) -> list[Ca
             except GaitScopeError as exc:
                 errors.append(str(exc))
                 continue
-            d = cal.to_dict()
             entries.append(
-                CalibrationEntryOut(
-                    set_id=cal_set.id,
-                    set_label=cal_set.label or cal_set.id,
-                    unit=unit,
-                    sensor=sensor,
-                    file=str(path.resolve()),
-                    file_name=path.name,
-                    model=d["model"],
-                    axes=list(d["axes"]),
-                    physical_unit=d["physical_unit"],
-                    parameters=d["parameters"],
-                    created=d.get("created"),
-                    source=d.get("source"),
-                    notes=d.get("notes") or "",
-                )
+                calibration_entry_out(cal_set.id, cal_set.label, unit, sensor, path, cal.to_dict())
             )
         out.append(
             CalibrationSetOut(
