@@ -92,3 +92,15 @@ def test_markers_are_always_sent(client, gaitwatch, rec) -> None:
     assert {7, 123} <= sent and auto <= sent
     full = rec.raw("trunk", "mag")["y"].astype(np.float32)
     np.testing.assert_array_equal(values[1], full[header["index"]])
+
+
+def test_markers_outside_the_visible_range_are_not_sent(client, gaitwatch, rec) -> None:
+    t = rec.time
+    inside, outside = 600, 5
+    r = _get(
+        client, gaitwatch["id"], n=16, t0=float(t[500]), t1=float(t[700]), include=[inside, outside]
+    )
+    header, _, _ = decode_series(r.content)
+    sent = set(header["index"].tolist())
+    assert inside in sent and outside not in sent
+    assert min(sent) >= 499 and max(sent) <= 701  # one sample beyond each bound

@@ -20,11 +20,16 @@ router = APIRouter(tags=["data"])
 MAX_INCLUDE = 20_000
 
 
-def _marked(session: Session, ids: list[str], include: list[int] | None) -> NDArray[np.int64]:
-    """Samples a plot must show: the given ones and the automatic spike flags of its signals."""
+def _marked(
+    session: Session, ids: list[str], include: list[int] | None, window: slice
+) -> NDArray[np.int64]:
+    """Samples of ``window`` a plot must show: the given ones and the automatic spike flags of
+    its signals (only the window's part of each mask is scanned: this runs on every zoom)."""
     if include is not None and len(include) > MAX_INCLUDE:
         raise GaitScopeError(f"at most {MAX_INCLUDE} included samples; got {len(include)}")
-    parts = [np.asarray(include or [], dtype=np.int64)]
+    start, stop = window.start, window.stop
+    given = np.asarray(include or [], dtype=np.int64)
+    parts = [given[(given >= start) & (given < stop)]]
     rec = session.recording
     for sid in ids:
         unit, sensor, axis = [*sid.split("/"), "", "", ""][:3]
@@ -32,7 +37,7 @@ def _marked(session: Session, ids: list[str], include: list[int] | None) -> NDAr
             mask = rec.spike_mask(unit, sensor)
             axes = rec.raw(unit, sensor).axes
             if mask is not None and axis in axes:
-                parts.append(np.flatnonzero(mask[:, axes.index(axis)]))
+                parts.append(np.flatnonzero(mask[start:stop, axes.index(axis)]) + start)
     return np.unique(np.concatenate(parts))
 
 
@@ -69,12 +74,10 @@ def get_data(
     window = visible_range(time, t0, t1)
     values = [v for _, v, _ in looked_up]
     indices = choose_indices(time, values, window, n)
-    keep = _marked(session, ids, include)
+    keep = _marked(session, ids, include, window)  # visible_range gives explicit bounds
     if keep.size:
-        start, stop = window.start or 0, window.stop or time.shape[0]
-        keep = keep[(keep >= start) & (keep < stop)]
         indices = np.union1d(indices, keep).astype(np.int64)
-    count = (window.stop or 0) - (window.start or 0)
+    count = window.stop - window.start
     header = {
         "signals": [info.to_json() for _, _, info in looked_up],
         "t0": None if t0 is None else float(t0),
