@@ -33,6 +33,7 @@ from gaitscope.calibration._geomag import GeomagneticField, geomagnetic_field, l
 from gaitscope.calibration._gyro import GyroCalibration
 from gaitscope.calibration._gyro_fit import GYRO_PARAMS, fit_gyro
 from gaitscope.calibration._identity import IdentityCalibration
+from gaitscope.calibration._inputs import saturated
 from gaitscope.calibration._lab_matlab import import_lab_folder, read_lab_matlab
 from gaitscope.calibration._lookup import LookupCalibration
 from gaitscope.calibration._mat_files import load_mat_arrays
@@ -113,6 +114,7 @@ __all__ = [
     "read_calibration_file",
     "read_lab_matlab",
     "rest_level",
+    "saturated",
     "save_calibration",
     "session_inputs",
     "shipped_root",

@@ -18,7 +18,6 @@ Without user intervals every call is the CLI's, so the numbers are those of the 
 from __future__ import annotations
 
 import dataclasses
-import datetime as dt
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -36,30 +35,21 @@ from gaitscope.calibration import (
     fit_ellipsoid,
     fit_gyro,
     fit_two_point,
-    geomagnetic_field,
     intervals_from_pairs,
     rest_level,
+    saturated,
     session_inputs,
     smooth,
     with_provenance,
 )
-from gaitscope.constants import MUNICH_FIELD_GAUSS
-from gaitscope.devices import DeviceSpec, SensorSpec, UnitSpec
+from gaitscope.devices import SensorSpec
 from gaitscope.exceptions import CalibrationError, ParameterError
 from gaitscope.params import validate_params
 from gaitscope.recording import Recording
-from gaitscope.server._calibration_schemas import FieldChoice, FieldOut, FitRequest, Flow
+from gaitscope.server._calibration_field import resolve_field
+from gaitscope.server._calibration_schemas import FieldOut, FitRequest, Flow
+from gaitscope.server._calibration_units import FLOW_SENSOR, axis_of, check_unit, to_pairs
 
-#: The sensor each flow calibrates.
-FLOW_SENSOR: dict[str, str] = {"acc1d": "acc", "acc3d": "acc", "gyro": "gyr", "mag": "mag"}
-FLOW_NAMES: dict[str, str] = {
-    "acc1d": "1-axis accelerometer",
-    "acc3d": "3-axis accelerometer",
-    "gyro": "gyroscope",
-    "mag": "magnetometer",
-}
-#: Times within this of a sample are that sample (round trips through JSON and the plots).
-TIME_TOLERANCE_S = 1e-9
 #: Most 3-D samples drawn (and used for the coverage picture).
 MAX_POINTS = 10_000
 
@@ -114,81 +104,6 @@ class FlowOutcome:
     rotation_deg: float | None = None
 
 
-# -- which units each flow can calibrate ----------------------------------------------------
-def _flows_of(unit: UnitSpec) -> list[str]:
-    sensors = unit.sensors
-    out = []
-    acc = sensors.get("acc")
-    if acc is not None:
-        if acc.calibration == "two_point" or len(acc.axis_names) < 3:
-            out.append("acc1d")
-        if len(acc.axis_names) == 3:
-            out.append("acc3d")
-    if "gyr" in sensors:
-        out.append("gyro")
-    mag = sensors.get("mag")
-    if mag is not None and len(mag.axis_names) == 3:
-        out.append("mag")
-    return out
-
-
-def flow_units(device: DeviceSpec, rec: Recording | None = None) -> dict[str, list[str]]:
-    """Unit ids each flow can calibrate (those with data in ``rec`` when given)."""
-    out: dict[str, list[str]] = {f: [] for f in FLOW_SENSOR}
-    for unit in device.units:
-        for flow in _flows_of(unit):
-            if rec is None or rec.has(unit.id, FLOW_SENSOR[flow]):
-                out[flow].append(unit.id)
-    return out
-
-
-def _check_unit(rec: Recording, flow: str, unit: str) -> SensorSpec:
-    allowed = flow_units(rec.device, rec)[flow]
-    if unit not in allowed:
-        have = ", ".join(allowed) or "none"
-        raise ParameterError(
-            f"unit {unit!r} of this {rec.device.name} recording cannot be calibrated as a "
-            f"{FLOW_NAMES[flow]}; units that can: {have}"
-        )
-    return rec.device.unit(unit).sensors[FLOW_SENSOR[flow]]  # type: ignore[index]
-
-
-def _axis(spec: SensorSpec, axis: str | None, unit: str) -> str:
-    axes = spec.axis_names
-    if axis is None:
-        return axes[0]
-    if axis not in axes:
-        raise ParameterError(f"{unit} has no axis {axis!r}; its axes are {', '.join(axes)}")
-    return axis
-
-
-def to_pairs(
-    time: NDArray[np.float64], spans: list[tuple[float, float]] | None, what: str
-) -> list[tuple[int, int]] | None:
-    """Intervals [t0, t1] in seconds → sample (start, stop) pairs, stop exclusive.
-
-    The pair holds every sample with ``t0 <= time <= t1``: an interval drawn from the
-    ``t0``/``t1`` of a detected interval (first and last sample times) gives it back exactly.
-    """
-    if spans is None:
-        return None
-    n = time.shape[0]
-    pairs = []
-    for t0, t1 in spans:
-        if not (np.isfinite(t0) and np.isfinite(t1) and t0 < t1):
-            raise ParameterError(f"{what} [{t0}, {t1}] s: expected t0 < t1 (seconds)")
-        start = int(np.searchsorted(time, t0 - TIME_TOLERANCE_S, side="left"))
-        stop = int(np.searchsorted(time, t1 + TIME_TOLERANCE_S, side="right"))
-        start, stop = min(max(start, 0), n), min(max(stop, 0), n)
-        if stop - start < 2:
-            raise ParameterError(
-                f"{what} [{t0:g}, {t1:g}] s holds {max(stop - start, 0)} sample(s) of the "
-                f"recording ({time[0]:g}–{time[-1]:g} s); expected at least 2"
-            )
-        pairs.append((start, stop))
-    return sorted(pairs)
-
-
 # -- provenance ----------------------------------------------------------------------------
 def _given(req: FitRequest) -> str:
     given = {**req.static_params, **req.fit_params}
@@ -222,12 +137,6 @@ def _thin(idx: NDArray[np.int64], limit: int = MAX_POINTS) -> NDArray[np.int64]:
     return idx[np.linspace(0, idx.size - 1, limit).astype(np.int64)]
 
 
-def _unsaturated(values: NDArray[np.float64], adc: tuple[float, float] | None) -> NDArray[np.bool_]:
-    if adc is None:
-        return np.ones(values.shape[0], dtype=bool)
-    return ~np.any((values <= adc[0]) | (values >= adc[1]), axis=1)
-
-
 def _outcome(
     rec: Recording, req: FitRequest, spec: SensorSpec, axes: tuple[str, ...]
 ) -> FlowOutcome:
@@ -244,8 +153,8 @@ def _outcome(
 
 # -- the flows -------------------------------------------------------------------------------
 def _acc1d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
-    spec = _check_unit(rec, "acc1d", req.unit)
-    axis = _axis(spec, req.axis, req.unit)
+    spec = check_unit(rec, "acc1d", req.unit)
+    axis = axis_of(spec, req.axis, req.unit)
     inputs = session_inputs(rec, req.unit, "acc")
     raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     x = raw[:, [axes.index(axis)]]
@@ -294,8 +203,8 @@ def _acc1d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
 
 
 def _gyro(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
-    spec = _check_unit(rec, "gyro", req.unit)
-    axis = _axis(spec, req.axis, req.unit)
+    spec = check_unit(rec, "gyro", req.unit)
+    axis = axis_of(spec, req.axis, req.unit)
     inputs = session_inputs(rec, req.unit, "gyr")
     raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     x = raw[:, axes.index(axis)]
@@ -378,7 +287,7 @@ def _fitted_static(
     chosen = []
     for iv in ivs:
         idx = np.arange(iv.start, iv.stop)
-        idx = idx[_unsaturated(raw[idx], adc)]
+        idx = idx[~saturated(raw[idx], adc)]
         if idx.size > per_interval:
             idx = idx[np.linspace(0, idx.size - 1, per_interval).astype(np.int64)]
         chosen.append(idx)
@@ -386,7 +295,7 @@ def _fitted_static(
 
 
 def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
-    spec = _check_unit(rec, "acc3d", req.unit)
+    spec = check_unit(rec, "acc3d", req.unit)
     inputs = session_inputs(rec, req.unit, "acc")
     raw, axes, adc = inputs.values, inputs.axes, inputs.adc_range
     pairs = to_pairs(rec.time, req.intervals, "static interval")
@@ -433,35 +342,8 @@ def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     return out
 
 
-def resolve_field(choice: FieldChoice | None, rec: Recording | None) -> FieldOut:
-    """The magnetometer's reference intensity: typed in, IGRF at a place, or the lab's."""
-    choice = choice or FieldChoice()
-    located = choice.lat is not None or choice.lon is not None
-    if choice.gauss is not None and located:
-        raise ParameterError("give either the field intensity or a location (lat, lon), not both")
-    if located:
-        if choice.lat is None or choice.lon is None:
-            raise ParameterError("a location needs both latitude and longitude")
-        when = choice.date or (
-            rec.start_time.date().isoformat() if rec is not None and rec.start_time else None
-        )
-        f = geomagnetic_field(choice.lat, choice.lon, choice.alt_km, when)
-        return FieldOut(
-            gauss=f.intensity_gauss,
-            source=(
-                f"IGRF at {choice.lat:g}°, {choice.lon:g}°, {choice.alt_km:g} km, "
-                f"{when or dt.date.today().isoformat()}: {f.intensity_gauss:.6f} G"
-            ),
-            inclination_deg=f.inclination_deg,
-            declination_deg=f.declination_deg,
-        )
-    if choice.gauss is not None:
-        return FieldOut(gauss=choice.gauss, source=f"field {choice.gauss:g} G (typed in)")
-    return FieldOut(gauss=MUNICH_FIELD_GAUSS, source=f"field {MUNICH_FIELD_GAUSS:g} G (the lab's)")
-
-
 def _mag(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
-    spec = _check_unit(rec, "mag", req.unit)
+    spec = check_unit(rec, "mag", req.unit)
     if req.intervals is not None:
         raise ParameterError("the magnetometer fit uses every sample; it takes no intervals")
     inputs = session_inputs(rec, req.unit, "mag")
@@ -487,7 +369,7 @@ def _mag(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
         )
     except CalibrationError as exc:
         out.refusal = str(exc)
-    keep = _unsaturated(raw, adc) & (True if excluded is None else ~excluded)
+    keep = ~saturated(raw, adc) & (True if excluded is None else ~excluded)
     _ellipsoid_points(out, raw, np.flatnonzero(keep), cal)
     if cal is not None:
         out.calibration = _stamped(

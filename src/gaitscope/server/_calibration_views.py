@@ -18,7 +18,7 @@ from gaitscope.calibration import EllipsoidCalibration
 from gaitscope.devices import SENSOR_LABELS
 from gaitscope.recording import Recording
 from gaitscope.server._calibration_coverage import coverage, verdict
-from gaitscope.server._calibration_flows import FlowOutcome, flow_units
+from gaitscope.server._calibration_flows import FlowOutcome
 from gaitscope.server._calibration_schemas import (
     CalRecordingOut,
     CalSensorOut,
@@ -31,6 +31,7 @@ from gaitscope.server._calibration_schemas import (
     TurnOut,
 )
 from gaitscope.server._calibration_store import CalibrationRecording
+from gaitscope.server._calibration_units import flow_units
 from gaitscope.server._downsample import choose_indices
 
 #: Signals longer than this are downsampled (min–max LTTB, extremes kept) for the time plots.

@@ -22,7 +22,8 @@ from gaitscope.calibration import (
 )
 from gaitscope.constants import MUNICH_FIELD_GAUSS
 from gaitscope.params import ParamSpec
-from gaitscope.server._calibration_flows import FLOW_SENSOR, flow_units, resolve_field, run_flow
+from gaitscope.server._calibration_field import resolve_field
+from gaitscope.server._calibration_flows import run_flow
 from gaitscope.server._calibration_saving import (
     OverwriteNotConfirmedError,
     calibration_folder,
@@ -48,6 +49,7 @@ from gaitscope.server._calibration_schemas import (
 )
 from gaitscope.server._calibration_sources import read_calibration_recording
 from gaitscope.server._calibration_store import CalibrationStore, calibration_store
+from gaitscope.server._calibration_units import FLOW_SENSOR, flow_units
 from gaitscope.server._calibration_views import fit_out, recording_out
 from gaitscope.server._convert import calibration_entry_out
 from gaitscope.server._loading import store_upload
