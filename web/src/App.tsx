@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useMemo, useRef, useState } from "react";
+import { useCallback, useEffect, useMemo, useState } from "react";
 import {
   api,
   saveDownload,
@@ -6,7 +6,6 @@ import {
   type App as AppInfo,
   type DataExport,
   type Device,
-  type Job,
   type ProcessingConfig,
   type Session,
   type Signal,
@@ -33,6 +32,7 @@ import { SelectData } from "./components/SelectData/SelectData";
 import { SelectDevice } from "./components/SelectDevice/SelectDevice";
 import { SelectUnits } from "./components/SelectUnits/SelectUnits";
 import { OpenWorkspace, SaveWorkspace } from "./components/Workspace/Workspaces";
+import { useProcessingJob } from "./hooks/useProcessingJob";
 import { useShortcuts } from "./hooks/useShortcuts";
 import { figureTitle, isEmpty, keepKnown, parseLayout, resetLayout, type Layout } from "./lib/layout";
 import { changedParams } from "./lib/params";
@@ -83,16 +83,13 @@ export function App() {
   const [signals, setSignals] = useState<Signal[]>([]);
   const [layout, setLayout] = useState<Layout>(resetLayout());
   const [figure, setFigure] = useState(1);
-  const [job, setJob] = useState<Job | null>(null);
+  const processing = useProcessingJob();
   const [screen, setScreen] = useState<Screen>("welcome");
   const [modal, setModal] = useState<Modal>(null);
   const [error, setError] = useState<string | null>(null);
   const [confirmBack, setConfirmBack] = useState(false);
   const [notice, setNotice] = useState<string | null>(null);
   const [busy, setBusy] = useState(false);
-  const stopEvents = useRef<(() => void) | null>(null);
-  // Cancel clicked before the server has answered with the job: sent as soon as it does.
-  const cancelRequested = useRef(false);
 
   const device = devices.find((d) => d.id === (session?.device ?? deviceId)) ?? devices[0];
   const fail = useCallback((message: string) => setError(message), []);
@@ -143,7 +140,7 @@ export function App() {
 
   // -- loading -----------------------------------------------------------------------------
   const clearAnalysis = () => {
-    stopEvents.current?.();
+    processing.reset();
     setSpikes([]);
     setSpikeEdits([]);
     setUnits([]);
@@ -154,7 +151,6 @@ export function App() {
     setSignals([]);
     setLayout(resetLayout());
     setFigure(1);
-    setJob(null);
   };
 
   const loaded = (s: Session) => {
@@ -233,39 +229,24 @@ export function App() {
 
   // -- processing ----------------------------------------------------------------------------
   const run = (s: Session, cfg: ProcessingConfig, next: Screen) => {
-    setJob(null);
-    cancelRequested.current = false;
     setScreen("processing");
-    api.startJob(s.id, cfg).then(
-      (started) => {
-        setJob(started);
-        if (cancelRequested.current) api.cancelJob(started.id).catch((e: Error) => fail(e.message));
-        stopEvents.current = api.jobEvents(
-          started.id,
-          (update) => {
-            setJob(update);
-            if (update.state === "done") finished(s, next);
-            else if (update.state === "error") {
-              fail(update.error ?? "processing failed");
-              setScreen(next === "results" ? "units" : "data");
-            } else if (update.state === "cancelled") {
-              setNotice("Processing was cancelled.");
-              setScreen(next === "results" ? "units" : "data");
-            }
-          },
-          (message) => fail(message),
-        );
+    const before: Screen = next === "results" ? "units" : "data";
+    processing.start(s.id, cfg, {
+      onDone: () => finished(s, next),
+      onFailed: (message) => {
+        fail(message);
+        setScreen(before);
       },
-      (e: Error) => {
-        fail(e.message);
+      onCancelled: () => {
+        setNotice("Processing was cancelled.");
+        setScreen(before);
+      },
+      onNotStarted: (message) => {
+        fail(message);
         setScreen("data");
       },
-    );
-  };
-
-  const cancelProcessing = () => {
-    if (job) api.cancelJob(job.id).catch((e: Error) => fail(e.message));
-    else cancelRequested.current = true;
+      onError: fail,
+    });
   };
 
   const finished = (s: Session, next: Screen) => {
@@ -481,7 +462,7 @@ export function App() {
           />
         )}
         {screen === "processing" && (
-          <Processing job={job} onCancel={cancelProcessing} />
+          <Processing job={processing.job} onCancel={() => processing.cancel(fail)} />
         )}
         {screen === "figures" && (
           <FigureStructure layout={layout} onChange={setLayout} signals={figureSignals} onBack={back} onNext={figuresNext} onError={fail} />

@@ -27,7 +27,6 @@ import { SaveCalibration } from "./SaveCalibration";
 import "./calibration.css";
 
 const SENSOR_OF: Record<Flow, string> = { acc1d: "acc", acc3d: "acc", gyro: "gyr", mag: "mag" };
-const SENSOR_LABEL: Record<string, string> = { acc: "Accelerometer", gyr: "Gyroscope", mag: "Magnetometer" };
 /** The fit parameter shown beside the unit rather than under Options. */
 const MAIN_PARAMS = new Set(["rotation_deg"]);
 
@@ -93,11 +92,9 @@ export function Calibration({ sensor, device, app, onClose, onError, onSaved }: 
   const sensorInfo = current ? unitInfo?.sensors.find((s) => s.id === SENSOR_OF[current]) : undefined;
   const needsAxis = current === "acc1d" || current === "gyro";
 
-  // A new flow, recording or unit: pick defaults and forget the result.
+  // A new flow, recording or unit: pick defaults and forget the result (the second effect
+  // forgets it, as it runs on every change the first one does).
   useEffect(() => {
-    setFit(null);
-    setEdits(null);
-    setSaved(null);
     if (!units.includes(unit)) setUnit(units[0] ?? "");
     // eslint-disable-next-line react-hooks/exhaustive-deps
   }, [current, recording?.id]);
@@ -161,7 +158,7 @@ export function Calibration({ sensor, device, app, onClose, onError, onSaved }: 
 
   const title = `Calibrate ${sensor}`;
   const unitLabel = unitInfo?.label ?? unit;
-  const sensorLabel = current ? (current === "acc1d" || current === "acc3d" ? FLOW_LABELS[current] : SENSOR_LABEL[SENSOR_OF[current]]) : sensor;
+  const sensorLabel = current ? FLOW_LABELS[current] : sensor;
 
   return (
     <Dialog
