@@ -4,7 +4,7 @@
  */
 
 import type { components } from "./schema";
-import { call, failure, headers } from "./client";
+import { call, enc, uploadFile } from "./client";
 
 type S = components["schemas"];
 export type CalibrateOptions = S["CalibrateOptionsOut"];
@@ -26,21 +26,14 @@ export type SaveDiff = S["SaveDiffOut"];
 export type Saved = S["SavedOut"];
 export type Flow = FitRequest["flow"];
 
-const enc = encodeURIComponent;
 
 export const calibrateApi = {
   options: () => call<CalibrateOptions>("GET", "/api/calibrate/options"),
   flows: (device: string) => call<FlowUnits>("GET", `/api/calibrate/devices/${enc(device)}/flows`),
   load: (root: number, path: string, device?: string) =>
     call<CalRecording>("POST", "/api/calibrate/recordings", { root, path, device: device ?? null }),
-  async upload(file: File, device?: string): Promise<CalRecording> {
-    const form = new FormData();
-    form.append("file", file, file.name);
-    if (device) form.append("device", device);
-    const response = await fetch("/api/calibrate/recordings/upload", { method: "POST", headers: headers(), body: form });
-    if (!response.ok) throw await failure(response);
-    return (await response.json()) as CalRecording;
-  },
+  upload: (file: File, device?: string) =>
+    uploadFile<CalRecording>("/api/calibrate/recordings/upload", file, device),
   fit: (recordingId: string, request: FitRequest) =>
     call<FitResult>("POST", `/api/calibrate/recordings/${enc(recordingId)}/fit`, request),
   field: (lat: number, lon: number, altKm: number, date: string | null) =>

@@ -45,11 +45,11 @@ export class ApiError extends Error {
 
 const token = new URLSearchParams(window.location.search).get("token");
 
-export function headers(extra: Record<string, string> = {}): Record<string, string> {
+function headers(extra: Record<string, string> = {}): Record<string, string> {
   return token ? { ...extra, "X-GaitScope-Token": token } : extra;
 }
 
-export async function failure(response: Response): Promise<ApiError> {
+async function failure(response: Response): Promise<ApiError> {
   let message = `${response.status} ${response.statusText}`;
   try {
     const body = await response.json();
@@ -88,7 +88,17 @@ async function download(path: string, body: unknown): Promise<Download> {
   return { blob: await response.blob(), fileName: match ? match[1] : "download" };
 }
 
-const enc = encodeURIComponent;
+export const enc = encodeURIComponent;
+
+/** POST a file (and optionally the device it is from) as multipart form data. */
+export async function uploadFile<T>(path: string, file: File, device?: string): Promise<T> {
+  const form = new FormData();
+  form.append("file", file, file.name);
+  if (device) form.append("device", device);
+  const response = await fetch(path, { method: "POST", headers: headers(), body: form });
+  if (!response.ok) throw await failure(response);
+  return (await response.json()) as T;
+}
 
 export const api = {
   app: () => call<App>("GET", "/api/app"),
@@ -99,14 +109,7 @@ export const api = {
     call<FileListing>("GET", `/api/files?root=${root}&path=${enc(path)}`),
   loadFile: (root: number, path: string, device?: string) =>
     call<Session>("POST", "/api/sessions", { root, path, device: device ?? null }),
-  async upload(file: File, device?: string): Promise<Session> {
-    const form = new FormData();
-    form.append("file", file, file.name);
-    if (device) form.append("device", device);
-    const response = await fetch("/api/sessions/upload", { method: "POST", headers: headers(), body: form });
-    if (!response.ok) throw await failure(response);
-    return (await response.json()) as Session;
-  },
+  upload: (file: File, device?: string) => uploadFile<Session>("/api/sessions/upload", file, device),
   session: (id: string) => call<Session>("GET", `/api/sessions/${enc(id)}`),
   closeSession: (id: string) => call<void>("DELETE", `/api/sessions/${enc(id)}`),
   spikes: (id: string) => call<Spikes[]>("GET", `/api/sessions/${enc(id)}/spikes`),

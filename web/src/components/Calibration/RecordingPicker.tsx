@@ -1,7 +1,8 @@
 import { useState } from "react";
 import type { App } from "../../api/client";
 import { calibrateApi, type CalRecording } from "../../api/calibrate";
-import { FileBrowser, UploadInput, useLoader } from "../FileBrowser/FileBrowser";
+import { useLoader } from "../../hooks/useLoader";
+import { FileBrowser, UploadInput } from "../FileBrowser/FileBrowser";
 
 /**
  * Choosing the calibration recording: upload a file, or pick one under the server's data roots

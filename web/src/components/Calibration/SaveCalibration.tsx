@@ -2,6 +2,7 @@ import { useEffect, useState } from "react";
 import { calibrateApi, type SaveDiff, type SaveTarget, type Saved, type WritableSet } from "../../api/calibrate";
 import { formatNumber, relativeChange } from "../../lib/calibration";
 import { Dialog } from "../Dialog/Dialog";
+import { useLoader } from "../../hooks/useLoader";
 
 /**
  * "Save parameters": choose a calibration set of the server's calibration folder or create
@@ -35,7 +36,7 @@ export function SaveCalibration({
   const [diff, setDiff] = useState<SaveDiff | null>(null);
   const [problem, setProblem] = useState<string | null>(null);
   const [overwrite, setOverwrite] = useState(false);
-  const [busy, setBusy] = useState(false);
+  const { busy, run } = useLoader(onSaved, onError);
 
   useEffect(() => {
     calibrateApi.sets(device).then(
@@ -75,18 +76,7 @@ export function SaveCalibration({
   }, [fitId, key]);
 
   const save = () => {
-    if (!target || !diff) return;
-    setBusy(true);
-    calibrateApi.save(fitId, target, overwrite).then(
-      (s) => {
-        setBusy(false);
-        onSaved(s);
-      },
-      (e: Error) => {
-        setBusy(false);
-        onError(e.message);
-      },
-    );
+    if (target && diff) run(calibrateApi.save(fitId, target, overwrite));
   };
   const ready = diff !== null && (!diff.overwrite_needed || overwrite);
 

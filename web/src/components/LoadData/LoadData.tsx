@@ -1,7 +1,8 @@
 import { useState } from "react";
 import { api, type App, type Session } from "../../api/client";
 import { Dialog } from "../Dialog/Dialog";
-import { FileBrowser, UploadInput, useLoader } from "../FileBrowser/FileBrowser";
+import { useLoader } from "../../hooks/useLoader";
+import { FileBrowser, UploadInput } from "../FileBrowser/FileBrowser";
 
 interface LoadDataProps {
   app: App;
