@@ -20,7 +20,11 @@ from gaitscope.calibration._apply import (
 )
 from gaitscope.calibration._coverage import COVERAGE_RADIUS_DEG, fibonacci_sphere, unit_directions
 from gaitscope.calibration._ellipsoid import EllipsoidCalibration
-from gaitscope.calibration._ellipsoid_fit import ELLIPSOID_PARAMS, fit_ellipsoid
+from gaitscope.calibration._ellipsoid_fit import (
+    ELLIPSOID_PARAMS,
+    fit_ellipsoid,
+    observation_indices,
+)
 from gaitscope.calibration._ferraris import (
     FERRARIS_PARAMS,
     FERRARIS_SECTIONS,
@@ -111,6 +115,7 @@ __all__ = [
     "load_set",
     "local_field",
     "merge_axes",
+    "observation_indices",
     "read_calibration_file",
     "read_lab_matlab",
     "rest_level",

@@ -230,27 +230,32 @@ def _solve(v: NDArray[np.float64], full: bool, correlated: bool) -> _Solution:
     return _Solution(full, theta, stats, gain_se, bias_se, off_se, converged)
 
 
-def _observations(
-    x: NDArray[np.float64],
+def observation_indices(
     keep: NDArray[np.bool_],
     intervals: list[StaticInterval] | None,
     per_interval: int,
     max_samples: int,
-) -> tuple[NDArray[np.float64], int | None]:
+) -> tuple[NDArray[np.int64], int | None]:
+    """The samples :func:`fit_ellipsoid` fits, and the number of distinct positions.
+
+    Of the samples ``keep`` allows: with ``intervals``, up to ``per_interval`` evenly spread
+    samples of each; without, up to ``max_samples`` evenly spread over the recording (and no
+    position count).
+    """
     if intervals is None:
         idx = np.flatnonzero(keep)
         if idx.size > max_samples:
-            idx = idx[np.linspace(0, idx.size - 1, max_samples).astype(int)]
-        return x[idx], None
+            idx = idx[np.linspace(0, idx.size - 1, max_samples).astype(np.int64)]
+        return idx, None
     chosen = []
     for iv in intervals:
         idx = np.arange(iv.start, iv.stop)
         idx = idx[keep[idx]]
         if idx.size > per_interval:
-            idx = idx[np.linspace(0, idx.size - 1, per_interval).astype(int)]
+            idx = idx[np.linspace(0, idx.size - 1, per_interval).astype(np.int64)]
         chosen.append(idx)
-    idx = np.concatenate(chosen) if chosen else np.zeros(0, dtype=int)
-    return x[idx], len({iv.position for iv in intervals})
+    idx = np.concatenate(chosen) if chosen else np.zeros(0, dtype=np.int64)
+    return idx, len({iv.position for iv in intervals})
 
 
 def _refusal(
@@ -402,7 +407,8 @@ def fit_ellipsoid(
                 "ellipsoid fit: no static intervals; record the sensor at rest in at least 6 "
                 "positions (each axis up and down)"
             )
-    obs, n_positions = _observations(x, keep, ivs, p["samples_per_interval"], p["max_samples"])
+    idx, n_positions = observation_indices(keep, ivs, p["samples_per_interval"], p["max_samples"])
+    obs = x[idx]
     if obs.shape[0] < 12:
         raise CalibrationError(
             f"ellipsoid fit: only {obs.shape[0]} usable samples; record more data "

@@ -36,6 +36,7 @@ from gaitscope.calibration import (
     fit_gyro,
     fit_two_point,
     intervals_from_pairs,
+    observation_indices,
     rest_level,
     saturated,
     session_inputs,
@@ -276,24 +277,6 @@ def _ellipsoid_points(
         out.calibrated_points = cal.apply(raw[idx])
 
 
-def _fitted_static(
-    raw: NDArray[np.float64],
-    ivs: list[StaticInterval],
-    adc: tuple[float, float] | None,
-    per_interval: int,
-) -> NDArray[np.int64]:
-    """The static samples the ellipsoid fit uses: per interval, ``per_interval`` evenly spread
-    unsaturated samples (as ``fit_ellipsoid`` picks them)."""
-    chosen = []
-    for iv in ivs:
-        idx = np.arange(iv.start, iv.stop)
-        idx = idx[~saturated(raw[idx], adc)]
-        if idx.size > per_interval:
-            idx = idx[np.linspace(0, idx.size - 1, per_interval).astype(np.int64)]
-        chosen.append(idx)
-    return np.concatenate(chosen) if chosen else np.zeros(0, dtype=np.int64)
-
-
 def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
     spec = check_unit(rec, "acc3d", req.unit)
     inputs = session_inputs(rec, req.unit, "acc")
@@ -324,11 +307,12 @@ def _acc3d(rec: Recording, req: FitRequest, name: str) -> FlowOutcome:
         )
     except CalibrationError as exc:
         out.refusal = str(exc)
-    if ivs:
-        per_interval = validate_params(ELLIPSOID_PARAMS, dict(req.fit_params), "ellipsoid fit")[
-            "samples_per_interval"
-        ]
-        _ellipsoid_points(out, raw, _fitted_static(raw, ivs, adc, per_interval), cal)
+    if ivs:  # the static samples the fit used, picked as fit_ellipsoid picks them
+        p = validate_params(ELLIPSOID_PARAMS, dict(req.fit_params), "ellipsoid fit")
+        used, _ = observation_indices(
+            ~saturated(raw, adc), ivs, p["samples_per_interval"], p["max_samples"]
+        )
+        _ellipsoid_points(out, raw, used, cal)
     if cal is not None:
         out.calibration = _stamped(
             cal,
