@@ -4,9 +4,10 @@ Equal bit for bit on the machine that made the reference; elsewhere, floating-po
 may differ by rounding where NumPy's transcendental functions are not the C library's (SVML
 on AVX-512 CPUs), so floats are compared to 1e-9 relative (a changed formula or a moved
 event shows up far above that) and every integer, event index and text exactly. The cycle
-curves are kept as hashes of their bytes: their strides and shapes are compared. Columns
-added since the reference are new values, not changed ones: the reference's columns must be
-there, in their order.
+curves are compared by their strides, shapes and missing points exactly and by checksums (per
+stride the sum and sum of squares of its points, per point of the cycle the sum over strides)
+to 1e-9 relative. Columns added since the reference are new values, not changed ones: the
+reference's columns must be there, in their order.
 
 The expected values in ``reference/identity.json`` were computed by the commit named in the
 file (before the speed work of issue 14), by ``reference/make_identity_reference.py`` run in a
@@ -20,6 +21,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from tests.gait.reference.make_identity_reference import cases, result_json
@@ -64,10 +66,18 @@ def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
             ]  # fmt: skip
             assert not bad, (table, col, bad[:5], [have["values"][i] for i in bad[:5]],
                              [want["values"][i] for i in bad[:5]])  # fmt: skip
-    # The cycles are kept as a hash of their bytes, which rounding changes on another CPU:
-    # their strides and shapes must be the same.
-    assert {k: (c["stride"], c["shape"]) for k, c in got["cycles"].items()} == {
-        k: (c["stride"], c["shape"]) for k, c in expected["cycles"].items()
-    }
+    # A curve's digest changes with last-bit rounding on another CPU: its strides, shape and
+    # missing points must be the same, and its checksums equal to 1e-9 relative.
+    assert got["cycles"].keys() == expected["cycles"].keys()
+    for key, want_curve in expected["cycles"].items():
+        have_curve = got["cycles"][key]
+        for field in ("stride", "shape", "missing"):
+            assert have_curve[field] == want_curve[field], (key, field)
+        for field in ("row_sum", "row_sumsq", "column_sum"):
+            have_sums = np.ravel(have_curve[field])
+            want_sums = np.ravel(want_curve[field])
+            scale = 1.0 + np.sqrt(np.ravel(want_curve["row_sumsq"]).sum())
+            assert have_sums.shape == want_sums.shape, (key, field)
+            assert np.allclose(have_sums, want_sums, rtol=1e-9, atol=1e-9 * scale), (key, field)
     assert got["sources"] == expected["sources"]
     assert got["warnings"] == expected["warnings"]

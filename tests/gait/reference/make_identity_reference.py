@@ -1,23 +1,25 @@
 """Write ``identity.json``: gait results computed by the code *before* a speed change.
 
 ``tests/gait/test_identity.py`` compares the current code's results with these, column by
-column and bit for bit (dtypes too), so a speed-up cannot change a number unnoticed. The
+column (dtypes exactly; floats bit for bit on the machine that made them, to 1e-9 relative
+on another CPU), so a speed-up cannot change a number unnoticed. The
 expected values must come from the old code, never from the code under test: run this script
 from a throw-away worktree of the commit before the change, e.g.::
 
-    git worktree add /tmp/gait-old 6e7e768
+    git worktree add --detach /tmp/gait-old 6e7e768
     cp tests/gait/reference/make_identity_reference.py /tmp/gait-old/tests/gait/reference/
-    cd /tmp/gait-old && GAITSCOPE_DATA=/work/shared/data PYTHONPATH=src:. \\
-        /work/gait-speed2/.venv/bin/python tests/gait/reference/make_identity_reference.py \\
-        /work/gait-speed2/tests/gait/reference/identity.json
+    cd /tmp/gait-old && GAITSCOPE_DATA=$REPO/../shared/data PYTHONPATH=src:. \\
+        $REPO/.venv/bin/python tests/gait/reference/make_identity_reference.py \\
+        $REPO/tests/gait/reference/identity.json
     git worktree remove /tmp/gait-old
 
 Cases: a simulated 7-unit GaitWatch walk (default processing and gait settings), and, when
 ``$GAITSCOPE_DATA`` holds them, gaitmap's two feet (the foot pipeline of bench_gait.py), a
 UNISS-UNIGE recording (shanks and lower back) and a gaitpdb walk (pressure insoles). Tables are
 stored exactly (JSON floats round-trip; NaN as NaN), cycle curves as SHA-256 digests of their
-bytes, and each case's input as the digest of its raw signals (the simulated case is skipped by
-the test when the simulator's output changed, since the old code cannot be rerun on it).
+bytes with checksums a tolerance can compare, and each case's input as the digest of its raw
+signals (the simulated case is skipped by the test when the simulator's output changed, since
+the old code cannot be rerun on it).
 """
 
 from __future__ import annotations
@@ -63,13 +65,26 @@ def table_json(table: Any) -> dict[str, Any]:
 
 
 def cycles_json(cycles: dict[str, Any]) -> dict[str, Any]:
+    """Per curve: its strides, shape, digest, and checksums that survive last-bit rounding.
+
+    The checksums (per stride: the sum and the sum of squares of its 101 points; per point
+    of the cycle: the sum over the strides; the positions of missing points) let the test
+    compare curves to a relative tolerance where the digest differs because NumPy's
+    transcendental functions round differently on another CPU.
+    """
     out = {}
     for key, c in cycles.items():
         values = np.ascontiguousarray(c.values, dtype=np.float64)
+        missing = np.isnan(values)
+        finite = np.where(missing, 0.0, values)
         out[key] = {
             "stride": [int(s) for s in c.stride],
             "shape": list(values.shape),
             "sha256": hashlib.sha256(values.tobytes()).hexdigest(),
+            "row_sum": finite.sum(axis=-1).tolist(),
+            "row_sumsq": (finite * finite).sum(axis=-1).tolist(),
+            "column_sum": finite.reshape(-1, values.shape[-1]).sum(axis=0).tolist(),
+            "missing": np.flatnonzero(missing).tolist(),
         }
     return out
 
