@@ -94,13 +94,12 @@ def _refine(time: FloatArray, x: FloatArray, j: int, base: float, loaded: float,
 
 
 def onset_time(
-    time: FloatArray, loads: FloatArray, noise: CellNoise, k: float, at: int, bound: int,
-    how: str,
+    time: FloatArray, loads: FloatArray, noise: CellNoise, loaded: FloatArray, at: int,
+    bound: int, how: str,
 ) -> float:  # fmt: skip
     """Earliest onset over the cells loaded at sample ``at``, searching back no further than
     sample ``bound + 1`` (a cell still loaded there, or next to a gap, is not used); NaN when
-    no cell qualifies."""
-    loaded = noise.loaded(k)
+    no cell qualifies. ``loaded`` is ``noise.loaded(k)``, made once for all stances."""
     best = np.nan
     for c in range(loads.shape[0]):
         x = loads[c]

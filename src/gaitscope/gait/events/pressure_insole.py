@@ -140,10 +140,10 @@ def noise_onsets(
     raw = np.vstack([np.asarray((unit.pressure or {})[c], dtype=np.float64) for c in cells.names])
     noise = cell_noise(cells.loads, raw, swing_mask(unit.n_samples, starts, stops))
     how = params["onset_method"].removeprefix("noise_")
-    k = params["onset_noise_k"]
+    loaded = noise.loaded(params["onset_noise_k"])
     bounds = np.concatenate(([-1], stops[:-1] - 1))[: starts.shape[0]]  # previous stance's end
-    return np.array([onset_time(unit.time, cells.loads, noise, k, s, b, how) if s > 0 else np.nan
-                     for s, b in zip(starts, bounds, strict=True)])  # fmt: skip
+    return np.array([onset_time(unit.time, cells.loads, noise, loaded, s, b, how) if s > 0
+                     else np.nan for s, b in zip(starts, bounds, strict=True)])  # fmt: skip
 
 
 def region_load(cells: CellLoads, region: str) -> FloatArray | None:
