@@ -34,6 +34,7 @@ from gaitscope.pipeline._inputs import UnitInputs, left_out, skip_reason, unit_i
 from gaitscope.pipeline._plausibility import moving_mask
 from gaitscope.pipeline._progress import Progress, ProgressCallback
 from gaitscope.pipeline._result import Result
+from gaitscope.pipeline._schedule import LongestFirst, algorithm_cost, calibration_priority
 from gaitscope.pipeline._signal import SignalWarning
 from gaitscope.recording import Recording
 
@@ -304,6 +305,17 @@ def _unit_result(
     )  # fmt: skip
 
 
+def _input_axes(rec: Recording, unit: str) -> int:
+    """The unit's accelerometer, gyroscope and magnetometer axes (what its tasks' costs
+    scale with)."""
+    return sum(len(rec.raw(unit, s).axes) for s in rec.sensors(unit) if s in ("acc", "gyr", "mag"))
+
+
+def _pool(workers: int) -> Executor:
+    """The pool the tasks run on: ``workers`` threads, or the calling thread for one."""
+    return InlineExecutor() if workers == 1 else ThreadPoolExecutor(workers)
+
+
 def process(
     recording: Recording,
     config: ProcessingConfig | dict[str, Any] | None = None,
@@ -364,15 +376,24 @@ def process(
     # Two stages on one pool: each unit's calibration, then every (unit, algorithm) as its own
     # task, so that one unit with many algorithms (the trunk) does not become the critical path.
     # The numba kernels release the GIL.
+    # The ready task with the largest cost estimate runs first (pipeline._schedule): the
+    # trunk's calibration, then its EKF as soon as it can start, the short tasks beside them.
     n_tasks = sum(len(p.algorithms) for p, _ in todo.values())
     workers = max_threads(max(n_tasks, len(todo), 1))
+    n = recording.n_samples
+    axes = {u: _input_axes(recording, u) for u in todo}
+    priority = {
+        u: calibration_priority((a for a, _ in p.algorithms), axes[u], n)
+        for u, (p, _) in todo.items()
+    }
     # one task at a time (one unit, no orientation): in this thread, without starting one
-    runner: Executor = InlineExecutor() if workers == 1 else ThreadPoolExecutor(workers)
-    with runner as pool:
+    with LongestFirst(_pool(workers)) as pool:
         try:
-            stage1 = {
-                pool.submit(_calibrate, recording, sets[u], p, plan.frame, tracker): u
-                for u, (p, _) in todo.items()
+            stage1 = {  # in priority order: the first worker takes the first one
+                pool.submit_costed(
+                    priority[u], _calibrate, recording, sets[u], todo[u][0], plan.frame, tracker
+                ): u
+                for u in sorted(todo, key=lambda u: -priority[u])
             }
             calibrated: dict[str, _Calibrated] = {}
             stage2: dict[str, list[tuple[str, Future[SegmentOrientation | str]]]] = {}
@@ -383,10 +404,13 @@ def process(
                 stage2[unit] = [
                     (
                         name,
-                        pool.submit(_orient, recording, unit_plan, name, prm, cal.inputs, tracker),
+                        pool.submit_costed(
+                            algorithm_cost(name, axes[unit], n),
+                            _orient, recording, unit_plan, name, prm, cal.inputs, tracker,
+                        ),
                     )
                     for name, prm in unit_plan.algorithms
-                ]
+                ]  # fmt: skip
             for unit, (_, key) in todo.items():
                 result = _unit_result(unit, calibrated[unit], stage2[unit])
                 cache.put(key, result)
