@@ -88,3 +88,28 @@ def test_processing_starts_the_trunk_first_and_its_ekf_before_other_units_algori
     for sid in expected.signals:
         np.testing.assert_array_equal(result.signal(sid).values, expected.signal(sid).values)
     assert result.warning_summary() == expected.warning_summary()
+
+
+def test_the_moving_masks_are_computed_on_the_pool_beside_the_algorithms(
+    gaitwatch_rec: gaitscope.Recording, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    with thread_limit(1):
+        expected = process(gaitwatch_rec, cache=ResultCache())
+        reference = {u: r.moving for u, r in expected.units.items()}
+    computed: list[tuple[str | None, int]] = []
+    moving_of = _engine._moving_of
+
+    def computing(fs: float, inputs: Any) -> Any:
+        computed.append((inputs.signals.unit, threading.get_ident()))
+        return moving_of(fs, inputs)
+
+    monkeypatch.setattr(_engine, "_moving_of", computing)
+    monkeypatch.setattr(_engine, "_pool", lambda workers: ThreadPoolExecutor(1))
+    result = process(gaitwatch_rec, cache=ResultCache())
+    # every unit's mask, once, by the worker (not by the catalogue in the calling thread)
+    assert sorted(u for u, _ in computed) == sorted(result.units)
+    assert threading.get_ident() not in {t for _, t in computed}
+    for unit, mask in reference.items():
+        assert mask is not None
+        np.testing.assert_array_equal(result.units[unit].moving, mask)
+    assert len(computed) == len(result.units)  # reading it again computes nothing

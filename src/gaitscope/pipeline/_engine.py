@@ -7,7 +7,7 @@ import functools
 import hashlib
 import threading
 from collections.abc import Callable
-from concurrent.futures import Executor, Future, ThreadPoolExecutor, as_completed
+from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -34,7 +34,12 @@ from gaitscope.pipeline._inputs import UnitInputs, left_out, skip_reason, unit_i
 from gaitscope.pipeline._plausibility import moving_mask
 from gaitscope.pipeline._progress import Progress, ProgressCallback
 from gaitscope.pipeline._result import Result
-from gaitscope.pipeline._schedule import LongestFirst, algorithm_cost, calibration_priority
+from gaitscope.pipeline._schedule import (
+    LongestFirst,
+    algorithm_cost,
+    calibration_priority,
+    moving_mask_cost,
+)
 from gaitscope.pipeline._signal import SignalWarning
 from gaitscope.recording import Recording
 
@@ -282,13 +287,46 @@ def _orient(
     return reason  # type: ignore[return-value]
 
 
-def _unit_result(
-    unit: str, cal: _Calibrated, outputs: list[tuple[str, Future[SegmentOrientation | str]]]
-) -> UnitResult:
+@dataclass(frozen=True)
+class _Queued:
+    """A unit's calibration and the tasks it queued: its algorithms and its moving mask."""
+
+    cal: _Calibrated
+    outputs: list[tuple[str, Future[SegmentOrientation | str]]]
+    moving: Future[NDArray[np.bool_] | None] | None
+
+
+def _calibrate_and_queue(
+    pool: LongestFirst, rec: Recording, cal_set: CalibrationSet | None, plan: UnitPlan,
+    frame: str, progress: Progress, n_axes: int,
+) -> _Queued:  # fmt: skip
+    """Calibrate a unit, then queue its algorithms from this worker (the trunk's EKF starts on
+    the next free worker, without waiting for the calling thread to wake up) and, beside them,
+    the moving mask the catalogue's plausibility checks read for every orientation angle."""
+    cal = _calibrate(rec, cal_set, plan, frame, progress)
+    n = rec.n_samples
+    outputs = [
+        (
+            name,
+            pool.submit_costed(
+                algorithm_cost(name, n_axes, n),
+                _orient, rec, plan, name, prm, cal.inputs, progress,
+            ),
+        )
+        for name, prm in plan.algorithms
+    ]  # fmt: skip
+    moving = None
+    if cal.moving is not None and outputs:
+        moving = pool.submit_costed(moving_mask_cost(n_axes, n), cal.moving)
+    return _Queued(cal, outputs, moving)
+
+
+def _unit_result(unit: str, queued: _Queued) -> UnitResult:
+    cal = queued.cal
     orientation: dict[str, SegmentOrientation] = {}
     skipped: dict[str, str] = {}
     notes: dict[str, tuple[SignalWarning, ...]] = {}
-    for name, future in outputs:
+    for name, future in queued.outputs:
         out = future.result()
         if isinstance(out, str):
             skipped[name] = out
@@ -297,12 +335,20 @@ def _unit_result(
         gone = left_out(get_algorithm(name), cal.inputs)
         if gone:
             notes[name] = tuple(SignalWarning("dead_input", g) for g in gone)
+    moving = cal.moving
+    if queued.moving is not None:
+        moving = functools.partial(_given, queued.moving.result())
     return UnitResult(
         unit, cal.calibrated, orientation, cal.spikes,
         warnings=(*cal.warnings, *(f"{unit}: {r}" for r in skipped.values())),
         skipped=skipped, sensor_warnings=cal.sensor_warnings, algorithm_warnings=notes,
-        gyro_bias=cal.gyro_bias, moving_source=cal.moving,
+        gyro_bias=cal.gyro_bias, moving_source=moving,
     )  # fmt: skip
+
+
+def _given(mask: NDArray[np.bool_] | None) -> NDArray[np.bool_] | None:
+    """A moving mask computed already (on the pool)."""
+    return mask
 
 
 def _input_axes(rec: Recording, unit: str) -> int:
@@ -373,11 +419,11 @@ def process(
             tracker.advance(1 + len(unit_plan.algorithms))
         else:
             todo[unit] = (unit_plan, key)
-    # Two stages on one pool: each unit's calibration, then every (unit, algorithm) as its own
-    # task, so that one unit with many algorithms (the trunk) does not become the critical path.
-    # The numba kernels release the GIL.
-    # The ready task with the largest cost estimate runs first (pipeline._schedule): the
-    # trunk's calibration, then its EKF as soon as it can start, the short tasks beside them.
+    # Two stages on one pool: each unit's calibration, which then queues every (unit, algorithm)
+    # as its own task, so that one unit with many algorithms (the trunk) does not become the
+    # critical path. The ready task with the largest cost estimate runs first
+    # (pipeline._schedule): the trunk's calibration, then its EKF as soon as it can start, the
+    # short tasks beside them. The numba kernels release the GIL.
     n_tasks = sum(len(p.algorithms) for p, _ in todo.values())
     workers = max_threads(max(n_tasks, len(todo), 1))
     n = recording.n_samples
@@ -390,29 +436,14 @@ def process(
     with LongestFirst(_pool(workers)) as pool:
         try:
             stage1 = {  # in priority order: the first worker takes the first one
-                pool.submit_costed(
-                    priority[u], _calibrate, recording, sets[u], todo[u][0], plan.frame, tracker
-                ): u
+                u: pool.submit_costed(
+                    priority[u], _calibrate_and_queue,
+                    pool, recording, sets[u], todo[u][0], plan.frame, tracker, axes[u],
+                )
                 for u in sorted(todo, key=lambda u: -priority[u])
-            }
-            calibrated: dict[str, _Calibrated] = {}
-            stage2: dict[str, list[tuple[str, Future[SegmentOrientation | str]]]] = {}
-            for done in as_completed(stage1):
-                unit = stage1[done]
-                cal = calibrated[unit] = done.result()
-                unit_plan = todo[unit][0]
-                stage2[unit] = [
-                    (
-                        name,
-                        pool.submit_costed(
-                            algorithm_cost(name, axes[unit], n),
-                            _orient, recording, unit_plan, name, prm, cal.inputs, tracker,
-                        ),
-                    )
-                    for name, prm in unit_plan.algorithms
-                ]  # fmt: skip
+            }  # fmt: skip
             for unit, (_, key) in todo.items():
-                result = _unit_result(unit, calibrated[unit], stage2[unit])
+                result = _unit_result(unit, stage1[unit].result())
                 cache.put(key, result)
                 results[unit] = result
         except BaseException:

@@ -49,11 +49,18 @@ ALGORITHM_COST_NS: dict[str, float] = {
 DEFAULT_ALGORITHM_COST_NS = 10.0
 #: A unit's calibration (and spike masks, rest bias, inputs), ns per sample and axis.
 CALIBRATION_COST_NS = 5.0
+#: A unit's moving mask (the plausibility checks' running statistics), ns per sample and axis.
+MOVING_MASK_COST_NS = 1.6
 
 
 def algorithm_cost(name: str, n_axes: int, n_samples: int) -> float:
     """Estimated thread CPU (ns) of algorithm ``name`` on a unit of ``n_axes`` input axes."""
     return ALGORITHM_COST_NS.get(name, DEFAULT_ALGORITHM_COST_NS) * n_axes * n_samples
+
+
+def moving_mask_cost(n_axes: int, n_samples: int) -> float:
+    """Estimated thread CPU (ns) of a unit's moving mask."""
+    return MOVING_MASK_COST_NS * n_axes * n_samples
 
 
 def calibration_priority(algorithms: Iterable[str], n_axes: int, n_samples: int) -> float:
