@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.devices import Multiplexed
@@ -40,35 +41,76 @@ def resample(
     return not_a_knot_spline(t_src, v_src, t_dst)
 
 
+@njit(cache=True, nogil=True)
+def _split_by_range(
+    v: NDArray[np.float64],
+    lows: NDArray[np.float64],
+    highs: NDArray[np.float64],
+    bounded_low: NDArray[np.bool_],
+    bounded_high: NDArray[np.bool_],
+) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """Stream positions grouped by the first range holding their value, and the count of
+    each group: ``order[starts[j]:starts[j] + counts[j]]`` are the positions of range ``j`` in
+    stream order, ``counts[k]`` those of no range (k ranges; unbounded sides hold anything,
+    NaN included)."""
+    n = v.shape[0]
+    k = lows.shape[0]
+    which = np.empty(n, dtype=np.intp)
+    counts = np.zeros(k + 1, dtype=np.intp)
+    for i in range(n):
+        x = v[i]
+        group = k
+        for j in range(k):
+            if (not bounded_low[j] or x >= lows[j]) and (not bounded_high[j] or x < highs[j]):
+                group = j
+                break
+        which[i] = group
+        counts[group] += 1
+    next_slot = np.zeros(k + 1, dtype=np.intp)
+    for j in range(1, k + 1):
+        next_slot[j] = next_slot[j - 1] + counts[j - 1]
+    order = np.empty(n, dtype=np.intp)
+    for i in range(n):
+        group = which[i]
+        order[next_slot[group]] = i
+        next_slot[group] += 1
+    return order, counts
+
+
 def demultiplex(
     stream: NDArray[np.number], time: NDArray[np.float64], spec: Multiplexed
 ) -> DemuxResult:
-    """Split a multiplexed channel into axes and resample each onto ``time``."""
+    """Split a multiplexed channel into axes and resample each onto ``time``.
+
+    A value belongs to the first range (in the description's order) holding it; the ranges
+    are told apart in one compiled pass over the stream."""
     v = stream.astype(np.float64)
-    assigned = np.zeros(v.shape[0], dtype=bool)
-    grid = np.empty((v.shape[0], len(spec.ranges)))
+    rules = spec.ranges
+    order, counts = _split_by_range(
+        v,
+        np.array([0.0 if r.min is None else r.min for r in rules]),
+        np.array([0.0 if r.max is None else r.max for r in rules]),
+        np.array([r.min is not None for r in rules]),
+        np.array([r.max is not None for r in rules]),
+    )
+    grid = np.empty((v.shape[0], len(rules)))
     native: dict[str, NativeSamples] = {}
     native_index: dict[str, NDArray[np.intp]] = {}
-    for col, rule in enumerate(spec.ranges):
-        sel = np.ones(v.shape[0], dtype=bool)
-        if rule.min is not None:
-            sel &= v >= rule.min
-        if rule.max is not None:
-            sel &= v < rule.max
-        sel &= ~assigned
-        assigned |= sel
-        idx = np.flatnonzero(sel)
+    start = 0
+    for col, rule in enumerate(rules):
+        idx = order[start : start + counts[col]]
+        start += counts[col]
         t_axis = time[idx]
         v_axis = v[idx] + rule.offset
         native[rule.axis] = NativeSamples(time=t_axis, values=v_axis)
         native_index[rule.axis] = idx
         grid[:, col] = resample(t_axis, v_axis, time, spec.resample)
     return DemuxResult(
-        axes=tuple(r.axis for r in spec.ranges),
+        axes=tuple(r.axis for r in rules),
         grid=grid,
         native=native,
         native_index=native_index,
-        n_dropped=int((~assigned).sum()),
+        n_dropped=int(counts[len(rules)]),
     )
 
 
