@@ -255,3 +255,30 @@ def test_the_console_script_loads_a_command_without_a_full_collection(tmp_path: 
     during = proc.stderr.partition("main\n")[2].split()
     generations = [int(w[2:]) for w in during if w.startswith("gc")]
     assert generations and 2 not in generations, generations
+
+
+def test_the_writers_library_imports_once_the_commands_own_modules_are_loaded(
+    tmp_path: Path,
+) -> None:
+    """pyarrow imports on a thread of its own while the card is read (numba kernels without
+    the GIL), not beside the pipeline's and readers' imports, which it only took turns with
+    for the GIL and the import lock."""
+    path = tmp_path / "walk.mat"
+    simulate("gaitwatch", 12.0, seed=2).write(path, truth=False)
+    out = tmp_path / "walk.parquet"
+    code = (
+        "import sys\n"
+        "seen = []\n"
+        "def hook(event, args):\n"
+        "    if event == 'import' and str(args[0]).startswith('pyarrow') and not seen:\n"
+        "        loaded = [m for m, name in (('gaitscope.pipeline', 'process'),\n"
+        "                  ('gaitscope.readers', 'read')) if hasattr(sys.modules.get(m), name)]\n"
+        "        seen.append(' '.join(loaded) or 'none')\n"
+        "sys.addaudithook(hook)\n"
+        + cli("process", str(path), "--out", str(out))
+        + "\nprint(seen[0] if seen else 'no pyarrow')"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert f"wrote {out}" in proc.stdout
+    assert proc.stdout.strip().splitlines()[-1] == "gaitscope.pipeline gaitscope.readers"

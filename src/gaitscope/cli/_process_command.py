@@ -42,6 +42,15 @@ def _orientation_options() -> dict[str, Any]:
     }
 
 
+def _import_in_background(module: str) -> None:
+    """Import the writer's library while the recording is read and processed: those run
+    mostly in numba kernels that release the GIL (a third of a second for pyarrow). Started
+    once the command's own modules are imported (the readers' too): beside those imports it
+    took turns with them for the GIL and the import lock, and overlapped nothing."""
+    importlib.import_module("gaitscope.readers")
+    threading.Thread(target=importlib.import_module, args=(module,), daemon=True).start()
+
+
 def _tell(text: str) -> None:
     """One line on stdout as it is: no markup, and no highlighting (rich's highlighter
     compiles its patterns on first use, 0.02 s of every run)."""
@@ -129,19 +138,15 @@ def process_command(
     if data_fmt is not None:
         precision = storage_precision(data_fmt, precision)
     fig_fmt = figure_format(fmt)
-    if data_fmt in _WRITER_MODULES:
-        # Import the writer's library while the recording is read and processed (those run
-        # mostly in numba kernels that release the GIL): a third of a second for pyarrow.
-        threading.Thread(
-            target=importlib.import_module, args=(_WRITER_MODULES[data_fmt],), daemon=True
-        ).start()
     if figures is not None and layout is None:
         raise GaitScopeError("--figures needs --layout (the figure layout JSON)")
     # A folder of figures is checked through a file in it (render_layout names them).
     figure_file = figures if figures is None or figures.suffix else figures / f"figure.{fig_fmt}"
     check_outputs(out, figure_file, workspace)
     the_layout = _load_layout(layout) if layout else None
-    cfg = _config(config, calibration, units)
+    cfg = _config(config, calibration, units)  # imports the pipeline
+    if data_fmt in _WRITER_MODULES:
+        _import_in_background(_WRITER_MODULES[data_fmt])
     rec = load(file, device, recording)
     cfg = cfg.with_algorithm_params(params, rec.device, rec.units)
     result = run_with_progress(rec, cfg)
