@@ -282,3 +282,20 @@ def test_the_writers_library_imports_once_the_commands_own_modules_are_loaded(
     assert proc.returncode == 0, proc.stderr
     assert f"wrote {out}" in proc.stdout
     assert proc.stdout.strip().splitlines()[-1] == "gaitscope.pipeline gaitscope.readers"
+
+
+def test_process_runs_without_numbas_llvm_lock_events(tmp_path: Path) -> None:
+    """numba's callbacks around every LLVM call (events for its compile timers) are dropped
+    by ``gaitscope process`` (gaitscope._numba_lock_events): its cached kernels load with
+    ≈ 4,400 LLVM calls. Importing GaitScope elsewhere keeps them."""
+    check = (
+        "from gaitscope._numba_lock_events import numba_lock_callbacks\n"
+        "print(len(numba_lock_callbacks()))"
+    )
+    assert process_then(tmp_path, check) == "0"
+    proc = subprocess.run(
+        [sys.executable, "-c", "import gaitscope.pipeline\n" + check],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "1"  # numba's pair, as numba registers it

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from gaitscope._numba_lock_events import drop_llvm_lock_events
 from gaitscope._pages import use_small_pages
 from gaitscope.cli._app import check_outputs, console
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
@@ -122,6 +123,9 @@ def process_command(
     # One recording's arrays, touched once before the process ends: ordinary pages, not
     # NumPy's huge pages (their compaction and zeroing on first touch cost 0.3-0.5 s).
     use_small_pages()
+    # Its ≈ 24 cached kernels load with ≈ 4,400 calls into LLVM: without numba's lock events
+    # around each (compile timers nobody reads here), 0.03-0.04 s of CPU less.
+    drop_llvm_lock_events()
     # The figures' renderer, the layout and the workspace load only when asked for: a data
     # export does not pay for their imports.
     from gaitscope.exports import (
