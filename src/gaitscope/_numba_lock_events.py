@@ -5,7 +5,7 @@ into LLVM: each makes an ``Event`` and broadcasts it to numba's listeners, which
 LLVM lock for the compile metadata (``dispatcher.get_metadata()[...]["timers"]["llvm_lock"]``).
 Loading a kernel from the cache calls LLVM hundreds of times (reading the cached module's
 symbols): a 1-hour ``gaitscope process`` makes ≈ 4,400 such calls while its ≈ 24 cached kernels
-load, most of them holding the GIL, and the events cost 0.03-0.04 s of its CPU. A command
+load, most of them holding the GIL, and the events cost 0.03-0.05 s of its CPU. A command
 that exits when done reads no compile timer; :func:`drop_llvm_lock_events` removes the two
 callbacks for the rest of the process. The compiled code and every result are the same; only
 the ``llvm_lock`` timer of a later compilation reads 0.

@@ -124,7 +124,7 @@ def process_command(
     # NumPy's huge pages (their compaction and zeroing on first touch cost 0.3-0.5 s).
     use_small_pages()
     # Its ≈ 24 cached kernels load with ≈ 4,400 calls into LLVM: without numba's lock events
-    # around each (compile timers nobody reads here), 0.03-0.04 s of CPU less.
+    # around each (compile timers nobody reads here), 0.03-0.05 s of CPU less.
     drop_llvm_lock_events()
     # The figures' renderer, the layout and the workspace load only when asked for: a data
     # export does not pay for their imports.
