@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from gaitscope._numba_lock_events import drop_llvm_lock_events
 from gaitscope._pages import use_small_pages
 from gaitscope.cli._app import check_outputs, console
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
@@ -40,6 +41,15 @@ def _orientation_options() -> dict[str, Any]:
         "groups": {a.name: a.params for a in algorithms},
         "titles": {a.name: f"Orientation: {a.label} ({a.name})" for a in algorithms},
     }
+
+
+def _import_in_background(module: str) -> None:
+    """Import the writer's library while the recording is read and processed: those run
+    mostly in numba kernels that release the GIL (a third of a second for pyarrow). Started
+    once the command's own modules are imported (the readers' too): beside those imports it
+    took turns with them for the GIL and the import lock, and overlapped nothing."""
+    importlib.import_module("gaitscope.readers")
+    threading.Thread(target=importlib.import_module, args=(module,), daemon=True).start()
 
 
 def _tell(text: str) -> None:
@@ -113,6 +123,9 @@ def process_command(
     # One recording's arrays, touched once before the process ends: ordinary pages, not
     # NumPy's huge pages (their compaction and zeroing on first touch cost 0.3-0.5 s).
     use_small_pages()
+    # Its ≈ 24 cached kernels load with ≈ 4,400 calls into LLVM: without numba's lock events
+    # around each (compile timers nobody reads here), 0.03-0.05 s of CPU less.
+    drop_llvm_lock_events()
     # The figures' renderer, the layout and the workspace load only when asked for: a data
     # export does not pay for their imports.
     from gaitscope.exports import (
@@ -129,19 +142,15 @@ def process_command(
     if data_fmt is not None:
         precision = storage_precision(data_fmt, precision)
     fig_fmt = figure_format(fmt)
-    if data_fmt in _WRITER_MODULES:
-        # Import the writer's library while the recording is read and processed (those run
-        # mostly in numba kernels that release the GIL): a third of a second for pyarrow.
-        threading.Thread(
-            target=importlib.import_module, args=(_WRITER_MODULES[data_fmt],), daemon=True
-        ).start()
     if figures is not None and layout is None:
         raise GaitScopeError("--figures needs --layout (the figure layout JSON)")
     # A folder of figures is checked through a file in it (render_layout names them).
     figure_file = figures if figures is None or figures.suffix else figures / f"figure.{fig_fmt}"
     check_outputs(out, figure_file, workspace)
     the_layout = _load_layout(layout) if layout else None
-    cfg = _config(config, calibration, units)
+    cfg = _config(config, calibration, units)  # imports the pipeline
+    if data_fmt in _WRITER_MODULES:
+        _import_in_background(_WRITER_MODULES[data_fmt])
     rec = load(file, device, recording)
     cfg = cfg.with_algorithm_params(params, rec.device, rec.units)
     result = run_with_progress(rec, cfg)
