@@ -31,6 +31,9 @@ class PluginTable(Generic[T]):
         ``convert(loaded, entry_point_name, source) -> info``; raises for an unusable object.
     name_of
         The info's name.
+    on_discover
+        Called after every discovery (the first and each reload): a registry's generation
+        counter is bumped there, so caches keyed by it forget what the old plugins gave.
     """
 
     def __init__(
@@ -40,18 +43,24 @@ class PluginTable(Generic[T]):
         builtins: Callable[[], Mapping[str, T]],
         convert: Callable[[Any, str, str], T],
         name_of: Callable[[T], str],
+        on_discover: Callable[[], None] | None = None,
     ) -> None:
         self.group, self.kind = group, kind
         self._builtins, self._convert, self._name_of = builtins, convert, name_of
+        self._on_discover = on_discover
         self._found: dict[str, T] | None = None
         self._errors: list[str] = []
 
     def get(self) -> dict[str, T]:
         """The plugins by name (discovered on the first call)."""
-        if self._found is None:
+        found = self._found
+        if found is None:
             self._errors.clear()
-            self._found = self._discover(entry_points(group=self.group))
-        return self._found
+            found = self._discover(entry_points(group=self.group))
+            if self._on_discover is not None:
+                self._on_discover()
+            self._found = found
+        return found
 
     def reload(self) -> list[T]:
         """Forget the discovered plugins and look for them again; return the ones found."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from gaitscope import process
 from gaitscope.gait import _absent, analyse
@@ -67,3 +68,21 @@ def test_the_template_of_a_walk_fits_a_recording_without_strides(
     templated = analyse(stand)
     assert len(ran.strides) == 0
     assert _tables(templated) == _tables(ran)
+
+
+def test_the_templates_are_bounded_the_oldest_dropped_first(
+    walk: tuple[GroundTruth, Result], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    rec = subset(walk[1].recording, units=("trunk",))
+    result = process(rec, {"orientation": {"trunk": {}}}, cache=ResultCache())
+    monkeypatch.setattr(_absent, "_MAX_TEMPLATES", 3)
+    _absent._TEMPLATES.clear()
+    distances = (0.07, 0.08, 0.09, 0.10)
+    for metres in distances:  # one template per parameter set of the shank's stride length
+        analyse(result, {"parameters": {"shank_stride_length": {"ankle_distance_m": metres}},
+                         "disabled": ["leg_angles", "foot_trajectory", "pressure_loading",
+                                      "arm_swing"]})  # fmt: skip
+    kept = [params for name, _, params in _absent._TEMPLATES if name == "shank_stride_length"]
+    assert len(_absent._TEMPLATES) == 3
+    assert ["'ankle_distance_m', 0.07" in p for p in kept] == [False, False, False]
+    assert all(any(f"'ankle_distance_m', {m}" in p for p in kept) for m in distances[1:])

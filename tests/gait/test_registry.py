@@ -111,6 +111,13 @@ class Clash(PeakContacts):
 
 
 CLASH = Clash()
+
+
+class Louder(PeakContacts):
+    params = (ParamSpec(name="level_g", label="Level", default=0.8, min=0.0, max=5.0, unit="g"),)
+
+
+LOUDER = Louder()
 '''
 
 
@@ -173,3 +180,46 @@ def test_a_configuration_is_resolved_once_until_the_algorithms_change(plugin_pat
     after = GaitConfig.parse(config).resolve()
     assert [i.name for i, _ in after.events["foot"]][-1] == "peak_contacts"
     assert after.to_config().disabled == before.to_config().disabled
+
+
+def test_a_reload_reusing_the_old_algorithms_ids_does_not_hit_their_plans(
+    plugin_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A reload frees the old plugin's objects, whose ``id()``s CPython may give the new ones:
+    the plans are keyed by the registry's generation, not by ids (every id the same here, the
+    worst reuse)."""
+    from gaitscope.gait import _config, _registry
+
+    monkeypatch.setattr(_config, "id", lambda obj: 0, raising=False)  # every id reused
+    _install(plugin_path, "[gaitscope.gait]\npeak_contacts = gs_gait_plugin:DETECTOR\n")
+    reload_plugins()
+    config = {"events": {"foot": {"peak_contacts": {}}}}
+    assert GaitConfig.parse(config).resolve().params_of("peak_contacts")["level_g"] == 0.5
+    assert _config.plan_of_mapping(config).params_of("peak_contacts")["level_g"] == 0.5
+    before = _registry.generation()
+    (plugin_path / "gs_gait_plugin-0.1.dist-info" / "entry_points.txt").write_text(
+        "[gaitscope.gait]\npeak_contacts = gs_gait_plugin:LOUDER\n"
+    )
+    reload_plugins()  # a different algorithm under the same name
+    assert _registry.generation() > before
+    plan = GaitConfig.parse(config).resolve()
+    assert plan.params_of("peak_contacts")["level_g"] == 0.8
+    assert type(plan.events["foot"][0][0].run.__self__).__name__ == "Louder"  # type: ignore[union-attr]
+    assert _config.plan_of_mapping(config).params_of("peak_contacts")["level_g"] == 0.8
+
+
+def test_the_generation_changes_with_every_registration() -> None:
+    from gaitscope.gait import _registry
+
+    before = _registry.generation()
+    assert _registry.generation() == before  # asking does not change it
+    reload_plugins()
+    assert _registry.generation() == before + 1
+    _registry.register(name="generation_probe", label="Probe", family="bouts", default=False)(
+        lambda ctx, params: None
+    )
+    try:
+        assert _registry.generation() == before + 2
+    finally:
+        del _registry._BUILTINS["generation_probe"]
+        reload_plugins()

@@ -10,6 +10,7 @@ which lacks five estimators' units). Plugins always run (their code is not known
 
 from __future__ import annotations
 
+import threading
 from typing import Any
 
 import numpy as np
@@ -17,8 +18,25 @@ import numpy as np
 from gaitscope.gait._registry import GaitAlgorithmInfo
 from gaitscope.gait._types import GaitContext, ParameterOutput, StrideColumn
 
-#: (name, label, unit, description) of each column, by (estimator, its function, parameters).
-_TEMPLATES: dict[tuple[str, Any, str], tuple[tuple[str, str, str, str], ...]] = {}
+Template = tuple[tuple[str, str, str, str], ...]
+
+#: (name, label, unit, description) of each column, by (estimator, its function, parameters):
+#: at most ``_MAX_TEMPLATES``, the oldest dropped first, read and written under the lock.
+_TEMPLATES: dict[tuple[str, Any, str], Template] = {}
+_TEMPLATES_LOCK = threading.Lock()
+_MAX_TEMPLATES = 64
+
+
+def _template(key: tuple[str, Any, str]) -> Template | None:
+    with _TEMPLATES_LOCK:
+        return _TEMPLATES.get(key)
+
+
+def _keep(key: tuple[str, Any, str], template: Template) -> None:
+    with _TEMPLATES_LOCK:
+        if key not in _TEMPLATES and len(_TEMPLATES) >= _MAX_TEMPLATES:
+            _TEMPLATES.pop(next(iter(_TEMPLATES)))
+        _TEMPLATES[key] = template
 
 
 def lacks_its_units(info: GaitAlgorithmInfo, ctx: GaitContext) -> bool:
@@ -40,7 +58,7 @@ def estimate(info: GaitAlgorithmInfo, ctx: GaitContext, params: dict[str, Any]) 
         return out
     key = (info.name, info.run, repr(sorted(params.items())))
     n = len(ctx.strides)
-    template = _TEMPLATES.get(key)
+    template = _template(key)
     if template is not None:
         return ParameterOutput(
             tuple(StrideColumn(name, label, unit, np.full(n, np.nan), text)
@@ -53,5 +71,5 @@ def estimate(info: GaitAlgorithmInfo, ctx: GaitContext, params: dict[str, Any]) 
         and not out.notes
         and all(c.values.shape == (n,) and np.isnan(c.values).all() for c in out.columns)
     ):
-        _TEMPLATES[key] = tuple((c.name, c.label, c.unit, c.description) for c in out.columns)
+        _keep(key, tuple((c.name, c.label, c.unit, c.description) for c in out.columns))
     return out

@@ -35,7 +35,12 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from gaitscope._validation import describe
 from gaitscope._yaml import load_yaml
 from gaitscope.exceptions import GaitScopeError, ParameterError
-from gaitscope.gait._registry import GaitAlgorithmInfo, get_algorithm, list_algorithms
+from gaitscope.gait._registry import (
+    GaitAlgorithmInfo,
+    generation,
+    get_algorithm,
+    list_algorithms,
+)
 
 Params = dict[str, Any]
 
@@ -129,10 +134,10 @@ class GaitConfig(BaseModel):
     def resolve(self) -> GaitPlan:
         """Every algorithm that will run, with validated parameters (defaults filled in).
 
-        Resolved once per distinct configuration and set of registered algorithms (an
-        analysis reads, merges and resolves the same configuration several times)."""
-        key = (tuple(map(id, list_algorithms())), json.dumps(self.model_dump(), sort_keys=True,
-                                                             default=repr))  # fmt: skip
+        Resolved once per distinct configuration and registry generation (an analysis
+        reads, merges and resolves the same configuration several times; a registration or
+        plugin reload starts a new generation)."""
+        key = (generation(), json.dumps(self.model_dump(), sort_keys=True, default=repr))
         return _remembered(_PLANS, key, self._resolve)
 
     def _resolve(self) -> GaitPlan:
@@ -182,15 +187,15 @@ class GaitConfig(BaseModel):
         )
 
 
-#: Resolved plans by (registered algorithms, configuration); the oldest go first.
-_PLANS: dict[tuple[tuple[int, ...], str], GaitPlan] = {}
+#: Resolved plans by (registry generation, configuration); the oldest go first.
+_PLANS: dict[tuple[int, str], GaitPlan] = {}
 _PLANS_LOCK = threading.Lock()
 _MAX_PLANS = 64
 
 
 def _remembered(
-    plans: dict[tuple[tuple[int, ...], str], GaitPlan],
-    key: tuple[tuple[int, ...], str],
+    plans: dict[tuple[int, str], GaitPlan],
+    key: tuple[int, str],
     resolve: Callable[[], GaitPlan],
 ) -> GaitPlan:
     """``plans[key]``, resolved and kept on first use (at most ``_MAX_PLANS``, the oldest
@@ -210,13 +215,10 @@ def plan_of_mapping(
     data: Mapping[str, Any], defaults: Mapping[str, Any] | None = None, where: str = "defaults"
 ) -> GaitPlan:
     """``GaitConfig.parse(data)``, with ``defaults`` under it (:meth:`GaitConfig.with_defaults`),
-    resolved: cached by the two mappings and the registered algorithms (an analysis of a
+    resolved: cached by the two mappings and the registry's generation (an analysis of a
     short recording spent ~60 µs validating and dumping the same empty configuration). An
     invalid configuration raises every time (nothing is cached for it)."""
-    key = (
-        tuple(map(id, list_algorithms())),
-        json.dumps([data, defaults or {}, where], sort_keys=True, default=repr),
-    )
+    key = (generation(), json.dumps([data, defaults or {}, where], sort_keys=True, default=repr))
 
     def resolve() -> GaitPlan:
         config = GaitConfig.parse(data)
@@ -227,8 +229,8 @@ def plan_of_mapping(
     return _remembered(_MAPPED, key, resolve)
 
 
-#: Plans by (registered algorithms, configuration mapping, defaults): :func:`plan_of_mapping`.
-_MAPPED: dict[tuple[tuple[int, ...], str], GaitPlan] = {}
+#: Plans by (registry generation, configuration mapping, defaults): :func:`plan_of_mapping`.
+_MAPPED: dict[tuple[int, str], GaitPlan] = {}
 
 
 def _default_detectors(segment: str, disabled: list[str]) -> list[GaitAlgorithmInfo]:

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import importlib
 import re
+import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Literal, get_args
@@ -49,6 +50,24 @@ Runner = Callable[..., Any]
 
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 _BUILTINS: dict[str, GaitAlgorithmInfo] = {}
+
+#: Bumped on every registration of a built-in and every (re)discovery of the plugins.
+_GENERATION = [0]
+_GENERATION_LOCK = threading.Lock()
+
+
+def _bump_generation() -> None:
+    with _GENERATION_LOCK:
+        _GENERATION[0] += 1
+
+
+def generation() -> int:
+    """The registry's generation: a number that changes whenever an algorithm is registered
+    or the plugins are (re)discovered. Caches of what the registered algorithms give (the
+    resolved plans) are keyed by it: a reload may free the old algorithms' objects and reuse
+    their ``id()``s for new ones, so ids cannot tell two registries apart."""
+    _builtins(), _plugins()  # the lazy registrations first: they bump it
+    return _GENERATION[0]
 
 
 @dataclass(frozen=True)
@@ -176,6 +195,7 @@ def register(
             references=references, priority=priority, default=default,
             multi_unit=multi_unit, run=run,
         )  # fmt: skip
+        _bump_generation()
         return run
 
     return decorate
@@ -220,7 +240,12 @@ def _as_info(obj: Any, entry_name: str, source: str) -> GaitAlgorithmInfo:
 
 
 _PLUGINS: PluginTable[GaitAlgorithmInfo] = PluginTable(
-    ENTRY_POINT_GROUP, "gait plugin", _builtins, _as_info, lambda info: info.name
+    ENTRY_POINT_GROUP,
+    "gait plugin",
+    _builtins,
+    _as_info,
+    lambda info: info.name,
+    _bump_generation,
 )
 
 
