@@ -66,17 +66,26 @@ def _python_periodicity(
 @pytest.mark.parametrize(
     ("window", "hop", "lo", "hi"), [(40, 10, 3, 15), (25, 6, 2, 30), (102, 25, 6, 38), (8, 1, 1, 1)]
 )
-def test_walking_periodicity_sums_every_lag_in_sample_order(
+def test_walking_windows_are_those_whose_largest_lag_and_rms_reach_the_levels(
     window: int, hop: int, lo: int, hi: int
 ) -> None:
-    from gaitscope.gait.events.trunk_acc import _periodicity
+    from gaitscope.gait.events.trunk_acc import _periodic_windows
 
     rng = np.random.default_rng(window)
     x = np.sin(np.arange(700) * 0.4) + 0.3 * rng.normal(size=700)
     x[300:420] = 0.0  # standing: no energy
-    got, want = _periodicity(x, window, hop, lo, hi), _python_periodicity(x, window, hop, lo, hi)
-    assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
-    assert (got[0] == 0.0).any() and (got[0] > 0.5).any()
+    x[500:560] *= 0.02  # quiet
+    x[640] = np.inf  # a window of infinite energy
+    best, rms = _python_periodicity(x, window, hop, lo, hi)
+    assert (best == 0.0).any() and (best > 0.5).any() and (best < 0.3).any()
+    for level in (0.0, 0.1, 0.3, float(np.median(best[best > 0])), 0.9, 1.0):
+        for min_rms in (0.0, 0.03, float(np.median(rms))):
+            got = _periodic_windows(x, window, hop, lo, hi, level, min_rms)
+            assert np.array_equal(got, (best >= level) & (rms >= min_rms)), (level, min_rms)
+    x[650] = np.nan
+    best, rms = _python_periodicity(x, window, hop, lo, hi)
+    got = _periodic_windows(x, window, hop, lo, hi, 0.1, 0.0)
+    assert np.array_equal(got, (best >= 0.1) & (rms >= 0.0))
 
 
 def test_local_ranges_are_interpolated_as_numpy_interpolates() -> None:

@@ -92,28 +92,36 @@ def _lag_sums(
 
 
 @njit(cache=True, nogil=True)
-def _periodicity(
-    x: FloatArray, window: int, hop: int, lo: int, hi: int
-) -> tuple[FloatArray, FloatArray]:
-    """Per window (one every ``hop`` samples): the largest normalised autocorrelation at lags
-    ``lo..hi`` and the window's RMS. ``x`` is band-passed (zero mean). Four lags are summed
-    in one loop (four independent chains of additions, each in sample order)."""
+def _periodic_windows(
+    x: FloatArray, window: int, hop: int, lo: int, hi: int, min_periodicity: float,
+    min_rms: float,
+) -> np.ndarray:  # fmt: skip
+    """Per window (one every ``hop`` samples): whether its RMS is at least ``min_rms`` and
+    its largest normalised autocorrelation at lags ``lo..hi`` at least ``min_periodicity``.
+    ``x`` is band-passed (zero mean). Four lags are summed in one loop (four independent
+    chains of additions, each in sample order). The lags stop at the first that reaches
+    ``min_periodicity`` (the largest then does too), and a window below ``min_rms`` sums
+    none: the answer is the comparison of every lag's value, found sooner (a window whose
+    energy is not finite sums every lag, as a maximum over values that may be NaN needs).
+    A lag of at least ``window`` samples has no product inside the window and is skipped."""
     n = x.shape[0]
     k = max((n - window) // hop + 1, 0)
-    best = np.zeros(k)
-    rms = np.zeros(k)
+    ok = np.zeros(k, dtype=np.bool_)
     for w in range(k):
         a = w * hop
         energy = 0.0
         for i in range(a, a + window):
             energy += x[i] * x[i]
-        rms[w] = np.sqrt(energy / window)
-        if energy <= 0.0:
+        if not np.sqrt(energy / window) >= min_rms:
             continue
+        if energy <= 0.0:
+            ok[w] = min_periodicity <= 0.0  # no lag summed: the value is 0
+            continue
+        early = np.isfinite(energy)
         top = -1.0
         tau = lo
         while tau <= hi:
-            if tau + 3 <= hi:
+            if tau + 3 <= min(hi, window):  # four lags, each with a sum inside the window
                 s0 = s1 = s2 = s3 = 0.0
                 e0 = e1 = e2 = e3 = 0.0
                 end = a + window - tau - 3  # where the longest lag's sum stops
@@ -140,8 +148,10 @@ def _periodicity(
                 if e > 0.0:
                     top = max(top, s / np.sqrt(energy * e))
                 tau += 1
-        best[w] = top
-    return best, rms
+            if early and top >= min_periodicity:
+                break
+        ok[w] = top >= min_periodicity
+    return ok
 
 
 @njit(cache=True, nogil=True)
@@ -284,8 +294,10 @@ def _walking(unit: GaitUnit, vertical: FloatArray, params: dict[str, Any]) -> np
     hop = max(1, window // 4)
     lo = max(1, round(params["min_step_s"] * rate))
     hi = max(lo, round(params["max_step_s"] * rate))
-    best, rms = _periodicity(np.ascontiguousarray(band), window, hop, lo, hi)
-    ok = (best >= params["min_periodicity"]) & (rms >= params["min_rms_g"])
+    ok = _periodic_windows(
+        np.ascontiguousarray(band), window, hop, lo, hi, float(params["min_periodicity"]),
+        float(params["min_rms_g"]),
+    )  # fmt: skip
     # the union of the periodic windows [w·hop·step, (w·hop + window)·step), counted in one
     # pass: +1 where a window starts, −1 where it ends
     w = np.flatnonzero(ok)
