@@ -397,6 +397,8 @@ def process(
             raise
     results = {u: results[u] for u in plan.units}
     tracker.check()
-    signals = build_catalogue(recording, results)
     tracker.finish("Done")
-    return Result(recording=recording, plan=plan, units=results, signals=signals)
+    return Result(
+        recording=recording, plan=plan, units=results,
+        signals=functools.partial(build_catalogue, recording, results),
+    )  # fmt: skip

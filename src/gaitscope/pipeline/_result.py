@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import difflib
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -16,6 +16,30 @@ from gaitscope.recording import Recording
 if TYPE_CHECKING:
     from gaitscope.pipeline._config import ProcessingPlan
     from gaitscope.pipeline._engine import UnitResult
+
+
+Catalogue = dict[str, Signal]
+
+
+class _BuiltOnFirstRead:
+    """A field given as its value or as a function returning it, called on the first read
+    (the signal catalogue: an analysis that never reads it never builds it). Two threads
+    reading it at once may both build it; they build equal catalogues."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name, self.slot = name, f"_{name}_value"
+
+    def __get__(self, result: Result | None, owner: type | None = None) -> Catalogue:
+        if result is None:  # the dataclass asks for a default: there is none
+            raise AttributeError(self.name)
+        value = result.__dict__[self.slot]
+        if callable(value):
+            value = value()
+            result.__dict__[self.slot] = value
+        return value
+
+    def __set__(self, result: Result, value: Catalogue | Callable[[], Catalogue]) -> None:
+        result.__dict__[self.slot] = value
 
 
 @dataclass(frozen=True)
@@ -31,13 +55,21 @@ class Result:
     units
         Per-unit results (calibrated arrays, orientation outputs, spike masks).
     signals
-        Every signal by id, in catalogue order (Raw data, Calibrated, Orientation).
+        Every signal by id, in catalogue order (Raw data, Calibrated, Orientation); given as
+        the catalogue or as a function building it when first read (:func:`gaitscope.process`
+        gives the function: a gait analysis reads the units, not the catalogue).
     """
 
     recording: Recording
     plan: ProcessingPlan
     units: dict[str, UnitResult]
-    signals: dict[str, Signal]
+    signals: _BuiltOnFirstRead = _BuiltOnFirstRead()
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickled with the catalogue built (its builder is a closure)."""
+        state = dict(self.__dict__)
+        state["_signals_value"] = self.signals
+        return state
 
     def signal(self, signal_id: str) -> Signal:
         """One signal; an unknown id raises naming the closest known ones."""
