@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.calibration.models.model import Calibration, register_model
@@ -33,6 +34,20 @@ def unit_factor(raw_unit: str, physical_unit: str, where: str = "calibration") -
             f"{where}: cannot convert {raw_unit} to {physical_unit} (different quantities)"
         )
     return f_raw / f_phys
+
+
+@njit(cache=True, nogil=True)
+def _scaled_xyz(raw: NDArray[np.float64], g0: float, g1: float, g2: float) -> NDArray[np.float64]:
+    """``raw * [g0, g1, g2]`` for a C-contiguous (N, 3) ``raw``: one product per value, the
+    three columns in one pass (NumPy's broadcast runs an inner loop of three values a row,
+    its column-at-a-time multiply three strided passes)."""
+    n = raw.shape[0]
+    out = np.empty((n, 3))
+    for i in range(n):
+        out[i, 0] = raw[i, 0] * g0
+        out[i, 1] = raw[i, 1] * g1
+        out[i, 2] = raw[i, 2] * g2
+    return out
 
 
 @register_model
@@ -67,6 +82,8 @@ class IdentityCalibration(Calibration):
         gain = self._gain
         if isinstance(gain, float) or raw.ndim != 2 or raw.dtype != np.float64:
             return raw * gain
+        if raw.shape[1] == 3 and raw.flags.c_contiguous:
+            return _scaled_xyz(raw, float(gain[0]), float(gain[1]), float(gain[2]))
         # one column at a time: broadcasting the (k,) gain over (N, k) runs an inner loop of
         # k values per row (~3x slower); the products are the same
         out = np.empty(raw.shape, dtype=np.float64)
