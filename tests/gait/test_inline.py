@@ -11,7 +11,7 @@ from gaitscope._threads import InlineExecutor
 from gaitscope.gait import _analyse
 from gaitscope.gait._config import GaitConfig
 from gaitscope.gait._inputs import units_from_result
-from gaitscope.gait._pool import shared_pool
+from gaitscope.gait._pool import shared_pool, submit
 from gaitscope.pipeline import Result
 
 
@@ -23,6 +23,17 @@ def test_an_inline_job_runs_in_the_calling_thread_and_keeps_its_exception() -> N
     assert failed.done()
     with pytest.raises(ValueError, match="not a number"):
         failed.result()
+
+
+def test_the_analysis_runs_an_inline_job_at_once_and_raises_its_exception_when_read() -> None:
+    ran: list[int] = []
+    job = submit(InlineExecutor(), lambda x: ran.append(x) or threading.get_ident(), 5)
+    assert ran == [5] and job.result() == threading.get_ident()  # run when submitted
+    failed = submit(InlineExecutor(), int, "not a number")  # not raised here
+    with pytest.raises(ValueError, match="not a number"):
+        failed.result()
+    pooled = submit(shared_pool(), threading.get_ident)  # a pool's job: its future
+    assert pooled.result() != threading.get_ident()
 
 
 def test_a_short_recording_is_analysed_alike_inline_and_in_the_pool(walk: tuple) -> None:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from concurrent.futures import Executor, Future, ThreadPoolExecutor
+from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -13,7 +13,7 @@ from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
 from gaitscope.gait._inputs import units_from_result
-from gaitscope.gait._pool import SHARED_WORKERS, shared_pool
+from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
 from gaitscope.gait._registry import GaitAlgorithmInfo
 from gaitscope.gait._result import GaitResult, ParameterInfo
 from gaitscope.gait._strides import build_strides, choose_sources, resolve_coinciding_swings
@@ -124,7 +124,7 @@ def _run_events(
 ) -> tuple[dict[tuple[str, str], Events], dict[str, GaitAlgorithmInfo]]:
     """Every event detector on every unit of its segments, in parallel (the kernels release
     the GIL)."""
-    jobs: dict[tuple[str, str], Future[Events]] = {}
+    jobs: dict[tuple[str, str], Job[Events]] = {}
     infos: dict[str, GaitAlgorithmInfo] = {}
     for unit in units.values():
         for info, params in plan.events.get(unit.segment, ()):
@@ -134,7 +134,7 @@ def _run_events(
                     f"{unit.label}: {info.label} needs {', '.join(missing)}, which the unit lacks"
                 )
                 continue
-            jobs[(unit.unit, info.name)] = pool.submit(info.run, unit, dict(params))  # type: ignore[arg-type]
+            jobs[(unit.unit, info.name)] = submit(pool, info.run, unit, dict(params))  # type: ignore[arg-type]
             infos[info.name] = info
     events = {key: job.result() for key, job in jobs.items()}
     for ev in events.values():
@@ -144,14 +144,14 @@ def _run_events(
 
 def _submit_turns(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
-) -> list[Future[list[Turn]]]:
+) -> list[Job[list[Turn]]]:
     """Each turn detector on the first trunk unit it suits, or on every foot unit it suits."""
     jobs = []
     for info, params in plan.turns:
         for unit in units.values():
             if not info.applies_to(unit.segment) or not all(unit.has(s) for s in info.requires):
                 continue
-            jobs.append(pool.submit(info.run, unit, dict(params)))  # type: ignore[arg-type]
+            jobs.append(submit(pool, info.run, unit, dict(params)))  # type: ignore[arg-type]
             if unit.side not in SIDES:
                 break  # a trunk unit sees the walker's turns: the first suitable one is enough
     return jobs
@@ -159,17 +159,17 @@ def _submit_turns(
 
 def _submit_episodes(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
-) -> list[Future[Episodes]]:
+) -> list[Job[Episodes]]:
     """Each episode detector on every unit it suits (or once on all of them when it fuses
     units): they need the units alone, so they run beside the event detectors."""
-    jobs: list[Future[Episodes]] = []
+    jobs: list[Job[Episodes]] = []
     for info, params in plan.episodes:
         suited = [
             u for u in units.values()
             if info.applies_to(u.segment) and all(u.has(s) for s in info.requires)
         ]  # fmt: skip
         calls = [suited] if info.multi_unit and suited else suited
-        jobs.extend(pool.submit(info.run, arg, dict(params)) for arg in calls)  # type: ignore[arg-type]
+        jobs.extend(submit(pool, info.run, arg, dict(params)) for arg in calls)  # type: ignore[arg-type]
     return jobs
 
 
@@ -289,7 +289,7 @@ def _analyse_events(
     turns: list[Turn],
     warnings: list[str],
     pool: Executor,
-    episode_jobs: list[Future[Episodes]],
+    episode_jobs: list[Job[Episodes]],
 ) -> GaitResult:
     """Strides, bouts, parameters and the result from the events, turns and episodes."""
     sources = resolve_coinciding_swings(choose_sources(events, infos, units))
@@ -320,7 +320,7 @@ def _analyse_events(
     measured = ~strides.excluded
     unmeasured = ~measured
     estimates = [
-        (info, params, pool.submit(estimate, info, ctx, dict(params)))
+        (info, params, submit(pool, estimate, info, ctx, dict(params)))
         for info, params in plan.parameters
     ]
     outputs = [(info, params, job.result()) for info, params, job in estimates]
