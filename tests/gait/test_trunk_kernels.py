@@ -88,6 +88,17 @@ def test_walking_windows_are_those_whose_largest_lag_and_rms_reach_the_levels(
     assert np.array_equal(got, (best >= 0.1) & (rms >= 0.0))
 
 
+@pytest.mark.parametrize("n", [0, 1, 2, 3, 6, 7, 8, 250])
+def test_the_running_median_of_step_intervals_is_numpys(n: int) -> None:
+    from gaitscope.gait.events.trunk_acc import _running_median
+
+    rng = np.random.default_rng(n)
+    for gaps in (rng.integers(40, 90, n).astype(float), rng.normal(size=n)):
+        for half in (1, 3):
+            want = np.array([np.median(gaps[max(0, k - half) : k + half + 1]) for k in range(n)])
+            assert np.array_equal(_running_median(gaps, half), want)
+
+
 def test_local_ranges_are_interpolated_as_numpy_interpolates() -> None:
     from gaitscope.gait.events.trunk_acc import _interp_samples
 

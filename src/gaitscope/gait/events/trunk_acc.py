@@ -309,10 +309,25 @@ def _walking(unit: GaitUnit, vertical: FloatArray, params: dict[str, Any]) -> np
 
 @njit(cache=True, nogil=True)
 def _running_median(x: FloatArray, half: int) -> FloatArray:
-    """Median of ``x`` over ``k ± half`` (truncated at the ends)."""
-    out = np.empty(x.shape[0])
-    for k in range(x.shape[0]):
-        out[k] = np.median(x[max(0, k - half) : k + half + 1])
+    """Median of finite ``x`` over ``k ± half`` (truncated at the ends), as ``np.median``
+    gives it (the middle value, or the mean of the two middle ones): each window's values
+    sorted by insertion into one small buffer (``np.median`` copied and partitioned each
+    window: ~10x slower for the few values of a window)."""
+    n = x.shape[0]
+    out = np.empty(n)
+    buf = np.empty(2 * half + 1)
+    for k in range(n):
+        m = 0
+        for i in range(max(0, k - half), min(n, k + half + 1)):
+            v = x[i]
+            j = m
+            while j > 0 and buf[j - 1] > v:
+                buf[j] = buf[j - 1]
+                j -= 1
+            buf[j] = v
+            m += 1
+        h = m >> 1
+        out[k] = buf[h] if m & 1 else (buf[h - 1] + buf[h]) / 2
     return out
 
 
