@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from gaitscope.gait._inputs import units_from_result
 from gaitscope.gait._trunk_frame import trunk_frame
@@ -27,3 +28,22 @@ def test_trunk_signals_are_the_projections_on_its_orthonormal_axes(walk: tuple) 
     assert np.allclose(frame.roll_rate, np.sum(gyr * fwd, axis=1))
     assert np.allclose(frame.pitch_rate, np.sum(gyr * lat, axis=1))
     assert np.all(fwd[:, 0] > 0)  # body X made horizontal points forward
+
+
+@pytest.mark.parametrize("n", [0, 1, 3, 4, 5, 4001])
+def test_the_axes_are_copied_in_one_pass_and_any_non_finite_value_is_seen(n: int) -> None:
+    from gaitscope.gait._trunk_frame import _finite_copies
+
+    rng = np.random.default_rng(n)
+    values = rng.normal(size=(n, 3))
+    cx, cy, cz, finite = _finite_copies(values[:, 0], values[:, 1], values[:, 2])
+    assert finite
+    for copy, column in zip((cx, cy, cz), values.T, strict=True):
+        assert copy.flags.c_contiguous and np.array_equal(copy, column)
+    for bad in (np.nan, np.inf, -np.inf):
+        for row in {0, n // 2, n - 1} if n else set():
+            for axis in range(3):
+                spoiled = values.copy()
+                spoiled[row, axis] = bad
+                *_, finite = _finite_copies(spoiled[:, 0], spoiled[:, 1], spoiled[:, 2])
+                assert not finite, (bad, row, axis)

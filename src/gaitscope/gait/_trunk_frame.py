@@ -138,9 +138,40 @@ def _project(
     return vertical, forward, yaw, roll, pitch
 
 
+@njit(cache=True, nogil=True)
+def _finite_copies(
+    x: FloatArray, y: FloatArray, z: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray, bool]:
+    """Contiguous copies of three axes (of one length, any strides: the columns of an (N, 3)
+    array are read row by row) and whether every value is finite, in one pass (``v - v`` is
+    0 for a finite value, NaN for a NaN or an infinity; four sums of them, so that the adds
+    do not wait on each other)."""
+    n = x.shape[0]
+    cx, cy, cz = np.empty(n), np.empty(n), np.empty(n)
+    s0 = s1 = s2 = s3 = 0.0
+    i = 0
+    while i + 4 <= n:
+        for j in range(i, i + 4):
+            cx[j], cy[j], cz[j] = x[j], y[j], z[j]
+        s0 += (x[i] - x[i]) + (y[i] - y[i]) + (z[i] - z[i])
+        s1 += (x[i + 1] - x[i + 1]) + (y[i + 1] - y[i + 1]) + (z[i + 1] - z[i + 1])
+        s2 += (x[i + 2] - x[i + 2]) + (y[i + 2] - y[i + 2]) + (z[i + 2] - z[i + 2])
+        s3 += (x[i + 3] - x[i + 3]) + (y[i + 3] - y[i + 3]) + (z[i + 3] - z[i + 3])
+        i += 4
+    for j in range(i, n):
+        cx[j], cy[j], cz[j] = x[j], y[j], z[j]
+        s0 += (x[j] - x[j]) + (y[j] - y[j]) + (z[j] - z[j])
+    return cx, cy, cz, s0 + s1 + s2 + s3 == 0.0
+
+
 def _axes_of(unit: GaitUnit, sensor: str) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """The sensor's x, y and z, gaps bridged, one contiguous array each."""
-    x, y, z = (np.ascontiguousarray(fill_gaps(unit.axis(sensor, a))) for a in "xyz")
+    """The sensor's x, y and z, gaps bridged, one contiguous array each: copies made in one
+    pass when every value is finite (nothing to bridge), else :func:`fill_gaps` per axis."""
+    axes = tuple(unit.axis(sensor, a) for a in "xyz")
+    cx, cy, cz, finite = _finite_copies(*axes)
+    if finite:
+        return cx, cy, cz
+    x, y, z = (np.ascontiguousarray(fill_gaps(a)) for a in axes)
     return x, y, z
 
 
