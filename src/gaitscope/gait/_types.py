@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.exceptions import GaitScopeError
@@ -37,6 +38,21 @@ SIDES: tuple[str, ...] = ("left", "right")
 def other_side(side: str) -> str:
     """``left`` ↔ ``right``."""
     return "left" if side == "right" else "right"
+
+
+@njit(cache=True, nogil=True)
+def _nearest(time: FloatArray, t: FloatArray, i: NDArray[np.intp]) -> NDArray[np.intp]:
+    """:meth:`GaitUnit.sample` after its ``np.searchsorted`` (``i``): the index kept between
+    ``i - 1`` and ``i`` (clipped to ``1..N-1``) is the nearer one, the earlier on a tie, the
+    later when the distance is NaN: NumPy's ``np.where(|t - left| <= |right - t|, i - 1, i)``."""
+    n = time.shape[0]
+    top = max(n - 1, 1)
+    out = np.empty(t.shape[0], dtype=np.intp)
+    for k in range(t.shape[0]):
+        j = min(max(i[k], 1), top)
+        left, right = time[j - 1], time[min(j, n - 1)]
+        out[k] = j - 1 if abs(t[k] - left) <= abs(right - t[k]) else j
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,6 +181,9 @@ class GaitUnit:
     def sample(self, t: FloatArray) -> NDArray[np.intp]:
         """Indices of the samples nearest to times ``t`` (s)."""
         i = np.searchsorted(self.time, t)
+        if self.n_samples and i.ndim == 1:  # the comparisons below, in one numba pass
+            return _nearest(np.asarray(self.time, dtype=np.float64),
+                            np.asarray(t, dtype=np.float64), i)  # fmt: skip
         i = np.minimum(np.maximum(i, 1), max(self.n_samples - 1, 1))  # np.clip's, faster
         left = self.time[i - 1]
         right = self.time[np.minimum(i, self.n_samples - 1)]

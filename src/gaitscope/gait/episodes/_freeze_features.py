@@ -49,8 +49,26 @@ def _spectral_powers(tapered: FloatArray, plan: SpectralPlan) -> list[FloatArray
     (the boolean selection is a column-major copy: each window's bins are summed in order)."""
     _, scale, df, first, last, masks = plan
     spectrum = np.abs(np.fft.rfft(tapered, axis=1)[:, first:last]) ** 2
-    spectrum *= scale  # one-sided density
-    return [spectrum[:, mask].sum(axis=1) * df for mask in masks]
+    return [_band_sum(spectrum, mask, scale, df) for mask in masks]
+
+
+@njit(cache=True, nogil=True)
+def _band_sum(spectrum: FloatArray, mask: NDArray[np.bool_], scale: float, df: float) -> FloatArray:
+    """``(spectrum * scale)[:, mask].sum(axis=1) * df``: each window's density (the squared
+    magnitude times ``scale``) summed over the band's bins in bin order (NumPy's sum of the
+    column-major selection adds one bin after the other), times the bin width."""
+    k, m = spectrum.shape
+    out = np.empty(k)
+    for w in range(k):
+        total = 0.0
+        started = False
+        for j in range(m):
+            if mask[j]:
+                v = spectrum[w, j] * scale
+                total = total + v if started else v
+                started = True
+        out[w] = total * df
+    return out
 
 
 #: Windows transformed at a time by :func:`windowed_band_powers` (a block of them stays in

@@ -1,0 +1,44 @@
+"""Two small numba kernels against the NumPy statements they replace, bit for bit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gaitscope.gait import GaitUnit
+
+
+def _numpy_sample(time: np.ndarray, t: np.ndarray) -> np.ndarray:
+    i = np.searchsorted(time, t)
+    n = time.shape[0]
+    i = np.clip(i, 1, max(n - 1, 1))
+    left, right = time[i - 1], time[np.minimum(i, n - 1)]
+    return np.where(np.abs(t - left) <= np.abs(right - t), i - 1, i).astype(np.intp)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 500])
+def test_nearest_samples_are_numpys(n: int) -> None:
+    rng = np.random.default_rng(n)
+    time = np.cumsum(rng.uniform(0.005, 0.015, n)) + 3.0
+    unit = GaitUnit("trunk", "Trunk", "center", "trunk", 100.0, time, acc={"z": np.zeros(n)})
+    t = np.concatenate([
+        rng.uniform(time[0] - 1.0, time[-1] + 1.0, 300), time, (time[:-1] + time[1:]) / 2,
+        [np.nan, -np.inf, np.inf, time[0] - 5.0, time[-1] + 5.0],
+    ])  # fmt: skip
+    got = unit.sample(t)
+    assert got.dtype == np.intp and np.array_equal(got, _numpy_sample(time, t))
+    assert np.array_equal(unit.sample(t[:0]), np.zeros(0, dtype=np.intp))
+
+
+def test_band_sums_are_numpys_sum_of_the_masked_density() -> None:
+    from gaitscope.gait.episodes._freeze_features import _band_sum
+
+    rng = np.random.default_rng(3)
+    spectrum = rng.random((70, 31)) * 10.0 ** rng.uniform(-9, 3, (70, 31))
+    spectrum[5, 4] = 0.0
+    scale, df = 2.0 / (128.0 * 191.6), np.float64(0.25)
+    for mask in (np.arange(31) < 10, (np.arange(31) >= 10) & (np.arange(31) < 31),
+                 np.zeros(31, dtype=bool), np.arange(31) % 3 == 0):  # fmt: skip
+        dense = spectrum * scale
+        want = dense[:, mask].sum(axis=1) * df
+        assert np.array_equal(_band_sum(spectrum, mask, scale, df), want)
