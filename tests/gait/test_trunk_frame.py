@@ -47,3 +47,19 @@ def test_the_axes_are_copied_in_one_pass_and_any_non_finite_value_is_seen(n: int
                 spoiled[row, axis] = bad
                 *_, finite = _finite_copies(spoiled[:, 0], spoiled[:, 1], spoiled[:, 2])
                 assert not finite, (bad, row, axis)
+
+
+def test_a_sensor_the_frame_found_finite_is_usable_where_the_unit_is_valid(walk: tuple) -> None:
+    result: Result = walk[1]
+    unit = next(u for u in units_from_result(result).values() if u.segment == "trunk")
+    scanned = unit.usable(("acc", "gyr"))
+    trunk_frame(unit)
+    assert unit.cached("finite:acc") is True and unit.cached("finite:gyr") is True
+    assert np.array_equal(unit.usable(("acc", "gyr")), scanned)
+    assert np.array_equal(scanned, unit.valid)
+    spoiled = next(u for u in units_from_result(result).values() if u.segment == "trunk")
+    spoiled.acc["y"] = spoiled.acc["y"].copy()  # type: ignore[index]
+    spoiled.acc["y"][100:110] = np.nan  # type: ignore[index]
+    trunk_frame(spoiled)
+    assert spoiled.cached("finite:acc") is None and spoiled.cached("finite:gyr") is True
+    assert spoiled.usable(("acc",)).sum() == unit.valid.sum() - 10

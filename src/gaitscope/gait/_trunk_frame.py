@@ -169,6 +169,8 @@ def _axes_of(unit: GaitUnit, sensor: str) -> tuple[FloatArray, FloatArray, Float
     pass when every value is finite (nothing to bridge), else :func:`fill_gaps` per axis."""
     axes = tuple(unit.axis(sensor, a) for a in "xyz")
     cx, cy, cz, finite = _finite_copies(*axes)
+    if finite and set(getattr(unit, sensor)) == {"x", "y", "z"}:  # every axis: finite
+        unit.remember(f"finite:{sensor}", True)  # (GaitUnit.usable scans it no more)
     if finite:
         return cx, cy, cz
     x, y, z = (np.ascontiguousarray(fill_gaps(a)) for a in axes)

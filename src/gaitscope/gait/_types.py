@@ -170,9 +170,13 @@ class GaitUnit:
         return np.asarray(given[axis], dtype=np.float64)
 
     def usable(self, sensors: tuple[str, ...]) -> BoolArray:
-        """(N,) valid samples where every axis of ``sensors`` (those the unit has) is finite."""
+        """(N,) valid samples where every axis of ``sensors`` (those the unit has) is finite
+        (a sensor an algorithm found finite throughout, ``remember(f"finite:{sensor}",
+        True)``, is not scanned again)."""
         ok = np.asarray(self.valid, dtype=bool).copy()
         for sensor in sensors:
+            if self.cached(f"finite:{sensor}") is True:
+                continue
             given = getattr(self, sensor, None)
             for values in (given or {}).values():
                 ok &= np.isfinite(values)
