@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import SIDES, Bout, BoutOutput, GaitContext
@@ -39,19 +40,37 @@ PARAMS = (
 )  # fmt: skip
 
 
-def _runs(ok: np.ndarray, ic: np.ndarray, next_ic: np.ndarray) -> list[tuple[float, float, int]]:
-    """(start, end, strides) of each run of one side's consecutive plausible strides (``ok``):
-    a stride continues the run of the one before it when both are plausible and it starts by
-    the earlier one's end (1 ns of slack)."""
-    link = np.zeros(ok.shape[0], dtype=bool)  # link[j]: stride j + 1 continues j's run
-    link[:-1] = ok[1:] & (ic[1:] <= next_ic[:-1] + 1e-9)
-    continued = np.zeros(ok.shape[0], dtype=bool)  # continued[k]: k continues k - 1's run
-    continued[1:] = ok[:-1] & link[:-1]
-    first = np.flatnonzero(ok & ~continued)
-    last = np.flatnonzero(ok & ~link)
-    return list(
-        zip(ic[first].tolist(), next_ic[last].tolist(), (last - first + 1).tolist(), strict=True)
-    )
+@njit(cache=True, nogil=True)
+def _runs(
+    of_side: np.ndarray, ok: np.ndarray, ic: np.ndarray, next_ic: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(start, end, strides) of each run of one side's (``of_side``) consecutive plausible
+    strides (``ok``), in one pass over the strides: a stride continues the run of its side's
+    stride before it when both are plausible and it starts by the earlier one's end (1 ns of
+    slack)."""
+    n = ok.shape[0]
+    starts, ends = np.empty(n), np.empty(n)
+    counts = np.empty(n, dtype=np.int64)
+    m = 0
+    prev = -1  # the side's stride before this one
+    first = -1  # where the open run started (-1: none open)
+    count = 0
+    for r in range(n):
+        if not of_side[r]:
+            continue
+        if prev >= 0 and ok[prev] and not (ok[r] and ic[r] <= next_ic[prev] + 1e-9):
+            starts[m], ends[m], counts[m] = ic[first], next_ic[prev], count  # prev ends it
+            m += 1
+            first = -1
+        if ok[r]:
+            if first < 0:
+                first, count = r, 0
+            count += 1
+        prev = r
+    if prev >= 0 and ok[prev]:
+        starts[m], ends[m], counts[m] = ic[first], next_ic[prev], count
+        m += 1
+    return starts[:m], ends[:m], counts[:m]
 
 
 def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
@@ -67,8 +86,8 @@ def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
     ok = ~st.excluded & ~bad_time
     runs: list[tuple[float, float, int]] = []  # start, end, strides
     for side in SIDES:
-        rows = st.of_side(side)
-        runs.extend(_runs(ok[rows], st.ic[rows], st.next_ic[rows]))
+        starts, ends, counts = _runs(st.side == side, ok, st.ic, st.next_ic)
+        runs.extend(zip(starts.tolist(), ends.tolist(), counts.tolist(), strict=True))
     runs.sort()
     merged: list[list[float]] = []  # start, end, longest run
     for start, end, count in runs:

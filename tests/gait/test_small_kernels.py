@@ -1,4 +1,4 @@
-"""Two small numba kernels against the NumPy statements they replace, bit for bit."""
+"""Small numba kernels against the NumPy statements they replace, bit for bit."""
 
 from __future__ import annotations
 
@@ -42,3 +42,33 @@ def test_band_sums_are_numpys_sum_of_the_masked_density() -> None:
         dense = spectrum * scale
         want = dense[:, mask].sum(axis=1) * df
         assert np.array_equal(_band_sum(spectrum, mask, scale, df), want)
+
+
+def _numpy_runs(ok: np.ndarray, ic: np.ndarray, next_ic: np.ndarray) -> list[tuple]:  # type: ignore[type-arg]
+    """The walking bouts' runs of one side's strides, as NumPy statements."""
+    link = np.zeros(ok.shape[0], dtype=bool)
+    link[:-1] = ok[1:] & (ic[1:] <= next_ic[:-1] + 1e-9)
+    continued = np.zeros(ok.shape[0], dtype=bool)
+    continued[1:] = ok[:-1] & link[:-1]
+    first, last = np.flatnonzero(ok & ~continued), np.flatnonzero(ok & ~link)
+    counts = (last - first + 1).tolist()
+    return list(zip(ic[first].tolist(), next_ic[last].tolist(), counts, strict=True))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_runs_of_each_side_are_numpys(seed: int) -> None:
+    from gaitscope.gait.bouts.walking import _runs
+
+    rng = np.random.default_rng(seed)
+    n = [0, 1, 2, 40, 300, 300][seed]
+    side = rng.choice(np.array(["left", "right"]), n)
+    ic = np.sort(rng.uniform(0, 200, n))
+    next_ic = ic + rng.choice([0.9, 1.1, 3.0], n) * rng.uniform(0.5, 1.5, n)
+    ok = rng.random(n) > [0.0, 0.5, 0.1, 0.2, 0.05, 0.6][seed]
+    for s in ("left", "right"):
+        rows = np.flatnonzero(side == s)
+        starts, ends, counts = _runs(side == s, ok, ic, next_ic)
+        got = list(zip(starts.tolist(), ends.tolist(), counts.tolist(), strict=True))
+        assert got == _numpy_runs(ok[rows], ic[rows], next_ic[rows])
+    if n >= 40:
+        assert len(got) > 3
