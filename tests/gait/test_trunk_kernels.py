@@ -88,6 +88,20 @@ def test_walking_windows_are_those_whose_largest_lag_and_rms_reach_the_levels(
     assert np.array_equal(got, (best >= 0.1) & (rms >= 0.0))
 
 
+@pytest.mark.parametrize("n", [0, 7, 600, 5000])
+def test_walking_covers_the_union_of_the_periodic_windows(n: int) -> None:
+    from gaitscope.gait.events.trunk_acc import _covered
+
+    rng = np.random.default_rng(n)
+    for hop, length in ((125, 510), (5, 3), (10, 10)):
+        ok = rng.random(max((n - 1) // hop + 2, 0)) > 0.4  # some windows reach past the end
+        w = np.flatnonzero(ok)
+        opened = np.bincount(np.minimum(w * hop, n), minlength=n + 1)
+        closed = np.bincount(np.minimum(w * hop + length, n), minlength=n + 1)
+        want = np.cumsum(opened[:n] - closed[:n]) > 0
+        assert np.array_equal(_covered(ok, hop, length, n), want)
+
+
 @pytest.mark.parametrize("n", [0, 1, 2, 3, 6, 7, 8, 250])
 def test_the_running_median_of_step_intervals_is_numpys(n: int) -> None:
     from gaitscope.gait.events.trunk_acc import _running_median

@@ -298,13 +298,23 @@ def _walking(unit: GaitUnit, vertical: FloatArray, params: dict[str, Any]) -> np
         np.ascontiguousarray(band), window, hop, lo, hi, float(params["min_periodicity"]),
         float(params["min_rms_g"]),
     )  # fmt: skip
-    # the union of the periodic windows [w·hop·step, (w·hop + window)·step), counted in one
-    # pass: +1 where a window starts, −1 where it ends
-    w = np.flatnonzero(ok)
-    n = unit.n_samples
-    opened = np.bincount(np.minimum(w * hop * step, n), minlength=n + 1)
-    closed = np.bincount(np.minimum((w * hop + window) * step, n), minlength=n + 1)
-    return np.asarray(np.cumsum(opened[:n] - closed[:n]) > 0)
+    # the union of the periodic windows [w·hop·step, (w·hop + window)·step)
+    return _covered(ok, hop * step, window * step, unit.n_samples)
+
+
+@njit(cache=True, nogil=True)
+def _covered(ok: np.ndarray, hop: int, length: int, n: int) -> np.ndarray:
+    """(n,) whether a sample lies in a window ``[w·hop, w·hop + length)`` (clipped to ``n``)
+    of some ``w`` where ``ok[w]``: the windows start in order, so each sample is set once."""
+    out = np.zeros(n, dtype=np.bool_)
+    reach = 0  # the samples before it are set
+    for w in range(ok.shape[0]):
+        if ok[w]:
+            stop = min(w * hop + length, n)
+            for i in range(max(min(w * hop, n), reach), stop):
+                out[i] = True
+            reach = max(reach, stop)
+    return out
 
 
 @njit(cache=True, nogil=True)
