@@ -72,3 +72,14 @@ def test_runs_of_each_side_are_numpys(seed: int) -> None:
         assert got == _numpy_runs(ok[rows], ic[rows], next_ic[rows])
     if n >= 40:
         assert len(got) > 3
+
+
+def test_time_steps_above_a_gap_are_numpys() -> None:
+    from gaitscope.gait._inputs import _steps_above
+
+    rng = np.random.default_rng(5)
+    time = np.cumsum(rng.choice([0.01, 0.01, 0.01, 0.016, 0.5], 3000))
+    time[1000] = np.nan  # a broken stamp: no step across it
+    for t in (time, time[:1], time[:0], time[:2]):
+        assert np.array_equal(_steps_above(t, 1.5 * 0.01), np.flatnonzero(np.diff(t) > 0.015))
+    assert _steps_above(time, 0.015).shape[0] > 100

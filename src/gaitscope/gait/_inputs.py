@@ -15,6 +15,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numba import njit
+from numpy.typing import NDArray
 
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._types import BoolArray, FloatArray, GaitUnit
@@ -41,12 +43,24 @@ def gap_mask(time: FloatArray, fs: float, margin_s: float = GAP_MARGIN_S) -> Boo
     bad = np.zeros(time.shape[0], dtype=bool)
     if time.shape[0] < 2:
         return bad
-    jumps = np.flatnonzero(np.diff(time) > GAP_FACTOR / fs)
+    jumps = _steps_above(np.asarray(time, dtype=np.float64), GAP_FACTOR / fs)
     for j in jumps:
         lo = np.searchsorted(time, time[j] - margin_s)
         hi = np.searchsorted(time, time[j + 1] + margin_s, side="right")
         bad[lo:hi] = True
     return bad
+
+
+@njit(cache=True, nogil=True)
+def _steps_above(time: FloatArray, step: float) -> NDArray[np.intp]:
+    """``np.flatnonzero(np.diff(time) > step)`` in one pass (no (N - 1,) differences)."""
+    out = np.empty(max(time.shape[0] - 1, 0), dtype=np.intp)
+    m = 0
+    for i in range(time.shape[0] - 1):
+        if time[i + 1] - time[i] > step:
+            out[m] = i
+            m += 1
+    return out[:m]
 
 
 def _angles(

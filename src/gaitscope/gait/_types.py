@@ -140,7 +140,8 @@ class GaitUnit:
             if given is None:
                 continue
             for axis, values in given.items():
-                if np.shape(values) != (n,):
+                shape = values.shape if isinstance(values, np.ndarray) else np.shape(values)
+                if shape != (n,):
                     raise GaitScopeError(
                         f"{self.unit}: {name} {axis} has shape {np.shape(values)}; expected ({n},)"
                     )
