@@ -300,12 +300,20 @@ def test_right_steps_alternate_from_each_stretch_s_vote() -> None:
     assert _right_steps(starts, stops, sums).tolist() == expected
 
 
-def test_window_indices_are_numpy_s_searchsorted_windows() -> None:
+@pytest.mark.parametrize("order", ["random", "sorted", "two sorted halves", "on samples"])
+def test_window_indices_are_numpy_s_searchsorted_windows(order: str) -> None:
     from gaitscope.gait.parameters._stride_windows import _window_indices
 
     rng = np.random.default_rng(4)
     time = np.cumsum(rng.uniform(0.005, 0.015, 3000))
     start = rng.uniform(-1.0, time[-1] + 1.0, 400)
+    if order == "sorted":
+        start.sort()
+    elif order == "two sorted halves":  # a stride's two steps: contacts, then opposite ones
+        start[:200].sort()
+        start[200:].sort()
+    elif order == "on samples":  # queries exactly on sample times, in order
+        start = np.sort(rng.choice(time, 400))
     stop = start + rng.uniform(-0.05, 2.0, 400)
     start[:5], stop[5:10] = np.nan, np.inf  # not measured
     stop[10:15] = start[10:15] + 0.001  # fewer than two samples

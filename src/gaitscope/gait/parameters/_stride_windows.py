@@ -23,26 +23,54 @@ def window_indices(
     )
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _first_at_or_after(time: FloatArray, v: float, guess: int) -> int:
+    """``np.searchsorted(time, v)`` (the first index whose time is at least ``v``) for an
+    increasing ``time`` and a finite ``v``, searched from ``guess`` (the previous window's
+    answer): galloping forward from there, else bisecting before it. The answer is that of
+    the bisection of the whole array; near the guess it reads a few cache lines, not a dozen
+    spread over the recording."""
+    n = time.shape[0]
+    guess = min(max(guess, 0), n)
+    if guess > 0 and time[guess - 1] >= v:  # before the guess
+        lo, hi = 0, guess - 1
+    else:  # at or after it: gallop to a bracket
+        lo, hi, step = guess, guess, 1
+        while hi < n and time[hi] < v:
+            lo = hi + 1
+            hi = min(guess + step, n)
+            step *= 2
+    while lo < hi:  # the first index in lo..hi whose time is at least v (hi: at least v, or n)
+        mid = (lo + hi) >> 1
+        if time[mid] < v:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
 @njit(cache=True, nogil=True)
 def _window_indices(
     time: FloatArray, start: FloatArray, stop: FloatArray
 ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     """:func:`window_indices` in one pass: the first sample at or after each start
-    (``np.searchsorted``), the first at or after each stop (at most the last sample)."""
+    (``np.searchsorted``), the first at or after each stop (at most the last sample), each
+    searched from the previous window's (the windows mostly come in time order)."""
     k = start.shape[0]
     a = np.empty(k, dtype=np.int64)
     b = np.empty(k, dtype=np.int64)
     last = time.shape[0] - 1
+    i = j = 0
     for w in range(k):
         if not (math.isfinite(start[w]) and math.isfinite(stop[w])):
             a[w], b[w] = -1, -1
             continue
-        i = np.searchsorted(time, start[w])
-        j = min(np.searchsorted(time, stop[w]), last)
-        if j - i < 2:
+        i = _first_at_or_after(time, start[w], i)
+        j = _first_at_or_after(time, stop[w], j)
+        if min(j, last) - i < 2:
             a[w], b[w] = -1, -1
         else:
-            a[w], b[w] = i, j
+            a[w], b[w] = i, min(j, last)
     return a, b
 
 
