@@ -83,3 +83,29 @@ def test_time_steps_above_a_gap_are_numpys() -> None:
     for t in (time, time[:1], time[:0], time[:2]):
         assert np.array_equal(_steps_above(t, 1.5 * 0.01), np.flatnonzero(np.diff(t) > 0.015))
     assert _steps_above(time, 0.015).shape[0] > 100
+
+
+def test_temporal_parameters_are_the_numpy_statements() -> None:
+    from gaitscope.gait.parameters.temporal import _times
+
+    rng = np.random.default_rng(8)
+    n = 400
+    ic = np.sort(rng.uniform(0, 300, n))
+    next_ic = ic + rng.uniform(0.8, 1.4, n)
+    fc = ic + rng.uniform(0.4, 0.9, n)
+    oic = ic + rng.uniform(0.3, 0.8, n)
+    ofc = ic + rng.uniform(-0.1, 0.4, n)
+    fc[:20], oic[20:40], ofc[40:60] = np.nan, np.nan, np.nan
+    next_ic[60:65] = ic[60:65]  # zero stride time: inf and NaN, as NumPy gives
+    stride = next_ic - ic
+    stance, swing, ids, tds = fc - ic, next_ic - fc, ofc - ic, fc - oic
+    with np.errstate(invalid="ignore", divide="ignore"):
+        want = (
+            stride, 120.0 / stride, stance, swing, 100.0 * stance / stride,
+            100.0 * swing / stride, next_ic - oic,
+            np.where((ids >= 0) & (tds >= 0) & (ofc <= oic), 100.0 * (ids + tds) / stride, np.nan),
+        )  # fmt: skip
+    got = _times(ic, fc, next_ic, oic, ofc)
+    for g, w in zip(got, want, strict=True):
+        assert np.array_equal(g, w, equal_nan=True)
+    assert np.isfinite(got[7]).sum() > 100

@@ -15,39 +15,63 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numba import njit
+from numpy.typing import NDArray
 
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import GaitContext, ParameterOutput, StrideColumn
+
+FloatArray = NDArray[np.float64]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")  # x / 0: inf or NaN, as NumPy gives
+def _times(
+    ic: FloatArray, fc: FloatArray, next_ic: FloatArray, opposite_ic: FloatArray,
+    opposite_fc: FloatArray,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray,
+           FloatArray]:  # fmt: skip
+    """Stride time, cadence, stance and swing time, stance and swing share, step time and
+    double support per stride, in one pass: each value the operations of the NumPy
+    statements (``100.0 * stance / stride``...), NaN where an event is missing or the
+    support phases are out of order."""
+    n = ic.shape[0]
+    stride, cadence, stance, swing = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    stance_pct, swing_pct, step, double = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    for i in range(n):
+        d = next_ic[i] - ic[i]
+        st, sw = fc[i] - ic[i], next_ic[i] - fc[i]
+        ids, tds = opposite_fc[i] - ic[i], fc[i] - opposite_ic[i]
+        stride[i], cadence[i], stance[i], swing[i] = d, 120.0 / d, st, sw
+        stance_pct[i], swing_pct[i] = 100.0 * st / d, 100.0 * sw / d
+        step[i] = next_ic[i] - opposite_ic[i]
+        in_order = ids >= 0 and tds >= 0 and opposite_fc[i] <= opposite_ic[i]
+        double[i] = 100.0 * (ids + tds) / d if in_order else np.nan
+    return stride, cadence, stance, swing, stance_pct, swing_pct, step, double
 
 
 def temporal(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
     """Stride, stance, swing, step and double-support times (see the module docstring)."""
     st = ctx.strides
-    stride = st.duration
-    stance = st.fc - st.ic
-    swing = st.next_ic - st.fc
-    step = st.next_ic - st.opposite_ic
-    ids = st.opposite_fc - st.ic
-    tds = st.fc - st.opposite_ic
-    in_order = (ids >= 0) & (tds >= 0) & (st.opposite_fc <= st.opposite_ic)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        double = np.where(in_order, 100.0 * (ids + tds) / stride, np.nan)
-        columns = (
-            StrideColumn("stride_time", "Stride time", "s", stride, "Initial contact to the next "
-                         "of the same foot."),
-            StrideColumn("cadence", "Cadence", "steps/min", 120.0 / stride, "120 / stride time."),
-            StrideColumn("stance_time", "Stance time", "s", stance, "Initial to final contact."),
-            StrideColumn("swing_time", "Swing time", "s", swing, "Final contact to the next "
-                         "initial contact."),
-            StrideColumn("stance_pct", "Stance", "%", 100.0 * stance / stride, "Stance time as a "
-                         "share of the stride time."),
-            StrideColumn("swing_pct", "Swing", "%", 100.0 * swing / stride, "Swing time as a "
-                         "share of the stride time."),
-            StrideColumn("step_time", "Step time", "s", step, "The other foot's initial contact "
-                         "to this foot's next one."),
-            StrideColumn("double_support_pct", "Double support", "%", double, "Initial plus "
-                         "terminal double support as a share of the stride time."),
-        )  # fmt: skip
+    stride, cadence, stance, swing, stance_pct, swing_pct, step, double = _times(
+        *(np.ascontiguousarray(v, dtype=np.float64)
+          for v in (st.ic, st.fc, st.next_ic, st.opposite_ic, st.opposite_fc))
+    )  # fmt: skip
+    columns = (
+        StrideColumn("stride_time", "Stride time", "s", stride, "Initial contact to the next "
+                     "of the same foot."),
+        StrideColumn("cadence", "Cadence", "steps/min", cadence, "120 / stride time."),
+        StrideColumn("stance_time", "Stance time", "s", stance, "Initial to final contact."),
+        StrideColumn("swing_time", "Swing time", "s", swing, "Final contact to the next "
+                     "initial contact."),
+        StrideColumn("stance_pct", "Stance", "%", stance_pct, "Stance time as a share of the "
+                     "stride time."),
+        StrideColumn("swing_pct", "Swing", "%", swing_pct, "Swing time as a share of the "
+                     "stride time."),
+        StrideColumn("step_time", "Step time", "s", step, "The other foot's initial contact "
+                     "to this foot's next one."),
+        StrideColumn("double_support_pct", "Double support", "%", double, "Initial plus "
+                     "terminal double support as a share of the stride time."),
+    )  # fmt: skip
     return ParameterOutput(columns=columns)
 
 
