@@ -6,6 +6,7 @@ A generic CSV in m/s² is shown in g (the sensor's display unit): ``x = raw·f``
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -68,10 +69,16 @@ class IdentityCalibration(Calibration):
         ):
             raise ValueError(f"{self.describe()}: signs {self.signs} must be ±1 per axis")
 
-    @property
+    @functools.cached_property
     def _gain(self) -> NDArray[np.float64] | float:
+        """``f`` times the signs, made once per model (it is immutable; the ``none`` models
+        of a device are shared, :func:`gaitscope.calibration._apply._identity`)."""
         f = unit_factor(self.raw_unit, self.physical_unit, self.describe())
-        return f * np.asarray(self.signs, dtype=np.float64) if self.signs else f
+        if not self.signs:
+            return f
+        gain = f * np.asarray(self.signs, dtype=np.float64)
+        gain.setflags(write=False)
+        return gain
 
     @property
     def factor(self) -> float:
