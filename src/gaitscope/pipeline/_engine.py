@@ -376,7 +376,10 @@ def process(
             }
             calibrated: dict[str, _Calibrated] = {}
             stage2: dict[str, list[tuple[str, Future[SegmentOrientation | str]]]] = {}
-            for done in as_completed(stage1):
+            # an inline pool's jobs are done when submitted: in their order, without the
+            # waiters and locks of as_completed
+            finished = stage1 if isinstance(pool, InlineExecutor) else as_completed(stage1)
+            for done in finished:
                 unit = stage1[done]
                 cal = calibrated[unit] = done.result()
                 unit_plan = todo[unit][0]
