@@ -25,7 +25,7 @@ def dead_accelerometer(unit: GaitUnit) -> str | None:
     """Why the unit's vertical acceleration cannot be used (None when it can)."""
     if not unit.has("acc", ("z",)):
         return "has no vertical (z) accelerometer axis"
-    if not _varies(np.ascontiguousarray(unit.axis("acc", "z"), dtype=np.float64)):
+    if not _varies(unit.axis("acc", "z")):  # float64, any strides (no copy)
         return "its vertical accelerometer is dead (constant or without a finite value)"
     return None
 

@@ -35,6 +35,7 @@ from gaitscope.params import ParamSpec
 
 #: A unit whose window power is below this (g²) is flat there (stuck) and does not vote.
 FLAT_G2 = 1e-7
+LOG_FLAT = np.log(FLAT_G2)
 
 
 PARAMS = (
@@ -75,7 +76,7 @@ def detect(units: list[GaitUnit], params: dict[str, Any]) -> Episodes:
     )
     windows = max(1, round(params["smooth_s"] / params["hop_s"]))
     index, power = np.array(indices), np.array(powers)
-    index[power < np.log(FLAT_G2)] = np.nan  # a unit flat in this window (stuck) has no vote
+    index[power < LOG_FLAT] = np.nan  # a unit flat in this window (stuck) has no vote
     if index.shape[0] == 1:  # one unit: the mean of its vote is its vote (NaN: none)
         fused = index[0]
     else:
