@@ -109,3 +109,48 @@ def test_temporal_parameters_are_the_numpy_statements() -> None:
     for g, w in zip(got, want, strict=True):
         assert np.array_equal(g, w, equal_nan=True)
     assert np.isfinite(got[7]).sum() > 100
+
+
+def _numpy_episodes(centres, score, hop_s, merge_gap_s, min_s):  # type: ignore[no-untyped-def]
+    """The freezing episodes from window scores, as NumPy statements and a Python loop."""
+    on = score > 0.5
+    edges = np.diff(np.concatenate(([0], on.astype(np.int8), [0])))
+    starts, stops = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    runs: list[list[int]] = []
+    for a, b in zip(starts, stops, strict=True):
+        if runs and centres[a] - centres[runs[-1][1]] - hop_s < merge_gap_s - 1e-9:
+            runs[-1][1] = int(b)
+        else:
+            runs.append([int(a), int(b)])
+    out = []
+    for first, last in runs:
+        start, end = centres[first] - hop_s / 2, centres[last] + hop_s / 2
+        if end - start >= min_s - 1e-9:
+            out.append((float(start), float(end), float(np.max(score[first : last + 1]))))
+    return out
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_freezing_episodes_are_the_numpy_runs(seed: int) -> None:
+    from gaitscope.gait.episodes._freeze_windows import episodes_from_scores
+
+    rng = np.random.default_rng(seed)
+    n = [0, 1, 50, 400, 400][seed]
+    centres = 0.5 + np.arange(n) * 1.0
+    score = np.where(rng.random(n) < 0.3, rng.uniform(0.5, 1.0, n), rng.uniform(0.0, 0.5, n))
+    score[::17] = 0.5  # exactly at the threshold: not freezing
+    if seed == 4:
+        score[5::23] = np.nan  # a window without a score
+    found = []
+    for hop, gap, shortest in ((1.0, 1.0, 1.0), (1.0, 2.5, 0.0), (1.0, 0.0, 3.0)):
+        got = episodes_from_scores(centres, score, hop, gap, shortest, "freezing", "trunk")
+        want = _numpy_episodes(centres, score, hop, gap, shortest)
+        assert len(got) == len(want)
+        assert all(
+            (e.start_s, e.end_s) == (w[0], w[1]) and (e.score == w[2] or e.score != e.score)
+            for e, w in zip(got, want, strict=True)
+        )
+        assert all(e.kind == "freezing" and e.unit == "trunk" for e in got)
+        found.append(len(got))
+    if n >= 400:
+        assert max(found) > 10 and min(found) > 0

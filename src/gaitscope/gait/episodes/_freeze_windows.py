@@ -46,6 +46,49 @@ def smooth(x: FloatArray, windows: int) -> FloatArray:
     return np.asarray(np.convolve(padded, np.ones(windows) / windows, mode="valid"))
 
 
+@njit(cache=True, nogil=True)
+def _scored_runs(
+    centres: FloatArray, score: FloatArray, hop_s: float, merge_gap_s: float, min_s: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Start, end (s) and largest score of each episode of :func:`episodes_from_scores`, in
+    one pass: runs of windows above 0.5, joined when less than ``merge_gap_s`` apart, kept
+    when at least ``min_s`` long (1 ns of slack); the largest as ``np.max`` takes it (NaN
+    when a window's score is NaN)."""
+    n = score.shape[0]
+    first, last = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    m = 0
+    i = 0
+    while i < n:
+        if not score[i] > 0.5:
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and score[j + 1] > 0.5:
+            j += 1
+        if m > 0 and centres[i] - centres[last[m - 1]] - hop_s < merge_gap_s - 1e-9:
+            last[m - 1] = j
+        else:
+            first[m], last[m] = i, j
+            m += 1
+        i = j + 1
+    starts, ends, best = np.empty(m), np.empty(m), np.empty(m)
+    k = 0
+    for r in range(m):
+        start, end = centres[first[r]] - hop_s / 2, centres[last[r]] + hop_s / 2
+        if not end - start >= min_s - 1e-9:
+            continue
+        top = score[first[r]]
+        for w in range(first[r] + 1, last[r] + 1):
+            v = score[w]
+            if np.isnan(v) or np.isnan(top):
+                top = np.nan
+            elif v > top:
+                top = v
+        starts[k], ends[k], best[k] = start, end, top
+        k += 1
+    return starts[:k], ends[:k], best[:k]
+
+
 def episodes_from_scores(
     centres: FloatArray, score: FloatArray, hop_s: float, merge_gap_s: float, min_s: float,
     kind: str, unit: str,
@@ -53,24 +96,12 @@ def episodes_from_scores(
     """Runs of windows scoring above 0.5 (each window covers its centre ± hop/2), runs less
     than ``merge_gap_s`` apart joined, runs shorter than ``min_s`` dropped; each episode's
     score is its largest window score."""
-    on = score > 0.5
-    if not on.any():  # the usual case: no window scores
-        return ()
-    edges = np.diff(np.concatenate(([0], on.astype(np.int8), [0])))
-    starts, stops = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
-    runs: list[list[int]] = []
-    for a, b in zip(starts, stops, strict=True):
-        if runs and centres[a] - centres[runs[-1][1]] - hop_s < merge_gap_s - 1e-9:
-            runs[-1][1] = int(b)
-        else:
-            runs.append([int(a), int(b)])
-    out = []
-    for first, last in runs:
-        start, end = centres[first] - hop_s / 2, centres[last] + hop_s / 2
-        if end - start >= min_s - 1e-9:
-            out.append(
-                Episode(
-                    kind, float(start), float(end), unit, float(np.max(score[first : last + 1]))
-                )
-            )
-    return tuple(out)
+    starts, ends, best = _scored_runs(
+        np.ascontiguousarray(centres, dtype=np.float64),
+        np.ascontiguousarray(score, dtype=np.float64), float(hop_s), float(merge_gap_s),
+        float(min_s),
+    )  # fmt: skip
+    return tuple(
+        Episode(kind, start, end, unit, top)
+        for start, end, top in zip(starts.tolist(), ends.tolist(), best.tolist(), strict=True)
+    )
