@@ -40,15 +40,17 @@ def events_table(events: Mapping[tuple[str, str], Events], used: set[str]) -> Ta
             {**cols, "time_s": np.zeros(0), "used": np.zeros(0, dtype=bool)}, {"time_s": "s"}
         )
     time = np.concatenate(times)
-    order = np.argsort(time, kind="stable")
     cols = {k: _repeated(v, counts) for k, v in labels.items()}
     if contact_sides:
         starts = np.concatenate(([0], np.cumsum(counts)))
         for block, sides in contact_sides.items():
             cols["side"][starts[block] : starts[block + 1]] = sides
-    cols = {k: v[order] for k, v in cols.items()}
-    used_col = np.repeat(np.array(flags, dtype=bool), counts)[order]
-    return Table({**cols, "time_s": time[order], "used": used_col}, {"time_s": "s"})
+    used_col = np.repeat(np.array(flags, dtype=bool), counts)
+    if not bool((time[1:] >= time[:-1]).all()):  # in time order (a stable sort's order)
+        order = np.argsort(time, kind="stable")  # (times already in order: kept as they are)
+        cols = {k: v[order] for k, v in cols.items()}
+        time, used_col = time[order], used_col[order]
+    return Table({**cols, "time_s": time, "used": used_col}, {"time_s": "s"})
 
 
 def _repeated(values: list[Any], counts: list[int]) -> np.ndarray:
