@@ -166,15 +166,16 @@ def smooth_lowpass(x: FloatArray, cutoff_hz: float, fs: float) -> FloatArray:
 
 
 def smooth_lowpass_many(
-    signals: Sequence[FloatArray], cutoff_hz: float, fs: float
+    signals: Sequence[FloatArray], cutoff_hz: float, fs: float, *, finite: bool = False
 ) -> list[FloatArray]:
     """``[smooth_lowpass(x, cutoff_hz, fs) for x in signals]``, equal bit for bit, with the
-    block means of up to three signals low-passed in one pass (:func:`lowpass_many`)."""
+    block means of up to three signals low-passed in one pass (:func:`lowpass_many`).
+    ``finite``: the caller knows every value is finite and contiguous (nothing to bridge)."""
     xs = [np.asarray(x, dtype=np.float64) for x in signals]
     q = max(1, int(fs / (8.0 * cutoff_hz)))
     if q < 2 or any(x.shape[0] < 8 * q for x in xs):
         return [smooth_lowpass(x, cutoff_hz, fs) for x in xs]
-    means = [block_means(np.ascontiguousarray(fill_gaps(x)), q) for x in xs]
+    means = [block_means(x if finite else np.ascontiguousarray(fill_gaps(x)), q) for x in xs]
     outs = []
     for x, smooth in zip(xs, lowpass_many(means, [cutoff_hz] * len(xs), fs / q), strict=True):
         out = np.empty(x.shape[0])

@@ -178,8 +178,8 @@ def _axes_of(unit: GaitUnit, sensor: str) -> tuple[FloatArray, FloatArray, Float
 
 
 def _trunk_frame(unit: GaitUnit) -> TrunkFrame:
-    acc = _axes_of(unit, "acc")
-    gx, gy, gz = smooth_lowpass_many(acc, GRAVITY_FILTER_HZ, unit.fs)
+    acc = _axes_of(unit, "acc")  # bridged, contiguous: nothing left to bridge
+    gx, gy, gz = smooth_lowpass_many(acc, GRAVITY_FILTER_HZ, unit.fs, finite=True)
     has_gyr = unit.has("gyr", ("x", "y", "z"))
     gyr = _axes_of(unit, "gyr") if has_gyr else acc  # (not read without gyroscope)
     out = _project(acc, gyr, (gx, gy, gz), has_gyr)
