@@ -109,11 +109,16 @@ class CalibratedUnit:
 def _interpolate(
     values: NDArray[np.float64], time: NDArray[np.float64], mask: NDArray[np.bool_]
 ) -> None:
-    """Replace ``values[mask]`` (per column) by linear interpolation in time, in place."""
+    """Replace ``values[mask]`` (per column) by linear interpolation in time, in place (a
+    column without a flagged sample is not scanned further: the usual case)."""
+    if not mask.any():
+        return
     for j in range(values.shape[1]):
         bad = mask[:, j]
+        if not bad.any():
+            continue
         good = ~bad & np.isfinite(values[:, j])
-        if bad.any() and good.sum() >= 2:
+        if good.sum() >= 2:
             values[bad, j] = np.interp(time[bad], time[good], values[good, j])
 
 
