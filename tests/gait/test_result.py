@@ -213,7 +213,7 @@ def test_overlaps_any_equals_the_pairwise_check() -> None:
     lo = np.sort(rng.uniform(0, 100, 400))
     hi = lo + rng.uniform(0.5, 2.0, 400)
     lo[5], hi[9] = np.nan, np.nan
-    for count in (0, 1, 3, 40):
+    for count in (0, 1, 3, 16, 17, 40):  # pairwise up to 16 intervals, sorted above
         starts = rng.uniform(-5, 105, count)
         ends = starts + rng.uniform(0.0, 8.0, count)
         if count > 2:

@@ -7,6 +7,7 @@ from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numba import njit
 
 from gaitscope._threads import InlineExecutor, max_threads
 from gaitscope.exceptions import GaitScopeError
@@ -193,11 +194,35 @@ def overlaps_any(
     start, the latest end among those starting before ``hi`` compared with ``lo``."""
     if starts.shape[0] == 0:
         return np.zeros(lo.shape[0], dtype=bool)
+    if starts.shape[0] <= FEW_INTERVALS:  # a few turns: every pair, in one numba pass
+        return _overlaps_pairwise(
+            *(np.ascontiguousarray(v, dtype=np.float64) for v in (lo, hi, starts, ends))
+        )
     order = np.argsort(starts, kind="stable")
     reach = np.fmax.accumulate(ends[order])  # NaN ends reach nothing
     k = np.searchsorted(starts[order], hi, side="left")  # intervals starting before hi
     out = (k > 0) & (reach[np.maximum(k - 1, 0)] > lo)
     return np.asarray(out & ~np.isnan(hi))
+
+
+#: Up to this many intervals :func:`overlaps_any` checks every pair (fewer operations than
+#: its sort and search for the few turns of a recording).
+FEW_INTERVALS = 16
+
+
+@njit(cache=True, nogil=True)
+def _overlaps_pairwise(
+    lo: np.ndarray, hi: np.ndarray, starts: np.ndarray, ends: np.ndarray
+) -> np.ndarray:
+    """:func:`overlaps_any` by its definition: ``lo < ends[j]`` and ``hi > starts[j]`` for
+    some ``j`` (a NaN compares False: it overlaps nothing)."""
+    out = np.zeros(lo.shape[0], dtype=np.bool_)
+    for i in range(lo.shape[0]):
+        for j in range(starts.shape[0]):
+            if lo[i] < ends[j] and hi[i] > starts[j]:
+                out[i] = True
+                break
+    return out
 
 
 def walker_turns(turns: list[Turn], units: Mapping[str, GaitUnit]) -> list[Turn]:
