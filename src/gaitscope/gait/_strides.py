@@ -211,7 +211,8 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
         unit = units[ev.unit]
 
         def flag(mask: np.ndarray, text: str, reason: np.ndarray = reason) -> None:
-            reason[mask & (reason == "")] = text
+            if mask.any():  # (no stride flagged: no pass over the reasons, Python strings)
+                reason[mask & (reason == "")] = text
 
         key = (ev.unit, tuple(src.info.requires))
         if key not in unusable:
