@@ -36,3 +36,16 @@ def test_a_pickled_result_carries_its_catalogue() -> None:
     assert list(back.signals) == list(result.signals)
     first = next(iter(result.signals))
     assert np.array_equal(back.signals[first].values, result.signals[first].values)
+
+
+def test_orientation_angles_are_read_only_before_the_catalogue_is_read() -> None:
+    rec = simulate("gaitwatch", 20.0, seed=4).recording()
+    result = process(rec, cache=ResultCache())
+    assert callable(result.__dict__["_signals_value"])
+    angles = [a for u in result.units.values() for o in u.orientation.values()
+              for a in o.angles.values()]  # fmt: skip
+    assert angles and not any(a.flags.writeable for a in angles)
+    assert (
+        result.signal("trunk/pitch/kf").values
+        is result.units["trunk"].orientation["kf"].angles["pitch"]
+    )

@@ -293,6 +293,8 @@ def _unit_result(
             skipped[name] = out
             continue
         orientation[name] = out
+        for angle in out.angles.values():  # read-only, as the signal catalogue shows them
+            angle.setflags(write=False)  # (set here: the catalogue is built when first read)
         gone = left_out(get_algorithm(name), cal.inputs)
         if gone:
             notes[name] = tuple(SignalWarning("dead_input", g) for g in gone)
