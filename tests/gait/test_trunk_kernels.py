@@ -66,17 +66,51 @@ def _python_periodicity(
 @pytest.mark.parametrize(
     ("window", "hop", "lo", "hi"), [(40, 10, 3, 15), (25, 6, 2, 30), (102, 25, 6, 38), (8, 1, 1, 1)]
 )
-def test_walking_periodicity_sums_every_lag_in_sample_order(
+def test_walking_windows_are_those_whose_largest_lag_and_rms_reach_the_levels(
     window: int, hop: int, lo: int, hi: int
 ) -> None:
-    from gaitscope.gait.events.trunk_acc import _periodicity
+    from gaitscope.gait.events.trunk_acc import _periodic_windows
 
     rng = np.random.default_rng(window)
     x = np.sin(np.arange(700) * 0.4) + 0.3 * rng.normal(size=700)
     x[300:420] = 0.0  # standing: no energy
-    got, want = _periodicity(x, window, hop, lo, hi), _python_periodicity(x, window, hop, lo, hi)
-    assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
-    assert (got[0] == 0.0).any() and (got[0] > 0.5).any()
+    x[500:560] *= 0.02  # quiet
+    x[640] = np.inf  # a window of infinite energy
+    best, rms = _python_periodicity(x, window, hop, lo, hi)
+    assert (best == 0.0).any() and (best > 0.5).any() and (best < 0.3).any()
+    for level in (0.0, 0.1, 0.3, float(np.median(best[best > 0])), 0.9, 1.0):
+        for min_rms in (0.0, 0.03, float(np.median(rms))):
+            got = _periodic_windows(x, window, hop, lo, hi, level, min_rms)
+            assert np.array_equal(got, (best >= level) & (rms >= min_rms)), (level, min_rms)
+    x[650] = np.nan
+    best, rms = _python_periodicity(x, window, hop, lo, hi)
+    got = _periodic_windows(x, window, hop, lo, hi, 0.1, 0.0)
+    assert np.array_equal(got, (best >= 0.1) & (rms >= 0.0))
+
+
+@pytest.mark.parametrize("n", [0, 7, 600, 5000])
+def test_walking_covers_the_union_of_the_periodic_windows(n: int) -> None:
+    from gaitscope.gait.events.trunk_acc import _covered
+
+    rng = np.random.default_rng(n)
+    for hop, length in ((125, 510), (5, 3), (10, 10)):
+        ok = rng.random(max((n - 1) // hop + 2, 0)) > 0.4  # some windows reach past the end
+        w = np.flatnonzero(ok)
+        opened = np.bincount(np.minimum(w * hop, n), minlength=n + 1)
+        closed = np.bincount(np.minimum(w * hop + length, n), minlength=n + 1)
+        want = np.cumsum(opened[:n] - closed[:n]) > 0
+        assert np.array_equal(_covered(ok, hop, length, n), want)
+
+
+@pytest.mark.parametrize("n", [0, 1, 2, 3, 6, 7, 8, 250])
+def test_the_running_median_of_step_intervals_is_numpys(n: int) -> None:
+    from gaitscope.gait.events.trunk_acc import _running_median
+
+    rng = np.random.default_rng(n)
+    for gaps in (rng.integers(40, 90, n).astype(float), rng.normal(size=n)):
+        for half in (1, 3):
+            want = np.array([np.median(gaps[max(0, k - half) : k + half + 1]) for k in range(n)])
+            assert np.array_equal(_running_median(gaps, half), want)
 
 
 def test_local_ranges_are_interpolated_as_numpy_interpolates() -> None:
@@ -266,12 +300,20 @@ def test_right_steps_alternate_from_each_stretch_s_vote() -> None:
     assert _right_steps(starts, stops, sums).tolist() == expected
 
 
-def test_window_indices_are_numpy_s_searchsorted_windows() -> None:
+@pytest.mark.parametrize("order", ["random", "sorted", "two sorted halves", "on samples"])
+def test_window_indices_are_numpy_s_searchsorted_windows(order: str) -> None:
     from gaitscope.gait.parameters._stride_windows import _window_indices
 
     rng = np.random.default_rng(4)
     time = np.cumsum(rng.uniform(0.005, 0.015, 3000))
     start = rng.uniform(-1.0, time[-1] + 1.0, 400)
+    if order == "sorted":
+        start.sort()
+    elif order == "two sorted halves":  # a stride's two steps: contacts, then opposite ones
+        start[:200].sort()
+        start[200:].sort()
+    elif order == "on samples":  # queries exactly on sample times, in order
+        start = np.sort(rng.choice(time, 400))
     stop = start + rng.uniform(-0.05, 2.0, 400)
     start[:5], stop[5:10] = np.nan, np.inf  # not measured
     stop[10:15] = start[10:15] + 0.001  # fewer than two samples

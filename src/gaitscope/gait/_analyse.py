@@ -3,17 +3,18 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from concurrent.futures import Executor, Future, ThreadPoolExecutor
+from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numba import njit
 
 from gaitscope._threads import InlineExecutor, max_threads
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
 from gaitscope.gait._inputs import units_from_result
-from gaitscope.gait._pool import SHARED_WORKERS, shared_pool
+from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
 from gaitscope.gait._registry import GaitAlgorithmInfo
 from gaitscope.gait._result import GaitResult, ParameterInfo
 from gaitscope.gait._strides import build_strides, choose_sources, resolve_coinciding_swings
@@ -124,7 +125,7 @@ def _run_events(
 ) -> tuple[dict[tuple[str, str], Events], dict[str, GaitAlgorithmInfo]]:
     """Every event detector on every unit of its segments, in parallel (the kernels release
     the GIL)."""
-    jobs: dict[tuple[str, str], Future[Events]] = {}
+    jobs: dict[tuple[str, str], Job[Events]] = {}
     infos: dict[str, GaitAlgorithmInfo] = {}
     for unit in units.values():
         for info, params in plan.events.get(unit.segment, ()):
@@ -134,7 +135,7 @@ def _run_events(
                     f"{unit.label}: {info.label} needs {', '.join(missing)}, which the unit lacks"
                 )
                 continue
-            jobs[(unit.unit, info.name)] = pool.submit(info.run, unit, dict(params))  # type: ignore[arg-type]
+            jobs[(unit.unit, info.name)] = submit(pool, info.run, unit, dict(params))  # type: ignore[arg-type]
             infos[info.name] = info
     events = {key: job.result() for key, job in jobs.items()}
     for ev in events.values():
@@ -144,14 +145,14 @@ def _run_events(
 
 def _submit_turns(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
-) -> list[Future[list[Turn]]]:
+) -> list[Job[list[Turn]]]:
     """Each turn detector on the first trunk unit it suits, or on every foot unit it suits."""
     jobs = []
     for info, params in plan.turns:
         for unit in units.values():
             if not info.applies_to(unit.segment) or not all(unit.has(s) for s in info.requires):
                 continue
-            jobs.append(pool.submit(info.run, unit, dict(params)))  # type: ignore[arg-type]
+            jobs.append(submit(pool, info.run, unit, dict(params)))  # type: ignore[arg-type]
             if unit.side not in SIDES:
                 break  # a trunk unit sees the walker's turns: the first suitable one is enough
     return jobs
@@ -159,17 +160,17 @@ def _submit_turns(
 
 def _submit_episodes(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
-) -> list[Future[Episodes]]:
+) -> list[Job[Episodes]]:
     """Each episode detector on every unit it suits (or once on all of them when it fuses
     units): they need the units alone, so they run beside the event detectors."""
-    jobs: list[Future[Episodes]] = []
+    jobs: list[Job[Episodes]] = []
     for info, params in plan.episodes:
         suited = [
             u for u in units.values()
             if info.applies_to(u.segment) and all(u.has(s) for s in info.requires)
         ]  # fmt: skip
         calls = [suited] if info.multi_unit and suited else suited
-        jobs.extend(pool.submit(info.run, arg, dict(params)) for arg in calls)  # type: ignore[arg-type]
+        jobs.extend(submit(pool, info.run, arg, dict(params)) for arg in calls)  # type: ignore[arg-type]
     return jobs
 
 
@@ -193,11 +194,35 @@ def overlaps_any(
     start, the latest end among those starting before ``hi`` compared with ``lo``."""
     if starts.shape[0] == 0:
         return np.zeros(lo.shape[0], dtype=bool)
+    if starts.shape[0] <= FEW_INTERVALS:  # a few turns: every pair, in one numba pass
+        return _overlaps_pairwise(
+            *(np.ascontiguousarray(v, dtype=np.float64) for v in (lo, hi, starts, ends))
+        )
     order = np.argsort(starts, kind="stable")
     reach = np.fmax.accumulate(ends[order])  # NaN ends reach nothing
     k = np.searchsorted(starts[order], hi, side="left")  # intervals starting before hi
     out = (k > 0) & (reach[np.maximum(k - 1, 0)] > lo)
     return np.asarray(out & ~np.isnan(hi))
+
+
+#: Up to this many intervals :func:`overlaps_any` checks every pair (fewer operations than
+#: its sort and search for the few turns of a recording).
+FEW_INTERVALS = 16
+
+
+@njit(cache=True, nogil=True)
+def _overlaps_pairwise(
+    lo: np.ndarray, hi: np.ndarray, starts: np.ndarray, ends: np.ndarray
+) -> np.ndarray:
+    """:func:`overlaps_any` by its definition: ``lo < ends[j]`` and ``hi > starts[j]`` for
+    some ``j`` (a NaN compares False: it overlaps nothing)."""
+    out = np.zeros(lo.shape[0], dtype=np.bool_)
+    for i in range(lo.shape[0]):
+        for j in range(starts.shape[0]):
+            if lo[i] < ends[j] and hi[i] > starts[j]:
+                out[i] = True
+                break
+    return out
 
 
 def walker_turns(turns: list[Turn], units: Mapping[str, GaitUnit]) -> list[Turn]:
@@ -289,7 +314,7 @@ def _analyse_events(
     turns: list[Turn],
     warnings: list[str],
     pool: Executor,
-    episode_jobs: list[Future[Episodes]],
+    episode_jobs: list[Job[Episodes]],
 ) -> GaitResult:
     """Strides, bouts, parameters and the result from the events, turns and episodes."""
     sources = resolve_coinciding_swings(choose_sources(events, infos, units))
@@ -320,7 +345,7 @@ def _analyse_events(
     measured = ~strides.excluded
     unmeasured = ~measured
     estimates = [
-        (info, params, pool.submit(estimate, info, ctx, dict(params)))
+        (info, params, submit(pool, estimate, info, ctx, dict(params)))
         for info, params in plan.parameters
     ]
     outputs = [(info, params, job.result()) for info, params, job in estimates]

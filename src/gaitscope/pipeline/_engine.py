@@ -332,6 +332,8 @@ def _unit_result(unit: str, queued: _Queued) -> UnitResult:
             skipped[name] = out
             continue
         orientation[name] = out
+        for angle in out.angles.values():  # read-only, as the signal catalogue shows them
+            angle.setflags(write=False)  # (set here: the catalogue is built when first read)
         gone = left_out(get_algorithm(name), cal.inputs)
         if gone:
             notes[name] = tuple(SignalWarning("dead_input", g) for g in gone)
@@ -452,6 +454,8 @@ def process(
             raise
     results = {u: results[u] for u in plan.units}
     tracker.check()
-    signals = build_catalogue(recording, results)
     tracker.finish("Done")
-    return Result(recording=recording, plan=plan, units=results, signals=signals)
+    return Result(
+        recording=recording, plan=plan, units=results,
+        signals=functools.partial(build_catalogue, recording, results),
+    )  # fmt: skip

@@ -6,11 +6,13 @@ A generic CSV in m/s² is shown in g (the sensor's display unit): ``x = raw·f``
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.calibration.models.model import Calibration, register_model
@@ -35,6 +37,20 @@ def unit_factor(raw_unit: str, physical_unit: str, where: str = "calibration") -
     return f_raw / f_phys
 
 
+@njit(cache=True, nogil=True)
+def _scaled_xyz(raw: NDArray[np.float64], g0: float, g1: float, g2: float) -> NDArray[np.float64]:
+    """``raw * [g0, g1, g2]`` for a C-contiguous (N, 3) ``raw``: one product per value, the
+    three columns in one pass (NumPy's broadcast runs an inner loop of three values a row,
+    its column-at-a-time multiply three strided passes)."""
+    n = raw.shape[0]
+    out = np.empty((n, 3))
+    for i in range(n):
+        out[i, 0] = raw[i, 0] * g0
+        out[i, 1] = raw[i, 1] * g1
+        out[i, 2] = raw[i, 2] * g2
+    return out
+
+
 @register_model
 @dataclass(frozen=True, eq=False, kw_only=True)
 class IdentityCalibration(Calibration):
@@ -53,10 +69,16 @@ class IdentityCalibration(Calibration):
         ):
             raise ValueError(f"{self.describe()}: signs {self.signs} must be ±1 per axis")
 
-    @property
+    @functools.cached_property
     def _gain(self) -> NDArray[np.float64] | float:
+        """``f`` times the signs, made once per model (it is immutable; the ``none`` models
+        of a device are shared, :func:`gaitscope.calibration._apply._identity`)."""
         f = unit_factor(self.raw_unit, self.physical_unit, self.describe())
-        return f * np.asarray(self.signs, dtype=np.float64) if self.signs else f
+        if not self.signs:
+            return f
+        gain = f * np.asarray(self.signs, dtype=np.float64)
+        gain.setflags(write=False)
+        return gain
 
     @property
     def factor(self) -> float:
@@ -67,6 +89,8 @@ class IdentityCalibration(Calibration):
         gain = self._gain
         if isinstance(gain, float) or raw.ndim != 2 or raw.dtype != np.float64:
             return raw * gain
+        if raw.shape[1] == 3 and raw.flags.c_contiguous:
+            return _scaled_xyz(raw, float(gain[0]), float(gain[1]), float(gain[2]))
         # one column at a time: broadcasting the (k,) gain over (N, k) runs an inner loop of
         # k values per row (~3x slower); the products are the same
         out = np.empty(raw.shape, dtype=np.float64)

@@ -92,28 +92,36 @@ def _lag_sums(
 
 
 @njit(cache=True, nogil=True)
-def _periodicity(
-    x: FloatArray, window: int, hop: int, lo: int, hi: int
-) -> tuple[FloatArray, FloatArray]:
-    """Per window (one every ``hop`` samples): the largest normalised autocorrelation at lags
-    ``lo..hi`` and the window's RMS. ``x`` is band-passed (zero mean). Four lags are summed
-    in one loop (four independent chains of additions, each in sample order)."""
+def _periodic_windows(
+    x: FloatArray, window: int, hop: int, lo: int, hi: int, min_periodicity: float,
+    min_rms: float,
+) -> np.ndarray:  # fmt: skip
+    """Per window (one every ``hop`` samples): whether its RMS is at least ``min_rms`` and
+    its largest normalised autocorrelation at lags ``lo..hi`` at least ``min_periodicity``.
+    ``x`` is band-passed (zero mean). Four lags are summed in one loop (four independent
+    chains of additions, each in sample order). The lags stop at the first that reaches
+    ``min_periodicity`` (the largest then does too), and a window below ``min_rms`` sums
+    none: the answer is the comparison of every lag's value, found sooner (a window whose
+    energy is not finite sums every lag, as a maximum over values that may be NaN needs).
+    A lag of at least ``window`` samples has no product inside the window and is skipped."""
     n = x.shape[0]
     k = max((n - window) // hop + 1, 0)
-    best = np.zeros(k)
-    rms = np.zeros(k)
+    ok = np.zeros(k, dtype=np.bool_)
     for w in range(k):
         a = w * hop
         energy = 0.0
         for i in range(a, a + window):
             energy += x[i] * x[i]
-        rms[w] = np.sqrt(energy / window)
-        if energy <= 0.0:
+        if not np.sqrt(energy / window) >= min_rms:
             continue
+        if energy <= 0.0:
+            ok[w] = min_periodicity <= 0.0  # no lag summed: the value is 0
+            continue
+        early = np.isfinite(energy)
         top = -1.0
         tau = lo
         while tau <= hi:
-            if tau + 3 <= hi:
+            if tau + 3 <= min(hi, window):  # four lags, each with a sum inside the window
                 s0 = s1 = s2 = s3 = 0.0
                 e0 = e1 = e2 = e3 = 0.0
                 end = a + window - tau - 3  # where the longest lag's sum stops
@@ -140,8 +148,10 @@ def _periodicity(
                 if e > 0.0:
                     top = max(top, s / np.sqrt(energy * e))
                 tau += 1
-        best[w] = top
-    return best, rms
+            if early and top >= min_periodicity:
+                break
+        ok[w] = top >= min_periodicity
+    return ok
 
 
 @njit(cache=True, nogil=True)
@@ -284,23 +294,50 @@ def _walking(unit: GaitUnit, vertical: FloatArray, params: dict[str, Any]) -> np
     hop = max(1, window // 4)
     lo = max(1, round(params["min_step_s"] * rate))
     hi = max(lo, round(params["max_step_s"] * rate))
-    best, rms = _periodicity(np.ascontiguousarray(band), window, hop, lo, hi)
-    ok = (best >= params["min_periodicity"]) & (rms >= params["min_rms_g"])
-    # the union of the periodic windows [w·hop·step, (w·hop + window)·step), counted in one
-    # pass: +1 where a window starts, −1 where it ends
-    w = np.flatnonzero(ok)
-    n = unit.n_samples
-    opened = np.bincount(np.minimum(w * hop * step, n), minlength=n + 1)
-    closed = np.bincount(np.minimum((w * hop + window) * step, n), minlength=n + 1)
-    return np.asarray(np.cumsum(opened[:n] - closed[:n]) > 0)
+    ok = _periodic_windows(
+        np.ascontiguousarray(band), window, hop, lo, hi, float(params["min_periodicity"]),
+        float(params["min_rms_g"]),
+    )  # fmt: skip
+    # the union of the periodic windows [w·hop·step, (w·hop + window)·step)
+    return _covered(ok, hop * step, window * step, unit.n_samples)
+
+
+@njit(cache=True, nogil=True)
+def _covered(ok: np.ndarray, hop: int, length: int, n: int) -> np.ndarray:
+    """(n,) whether a sample lies in a window ``[w·hop, w·hop + length)`` (clipped to ``n``)
+    of some ``w`` where ``ok[w]``: the windows start in order, so each sample is set once."""
+    out = np.zeros(n, dtype=np.bool_)
+    reach = 0  # the samples before it are set
+    for w in range(ok.shape[0]):
+        if ok[w]:
+            stop = min(w * hop + length, n)
+            for i in range(max(min(w * hop, n), reach), stop):
+                out[i] = True
+            reach = max(reach, stop)
+    return out
 
 
 @njit(cache=True, nogil=True)
 def _running_median(x: FloatArray, half: int) -> FloatArray:
-    """Median of ``x`` over ``k ± half`` (truncated at the ends)."""
-    out = np.empty(x.shape[0])
-    for k in range(x.shape[0]):
-        out[k] = np.median(x[max(0, k - half) : k + half + 1])
+    """Median of finite ``x`` over ``k ± half`` (truncated at the ends), as ``np.median``
+    gives it (the middle value, or the mean of the two middle ones): each window's values
+    sorted by insertion into one small buffer (``np.median`` copied and partitioned each
+    window: ~10x slower for the few values of a window)."""
+    n = x.shape[0]
+    out = np.empty(n)
+    buf = np.empty(2 * half + 1)
+    for k in range(n):
+        m = 0
+        for i in range(max(0, k - half), min(n, k + half + 1)):
+            v = x[i]
+            j = m
+            while j > 0 and buf[j - 1] > v:
+                buf[j] = buf[j - 1]
+                j -= 1
+            buf[j] = v
+            m += 1
+        h = m >> 1
+        out[k] = buf[h] if m & 1 else (buf[h - 1] + buf[h]) / 2
     return out
 
 
