@@ -59,8 +59,8 @@ def expand_path(text: str, base: Path, data_dir: Path | None, where: str) -> Pat
 
     def sub(match: re.Match[str]) -> str:
         name = match.group(1) or match.group(2)
-        if name == DATA_ENV and data_dir is not None:
-            return str(data_dir)
+        if name == DATA_ENV and data_dir is not None:  # relative: to the working directory
+            return str(Path(data_dir).expanduser().absolute())
         value = os.environ.get(name)
         if value is None and name == DATA_ENV and DEFAULT_DATA_DIR.is_dir():
             return str(DEFAULT_DATA_DIR.resolve())
