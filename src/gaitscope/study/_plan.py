@@ -9,7 +9,7 @@ Status of a recording (``gaitscope study status``):
 * ``stale`` — results exist, but for another file content or configuration;
 * ``pending`` — never processed (or its run was killed before it finished, or a power cut
   lost its outcome or, in a local folder, its stride part: an outcome is trusted only
-  with its part, see :func:`_status`).
+  with its part, see :func:`status_of`).
 """
 
 from __future__ import annotations
@@ -154,7 +154,7 @@ def _refuse_duplicates(entries: list[Entry], shas: list[str]) -> None:
         )
 
 
-def _status(task: Task, meta: Any, store: Store) -> Status:
+def status_of(task: Task, meta: Any, store: Store) -> Status:
     """The recording's status from its outcome ``meta`` (None: missing or not JSON).
 
     A done outcome in a local folder counts only with its stride part under its name: the
@@ -224,7 +224,7 @@ def plan_study(study: Study, out: str | None = None, *, use_hash_cache: bool = T
             out=root,
         )
         meta = store.read_json(meta_name(entry.rid))
-        recordings.append(PlannedRecording(task, _status(task, meta, store), meta))
+        recordings.append(PlannedRecording(task, status_of(task, meta, store), meta))
     hashes.save()
     return StudyPlan(
         study=study,

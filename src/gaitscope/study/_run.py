@@ -8,7 +8,10 @@ write the results; the client receives only each recording's small outcome. A wo
 dies mid-task has its task re-run elsewhere by the scheduler
 (``distributed.scheduler.allowed-failures``); since results are written atomically and the
 outcome last, a recording is recorded once (one of a batch may be computed twice: done
-before its worker died, then again with the rest of the batch, to the same files).
+before its worker died, then again with the rest of the batch, to the same files). A task
+that still ends without its outcomes (its workers kept dying, it was cancelled) is decided
+recording by recording from the output folder (:func:`run_tasks`): nothing written is
+reported lost, and the rest of a batch is computed one recording per task.
 """
 
 from __future__ import annotations
@@ -17,12 +20,12 @@ import contextlib
 import os
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 from gaitscope.study._file import StudyError
-from gaitscope.study._plan import StudyPlan, Task, plan_study
+from gaitscope.study._plan import StudyPlan, Task, meta_name, plan_study, status_of
 from gaitscope.study._results import Lost, write_results
 from gaitscope.study._store import Store
 from gaitscope.study._task import run_recordings
@@ -81,13 +84,19 @@ class RunReport:
 #: monitor still pauses or restarts a worker over its limits, within 1 s. The workers'
 #: statistical profiler (the dashboard's Profile page) is off: every 10 ms it stopped the
 #: running recording to walk its stack, ≈ 130 µs a time at load 12 (2026-12-24, measured
-#: beside a recording's analysis: about 3 % of it).
+#: beside a recording's analysis: about 3 % of it). A worker holds only the task it runs
+#: (``worker-saturation`` 1.0; Dask's 1.1 sends a single-threaded worker a second one to hold
+#: queued): Dask counts a worker's death against every task it holds, so a task queued behind
+#: one that kills its worker would be given up with it (``allowed-failures``) without ever
+#: having run; the next task then waits for the scheduler's reply once per task (a batch of
+#: up to 4 recordings).
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
     "distributed.admin.tick.interval": "1s",
     "distributed.scheduler.work-stealing": False,
     "distributed.admin.system-monitor.interval": "5s",
     "distributed.worker.memory.monitor-interval": "1s",
     "distributed.worker.profile.enabled": False,
+    "distributed.scheduler.worker-saturation": 1.0,
 }
 
 
@@ -224,6 +233,7 @@ def run_tasks(
     *,
     cancel: threading.Event | None = None,
     on_progress: Callable[[Progress], None] | None = None,
+    earlier: Mapping[str, Any] | None = None,
 ) -> tuple[list[dict[str, Any]], list[Lost]]:
     """Submit ``tasks`` and wait for them; outcomes in completion order and the lost ones.
 
@@ -234,25 +244,55 @@ def run_tasks(
     later run computes only them; a batch already running finishes the recording in hand,
     Dask does not interrupt it, and leaves the rest). ``on_progress`` is called once before
     the first result and after each recording's.
+
+    A task that ends without its outcomes (its workers kept dying: ``KilledWorker``; it was
+    cancelled while the run goes on; any exception) is decided recording by recording from
+    the output folder (:func:`written`): those its worker wrote are reported with their
+    outcome, the others of a batch are submitted again one recording per task (so Dask's
+    retry limit, ``distributed.scheduler.allowed-failures``, then counts per recording: one
+    that kills its worker does not take the rest of its batch with it), and a lone
+    recording without an outcome is lost. ``earlier``: recording id → the ``started`` time
+    of the outcome on disk before this run (``--force`` recomputes recordings whose outcome
+    is current: that one is not this run's).
     """
     from distributed import as_completed
 
     slots = host_threads(client)
-    groups = batches(tasks, sum(slots.values()))
-    # one graph update for all tasks (a submit each costs the scheduler ~1 ms more per task)
-    submitted = client.map(
-        run_recordings, groups, host_threads=slots, key=[_task_key(g) for g in groups],
-        pure=False,
-    )  # fmt: skip
-    futures = dict(zip(submitted, groups, strict=True))
+    store = Store(tasks[0].out) if tasks else None
+    before = earlier or {}
     outcomes: list[dict[str, Any]] = []
     lost: list[Lost] = []
     failures = 0
+
+    def submit(groups: list[list[Task]]) -> dict[Any, list[Task]]:
+        # one graph update for all tasks (a submit each costs the scheduler ~1 ms more per task)
+        submitted = client.map(
+            run_recordings, groups, host_threads=slots, key=[_task_key(g) for g in groups],
+            pure=False,
+        )  # fmt: skip
+        return dict(zip(submitted, groups, strict=True))
 
     def progress() -> None:
         if on_progress is not None:
             on_progress(Progress(len(outcomes) + len(lost), len(tasks), failures))
 
+    def finish(outcome: dict[str, Any]) -> None:
+        nonlocal failures
+        outcomes.append(outcome)
+        failures += outcome.get("status") != "done"
+        if on_done is not None:
+            on_done(outcome)
+        progress()
+
+    def lose(task: Task, error: str) -> None:
+        nonlocal failures
+        lost.append(Lost(task.rid, task.path, error))
+        failures += 1
+        if on_done is not None:
+            on_done({"recording": task.rid, "status": "lost", "duration_s": None, "error": error})
+        progress()
+
+    futures = submit(batches(tasks, sum(slots.values())))
     progress()
     stop = cancel or threading.Event()
     lock = threading.Lock()
@@ -261,31 +301,65 @@ def run_tasks(
         with lock:
             return [f for f in futures if not f.done()]
 
+    def recover(group: list[Task], missing: list[Task], error: str) -> None:
+        """The ``missing`` recordings of ``group``, whose task returned no outcome for them:
+        those written reported, the rest of a batch submitted again one per task."""
+        assert store is not None
+        unwritten = []
+        for task in missing:
+            outcome = written(store, task, before.get(task.rid))
+            if outcome is not None:  # written before its worker died or the cancel
+                finish(outcome)
+            else:
+                unwritten.append(task)
+        if len(group) == 1:
+            for task in unwritten:
+                lose(task, error)
+        elif unwritten:  # one per task: the retry limit then counts per recording
+            again = submit([[t] for t in unwritten])
+            with lock:
+                if stop.is_set():  # cancelled meanwhile: they stay pending
+                    client.cancel(list(again))
+                else:
+                    futures.update(again)
+                    completions.update(again)
+
     with _cancelling(client, unfinished, cancel):
-        for future in as_completed(list(futures), with_results=False, loop=client.loop):
+        completions = as_completed(list(futures), with_results=False, loop=client.loop)
+        for future in completions:
             if stop.is_set():
                 break
             with lock:
                 group = futures.pop(future)
             try:
                 results = future.result()
-                # the outcomes are on disk and here: a worker dying later must not recompute
-                future.release()
             except Exception as exc:  # KilledWorker, cancelled: no outcome returned
-                for task in group:
-                    lost.append(Lost(task.rid, task.path, f"{type(exc).__name__}: {exc}"))
-                    failures += 1
-                    if on_done is not None:
-                        on_done({"recording": task.rid, "status": "lost", "duration_s": None})
-                    progress()
+                future.release()
+                recover(group, group, f"{type(exc).__name__}: {exc}")
                 continue
+            # the outcomes are on disk and here: a worker dying later must not recompute
+            future.release()
             for outcome in results:  # progress reported per recording, batched or not
-                outcomes.append(outcome)
-                failures += outcome.get("status") != "done"
-                if on_done is not None:
-                    on_done(outcome)
-                progress()
+                finish(outcome)
+            returned = {o.get("recording") for o in results}
+            if len(returned) < len(group):  # a batch stopped early (its task cancelled)
+                missing = [t for t in group if t.rid not in returned]
+                recover(group, missing, "its task ended before analysing it")
     return outcomes, lost
+
+
+def written(store: Store, task: Task, earlier_start: Any = None) -> dict[str, Any] | None:
+    """The outcome of ``task`` in the output folder, as its worker returned it (without its
+    summary rows), when it is done or failed with the task's inputs by planning's rule
+    (:func:`gaitscope.study._plan.status_of`: a done outcome counts only with its stride
+    part) and is not the one that was there before the run (``earlier_start``: its
+    ``started`` time); else None."""
+    meta = store.read_json(meta_name(task.rid))
+    if status_of(task, meta, store) not in ("done", "failed"):
+        return None
+    if earlier_start is not None and meta.get("started") == earlier_start:
+        return None
+    return {k: v for k, v in meta.items() if k != "summary"}
 
 
 @contextlib.contextmanager
@@ -366,8 +440,9 @@ def run_study(
             warm_workers(client)  # counted in the run, not in its first recordings
             if on_start is not None:
                 on_start(tasks, report.dashboard)
+            earlier = {r.task.rid: r.meta.get("started") for r in plan.recordings if r.meta}
             report.outcomes, report.lost = run_tasks(
-                client, tasks, on_done, cancel=cancel, on_progress=on_progress
+                client, tasks, on_done, cancel=cancel, on_progress=on_progress, earlier=earlier
             )
     elif on_start is not None:
         on_start(tasks, None)

@@ -164,8 +164,9 @@ def run_recordings(
     in that order. Each recording is written (parts, exports, outcome last) before the next
     one starts, so a worker dying mid-batch leaves the recordings before it done and the
     others pending; the scheduler re-runs the whole batch elsewhere (the done ones are then
-    computed again, to the same files). A cancelled batch (the app's Cancel) stops after the
-    recording it is running: the next ones stay pending."""
+    computed again, to the same files), and a batch it gives up is decided per recording by
+    the client (:func:`gaitscope.study._run.run_tasks`). A cancelled batch (the app's
+    Cancel) stops after the recording it is running: the next ones stay pending."""
     outcomes: list[dict[str, Any]] = []
     with thread_limit(threads_per_task(host_threads)):
         for task in tasks:
@@ -219,7 +220,7 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
         try:
             strides = _strides_table(task, a.gait)
             # its data flushed before its rename, its folder entry not: planning trusts the
-            # outcome only with the part under its name (``_plan._status``)
+            # outcome only with the part under its name (``_plan.status_of``)
             write_parquet(store, stride_part(task.rid, task.key), strides, sync_folder=False)
             _exports(task, store, a.result)
         except GaitScopeError as exc:
