@@ -131,7 +131,7 @@ def test_summary_rows_and_stride_parts_equal_the_value_by_value_conversion(
             assert not (Path(plan.out) / stride_part(task.rid, task.key)).exists()
             continue
         assert len(record["rows"]) == 3 and len(record["columns"]) > 100
-        part = pq.read_table(Path(plan.out) / stride_part(task.rid, task.key))
+        part = pa.ipc.open_file(Path(plan.out) / stride_part(task.rid, task.key)).read_all()
         reference = _strides_by_values(task, analysed.gait)
         assert part.schema.equals(reference.schema, check_metadata=True)
         assert part.to_pandas().equals(reference.to_pandas())  # NaN equal to NaN
@@ -269,7 +269,7 @@ def test_a_recording_flushes_its_parts_data_only_before_its_outcome_is_written(
     ((what, outcome_seen),) = flushed
     assert Path(what).parent == part_dir and Path(what).name.endswith(".gaitscope.tmp")
     assert not outcome_seen  # before the outcome took its name
-    assert outcome.exists() and (part_dir / f"{task.key}.parquet").exists()
+    assert outcome.exists() and (part_dir / f"{task.key}.arrow").exists()
 
 
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
@@ -316,3 +316,21 @@ def test_an_outcome_cut_short_or_with_zeroed_blocks_leaves_its_recording_pending
         assert plan_study(load_study(study)).recordings[0].status == "pending", len(data)
     path.write_bytes(whole)
     assert plan_study(load_study(study)).recordings[0].status == "done"
+
+
+def test_a_recording_with_a_parquet_part_of_the_earlier_layout_is_pending_and_replaced(
+    tmp_path: Path,
+) -> None:
+    """Results written when the parts were Parquet (``<key>.parquet``): no part under its
+    name, so the recording is pending; computing it again leaves only its Arrow part."""
+    study, plan = _done_study(tmp_path, 1)
+    task = plan.recordings[0].task
+    part = Path(plan.out) / stride_part(task.rid, task.key)
+    old = part.with_suffix(".parquet")
+    pq.write_table(pa.ipc.open_file(part).read_all(), old)
+    part.unlink()
+    again = plan_study(load_study(study))
+    assert [r.status for r in again.recordings] == ["pending"]
+    assert run_recording(again.recordings[0].task)["status"] == "done"
+    assert sorted(p.name for p in part.parent.iterdir()) == [part.name]
+    assert plan_study(load_study(study)).counts()["done"] == 1

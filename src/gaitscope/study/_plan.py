@@ -38,8 +38,10 @@ def meta_name(rid: str) -> str:
 
 
 def stride_part(rid: str, key: str) -> str:
-    """Name of a recording's part of the strides dataset (``key``: :attr:`Task.key`)."""
-    return f"strides/recording={rid}/{key}.parquet"
+    """Name of a recording's part of the strides dataset (``key``: :attr:`Task.key`): an
+    Arrow IPC file (uncompressed: written and read back at memory speed; the study-wide
+    ``strides.parquet`` is gathered from the parts)."""
+    return f"strides/recording={rid}/{key}.arrow"
 
 
 @dataclass(frozen=True)

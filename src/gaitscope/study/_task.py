@@ -2,8 +2,8 @@
 
 :func:`run_recording` runs wherever the scheduler puts it (a Dask worker process, or the
 calling process). It writes the recording's results to the output folder itself — the
-stride table as its Parquet part of the study's partitioned dataset
-(``strides/recording=<id>/<key>.parquet``), the per-recording exports — and last its outcome
+stride table as its Arrow IPC part of the study's partitioned dataset
+(``strides/recording=<id>/<key>.arrow``), the per-recording exports — and last its outcome
 (``recordings/<id>.json``, with its summary rows: :mod:`gaitscope.study._summary`), the
 marker that says the recording is done. Only the outcome without the summary rows goes back
 to the client (planning reads them from the output folder).
@@ -74,6 +74,21 @@ def write_parquet(store: Store, name: str, table: Any, *, sync_folder: bool = Tr
     store.write(name, lambda f: f.write(buffer.getvalue()), sync_folder=sync_folder)
 
 
+def write_part(store: Store, name: str, table: Any) -> None:
+    """Write ``table`` (a recording's stride part) to ``name`` as an uncompressed Arrow IPC
+    file, its schema (units and descriptions in the field metadata) kept: no encoding to
+    speak of (≈ 0.2 ms against Parquet's 1.3 ms for a 10-minute recording's 983 strides ×
+    51 columns, a fixed cost per column), and read back by the gathering through a memory
+    map. Its data reach the disk before its rename, its folder entry is not flushed
+    (planning trusts an outcome only with its part under its name: ``_plan.status_of``)."""
+    import pyarrow as pa
+
+    buffer = pa.BufferOutputStream()
+    with pa.ipc.new_file(buffer, table.schema) as writer:
+        writer.write_table(table)
+    store.write(name, lambda f: f.write(buffer.getvalue()), sync_folder=False)
+
+
 def _exports(task: Task, store: Store, result: Any) -> list[str]:
     from gaitscope.exports import csv_sidecar, write_table
 
@@ -91,10 +106,12 @@ def _exports(task: Task, store: Store, result: Any) -> list[str]:
 
 
 def _remove_older_parts(store: Store, task: Task) -> None:
-    """Parts of this recording left by earlier inputs (another key)."""
-    folder = f"strides/recording={task.rid}"
+    """Parts of this recording left by earlier inputs (another key) or an earlier layout
+    (Parquet parts, ``<key>.parquet``)."""
+    own = stride_part(task.rid, task.key)
+    folder, _, mine = own.rpartition("/")
     for name in store.list(folder):
-        if not name.startswith(task.key):
+        if name != mine:
             store.remove(f"{folder}/{name}")
 
 
@@ -219,9 +236,7 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
     if a.status == "done":
         try:
             strides = _strides_table(task, a.gait)
-            # its data flushed before its rename, its folder entry not: planning trusts the
-            # outcome only with the part under its name (``_plan.status_of``)
-            write_parquet(store, stride_part(task.rid, task.key), strides, sync_folder=False)
+            write_part(store, stride_part(task.rid, task.key), strides)
             _exports(task, store, a.result)
         except GaitScopeError as exc:
             a = Analysed("failed", str(exc), duration_s=a.duration_s)
