@@ -100,7 +100,7 @@ def _outcomes_sized(
 
 def _scheduling(tasks: list[Task], n: int = 40, n_study: int = 160) -> tuple[float, float, float]:
     """The scheduler's cost, on a 1-worker cluster: (per recording of ``n_study`` recordings
-    cut into the study's batches (``batches``: up to 4 recordings per task while many
+    cut into the study's batches (``batches``: up to 8 recordings per task while many
     remain, one at the end) and submitted in one ``client.map``, each task released once
     collected as it completes, as a study does — real Tasks sent, host slots as keyword;
     per task when ``n`` tasks of one recording each are submitted so (the accounting before

@@ -39,25 +39,36 @@ def test_a_large_study_runs_fewer_dask_tasks_than_recordings_each_reported_once(
     assert order == done  # manifest order, each recording's strides once
 
 
-def _sizes(n: int, slots: int) -> list[int]:
+def _sizes(n: int, slots: int, files: list[int] | None = None) -> list[int]:
     from gaitscope.study._run import batches
 
-    cut = batches(list(range(n)), slots)  # type: ignore[arg-type]
+    cut = batches(list(range(n)), slots, files)  # type: ignore[arg-type]
     assert [x for b in cut for x in b] == list(range(n))  # every task once, in order
     return [len(b) for b in cut]
 
 
-def test_batches_hold_at_most_four_recordings_and_shrink_to_one_at_the_end() -> None:
+def test_batches_hold_at_most_eight_recordings_and_shrink_to_one_at_the_end() -> None:
     # a small study: one recording per task
     assert _sizes(7, 1) == [1] * 7
     assert _sizes(15, 2) == [1] * 15
     sizes = _sizes(1000, 2)
-    assert max(sizes) == 4 and sizes[0] == 4
+    assert max(sizes) == 8 and sizes[0] == 8
     assert sizes == sorted(sizes, reverse=True)  # shrinking towards the end
     # the last 8 recordings (2 slots x 4) one per task: no slot waits on a long batch
     assert sizes[-8:] == [1] * 8
-    # 1,000 recordings in ~1/4 as many tasks
-    assert len(sizes) < 1000 / 3.5
+    # 1,000 recordings in 144 tasks (the last 64 in 55 of them)
+    assert len(sizes) < 1000 / 6.5
+
+
+def test_batches_hold_at_most_16_mb_of_recordings_a_larger_one_alone() -> None:
+    mb = 1 << 20
+    ten_minutes, hour, gaitwatch_hour = 1_240_149, int(7.4 * mb), 33 * mb
+    assert _sizes(100, 1, [ten_minutes] * 100)[0] == 8
+    assert _sizes(100, 1, [hour] * 100)[:3] == [2, 2, 2]
+    assert _sizes(100, 1, [gaitwatch_hour] * 100)[:3] == [1, 1, 1]
+    # a large file ends the batch before it and runs alone
+    files = [ten_minutes] * 3 + [gaitwatch_hour] + [ten_minutes] * 96
+    assert _sizes(100, 1, files)[:3] == [3, 1, 8]
 
 
 def test_of_a_lost_batch_the_recordings_written_before_are_not_lost(tmp_path: Path) -> None:

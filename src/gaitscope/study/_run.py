@@ -89,7 +89,7 @@ class RunReport:
 #: queued): Dask counts a worker's death against every task it holds, so a task queued behind
 #: one that kills its worker would be given up with it (``allowed-failures``) without ever
 #: having run; the next task then waits for the scheduler's reply once per task (a batch of
-#: up to 4 recordings).
+#: up to 8 recordings).
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
     "distributed.admin.tick.interval": "1s",
     "distributed.scheduler.work-stealing": False,
@@ -107,28 +107,51 @@ def _task_key(batch: list[Task]) -> str:
 
 
 #: Most recordings run in one Dask task (:func:`batches`).
-MAX_BATCH = 4
+MAX_BATCH = 8
+#: A batch's recordings hold at most this many bytes together (a batch of 1 may hold more):
+#: 8 ten-minute ECnsole recordings (1.24 MB each) fit, two 1-hour ones (7.4 MB each), a
+#: 1-hour GaitWatch file (33 MB) runs alone — long recordings gain nothing from sharing a
+#: task's ≈ 2 ms, and a batch's recordings are reported when it ends.
+BATCH_BYTES = 16 << 20
 #: A batch holds at most the remaining recordings / (task slots × this): the batches shrink
 #: towards the run's end, the last ones a recording each, so no slot idles while another
 #: still has a long batch to finish.
 BATCHES_PER_SLOT = 4
 
 
-def batches(tasks: list[Task], slots: int) -> list[list[Task]]:
+def batches(tasks: list[Task], slots: int, sizes: list[int] | None = None) -> list[list[Task]]:
     """``tasks`` in order, cut into the Dask tasks of a run: up to :data:`MAX_BATCH`
-    recordings each while many remain, fewer as the run nears its end (guided
-    self-scheduling: remaining // (``slots`` × :data:`BATCHES_PER_SLOT`), at least 1).
+    recordings each (and :data:`BATCH_BYTES` of their files, ``sizes``) while many
+    remain, fewer as the run nears its end (guided self-scheduling: remaining // (``slots``
+    × :data:`BATCHES_PER_SLOT`), at least 1).
 
     A Dask task costs the client, the scheduler and a worker ≈ 1.8 ms whatever it runs
     (2026-12-24, 2-core EPYC: 40 empty tasks in one ``client.map``), 1 % of a 10-minute
-    ECnsole recording's processing; a batch of 4 shares it among 4 recordings. A small
+    ECnsole recording's processing; a batch of 8 shares it among 8 recordings. A small
     study (fewer than slots × 8 recordings) runs one recording per task, as before."""
     out: list[list[Task]] = []
     i, n, slots = 0, len(tasks), max(1, slots)
     while i < n:
         size = max(1, min(MAX_BATCH, (n - i) // (slots * BATCHES_PER_SLOT)))
+        if sizes is not None:
+            total, cut = sizes[i], 1
+            while cut < size and total + sizes[i + cut] <= BATCH_BYTES:
+                total += sizes[i + cut]
+                cut += 1
+            size = cut
         out.append(tasks[i : i + size])
         i += size
+    return out
+
+
+def file_sizes(tasks: list[Task]) -> list[int]:
+    """Each task's recording's size in bytes (0 when it cannot be read: its task says why)."""
+    out = []
+    for task in tasks:
+        try:
+            out.append(os.path.getsize(task.path))
+        except OSError:
+            out.append(0)
     return out
 
 
@@ -292,7 +315,7 @@ def run_tasks(
             on_done({"recording": task.rid, "status": "lost", "duration_s": None, "error": error})
         progress()
 
-    futures = submit(batches(tasks, sum(slots.values())))
+    futures = submit(batches(tasks, sum(slots.values()), file_sizes(tasks)))
     progress()
     stop = cancel or threading.Event()
     lock = threading.Lock()
