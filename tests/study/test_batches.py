@@ -49,15 +49,20 @@ def _sizes(n: int, slots: int, files: list[int] | None = None) -> list[int]:
 
 def test_batches_hold_at_most_eight_recordings_and_shrink_to_one_at_the_end() -> None:
     # a small study: one recording per task
-    assert _sizes(7, 1) == [1] * 7
-    assert _sizes(15, 2) == [1] * 15
+    assert _sizes(3, 1) == [1] * 3
+    assert _sizes(7, 2) == [1] * 7
     sizes = _sizes(1000, 2)
     assert max(sizes) == 8 and sizes[0] == 8
     assert sizes == sorted(sizes, reverse=True)  # shrinking towards the end
-    # the last 8 recordings (2 slots x 4) one per task: no slot waits on a long batch
-    assert sizes[-8:] == [1] * 8
-    # 1,000 recordings in 144 tasks (the last 64 in 55 of them)
-    assert len(sizes) < 1000 / 6.5
+    # the last 4 recordings (2 slots x 2) one per task: no slot waits on a long batch, and
+    # no batch holds more than half a slot's share of what remains
+    assert sizes[-4:] == [1] * 4
+    remaining = 1000
+    for size in sizes:
+        assert size <= max(1, remaining / 4)
+        remaining -= size
+    # 1,000 recordings in 134 tasks
+    assert len(sizes) < 1000 / 7
 
 
 def test_batches_hold_at_most_16_mb_of_recordings_a_larger_one_alone() -> None:

@@ -23,7 +23,7 @@ from gaitscope.simulate import write_demo_study
 from gaitscope.study import Progress, load_study, plan_study, run_study
 from gaitscope.study._run import _task_key, batches, open_client
 
-#: Recordings of the study: on one task slot the first batch holds 4 (``batches``).
+#: Recordings of the study: on one task slot the first batch holds 8 (``batches``).
 N = 16
 #: The recording (0-based, in manifest order) that kills its worker: the 2nd of the first batch.
 KILLER = 1
@@ -98,7 +98,7 @@ def test_a_recording_that_kills_its_worker_loses_only_itself_not_its_batch(
     study = _study(tmp_path)
     plan = plan_study(load_study(study))
     tasks = [r.task for r in plan.recordings]
-    assert len(batches(tasks, 1)[0]) == 4  # the first 4 in one task
+    assert len(batches(tasks, 1)[0]) == 8  # the first 8 in one task
     killer = tasks[KILLER].rid
     seen: list[dict[str, Any]] = []
     progress: list[Progress] = []
@@ -112,7 +112,7 @@ def test_a_recording_that_kills_its_worker_loses_only_itself_not_its_batch(
     assert len(seen) == N and len(status) == N  # each reported once
     assert status[killer] == "lost"
     assert all(s == "done" for rid, s in status.items() if rid != killer)
-    # the first (written before its worker died) and the 3rd and 4th (never started by the
+    # the first (written before its worker died) and the 3rd to 8th (never started by the
     # batch) are done, live and in the report
     assert sorted(o["recording"] for o in report.outcomes) == sorted(
         t.rid for t in tasks if t.rid != killer
@@ -138,7 +138,7 @@ def test_a_batch_cancelled_while_the_run_goes_on_loses_nothing(tmp_path: Path) -
     plan = plan_study(load_study(study))
     tasks = [r.task for r in plan.recordings]
     first = batches(tasks, 1)[0]
-    assert len(first) == 4
+    assert len(first) == 8
     outcomes = Path(plan.out) / "recordings"
     seen: list[dict[str, Any]] = []
     with open_client(workers=1) as client:

@@ -115,8 +115,8 @@ MAX_BATCH = 8
 BATCH_BYTES = 16 << 20
 #: A batch holds at most the remaining recordings / (task slots × this): the batches shrink
 #: towards the run's end, the last ones a recording each, so no slot idles while another
-#: still has a long batch to finish.
-BATCHES_PER_SLOT = 4
+#: still has a long batch to finish (a batch is at most half a slot's share of what remains).
+BATCHES_PER_SLOT = 2
 
 
 def batches(tasks: list[Task], slots: int, sizes: list[int] | None = None) -> list[list[Task]]:
@@ -128,7 +128,7 @@ def batches(tasks: list[Task], slots: int, sizes: list[int] | None = None) -> li
     A Dask task costs the client, the scheduler and a worker ≈ 1.8 ms whatever it runs
     (2026-12-24, 2-core EPYC: 40 empty tasks in one ``client.map``), 1 % of a 10-minute
     ECnsole recording's processing; a batch of 8 shares it among 8 recordings. A small
-    study (fewer than slots × 8 recordings) runs one recording per task, as before."""
+    study (fewer than slots × 4 recordings) runs one recording per task, as before."""
     out: list[list[Task]] = []
     i, n, slots = 0, len(tasks), max(1, slots)
     while i < n:
