@@ -20,6 +20,8 @@ def _umask() -> int:
 
 
 def _make_folder(folder: Path) -> None:
+    if os.path.isdir(folder):  # the usual case: one stat, not a refused mkdir and a stat
+        return
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -87,6 +89,7 @@ def atomic_path(
     if clean:
         remove_stale_temporaries(target.parent)
     fd, tmp = create_temporary(target)
+    renamed = False
     try:
         with interrupts_recorded() as interrupts:
             yield tmp
@@ -94,11 +97,15 @@ def atomic_path(
             raise KeyboardInterrupt
         # mkstemp creates the file readable by its owner only; give it the usual permissions
         # (those of the file it replaces, else 0666 less the umask).
-        mode = target.stat().st_mode & 0o777 if target.exists() else 0o666 & ~_umask()
+        try:
+            mode = os.stat(target).st_mode & 0o777
+        except FileNotFoundError:
+            mode = 0o666 & ~_umask()
         os.chmod(tmp, mode)
         if sync_data:
             os.fsync(fd)  # the data reach the disk before the name points at them
         os.replace(tmp, target)
+        renamed = True
         if sync_folder and sync_data:
             _sync_folder(target.parent)
     except OSError as exc:
@@ -106,7 +113,8 @@ def atomic_path(
             raise
         raise OutputError(target, f"cannot be written ({reason(exc)})") from None
     finally:
-        tmp.unlink(missing_ok=True)  # still there unless renamed: a failed or interrupted write
+        if not renamed:  # a failed or interrupted write: its temporary file goes
+            tmp.unlink(missing_ok=True)
         os.close(fd)
 
 
