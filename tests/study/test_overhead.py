@@ -334,3 +334,23 @@ def test_a_recording_with_a_parquet_part_of_the_earlier_layout_is_pending_and_re
     assert run_recording(again.recordings[0].task)["status"] == "done"
     assert sorted(p.name for p in part.parent.iterdir()) == [part.name]
     assert plan_study(load_study(study)).counts()["done"] == 1
+
+
+def test_a_part_that_cannot_be_written_makes_its_recording_failed_with_the_reason(
+    tmp_path: Path,
+) -> None:
+    """The part is written on a thread of its own while the summary rows are built: a part
+    the system refuses (its folder's name taken by a file) still makes the recording failed
+    with the reason, its summary the failed one, and no part."""
+    study = write_demo_study(tmp_path / "s", 1, duration_s=15.0, seed=12)
+    task = plan_study(load_study(study)).recordings[0].task
+    blocker = Path(task.out) / f"strides/recording={task.rid}"
+    blocker.parent.mkdir(parents=True)
+    blocker.write_text("not a folder")
+    outcome = run_recording(task)
+    assert outcome["status"] == "failed"
+    assert "is a file, not a folder" in outcome["error"]
+    meta = json.loads((Path(task.out) / f"recordings/{task.rid}.json").read_text())
+    assert meta["status"] == "failed" and meta["summary"]["rows"][0][:2] == ["", "failed"]
+    assert len(meta["summary"]["rows"]) == 1
+    assert plan_study(load_study(study)).counts()["failed"] == 1

@@ -21,6 +21,7 @@ import tempfile
 import time
 import traceback
 from collections.abc import Mapping
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -74,19 +75,30 @@ def write_parquet(store: Store, name: str, table: Any, *, sync_folder: bool = Tr
     store.write(name, lambda f: f.write(buffer.getvalue()), sync_folder=sync_folder)
 
 
-def write_part(store: Store, name: str, table: Any) -> None:
-    """Write ``table`` (a recording's stride part) to ``name`` as an uncompressed Arrow IPC
-    file, its schema (units and descriptions in the field metadata) kept: no encoding to
-    speak of (≈ 0.2 ms against Parquet's 1.3 ms for a 10-minute recording's 983 strides ×
-    51 columns, a fixed cost per column), and read back by the gathering through a memory
-    map. Its data reach the disk before its rename, its folder entry is not flushed
-    (planning trusts an outcome only with its part under its name: ``_plan.status_of``)."""
+def part_bytes(table: Any) -> Any:
+    """``table`` (a recording's stride part) as an uncompressed Arrow IPC file, its schema
+    (units and descriptions in the field metadata) kept: no encoding to speak of (≈ 0.2 ms
+    against Parquet's 1.3 ms for a 10-minute recording's 983 strides × 51 columns, a fixed
+    cost per column), read back by the gathering through a memory map. A pyarrow buffer."""
     import pyarrow as pa
 
     buffer = pa.BufferOutputStream()
     with pa.ipc.new_file(buffer, table.schema) as writer:
         writer.write_table(table)
-    store.write(name, lambda f: f.write(buffer.getvalue()), sync_folder=False)
+    return buffer.getvalue()
+
+
+def write_part(store: Store, name: str, data: Any) -> None:
+    """Write a stride part's bytes (:func:`part_bytes`) to ``name``: its data reach the disk
+    before its rename, its folder entry is not flushed (planning trusts an outcome only with
+    its part under its name: ``_plan.status_of``)."""
+    store.write(name, lambda f: f.write(data), sync_folder=False)
+
+
+#: Writes a recording's stride part — its flush, a wait on the disk — while the worker builds
+#: the rest of the recording's results (its exports, its summary rows): one thread of its own,
+#: idle in the flush (the processing's pools are capped apart: ``thread_limit``).
+_PART_WRITER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="gaitscope-study-part")
 
 
 def _exports(task: Task, store: Store, result: Any) -> list[str]:
@@ -233,15 +245,24 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
     (``time.perf_counter()``) are when its task began."""
     store = Store(task.out)
     a = analysed
+    part: Future[None] | None = None
     if a.status == "done":
         try:
-            strides = _strides_table(task, a.gait)
-            write_part(store, stride_part(task.rid, task.key), strides)
+            data = part_bytes(_strides_table(task, a.gait))
+            name = stride_part(task.rid, task.key)
+            part = _PART_WRITER.submit(write_part, store, name, data)
             _exports(task, store, a.result)
-        except GaitScopeError as exc:
-            a = Analysed("failed", str(exc), duration_s=a.duration_s)
-        except Exception as exc:  # a bug: recorded with its traceback, the study goes on
-            a = Analysed("failed", _internal_error(exc), duration_s=a.duration_s)
+        except Exception as exc:
+            a = _failed(a, exc)
+    # built while the part's data reach the disk; again if writing the part failed
+    summary = _summary(a)
+    if part is not None:
+        try:
+            part.result()  # written and renamed before the outcome is
+        except Exception as exc:
+            if a.status == "done":
+                a = _failed(a, exc)
+                summary = _summary(a)
     gait = a.gait if a.status == "done" else None
     outcome = {
         "recording": task.rid,
@@ -263,7 +284,6 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
         "versions": _versions(),
         "columns": task.columns,
     }
-    summary = summary_record(gait, a.status, a.error, a.duration_s)
     # the outcome is not flushed (neither its data nor its folder entry): a power cut leaves
     # it missing, or empty, cut short or with zeroed blocks — not JSON, which planning reads
     # as no outcome — and the recording pending again; its part's data (and the exports)
@@ -272,6 +292,17 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
     store.write_json(meta_name(task.rid), record, indent=None, sync_folder=False, sync_data=False)
     _remove_older_parts(store, task)
     return outcome
+
+
+def _failed(a: Analysed, exc: Exception) -> Analysed:
+    """``a`` failed by ``exc`` while its results were written: the user's problem (a full
+    disk: :class:`GaitScopeError`), or a bug recorded with its traceback; the study goes on."""
+    error = str(exc) if isinstance(exc, GaitScopeError) else _internal_error(exc)
+    return Analysed("failed", error, duration_s=a.duration_s)
+
+
+def _summary(a: Analysed) -> dict[str, Any]:
+    return summary_record(a.gait if a.status == "done" else None, a.status, a.error, a.duration_s)
 
 
 def _versions() -> dict[str, str]:
