@@ -22,6 +22,14 @@ from typing import IO, Any
 from gaitscope._io import atomic_path, remove_stale_temporaries
 
 
+def json_bytes(obj: Any, *, indent: int | None = 1) -> bytes:
+    """``obj`` as the JSON of the output folder's files, UTF-8: keys sorted, indented
+    (``indent=None``: on one line, with the C encoder — several times faster for large
+    objects)."""
+    text = json.dumps(obj, indent=indent, sort_keys=True, default=str, allow_nan=False)
+    return text.encode("utf-8")
+
+
 class Store:
     """Files under one root folder (local path or fsspec URL)."""
 
@@ -107,11 +115,9 @@ class Store:
         sync_folder: bool = True,
         sync_data: bool = True,
     ) -> str:
-        """Write ``obj`` as JSON atomically, indented (``indent=None``: on one line, with
-        the C encoder — several times faster for large objects)."""
-        text = json.dumps(obj, indent=indent, sort_keys=True, default=str, allow_nan=False)
+        """Write ``obj`` as JSON atomically (:func:`json_bytes`)."""
         return self.write_bytes(
-            name, text.encode("utf-8"), sync_folder=sync_folder, sync_data=sync_data
+            name, json_bytes(obj, indent=indent), sync_folder=sync_folder, sync_data=sync_data
         )
 
     def read_bytes(self, name: str) -> bytes | None:

@@ -33,7 +33,7 @@ from gaitscope._threads import thread_limit
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.study._plan import Task, meta_name, stride_part
-from gaitscope.study._store import Store
+from gaitscope.study._store import Store, json_bytes
 from gaitscope.study._summary import front_values, summary_record
 
 
@@ -254,15 +254,28 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
             _exports(task, store, a.result)
         except Exception as exc:
             a = _failed(a, exc)
-    # built while the part's data reach the disk; again if writing the part failed
-    summary = _summary(a)
+    # the outcome and its JSON made while the part's data reach the disk; again if writing
+    # the part failed
+    outcome, text = _outcome(task, a, started, t0)
     if part is not None:
         try:
             part.result()  # written and renamed before the outcome is
         except Exception as exc:
             if a.status == "done":
                 a = _failed(a, exc)
-                summary = _summary(a)
+                outcome, text = _outcome(task, a, started, t0)
+    # the outcome is not flushed (neither its data nor its folder entry): a power cut leaves
+    # it missing, or empty, cut short or with zeroed blocks — not JSON, which planning reads
+    # as no outcome — and the recording pending again; its part's data (and the exports)
+    # reached the disk before it was written
+    store.write_bytes(meta_name(task.rid), text, sync_folder=False, sync_data=False)
+    _remove_older_parts(store, task)
+    return outcome
+
+
+def _outcome(task: Task, a: Analysed, started: float, t0: float) -> tuple[dict[str, Any], bytes]:
+    """The outcome of ``task`` analysed as ``a`` (returned to the client) and the JSON of
+    the outcome file: the outcome with its summary rows, on one line."""
     gait = a.gait if a.status == "done" else None
     outcome = {
         "recording": task.rid,
@@ -284,14 +297,8 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
         "versions": _versions(),
         "columns": task.columns,
     }
-    # the outcome is not flushed (neither its data nor its folder entry): a power cut leaves
-    # it missing, or empty, cut short or with zeroed blocks — not JSON, which planning reads
-    # as no outcome — and the recording pending again; its part's data (and the exports)
-    # reached the disk before it was written
-    record = {**outcome, "summary": summary}
-    store.write_json(meta_name(task.rid), record, indent=None, sync_folder=False, sync_data=False)
-    _remove_older_parts(store, task)
-    return outcome
+    summary = summary_record(gait, a.status, a.error, a.duration_s)
+    return outcome, json_bytes({**outcome, "summary": summary}, indent=None)
 
 
 def _failed(a: Analysed, exc: Exception) -> Analysed:
@@ -299,10 +306,6 @@ def _failed(a: Analysed, exc: Exception) -> Analysed:
     disk: :class:`GaitScopeError`), or a bug recorded with its traceback; the study goes on."""
     error = str(exc) if isinstance(exc, GaitScopeError) else _internal_error(exc)
     return Analysed("failed", error, duration_s=a.duration_s)
-
-
-def _summary(a: Analysed) -> dict[str, Any]:
-    return summary_record(a.gait if a.status == "done" else None, a.status, a.error, a.duration_s)
 
 
 def _versions() -> dict[str, str]:
