@@ -354,3 +354,18 @@ def test_a_part_that_cannot_be_written_makes_its_recording_failed_with_the_reaso
     assert meta["status"] == "failed" and meta["summary"]["rows"][0][:2] == ["", "failed"]
     assert len(meta["summary"]["rows"]) == 1
     assert plan_study(load_study(study)).counts()["failed"] == 1
+
+
+def test_writing_a_recording_leaves_another_writers_temporary_part_alone(tmp_path: Path) -> None:
+    """Two writers of one recording (a cancelled batch finishing it while it runs again
+    alone): the first to finish removes the recording's older parts, not the other's part
+    in the making (its rename would fail, and the recording be failed)."""
+    study, plan = _done_study(tmp_path, 1)
+    task = plan.recordings[0].task
+    folder = (Path(plan.out) / stride_part(task.rid, task.key)).parent
+    in_the_making = folder / f".{task.key}.arrow.abcd1234.gaitscope.tmp"
+    in_the_making.write_bytes(b"half a part")
+    older = folder / "0123456789abcdef-0123456789abcdef.arrow"
+    older.write_bytes(b"another key's part")
+    assert run_recording(task)["status"] == "done"
+    assert in_the_making.exists() and not older.exists()

@@ -119,11 +119,13 @@ def _exports(task: Task, store: Store, result: Any) -> list[str]:
 
 def _remove_older_parts(store: Store, task: Task) -> None:
     """Parts of this recording left by earlier inputs (another key) or an earlier layout
-    (Parquet parts, ``<key>.parquet``)."""
+    (Parquet parts, ``<key>.parquet``). Not the hidden temporary files: another writer of the
+    same recording may be writing its part (a cancelled batch finishing the recording in hand
+    while it runs again alone); a killed writer's are removed when the next run starts."""
     own = stride_part(task.rid, task.key)
     folder, _, mine = own.rpartition("/")
     for name in store.list(folder):
-        if name != mine:
+        if name != mine and not name.startswith("."):
             store.remove(f"{folder}/{name}")
 
 
