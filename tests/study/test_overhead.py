@@ -360,7 +360,7 @@ def test_writing_a_recording_leaves_another_writers_temporary_part_alone(tmp_pat
     """Two writers of one recording (a cancelled batch finishing it while it runs again
     alone): the first to finish removes the recording's older parts, not the other's part
     in the making (its rename would fail, and the recording be failed)."""
-    study, plan = _done_study(tmp_path, 1)
+    _, plan = _done_study(tmp_path, 1)
     task = plan.recordings[0].task
     folder = (Path(plan.out) / stride_part(task.rid, task.key)).parent
     in_the_making = folder / f".{task.key}.arrow.abcd1234.gaitscope.tmp"
