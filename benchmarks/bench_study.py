@@ -168,7 +168,9 @@ def bench_overhead(study: Path, repeats: int = 5) -> dict[str, Any]:
     for i in range(repeats):
         task = tasks[i % len(tasks)]
         t0 = time.perf_counter()
-        analysed = analyse_safely(task)
+        # processed as on its own: its reader hashes the file (a study's task takes the
+        # planned hash instead, ``Task.stamp``: a saving this figure does not count)
+        analysed = analyse_safely(dataclasses.replace(task, stamp=None))
         ta = time.perf_counter()
         # the gait analysis's own summary tables (built when first read): processing, which
         # a recording analysed directly pays too, not the study's writing
@@ -265,9 +267,10 @@ def bench_throughput(n: int, repeats: int) -> dict[str, Any]:
     study = _study(n)
     direct = []
     for r in plan_study(load_study(study)).recordings[: min(n, 4)]:
-        analyse_recording(r.task)  # warm this process
+        task = dataclasses.replace(r.task, stamp=None)  # processed on its own: hashed
+        analyse_recording(task)  # warm this process
         t0 = time.perf_counter()
-        analyse_recording(r.task)
+        analyse_recording(task)
         direct.append(time.perf_counter() - t0)
     per_recording_direct = statistics.median(direct)
     out: dict[str, Any] = {"recordings": n, "direct_s_per_recording": per_recording_direct}

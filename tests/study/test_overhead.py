@@ -369,3 +369,37 @@ def test_writing_a_recording_leaves_another_writers_temporary_part_alone(tmp_pat
     older.write_bytes(b"another key's part")
     assert run_recording(task)["status"] == "done"
     assert in_the_making.exists() and not older.exists()
+
+
+def _rewrite_keeping_size_and_mtime(path: Path) -> None:
+    data = bytearray(path.read_bytes())
+    st = path.stat()
+    i = len(data.rstrip(b"\r\n")) - 1  # the last value's last digit (a sensor's, not time)
+    assert data[i : i + 1].isdigit()
+    data[i : i + 1] = b"9" if data[i : i + 1] != b"9" else b"8"
+    path.write_bytes(bytes(data))
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+
+
+def test_a_task_takes_its_planned_hash_while_its_file_keeps_its_size_and_mtime(
+    tmp_path: Path,
+) -> None:
+    """The reader does not hash the recording again in its task: the hash planning made is
+    taken while the file's size and modification time are unchanged (as the hash cache
+    does); a file changed otherwise is hashed again and refused."""
+    import dataclasses
+
+    from gaitscope.exceptions import GaitScopeError
+    from gaitscope.study import analyse_recording
+
+    study = write_demo_study(tmp_path / "s", 1, duration_s=15.0, seed=13)
+    task = plan_study(load_study(study)).recordings[0].task
+    path = Path(task.path)
+    assert task.stamp == (path.stat().st_size, path.stat().st_mtime_ns)
+    _rewrite_keeping_size_and_mtime(path)  # the content changed, its stamp did not
+    analyse_recording(task)  # the planned hash taken: no second read of the file
+    with pytest.raises(GaitScopeError, match="the file changed since the study was planned"):
+        analyse_recording(dataclasses.replace(task, stamp=None))  # hashed: refused
+    os.utime(path, ns=(path.stat().st_atime_ns, path.stat().st_mtime_ns + 1_000_000))
+    with pytest.raises(GaitScopeError, match="the file changed since the study was planned"):
+        analyse_recording(task)  # its mtime changed: hashed again, refused

@@ -1,12 +1,51 @@
-"""SHA-256 of files, streamed, optionally on a background thread while the file is parsed."""
+"""SHA-256 of files, streamed, optionally on a background thread while the file is parsed.
+
+A caller that already knows a file's hash — a study's task, whose recording was hashed when
+the study was planned — says so with :func:`known_sha256`: the readers then take it instead
+of reading the file a second time, while the file's size and modification time
+(nanoseconds) are those it was hashed with (as the study's hash cache does).
+"""
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import os
+import threading
+from collections.abc import Iterator, Sequence
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 
 _POOL = ThreadPoolExecutor(max_workers=1, thread_name_prefix="gaitscope-sha256")
+_KNOWN = threading.local()
+
+
+def _stamp(path: str | Path) -> list[int]:
+    st = os.stat(path)
+    return [st.st_size, st.st_mtime_ns]
+
+
+@contextlib.contextmanager
+def known_sha256(path: str | Path, sha256: str, stamp: Sequence[int] | None) -> Iterator[None]:
+    """While the block runs (in this thread), :func:`start_sha256` of ``path`` gives
+    ``sha256`` without reading the file when the file's [size, mtime_ns] is still ``stamp``
+    (None: nothing known, the file is hashed)."""
+    before = getattr(_KNOWN, "entry", None)
+    _KNOWN.entry = None if stamp is None else (os.path.abspath(path), sha256, list(stamp))
+    try:
+        yield
+    finally:
+        _KNOWN.entry = before
+
+
+def _known(path: str | Path) -> str | None:
+    entry = getattr(_KNOWN, "entry", None)
+    if entry is None or os.path.abspath(path) != entry[0]:
+        return None
+    try:
+        return str(entry[1]) if _stamp(path) == entry[2] else None
+    except OSError:
+        return None
 
 
 def sha256_file(path: str | Path, chunk_size: int = 1 << 22) -> str:
@@ -19,5 +58,11 @@ def sha256_file(path: str | Path, chunk_size: int = 1 << 22) -> str:
 
 
 def start_sha256(path: str | Path) -> Future[str]:
-    """Start hashing ``path`` in the background (hashlib releases the GIL on large blocks)."""
+    """Start hashing ``path`` in the background (hashlib releases the GIL on large blocks);
+    a hash known for it (:func:`known_sha256`) at once."""
+    known = _known(path)
+    if known is not None:
+        done: Future[str] = Future()
+        done.set_result(known)
+        return done
     return _POOL.submit(sha256_file, path)

@@ -59,6 +59,14 @@ class HashCache:
         with ThreadPoolExecutor(threads) as pool:
             return list(pool.map(self.sha256, paths))
 
+    def stamp(self, path: str) -> tuple[int, int] | None:
+        """The [size, mtime_ns] ``path`` had when its cached hash was made (None: not
+        hashed yet)."""
+        with self._lock:
+            entry = self._entries.get(path)
+        stamp = entry.get("stamp") if entry is not None else None
+        return (int(stamp[0]), int(stamp[1])) if stamp else None
+
     def device(self, path: str) -> str | None:
         """The cached detected device of ``path`` (None: not detected yet or file changed)."""
         entry = self._entry(path)

@@ -134,9 +134,11 @@ def analyse_recording(task: Task) -> tuple[Any, Any, float]:
     duration in s). Raises :class:`GaitScopeError` for the user's problems."""
     from gaitscope.gait import GaitConfig, analyse
     from gaitscope.pipeline import ProcessingConfig, process
-    from gaitscope.readers import read
+    from gaitscope.readers import known_sha256, read
 
-    rec = read(task.path, task.device)
+    # the file hashed when the study was planned: not read again for it while unchanged
+    with known_sha256(task.path, task.sha256, task.stamp):
+        rec = read(task.path, task.device)
     if rec.metadata.sha256 and rec.metadata.sha256 != task.sha256:
         raise GaitScopeError(f"{task.path}: the file changed since the study was planned")
     result = process(rec, ProcessingConfig.parse(task.processing, "study processing"))
