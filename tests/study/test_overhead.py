@@ -131,7 +131,7 @@ def test_summary_rows_and_stride_parts_equal_the_value_by_value_conversion(
             assert not (Path(plan.out) / stride_part(task.rid, task.key)).exists()
             continue
         assert len(record["rows"]) == 3 and len(record["columns"]) > 100
-        part = pq.read_table(Path(plan.out) / stride_part(task.rid, task.key))
+        part = pa.ipc.open_file(Path(plan.out) / stride_part(task.rid, task.key)).read_all()
         reference = _strides_by_values(task, analysed.gait)
         assert part.schema.equals(reference.schema, check_metadata=True)
         assert part.to_pandas().equals(reference.to_pandas())  # NaN equal to NaN
@@ -269,7 +269,7 @@ def test_a_recording_flushes_its_parts_data_only_before_its_outcome_is_written(
     ((what, outcome_seen),) = flushed
     assert Path(what).parent == part_dir and Path(what).name.endswith(".gaitscope.tmp")
     assert not outcome_seen  # before the outcome took its name
-    assert outcome.exists() and (part_dir / f"{task.key}.parquet").exists()
+    assert outcome.exists() and (part_dir / f"{task.key}.arrow").exists()
 
 
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
@@ -316,3 +316,90 @@ def test_an_outcome_cut_short_or_with_zeroed_blocks_leaves_its_recording_pending
         assert plan_study(load_study(study)).recordings[0].status == "pending", len(data)
     path.write_bytes(whole)
     assert plan_study(load_study(study)).recordings[0].status == "done"
+
+
+def test_a_recording_with_a_parquet_part_of_the_earlier_layout_is_pending_and_replaced(
+    tmp_path: Path,
+) -> None:
+    """Results written when the parts were Parquet (``<key>.parquet``): no part under its
+    name, so the recording is pending; computing it again leaves only its Arrow part."""
+    study, plan = _done_study(tmp_path, 1)
+    task = plan.recordings[0].task
+    part = Path(plan.out) / stride_part(task.rid, task.key)
+    old = part.with_suffix(".parquet")
+    pq.write_table(pa.ipc.open_file(part).read_all(), old)
+    part.unlink()
+    again = plan_study(load_study(study))
+    assert [r.status for r in again.recordings] == ["pending"]
+    assert run_recording(again.recordings[0].task)["status"] == "done"
+    assert sorted(p.name for p in part.parent.iterdir()) == [part.name]
+    assert plan_study(load_study(study)).counts()["done"] == 1
+
+
+def test_a_part_that_cannot_be_written_makes_its_recording_failed_with_the_reason(
+    tmp_path: Path,
+) -> None:
+    """The part is written on a thread of its own while the summary rows are built: a part
+    the system refuses (its folder's name taken by a file) still makes the recording failed
+    with the reason, its summary the failed one, and no part."""
+    study = write_demo_study(tmp_path / "s", 1, duration_s=15.0, seed=12)
+    task = plan_study(load_study(study)).recordings[0].task
+    blocker = Path(task.out) / f"strides/recording={task.rid}"
+    blocker.parent.mkdir(parents=True)
+    blocker.write_text("not a folder")
+    outcome = run_recording(task)
+    assert outcome["status"] == "failed"
+    assert "is a file, not a folder" in outcome["error"]
+    meta = json.loads((Path(task.out) / f"recordings/{task.rid}.json").read_text())
+    assert meta["status"] == "failed" and meta["summary"]["rows"][0][:2] == ["", "failed"]
+    assert len(meta["summary"]["rows"]) == 1
+    assert plan_study(load_study(study)).counts()["failed"] == 1
+
+
+def test_writing_a_recording_leaves_another_writers_temporary_part_alone(tmp_path: Path) -> None:
+    """Two writers of one recording (a cancelled batch finishing it while it runs again
+    alone): the first to finish removes the recording's older parts, not the other's part
+    in the making (its rename would fail, and the recording be failed)."""
+    _, plan = _done_study(tmp_path, 1)
+    task = plan.recordings[0].task
+    folder = (Path(plan.out) / stride_part(task.rid, task.key)).parent
+    in_the_making = folder / f".{task.key}.arrow.abcd1234.gaitscope.tmp"
+    in_the_making.write_bytes(b"half a part")
+    older = folder / "0123456789abcdef-0123456789abcdef.arrow"
+    older.write_bytes(b"another key's part")
+    assert run_recording(task)["status"] == "done"
+    assert in_the_making.exists() and not older.exists()
+
+
+def _rewrite_keeping_size_and_mtime(path: Path) -> None:
+    data = bytearray(path.read_bytes())
+    st = path.stat()
+    i = len(data.rstrip(b"\r\n")) - 1  # the last value's last digit (a sensor's, not time)
+    assert data[i : i + 1].isdigit()
+    data[i : i + 1] = b"9" if data[i : i + 1] != b"9" else b"8"
+    path.write_bytes(bytes(data))
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+
+
+def test_a_task_takes_its_planned_hash_while_its_file_keeps_its_size_and_mtime(
+    tmp_path: Path,
+) -> None:
+    """The reader does not hash the recording again in its task: the hash planning made is
+    taken while the file's size and modification time are unchanged (as the hash cache
+    does); a file changed otherwise is hashed again and refused."""
+    import dataclasses
+
+    from gaitscope.exceptions import GaitScopeError
+    from gaitscope.study import analyse_recording
+
+    study = write_demo_study(tmp_path / "s", 1, duration_s=15.0, seed=13)
+    task = plan_study(load_study(study)).recordings[0].task
+    path = Path(task.path)
+    assert task.stamp == (path.stat().st_size, path.stat().st_mtime_ns)
+    _rewrite_keeping_size_and_mtime(path)  # the content changed, its stamp did not
+    analyse_recording(task)  # the planned hash taken: no second read of the file
+    with pytest.raises(GaitScopeError, match="the file changed since the study was planned"):
+        analyse_recording(dataclasses.replace(task, stamp=None))  # hashed: refused
+    os.utime(path, ns=(path.stat().st_atime_ns, path.stat().st_mtime_ns + 1_000_000))
+    with pytest.raises(GaitScopeError, match="the file changed since the study was planned"):
+        analyse_recording(task)  # its mtime changed: hashed again, refused

@@ -9,7 +9,7 @@ Status of a recording (``gaitscope study status``):
 * ``stale`` — results exist, but for another file content or configuration;
 * ``pending`` — never processed (or its run was killed before it finished, or a power cut
   lost its outcome or, in a local folder, its stride part: an outcome is trusted only
-  with its part, see :func:`_status`).
+  with its part, see :func:`status_of`).
 """
 
 from __future__ import annotations
@@ -38,8 +38,10 @@ def meta_name(rid: str) -> str:
 
 
 def stride_part(rid: str, key: str) -> str:
-    """Name of a recording's part of the strides dataset (``key``: :attr:`Task.key`)."""
-    return f"strides/recording={rid}/{key}.parquet"
+    """Name of a recording's part of the strides dataset (``key``: :attr:`Task.key`): an
+    Arrow IPC file (uncompressed: written and read back at memory speed; the study-wide
+    ``strides.parquet`` is gathered from the parts)."""
+    return f"strides/recording={rid}/{key}.arrow"
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,9 @@ class Task:
     exports: tuple[str, ...]
     columns: dict[str, str]
     out: str
+    #: The recording's [size, mtime_ns] when it was hashed (None: unknown): while the file
+    #: still has them, the task's reader takes ``sha256`` instead of hashing it again.
+    stamp: tuple[int, int] | None = None
 
     @property
     def key(self) -> str:
@@ -154,7 +159,7 @@ def _refuse_duplicates(entries: list[Entry], shas: list[str]) -> None:
         )
 
 
-def _status(task: Task, meta: Any, store: Store) -> Status:
+def status_of(task: Task, meta: Any, store: Store) -> Status:
     """The recording's status from its outcome ``meta`` (None: missing or not JSON).
 
     A done outcome in a local folder counts only with its stride part under its name: the
@@ -222,9 +227,10 @@ def plan_study(study: Study, out: str | None = None, *, use_hash_cache: bool = T
             exports=tuple(study.outputs.exports),
             columns=dict(entry.columns),
             out=root,
+            stamp=hashes.stamp(entry.path),
         )
         meta = store.read_json(meta_name(entry.rid))
-        recordings.append(PlannedRecording(task, _status(task, meta, store), meta))
+        recordings.append(PlannedRecording(task, status_of(task, meta, store), meta))
     hashes.save()
     return StudyPlan(
         study=study,

@@ -2,8 +2,8 @@
 
 :func:`run_recording` runs wherever the scheduler puts it (a Dask worker process, or the
 calling process). It writes the recording's results to the output folder itself — the
-stride table as its Parquet part of the study's partitioned dataset
-(``strides/recording=<id>/<key>.parquet``), the per-recording exports — and last its outcome
+stride table as its Arrow IPC part of the study's partitioned dataset
+(``strides/recording=<id>/<key>.arrow``), the per-recording exports — and last its outcome
 (``recordings/<id>.json``, with its summary rows: :mod:`gaitscope.study._summary`), the
 marker that says the recording is done. Only the outcome without the summary rows goes back
 to the client (planning reads them from the output folder).
@@ -21,6 +21,7 @@ import tempfile
 import time
 import traceback
 from collections.abc import Mapping
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -32,7 +33,7 @@ from gaitscope._threads import thread_limit
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.study._plan import Task, meta_name, stride_part
-from gaitscope.study._store import Store
+from gaitscope.study._store import Store, json_bytes
 from gaitscope.study._summary import front_values, summary_record
 
 
@@ -74,6 +75,32 @@ def write_parquet(store: Store, name: str, table: Any, *, sync_folder: bool = Tr
     store.write(name, lambda f: f.write(buffer.getvalue()), sync_folder=sync_folder)
 
 
+def part_bytes(table: Any) -> Any:
+    """``table`` (a recording's stride part) as an uncompressed Arrow IPC file, its schema
+    (units and descriptions in the field metadata) kept: no encoding to speak of (≈ 0.2 ms
+    against Parquet's 1.3 ms for a 10-minute recording's 983 strides × 51 columns, a fixed
+    cost per column), read back by the gathering through a memory map. A pyarrow buffer."""
+    import pyarrow as pa
+
+    buffer = pa.BufferOutputStream()
+    with pa.ipc.new_file(buffer, table.schema) as writer:
+        writer.write_table(table)
+    return buffer.getvalue()
+
+
+def write_part(store: Store, name: str, data: Any) -> None:
+    """Write a stride part's bytes (:func:`part_bytes`) to ``name``: its data reach the disk
+    before its rename, its folder entry is not flushed (planning trusts an outcome only with
+    its part under its name: ``_plan.status_of``)."""
+    store.write(name, lambda f: f.write(data), sync_folder=False)
+
+
+#: Writes a recording's stride part — its flush, a wait on the disk — while the worker builds
+#: the rest of the recording's results (its exports, its summary rows): one thread of its own,
+#: idle in the flush (the processing's pools are capped apart: ``thread_limit``).
+_PART_WRITER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="gaitscope-study-part")
+
+
 def _exports(task: Task, store: Store, result: Any) -> list[str]:
     from gaitscope.exports import csv_sidecar, write_table
 
@@ -91,10 +118,14 @@ def _exports(task: Task, store: Store, result: Any) -> list[str]:
 
 
 def _remove_older_parts(store: Store, task: Task) -> None:
-    """Parts of this recording left by earlier inputs (another key)."""
-    folder = f"strides/recording={task.rid}"
+    """Parts of this recording left by earlier inputs (another key) or an earlier layout
+    (Parquet parts, ``<key>.parquet``). Not the hidden temporary files: another writer of the
+    same recording may be writing its part (a cancelled batch finishing the recording in hand
+    while it runs again alone); a killed writer's are removed when the next run starts."""
+    own = stride_part(task.rid, task.key)
+    folder, _, mine = own.rpartition("/")
     for name in store.list(folder):
-        if not name.startswith(task.key):
+        if name != mine and not name.startswith("."):
             store.remove(f"{folder}/{name}")
 
 
@@ -103,9 +134,11 @@ def analyse_recording(task: Task) -> tuple[Any, Any, float]:
     duration in s). Raises :class:`GaitScopeError` for the user's problems."""
     from gaitscope.gait import GaitConfig, analyse
     from gaitscope.pipeline import ProcessingConfig, process
-    from gaitscope.readers import read
+    from gaitscope.readers import known_sha256, read
 
-    rec = read(task.path, task.device)
+    # the file hashed when the study was planned: not read again for it while unchanged
+    with known_sha256(task.path, task.sha256, task.stamp):
+        rec = read(task.path, task.device)
     if rec.metadata.sha256 and rec.metadata.sha256 != task.sha256:
         raise GaitScopeError(f"{task.path}: the file changed since the study was planned")
     result = process(rec, ProcessingConfig.parse(task.processing, "study processing"))
@@ -164,8 +197,9 @@ def run_recordings(
     in that order. Each recording is written (parts, exports, outcome last) before the next
     one starts, so a worker dying mid-batch leaves the recordings before it done and the
     others pending; the scheduler re-runs the whole batch elsewhere (the done ones are then
-    computed again, to the same files). A cancelled batch (the app's Cancel) stops after the
-    recording it is running: the next ones stay pending."""
+    computed again, to the same files), and a batch it gives up is decided per recording by
+    the client (:func:`gaitscope.study._run.run_tasks`). A cancelled batch (the app's
+    Cancel) stops after the recording it is running: the next ones stay pending."""
     outcomes: list[dict[str, Any]] = []
     with thread_limit(threads_per_task(host_threads)):
         for task in tasks:
@@ -215,17 +249,37 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
     (``time.perf_counter()``) are when its task began."""
     store = Store(task.out)
     a = analysed
+    part: Future[None] | None = None
     if a.status == "done":
         try:
-            strides = _strides_table(task, a.gait)
-            # its data flushed before its rename, its folder entry not: planning trusts the
-            # outcome only with the part under its name (``_plan._status``)
-            write_parquet(store, stride_part(task.rid, task.key), strides, sync_folder=False)
+            data = part_bytes(_strides_table(task, a.gait))
+            name = stride_part(task.rid, task.key)
+            part = _PART_WRITER.submit(write_part, store, name, data)
             _exports(task, store, a.result)
-        except GaitScopeError as exc:
-            a = Analysed("failed", str(exc), duration_s=a.duration_s)
-        except Exception as exc:  # a bug: recorded with its traceback, the study goes on
-            a = Analysed("failed", _internal_error(exc), duration_s=a.duration_s)
+        except Exception as exc:
+            a = _failed(a, exc)
+    # the outcome and its JSON made while the part's data reach the disk; again if writing
+    # the part failed
+    outcome, text = _outcome(task, a, started, t0)
+    if part is not None:
+        try:
+            part.result()  # written and renamed before the outcome is
+        except Exception as exc:
+            if a.status == "done":
+                a = _failed(a, exc)
+                outcome, text = _outcome(task, a, started, t0)
+    # the outcome is not flushed (neither its data nor its folder entry): a power cut leaves
+    # it missing, or empty, cut short or with zeroed blocks — not JSON, which planning reads
+    # as no outcome — and the recording pending again; its part's data (and the exports)
+    # reached the disk before it was written
+    store.write_bytes(meta_name(task.rid), text, sync_folder=False, sync_data=False)
+    _remove_older_parts(store, task)
+    return outcome
+
+
+def _outcome(task: Task, a: Analysed, started: float, t0: float) -> tuple[dict[str, Any], bytes]:
+    """The outcome of ``task`` analysed as ``a`` (returned to the client) and the JSON of
+    the outcome file: the outcome with its summary rows, on one line."""
     gait = a.gait if a.status == "done" else None
     outcome = {
         "recording": task.rid,
@@ -248,14 +302,14 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
         "columns": task.columns,
     }
     summary = summary_record(gait, a.status, a.error, a.duration_s)
-    # the outcome is not flushed (neither its data nor its folder entry): a power cut leaves
-    # it missing, or empty, cut short or with zeroed blocks — not JSON, which planning reads
-    # as no outcome — and the recording pending again; its part's data (and the exports)
-    # reached the disk before it was written
-    record = {**outcome, "summary": summary}
-    store.write_json(meta_name(task.rid), record, indent=None, sync_folder=False, sync_data=False)
-    _remove_older_parts(store, task)
-    return outcome
+    return outcome, json_bytes({**outcome, "summary": summary}, indent=None)
+
+
+def _failed(a: Analysed, exc: Exception) -> Analysed:
+    """``a`` failed by ``exc`` while its results were written: the user's problem (a full
+    disk: :class:`GaitScopeError`), or a bug recorded with its traceback; the study goes on."""
+    error = str(exc) if isinstance(exc, GaitScopeError) else _internal_error(exc)
+    return Analysed("failed", error, duration_s=a.duration_s)
 
 
 def _versions() -> dict[str, str]:
