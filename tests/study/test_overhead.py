@@ -131,7 +131,7 @@ def test_summary_rows_and_stride_parts_equal_the_value_by_value_conversion(
             assert not (Path(plan.out) / stride_part(task.rid, task.key)).exists()
             continue
         assert len(record["rows"]) == 3 and len(record["columns"]) > 100
-        part = pa.ipc.open_file(Path(plan.out) / stride_part(task.rid, task.key)).read_all()
+        part = pq.ParquetFile(Path(plan.out) / stride_part(task.rid, task.key)).read()
         reference = _strides_by_values(task, analysed.gait)
         assert part.schema.equals(reference.schema, check_metadata=True)
         assert part.to_pandas().equals(reference.to_pandas())  # NaN equal to NaN
@@ -269,7 +269,7 @@ def test_a_recording_flushes_its_parts_data_only_before_its_outcome_is_written(
     ((what, outcome_seen),) = flushed
     assert Path(what).parent == part_dir and Path(what).name.endswith(".gaitscope.tmp")
     assert not outcome_seen  # before the outcome took its name
-    assert outcome.exists() and (part_dir / f"{task.key}.arrow").exists()
+    assert outcome.exists() and (part_dir / f"{task.key}.parquet").exists()
 
 
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
@@ -318,16 +318,19 @@ def test_an_outcome_cut_short_or_with_zeroed_blocks_leaves_its_recording_pending
     assert plan_study(load_study(study)).recordings[0].status == "done"
 
 
-def test_a_recording_with_a_parquet_part_of_the_earlier_layout_is_pending_and_replaced(
+def test_a_recording_with_an_arrow_part_of_another_layout_is_pending_and_replaced(
     tmp_path: Path,
 ) -> None:
-    """Results written when the parts were Parquet (``<key>.parquet``): no part under its
-    name, so the recording is pending; computing it again leaves only its Arrow part."""
+    """Results written by a development version whose parts were Arrow IPC files
+    (``<key>.arrow``): no part under its name, so the recording is pending; computing it
+    again leaves only its Parquet part."""
     study, plan = _done_study(tmp_path, 1)
     task = plan.recordings[0].task
     part = Path(plan.out) / stride_part(task.rid, task.key)
-    old = part.with_suffix(".parquet")
-    pq.write_table(pa.ipc.open_file(part).read_all(), old)
+    old = part.with_suffix(".arrow")
+    table = pq.read_table(part)
+    with pa.ipc.new_file(old, table.schema) as writer:
+        writer.write_table(table)
     part.unlink()
     again = plan_study(load_study(study))
     assert [r.status for r in again.recordings] == ["pending"]
@@ -363,9 +366,9 @@ def test_writing_a_recording_leaves_another_writers_temporary_part_alone(tmp_pat
     _, plan = _done_study(tmp_path, 1)
     task = plan.recordings[0].task
     folder = (Path(plan.out) / stride_part(task.rid, task.key)).parent
-    in_the_making = folder / f".{task.key}.arrow.abcd1234.gaitscope.tmp"
+    in_the_making = folder / f".{task.key}.parquet.abcd1234.gaitscope.tmp"
     in_the_making.write_bytes(b"half a part")
-    older = folder / "0123456789abcdef-0123456789abcdef.arrow"
+    older = folder / "0123456789abcdef-0123456789abcdef.parquet"
     older.write_bytes(b"another key's part")
     assert run_recording(task)["status"] == "done"
     assert in_the_making.exists() and not older.exists()

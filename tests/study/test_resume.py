@@ -13,7 +13,6 @@ import time
 from pathlib import Path
 from typing import Any
 
-import pyarrow as pa
 import pyarrow.parquet as pq
 
 from gaitscope.simulate import write_demo_study
@@ -51,9 +50,9 @@ def test_sigkill_mid_run_then_resume_recomputes_only_the_missing(
     plan = plan_study(load_study(demo_study))
     assert plan.counts()["pending"] == N_RECORDINGS - len(before)
     # every file under its final name is complete (atomic writes); partial ones are hidden
-    for part in (out / "strides").rglob("*.arrow"):
+    for part in (out / "strides").rglob("*.parquet"):
         if not part.name.startswith("."):
-            pa.ipc.open_file(part).read_all()
+            pq.read_table(part)
 
     report = run_study(plan, client=client)
     assert sorted(report.submitted) == sorted(

@@ -54,7 +54,7 @@ def test_results_equal_a_sequential_run_and_failures_are_recorded(
                 assert list(got[name]) == list(values), name
 
     # the partitioned dataset holds the same rows as the single file
-    dataset = ds.dataset(out / "strides", format="ipc", partitioning="hive").to_table()
+    dataset = ds.dataset(out / "strides", format="parquet", partitioning="hive").to_table()
     assert dataset.num_rows == len(strides)
 
     summary = pq.read_table(out / "summary.parquet").to_pandas()

@@ -38,10 +38,10 @@ def meta_name(rid: str) -> str:
 
 
 def stride_part(rid: str, key: str) -> str:
-    """Name of a recording's part of the strides dataset (``key``: :attr:`Task.key`): an
-    Arrow IPC file (uncompressed: written and read back at memory speed; the study-wide
-    ``strides.parquet`` is gathered from the parts)."""
-    return f"strides/recording={rid}/{key}.arrow"
+    """Name of a recording's part of the hive-partitioned Parquet dataset ``strides/``
+    (``key``: :attr:`Task.key`; the study-wide ``strides.parquet`` is gathered from the
+    parts)."""
+    return f"strides/recording={rid}/{key}.parquet"
 
 
 @dataclass(frozen=True)

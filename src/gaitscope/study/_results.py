@@ -16,9 +16,11 @@ from __future__ import annotations
 import csv
 import io
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
+from gaitscope._threads import max_threads
 from gaitscope._version import __version__
 from gaitscope.study._plan import StudyPlan, stride_part
 from gaitscope.study._store import Store
@@ -37,26 +39,25 @@ class Lost:
 
 
 def read_parts(store: Store, names: list[str]) -> Any:
-    """The Arrow IPC parts ``names`` (missing ones skipped) as one table, in that order, their
-    columns promoted (a column a part lacks is null); None when there are none. A local part
-    is memory-mapped (no copy: its pages are read as the table is used)."""
+    """The Parquet parts ``names`` (missing ones skipped) as one table, in that order, their
+    columns promoted (a column a part lacks is null); None when there are none."""
     import pyarrow as pa
+    import pyarrow.parquet as pq
 
     def read(name: str) -> Any:
         try:
-            if store.local:
-                source: Any = pa.memory_map(store.path(name))
-            else:
-                data = store.read_bytes(name)
-                if data is None:
-                    return None
-                source = pa.BufferReader(data)
-            with pa.ipc.open_file(source) as reader:
-                return reader.read_all()
+            with store.open_read(name) as f:
+                # a file reader, not read_table's dataset machinery (twice the cost per
+                # part), and no thread pool inside a part (one small file: it costs more
+                # than it saves) — the parts are read in parallel instead
+                return pq.ParquetFile(f).read(use_threads=False)
         except FileNotFoundError:
             return None
 
-    tables = [t for t in map(read, names) if t is not None]
+    # pyarrow releases the GIL while it decodes: the parts on all cores (the workers are
+    # done when the tables are gathered), in order
+    with ThreadPoolExecutor(max_threads(len(names))) as pool:
+        tables = [t for t in pool.map(read, names) if t is not None]
     if not tables:
         return None
     return pa.concat_tables(tables, promote_options="permissive")

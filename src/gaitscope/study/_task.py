@@ -2,8 +2,8 @@
 
 :func:`run_recording` runs wherever the scheduler puts it (a Dask worker process, or the
 calling process). It writes the recording's results to the output folder itself — the
-stride table as its Arrow IPC part of the study's partitioned dataset
-(``strides/recording=<id>/<key>.arrow``), the per-recording exports — and last its outcome
+stride table as its Parquet part of the study's partitioned dataset
+(``strides/recording=<id>/<key>.parquet``), the per-recording exports — and last its outcome
 (``recordings/<id>.json``, with its summary rows: :mod:`gaitscope.study._summary`), the
 marker that says the recording is done. Only the outcome without the summary rows goes back
 to the client (planning reads them from the output folder).
@@ -76,15 +76,18 @@ def write_parquet(store: Store, name: str, table: Any, *, sync_folder: bool = Tr
 
 
 def part_bytes(table: Any) -> Any:
-    """``table`` (a recording's stride part) as an uncompressed Arrow IPC file, its schema
-    (units and descriptions in the field metadata) kept: no encoding to speak of (≈ 0.2 ms
-    against Parquet's 1.3 ms for a 10-minute recording's 983 strides × 51 columns, a fixed
-    cost per column), read back by the gathering through a memory map. A pyarrow buffer."""
+    """``table`` (a recording's stride part) as a Parquet file, its schema (units and
+    descriptions in the field metadata) kept, encoded for a small file read whole: the text
+    columns (the recording's id and manifest values, repeated) as dictionaries, no column
+    statistics (no reader of a part skips its row group) and no compression (the floats do
+    not compress). About 20 % less writing than :func:`write_parquet`'s encoding; the same
+    table read back. A pyarrow buffer."""
     import pyarrow as pa
+    import pyarrow.parquet as pq
 
+    text = [f.name for f in table.schema if pa.types.is_string(f.type)]
     buffer = pa.BufferOutputStream()
-    with pa.ipc.new_file(buffer, table.schema) as writer:
-        writer.write_table(table)
+    pq.write_table(table, buffer, use_dictionary=text, write_statistics=False, compression="none")
     return buffer.getvalue()
 
 
@@ -118,10 +121,11 @@ def _exports(task: Task, store: Store, result: Any) -> list[str]:
 
 
 def _remove_older_parts(store: Store, task: Task) -> None:
-    """Parts of this recording left by earlier inputs (another key) or an earlier layout
-    (Parquet parts, ``<key>.parquet``). Not the hidden temporary files: another writer of the
-    same recording may be writing its part (a cancelled batch finishing the recording in hand
-    while it runs again alone); a killed writer's are removed when the next run starts."""
+    """Parts of this recording left by earlier inputs (another key) or another layout (the
+    Arrow IPC parts, ``<key>.arrow``, of a development version). Not the hidden temporary
+    files: another writer of the same recording may be writing its part (a cancelled batch
+    finishing the recording in hand while it runs again alone); a killed writer's are
+    removed when the next run starts."""
     own = stride_part(task.rid, task.key)
     folder, _, mine = own.rpartition("/")
     for name in store.list(folder):
