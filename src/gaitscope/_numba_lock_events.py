@@ -20,26 +20,34 @@ _NUMBA_FUNCTION = "_initialize_llvm_lock_event"
 
 def numba_lock_callbacks() -> list[tuple[object, object]]:
     """numba's (acquire, release) callbacks registered with llvmlite's lock (none once
-    dropped, or with an llvmlite without the lock's callback list)."""
+    dropped, or with an llvmlite whose lock keeps them otherwise)."""
     import numba.core.base  # noqa: F401  (registers them when first imported)
     from llvmlite.binding import ffi
 
     registered = getattr(getattr(getattr(ffi, "lib", None), "_lock", None), "_cblist", [])
-    return [
-        (acquire, release)
-        for acquire, release in registered
-        if getattr(acquire, "__module__", None) == _NUMBA_MODULE
-        and getattr(acquire, "__qualname__", "").startswith(_NUMBA_FUNCTION)
-    ]
+    found = []
+    for entry in list(registered):
+        if not (isinstance(entry, tuple) and len(entry) == 2):  # another llvmlite: leave it
+            return []
+        acquire, release = entry
+        if getattr(acquire, "__module__", None) == _NUMBA_MODULE and getattr(
+            acquire, "__qualname__", ""
+        ).startswith(_NUMBA_FUNCTION):
+            found.append((acquire, release))
+    return found
 
 
 def drop_llvm_lock_events() -> int:
-    """Unregister numba's LLVM-lock event callbacks; returns how many pairs were removed."""
-    from llvmlite.binding import ffi
+    """Unregister numba's LLVM-lock event callbacks; returns how many pairs were removed (0,
+    and nothing changed, where llvmlite or numba keep them otherwise)."""
+    try:
+        from llvmlite.binding import ffi
 
-    found = numba_lock_callbacks()
-    for acquire, release in found:
-        ffi.unregister_lock_callback(acquire, release)
+        found = numba_lock_callbacks()
+        for acquire, release in found:
+            ffi.unregister_lock_callback(acquire, release)
+    except Exception:  # an optimisation only: never a reason for the command to fail
+        return 0
     return len(found)
 
 

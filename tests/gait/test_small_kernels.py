@@ -147,7 +147,8 @@ def test_freezing_episodes_are_the_numpy_runs(seed: int) -> None:
         want = _numpy_episodes(centres, score, hop, gap, shortest)
         assert len(got) == len(want)
         assert all(
-            (e.start_s, e.end_s) == (w[0], w[1]) and (e.score == w[2] or e.score != e.score)
+            (e.start_s, e.end_s) == (w[0], w[1])
+            and (e.score == w[2] or (np.isnan(e.score) and np.isnan(w[2])))
             for e, w in zip(got, want, strict=True)
         )
         assert all(e.kind == "freezing" and e.unit == "trunk" for e in got)

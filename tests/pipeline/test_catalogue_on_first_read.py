@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import pickle
 
-import numpy as np
-
 from gaitscope import process
 from gaitscope.pipeline import ResultCache
 from gaitscope.pipeline._catalogue import build_catalogue
@@ -28,14 +26,26 @@ def test_the_catalogue_is_built_on_first_read_and_kept() -> None:
     assert "trunk/acc/x/cal" in signals and result.signal("trunk/pitch/kf").unit == "deg"
 
 
-def test_a_pickled_result_carries_its_catalogue() -> None:
+def test_a_pickled_result_gives_the_same_catalogue_built_or_not() -> None:
     rec = simulate("gaitwatch", 20.0, seed=4).recording()
     result = process(rec, cache=ResultCache())
-    back = pickle.loads(pickle.dumps(result))
-    assert isinstance(back.__dict__["_signals_value"], dict)
-    assert list(back.signals) == list(result.signals)
-    first = next(iter(result.signals))
-    assert np.array_equal(back.signals[first].values, result.signals[first].values)
+    lazy = pickle.loads(pickle.dumps(result))  # its catalogue not built yet
+    assert callable(lazy.__dict__["_signals_value"])
+    built = pickle.loads(pickle.dumps(result.signals and result))
+    assert isinstance(built.__dict__["_signals_value"], dict)
+    # (the values, not their read-only flag: unpickled arrays are writeable copies)
+    same = [[(d, v, w) for d, v, _, w in _described(r.signals)] for r in (lazy, result, built)]
+    assert same[0] == same[1] == same[2]
+
+
+def test_two_threads_reading_a_new_catalogue_see_the_same_one() -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    rec = simulate("gaitwatch", 20.0, seed=4).recording()
+    result = process(rec, cache=ResultCache())
+    with ThreadPoolExecutor(4) as pool:
+        seen = list(pool.map(lambda _: result.signals, range(8)))
+    assert all(s is seen[0] for s in seen)
 
 
 def test_orientation_angles_are_read_only_before_the_catalogue_is_read() -> None:

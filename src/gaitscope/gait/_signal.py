@@ -170,7 +170,8 @@ def smooth_lowpass_many(
 ) -> list[FloatArray]:
     """``[smooth_lowpass(x, cutoff_hz, fs) for x in signals]``, equal bit for bit, with the
     block means of up to three signals low-passed in one pass (:func:`lowpass_many`).
-    ``finite``: the caller knows every value is finite and contiguous (nothing to bridge)."""
+    ``finite``: the caller knows the signals are already bridged (:func:`fill_gaps`: no
+    NaN left) and contiguous, so nothing is bridged again."""
     xs = [np.asarray(x, dtype=np.float64) for x in signals]
     q = max(1, int(fs / (8.0 * cutoff_hz)))
     if q < 2 or any(x.shape[0] < 8 * q for x in xs):

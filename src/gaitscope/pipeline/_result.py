@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -21,10 +22,14 @@ if TYPE_CHECKING:
 Catalogue = dict[str, Signal]
 
 
+#: Held while a catalogue is built: two threads reading a new result's catalogue at once (the
+#: server's requests) build it once and see the same one.
+_BUILDING = threading.Lock()
+
+
 class _BuiltOnFirstRead:
     """A field given as its value or as a function returning it, called on the first read
-    (the signal catalogue: an analysis that never reads it never builds it). Two threads
-    reading it at once may both build it; they build equal catalogues."""
+    (the signal catalogue: an analysis that never reads it never builds it), once."""
 
     def __set_name__(self, owner: type, name: str) -> None:
         self.name, self.slot = name, f"_{name}_value"
@@ -34,8 +39,11 @@ class _BuiltOnFirstRead:
             raise AttributeError(self.name)
         value = result.__dict__[self.slot]
         if callable(value):
-            value = value()
-            result.__dict__[self.slot] = value
+            with _BUILDING:
+                value = result.__dict__[self.slot]
+                if callable(value):  # not built by another thread meanwhile
+                    value = value()
+                    result.__dict__[self.slot] = value
         return value
 
     def __set__(self, result: Result, value: Catalogue | Callable[[], Catalogue]) -> None:
@@ -57,19 +65,14 @@ class Result:
     signals
         Every signal by id, in catalogue order (Raw data, Calibrated, Orientation); given as
         the catalogue or as a function building it when first read (:func:`gaitscope.process`
-        gives the function: a gait analysis reads the units, not the catalogue).
+        gives the function: a gait analysis reads the units, not the catalogue). A result is
+        pickled as it is (a catalogue not yet built is built where it is first read).
     """
 
     recording: Recording
     plan: ProcessingPlan
     units: dict[str, UnitResult]
     signals: _BuiltOnFirstRead = _BuiltOnFirstRead()
-
-    def __getstate__(self) -> dict[str, Any]:
-        """Pickled with the catalogue built (its builder is a closure)."""
-        state = dict(self.__dict__)
-        state["_signals_value"] = self.signals
-        return state
 
     def signal(self, signal_id: str) -> Signal:
         """One signal; an unknown id raises naming the closest known ones."""

@@ -88,10 +88,10 @@ def demultiplex(
     rules = spec.ranges
     order, counts = _split_by_range(
         v,
-        np.array([0.0 if r.min is None else r.min for r in rules]),
-        np.array([0.0 if r.max is None else r.max for r in rules]),
-        np.array([r.min is not None for r in rules]),
-        np.array([r.max is not None for r in rules]),
+        np.array([0.0 if r.min is None else r.min for r in rules], dtype=np.float64),
+        np.array([0.0 if r.max is None else r.max for r in rules], dtype=np.float64),
+        np.array([r.min is not None for r in rules], dtype=np.bool_),
+        np.array([r.max is not None for r in rules], dtype=np.bool_),
     )
     grid = np.empty((v.shape[0], len(rules)))
     native: dict[str, NativeSamples] = {}
