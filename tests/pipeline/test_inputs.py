@@ -21,3 +21,36 @@ def test_live_columns_is_any_finite_value_per_column() -> None:
         assert live_columns(values).tolist() == expected.tolist()
         assert live_columns(values.astype(np.float32)).tolist() == expected.tolist()
     assert live_columns(np.full((4, 2), np.nan)).tolist() == [False, False]
+
+
+def test_a_units_signals_are_built_once_when_two_threads_read_them_together() -> None:
+    """The unit's first two algorithms start together on the pool: one build, not two."""
+    import threading
+    import time
+
+    from gaitscope.orientation import SegmentSignals
+    from gaitscope.pipeline._inputs import UnitInputs
+
+    built: list[SegmentSignals] = []
+
+    def make() -> SegmentSignals:
+        time.sleep(0.05)  # a build long enough for the other thread to arrive
+        signals = SegmentSignals(fs=100.0, gyr={"y": np.arange(10.0)})
+        built.append(signals)
+        return signals
+
+    inputs = UnitInputs(make)
+    got: list[SegmentSignals | None] = []
+    start = threading.Barrier(2)
+
+    def read() -> None:
+        start.wait()
+        got.append(inputs.signals)
+
+    threads = [threading.Thread(target=read) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(built) == 1
+    assert got[0] is got[1] is built[0]

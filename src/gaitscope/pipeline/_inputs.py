@@ -10,6 +10,7 @@ sensor that is dead (a magnetometer) is left out and the algorithm runs without 
 from __future__ import annotations
 
 import functools
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -42,15 +43,22 @@ class UnitInputs:
     make: Callable[[], SegmentSignals] | None
     dead: dict[str, str] = field(default_factory=dict)
     _made: list[SegmentSignals] = field(default_factory=list, init=False, repr=False, compare=False)
+    _lock: threading.Lock = field(
+        default_factory=threading.Lock, init=False, repr=False, compare=False
+    )
 
     @property
     def signals(self) -> SegmentSignals | None:
-        """The live axes of acc, gyr and mag (None when none is live), built once (two
-        threads reading them at once may both build them; both get the first one kept)."""
+        """The live axes of acc, gyr and mag (None when none is live), built once: a thread
+        reading them while another builds them waits for that one (the unit's first two
+        algorithms start together on the pool, and each build copies the axes it cannot
+        share: 52 MB for the trunk of a 1-hour recording)."""
         if self.make is None:
             return None
         if not self._made:
-            self._made.append(self.make())
+            with self._lock:
+                if not self._made:
+                    self._made.append(self.make())
         return self._made[0]
 
 
