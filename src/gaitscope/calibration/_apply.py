@@ -200,7 +200,9 @@ def calibrate_unit(
                 )
             values = cal.apply(raw_cal_order, acc=out.signals["acc"].values)
         else:
-            values = cal.apply(raw_cal_order)
+            # column-major where the model writes it: the orientation inputs are then the
+            # calibrated columns themselves, not a contiguous copy of each (see freeze below)
+            values = cal.apply_by_axis(raw_cal_order)
         values = values if same_order else values[:, order]
         if values.dtype != np.float64 or np.may_share_memory(values, raw.values):
             values = np.array(values, dtype=np.float64)  # edited in place below: never the raw
@@ -238,6 +240,7 @@ def calibrate_unit(
                 "recording (dead); calibrated "
                 f"{'/'.join(nan_axes)} set to NaN"
             )
+        _freeze(values)
         out.signals[sensor] = CalibratedArray(
             values=values,
             axes=raw.axes,
@@ -249,6 +252,23 @@ def calibrate_unit(
         )
         out.calibrations[sensor] = cal
     return out
+
+
+def _freeze(values: NDArray[np.float64]) -> None:
+    """Make the calibrated ``values`` and the array owning their memory read-only.
+
+    They are made here, shared with no other array, and never written again: frozen, no
+    array can write them (without first making it writeable), so a
+    :class:`~gaitscope.orientation.SegmentSignals` keeps their contiguous columns as they
+    are instead of copying them."""
+    owner = values.base
+    if (
+        isinstance(owner, np.ndarray)
+        and owner.base is None
+        and owner.shape == values.shape[::-1]  # the column-major buffer, nothing larger
+    ):
+        owner.setflags(write=False)
+    values.setflags(write=False)
 
 
 def cal_set_device(cal_set: CalibrationSet | None) -> str | None:

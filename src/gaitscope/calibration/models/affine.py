@@ -26,14 +26,18 @@ def _affine(
             out[t, i] = acc
 
 
-def affine(x: ArrayLike, m: ArrayLike, b: ArrayLike | None = None) -> NDArray[np.float64]:
+def affine(
+    x: ArrayLike, m: ArrayLike, b: ArrayLike | None = None, *, column_major: bool = False
+) -> NDArray[np.float64]:
     """``(x - b) @ m.T`` for samples ``x`` (N, k), matrix ``m`` (r, k) and offset ``b`` (k,).
 
-    Returns a new (N, r) array; units are those of ``m`` times those of ``x``.
+    Returns a new (N, r) array; units are those of ``m`` times those of ``x``. With
+    ``column_major`` each of its columns is one contiguous (N,) block (the same values).
     """
     xs = np.asarray(x, dtype=np.float64)
     ms = np.ascontiguousarray(m, dtype=np.float64)
     bs = np.zeros(xs.shape[1]) if b is None else np.ascontiguousarray(b, dtype=np.float64)
-    out = np.empty((xs.shape[0], ms.shape[0]))
+    n, r = xs.shape[0], ms.shape[0]
+    out = np.empty((r, n)).T if column_major else np.empty((n, r))
     _affine(xs, ms, bs, out)
     return out

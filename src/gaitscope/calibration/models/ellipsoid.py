@@ -66,6 +66,12 @@ class EllipsoidCalibration(Calibration):
         # One 3x3 inverse and a product: a batched solve per sample is 20x slower.
         return affine(raw, np.linalg.inv(self.S) * self.signs[:, None], self.b)
 
+    def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
+        """:meth:`apply`'s values, column-major (the same kernel, the same operations)."""
+        arr, _ = self._as_2d(raw, "raw values")
+        m = np.linalg.inv(self.S) * self.signs[:, None]
+        return affine(arr, m, self.b, column_major=True)
+
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return np.asarray((values * self.signs) @ self.S.T + self.b)
 

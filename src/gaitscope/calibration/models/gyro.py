@@ -13,7 +13,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope.calibration.models.model import Calibration, per_axis, register_model
+from gaitscope.calibration.models.model import (
+    Calibration,
+    column_major_like,
+    per_axis,
+    register_model,
+)
 
 
 @register_model
@@ -39,6 +44,14 @@ class GyroCalibration(Calibration):
 
     def _apply(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
         return (raw - self.b) / self.k
+
+    def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
+        """:meth:`apply`'s values, column-major (the same two operations per value)."""
+        arr, _ = self._as_2d(raw, "raw values")
+        out = column_major_like(arr)
+        np.subtract(arr, self.b, out=out)
+        np.divide(out, self.k, out=out)
+        return out
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return values * self.k + self.b

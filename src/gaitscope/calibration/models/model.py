@@ -108,6 +108,17 @@ class Calibration(ABC):
         out = self._apply(arr)
         return out[:, 0] if squeeze else out
 
+    def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The same values as :meth:`apply` of an (N, n_axes) ``raw``, in a fresh array whose
+        columns may each be contiguous (column-major) when the model can write them so.
+
+        The orientation kernels read one contiguous (N,) array per axis: a column-major
+        result lets them read the calibrated columns themselves instead of a copy of each
+        (:class:`~gaitscope.orientation.SegmentSignals`). The models whose values are one
+        operation per axis write that layout directly; the others return :meth:`apply`'s.
+        """
+        return self.apply(raw)
+
     def inverse(self, values: ArrayLike) -> NDArray[np.float64]:
         """Raw values (unrounded) that calibrate to ``values``: what a simulator does."""
         arr, squeeze = self._as_2d(values, "physical values")
@@ -177,6 +188,12 @@ class Calibration(ABC):
 # -- model registry ------------------------------------------------------------------------
 _MODELS: dict[str, type[Calibration]] = {}
 C = TypeVar("C", bound=type[Calibration])
+
+
+def column_major_like(values: NDArray[np.float64]) -> NDArray[np.float64]:
+    """An uninitialised float64 array of ``values``' (N, k) shape, column-major: each column
+    one contiguous (N,) block (the transpose of a C-ordered (k, N) array)."""
+    return np.empty((values.shape[1], values.shape[0]), dtype=np.float64).T
 
 
 def register_model(cls: C) -> C:

@@ -14,7 +14,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope.calibration.models.model import Calibration, per_axis, register_model
+from gaitscope.calibration.models.model import (
+    Calibration,
+    column_major_like,
+    per_axis,
+    register_model,
+)
 
 
 @register_model
@@ -37,6 +42,14 @@ class TwoPointCalibration(Calibration):
 
     def _apply(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
         return raw * self.k + self.b
+
+    def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
+        """:meth:`apply`'s values, column-major (the same two operations per value)."""
+        arr, _ = self._as_2d(raw, "raw values")
+        out = column_major_like(arr)
+        np.multiply(arr, self.k, out=out)
+        np.add(out, self.b, out=out)
+        return out
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return (values - self.b) / self.k

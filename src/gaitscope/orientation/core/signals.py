@@ -54,6 +54,19 @@ def check_fs(fs: Any, owner: str = "orientation") -> float:
     return value
 
 
+def _frozen(values: Any) -> bool:
+    """Whether ``values`` is a contiguous float64 (N,) array that no array can write: it is
+    read-only and so is the array owning its memory. Such an array is shared, not copied."""
+    if not isinstance(values, np.ndarray) or values.dtype != np.float64 or values.ndim != 1:
+        return False
+    if values.flags.writeable or not values.flags.c_contiguous:
+        return False
+    owner = values.base
+    if owner is None:
+        return True
+    return isinstance(owner, np.ndarray) and owner.base is None and not owner.flags.writeable
+
+
 @dataclass(frozen=True)
 class SegmentSignals:
     """Calibrated signals of one body unit, in body axes X forward, Y right, Z down.
@@ -81,7 +94,9 @@ class SegmentSignals:
     -----
     Samples may be NaN: algorithms skip the update for them and flag them in
     :attr:`SegmentOrientation.flags`. The arrays are converted to float64 and made
-    read-only; the caller's arrays are never modified.
+    read-only; the caller's arrays are never modified. An array no array can write (a
+    read-only contiguous float64 (N,) array whose memory's owner is read-only too, like a
+    column of calibrated signals) is kept as it is, not copied.
     """
 
     fs: float
@@ -110,7 +125,7 @@ class SegmentSignals:
             for axis, values in given.items():
                 if axis not in AXES:
                     raise GaitScopeError(f"{owner}: {sensor} axis {axis!r} is not one of x, y, z")
-                arr = np.array(values, dtype=np.float64)
+                arr = values if _frozen(values) else np.array(values, dtype=np.float64)
                 if arr.ndim != 1:
                     raise GaitScopeError(
                         f"{owner}: {sensor} {axis} must be a 1-D array; got shape {arr.shape}"
