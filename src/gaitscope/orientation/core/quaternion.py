@@ -156,11 +156,24 @@ def euler_to_quat(yaw: ArrayLike, pitch: ArrayLike, roll: ArrayLike) -> NDArray[
 
 def quat_to_euler(q: ArrayLike) -> NDArray[np.float64]:
     """(..., 3) ZYX Euler angles yaw, pitch, roll in radians of unit quaternions."""
+    return np.stack(euler_angles(q), axis=-1)
+
+
+def euler_angles(
+    q: ArrayLike, *, degrees: bool = False
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`quat_to_euler`'s yaw, pitch and roll as three (...,) arrays, in radians, or in
+    degrees converted in place (the same values as ``np.degrees`` of them, without the
+    stacked (..., 3) arrays: 35 MB for one algorithm's 1-hour angles)."""
     w, x, y, z = np.moveaxis(np.asarray(q, dtype=np.float64), -1, 0)
     yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
     pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
     roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    return np.stack([yaw, pitch, roll], axis=-1)
+    if degrees:
+        if isinstance(yaw, np.ndarray):  # a single quaternion gives scalars: no out
+            return tuple(np.degrees(a, out=a) for a in (yaw, pitch, roll))  # type: ignore[return-value]
+        return np.degrees(yaw), np.degrees(pitch), np.degrees(roll)
+    return yaw, pitch, roll
 
 
 def change_frame(q: ArrayLike, source: str, target: str) -> NDArray[np.float64]:

@@ -327,10 +327,10 @@ class Orientation:
     @property
     def body_angles_deg(self) -> dict[str, NDArray[np.float64]]:
         """Yaw, pitch and roll in degrees as NED ZYX angles (the clinical convention)."""
-        from gaitscope.orientation.core.quaternion import change_frame, quat_to_euler
+        from gaitscope.orientation.core.quaternion import change_frame, euler_angles
 
-        ypr = np.degrees(quat_to_euler(change_frame(self.quat, self.frame, "NED")))
-        return {"yaw": ypr[:, 0], "pitch": ypr[:, 1], "roll": ypr[:, 2]}
+        yaw, pitch, roll = euler_angles(change_frame(self.quat, self.frame, "NED"), degrees=True)
+        return {"yaw": yaw, "pitch": pitch, "roll": roll}
 
 
 @dataclass(frozen=True)

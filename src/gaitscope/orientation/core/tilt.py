@@ -40,7 +40,7 @@ def leg_pitch(acc_x: ArrayLike, acc_z: ArrayLike) -> NDArray[np.float64]:
     """
     fx = np.asarray(acc_x, dtype=np.float64)
     fz = np.asarray(acc_z, dtype=np.float64)
-    return np.degrees(np.arctan2(fx, -fz))
+    return _degrees(np.arctan2(fx, -fz))
 
 
 def tilt_from_acc(
@@ -63,6 +63,12 @@ def tilt_from_acc(
     fx = np.asarray(acc_x, dtype=np.float64)
     fy = np.asarray(acc_y, dtype=np.float64)
     fz = np.asarray(acc_z, dtype=np.float64)
-    pitch = np.degrees(np.arctan2(fx, np.hypot(fy, fz)))
-    roll = np.degrees(np.arctan2(-fy, -fz))
-    return pitch, roll
+    return _degrees(np.arctan2(fx, np.hypot(fy, fz))), _degrees(np.arctan2(-fy, -fz))
+
+
+def _degrees(radians: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``np.degrees`` of a fresh array, in place (one (N,) array made, not two); a scalar
+    (a single sample) is converted as ``np.degrees`` does."""
+    if isinstance(radians, np.ndarray):
+        return np.degrees(radians, out=radians)
+    return np.degrees(radians)
