@@ -102,3 +102,19 @@ def test_segment_signals_copy_every_array_some_array_can_still_write() -> None:
     owner.setflags(write=False)  # now nothing can write the row: shared
     assert np.shares_memory(SegmentSignals(fs=100.0, gyr={"y": owner[1]}).gyr["y"], owner)  # type: ignore[index]
     assert writable.flags.writeable  # the caller's array is left as it was
+
+
+@pytest.mark.parametrize("model", _models()[:2], ids=lambda m: type(m).__name__)
+def test_integer_counts_are_calibrated_without_a_float64_copy(model: object) -> None:
+    import tracemalloc
+
+    counts = np.random.default_rng(6).integers(-32768, 32767, size=(200_000, 3)).astype(np.int16)
+    expected = model.apply(counts.astype(np.float64))  # type: ignore[attr-defined]
+    tracemalloc.start()
+    try:
+        got = model.apply_by_axis(counts)  # type: ignore[attr-defined]
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    np.testing.assert_array_equal(got, expected)  # int16 → float64 is exact either way
+    assert peak < 1.25 * got.nbytes  # the result only: no (N, 3) float64 copy of the counts

@@ -189,7 +189,9 @@ def calibrate_unit(
         same_order = order == sorted(order)
         # No permutation copies when the orders agree (they do for every built-in device):
         # each one is a fresh (N, k) array, and fresh memory is what a long recording costs.
-        raw_cal_order = np.asarray(raw.values, dtype=np.float64)
+        # the raw dtype (int16 counts) as it is: each model converts to float64 itself, the
+        # column-major ones value by value while they calibrate, without a float64 copy
+        raw_cal_order = raw.values
         if not same_order:
             raw_cal_order = raw_cal_order[:, np.argsort(order)]
         if isinstance(cal, FullImuCalibration) and cal.needs_acceleration:

@@ -50,7 +50,9 @@ class FullImuCalibration(MatrixCalibration):
                     f"{self.describe()}: the gyroscope's acceleration sensitivity needs the "
                     "calibrated acceleration (N, 3) in g"
                 )
-            acc_arr = np.asarray(acc, dtype=np.float64)
+            # C order, as the affine kernel's cached signature reads it (a calibrated
+            # accelerometer is column-major)
+            acc_arr = np.ascontiguousarray(acc, dtype=np.float64)
             if acc_arr.shape != (arr.shape[0], 3):
                 raise CalibrationError(
                     f"{self.describe()}: acceleration of shape {acc_arr.shape}; expected "

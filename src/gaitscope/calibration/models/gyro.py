@@ -47,7 +47,7 @@ class GyroCalibration(Calibration):
 
     def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
         """:meth:`apply`'s values, column-major (the same two operations per value)."""
-        arr, _ = self._as_2d(raw, "raw values")
+        arr, _ = self._as_2d(raw, "raw values", keep_numbers=True)  # int16 counts: no copy
         out = column_major_like(arr)
         np.subtract(arr, self.b, out=out)
         np.divide(out, self.k, out=out)

@@ -87,8 +87,15 @@ class Calibration(ABC):
     info: CalibrationInfo = field(default_factory=CalibrationInfo)
 
     # -- applying ------------------------------------------------------------------------
-    def _as_2d(self, values: ArrayLike, what: str) -> tuple[NDArray[np.float64], bool]:
-        arr = np.asarray(values, dtype=np.float64)
+    def _as_2d(
+        self, values: ArrayLike, what: str, *, keep_numbers: bool = False
+    ) -> tuple[NDArray[np.float64], bool]:
+        # keep_numbers: integer or float arrays are returned as they are (not converted to
+        # float64): a ufunc writing float64 output converts each value exactly as a float64
+        # copy would, without making the copy (17 MB for a 1-hour (N, 3) int16 sensor)
+        arr = np.asarray(values)
+        if not keep_numbers or arr.dtype.kind not in "iuf":
+            arr = np.asarray(arr, dtype=np.float64)
         n = len(self.axes)
         if arr.ndim == 1 and n == 1:
             return arr[:, None], True

@@ -45,7 +45,7 @@ class TwoPointCalibration(Calibration):
 
     def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
         """:meth:`apply`'s values, column-major (the same two operations per value)."""
-        arr, _ = self._as_2d(raw, "raw values")
+        arr, _ = self._as_2d(raw, "raw values", keep_numbers=True)  # int16 counts: no copy
         out = column_major_like(arr)
         np.multiply(arr, self.k, out=out)
         np.add(out, self.b, out=out)
