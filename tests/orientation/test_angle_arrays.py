@@ -46,3 +46,19 @@ def test_accelerometer_angles_are_the_degrees_of_the_arctangents() -> None:
     p, r = tilt_from_acc(fx, fy, fz)
     np.testing.assert_array_equal(p, np.degrees(np.arctan2(fx, np.hypot(fy, fz))))
     np.testing.assert_array_equal(r, np.degrees(np.arctan2(-fy, -fz)))
+
+
+def test_columns_view_a_column_major_sensor_and_copy_any_other() -> None:
+    from gaitscope.orientation import SegmentSignals
+
+    buffer = np.random.default_rng(4).normal(size=(3, 50))
+    buffer.setflags(write=False)  # a frozen column-major sensor, as calibration leaves it
+    gyr = dict(zip(("x", "y", "z"), buffer, strict=True))
+    signals = SegmentSignals(fs=100.0, gyr=gyr, mag=dict(zip("xyz", buffer[::-1], strict=True)))
+    view = signals.columns("gyr")
+    assert np.shares_memory(view, buffer) and not view.flags.writeable
+    np.testing.assert_array_equal(view, signals.vector("gyr"))
+    assert all(view[:, i].flags.c_contiguous for i in range(3))
+    other = signals.columns("mag")  # the rows in another order: stacked, read-only
+    assert not np.shares_memory(other, buffer) and not other.flags.writeable
+    np.testing.assert_array_equal(other, signals.vector("mag"))

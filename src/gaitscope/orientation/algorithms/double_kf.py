@@ -55,9 +55,9 @@ def _apply_double_kf(signals: SegmentSignals, params: dict[str, Any]) -> Segment
     acc = (signals.axis("acc", "x"), signals.axis("acc", "y"), signals.axis("acc", "z"))
     tilt = acc_angles(signals)
     yaw, _, _ = double_kf_yaw(
-        signals.vector("gyr"),
+        signals.columns("gyr"),  # read by column only: the calibrated axes, not copies
         acc,
-        signals.vector("mag"),
+        signals.columns("mag"),
         signals.fs,
         params,
         (tilt["pitch"], tilt["roll"]),

@@ -236,6 +236,31 @@ class SegmentSignals:
         """(N, 3) array of a 3-axis sensor (columns x, y, z)."""
         return np.column_stack([self.axis(sensor, a) for a in AXES])
 
+    def columns(self, sensor: str) -> NDArray[np.float64]:
+        """(N, 3) read-only array of a 3-axis sensor (columns x, y, z), for reading columns.
+
+        A view, not a copy, when x, y and z are the three rows of one read-only (3, N)
+        buffer (a column-major calibrated sensor): each ``[:, i]`` is then the contiguous
+        axis itself. Otherwise a stacked copy, as :meth:`vector`.
+        """
+        arrays = [self.axis(sensor, a) for a in AXES]
+        owner = arrays[0].base
+        if (
+            isinstance(owner, np.ndarray)
+            and owner.shape == (3, arrays[0].shape[0])
+            and owner.dtype == np.float64
+            and owner.flags.c_contiguous
+            and not owner.flags.writeable
+            and all(
+                a.base is owner and a.ctypes.data == owner[i].ctypes.data and a.strides == (8,)
+                for i, a in enumerate(arrays)
+            )
+        ):
+            return owner.T
+        out = np.column_stack(arrays)
+        out.setflags(write=False)
+        return out
+
 
 @dataclass(frozen=True)
 class SegmentOrientation:
