@@ -194,7 +194,9 @@ def calibrate_unit(
         same_order = order == sorted(order)
         # No permutation copies when the orders agree (they do for every built-in device):
         # each one is a fresh (N, k) array, and fresh memory is what a long recording costs.
-        raw_cal_order = np.asarray(raw.values, dtype=np.float64)
+        # the raw dtype (int16 counts) as it is: each model converts to float64 itself, the
+        # column-major ones value by value while they calibrate, without a float64 copy
+        raw_cal_order = raw.values
         if not same_order:
             raw_cal_order = raw_cal_order[:, np.argsort(order)]
         if isinstance(cal, FullImuCalibration) and cal.needs_acceleration:
@@ -205,7 +207,9 @@ def calibrate_unit(
                 )
             values = cal.apply(raw_cal_order, acc=out.signals["acc"].values)
         else:
-            values = cal.apply(raw_cal_order)
+            # column-major where the model writes it: the orientation inputs are then the
+            # calibrated columns themselves, not a contiguous copy of each (see freeze below)
+            values = cal.apply_by_axis(raw_cal_order)
         values = values if same_order else values[:, order]
         if values.dtype != np.float64 or np.may_share_memory(values, raw.values):
             values = np.array(values, dtype=np.float64)  # edited in place below: never the raw
@@ -243,6 +247,7 @@ def calibrate_unit(
                 "recording (dead); calibrated "
                 f"{'/'.join(nan_axes)} set to NaN"
             )
+        _freeze(values)
         out.signals[sensor] = CalibratedArray(
             values=values,
             axes=raw.axes,
@@ -254,6 +259,23 @@ def calibrate_unit(
         )
         out.calibrations[sensor] = cal
     return out
+
+
+def _freeze(values: NDArray[np.float64]) -> None:
+    """Make the calibrated ``values`` and the array owning their memory read-only.
+
+    They are made here, shared with no other array, and never written again: frozen, no
+    array can write them (without first making it writeable), so a
+    :class:`~gaitscope.orientation.SegmentSignals` keeps their contiguous columns as they
+    are instead of copying them."""
+    owner = values.base
+    if (
+        isinstance(owner, np.ndarray)
+        and owner.base is None
+        and owner.shape == values.shape[::-1]  # the column-major buffer, nothing larger
+    ):
+        owner.setflags(write=False)
+    values.setflags(write=False)
 
 
 def cal_set_device(cal_set: CalibrationSet | None) -> str | None:

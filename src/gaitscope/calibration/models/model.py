@@ -87,8 +87,15 @@ class Calibration(ABC):
     info: CalibrationInfo = field(default_factory=CalibrationInfo)
 
     # -- applying ------------------------------------------------------------------------
-    def _as_2d(self, values: ArrayLike, what: str) -> tuple[NDArray[np.float64], bool]:
-        arr = np.asarray(values, dtype=np.float64)
+    def _as_2d(
+        self, values: ArrayLike, what: str, *, keep_numbers: bool = False
+    ) -> tuple[NDArray[np.float64], bool]:
+        # keep_numbers: integer or float arrays are returned as they are (not converted to
+        # float64): a ufunc writing float64 output converts each value exactly as a float64
+        # copy would, without making the copy (17 MB for a 1-hour (N, 3) int16 sensor)
+        arr = np.asarray(values)
+        if not keep_numbers or arr.dtype.kind not in "iuf":
+            arr = np.asarray(arr, dtype=np.float64)
         n = len(self.axes)
         if arr.ndim == 1 and n == 1:
             return arr[:, None], True
@@ -107,6 +114,17 @@ class Calibration(ABC):
         arr, squeeze = self._as_2d(raw, "raw values")
         out = self._apply(arr)
         return out[:, 0] if squeeze else out
+
+    def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The same values as :meth:`apply` of an (N, n_axes) ``raw``, in a fresh array whose
+        columns may each be contiguous (column-major) when the model can write them so.
+
+        The orientation kernels read one contiguous (N,) array per axis: a column-major
+        result lets them read the calibrated columns themselves instead of a copy of each
+        (:class:`~gaitscope.orientation.SegmentSignals`). The models whose values are one
+        operation per axis write that layout directly; the others return :meth:`apply`'s.
+        """
+        return self.apply(raw)
 
     def inverse(self, values: ArrayLike) -> NDArray[np.float64]:
         """Raw values (unrounded) that calibrate to ``values``: what a simulator does."""
@@ -177,6 +195,12 @@ class Calibration(ABC):
 # -- model registry ------------------------------------------------------------------------
 _MODELS: dict[str, type[Calibration]] = {}
 C = TypeVar("C", bound=type[Calibration])
+
+
+def column_major_like(values: NDArray[np.float64]) -> NDArray[np.float64]:
+    """An uninitialised float64 array of ``values``' (N, k) shape, column-major: each column
+    one contiguous (N,) block (the transpose of a C-ordered (k, N) array)."""
+    return np.empty((values.shape[1], values.shape[0]), dtype=np.float64).T
 
 
 def register_model(cls: C) -> C:

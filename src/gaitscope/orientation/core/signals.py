@@ -54,6 +54,19 @@ def check_fs(fs: Any, owner: str = "orientation") -> float:
     return value
 
 
+def _frozen(values: Any) -> bool:
+    """Whether ``values`` is a contiguous float64 (N,) array that no array can write: it is
+    read-only and so is the array owning its memory. Such an array is shared, not copied."""
+    if not isinstance(values, np.ndarray) or values.dtype != np.float64 or values.ndim != 1:
+        return False
+    if values.flags.writeable or not values.flags.c_contiguous:
+        return False
+    owner = values.base
+    if owner is None:
+        return True
+    return isinstance(owner, np.ndarray) and owner.base is None and not owner.flags.writeable
+
+
 @dataclass(frozen=True)
 class SegmentSignals:
     """Calibrated signals of one body unit, in body axes X forward, Y right, Z down.
@@ -81,7 +94,9 @@ class SegmentSignals:
     -----
     Samples may be NaN: algorithms skip the update for them and flag them in
     :attr:`SegmentOrientation.flags`. The arrays are converted to float64 and made
-    read-only; the caller's arrays are never modified.
+    read-only; the caller's arrays are never modified. An array no array can write (a
+    read-only contiguous float64 (N,) array whose memory's owner is read-only too, like a
+    column of calibrated signals) is kept as it is, not copied.
     """
 
     fs: float
@@ -110,7 +125,7 @@ class SegmentSignals:
             for axis, values in given.items():
                 if axis not in AXES:
                     raise GaitScopeError(f"{owner}: {sensor} axis {axis!r} is not one of x, y, z")
-                arr = np.array(values, dtype=np.float64)
+                arr = values if _frozen(values) else np.array(values, dtype=np.float64)
                 if arr.ndim != 1:
                     raise GaitScopeError(
                         f"{owner}: {sensor} {axis} must be a 1-D array; got shape {arr.shape}"
@@ -221,6 +236,31 @@ class SegmentSignals:
         """(N, 3) array of a 3-axis sensor (columns x, y, z)."""
         return np.column_stack([self.axis(sensor, a) for a in AXES])
 
+    def columns(self, sensor: str) -> NDArray[np.float64]:
+        """(N, 3) read-only array of a 3-axis sensor (columns x, y, z), for reading columns.
+
+        A view, not a copy, when x, y and z are the three rows of one read-only (3, N)
+        buffer (a column-major calibrated sensor): each ``[:, i]`` is then the contiguous
+        axis itself. Otherwise a stacked copy, as :meth:`vector`.
+        """
+        arrays = [self.axis(sensor, a) for a in AXES]
+        owner = arrays[0].base
+        if (
+            isinstance(owner, np.ndarray)
+            and owner.shape == (3, arrays[0].shape[0])
+            and owner.dtype == np.float64
+            and owner.flags.c_contiguous
+            and not owner.flags.writeable
+            and all(
+                a.base is owner and a.ctypes.data == owner[i].ctypes.data and a.strides == (8,)
+                for i, a in enumerate(arrays)
+            )
+        ):
+            return owner.T
+        out = np.column_stack(arrays)
+        out.setflags(write=False)
+        return out
+
 
 @dataclass(frozen=True)
 class SegmentOrientation:
@@ -312,10 +352,10 @@ class Orientation:
     @property
     def body_angles_deg(self) -> dict[str, NDArray[np.float64]]:
         """Yaw, pitch and roll in degrees as NED ZYX angles (the clinical convention)."""
-        from gaitscope.orientation.core.quaternion import change_frame, quat_to_euler
+        from gaitscope.orientation.core.quaternion import change_frame, euler_angles
 
-        ypr = np.degrees(quat_to_euler(change_frame(self.quat, self.frame, "NED")))
-        return {"yaw": ypr[:, 0], "pitch": ypr[:, 1], "roll": ypr[:, 2]}
+        yaw, pitch, roll = euler_angles(change_frame(self.quat, self.frame, "NED"), degrees=True)
+        return {"yaw": yaw, "pitch": pitch, "roll": roll}
 
 
 @dataclass(frozen=True)
