@@ -13,15 +13,17 @@ does not leak into other threads or tasks.
 
 :class:`InlineExecutor` runs a pool's jobs in the calling thread, for work too small to be
 worth handing to another thread (a thread wakes up in tens of microseconds on a quiet machine,
-in milliseconds on a loaded one).
+in milliseconds on a loaded one). :class:`ProcessPool` is a process-wide pool that a forked
+child forgets.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import threading
 from collections.abc import Callable, Iterator
-from concurrent.futures import Executor, Future
+from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from contextvars import ContextVar
 from typing import Any, TypeVar
 
@@ -70,3 +72,27 @@ class InlineExecutor(Executor):
         except Exception as exc:  # handed to whoever reads the future
             future.set_exception(exc)
         return future
+
+
+class ProcessPool:
+    """A process-wide thread pool started on first use and forgotten in a forked child
+    (whose copy of the parent's pool has no threads: work submitted there would wait
+    forever). ``ProcessPool(4, "gaitscope-x").get()`` gives the pool of this process."""
+
+    def __init__(self, max_workers: int, thread_name_prefix: str) -> None:
+        self._max_workers = max_workers
+        self._prefix = thread_name_prefix
+        self._pool: ThreadPoolExecutor | None = None
+        self._lock = threading.Lock()
+        os.register_at_fork(after_in_child=self._forget)
+
+    def _forget(self) -> None:
+        self._pool = None
+        self._lock = threading.Lock()  # a lock held by another thread at the fork stays held
+
+    def get(self) -> ThreadPoolExecutor:
+        """This process's pool (started now if it has none yet)."""
+        with self._lock:
+            if self._pool is None:
+                self._pool = ThreadPoolExecutor(self._max_workers, self._prefix)
+            return self._pool

@@ -4,43 +4,25 @@ forked child)."""
 from __future__ import annotations
 
 import os
-import threading
 from collections.abc import Callable
 from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import Any, Generic, Protocol, TypeVar
 
-from gaitscope._threads import InlineExecutor
+from gaitscope._threads import InlineExecutor, ProcessPool
 
 T = TypeVar("T")
 T_co = TypeVar("T_co", covariant=True)
 
-_POOL: ThreadPoolExecutor | None = None
-_POOL_LOCK = threading.Lock()
-
-
-def _forget_pool() -> None:
-    global _POOL
-    _POOL = None  # a forked child has none of its parent's threads
-
-
-os.register_at_fork(after_in_child=_forget_pool)
-
-
 #: Threads of the shared pool (at most 4: the analysis has few independent jobs).
 SHARED_WORKERS = max(1, min(4, os.cpu_count() or 1))
+_POOL = ProcessPool(SHARED_WORKERS, "gaitscope-gait")
 
 
 def shared_pool() -> ThreadPoolExecutor:
     """The worker threads of every analysis (started once: starting threads per call cost as
     much as analysing a short recording). Jobs never wait on other jobs, so concurrent
     analyses share it safely."""
-    global _POOL
-    with _POOL_LOCK:
-        if _POOL is None:
-            _POOL = ThreadPoolExecutor(
-                max_workers=SHARED_WORKERS, thread_name_prefix="gaitscope-gait"
-            )
-        return _POOL
+    return _POOL.get()
 
 
 class Job(Protocol[T_co]):

@@ -16,7 +16,7 @@ from gaitscope.readers._detect import detect_device, looks_like_recording
 from gaitscope.readers._gaitwatch import read_gaitwatch
 from gaitscope.readers._gaitwatch_header import GaitWatchHeader
 from gaitscope.readers._gaitwatch_sd import list_sd_recordings
-from gaitscope.readers._hashing import known_sha256, sha256_file
+from gaitscope.readers._hashing import file_stamp, known_sha256, sha256_file
 from gaitscope.readers._mat import read_mat
 from gaitscope.readers._recording_index import refuse_recording_index
 from gaitscope.recording import Recording
@@ -63,6 +63,7 @@ __all__ = [
     "GaitWatchHeader",
     "ReadError",
     "detect_device",
+    "file_stamp",
     "known_sha256",
     "list_sd_recordings",
     "looks_like_recording",

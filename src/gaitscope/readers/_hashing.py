@@ -13,22 +13,27 @@ import hashlib
 import os
 import threading
 from collections.abc import Iterator, Sequence
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import Future
 from pathlib import Path
 
-_POOL = ThreadPoolExecutor(max_workers=1, thread_name_prefix="gaitscope-sha256")
+from gaitscope._threads import ProcessPool
+
+_POOL = ProcessPool(1, "gaitscope-sha256")
 _KNOWN = threading.local()
 
 
-def _stamp(path: str | Path) -> list[int]:
+def file_stamp(path: str | Path) -> list[int]:
+    """[size, mtime_ns, ctime_ns, inode] of ``path``: what a file's hash is trusted by while
+    unchanged. The status-change time cannot be set back (``touch -r``, ``cp -p`` restore
+    the modification time only) and a file replaced by a rename has another inode."""
     st = os.stat(path)
-    return [st.st_size, st.st_mtime_ns]
+    return [st.st_size, st.st_mtime_ns, st.st_ctime_ns, st.st_ino]
 
 
 @contextlib.contextmanager
 def known_sha256(path: str | Path, sha256: str, stamp: Sequence[int] | None) -> Iterator[None]:
     """While the block runs (in this thread), :func:`start_sha256` of ``path`` gives
-    ``sha256`` without reading the file when the file's [size, mtime_ns] is still ``stamp``
+    ``sha256`` without reading the file while its :func:`file_stamp` is still ``stamp``
     (None: nothing known, the file is hashed)."""
     before = getattr(_KNOWN, "entry", None)
     _KNOWN.entry = None if stamp is None else (os.path.abspath(path), sha256, list(stamp))
@@ -43,7 +48,7 @@ def _known(path: str | Path) -> str | None:
     if entry is None or os.path.abspath(path) != entry[0]:
         return None
     try:
-        return str(entry[1]) if _stamp(path) == entry[2] else None
+        return str(entry[1]) if file_stamp(path) == entry[2] else None
     except OSError:
         return None
 
@@ -65,4 +70,4 @@ def start_sha256(path: str | Path) -> Future[str]:
         done: Future[str] = Future()
         done.set_result(known)
         return done
-    return _POOL.submit(sha256_file, path)
+    return _POOL.get().submit(sha256_file, path)

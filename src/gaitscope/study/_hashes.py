@@ -1,7 +1,10 @@
-"""SHA-256 of the study's files, cached by (path, size, modification time).
+"""SHA-256 of the study's files, cached by (path, size, modification and change times, inode).
 
 Planning a study hashes every recording once; later plans reuse the hash of a file whose
-size and modification time (nanoseconds) have not changed, as build tools and rsync do. The
+size, modification time and status-change time (nanoseconds) and inode have not changed, as
+build tools do. The change time cannot be set back (``touch -r``, ``cp -p`` and ``rsync -t``
+restore the modification time, not it) and a file replaced by a rename has another inode, so
+a rewritten file is hashed again even when it keeps its size and modification time. The
 cache lives in the output folder (``.study/hashes.json``); delete it (or ``--rehash``) to hash
 everything again. The detected device of a file is cached beside its hash.
 """
@@ -9,12 +12,11 @@ everything again. The detected device of a file is cached beside its hash.
 from __future__ import annotations
 
 import json
-import os
 import threading
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
-from gaitscope.readers import sha256_file
+from gaitscope.readers import file_stamp, sha256_file
 from gaitscope.study._store import Store
 
 CACHE_NAME = ".study/hashes.json"
@@ -33,8 +35,7 @@ class HashCache:
 
     @staticmethod
     def _stamp(path: str) -> list[int]:
-        st = os.stat(path)
-        return [st.st_size, st.st_mtime_ns]
+        return file_stamp(path)
 
     def _entry(self, path: str) -> dict[str, Any]:
         stamp = self._stamp(path)
@@ -59,13 +60,16 @@ class HashCache:
         with ThreadPoolExecutor(threads) as pool:
             return list(pool.map(self.sha256, paths))
 
-    def stamp(self, path: str) -> tuple[int, int] | None:
-        """The [size, mtime_ns] ``path`` had when its cached hash was made (None: not
-        hashed yet)."""
+    def stamp(self, path: str, sha256: str) -> tuple[int, ...] | None:
+        """The stamp (:func:`gaitscope.readers.file_stamp`) ``path`` had when the cached hash
+        ``sha256`` was made of it; None when not hashed yet, or when the file was hashed
+        again since (it changed while the study was planned: its new stamp is not that of
+        ``sha256``)."""
         with self._lock:
             entry = self._entries.get(path)
-        stamp = entry.get("stamp") if entry is not None else None
-        return (int(stamp[0]), int(stamp[1])) if stamp else None
+        if entry is None or entry.get("sha256") != sha256 or not entry.get("stamp"):
+            return None
+        return tuple(int(x) for x in entry["stamp"])
 
     def device(self, path: str) -> str | None:
         """The cached detected device of ``path`` (None: not detected yet or file changed)."""

@@ -60,9 +60,10 @@ class Task:
     exports: tuple[str, ...]
     columns: dict[str, str]
     out: str
-    #: The recording's [size, mtime_ns] when it was hashed (None: unknown): while the file
-    #: still has them, the task's reader takes ``sha256`` instead of hashing it again.
-    stamp: tuple[int, int] | None = None
+    #: The recording's stamp when ``sha256`` was made of it (size, modification and change
+    #: times, inode: :func:`gaitscope.readers.file_stamp`; None: unknown): while the file
+    #: still has it, the task's reader takes ``sha256`` instead of hashing it again.
+    stamp: tuple[int, ...] | None = None
 
     @property
     def key(self) -> str:
@@ -227,7 +228,7 @@ def plan_study(study: Study, out: str | None = None, *, use_hash_cache: bool = T
             exports=tuple(study.outputs.exports),
             columns=dict(entry.columns),
             out=root,
-            stamp=hashes.stamp(entry.path),
+            stamp=hashes.stamp(entry.path, sha),
         )
         meta = store.read_json(meta_name(entry.rid))
         recordings.append(PlannedRecording(task, status_of(task, meta, store), meta))

@@ -21,7 +21,7 @@ import tempfile
 import time
 import traceback
 from collections.abc import Mapping
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import Future
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,7 +29,7 @@ from urllib.parse import urlsplit
 
 import numpy as np
 
-from gaitscope._threads import thread_limit
+from gaitscope._threads import CPU_COUNT, ProcessPool, thread_limit
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.study._plan import Task, meta_name, stride_part
@@ -99,9 +99,22 @@ def write_part(store: Store, name: str, data: Any) -> None:
 
 
 #: Writes a recording's stride part — its flush, a wait on the disk — while the worker builds
-#: the rest of the recording's results (its exports, its summary rows): one thread of its own,
-#: idle in the flush (the processing's pools are capped apart: ``thread_limit``).
-_PART_WRITER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="gaitscope-study-part")
+#: the rest of the recording's results (its exports, its summary rows): threads of their own,
+#: idle in the flush (the processing's pools are capped apart: ``thread_limit``), one per
+#: core, so that a worker running several tasks at once flushes their parts side by side.
+_PART_WRITERS = ProcessPool(max(2, CPU_COUNT), "gaitscope-study-part")
+
+
+def _write_part_beside(store: Store, name: str, data: Any) -> Future[None]:
+    """:func:`write_part` on a part writer; in this thread when none can start (the
+    interpreter shutting down: a recording is not failed for that)."""
+    try:
+        return _PART_WRITERS.get().submit(write_part, store, name, data)
+    except RuntimeError:  # cannot schedule new futures after (interpreter) shutdown
+        done: Future[None] = Future()
+        write_part(store, name, data)
+        done.set_result(None)
+        return done
 
 
 def _exports(task: Task, store: Store, result: Any) -> list[str]:
@@ -226,7 +239,10 @@ class Analysed:
 
 
 def _internal_error(exc: Exception) -> str:
-    return f"internal error {type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}"
+    """A bug's message with the innermost three frames of its traceback (where it was
+    raised, also when a part writer's future raised it again)."""
+    where = "".join(traceback.format_exception(exc, limit=-3))
+    return f"internal error {type(exc).__name__}: {exc} | {where}"
 
 
 def analyse_safely(task: Task) -> Analysed:
@@ -258,7 +274,7 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
         try:
             data = part_bytes(_strides_table(task, a.gait))
             name = stride_part(task.rid, task.key)
-            part = _PART_WRITER.submit(write_part, store, name, data)
+            part = _write_part_beside(store, name, data)
             _exports(task, store, a.result)
         except Exception as exc:
             a = _failed(a, exc)
