@@ -9,6 +9,7 @@ stand-in for a native crash or the kernel's OOM killer on that file."""
 
 from __future__ import annotations
 
+import json
 import shutil
 import sys
 import threading
@@ -154,9 +155,34 @@ def test_a_batch_cancelled_while_the_run_goes_on_loses_nothing(tmp_path: Path) -
             assert runner.is_alive(), "the run ended before its first batch was cancelled"
             time.sleep(0.005)
         client.cancel([Future(_task_key(first), client=client)], force=True)
+        written_first = json.loads(target.read_text())["started"]
         runner.join(timeout=600)
     report = result["report"]
     assert not report.lost
     assert sorted(o["recording"] for o in seen) == sorted(t.rid for t in tasks)  # once each
     assert {o["status"] for o in seen} == {"done"}
+    # the first recording reported from the output folder, not computed again
+    (reported,) = [o for o in seen if o["recording"] == first[0].rid]
+    assert reported["started"] == written_first
+    assert json.loads(target.read_text())["started"] == written_first
     assert report.plan.counts() == {"done": N, "stale": 0, "failed": 0, "pending": 0}
+
+
+def test_an_outcome_there_before_the_run_is_not_taken_for_this_runs(tmp_path: Path) -> None:
+    """``--force`` recomputes recordings whose outcome is current: when such a recording's
+    task is lost, the outcome left by the earlier run (its ``started``) is not reported as
+    this run's; one written since is."""
+    from gaitscope.study._run import written
+    from gaitscope.study._store import Store
+    from gaitscope.study._task import run_recording
+
+    study = write_demo_study(tmp_path / "s", 1, duration_s=15.0, seed=33)
+    task = plan_study(load_study(study)).recordings[0].task
+    store = Store(task.out)
+    assert written(store, task) is None  # nothing written yet
+    earlier = run_recording(task)
+    assert written(store, task)["started"] == earlier["started"]
+    assert written(store, task, earlier["started"]) is None  # the earlier run's
+    again = run_recording(task)
+    assert again["started"] != earlier["started"]
+    assert written(store, task, earlier["started"])["started"] == again["started"]

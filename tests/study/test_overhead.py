@@ -318,27 +318,6 @@ def test_an_outcome_cut_short_or_with_zeroed_blocks_leaves_its_recording_pending
     assert plan_study(load_study(study)).recordings[0].status == "done"
 
 
-def test_a_recording_with_an_arrow_part_of_another_layout_is_pending_and_replaced(
-    tmp_path: Path,
-) -> None:
-    """Results written by a development version whose parts were Arrow IPC files
-    (``<key>.arrow``): no part under its name, so the recording is pending; computing it
-    again leaves only its Parquet part."""
-    study, plan = _done_study(tmp_path, 1)
-    task = plan.recordings[0].task
-    part = Path(plan.out) / stride_part(task.rid, task.key)
-    old = part.with_suffix(".arrow")
-    table = pq.read_table(part)
-    with pa.ipc.new_file(old, table.schema) as writer:
-        writer.write_table(table)
-    part.unlink()
-    again = plan_study(load_study(study))
-    assert [r.status for r in again.recordings] == ["pending"]
-    assert run_recording(again.recordings[0].task)["status"] == "done"
-    assert sorted(p.name for p in part.parent.iterdir()) == [part.name]
-    assert plan_study(load_study(study)).counts()["done"] == 1
-
-
 def test_a_part_that_cannot_be_written_makes_its_recording_failed_with_the_reason(
     tmp_path: Path,
 ) -> None:

@@ -25,7 +25,6 @@ from gaitscope._version import __version__
 from gaitscope.study._plan import StudyPlan, stride_part
 from gaitscope.study._store import Store
 from gaitscope.study._summary import front_values, summary_table
-from gaitscope.study._task import write_parquet
 
 
 @dataclass(frozen=True)
@@ -61,6 +60,21 @@ def read_parts(store: Store, names: list[str]) -> Any:
     if not tables:
         return None
     return pa.concat_tables(tables, promote_options="permissive")
+
+
+def write_parquet(store: Store, name: str, table: Any) -> None:
+    """Write ``table`` to ``name`` with the cheapest encoding that keeps its schema (units and
+    descriptions in the field metadata): dictionaries for the text columns only (a float
+    column's dictionary costs twice its writing and saves nothing), Snappy, statistics."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    text = [f.name for f in table.schema if pa.types.is_string(f.type)]
+
+    buffer = pa.BufferOutputStream()  # one write to the file, not one per page
+    pq.write_table(table, buffer, use_dictionary=text)
+    # the encoded file written from Arrow's buffer itself (no second copy as bytes)
+    store.write(name, lambda f: f.write(buffer.getvalue()))
 
 
 def _write_table(store: Store, name: str, table: Any) -> None:

@@ -338,7 +338,8 @@ def run_tasks(
         if len(group) == 1:
             for task in unwritten:
                 lose(task, error)
-        elif unwritten:  # one per task: the retry limit then counts per recording
+        elif unwritten and not stop.is_set():  # cancelled: they stay pending
+            # one per task: the retry limit then counts per recording
             again = submit([[t] for t in unwritten])
             with lock:
                 if stop.is_set():  # cancelled meanwhile: they stay pending

@@ -59,28 +59,12 @@ def _strides_table(task: Task, gait: Any) -> Any:
     return pa.Table.from_arrays(arrays, schema=pa.schema(fields, strides.schema.metadata))
 
 
-def write_parquet(store: Store, name: str, table: Any, *, sync_folder: bool = True) -> None:
-    """Write ``table`` to ``name`` with the cheapest encoding that keeps its schema (units and
-    descriptions in the field metadata): dictionaries for the text columns only (a float
-    column's dictionary costs twice its writing and saves nothing), Snappy, statistics.
-    ``sync_folder``: as :meth:`Store.write`."""
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    text = [f.name for f in table.schema if pa.types.is_string(f.type)]
-
-    buffer = pa.BufferOutputStream()  # one write to the file, not one per page
-    pq.write_table(table, buffer, use_dictionary=text)
-    # the encoded file written from Arrow's buffer itself (no second copy as bytes)
-    store.write(name, lambda f: f.write(buffer.getvalue()), sync_folder=sync_folder)
-
-
 def part_bytes(table: Any) -> Any:
     """``table`` (a recording's stride part) as a Parquet file, its schema (units and
     descriptions in the field metadata) kept, encoded for a small file read whole: the text
     columns (the recording's id and manifest values, repeated) as dictionaries, no column
     statistics (no reader of a part skips its row group) and no compression (the floats do
-    not compress). About 20 % less writing than :func:`write_parquet`'s encoding; the same
+    not compress). About 20 % less writing than the study tables' encoding; the same
     table read back. A pyarrow buffer."""
     import pyarrow as pa
     import pyarrow.parquet as pq
@@ -134,8 +118,7 @@ def _exports(task: Task, store: Store, result: Any) -> list[str]:
 
 
 def _remove_older_parts(store: Store, task: Task) -> None:
-    """Parts of this recording left by earlier inputs (another key) or another layout (the
-    Arrow IPC parts, ``<key>.arrow``, of a development version). Not the hidden temporary
+    """Parts of this recording left by earlier inputs (another key). Not the hidden temporary
     files: another writer of the same recording may be writing its part (a cancelled batch
     finishing the recording in hand while it runs again alone); a killed writer's are
     removed when the next run starts."""
