@@ -113,3 +113,45 @@ def test_the_moving_masks_are_computed_on_the_pool_beside_the_algorithms(
         assert mask is not None
         np.testing.assert_array_equal(result.units[unit].moving, mask)
     assert len(computed) == len(result.units)  # reading it again computes nothing
+    assert all(not result.units[u].moving.flags.writeable for u in reference)  # shared
+
+
+def test_an_inline_run_leaves_each_moving_mask_to_its_first_reader(
+    gaitwatch_rec: gaitscope.Recording, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    computed: list[str | None] = []
+    moving_of = _engine._moving_of
+
+    def computing(fs: float, inputs: Any) -> Any:
+        computed.append(inputs.signals.unit)
+        return moving_of(fs, inputs)
+
+    monkeypatch.setattr(_engine, "_moving_of", computing)
+    with thread_limit(1):  # one thread: nothing runs beside the caller
+        result = process(gaitwatch_rec, cache=ResultCache())
+    assert computed == []  # a gait analysis, which reads no mask, pays for none
+    unit = next(iter(result.units))
+    assert result.units[unit].moving is not None and computed == [unit]
+
+
+def test_ctrl_c_in_an_inline_task_is_raised_at_once() -> None:
+    from gaitscope._threads import InlineExecutor
+
+    ran: list[str] = []
+
+    def interrupted() -> None:
+        raise KeyboardInterrupt
+
+    pool = LongestFirst(InlineExecutor())
+    with pytest.raises(KeyboardInterrupt):
+        for task in (interrupted, lambda: ran.append("next unit")):
+            pool.submit_costed(1.0, task)
+    assert ran == []  # not the next unit's calibration and algorithms first
+
+
+def test_a_task_refused_by_a_shut_down_pool_leaves_nothing_queued() -> None:
+    pool = LongestFirst(ThreadPoolExecutor(1))
+    pool.shutdown()
+    with pytest.raises(RuntimeError, match="shutdown"):
+        pool.submit_costed(1.0, int, "1")
+    assert pool._queue == []

@@ -316,7 +316,7 @@ def _calibrate_and_queue(
         for name, prm in plan.algorithms
     ]  # fmt: skip
     moving = None
-    if cal.moving is not None and outputs:
+    if cal.moving is not None and outputs and not pool.inline:  # inline: left to its reader
         moving = pool.submit_costed(moving_mask_cost(n_axes, n), cal.moving)
     return _Queued(cal, outputs, moving)
 
@@ -339,7 +339,10 @@ def _unit_result(unit: str, queued: _Queued) -> UnitResult:
             notes[name] = tuple(SignalWarning("dead_input", g) for g in gone)
     moving = cal.moving
     if queued.moving is not None:
-        moving = functools.partial(_given, queued.moving.result())
+        mask = queued.moving.result()
+        if mask is not None:  # every reader gets this one array: none may change it
+            mask.setflags(write=False)
+        moving = functools.partial(_given, mask)
     return UnitResult(
         unit, cal.calibrated, orientation, cal.spikes,
         warnings=(*cal.warnings, *(f"{unit}: {r}" for r in skipped.values())),
@@ -451,6 +454,7 @@ def process(
         except BaseException:
             if cancel is not None:
                 cancel.set()
+            pool.shutdown(wait=True, cancel_futures=True)  # the queued tasks not started
             raise
     results = {u: results[u] for u in plan.units}
     tracker.check()

@@ -23,6 +23,8 @@ from collections.abc import Callable, Iterable
 from concurrent.futures import Executor, Future
 from typing import Any, TypeVar
 
+from gaitscope._threads import InlineExecutor
+
 T = TypeVar("T")
 
 #: Thread CPU in ns per sample and per input axis of the built-in algorithms (warm).
@@ -86,10 +88,27 @@ class LongestFirst(Executor):
     def submit_costed(self, priority: float, fn: Callable[..., T], /, *args: Any) -> Future[T]:
         """Queue ``fn(*args)``; the workers take the ready task of largest ``priority`` first."""
         future: Future[T] = Future()
+        entry = (-priority, next(self._order), future, fn, args)
         with self._lock:
-            heapq.heappush(self._queue, (-priority, next(self._order), future, fn, args))
-        self._pool.submit(self._run_next)
+            heapq.heappush(self._queue, entry)
+        try:
+            self._pool.submit(self._run_next)
+        except BaseException:  # the pool is shut down (no job will run this task), or an
+            # inline task's Ctrl-C
+            with self._lock:
+                left = [e for e in self._queue if e is not entry]
+                if len(left) < len(self._queue):  # not run: no job will take it
+                    self._queue[:] = left
+                    heapq.heapify(self._queue)
+                    future.cancel()
+            raise
         return future
+
+    @property
+    def inline(self) -> bool:
+        """Whether the tasks run in the submitting thread (an inline pool): nothing runs
+        beside the caller."""
+        return isinstance(self._pool, InlineExecutor)
 
     def submit(self, fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> Future[T]:
         """Queue ``fn`` with priority 0 (after every costed task that is waiting)."""
@@ -104,6 +123,8 @@ class LongestFirst(Executor):
             result = fn(*args)
         except BaseException as exc:  # kept in the future, as a pool's worker keeps it
             future.set_exception(exc)
+            if not isinstance(exc, Exception):  # Ctrl-C, SystemExit: not held back either
+                raise
         else:
             future.set_result(result)
 
