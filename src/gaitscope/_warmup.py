@@ -66,9 +66,15 @@ def _process_every_algorithm(rec: Recording) -> int:
 
 
 def _calibrate(rec: Recording) -> None:
-    """The calibration fits' kernels (rest detection) on every unit's accelerometer."""
-    from gaitscope.calibration import detect_static, session_inputs
+    """The calibration fits' kernels (rest detection) on every unit's accelerometer, and the
+    affine map on whole (N, 3) samples, as a fit checks its result (processing applies it
+    column by column)."""
+    import numpy as np
 
+    from gaitscope.calibration import detect_static, session_inputs
+    from gaitscope.calibration.models.affine import affine
+
+    affine(np.zeros((4, 3)), np.eye(3), np.zeros(3))
     for unit in rec.units:
         if "acc" not in rec.device.unit(unit).sensors:
             continue

@@ -258,6 +258,10 @@ def check_range(
     if x.dtype.kind != "f":
         x = x.astype(np.float64)
     mask = np.zeros(0, dtype=bool) if moving is None else np.asarray(moving, dtype=bool)
+    # read-only views (no copy): one compiled kernel whether a caller's arrays are writeable
+    x, mask = x.view(), mask.view()
+    x.setflags(write=False)
+    mask.setflags(write=False)
     n, inside, lo, hi = _range_counts(x, rng.low, rng.high, mask, rng.while_moving)
     if n == 0:
         return None
