@@ -107,23 +107,28 @@ class Table:
         }
 
     # -- Arrow / pandas ----------------------------------------------------------------------
-    def to_arrow(self) -> pa.Table:
-        """A ``pyarrow.Table``; each field's metadata has ``unit`` and ``description``."""
+    def to_arrow(self, *, leading: Mapping[str, str] | None = None) -> pa.Table:
+        """A ``pyarrow.Table``; each field's metadata has ``unit`` and ``description``.
+
+        ``leading``: text columns put in front, each name's value repeated on every row (no
+        field metadata; a study's recording id and manifest values). The schema of a column
+        set is built once and reused (:func:`_arrow_schema`): a study writes the same
+        columns for every recording."""
         import json
 
         import pyarrow as pa
 
-        fields, arrays = [], []
-        for name, values in self.columns.items():
-            arr = _arrow_array(values)
-            meta = {
-                "unit": self.units.get(name, ""),
-                "description": self.descriptions.get(name, ""),
-            }
-            fields.append(pa.field(name, arr.type, metadata=meta))
-            arrays.append(arr)
-        schema = pa.schema(fields, metadata={"gaitscope": json.dumps(self.metadata, default=str)})
-        return pa.Table.from_arrays(arrays, schema=schema)
+        n = len(self)
+        leading = leading or {}
+        arrays = [pa.repeat(pa.scalar(v, pa.string()), n) for v in leading.values()]
+        values = [_arrow_array(v) for v in self.columns.values()]
+        described = tuple(
+            (name, arr.type, self.units.get(name, ""), self.descriptions.get(name, ""))
+            for name, arr in zip(self.columns, values, strict=True)
+        )
+        meta = json.dumps(self.metadata, default=str)
+        schema = _arrow_schema(tuple(leading), described, meta)
+        return pa.Table.from_arrays(arrays + values, schema=schema)
 
     def __arrow_c_stream__(self, requested_schema: Any = None) -> Any:
         """The Arrow PyCapsule stream interface (``pyarrow.table(t)``, polars, DuckDB...)."""
@@ -163,6 +168,31 @@ class Table:
         raise GaitScopeError(
             f"{path}: cannot write a table as {suffix or 'no suffix'}; use .csv or .parquet"
         )
+
+
+#: Schemas of :meth:`Table.to_arrow`, by column set (bounded: cleared when full).
+_SCHEMAS: dict[tuple[Any, ...], Any] = {}
+
+
+def _arrow_schema(leading: tuple[str, ...], described: tuple[Any, ...], meta: str) -> Any:
+    """The Arrow schema of ``leading`` text fields then ``described`` ones ((name, type,
+    unit, description) each, the unit and description as field metadata), with ``meta`` as
+    the schema's ``gaitscope`` metadata; built once per column set."""
+    import pyarrow as pa
+
+    key = (leading, described, meta)
+    schema = _SCHEMAS.get(key)
+    if schema is None:
+        fields = [pa.field(name, pa.string()) for name in leading]
+        fields += [
+            pa.field(name, kind, metadata={"unit": unit, "description": description})
+            for name, kind, unit, description in described
+        ]
+        schema = pa.schema(fields, metadata={"gaitscope": meta})
+        if len(_SCHEMAS) >= 64:
+            _SCHEMAS.clear()
+        _SCHEMAS[key] = schema
+    return schema
 
 
 def _arrow_array(values: NDArray[Any]) -> Any:

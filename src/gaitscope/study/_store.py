@@ -166,10 +166,3 @@ class Store:
             shutil.rmtree(target, ignore_errors=True)
         elif self.fs.exists(target):
             self.fs.rm(target, recursive=True)
-
-    def open_read(self, name: str) -> IO[bytes]:
-        """``name`` opened for reading (a local file or an fsspec file)."""
-        target = self.path(name)
-        if self.local:
-            return open(target, "rb")
-        return self.fs.open(target, "rb")

@@ -127,44 +127,64 @@ def summary_record(gait: Any, status: str, error: str, duration_s: float) -> dic
     return {"columns": names, "units": [units.get(n, "") for n in names], "rows": values}
 
 
-def _float(value: Any) -> float:
-    return math.nan if value is None else float(value)
-
-
 def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any]]]) -> Any:
     """The summary table of ``recordings`` — (front values, summary record) pairs, in the
-    table's order — or None when there are none."""
+    table's order — or None when there are none.
+
+    Each record's float values are converted as one NumPy block (JSON's ``null`` → NaN, the
+    strings ``"inf"`` / ``"-inf"`` → ±inf), not value by value; a column a recording lacks
+    is masked (null)."""
     import pyarrow as pa
 
-    fronts: list[str] = []
-    names: list[str] = []
+    fronts: dict[str, list[Any]] = {}  # front columns, in order of first appearance
+    names: dict[str, int] = {}  # summary columns → their index, in order of first appearance
     units: dict[str, str] = {}
-    columns: dict[str, list[Any]] = {}
+    blocks: list[tuple[int, list[str], Any]] = []  # (first row, columns, values (k, m))
     n = 0
     for front, record in recordings:
         rows = record["rows"]
         k = len(rows)
         for name, value in front.items():
-            if name not in columns:
-                fronts.append(name)
-                columns[name] = [None] * n
-            columns[name].extend([value] * k)
-        for i, name in enumerate(record["columns"]):
-            if name not in columns:
-                names.append(name)
+            column = fronts.get(name)
+            if column is None:
+                column = fronts[name] = [None] * n
+            column.extend([value] * k)
+        columns = record["columns"]
+        for i, name in enumerate(columns):
+            if name not in names:
+                names[name] = len(names)
                 units[name] = record["units"][i]
-                columns[name] = [None] * n
-            text = name in TEXT_COLUMNS
-            columns[name].extend(row[i] if text else _float(row[i]) for row in rows)
+        block = np.empty((k, len(columns)), dtype=object)
+        if k:
+            block[:] = rows  # k rows of len(columns) values: no per-value Python work
+        blocks.append((n, columns, block))
         n += k
-        for values in columns.values():  # columns this recording does not have: null
-            values.extend([None] * (n - len(values)))
+        for column in fronts.values():  # front columns this recording does not have: null
+            column.extend([None] * (n - len(column)))
     if n == 0:
         return None
-    arrays = [pa.array(columns[name], pa.string()) for name in fronts]
+    values = np.full((n, len(names)), np.nan, order="F")  # every column contiguous
+    valid = np.zeros((n, len(names)), dtype=bool, order="F")
+    text: dict[str, list[Any]] = {name: [None] * n for name in names if name in TEXT_COLUMNS}
+    for first, columns, block in blocks:
+        k = block.shape[0]
+        numeric = [i for i, name in enumerate(columns) if name not in TEXT_COLUMNS]
+        for i, name in enumerate(columns):
+            if name in TEXT_COLUMNS:
+                text[name][first : first + k] = block[:, i].tolist()
+        where = [names[columns[i]] for i in numeric]
+        floats = block[:, numeric]
+        floats[np.equal(floats, None)] = np.nan  # type: ignore[call-overload]  # JSON null: NaN
+        values[first : first + k, where] = floats.astype(np.float64)  # "inf" → inf
+        valid[first : first + k, where] = True
+    arrays = [pa.array(fronts[name], pa.string()) for name in fronts]
     fields = [pa.field(name, pa.string()) for name in fronts]
-    for name in names:
-        kind = pa.string() if name in TEXT_COLUMNS else pa.float64()
-        arrays.append(pa.array(columns[name], kind))
+    for name, j in names.items():
+        if name in TEXT_COLUMNS:
+            arrays.append(pa.array(text[name], pa.string()))
+            kind = pa.string()
+        else:
+            arrays.append(pa.array(values[:, j], pa.float64(), mask=~valid[:, j]))
+            kind = pa.float64()
         fields.append(pa.field(name, kind, metadata={"unit": units[name]}))
     return pa.Table.from_arrays(arrays, schema=pa.schema(fields))

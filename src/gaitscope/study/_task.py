@@ -47,16 +47,11 @@ def _worker_name() -> str:
 
 
 def _strides_table(task: Task, gait: Any) -> Any:
-    import pyarrow as pa
-
-    strides = gait.strides.to_arrow()
-    n = strides.num_rows
+    """The recording's stride table with its id and manifest values in front (each repeated
+    at once, not a list of n Python strings per column; the schema built once per column
+    set: :meth:`gaitscope.gait.Table.to_arrow`)."""
     front = front_values(task.rid, task.path, task.device, task.sha256, task.columns)
-    # each front value repeated at once (not a list of n Python strings per column)
-    arrays = [pa.repeat(pa.scalar(v, pa.string()), n) for v in front.values()]
-    arrays += strides.columns
-    fields = [pa.field(k, pa.string()) for k in front] + list(strides.schema)
-    return pa.Table.from_arrays(arrays, schema=pa.schema(fields, strides.schema.metadata))
+    return gait.strides.to_arrow(leading=front)
 
 
 def part_bytes(table: Any) -> Any:
