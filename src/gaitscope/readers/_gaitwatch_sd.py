@@ -23,31 +23,36 @@ from gaitscope.readers._gaitwatch_header import (
 )
 from gaitscope.recording import QualityFlag
 
+#: Leading bytes of a block that the header test reads (NChannels at 3 … SampFreq at 46-47).
+_TESTED_BYTES = 48
 
-def _u16(blocks: NDArray[np.uint8], at: int) -> NDArray[np.int64]:
-    return blocks[:, at].astype(np.int64) | (blocks[:, at + 1].astype(np.int64) << 8)
 
-
-def _u32(blocks: NDArray[np.uint8], at: int) -> NDArray[np.int64]:
-    return _u16(blocks, at) | (_u16(blocks, at + 2) << 16)
+def _field(head: NDArray[np.uint8], at: int, dtype: str) -> NDArray[np.unsignedinteger]:
+    """The little-endian unsigned field at byte ``at`` of every row of ``head``."""
+    size = np.dtype(dtype).itemsize
+    return np.ascontiguousarray(head[:, at : at + size]).view(dtype)[:, 0]
 
 
 def find_header_blocks(blocks: NDArray[np.uint8]) -> list[int]:
-    """Indices of blocks that are self-consistent GaitWatch headers, not inside other data."""
+    """Indices of blocks that are self-consistent GaitWatch headers, not inside other data.
+
+    The fields are read from one contiguous copy of every block's first 48 bytes (3 MB for a
+    1-hour card): one pass over the card image, not one strided pass per byte read (twice per
+    read: the device's detection and the reader)."""
     n = blocks.shape[0]
     if n == 0:
         return []
-    index = np.arange(n)
-    first = _u32(blocks, 22)
-    last = _u32(blocks, 26)
-    n_ch = blocks[:, 3].astype(np.int64)
+    head = np.ascontiguousarray(blocks[:, :_TESTED_BYTES])
+    first = _field(head, 22, "<u4")
+    last = _field(head, 26, "<u4")
+    n_ch = head[:, 3]
     ok = (
-        (first == index)
+        (first == np.arange(n))
         & (last > first)
         & (n_ch >= 1)
         & (n_ch <= 64)
-        & np.isin(_u16(blocks, 46), SAMPLING_RATES_HZ)
-        & (_u32(blocks, 18) > 0)
+        & np.isin(_field(head, 46, "<u2"), SAMPLING_RATES_HZ)
+        & (_field(head, 18, "<u4") > 0)
     )
     found: list[int] = []
     covered_until = -1
