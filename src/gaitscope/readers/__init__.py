@@ -16,7 +16,7 @@ from gaitscope.readers._detect import detect_device, looks_like_recording
 from gaitscope.readers._gaitwatch import read_gaitwatch
 from gaitscope.readers._gaitwatch_header import GaitWatchHeader
 from gaitscope.readers._gaitwatch_sd import list_sd_recordings
-from gaitscope.readers._hashing import file_stamp, known_sha256, sha256_file
+from gaitscope.readers._hashing import file_stamp, known_sha256, sha256_file, start_sha256
 from gaitscope.readers._mat import read_mat
 from gaitscope.readers._recording_index import refuse_recording_index
 from gaitscope.recording import Recording
@@ -48,15 +48,18 @@ def read(
         raise ReadError(path, "no such file")
     if path.is_dir():
         raise ReadError(path, "is a directory, not a recording")
+    # The file's hash (its provenance) is read on a thread of its own from the start: it
+    # overlaps the device's detection too, not only the reader's parsing.
+    sha256 = start_sha256(path)
     spec = detect_device(path) if device is None else load_device(device)
     if spec.format.kind == "gaitwatch":
-        return read_gaitwatch(path, spec, recording)
+        return read_gaitwatch(path, spec, recording, sha256=sha256)
     refuse_recording_index(path, recording, f"a {spec.name} file")
     if spec.format.kind == "mat":
-        return read_mat(path, spec)
+        return read_mat(path, spec, sha256=sha256)
     if spec.format.kind == "binary":
-        return read_binary(path, spec)
-    return read_csv(path, spec)
+        return read_binary(path, spec, sha256=sha256)
+    return read_csv(path, spec, sha256=sha256)
 
 
 __all__ = [

@@ -9,6 +9,7 @@ frames and says how many bytes were left over.
 
 from __future__ import annotations
 
+from concurrent.futures import Future
 from pathlib import Path
 
 import numpy as np
@@ -52,11 +53,11 @@ def _column(frames: NDArray[np.void], name: str) -> NDArray[np.number]:
     return values.astype(np.int64)
 
 
-def read_binary(path: Path, device: DeviceSpec) -> Recording:
+def read_binary(path: Path, device: DeviceSpec, *, sha256: Future[str] | None = None) -> Recording:
     """Read a binary frame recording following ``device``."""
     fmt = device.format
     assert isinstance(fmt, BinaryFormat)
-    digest = start_sha256(path)
+    digest = sha256 if sha256 is not None else start_sha256(path)
     frames, leftover = read_frames(path, fmt)
     names = [f.name for f in fmt.frame]
     wanted = used_channels(device, path)

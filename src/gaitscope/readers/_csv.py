@@ -7,6 +7,7 @@ needs no code. Only the columns the description uses are parsed.
 
 from __future__ import annotations
 
+from concurrent.futures import Future
 from pathlib import Path
 
 import numpy as np
@@ -28,11 +29,11 @@ def _as_counts(values: NDArray[np.float64]) -> NDArray[np.number]:
     return values
 
 
-def read_csv(path: Path, device: DeviceSpec) -> Recording:
+def read_csv(path: Path, device: DeviceSpec, *, sha256: Future[str] | None = None) -> Recording:
     """Read a delimited text recording following ``device``."""
     fmt = device.format
     assert isinstance(fmt, CsvFormat)
-    digest = start_sha256(path)
+    digest = sha256 if sha256 is not None else start_sha256(path)
     refs = used_channels(device, path)
     parsed = parse_table(path, read_text(path, fmt), fmt, refs)
     table = ChannelTable(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from concurrent.futures import Future
 from pathlib import Path
 
 import numpy as np
@@ -22,15 +23,18 @@ def is_mat_file(head: bytes) -> bool:
     return head.startswith((b"MATLAB 5.0", b"MATLAB 7.3"))
 
 
-def read_gaitwatch(path: Path, device: DeviceSpec, recording_index: int = 0) -> Recording:
-    """Read a GaitWatch ``.mat`` file or card image following ``device``'s channel map."""
+def read_gaitwatch(
+    path: Path, device: DeviceSpec, recording_index: int = 0, *, sha256: Future[str] | None = None
+) -> Recording:
+    """Read a GaitWatch ``.mat`` file or card image following ``device``'s channel map
+    (``sha256``: the file's hash, already started; else started here)."""
     fmt = device.format
     assert isinstance(fmt, GaitWatchFormat)
     with open(path, "rb") as f:
         head = f.read(128)
     if not head:
         raise ReadError(path, "the file is empty")
-    digest = start_sha256(path)
+    digest = sha256 if sha256 is not None else start_sha256(path)
     n_on_card = 1
     if is_mat_file(head):
         refuse_recording_index(path, recording_index, "a GaitWatch .mat file")

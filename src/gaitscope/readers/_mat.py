@@ -9,6 +9,7 @@ new MATLAB layout needs a YAML file and no code.
 from __future__ import annotations
 
 import re
+from concurrent.futures import Future
 from pathlib import Path
 from typing import Any
 
@@ -91,11 +92,11 @@ def _non_finite_flag(names: list[str], columns: list[NDArray[Any]]) -> QualityFl
     )
 
 
-def read_mat(path: Path, device: DeviceSpec) -> Recording:
+def read_mat(path: Path, device: DeviceSpec, *, sha256: Future[str] | None = None) -> Recording:
     """Read a MATLAB recording following ``device``."""
     fmt = device.format
     assert isinstance(fmt, MatFormat)
-    digest = start_sha256(path)
+    digest = sha256 if sha256 is not None else start_sha256(path)
     refs = used_channels(device, path)
     tree = load_mat(path)
     names: list[str] = []

@@ -1,0 +1,46 @@
+"""A recording's SHA-256 (its provenance) is read while its device is detected, not after."""
+
+from __future__ import annotations
+
+import hashlib
+import threading
+from pathlib import Path
+
+import pytest
+
+import gaitscope
+import gaitscope.readers as readers
+from gaitscope.readers import _hashing
+from tests.readers.gaitwatch_files import card_image, smooth_data
+
+
+def test_the_files_hash_starts_before_its_device_is_detected(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = tmp_path / "card.img"
+    path.write_bytes(card_image([smooth_data(400)]))
+    hashing = threading.Event()
+    seen_while_detecting: list[bool] = []
+    real_hash, real_detect = _hashing.sha256_file, readers.detect_device
+
+    def sha256_file(p: str | Path, chunk_size: int = 1 << 22) -> str:
+        hashing.set()
+        return real_hash(p, chunk_size)
+
+    def detect_device(p: Path, *args: object) -> object:
+        # the hash of an earlier start runs on its own thread: seen here within seconds
+        seen_while_detecting.append(hashing.wait(timeout=5.0))
+        return real_detect(p, *args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(_hashing, "sha256_file", sha256_file)
+    monkeypatch.setattr(readers, "detect_device", detect_device)
+    rec = gaitscope.read(path)
+    assert seen_while_detecting == [True]
+    assert rec.metadata.sha256 == hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_a_given_device_is_read_with_the_files_hash(tmp_path: Path) -> None:
+    path = tmp_path / "card.img"
+    path.write_bytes(card_image([smooth_data(400)]))
+    rec = gaitscope.read(path, "gaitwatch")
+    assert rec.metadata.sha256 == hashlib.sha256(path.read_bytes()).hexdigest()
