@@ -14,11 +14,14 @@ signals of dead channels (NaN throughout) are not offered.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
-from typing import TYPE_CHECKING
+from concurrent.futures import Executor, Future, ThreadPoolExecutor
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from gaitscope._threads import InlineExecutor, max_threads
 from gaitscope.orientation import get_algorithm
 from gaitscope.pipeline import _naming as naming
 from gaitscope.pipeline._inputs import live_columns
@@ -113,7 +116,14 @@ def _plausible(
     return () if warning is None else (warning,)
 
 
-def _orientation_signals(rec: Recording, result: UnitResult, out: dict[str, Signal]) -> None:
+#: Plausibility checks not yet done: signal id → the future of its checks' warnings (put
+#: before the signal's own warnings once done).
+_Pending = dict[str, "Future[tuple[SignalWarning, ...]]"]
+
+
+def _orientation_signals(
+    rec: Recording, result: UnitResult, out: dict[str, Signal], jobs: Executor, pending: _Pending
+) -> None:
     unit = result.unit
     spec = rec.device.unit(unit)
     label = spec.label
@@ -123,10 +133,10 @@ def _orientation_signals(rec: Recording, result: UnitResult, out: dict[str, Sign
         for angle in sorted(orientation.angles, key=lambda a: ANGLE_ORDER.index(a)):
             sid = naming.angle_id(unit, angle, name)
             values = orientation.angles[angle]
-            checks = _plausible(values, spec.segment, angle, result.moving)
+            pending[sid] = jobs.submit(_plausible, values, spec.segment, angle, result.moving)
             out[sid] = Signal(
                 sid, naming.angle_name(label, angle, algo_label), "Orientation", "deg",
-                rec.time, values, unit, (*checks, *notes),
+                rec.time, values, unit, notes,
             )  # fmt: skip
         if "motion" in orientation.extra:
             sid = f"{unit}/motion/{name}"
@@ -136,9 +146,21 @@ def _orientation_signals(rec: Recording, result: UnitResult, out: dict[str, Sign
             )  # fmt: skip
 
 
-def _knee_signals(
-    rec: Recording, results: Mapping[str, UnitResult], out: dict[str, Signal]
-) -> None:
+def _knee_flexion(
+    thigh_pitch: np.ndarray, shank_pitch: np.ndarray
+) -> tuple[np.ndarray, tuple[SignalWarning, ...]]:
+    """Knee flexion (deg: thigh pitch − shank pitch) and its plausibility check."""
+    flexion = thigh_pitch - shank_pitch
+    return flexion, _plausible(flexion, "knee", "flexion", None)
+
+
+#: A knee angle being computed: id, display name, unit id, its inputs' warnings, the job.
+_Knee = tuple[str, str, str, tuple[SignalWarning, ...], "Future[Any]"]
+
+
+def _knee_signals(rec: Recording, results: Mapping[str, UnitResult], jobs: Executor) -> list[_Knee]:
+    """The knee angles' jobs, per side and algorithm (:func:`_knee_flexion`)."""
+    made: list[_Knee] = []
     device = rec.device
     for side in ("right", "left"):
         thigh = next((u for u in device.units if u.side == side and u.segment == "thigh"), None)
@@ -149,29 +171,59 @@ def _knee_signals(
         for name in t_res:
             if name in s_res and "pitch" in t_res[name].angles and "pitch" in s_res[name].angles:
                 sid = f"{side}_knee/flexion/{name}"
-                flexion = t_res[name].angles["pitch"] - s_res[name].angles["pitch"]
+                job = jobs.submit(
+                    _knee_flexion, t_res[name].angles["pitch"], s_res[name].angles["pitch"]
+                )
                 notes = dict.fromkeys(
                     (*input_warnings(results[thigh.id], name),
                      *input_warnings(results[shank.id], name))
                 )  # fmt: skip
-                checks = _plausible(flexion, "knee", "flexion", None)
-                out[sid] = Signal(
-                    sid, f"Flexion-{get_algorithm(name).label}-{side.capitalize()} Knee",
-                    "Orientation", "deg", rec.time, flexion, f"{side}_knee", (*checks, *notes),
-                )  # fmt: skip
+                label = f"Flexion-{get_algorithm(name).label}-{side.capitalize()} Knee"
+                made.append((sid, label, f"{side}_knee", tuple(notes), job))
+    return made
+
+
+def _knee_results(rec: Recording, made: list[_Knee], out: dict[str, Signal]) -> None:
+    for sid, label, unit_id, known, job in made:
+        flexion, checks = job.result()
+        out[sid] = Signal(
+            sid, label, "Orientation", "deg", rec.time, flexion, unit_id, (*checks, *known)
+        )
+
+
+#: Threads the catalogue's plausibility checks and knee angles run on (one compiled pass or
+#: one subtraction per 1-hour signal, ≈ 1-3 ms each, 38 of them for a GaitWatch card).
+CATALOGUE_THREADS = 2
 
 
 def build_catalogue(rec: Recording, results: Mapping[str, UnitResult]) -> dict[str, Signal]:
-    """Every signal of the processed units, in the order of the 2014 lists."""
+    """Every signal of the processed units, in the order of the 2014 lists.
+
+    The orientation angles' plausibility checks and the knee angles run on
+    :data:`CATALOGUE_THREADS` threads (the compiled check and NumPy's subtraction release the
+    GIL) while the other signals are listed; the catalogue is the same in any order."""
+    workers = max_threads(CATALOGUE_THREADS)
+    jobs = InlineExecutor() if workers == 1 else ThreadPoolExecutor(workers, "gaitscope-catalogue")
+    with jobs:
+        return _build(rec, results, jobs)
+
+
+def _build(rec: Recording, results: Mapping[str, UnitResult], jobs: Executor) -> dict[str, Signal]:
     raw: dict[str, Signal] = {}
     cal: dict[str, Signal] = {}
     ori: dict[str, Signal] = {}
+    pending: _Pending = {}
+    for result in results.values():
+        _orientation_signals(rec, result, ori, jobs, pending)
+    knees = _knee_signals(rec, results, jobs)
     for result in results.values():
         _raw_signals(rec, result, raw)
         _spike_signals(rec, result, raw)
         _calibrated_signals(rec, result, cal)
-        _orientation_signals(rec, result, ori)
-    _knee_signals(rec, results, ori)
+    _knee_results(rec, knees, ori)
+    for sid, checks in pending.items():
+        signal = ori[sid]
+        ori[sid] = dataclasses.replace(signal, warnings=(*checks.result(), *signal.warnings))
     for signal in (*raw.values(), *cal.values(), *ori.values()):
         signal.values.setflags(write=False)
     return {**raw, **cal, **ori}
