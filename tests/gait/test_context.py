@@ -14,6 +14,7 @@ import gaitscope
 from gaitscope import gait, process
 from gaitscope.gait import reload_plugins
 from gaitscope.simulate import simulate
+from tests.plugin_dist import install_plugin
 
 PLUGIN = '''
 """A parameter estimator reporting which detectors' events it was given on the stride's foot."""
@@ -49,12 +50,11 @@ ESTIMATOR = DetectorsSeen()
 
 @pytest.fixture
 def estimator(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
-    (tmp_path / "gs_ctx_plugin.py").write_text(PLUGIN)
-    dist = tmp_path / "gs_ctx_plugin-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: gs-ctx-plugin\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text(
-        "[gaitscope.gait]\ndetectors_seen = gs_ctx_plugin:ESTIMATOR\n"
+    install_plugin(
+        tmp_path,
+        "gs_ctx_plugin",
+        PLUGIN,
+        "[gaitscope.gait]\ndetectors_seen = gs_ctx_plugin:ESTIMATOR\n",
     )
     monkeypatch.syspath_prepend(str(tmp_path))
     reload_plugins()

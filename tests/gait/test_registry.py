@@ -19,6 +19,7 @@ from gaitscope.gait import (
     plugin_errors,
     reload_plugins,
 )
+from tests.plugin_dist import install_plugin
 
 
 def test_builtins_are_listed_by_family_and_segment() -> None:
@@ -122,11 +123,7 @@ LOUDER = Louder()
 
 
 def _install(tmp: Path, entry_points: str) -> None:
-    (tmp / "gs_gait_plugin.py").write_text(PLUGIN)
-    dist = tmp / "gs_gait_plugin-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: gs-gait-plugin\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text(entry_points)
+    install_plugin(tmp, "gs_gait_plugin", PLUGIN, entry_points)
 
 
 @pytest.fixture

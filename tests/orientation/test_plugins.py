@@ -18,6 +18,7 @@ from gaitscope.orientation import (
     plugin_errors,
     reload_plugins,
 )
+from tests.plugin_dist import install_plugin
 
 PLUGIN = '''
 """A tiny third-party orientation algorithm: pitch from the gyroscope, scaled."""
@@ -81,12 +82,7 @@ ALGORITHMS = (MADGWICK_COPY,)
 
 def _install(tmp: Path, entry_points: str) -> Path:
     """A module plus a dist-info directory declaring its entry points, as pip would leave it."""
-    (tmp / "gs_demo_plugin.py").write_text(PLUGIN)
-    dist = tmp / "gs_demo_plugin-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: gs-demo-plugin\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text(entry_points)
-    return tmp
+    return install_plugin(tmp, "gs_demo_plugin", PLUGIN, entry_points)
 
 
 @pytest.fixture

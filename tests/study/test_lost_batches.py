@@ -23,6 +23,7 @@ import pytest
 from gaitscope.simulate import write_demo_study
 from gaitscope.study import Progress, load_study, plan_study, run_study
 from gaitscope.study._run import _task_key, batches, open_client
+from tests.plugin_dist import install_plugin
 
 #: Recordings of the study: on one task slot the first batch holds 8 (``batches``).
 N = 16
@@ -66,11 +67,9 @@ def crasher(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
 
     site = tmp_path / "site"
     site.mkdir()
-    (site / "gs_crash_plugin.py").write_text(PLUGIN)
-    dist = site / "gs_crash_plugin-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: gs-crash-plugin\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text("[gaitscope.gait]\ncrasher = gs_crash_plugin:DETECTOR\n")
+    install_plugin(
+        site, "gs_crash_plugin", PLUGIN, "[gaitscope.gait]\ncrasher = gs_crash_plugin:DETECTOR\n"
+    )
     monkeypatch.syspath_prepend(str(site))
     assert "crasher" in [a.name for a in reload_plugins()]
     yield site
