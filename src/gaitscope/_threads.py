@@ -74,6 +74,13 @@ class InlineExecutor(Executor):
         return future
 
 
+def pool_for(workers: int, thread_name_prefix: str = "") -> Executor:
+    """A pool of ``workers`` threads, or the calling thread (:class:`InlineExecutor`) for one."""
+    if workers == 1:
+        return InlineExecutor()
+    return ThreadPoolExecutor(workers, thread_name_prefix)
+
+
 class ProcessPool:
     """A process-wide thread pool started on first use and forgotten in a forked child
     (whose copy of the parent's pool has no threads: work submitted there would wait

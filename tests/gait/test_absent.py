@@ -51,10 +51,11 @@ def test_a_unit_of_its_segment_runs_the_estimator(walk: tuple[GroundTruth, Resul
     result = analyse(walk[1])  # every unit: the estimators measure
     measured = ~result.strides["excluded"]
     assert measured.sum() > 20
-    for column in ("knee_rom", "stride_length", "arm_swing"):
-        if column in result.strides.columns:
-            assert np.isfinite(result.strides[column][measured]).mean() > 0.8, column
-    assert "knee_rom" in result.strides.columns
+    made_by = {"knee_rom": "leg_angles", "stride_length": "shank_stride_length",
+               "arm_swing": "arm_swing"}  # fmt: skip
+    for column, algorithm in made_by.items():
+        assert result.parameters[column].algorithm == algorithm, column
+        assert np.isfinite(result.strides[column][measured]).mean() > 0.8, column
 
 
 def test_the_template_of_a_walk_fits_a_recording_without_strides(

@@ -119,3 +119,8 @@ def test_smooth_lowpass_many_is_smooth_lowpass_of_each(n: int) -> None:
         got = smooth_lowpass_many(signals, cutoff, 100.0)
         for a, b in zip(got, expected, strict=True):
             assert np.array_equal(a, b, equal_nan=True)
+        # already bridged and contiguous (the trunk frame's call): nothing bridged again
+        whole = [signals[0], signals[2]]
+        finite = smooth_lowpass_many(whole, cutoff, 100.0, finite=True)
+        for a, x in zip(finite, whole, strict=True):
+            assert np.array_equal(a, smooth_lowpass(x, cutoff, 100.0))

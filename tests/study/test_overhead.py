@@ -396,6 +396,7 @@ def test_a_file_hashed_again_while_planning_gives_its_task_no_stamp(tmp_path: Pa
     its hashing and its task's making (a copy in progress) is hashed again by the cache, and
     the task, holding the first hash, must not get the new stamp (its reader would take the
     old hash for the new content)."""
+    from gaitscope.readers import file_stamp
     from gaitscope.study._hashes import HashCache
 
     path = tmp_path / "walk.bin"
@@ -407,4 +408,4 @@ def test_a_file_hashed_again_while_planning_gives_its_task_no_stamp(tmp_path: Pa
     second = cache.sha256(str(path))  # the file changed: hashed again
     assert second != first
     assert cache.stamp(str(path), first) is None
-    assert cache.stamp(str(path), second) == tuple(cache._stamp(str(path)))
+    assert cache.stamp(str(path), second) == tuple(file_stamp(path))

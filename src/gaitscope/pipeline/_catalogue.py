@@ -16,12 +16,12 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Mapping
-from concurrent.futures import Executor, Future, ThreadPoolExecutor
+from concurrent.futures import Executor, Future
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from gaitscope._threads import InlineExecutor, max_threads
+from gaitscope._threads import max_threads, pool_for
 from gaitscope.orientation import get_algorithm
 from gaitscope.pipeline import _naming as naming
 from gaitscope.pipeline._inputs import live_columns
@@ -203,7 +203,7 @@ def build_catalogue(rec: Recording, results: Mapping[str, UnitResult]) -> dict[s
     :data:`CATALOGUE_THREADS` threads (the compiled check and NumPy's subtraction release the
     GIL) while the other signals are listed; the catalogue is the same in any order."""
     workers = max_threads(CATALOGUE_THREADS)
-    jobs = InlineExecutor() if workers == 1 else ThreadPoolExecutor(workers, "gaitscope-catalogue")
+    jobs = pool_for(workers, "gaitscope-catalogue")
     with jobs:
         return _build(rec, results, jobs)
 

@@ -7,7 +7,7 @@ import functools
 import hashlib
 import threading
 from collections.abc import Callable
-from concurrent.futures import Executor, Future, ThreadPoolExecutor
+from concurrent.futures import Executor, Future
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope._threads import InlineExecutor, max_threads
+from gaitscope._threads import max_threads, pool_for
 from gaitscope.calibration import (
     CalibratedArray,
     CalibrationSet,
@@ -364,7 +364,7 @@ def _input_axes(rec: Recording, unit: str) -> int:
 
 def _pool(workers: int) -> Executor:
     """The pool the tasks run on: ``workers`` threads, or the calling thread for one."""
-    return InlineExecutor() if workers == 1 else ThreadPoolExecutor(workers)
+    return pool_for(workers)
 
 
 def process(

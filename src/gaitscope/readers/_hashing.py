@@ -16,7 +16,7 @@ from collections.abc import Iterator, Sequence
 from concurrent.futures import Future
 from pathlib import Path
 
-from gaitscope._threads import ProcessPool
+from gaitscope._threads import InlineExecutor, ProcessPool
 
 _POOL = ProcessPool(1, "gaitscope-sha256")
 _KNOWN = threading.local()
@@ -67,7 +67,5 @@ def start_sha256(path: str | Path) -> Future[str]:
     a hash known for it (:func:`known_sha256`) at once."""
     known = _known(path)
     if known is not None:
-        done: Future[str] = Future()
-        done.set_result(known)
-        return done
+        return InlineExecutor().submit(str, known)
     return _POOL.get().submit(sha256_file, path)

@@ -33,12 +33,8 @@ class HashCache:
         self._changed = False
         self.hashed = 0  # files actually read this time
 
-    @staticmethod
-    def _stamp(path: str) -> list[int]:
-        return file_stamp(path)
-
     def _entry(self, path: str) -> dict[str, Any]:
-        stamp = self._stamp(path)
+        stamp = file_stamp(path)
         with self._lock:
             entry = self._entries.get(path)
             if entry is not None and entry.get("stamp") == stamp:

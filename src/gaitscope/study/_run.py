@@ -145,9 +145,13 @@ def batches(tasks: list[Task], slots: int, sizes: list[int] | None = None) -> li
 
 
 def file_sizes(tasks: list[Task]) -> list[int]:
-    """Each task's recording's size in bytes (0 when it cannot be read: its task says why)."""
+    """Each task's recording's size in bytes: from its stamp when planning made one (no stat
+    per recording), else read (0 when it cannot be: its task says why)."""
     out = []
     for task in tasks:
+        if task.stamp is not None:
+            out.append(int(task.stamp[0]))
+            continue
         try:
             out.append(os.path.getsize(task.path))
         except OSError:

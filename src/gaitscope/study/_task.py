@@ -29,7 +29,7 @@ from urllib.parse import urlsplit
 
 import numpy as np
 
-from gaitscope._threads import CPU_COUNT, ProcessPool, thread_limit
+from gaitscope._threads import CPU_COUNT, InlineExecutor, ProcessPool, thread_limit
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.study._plan import Task, meta_name, stride_part
@@ -90,10 +90,7 @@ def _write_part_beside(store: Store, name: str, data: Any) -> Future[None]:
     try:
         return _PART_WRITERS.get().submit(write_part, store, name, data)
     except RuntimeError:  # cannot schedule new futures after (interpreter) shutdown
-        done: Future[None] = Future()
-        write_part(store, name, data)
-        done.set_result(None)
-        return done
+        return InlineExecutor().submit(write_part, store, name, data)
 
 
 def _exports(task: Task, store: Store, result: Any) -> list[str]:
