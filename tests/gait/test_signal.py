@@ -107,20 +107,39 @@ def test_shank_impact_power_equals_numpy_accumulation_bit_for_bit() -> None:
         assert not np.signbit(got).any()
 
 
+def _smooth_by_numpy(x: np.ndarray, cutoff: float, fs: float) -> np.ndarray:
+    """The block low-pass written out in NumPy: blocks of q = fs / (8 cut-off) samples
+    averaged, low-passed at fs / q and interpolated back from the blocks' centres; the plain
+    low-pass when q < 2 or fewer than 8 blocks."""
+    q = max(1, int(fs / (8.0 * cutoff)))
+    if q < 2 or x.shape[0] < 8 * q:
+        return lowpass(x, cutoff, fs)
+    m = x.shape[0] // q
+    means = fill_gaps(x)[: m * q].reshape(-1, q).mean(axis=1)
+    centres = (np.arange(m) + 0.5) * q - 0.5
+    return np.interp(np.arange(x.shape[0]), centres, lowpass(means, cutoff, fs / q))
+
+
 @pytest.mark.parametrize("n", [50, 400, 5001])
-def test_smooth_lowpass_many_is_smooth_lowpass_of_each(n: int) -> None:
+def test_smooth_lowpass_is_the_block_low_pass_and_many_is_each(n: int) -> None:
     from gaitscope.gait._signal import smooth_lowpass, smooth_lowpass_many
 
     rng = np.random.default_rng(n)
     signals = [np.cumsum(rng.normal(size=n)) for _ in range(3)]
     signals[1][n // 3 : n // 3 + 5] = np.nan  # a gap, bridged and kept
     for cutoff in (0.25, 2.0, 60.0):  # blocks of 50 and 6 samples, and none (q < 2)
-        expected = [smooth_lowpass(x, cutoff, 100.0) for x in signals]
+        expected = [_smooth_by_numpy(x, cutoff, 100.0) for x in signals]
+        for x, want in zip(signals, expected, strict=True):
+            assert np.array_equal(smooth_lowpass(x, cutoff, 100.0), want, equal_nan=True)
         got = smooth_lowpass_many(signals, cutoff, 100.0)
         for a, b in zip(got, expected, strict=True):
             assert np.array_equal(a, b, equal_nan=True)
         # already bridged and contiguous (the trunk frame's call): nothing bridged again
         whole = [signals[0], signals[2]]
         finite = smooth_lowpass_many(whole, cutoff, 100.0, finite=True)
-        for a, x in zip(finite, whole, strict=True):
-            assert np.array_equal(a, smooth_lowpass(x, cutoff, 100.0))
+        for a, b in zip(finite, [expected[0], expected[2]], strict=True):
+            assert np.array_equal(a, b)
+    # one short signal among long ones: each on its own (the short one plainly low-passed)
+    mixed = smooth_lowpass_many([signals[0], signals[0][:20]], 2.0, 100.0)
+    assert np.array_equal(mixed[0], _smooth_by_numpy(signals[0], 2.0, 100.0))
+    assert np.array_equal(mixed[1], lowpass(signals[0][:20], 2.0, 100.0))

@@ -153,29 +153,25 @@ def smooth_lowpass(x: FloatArray, cutoff_hz: float, fs: float) -> FloatArray:
     ``q`` samples (``q`` keeps at least 8 samples per period of the cut-off), low-passed at that
     rate and interpolated back to every sample. Much cheaper than :func:`lowpass` on long
     recordings; its result differs from it by the block averaging (a delay-free boxcar of
-    ``q`` samples), far above the cut-off."""
-    x = np.asarray(x, dtype=np.float64)
-    q = max(1, int(fs / (8.0 * cutoff_hz)))
-    if q < 2 or x.shape[0] < 8 * q:
-        return lowpass(x, cutoff_hz, fs)
-    # the block means, and the interpolation back from the blocks' centres, in numba
-    smooth = lowpass(block_means(np.ascontiguousarray(fill_gaps(x)), q), cutoff_hz, fs / q)
-    out = np.empty(x.shape[0])
-    interp_blocks(smooth, q, x.shape[0], out)
-    return out
+    ``q`` samples), far above the cut-off. :func:`lowpass` itself when ``x`` is shorter than
+    8 blocks or a block would be one sample."""
+    return smooth_lowpass_many([x], cutoff_hz, fs)[0]
 
 
 def smooth_lowpass_many(
     signals: Sequence[FloatArray], cutoff_hz: float, fs: float, *, finite: bool = False
 ) -> list[FloatArray]:
-    """``[smooth_lowpass(x, cutoff_hz, fs) for x in signals]``, equal bit for bit, with the
-    block means of up to three signals low-passed in one pass (:func:`lowpass_many`).
-    ``finite``: the caller knows the signals are already bridged (:func:`fill_gaps`: no
-    NaN left) and contiguous, so nothing is bridged again."""
+    """``[smooth_lowpass(x, cutoff_hz, fs) for x in signals]``, with the block means of up to
+    three signals low-passed in one pass (:func:`lowpass_many`, equal bit for bit to one at a
+    time). ``finite``: the caller knows the signals are already bridged (:func:`fill_gaps`:
+    no NaN left) and contiguous, so nothing is bridged again."""
     xs = [np.asarray(x, dtype=np.float64) for x in signals]
     q = max(1, int(fs / (8.0 * cutoff_hz)))
     if q < 2 or any(x.shape[0] < 8 * q for x in xs):
-        return [smooth_lowpass(x, cutoff_hz, fs) for x in xs]
+        if len(xs) == 1:
+            return [lowpass(xs[0], cutoff_hz, fs)]
+        return [smooth_lowpass_many([x], cutoff_hz, fs, finite=finite)[0] for x in xs]
+    # the block means, and the interpolation back from the blocks' centres, in numba
     means = [block_means(x if finite else np.ascontiguousarray(fill_gaps(x)), q) for x in xs]
     outs = []
     for x, smooth in zip(xs, lowpass_many(means, [cutoff_hz] * len(xs), fs / q), strict=True):
