@@ -14,8 +14,8 @@ from playwright.sync_api import Page, expect
 
 from tests.conftest import require
 from tests.e2e.conftest import SIM_NAME, load_over_api
-from tests.e2e.flows import body_part, check_signal, download, load_from_data_root, menu
-from tests.e2e.test_gait_screen import _gait_screen, _to_results
+from tests.e2e.flows import check_signal, download, menu
+from tests.e2e.test_gait_screen import _gait_screen, _to_results, gw02_feet_to_results
 
 pytestmark = pytest.mark.browser
 
@@ -184,13 +184,7 @@ def test_create_report_with_your_own_normative_file(page: Page, sim_folder, tmp_
 @pytest.mark.realdata
 def test_create_report_for_the_real_ecnsole_insoles(page: Page, data_dir) -> None:
     require(data_dir / "ecnsole" / "gw02.csv")
-    load_from_data_root(page, data_dir.name, ["ecnsole", "gw02.csv"])
-    expect(page.get_by_role("heading", name="Select the unit")).to_be_visible()
-    body_part(page, "Right Foot").click()
-    body_part(page, "Left Foot").click()
-    page.get_by_role("button", name="Next").click()
-    check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
-    _to_results(page, ["Pitch-KF-Right Foot"])
+    gw02_feet_to_results(page, data_dir)
     cadence = _app_cadence(page)
     pdf, html = _create_report(page, "GW02", "insoles, comfortable speed", "ecnsole")
     _check_files(pdf, html, cadence, "GW02")

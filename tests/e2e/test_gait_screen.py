@@ -38,6 +38,18 @@ def _to_results(page: Page, signals: list[str]) -> None:
     wait_painted(page, "Figure 1", 1)
 
 
+def gw02_feet_to_results(page: Page, data_dir) -> None:
+    """The real insoles ``ecnsole/gw02.csv`` loaded, both feet chosen, the right foot's KF
+    pitch plotted in a 1×1 figure."""
+    load_from_data_root(page, data_dir.name, ["ecnsole", "gw02.csv"])
+    expect(page.get_by_role("heading", name="Select the unit")).to_be_visible()
+    body_part(page, "Right Foot").click()
+    body_part(page, "Left Foot").click()
+    page.get_by_role("button", name="Next").click()
+    check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
+    _to_results(page, ["Pitch-KF-Right Foot"])
+
+
 def _gait_screen(page: Page):
     page.get_by_role("group", name="Gait").get_by_role("button", name="Gait analysis").click()
     screen = page.get_by_role("region", name="Gait analysis")
@@ -161,13 +173,7 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
 @pytest.mark.realdata
 def test_gait_screen_on_the_real_ecnsole_insoles(page: Page, data_dir) -> None:
     require(data_dir / "ecnsole" / "gw02.csv")
-    load_from_data_root(page, data_dir.name, ["ecnsole", "gw02.csv"])
-    expect(page.get_by_role("heading", name="Select the unit")).to_be_visible()
-    body_part(page, "Right Foot").click()
-    body_part(page, "Left Foot").click()
-    page.get_by_role("button", name="Next").click()
-    check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
-    _to_results(page, ["Pitch-KF-Right Foot"])
+    gw02_feet_to_results(page, data_dir)
     screen = _gait_screen(page)
     # both feet's events from the insoles (gw02's IMUs and pressure cells both work)
     expect(screen.get_by_text(re.compile(r"^Events: "))).to_contain_text("Left Foot")
