@@ -145,6 +145,23 @@ def test_process_prints_its_lines_without_compiling_richs_highlighter(tmp_path: 
     assert last == "plain"
 
 
+def test_process_prints_emoji_codes_as_they_are_without_richs_emoji_table(
+    tmp_path: Path,
+) -> None:
+    """``:smile:`` in a file name is printed as it is (not as an emoji), and rich's table of
+    emoji names (4 ms) is never loaded."""
+    path = tmp_path / "walk.mat"
+    simulate("gaitwatch", 12.0, seed=2).write(path, truth=False)
+    out = tmp_path / "walk:smile:.parquet"
+    code = cli("process", str(path), "--out", str(out)) + (
+        "\nimport sys\nprint('emoji table' if 'rich._emoji_codes' in sys.modules else 'none')"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert f"wrote {out} (" in proc.stdout
+    assert proc.stdout.strip().splitlines()[-1] == "none"
+
+
 def test_calibrate_loads_its_fits_when_run_only() -> None:
     assert "gaitscope.cli._calibrate" not in modules_after(cli("--help"))
     assert "gaitscope.calibration" in modules_after(cli("calibrate", "--help"))

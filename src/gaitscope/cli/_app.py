@@ -152,9 +152,11 @@ app = typer.Typer(
     add_completion=False,
 )
 # Soft wrap: long messages (paths, warnings) are never broken into lines by rich, which in a
-# pipe would cut them at 80 columns.
-console = Console(soft_wrap=True)
-err_console = Console(stderr=True, soft_wrap=True)
+# pipe would cut them at 80 columns. No emoji codes: ``:smile:`` in a file name, a unit label
+# or a message is printed as it is, not as 😄 (and rich's table of 3,600 emoji names, 4 ms of
+# every command's start-up, is never loaded).
+console = Console(soft_wrap=True, emoji=False)
+err_console = Console(stderr=True, soft_wrap=True, emoji=False)
 
 
 def check_outputs(*targets: Path | None) -> None:

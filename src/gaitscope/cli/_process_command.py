@@ -29,8 +29,11 @@ if TYPE_CHECKING:
 #: The command, on its own Typer (imported by the root group when ``gaitscope process`` runs).
 process_app = typer.Typer()
 
-#: Libraries the data writers import, loaded in the background when the format is known.
-_WRITER_MODULES = {"parquet": "pyarrow.parquet", "h5": "h5py", "mat": "scipy.io"}
+#: Libraries the data writers import, loaded in the background when the format is known
+#: (Parquet: pyarrow's writer engine, ``ENGINE_MODULE`` of
+#: :mod:`gaitscope.exports._parquet_writer`, not imported here: ``process --help`` loads no
+#: writer).
+_WRITER_MODULES = {"parquet": "pyarrow._parquet", "h5": "h5py", "mat": "scipy.io"}
 
 
 def _orientation_options() -> dict[str, Any]:

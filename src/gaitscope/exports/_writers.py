@@ -41,6 +41,7 @@ from gaitscope._io import atomic_path, raise_if_interrupted, write_text_atomic
 from gaitscope._version import __version__
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.exports._early_flush import EarlyFlush
+from gaitscope.exports._parquet_writer import parquet_writer
 from gaitscope.exports._table import SignalTable
 
 DATA_FORMATS = ("csv", "parquet", "h5", "mat")
@@ -160,7 +161,6 @@ def _arrow_array(values: NDArray[Any]) -> Any:
 
 def _write_parquet(path: Path, table: SignalTable, _: WriteOptions) -> None:
     import pyarrow as pa
-    import pyarrow.parquet as pq
 
     # Non-nullable: missing samples are NaN, never Parquet nulls, and a column without
     # definition levels encodes a tenth faster.
@@ -178,7 +178,7 @@ def _write_parquet(path: Path, table: SignalTable, _: WriteOptions) -> None:
     integer = [f.name for f in fields if pa.types.is_integer(f.type)]
     n = table.time.shape[0]
     with (
-        pq.ParquetWriter(
+        parquet_writer(
             path,
             schema,
             compression="none",
