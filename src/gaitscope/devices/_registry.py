@@ -7,6 +7,7 @@ from importlib import resources
 from pathlib import Path
 
 from gaitscope._validation import parse_yaml_model
+from gaitscope.devices import _spec_cache
 from gaitscope.devices._spec import DeviceSpec
 from gaitscope.exceptions import DeviceError
 
@@ -18,13 +19,32 @@ def parse_device(text: str, source: str = "<device>") -> DeviceSpec:
     return parse_yaml_model(text, source, DeviceSpec, "device description", DeviceError)
 
 
+def validate_builtin(files: list[tuple[str, str]]) -> dict[str, DeviceSpec]:
+    """The built-in descriptions (file name, YAML text) validated, by id."""
+    specs: dict[str, DeviceSpec] = {}
+    for name, text in files:
+        spec = parse_device(text, f"built-in {name}")
+        specs[spec.id] = spec
+    return specs
+
+
+def builtin_files() -> list[tuple[str, str]]:
+    """(file name, YAML text) of each built-in description, by name."""
+    entries = sorted(resources.files(_SPEC_PACKAGE).iterdir(), key=lambda e: e.name)
+    return [(e.name, e.read_text(encoding="utf-8")) for e in entries if e.name.endswith(".yaml")]
+
+
 @cache
 def _builtin_specs() -> dict[str, DeviceSpec]:
-    specs: dict[str, DeviceSpec] = {}
-    for entry in sorted(resources.files(_SPEC_PACKAGE).iterdir(), key=lambda e: e.name):
-        if entry.name.endswith(".yaml"):
-            spec = parse_device(entry.read_text(encoding="utf-8"), f"built-in {entry.name}")
-            specs[spec.id] = spec
+    """Validated once per installation and kept (:mod:`gaitscope.devices._spec_cache`)."""
+    files = builtin_files()
+    key = _spec_cache.cache_key(files)
+    cached = _spec_cache.load_cached(key) if key is not None else None
+    if cached is not None and all(isinstance(s, DeviceSpec) for s in cached.values()):
+        return cached
+    specs = validate_builtin(files)
+    if key is not None:
+        _spec_cache.store(key, specs)
     return specs
 
 

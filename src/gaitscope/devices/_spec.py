@@ -31,8 +31,14 @@ SENSOR_LABELS: dict[str, str] = {
 
 
 class _Model(BaseModel):
+    # defer_build: a model's validator is built when it first validates, not when its class
+    # is made; a command that finds the built-in descriptions in the cache
+    # (gaitscope.devices._spec_cache) builds none.
     model_config = ConfigDict(
-        extra="forbid", frozen=True, json_schema_serialization_defaults_required=True
+        extra="forbid",
+        frozen=True,
+        json_schema_serialization_defaults_required=True,
+        defer_build=True,
     )
 
 

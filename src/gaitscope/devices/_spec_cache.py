@@ -1,0 +1,95 @@
+"""The built-in device descriptions, validated once and kept in the user's cache folder.
+
+Every command that reads a recording validates the built-in descriptions (the device's
+detection compares them all), and pydantic builds the validator of :class:`DeviceSpec` on
+that first validation: 0.02-0.03 s of a ``gaitscope process`` start-up (issue 11 C21), for
+the same seven YAML files each time. Their validated form is kept as a pickle in
+``$XDG_CACHE_HOME/gaitscope/devices`` (``~/.cache/gaitscope/devices``, beside the numba
+kernels), named by a key that changes with anything the validation depends on — the files'
+names and texts, the schema's source (``_spec.py``), GaitScope's, pydantic's and Python's
+versions — so a changed description or schema is validated again, and its previous entry is
+never read. Unpickling gives the models as validated (pydantic restores their fields, no
+validator needed): the models are declared with ``defer_build`` and a run that finds the
+cache never builds a validator.
+
+An unreadable, corrupt or unwritable cache is no error: the descriptions are validated as
+before. The pickle is trusted as numba's cache beside it is: it is the user's own folder.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+import pickle
+import sys
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+#: Entries are named ``<key>.pickle`` in this folder of the cache.
+FOLDER = "devices"
+
+
+def cache_folder() -> Path:
+    """``$XDG_CACHE_HOME/gaitscope/devices``, or ``~/.cache/gaitscope/devices``."""
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    base = Path(xdg).expanduser() if xdg else Path.home() / ".cache"
+    return base / "gaitscope" / FOLDER
+
+
+def cache_key(files: Sequence[tuple[str, str]]) -> str | None:
+    """The entry's name for these (file name, text) pairs: a SHA-256 of them, the schema's
+    source and the versions (None when the schema's source cannot be read)."""
+    import pydantic
+    import pydantic_core
+
+    from gaitscope import _version
+    from gaitscope.devices import _spec
+
+    try:
+        schema = Path(_spec.__file__).read_bytes()
+    except OSError:
+        return None
+    h = hashlib.sha256()
+    versions = (_version.__version__, pydantic.VERSION, pydantic_core.__version__)
+    for part in (*versions, sys.version, pickle.HIGHEST_PROTOCOL):
+        h.update(f"{part}\0".encode())
+    h.update(schema)
+    for name, text in files:
+        h.update(f"\0{name}\0{len(text)}\0{text}".encode())
+    return h.hexdigest()
+
+
+def load_cached(key: str) -> dict[str, Any] | None:
+    """The validated descriptions kept under ``key``, or None (no entry, or not readable)."""
+    try:
+        data = (cache_folder() / f"{key}.pickle").read_bytes()
+    except OSError:
+        return None
+    try:
+        specs = pickle.loads(data)
+    except Exception:  # a corrupt entry (a killed writer's is never renamed into place)
+        return None
+    return specs if isinstance(specs, dict) else None
+
+
+def store(key: str, specs: dict[str, Any]) -> None:
+    """Keep ``specs`` under ``key`` (written beside, then renamed; any failure ignored)."""
+    folder = cache_folder()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{key}.", suffix=".tmp")
+    except OSError:
+        return
+    try:
+        with os.fdopen(fd, "wb") as f:
+            pickle.dump(specs, f, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(tmp, folder / f"{key}.pickle")
+    except (OSError, pickle.PicklingError):
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+
+
+__all__ = ["FOLDER", "cache_folder", "cache_key", "load_cached", "store"]
