@@ -50,9 +50,16 @@ from typing import Any
 
 import numpy as np
 
-from gaitscope.orientation.core.imu import finish, prepare_imu
-from gaitscope.orientation.core.orientation_unit import orientation_algorithm
-from gaitscope.orientation.core.signals import Orientation
+from gaitscope.constants import STANDARD_GRAVITY
+from gaitscope.orientation.core.angle_unit import need
+from gaitscope.orientation.core.imu import ImuInputs, finish, prepare_imu, prepare_scaled_imu
+from gaitscope.orientation.core.orientation_unit import (
+    DEG,
+    orientation_algorithm,
+    orientation_runner,
+    to_segment_orientation,
+)
+from gaitscope.orientation.core.signals import Orientation, SegmentOrientation, SegmentSignals
 from gaitscope.orientation.kernels.ekf import ekf_series
 from gaitscope.orientation.kernels.rest_bias import new_state
 from gaitscope.params import ParamSpec
@@ -142,9 +149,13 @@ def estimate_ekf(
     gyr: Any, acc: Any, mag: Any, fs: float, frame: str, params: dict[str, Any]
 ) -> Orientation:
     """The lab's quaternion EKF on SI arrays (gyr rad/s, acc m/s², mag any unit or None)."""
-    imu = prepare_imu("algorithm 'ekf'", gyr, acc, mag, fs)
+    return _run(prepare_imu("algorithm 'ekf'", gyr, acc, mag, fs), frame, params)
+
+
+def _run(imu: ImuInputs, frame: str, params: dict[str, Any]) -> Orientation:
     out = np.empty((imu.n_samples, 4))
     gyro_var = np.array([params["gyro_var_x"], params["gyro_var_y"], params["gyro_var_z"]])
+    acc0 = imu.acc[0] * imu.acc_scale if imu.acc.shape[0] else np.zeros(3)
     ekf_series(
         imu.gyr,
         imu.acc,
@@ -153,12 +164,14 @@ def estimate_ekf(
         imu.acc_ok,
         imu.mag_ok,
         imu.mag is not None,
+        imu.gyr_scale,
+        imu.acc_scale,
         gyro_var,
         float(params["alpha"]),
         float(params["mu_gain"]),
         imu.dt,
         imu.q0,
-        new_state(imu.acc[0] if imu.acc.shape[0] else np.zeros(3)),
+        new_state(acc0),
         bool(params["rest_bias_est"]),
         np.radians(float(params["rest_gyr_th"])),
         float(params["rest_acc_th"]),
@@ -166,6 +179,28 @@ def estimate_ekf(
         out,
     )
     return finish("ekf", out, frame, params, imu)
+
+
+_GENERIC = orientation_runner("ekf")
+
+
+def _apply_ekf(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrientation:
+    """Run the EKF on one unit: its calibrated °/s and g columns read in place, each value
+    converted to SI by the kernel as it reads it (the same products as the SI copies the
+    other 3-D algorithms get, 52 MB fewer for a 1-hour trunk); a dead accelerometer or
+    magnetometer, or other than float64 columns, goes the generic way."""
+    need("ekf", signals, "acc", ("x", "y", "z"))
+    need("ekf", signals, "gyr", ("x", "y", "z"))
+    if signals.has("mag", ("x", "y", "z")):
+        gyr, acc, mag = (signals.columns(s) for s in ("gyr", "acc", "mag"))
+        if all(a.dtype == np.float64 for a in (gyr, acc, mag)):
+            imu = prepare_scaled_imu(
+                "algorithm 'ekf'", gyr, acc, mag, signals.fs, DEG, STANDARD_GRAVITY
+            )
+            if imu is not None:
+                result = _run(imu, signals.frame, params)
+                return to_segment_orientation("ekf", signals, params, result)
+    return _GENERIC(signals, params)
 
 
 #: What this module provides; the registry collects it (:mod:`gaitscope.orientation.algorithms`).
@@ -181,5 +216,6 @@ ALGORITHMS = (
             "observation start; optional rest-based gyroscope-bias estimation."
         ),
         estimate=estimate_ekf,
+        apply=_apply_ekf,
     ),
 )

@@ -20,7 +20,12 @@ from gaitscope.orientation.core.signals import Orientation, check_frame, check_f
 
 @dataclass(frozen=True)
 class ImuInputs:
-    """Checked 3-D inputs: arrays (N, 3), usability masks and the initial NED quaternion."""
+    """Checked 3-D inputs: arrays (N, 3), usability masks and the initial NED quaternion.
+
+    The SI values are ``gyr * gyr_scale`` (rad/s) and ``acc * acc_scale`` (m/s²): the scales
+    are 1 unless the arrays are a unit's calibrated °/s and g, read in place
+    (:func:`prepare_scaled_imu`), for a kernel that scales each value as it reads it.
+    """
 
     gyr: NDArray[np.float64]
     acc: NDArray[np.float64]
@@ -31,6 +36,8 @@ class ImuInputs:
     mag_ok: NDArray[np.bool_]
     q0: NDArray[np.float64]
     mag_dead: bool = False
+    gyr_scale: float = 1.0
+    acc_scale: float = 1.0
 
     @property
     def dt(self) -> float:
@@ -89,6 +96,40 @@ def prepare_imu(owner: str, gyr: Any, acc: Any, mag: Any, fs: Any) -> ImuInputs:
     i = int(np.flatnonzero(both)[0])
     q0 = quat_from_acc_mag(a[i], None if m is None else m[i])
     return ImuInputs(g, a, m, rate, gyr_ok, acc_ok, mag_ok, q0, mag_dead)
+
+
+def prepare_scaled_imu(
+    owner: str,
+    gyr: NDArray[np.float64],
+    acc: NDArray[np.float64],
+    mag: NDArray[np.float64],
+    fs: Any,
+    gyr_scale: float,
+    acc_scale: float,
+) -> ImuInputs | None:
+    """:func:`prepare_imu` of ``gyr * gyr_scale``, ``acc * acc_scale`` and ``mag`` (float64
+    (N, 3) arrays, any layout) without making those products: the checks scale each value as
+    they read it, and the inputs keep the arrays as given with their scales. The masks and
+    the initial orientation are those of the SI copies, value for value.
+
+    None when the accelerometer or the magnetometer is dead (no usable sample): the caller
+    then passes SI copies to :func:`prepare_imu`, which handles those cases.
+    """
+    rate = check_fs(fs, owner)
+    same_length(owner, gyr=gyr, acc=acc, mag=mag)
+    gyr_ok = finite_rows(gyr, gyr_scale)
+    acc_ok = usable_vectors(owner, "acc", acc, acc_scale)
+    mag_ok = usable_vectors(owner, "mag", mag)
+    if not np.any(acc_ok) or not np.any(mag_ok):
+        return None
+    both = acc_ok & mag_ok
+    if not np.any(both):
+        raise_no_common(owner)
+    i = int(np.flatnonzero(both)[0])
+    q0 = quat_from_acc_mag(acc[i] * acc_scale, mag[i])
+    return ImuInputs(
+        gyr, acc, mag, rate, gyr_ok, acc_ok, mag_ok, q0, gyr_scale=gyr_scale, acc_scale=acc_scale
+    )
 
 
 def raise_no_common(owner: str) -> None:

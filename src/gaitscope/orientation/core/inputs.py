@@ -63,15 +63,16 @@ def same_length(owner: str, **arrays: NDArray[Any] | None) -> int:
 
 @njit(cache=True, nogil=True)
 def _row_checks(
-    arr: NDArray[np.float64], finite: NDArray[np.bool_], norm: NDArray[np.float64]
+    arr: NDArray[np.float64], scale: float, finite: NDArray[np.bool_], norm: NDArray[np.float64]
 ) -> float:
-    """Finite flag and norm of each row in one pass; returns the largest finite norm."""
+    """Finite flag and norm of each row of ``arr * scale`` in one pass (each value scaled as
+    NumPy's ``arr * scale`` would: 1.0 leaves it as it is); returns the largest finite norm."""
     largest = 0.0
     for i in range(arr.shape[0]):
         s = 0.0
         ok = True
         for k in range(arr.shape[1]):
-            v = arr[i, k]
+            v = arr[i, k] * scale
             if not np.isfinite(v):
                 ok = False
             s += v * v
@@ -82,17 +83,27 @@ def _row_checks(
     return largest
 
 
-def finite_rows(arr: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """True where every component of a sample is finite."""
+def _kernel_rows(arr: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``arr`` for :func:`_row_checks`: a column-major float64 array as it is (the axes of a
+    calibrated sensor, read in place), anything else C-contiguous."""
+    if arr.dtype == np.float64 and arr.flags.f_contiguous and not arr.flags.c_contiguous:
+        return arr
+    return np.ascontiguousarray(arr)
+
+
+def finite_rows(arr: NDArray[np.float64], scale: float = 1.0) -> NDArray[np.bool_]:
+    """True where every component of a sample (of ``arr * scale``) is finite."""
     if arr.ndim == 1:
         return np.isfinite(arr)
     finite = np.empty(arr.shape[0], dtype=np.bool_)
-    _row_checks(np.ascontiguousarray(arr), finite, np.empty(arr.shape[0]))
+    _row_checks(_kernel_rows(arr), scale, finite, np.empty(arr.shape[0]))
     return finite
 
 
-def usable_vectors(owner: str, sensor: str, arr: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """Samples of a 3-axis sensor that are finite with a non-zero norm.
+def usable_vectors(
+    owner: str, sensor: str, arr: NDArray[np.float64], scale: float = 1.0
+) -> NDArray[np.bool_]:
+    """Samples of a 3-axis sensor (``arr * scale``) that are finite with a non-zero norm.
 
     A sensor that is NaN in every sample (a dead channel, as calibration reports it) gives an
     all-False mask; the caller decides what that means.
@@ -105,9 +116,9 @@ def usable_vectors(owner: str, sensor: str, arr: NDArray[np.float64]) -> NDArray
     """
     ok = np.empty(arr.shape[0], dtype=np.bool_)
     norm = np.empty(arr.shape[0])
-    scale = _row_checks(np.ascontiguousarray(arr), ok, norm)
+    largest = _row_checks(_kernel_rows(arr), scale, ok, norm)
     finite = bool(np.any(ok))
-    ok &= norm > 1e-9 * max(scale, 1e-300)
+    ok &= norm > 1e-9 * max(largest, 1e-300)
     if finite and not np.any(ok):
         raise GaitScopeError(
             f"{owner}: the {sensor_name(sensor)} has zero norm in every sample "

@@ -70,11 +70,13 @@ def orientation_algorithm(
     estimate: Callable[..., Any],
     outputs: tuple[str, ...] = ("yaw", "pitch", "roll"),
     offline: bool = False,
+    apply: UnitRunner | None = None,
 ) -> AlgorithmInfo:
     """The :class:`AlgorithmInfo` of a 3-D filter that takes acc + gyr (+ optional mag) in SI.
 
     Every such filter shares its inputs, its 3-D kind and its unit-level runner
-    (:func:`orientation_runner`); only its name, label, parameters, help and ``estimate``
+    (:func:`orientation_runner`, unless it gives its own ``apply``: the EKF reads a unit's
+    calibrated columns in place); only its name, label, parameters, help and ``estimate``
     differ.
     """
     return AlgorithmInfo(
@@ -88,5 +90,5 @@ def orientation_algorithm(
         help=help,
         estimate=estimate,
         offline=offline,
-        apply=orientation_runner(name),
+        apply=orientation_runner(name) if apply is None else apply,
     )

@@ -67,6 +67,8 @@ def ekf_series(
     acc_ok: NDArray[np.bool_],
     mag_ok: NDArray[np.bool_],
     use_mag: bool,
+    gyr_scale: float,
+    acc_scale: float,
     gyro_var: NDArray[np.float64],
     alpha: float,
     mu_gain: float,
@@ -79,7 +81,9 @@ def ekf_series(
     rest_min_t: float,
     out: NDArray[np.float64],
 ) -> None:
-    """Run the EKF in NED; ``gyr`` rad/s, ``acc`` specific force m/s², ``gyro_var`` °/s.
+    """Run the EKF in NED on ``gyr * gyr_scale`` (rad/s) and ``acc * acc_scale`` (specific
+    force, m/s²), each value scaled as it is read (as NumPy's product would be: 1.0 for SI
+    arrays); ``gyro_var`` °/s.
 
     ``rest`` is the rest detector's state (see :mod:`._rest_bias`), used when ``rest_bias``.
     """
@@ -110,14 +114,14 @@ def ekf_series(
         if not gyr_ok[i]:
             out[i, 0] = out[i, 1] = out[i, 2] = out[i, 3] = np.nan
             continue
-        gx = gyr[i, 0]
-        gy = gyr[i, 1]
-        gz = gyr[i, 2]
+        gx = gyr[i, 0] * gyr_scale
+        gy = gyr[i, 1] * gyr_scale
+        gz = gyr[i, 2] * gyr_scale
+        ax = acc[i, 0] * acc_scale
+        ay = acc[i, 1] * acc_scale
+        az = acc[i, 2] * acc_scale
         if rest_bias and acc_ok[i]:
-            update_rest_bias(
-                rest, gx, gy, gz, acc[i, 0], acc[i, 1], acc[i, 2], dt,
-                rest_gyr_th, rest_acc_th, rest_min_t,
-            )  # fmt: skip
+            update_rest_bias(rest, gx, gy, gz, ax, ay, az, dt, rest_gyr_th, rest_acc_th, rest_min_t)
         if rest_bias:
             gx -= rest[0]
             gy -= rest[1]
@@ -166,7 +170,7 @@ def ekf_series(
             # Madgwick's formulation, from the latest estimate; the lab restarted it from its
             # previous observation), step μ = mu_gain·‖½ q ⊗ ω̄‖·dt.
             ow, ox, oy, oz = qnormalize(xp[0], xp[1], xp[2], xp[3])
-            dx, dy, dz = unit3(-acc[i, 0], -acc[i, 1], -acc[i, 2])
+            dx, dy, dz = unit3(-ax, -ay, -az)
             with_mag = use_mag and mag_ok[i]
             mx, my, mz = 0.0, 0.0, 0.0
             if with_mag:
