@@ -137,6 +137,45 @@ def test_summary_rows_and_stride_parts_equal_the_value_by_value_conversion(
         assert part.to_pandas().equals(reference.to_pandas())  # NaN equal to NaN
 
 
+def test_summary_rows_of_other_column_sets_each_keep_their_own_names_and_places(
+    demo_study: Path,
+) -> None:
+    """The names and places of a column set are laid out once and reused: recordings whose
+    gait tables have other columns (parameters missing on one side, no symmetry index, a
+    recording-level value fewer), written one after another, each get their own record."""
+    import dataclasses
+
+    import numpy as np
+
+    from gaitscope.gait import Table
+
+    plan = plan_study(load_study(demo_study))
+    gait = analyse_safely(plan.recordings[0].task).gait
+    summary, overall = gait.summary, gait.overall
+    left = summary["side"] == "left"
+    some = np.ones(len(left), dtype=bool)
+    some[np.flatnonzero(left)[::2]] = False  # every other parameter of the left side gone
+    no_si = Table({k: v for k, v in summary.columns.items() if k != "symmetry_index_pct"},
+                  summary.units, summary.descriptions, summary.metadata)  # fmt: skip
+    fewer = overall.where(np.arange(len(overall)) > 0)
+
+    @dataclasses.dataclass
+    class Tables:  # what summary_record reads of a gait result
+        summary: Table
+        overall: Table
+
+    assert "symmetry_index_pct" in summary and left.any() and len(overall) > 1
+    variants = [Tables(summary, overall), Tables(summary.where(some), overall),
+                Tables(no_si, fewer), Tables(summary, overall)]  # fmt: skip
+    for variant in variants * 2:
+        record = summary_record(variant, "done", "", 600.0)
+        assert json.dumps(record) == json.dumps(_summary_by_rows(variant, "done", "", 600.0))
+    names = [summary_record(v, "done", "", 600.0)["columns"] for v in variants]
+    # the left side's gaps move its parameters after the right side's; fewer columns
+    assert names[1] != names[0] and sorted(names[1]) == sorted(names[0])
+    assert len(names[2]) < len(names[0]) and names[3] == names[0]
+
+
 # -- warming the workers ----------------------------------------------------------------------
 
 

@@ -22,7 +22,12 @@ longer than the file system allows, a full disk) is a :class:`~gaitscope.excepti
 naming the path: one message for the user, never a traceback.
 """
 
-from gaitscope._io._atomic import atomic_path, write_bytes_atomic, write_text_atomic
+from gaitscope._io._atomic import (
+    atomic_path,
+    write_bytes_atomic,
+    write_text_atomic,
+    write_whole_atomic,
+)
 from gaitscope._io._checks import check_output, check_target
 from gaitscope._io._interrupts import raise_if_interrupted
 from gaitscope._io._temporaries import STALE_AFTER_S, TEMP_SUFFIX, remove_stale_temporaries
@@ -39,4 +44,5 @@ __all__ = [
     "user_data_dir",
     "write_bytes_atomic",
     "write_text_atomic",
+    "write_whole_atomic",
 ]

@@ -6,10 +6,15 @@ import contextlib
 import os
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 from gaitscope._io._checks import OUTPUT_ERRNOS, check_target, reason
 from gaitscope._io._interrupts import interrupts_recorded
-from gaitscope._io._temporaries import create_temporary, remove_stale_temporaries
+from gaitscope._io._temporaries import (
+    create_temporary,
+    create_temporary_at,
+    remove_stale_temporaries,
+)
 from gaitscope.exceptions import GaitScopeError, OutputError
 
 
@@ -116,6 +121,75 @@ def atomic_path(
         if not renamed:  # a failed or interrupted write: its temporary file goes
             tmp.unlink(missing_ok=True)
         os.close(fd)
+
+
+def write_whole_atomic(
+    target: str, data: Any, *, sync_data: bool = True, sync_folder: bool = True
+) -> None:
+    """Write ``data`` (bytes or any buffer) to ``target`` atomically, as :func:`atomic_path`
+    with a file written at once from memory: a locked temporary file beside the target
+    (named as atomic_path's, so a killed writer's is removed the same way), the data
+    written and flushed (unless ``sync_data=False``), renamed into place, the folder's entry
+    flushed (when ``sync_folder`` and ``sync_data``); the mode of the file it replaces, else
+    0666 less the umask; the folder created when missing.
+
+    In fewer steps than :func:`atomic_path` (half its CPU time after a recording's
+    analysis: a study writes two files per recording): no check of the target before
+    writing — one only when the system refused the write, to say why
+    (:func:`check_target`) — no cleaning of the folder (the caller cleans its folders once)
+    and no recording of Ctrl-C (no library runs here that could swallow it).
+
+    Raises
+    ------
+    OutputError
+        As :func:`atomic_path`."""
+    folder = os.path.dirname(target)
+    renamed = False
+    fd = -1
+    tmp = ""
+    try:
+        try:
+            fd, tmp = create_temporary_at(target)
+        except FileNotFoundError:
+            _make_folder(Path(folder))
+            fd, tmp = create_temporary_at(target)
+        try:
+            mode = os.stat(target).st_mode & 0o777
+        except FileNotFoundError:
+            pass  # a new file: created with 0666 less the umask
+        else:
+            os.chmod(tmp, mode)
+        view = memoryview(data).cast("B")
+        while view:
+            view = view[os.write(fd, view) :]
+        if sync_data:
+            os.fsync(fd)
+        os.replace(tmp, target)
+        renamed = True
+        if sync_folder and sync_data:
+            _sync_folder(Path(folder))
+    except OSError as exc:
+        if exc.errno in OUTPUT_ERRNOS:
+            raise OutputError(Path(target), f"cannot be written ({reason(exc)})") from None
+        refusal = _refusal(Path(target))  # a target that cannot be a file: said so
+        if refusal is None:
+            raise
+        raise refusal from None
+    finally:
+        if fd >= 0:
+            if not renamed:  # a failed or interrupted write: its temporary file goes
+                with contextlib.suppress(FileNotFoundError):
+                    os.unlink(tmp)
+            os.close(fd)
+
+
+def _refusal(target: Path) -> OutputError | None:
+    """Why ``target`` cannot be a file (:func:`check_target`), or None."""
+    try:
+        check_target(target)
+    except OutputError as exc:
+        return exc
+    return None
 
 
 def write_bytes_atomic(target: str | Path, data: bytes, *, overwrite: bool = True) -> Path:

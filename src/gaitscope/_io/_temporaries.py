@@ -54,6 +54,30 @@ def create_temporary(target: Path) -> tuple[int, Path]:
     return fd, Path(name)
 
 
+def create_temporary_at(target: str) -> tuple[int, str]:
+    """:func:`create_temporary` in fewer steps, for a target whose folder exists (else
+    FileNotFoundError) and a caller that maps the system's refusals itself: the file
+    created (0666 less the umask) beside ``target`` under the same pattern, locked."""
+    folder, name = os.path.split(target)
+    stem = os.fsencode(name)[:_TEMP_NAME_BYTES].decode(errors="ignore")
+    flags = os.O_RDWR | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0)
+    for _ in range(100):
+        tmp = os.path.join(folder, f".{stem}.{os.urandom(4).hex()}{TEMP_SUFFIX}")
+        try:
+            fd = os.open(tmp, flags, 0o666)
+        except FileExistsError:
+            continue
+        if fcntl is not None:
+            try:
+                _lock(fd)  # a new file: nobody else holds it
+            except OSError:
+                os.close(fd)
+                os.unlink(tmp)
+                raise
+        return fd, tmp
+    raise FileExistsError(f"{folder}: no free temporary name")
+
+
 def remove_stale_temporaries(folder: str | Path, *, now: float | None = None) -> list[Path]:
     """Delete the temporary files that killed writers left in ``folder``; return them.
 

@@ -80,7 +80,7 @@ def write_parquet(store: Store, name: str, table: Any) -> None:
     buffer = pa.BufferOutputStream()  # one write to the file, not one per page
     pq.write_table(table, buffer, use_dictionary=text)
     # the encoded file written from Arrow's buffer itself (no second copy as bytes)
-    store.write(name, lambda f: f.write(buffer.getvalue()))
+    store.write_bytes(name, buffer.getvalue())
 
 
 def _write_table(store: Store, name: str, table: Any) -> None:

@@ -19,7 +19,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
 
-from gaitscope._io import atomic_path, remove_stale_temporaries
+from gaitscope._io import atomic_path, remove_stale_temporaries, write_whole_atomic
 
 
 def json_bytes(obj: Any, *, indent: int | None = 1) -> bytes:
@@ -100,8 +100,14 @@ class Store:
     def write_bytes(
         self, name: str, data: bytes, *, sync_folder: bool = True, sync_data: bool = True
     ) -> str:
-        """Write ``data`` to ``name`` atomically (``sync_folder``, ``sync_data``: as
-        :meth:`write`)."""
+        """Write ``data`` (bytes or any buffer: a pyarrow one) to ``name`` atomically
+        (``sync_folder``, ``sync_data``: as :meth:`write`); locally in fewer steps than
+        :meth:`write` (:func:`gaitscope._io._atomic.write_whole_atomic`: the same
+        guarantees, no file object)."""
+        if self.local:
+            target = self.path(name)
+            write_whole_atomic(target, data, sync_data=sync_data, sync_folder=sync_folder)
+            return target
         return self.write(
             name, lambda f: f.write(data), sync_folder=sync_folder, sync_data=sync_data
         )

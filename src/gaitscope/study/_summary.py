@@ -82,49 +82,95 @@ def json_floats(values: Any) -> list[float | None]:
     return out
 
 
+#: A record's layout (:func:`_record_layout`) by the gait tables' column set (bounded:
+#: cleared when full): a study's recordings share a few.
+_LAYOUTS: dict[tuple[Any, ...], tuple[list[str], list[str], Any]] = {}
+#: Where a record's per-recording values go (side, status, error, duration), in a layout.
+_SIDE, _STATUS, _ERROR, _DURATION = -1, -2, -3, -4
+
+
+def _record_layout(
+    sides: list[str], parameters: list[str], units: list[str], si: bool,
+    overall_names: list[str], overall_units: list[str],
+) -> tuple[list[str], list[str], Any]:  # fmt: skip
+    """(column names, their units, sources) of the records of gait tables with these
+    columns: ``sources[r, j]`` says where row ``r``'s column ``j`` comes from — an index
+    into the values laid out as :func:`summary_record` lays them (each statistic's column
+    of the summary table, then the symmetry index's, then the recording-level values;
+    one past the end: missing), or one of ``_SIDE``… for the per-recording values. Built
+    by the assignments the rows were built of, in the same order (a later value of a name
+    replaces an earlier one), with sources for values: the same names, order and
+    units."""
+    m = len(parameters)
+    rows: dict[str, dict[str, int]] = {
+        s: {"side": _SIDE, "status": _STATUS, "error": _ERROR, "duration_s": _DURATION}
+        for s in ("left", "right", "both")
+    }
+    named: dict[str, str] = {"duration_s": "s"}
+    missing = (len(SUMMARY_STATS) + 1) * m + len(overall_names)
+    for i, (side, p, unit) in enumerate(zip(sides, parameters, units, strict=True)):
+        row = rows.get(side)
+        if row is None:
+            continue
+        for k, stat in enumerate(SUMMARY_STATS):
+            row[f"{p}_{stat}"] = k * m + i
+            named[f"{p}_{stat}"] = stat_unit(stat, unit)
+        if side == "both":
+            row[f"{p}_si_pct"] = len(SUMMARY_STATS) * m + i if si else missing
+            named[f"{p}_si_pct"] = stat_unit("si_pct", unit)
+    both = rows["both"]
+    for j, (name, unit) in enumerate(zip(overall_names, overall_units, strict=True)):
+        both[name] = (len(SUMMARY_STATS) + 1) * m + j
+        named[name] = unit
+    names = list(dict.fromkeys(k for row in rows.values() for k in row))
+    sources = np.array([[row.get(n, missing) for n in names] for row in rows.values()])
+    return names, [named.get(n, "") for n in names], sources
+
+
 def summary_record(gait: Any, status: str, error: str, duration_s: float) -> dict[str, Any]:
     """One row per side (left, right, both; one row with an empty side without ``gait``):
     every parameter's statistics, and on the ``both`` row the symmetry index and the
-    recording-level values — as the JSON stored in the outcome.
+    recording-level values — as the JSON stored in the outcome (floats; ``None`` where not
+    finite, the duration's infinity as ``"inf"``).
 
-    The gait tables are read column by column (their values converted at once, not one
-    :meth:`~gaitscope.gait.Table.rows` dict per row); the record is the same."""
-    sides = ("left", "right", "both") if gait is not None else ("",)
+    The names, units and places of a column set are laid out once
+    (:func:`_record_layout`); each recording's values are then picked at once from its
+    tables' columns (no Python work per value)."""
     duration = _json_float(duration_s)
-    rows: dict[str, dict[str, Any]] = {
-        s: {"side": s, "status": status, "error": error, "duration_s": duration} for s in sides
-    }
-    units: dict[str, str] = {"duration_s": "s"}
-    if gait is not None:
-        table = gait.summary
-        stats = {stat: json_floats(table[stat]) for stat in SUMMARY_STATS}
-        si = json_floats(table["symmetry_index_pct"]) if "symmetry_index_pct" in table else None
-        for i, (side, p, unit) in enumerate(
-            zip(table["side"].tolist(), table["parameter"].tolist(), table["unit"].tolist(),
-                strict=True)
-        ):  # fmt: skip
-            row = rows.get(side)
-            if row is None:
-                continue
-            for stat in SUMMARY_STATS:
-                row[f"{p}_{stat}"] = stats[stat][i]
-                units[f"{p}_{stat}"] = stat_unit(stat, unit)
-            if side == "both":
-                row[f"{p}_si_pct"] = si[i] if si is not None else None
-                units[f"{p}_si_pct"] = stat_unit("si_pct", unit)
-        overall = gait.overall
-        both = rows["both"]
-        for name, value, unit in zip(
-            overall["name"].tolist(),
-            json_floats(overall["value"]),
-            overall["unit"].tolist(),
-            strict=True,
-        ):
-            both[name] = value
-            units[name] = unit
-    names = list(dict.fromkeys(k for row in rows.values() for k in row))
-    values = [[row.get(n) for n in names] for row in rows.values()]
-    return {"columns": names, "units": [units.get(n, "") for n in names], "rows": values}
+    if gait is None:
+        names = ["side", "status", "error", "duration_s"]
+        return {"columns": names, "units": ["", "", "", "s"],
+                "rows": [["", status, error, duration]]}  # fmt: skip
+    table, overall = gait.summary, gait.overall
+    si = "symmetry_index_pct" in table
+    shape = (table["side"].tolist(), table["parameter"].tolist(), table["unit"].tolist(), si,
+             overall["name"].tolist(), overall["unit"].tolist())  # fmt: skip
+    key = tuple(tuple(x) if isinstance(x, list) else x for x in shape)
+    layout = _LAYOUTS.get(key)
+    if layout is None:
+        if len(_LAYOUTS) >= 64:
+            _LAYOUTS.clear()
+        layout = _LAYOUTS[key] = _record_layout(*shape)
+    names, units, sources = layout
+    columns = [table[stat] for stat in SUMMARY_STATS]
+    if si:
+        columns.append(table["symmetry_index_pct"])
+    else:
+        columns.append(np.full(len(table["side"]), np.nan))
+    values = np.concatenate([np.asarray(c, dtype=float) for c in (*columns, overall["value"])]
+                            + [np.full(1, np.nan)])  # fmt: skip
+    picked = values[np.maximum(sources, 0)]
+    fixed = {_SIDE: None, _STATUS: status, _ERROR: error, _DURATION: duration}
+    out = []
+    for r, side in enumerate(("left", "right", "both")):
+        row: list[Any] = picked[r].tolist()
+        for j in np.flatnonzero(~np.isfinite(picked[r])).tolist():
+            row[j] = None
+        for j in np.flatnonzero(sources[r] < 0).tolist():
+            source = int(sources[r, j])
+            row[j] = side if source == _SIDE else fixed[source]
+        out.append(row)
+    return {"columns": names, "units": list(units), "rows": out}
 
 
 def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any]]]) -> Any:

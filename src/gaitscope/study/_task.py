@@ -74,7 +74,7 @@ def write_part(store: Store, name: str, data: Any) -> None:
     """Write a stride part's bytes (:func:`part_bytes`) to ``name``: its data reach the disk
     before its rename, its folder entry is not flushed (planning trusts an outcome only with
     its part under its name: ``_plan.status_of``)."""
-    store.write(name, lambda f: f.write(data), sync_folder=False)
+    store.write_bytes(name, data, sync_folder=False)
 
 
 #: Writes a recording's stride part — its flush, a wait on the disk — while the worker builds
