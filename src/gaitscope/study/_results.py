@@ -13,14 +13,13 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import time
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
-from gaitscope._threads import max_threads
 from gaitscope._version import __version__
 from gaitscope.study._plan import StudyPlan, stride_part
 from gaitscope.study._store import Store
@@ -43,28 +42,30 @@ def read_parts(store: Store, names: list[str]) -> Any:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    def read(name: str) -> Any:
+    tables, footers = [], []
+    # one part after another: a pool of threads (one per core) cost more CPU per part and
+    # took longer (1.02 against 0.84 ms of CPU, 1.08 against 0.93 ms of wall a part, 24
+    # parts alternating, load 1.6 on 2 cores: the decoding of small files does not scale)
+    for name in names:
         # the part read whole, then decoded from memory (0.71 against 0.88 ms of CPU a part
         # read through its file object: no seek and read per column chunk); a file reader,
-        # not read_table's dataset machinery (twice the cost per part), and no thread pool
-        # inside a part (one small file: it costs more than it saves) — the parts are read
-        # in parallel instead
+        # not read_table's dataset machinery (twice the cost per part), no threads inside a
+        # part (one small file: they cost more than they save)
         data = store.read_bytes(name)
         if data is None:
-            return None
-        return pq.ParquetFile(pa.BufferReader(data)).read(use_threads=False)
-
-    # pyarrow releases the GIL while it decodes: the parts on all cores (the workers are
-    # done when the tables are gathered), in order
-    with ThreadPoolExecutor(max_threads(len(names))) as pool:
-        tables = [t for t in pool.map(read, names) if t is not None]
+            continue
+        part = pq.ParquetFile(pa.BufferReader(data))
+        footers.append(part.metadata.metadata)  # its Arrow schema, serialised, and ours
+        tables.append(part.read(use_threads=False))
     if not tables:
         return None
-    first = tables[0].schema
-    if all(t.schema.equals(first, check_metadata=True) for t in tables[1:]):
-        # the usual case (one configuration): the chunks put side by side, no promotion
+    if all(footer == footers[0] for footer in footers[1:]):
+        # the usual case (one configuration): parts of one schema, fields, units and
+        # descriptions (their footers' key-value metadata equal: a bytes comparison, not
+        # the schemas' field by field, 0.075 ms a part) put side by side, no promotion
         # (which costs 6× as much: 0.4 ms against 0.06 ms for 24 parts); the same table
-        return pa.concat_tables(tables)
+        with contextlib.suppress(pa.ArrowInvalid):  # (the same Arrow schema read back
+            return pa.concat_tables(tables)  # from another writer's Parquet types)
     return pa.concat_tables(tables, promote_options="permissive")
 
 
