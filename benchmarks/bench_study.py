@@ -48,7 +48,7 @@ from gaitscope.study import (
 )
 from gaitscope.study._hashes import CACHE_NAME
 from gaitscope.study._plan import Task, meta_name, stride_part
-from gaitscope.study._run import batches, host_threads, open_client
+from gaitscope.study._run import batches, file_sizes, host_threads, open_client
 from gaitscope.study._store import Store
 from gaitscope.study._task import analyse_safely, write_recording
 
@@ -100,11 +100,12 @@ def _outcomes_sized(
 
 def _scheduling(tasks: list[Task], n: int = 40, n_study: int = 160) -> tuple[float, float, float]:
     """The scheduler's cost, on a 1-worker cluster: (per recording of ``n_study`` recordings
-    cut into the study's batches (``batches``: up to 8 recordings per task while many
-    remain, one at the end) and submitted in one ``client.map``, each task released once
-    collected as it completes, as a study does — real Tasks sent, host slots as keyword;
-    per task when ``n`` tasks of one recording each are submitted so (the accounting before
-    the batches); one task's sequential round trip, which a study pays once, at its end)."""
+    cut into the study's batches (``batches`` with the files' sizes, as a run cuts them: up
+    to 16 recordings and 24 MB per task while many remain, one at the end) and submitted
+    in one ``client.map``, each task released once collected as it completes, as a study
+    does — real Tasks sent, host slots as keyword; per task when ``n`` tasks of one
+    recording each are submitted so (the accounting before the batches); one task's
+    sequential round trip, which a study pays once, at its end)."""
     from distributed import as_completed
 
     one_each = [tasks[i % len(tasks)] for i in range(n)]
@@ -131,7 +132,7 @@ def _scheduling(tasks: list[Task], n: int = 40, n_study: int = 160) -> tuple[flo
             collect(client.map(_outcome_sized, one_each, host_threads=slots, key=keys, pure=False))
             per_task.append((time.perf_counter() - t0) / n)
             t0 = time.perf_counter()
-            groups = batches(study, sum(slots.values()))
+            groups = batches(study, sum(slots.values()), file_sizes(study))
             keys = [f"bench-study-{r}-{i}" for i in range(len(groups))]
             collect(client.map(_outcomes_sized, groups, host_threads=slots, key=keys, pure=False))
             per_recording.append((time.perf_counter() - t0) / n_study)

@@ -47,12 +47,12 @@ def _sizes(n: int, slots: int, files: list[int] | None = None) -> list[int]:
     return [len(b) for b in cut]
 
 
-def test_batches_hold_at_most_eight_recordings_and_shrink_to_one_at_the_end() -> None:
+def test_batches_hold_at_most_16_recordings_and_shrink_to_one_at_the_end() -> None:
     # a small study: one recording per task
     assert _sizes(3, 1) == [1] * 3
     assert _sizes(7, 2) == [1] * 7
     sizes = _sizes(1000, 2)
-    assert max(sizes) == 8 and sizes[0] == 8
+    assert max(sizes) == 16 and sizes[0] == 16
     assert sizes == sorted(sizes, reverse=True)  # shrinking towards the end
     # the last 4 recordings (2 slots x 2) one per task: no slot waits on a long batch, and
     # no batch holds more than half a slot's share of what remains
@@ -61,19 +61,19 @@ def test_batches_hold_at_most_eight_recordings_and_shrink_to_one_at_the_end() ->
     for size in sizes:
         assert size <= max(1, remaining / 4)
         remaining -= size
-    # 1,000 recordings in 134 tasks
-    assert len(sizes) < 1000 / 7
+    # 1,000 recordings in 74 tasks (134 with batches of 8)
+    assert len(sizes) < 1000 / 11
 
 
-def test_batches_hold_at_most_16_mb_of_recordings_a_larger_one_alone() -> None:
+def test_batches_hold_at_most_24_mb_of_recordings_a_larger_one_alone() -> None:
     mb = 1 << 20
     ten_minutes, hour, gaitwatch_hour = 1_240_149, int(7.4 * mb), 33 * mb
-    assert _sizes(100, 1, [ten_minutes] * 100)[0] == 8
-    assert _sizes(100, 1, [hour] * 100)[:3] == [2, 2, 2]
+    assert _sizes(100, 1, [ten_minutes] * 100)[0] == 16
+    assert _sizes(100, 1, [hour] * 100)[:3] == [3, 3, 3]
     assert _sizes(100, 1, [gaitwatch_hour] * 100)[:3] == [1, 1, 1]
     # a large file ends the batch before it and runs alone
     files = [ten_minutes] * 3 + [gaitwatch_hour] + [ten_minutes] * 96
-    assert _sizes(100, 1, files)[:3] == [3, 1, 8]
+    assert _sizes(100, 1, files)[:3] == [3, 1, 16]
 
 
 def test_of_a_lost_batch_the_recordings_written_before_are_not_lost(tmp_path: Path) -> None:

@@ -89,7 +89,7 @@ class RunReport:
 #: queued): Dask counts a worker's death against every task it holds, so a task queued behind
 #: one that kills its worker would be given up with it (``allowed-failures``) without ever
 #: having run; the next task then waits for the scheduler's reply once per task (a batch of
-#: up to 8 recordings).
+#: up to 16 recordings).
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
     "distributed.admin.tick.interval": "1s",
     "distributed.scheduler.work-stealing": False,
@@ -106,13 +106,16 @@ def _task_key(batch: list[Task]) -> str:
     return f"gaitscope-study-{first.rid}-{first.key}{more}"
 
 
-#: Most recordings run in one Dask task (:func:`batches`).
-MAX_BATCH = 8
+#: Most recordings run in one Dask task (:func:`batches`): 16 share a task's ≈ 5.7 ms (a
+#: 1-worker cluster, the benchmark's outcome-sized tasks), 0.55 ms of scheduling per
+#: recording against 0.81 ms with 8 (alternating, load ≈ 0.8).
+MAX_BATCH = 16
 #: A batch's recordings hold at most this many bytes together (a batch of 1 may hold more):
-#: 8 ten-minute ECnsole recordings (1.24 MB each) fit, two 1-hour ones (7.4 MB each), a
-#: 1-hour GaitWatch file (33 MB) runs alone — long recordings gain nothing from sharing a
-#: task's ≈ 2 ms, and a batch's recordings are reported when it ends.
-BATCH_BYTES = 16 << 20
+#: 16 ten-minute ECnsole recordings (1.24 MB each: ≈ 2 s of work, reported when it ends)
+#: fit, three 1-hour ones (7.4 MB each), a 1-hour GaitWatch file (33 MB) runs alone — long
+#: recordings gain nothing from sharing a task's few ms, and a batch's recordings are
+#: reported when it ends.
+BATCH_BYTES = 24 << 20
 #: A batch holds at most the remaining recordings / (task slots × this): the batches shrink
 #: towards the run's end, the last ones a recording each, so no slot idles while another
 #: still has a long batch to finish (a batch is at most half a slot's share of what remains).
@@ -127,7 +130,7 @@ def batches(tasks: list[Task], slots: int, sizes: list[int] | None = None) -> li
 
     A Dask task costs the client, the scheduler and a worker ≈ 1.8 ms whatever it runs
     (2026-12-24, 2-core EPYC: 40 empty tasks in one ``client.map``), 1 % of a 10-minute
-    ECnsole recording's processing; a batch of 8 shares it among 8 recordings. A small
+    ECnsole recording's processing; a batch of 16 shares it among 16 recordings. A small
     study (fewer than slots × 4 recordings) runs one recording per task, as before."""
     out: list[list[Task]] = []
     i, n, slots = 0, len(tasks), max(1, slots)
