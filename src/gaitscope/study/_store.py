@@ -150,9 +150,12 @@ class Store:
     def list(self, folder: str) -> list[str]:
         """Names (relative to ``folder``) of the files directly in ``folder``."""
         target = self.path(folder)
-        if self.local:
-            p = Path(target)
-            return sorted(x.name for x in p.iterdir() if x.is_file()) if p.is_dir() else []
+        if self.local:  # the entries' types from the listing itself (no stat per file)
+            try:
+                with os.scandir(target) as entries:
+                    return sorted(e.name for e in entries if e.is_file())
+            except (FileNotFoundError, NotADirectoryError):
+                return []
         if not self.fs.exists(target):
             return []
         return sorted(x.rstrip("/").rpartition("/")[2] for x in self.fs.ls(target, detail=False))
