@@ -52,6 +52,22 @@ from gaitscope.study._run import batches, file_sizes, host_threads, open_client
 from gaitscope.study._store import Store
 from gaitscope.study._task import analyse_safely, write_recording
 
+
+def _write_beside(task: Task, analysed: Any, *, started: float, t0: float) -> Any:
+    """``write_recording_beside`` (the outcome's future), or, in code older than it, the
+    write done (a finished future)."""
+    from concurrent.futures import Future
+
+    from gaitscope.study import _task
+
+    beside = getattr(_task, "write_recording_beside", None)
+    if beside is not None:
+        return beside(task, analysed, started=started, t0=t0)
+    done: Future[dict[str, Any]] = Future()
+    done.set_result(write_recording(task, analysed, started=started, t0=t0))
+    return done
+
+
 ROOT = Path(__file__).resolve().parents[1]
 CACHE = ROOT / ".benchmarks" / "study"
 
@@ -157,7 +173,10 @@ def bench_overhead(study: Path, repeats: int = 5) -> dict[str, Any]:
     and the outcome, the scheduler's cost per recording when the study's tasks (batches of
     recordings) are queued together, planning (fingerprints, status) and gathering the
     tables. Planning and gathering are split into a cost per recording and a fixed cost per
-    run (reported apart: 1,000 recordings share it)."""
+    run (reported apart: 1,000 recordings share it). Writing counts until the worker could
+    start its next recording (its outcome is written by the part's writer once the part's
+    flush ends), never less than the write's CPU time; its wall until the outcome is written
+    is printed as ``write_waited_s`` (the accounting before study7)."""
     from gaitscope.readers import sha256_file
 
     scratch = CACHE / "overhead"
@@ -166,6 +185,7 @@ def bench_overhead(study: Path, repeats: int = 5) -> dict[str, Any]:
     tasks = [r.task for r in plan.recordings]
     run_recording(tasks[0])  # warm: kernels, pyarrow's writer
     analyse, write, write_cpu, hashing, tables = [], [], [], [], []
+    write_waited: list[float] = []
     for i in range(repeats):
         task = tasks[i % len(tasks)]
         t0 = time.perf_counter()
@@ -178,15 +198,21 @@ def bench_overhead(study: Path, repeats: int = 5) -> dict[str, Any]:
         analysed.gait.summary, analysed.gait.overall  # noqa: B018
         t1 = time.perf_counter()
         c1 = time.process_time()
-        write_recording(task, analysed, started=time.time(), t0=t1)
-        t2 = time.perf_counter()
+        written = _write_beside(task, analysed, started=time.time(), t0=t1)
+        t2 = time.perf_counter()  # the worker's next recording could start here
+        written.result()  # the outcome written, after its part, by the part's writer
+        t2w = time.perf_counter()
         write_cpu.append(time.process_time() - c1)
         sha256_file(task.path)
         t3 = time.perf_counter()
         analyse.append(t1 - t0)
         tables.append(t1 - ta)
-        write.append(t2 - t1)
-        hashing.append(t3 - t2)
+        # the write's cost to a worker: its wall until the next recording can start, but
+        # never less than its CPU time (the part's and outcome's writing on the part's
+        # writer compete with the next analysis for the cores)
+        write.append(max(t2 - t1, write_cpu[-1]))
+        write_waited.append(t2w - t1)
+        hashing.append(t3 - t2w)
     for task in tasks:  # every recording done, for the tables
         run_recording(task)
     schedule, schedule_per_task, round_trip = _scheduling(tasks)
@@ -231,6 +257,12 @@ def bench_overhead(study: Path, repeats: int = 5) -> dict[str, Any]:
         "schedule_s_per_task": schedule_per_task,
         "gait_summary_tables_s": gait_tables,
         "write_cpu_s": statistics.median(write_cpu),
+        # the accounting before 2026-12-24 (study7): the write's wall until its outcome is
+        # written (a worker waited for its part's flush before its next recording)
+        "write_waited_s": statistics.median(write_waited),
+        "overhead_pct_write_waited": 100.0
+        * (total - parts["write_s"] + statistics.median(write_waited))
+        / processing,
         "once_per_run": {
             "schedule_round_trip_s": round_trip,
             "plan_fixed_s": plan_fixed,

@@ -311,6 +311,45 @@ def test_a_recording_flushes_its_parts_data_only_before_its_outcome_is_written(
     assert outcome.exists() and (part_dir / f"{task.key}.parquet").exists()
 
 
+@pytest.mark.skipif(not Path("/proc/self/fd").is_dir(), reason="needs /proc to name descriptors")
+def test_a_batch_analyses_its_next_recording_while_a_part_is_flushed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The part's flush (a wait on the disk) overlaps the next recording: while the first
+    recording's part is being flushed, the batch analyses the second and hands its part
+    over; the first outcome is written only once its part is under its name, and the
+    batch returns every outcome, written."""
+    from gaitscope.study._task import run_recordings
+
+    study = write_demo_study(tmp_path / "s", 2, duration_s=15.0, seed=14)
+    tasks = [r.task for r in plan_study(load_study(study)).recordings]
+    out = Path(tasks[0].out)
+    first_part = out / stride_part(tasks[0].rid, tasks[0].key)
+    second_folder = (out / stride_part(tasks[1].rid, tasks[1].key)).parent
+    seen: list[bool] = []
+    real_fsync = os.fsync
+
+    def fsync(fd: int) -> None:
+        if f"recording={tasks[0].rid}" in os.readlink(f"/proc/self/fd/{fd}") and not seen:
+            deadline = time.monotonic() + 20.0  # the first part's flush, held until the
+            while time.monotonic() < deadline:  # second recording's part is being written
+                if second_folder.is_dir() and any(second_folder.iterdir()):
+                    break
+                time.sleep(0.01)
+            seen.append(second_folder.is_dir() and any(second_folder.iterdir()))
+            seen.append((out / f"recordings/{tasks[0].rid}.json").exists())
+        real_fsync(fd)
+
+    monkeypatch.setattr(os, "fsync", fsync)
+    outcomes = run_recordings(tasks)
+    monkeypatch.undo()
+    assert seen == [True, False]  # the next recording went on; the first outcome waited
+    assert [o["status"] for o in outcomes] == ["done", "done"]
+    assert [o["recording"] for o in outcomes] == [t.rid for t in tasks]
+    assert first_part.exists()
+    assert all((out / f"recordings/{t.rid}.json").exists() for t in tasks)
+
+
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
     study = write_demo_study(tmp_path / "s", n, duration_s=15.0, seed=11)
     plan = plan_study(load_study(study))

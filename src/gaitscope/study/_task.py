@@ -186,19 +186,27 @@ def run_recordings(
     tasks: list[Task], host_threads: Mapping[str, int] | None = None
 ) -> list[dict[str, Any]]:
     """:func:`run_recording` for each of ``tasks`` in turn, in one Dask task; their outcomes
-    in that order. Each recording is written (parts, exports, outcome last) before the next
-    one starts, so a worker dying mid-batch leaves the recordings before it done and the
-    others pending; the scheduler re-runs the whole batch elsewhere (the done ones are then
-    computed again, to the same files), and a batch it gives up is decided per recording by
-    the client (:func:`gaitscope.study._run.run_tasks`). A cancelled batch (the app's
-    Cancel) stops after the recording it is running: the next ones stay pending."""
-    outcomes: list[dict[str, Any]] = []
+    in that order. Each recording's part and exports are written before the next one
+    starts, and its outcome last, once its part is under its name — by the part's writer
+    while the worker goes on to the next recording (:func:`write_recording_beside`: the
+    flush, a wait on the disk, overlaps the next analysis); the batch returns once every
+    outcome is written. A worker dying mid-batch leaves the recordings whose outcomes were
+    written done and the others pending; the scheduler re-runs the whole batch elsewhere
+    (the done ones are then computed again, to the same files), and a batch it gives up is
+    decided per recording by the client (:func:`gaitscope.study._run.run_tasks`). A
+    cancelled batch (the app's Cancel) stops after the recording it is running: the next
+    ones stay pending."""
+    written: list[Future[dict[str, Any]]] = []
     with thread_limit(threads_per_task(host_threads)):
         for task in tasks:
-            if outcomes and _cancelled():
+            if written and _cancelled():
                 break
-            outcomes.append(_run_recording(task))
-    return outcomes
+            started = time.time()
+            t0 = time.perf_counter()
+            written.append(
+                write_recording_beside(task, analyse_safely(task), started=started, t0=t0)
+            )
+        return [future.result() for future in written]
 
 
 @dataclass
@@ -240,8 +248,20 @@ def _run_recording(task: Task) -> dict[str, Any]:
 
 def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float) -> dict[str, Any]:
     """Write one analysed recording's parts, exports and, last, its outcome (the marker that
-    says it is done); returns the outcome. ``started`` (epoch s) and ``t0``
-    (``time.perf_counter()``) are when its task began."""
+    says it is done); returns the outcome once it is written. ``started`` (epoch s) and
+    ``t0`` (``time.perf_counter()``) are when its task began."""
+    return write_recording_beside(task, analysed, started=started, t0=t0).result()
+
+
+def write_recording_beside(
+    task: Task, analysed: Analysed, *, started: float, t0: float
+) -> Future[dict[str, Any]]:
+    """:func:`write_recording`, returning once its part is handed to a part writer and its
+    exports are written: the outcome's future, set once the outcome is written — by the
+    part's writer, after the part is under its name (its data flushed), so the caller may
+    analyse its next recording meanwhile. A part the system refuses makes the outcome
+    failed with the reason, as before; an outcome that cannot be written is the future's
+    exception."""
     store = Store(task.out)
     a = analysed
     part: Future[None] | None = None
@@ -256,13 +276,34 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
     # the outcome and its JSON made while the part's data reach the disk; again if writing
     # the part failed
     outcome, text = _outcome(task, a, started, t0)
+    written: Future[dict[str, Any]] = Future()
+
+    def finish(_: object = None) -> None:
+        try:
+            written.set_result(_finish(store, task, a, started, t0, part, outcome, text))
+        except BaseException as exc:  # the caller's, when it asks for the outcome
+            written.set_exception(exc)
+
+    if part is None:
+        finish()
+    else:  # on the part's writer once the part is written (here if it is already)
+        part.add_done_callback(finish)
+    return written
+
+
+def _finish(
+    store: Store, task: Task, a: Analysed, started: float, t0: float,
+    part: Future[None] | None, outcome: dict[str, Any], text: bytes,
+) -> dict[str, Any]:  # fmt: skip
+    """Write the outcome of ``task`` once its ``part`` is written (failed if it could not
+    be), then remove its older parts; the outcome."""
     if part is not None:
         try:
             part.result()  # written and renamed before the outcome is
         except Exception as exc:
-            if a.status == "done":
+            if a.status == "done":  # (the worker's name taken in its task's thread)
                 a = _failed(a, exc)
-                outcome, text = _outcome(task, a, started, t0)
+                outcome, text = _outcome(task, a, started, t0, outcome["worker"])
     # the outcome is not flushed (neither its data nor its folder entry): a power cut leaves
     # it missing, or empty, cut short or with zeroed blocks — not JSON, which planning reads
     # as no outcome — and the recording pending again; its part's data (and the exports)
@@ -272,9 +313,12 @@ def write_recording(task: Task, analysed: Analysed, *, started: float, t0: float
     return outcome
 
 
-def _outcome(task: Task, a: Analysed, started: float, t0: float) -> tuple[dict[str, Any], bytes]:
+def _outcome(
+    task: Task, a: Analysed, started: float, t0: float, worker: str | None = None
+) -> tuple[dict[str, Any], bytes]:
     """The outcome of ``task`` analysed as ``a`` (returned to the client) and the JSON of
-    the outcome file: the outcome with its summary rows, on one line."""
+    the outcome file: the outcome with its summary rows, on one line. ``worker``: the
+    worker's name (default: this thread's, :func:`_worker_name`)."""
     gait = a.gait if a.status == "done" else None
     outcome = {
         "recording": task.rid,
@@ -292,7 +336,7 @@ def _outcome(task: Task, a: Analysed, started: float, t0: float) -> tuple[dict[s
         "duration_s": None if np.isnan(a.duration_s) else a.duration_s,
         "started": started,
         "seconds": time.perf_counter() - t0,
-        "worker": _worker_name(),
+        "worker": worker or _worker_name(),
         "versions": _versions(),
         "columns": task.columns,
     }
