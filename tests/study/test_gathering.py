@@ -68,6 +68,37 @@ def test_the_summary_table_converts_each_recordings_floats_as_json_gave_them() -
     assert summary_table([]) is None
 
 
+def test_consecutive_recordings_of_one_column_set_are_converted_together_in_place() -> None:
+    """Records with the columns of the one before are converted as one block: each value
+    stays on its own recording's rows, and a record of other columns between two runs of
+    one set splits them."""
+    columns = ["side", "status", "error", "duration_s", "speed_mean"]
+    units = ["", "", "", "s", "m/s"]
+
+    def walk(speed: Any) -> dict[str, Any]:
+        rows = [["left", "done", "", 60.0, speed], ["both", "done", "", 60.0, 1.0]]
+        return {"columns": list(columns), "units": units, "rows": rows}
+
+    other = {
+        "columns": ["side", "status", "error", "cadence_n"],
+        "units": ["", "", "", ""],
+        "rows": [["both", "done", "", 7.0]],
+    }
+    table = summary_table(
+        [
+            (_front("a"), walk(1.5)),
+            (_front("b"), walk(None)),
+            (_front("c"), other),
+            (_front("d"), walk("inf")),
+        ]
+    )
+    assert _values(table, "recording") == ["a", "a", "b", "b", "c", "d", "d"]
+    assert _values(table, "speed_mean") == [1.5, 1.0, "nan", 1.0, None, math.inf, 1.0]
+    assert _values(table, "cadence_n") == [None, None, None, None, 7.0, None, None]
+    assert _values(table, "duration_s") == [60.0, 60.0, 60.0, 60.0, None, 60.0, 60.0]
+    assert _values(table, "side") == ["left", "both", "left", "both", "both", "left", "both"]
+
+
 def _table(unit: str, description: str = "stride time") -> Table:
     return Table(
         {"t": np.array([1.0, 2.0]), "label": np.array(["a", None], dtype=object)},

@@ -177,15 +177,16 @@ def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any
     """The summary table of ``recordings`` — (front values, summary record) pairs, in the
     table's order — or None when there are none.
 
-    Each record's float values are converted as one NumPy block (JSON's ``null`` → NaN, the
-    strings ``"inf"`` / ``"-inf"`` → ±inf), not value by value; a column a recording lacks
+    The float values of consecutive records with the same columns (one configuration's)
+    are converted as one NumPy block (JSON's ``null`` → NaN, the strings ``"inf"`` /
+    ``"-inf"`` → ±inf), not value by value nor record by record; a column a recording lacks
     is masked (null)."""
     import pyarrow as pa
 
     fronts: dict[str, list[Any]] = {}  # front columns, in order of first appearance
     names: dict[str, int] = {}  # summary columns → their index, in order of first appearance
     units: dict[str, str] = {}
-    blocks: list[tuple[int, list[str], Any]] = []  # (first row, columns, values (k, m))
+    runs: list[tuple[int, list[str], list[Any]]] = []  # (first row, columns, rows)
     n = 0
     for front, record in recordings:
         rows = record["rows"]
@@ -196,19 +197,25 @@ def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any
                 column = fronts[name] = [None] * n
             column.extend([value] * k)
         columns = record["columns"]
-        for i, name in enumerate(columns):
-            if name not in names:
-                names[name] = len(names)
-                units[name] = record["units"][i]
-        block = np.empty((k, len(columns)), dtype=object)
-        if k:
-            block[:] = rows  # k rows of len(columns) values: no per-value Python work
-        blocks.append((n, columns, block))
+        if runs and runs[-1][1] == columns:  # the previous record's columns: one block
+            runs[-1][2].extend(rows)
+        else:
+            for i, name in enumerate(columns):
+                if name not in names:
+                    names[name] = len(names)
+                    units[name] = record["units"][i]
+            runs.append((n, columns, list(rows)))
         n += k
         for column in fronts.values():  # front columns this recording does not have: null
             column.extend([None] * (n - len(column)))
     if n == 0:
         return None
+    blocks: list[tuple[int, list[str], Any]] = []  # (first row, columns, values (k, m))
+    for first, columns, rows in runs:
+        block = np.empty((len(rows), len(columns)), dtype=object)
+        if rows:
+            block[:] = rows  # rows of len(columns) values: no per-value Python work
+        blocks.append((first, columns, block))
     values = np.full((n, len(names)), np.nan, order="F")  # every column contiguous
     valid = np.zeros((n, len(names)), dtype=bool, order="F")
     text: dict[str, list[Any]] = {name: [None] * n for name in names if name in TEXT_COLUMNS}
