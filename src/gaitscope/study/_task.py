@@ -21,7 +21,7 @@ import tempfile
 import time
 import traceback
 from collections.abc import Mapping
-from concurrent.futures import Future
+from concurrent.futures import Future, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -198,14 +198,17 @@ def run_recordings(
     ones stay pending."""
     written: list[Future[dict[str, Any]]] = []
     with thread_limit(threads_per_task(host_threads)):
-        for task in tasks:
-            if written and _cancelled():
-                break
-            started = time.time()
-            t0 = time.perf_counter()
-            written.append(
-                write_recording_beside(task, analyse_safely(task), started=started, t0=t0)
-            )
+        try:
+            for task in tasks:
+                if written and _cancelled():
+                    break
+                started = time.time()
+                t0 = time.perf_counter()
+                analysed = analyse_safely(task)
+                written.append(write_recording_beside(task, analysed, started=started, t0=t0))
+        except BaseException:
+            wait(written)  # the outcomes in hand written before the task ends, as it fails
+            raise
         return [future.result() for future in written]
 
 
