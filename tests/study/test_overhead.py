@@ -350,6 +350,33 @@ def test_a_batch_analyses_its_next_recording_while_a_part_is_flushed(
     assert all((out / f"recordings/{t.rid}.json").exists() for t in tasks)
 
 
+def test_a_batch_that_fails_midway_ends_with_the_outcomes_in_hand_written(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A bug raised by a batch's second write (no output folder) while the first part is
+    still being flushed on a slow disk: the task ends with the first outcome written (not
+    left to the part's writer after the task), so the client finds that recording done."""
+    import dataclasses
+
+    from gaitscope.study._task import run_recordings
+
+    study = write_demo_study(tmp_path / "s", 2, duration_s=15.0, seed=15)
+    tasks = [r.task for r in plan_study(load_study(study)).recordings]
+    broken = dataclasses.replace(tasks[1], out=None)  # type: ignore[arg-type]
+    real_fsync = os.fsync
+
+    def slow(fd: int) -> None:
+        time.sleep(0.5)
+        real_fsync(fd)
+
+    monkeypatch.setattr(os, "fsync", slow)
+    with pytest.raises(AttributeError):
+        run_recordings([tasks[0], broken])
+    monkeypatch.undo()
+    assert (Path(tasks[0].out) / f"recordings/{tasks[0].rid}.json").exists()
+    assert plan_study(load_study(study)).recordings[0].status == "done"
+
+
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
     study = write_demo_study(tmp_path / "s", n, duration_s=15.0, seed=11)
     plan = plan_study(load_study(study))
