@@ -137,6 +137,45 @@ def test_summary_rows_and_stride_parts_equal_the_value_by_value_conversion(
         assert part.to_pandas().equals(reference.to_pandas())  # NaN equal to NaN
 
 
+def test_summary_rows_of_other_column_sets_each_keep_their_own_names_and_places(
+    demo_study: Path,
+) -> None:
+    """The names and places of a column set are laid out once and reused: recordings whose
+    gait tables have other columns (parameters missing on one side, no symmetry index, a
+    recording-level value fewer), written one after another, each get their own record."""
+    import dataclasses
+
+    import numpy as np
+
+    from gaitscope.gait import Table
+
+    plan = plan_study(load_study(demo_study))
+    gait = analyse_safely(plan.recordings[0].task).gait
+    summary, overall = gait.summary, gait.overall
+    left = summary["side"] == "left"
+    some = np.ones(len(left), dtype=bool)
+    some[np.flatnonzero(left)[::2]] = False  # every other parameter of the left side gone
+    no_si = Table({k: v for k, v in summary.columns.items() if k != "symmetry_index_pct"},
+                  summary.units, summary.descriptions, summary.metadata)  # fmt: skip
+    fewer = overall.where(np.arange(len(overall)) > 0)
+
+    @dataclasses.dataclass
+    class Tables:  # what summary_record reads of a gait result
+        summary: Table
+        overall: Table
+
+    assert "symmetry_index_pct" in summary and left.any() and len(overall) > 1
+    variants = [Tables(summary, overall), Tables(summary.where(some), overall),
+                Tables(no_si, fewer), Tables(summary, overall)]  # fmt: skip
+    for variant in variants * 2:
+        record = summary_record(variant, "done", "", 600.0)
+        assert json.dumps(record) == json.dumps(_summary_by_rows(variant, "done", "", 600.0))
+    names = [summary_record(v, "done", "", 600.0)["columns"] for v in variants]
+    # the left side's gaps move its parameters after the right side's; fewer columns
+    assert names[1] != names[0] and sorted(names[1]) == sorted(names[0])
+    assert len(names[2]) < len(names[0]) and names[3] == names[0]
+
+
 # -- warming the workers ----------------------------------------------------------------------
 
 
@@ -270,6 +309,72 @@ def test_a_recording_flushes_its_parts_data_only_before_its_outcome_is_written(
     assert Path(what).parent == part_dir and Path(what).name.endswith(".gaitscope.tmp")
     assert not outcome_seen  # before the outcome took its name
     assert outcome.exists() and (part_dir / f"{task.key}.parquet").exists()
+
+
+@pytest.mark.skipif(not Path("/proc/self/fd").is_dir(), reason="needs /proc to name descriptors")
+def test_a_batch_analyses_its_next_recording_while_a_part_is_flushed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The part's flush (a wait on the disk) overlaps the next recording: while the first
+    recording's part is being flushed, the batch analyses the second and hands its part
+    over; the first outcome is written only once its part is under its name, and the
+    batch returns every outcome, written."""
+    from gaitscope.study._task import run_recordings
+
+    study = write_demo_study(tmp_path / "s", 2, duration_s=15.0, seed=14)
+    tasks = [r.task for r in plan_study(load_study(study)).recordings]
+    out = Path(tasks[0].out)
+    first_part = out / stride_part(tasks[0].rid, tasks[0].key)
+    second_folder = (out / stride_part(tasks[1].rid, tasks[1].key)).parent
+    seen: list[bool] = []
+    real_fsync = os.fsync
+
+    def fsync(fd: int) -> None:
+        if f"recording={tasks[0].rid}" in os.readlink(f"/proc/self/fd/{fd}") and not seen:
+            deadline = time.monotonic() + 20.0  # the first part's flush, held until the
+            while time.monotonic() < deadline:  # second recording's part is being written
+                if second_folder.is_dir() and any(second_folder.iterdir()):
+                    break
+                time.sleep(0.01)
+            seen.append(second_folder.is_dir() and any(second_folder.iterdir()))
+            seen.append((out / f"recordings/{tasks[0].rid}.json").exists())
+        real_fsync(fd)
+
+    monkeypatch.setattr(os, "fsync", fsync)
+    outcomes = run_recordings(tasks)
+    monkeypatch.undo()
+    assert seen == [True, False]  # the next recording went on; the first outcome waited
+    assert [o["status"] for o in outcomes] == ["done", "done"]
+    assert [o["recording"] for o in outcomes] == [t.rid for t in tasks]
+    assert first_part.exists()
+    assert all((out / f"recordings/{t.rid}.json").exists() for t in tasks)
+
+
+def test_a_batch_that_fails_midway_ends_with_the_outcomes_in_hand_written(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A bug raised by a batch's second write (no output folder) while the first part is
+    still being flushed on a slow disk: the task ends with the first outcome written (not
+    left to the part's writer after the task), so the client finds that recording done."""
+    import dataclasses
+
+    from gaitscope.study._task import run_recordings
+
+    study = write_demo_study(tmp_path / "s", 2, duration_s=15.0, seed=15)
+    tasks = [r.task for r in plan_study(load_study(study)).recordings]
+    broken = dataclasses.replace(tasks[1], out=None)  # type: ignore[arg-type]
+    real_fsync = os.fsync
+
+    def slow(fd: int) -> None:
+        time.sleep(0.5)
+        real_fsync(fd)
+
+    monkeypatch.setattr(os, "fsync", slow)
+    with pytest.raises(AttributeError):
+        run_recordings([tasks[0], broken])
+    monkeypatch.undo()
+    assert (Path(tasks[0].out) / f"recordings/{tasks[0].rid}.json").exists()
+    assert plan_study(load_study(study)).recordings[0].status == "done"
 
 
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
