@@ -377,6 +377,43 @@ def test_a_batch_that_fails_midway_ends_with_the_outcomes_in_hand_written(
     assert plan_study(load_study(study)).recordings[0].status == "done"
 
 
+def test_a_batch_whose_outcome_cannot_be_written_ends_with_no_write_pending(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The first recording's outcome meets a full disk on the part's writer while the next
+    recordings' parts are still being flushed: the batch raises the full disk only once
+    every outcome it handed over is written, so nothing is written behind the client's
+    back after the task ended (the client then decides each recording from the disk)."""
+    from gaitscope.exceptions import OutputError
+    from gaitscope.study import _store
+    from gaitscope.study._task import run_recordings
+
+    study = write_demo_study(tmp_path / "s", 3, duration_s=15.0, seed=14)
+    tasks = [r.task for r in plan_study(load_study(study)).recordings]
+    out = Path(tasks[0].out)
+    real = _store.Store.write_bytes
+
+    def full_then_slow(self: Any, name: str, data: Any, **kw: Any) -> Any:
+        if name == f"recordings/{tasks[0].rid}.json":
+            raise OutputError(out / name, "cannot be written (no space left on the disk)")
+        if name.startswith("strides/") and tasks[0].rid not in name:
+            time.sleep(0.6)  # the later parts' flushes are slow
+        return real(self, name, data, **kw)
+
+    monkeypatch.setattr(_store.Store, "write_bytes", full_then_slow)
+    with pytest.raises(OutputError, match="no space left"):
+        run_recordings(tasks)
+    at_return = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    time.sleep(1.5)
+    later = sorted(p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file())
+    assert later == at_return  # no outcome or part written after the task ended
+    outcomes = {p for p in at_return if p.startswith("recordings/")}
+    assert f"recordings/{tasks[0].rid}.json" not in outcomes
+    for task in tasks[1:]:  # a later recording analysed has its outcome beside its part
+        has_part = any(p.startswith(f"strides/recording={task.rid}/") for p in at_return)
+        assert has_part == (f"recordings/{task.rid}.json" in outcomes)
+
+
 def _done_study(tmp_path: Path, n: int = 2) -> tuple[Path, Any]:
     study = write_demo_study(tmp_path / "s", n, duration_s=15.0, seed=11)
     plan = plan_study(load_study(study))

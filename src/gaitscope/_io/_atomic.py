@@ -166,6 +166,11 @@ def write_whole_atomic(
             os.fsync(fd)
         os.replace(tmp, target)
         renamed = True
+        # closed here, not in ``finally``: an error the system defers to the close (a network
+        # file system's) is the OutputError below, not a bare OSError (the temporary file
+        # stays locked against the cleaner until it has its name)
+        os.close(fd)
+        fd = -1
         if sync_folder and sync_data:
             _sync_folder(Path(folder))
     except OSError as exc:

@@ -170,7 +170,7 @@ def summary_record(gait: Any, status: str, error: str, duration_s: float) -> dic
             source = int(sources[r, j])
             row[j] = side if source == _SIDE else fixed[source]
         out.append(row)
-    return {"columns": names, "units": list(units), "rows": out}
+    return {"columns": list(names), "units": list(units), "rows": out}  # the layout's own kept
 
 
 def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any]]]) -> Any:

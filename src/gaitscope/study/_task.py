@@ -200,16 +200,21 @@ def run_recordings(
     with thread_limit(threads_per_task(host_threads)):
         try:
             for task in tasks:
-                if written and _cancelled():
-                    break
+                if written and (_cancelled() or _an_outcome_failed(written)):
+                    break  # an outcome that could not be written fails the batch: no more
                 started = time.time()
                 t0 = time.perf_counter()
                 analysed = analyse_safely(task)
                 written.append(write_recording_beside(task, analysed, started=started, t0=t0))
-        except BaseException:
-            wait(written)  # the outcomes in hand written before the task ends, as it fails
-            raise
+                del analysed  # not kept alive through the next recording's analysis
+        finally:
+            wait(written)  # every outcome in hand written before the task ends, also failing
         return [future.result() for future in written]
+
+
+def _an_outcome_failed(written: list[Future[dict[str, Any]]]) -> bool:
+    """Whether an outcome already written by a part's writer could not be written."""
+    return any(f.done() and f.exception() is not None for f in written)
 
 
 @dataclass
@@ -280,10 +285,13 @@ def write_recording_beside(
     # the part failed
     outcome, text = _outcome(task, a, started, t0)
     written: Future[dict[str, Any]] = Future()
+    # what the outcome still needs, without the results: the callback is kept by the part's
+    # future until it is collected, and nothing here should hold a recording's arrays
+    light = Analysed(a.status, a.error, duration_s=a.duration_s, warnings=a.warnings)
 
-    def finish(_: object = None) -> None:
+    def finish(done: Future[None] | None = None) -> None:
         try:
-            written.set_result(_finish(store, task, a, started, t0, part, outcome, text))
+            written.set_result(_finish(store, task, light, started, t0, done, outcome, text))
         except BaseException as exc:  # the caller's, when it asks for the outcome
             written.set_exception(exc)
 
