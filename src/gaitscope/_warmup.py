@@ -82,6 +82,22 @@ def _calibrate(rec: Recording) -> None:
         detect_static(inputs.values, time=rec.time, adc_range=inputs.adc_range)
 
 
+def _ekf_on_si_copies() -> None:
+    """The EKF the generic way (SI copies), which units with a dead or no magnetometer take
+    and the simulated trunks, whose sensors all work, never do (they are read in place)."""
+    import numpy as np
+
+    from gaitscope.orientation import get_algorithm
+    from gaitscope.orientation.algorithms.ekf import estimate_ekf
+
+    n = 64
+    gyr = np.zeros((n, 3))
+    acc = np.tile([0.0, 0.0, -9.80665], (n, 1))
+    mag = np.tile([0.2, 0.0, 0.4], (n, 1))
+    params = {p.name: p.default for p in get_algorithm("ekf").params}
+    estimate_ekf(gyr, acc, mag, 100.0, "NED", params)
+
+
 def _gait(rec: Recording) -> int:
     """The gait layer's kernels (events, strides, parameters) on the default processing."""
     from gaitscope.gait import analyse
@@ -104,6 +120,7 @@ def warm_up(verbose: bool = False) -> float:
     from gaitscope.simulate import simulate
 
     start = time.perf_counter()
+    _ekf_on_si_copies()
     with tempfile.TemporaryDirectory(prefix="gaitscope-warmup-") as tmp:
         for device, formats in DEVICE_FORMATS.items():
             sim = simulate(device, DURATION_S, seed=0)

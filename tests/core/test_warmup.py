@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 from numba.core.registry import CPUDispatcher
 
@@ -40,6 +41,51 @@ def test_no_command_compiles_what_the_warm_up_did_not(tmp_path: Path) -> None:
         ["gait", insoles, "--out", tmp_path / "insoles-strides.parquet"],
     ):
         assert invoke(*args).exit_code == 0, args
+    after = compiled()
+    new = {k: v - before.get(k, set()) for k, v in after.items() if v - before.get(k, set())}
+    assert new == {}
+
+
+def _unit(separate: bool, mag: str) -> Any:
+    """A trunk's calibrated sensors: one column-major buffer per sensor (as the built-in
+    calibrations leave them) or separate axes (``none``, ``matrix``…); its magnetometer
+    working, dead (NaN) or absent."""
+    import numpy as np
+
+    from gaitscope.orientation import SegmentSignals
+
+    n = 400
+    t = np.arange(n) / 100.0
+    rows = {
+        "gyr": 20.0 * np.sin([t, 0.5 * t, 0.3 * t]),
+        "acc": np.array([0.1 * np.sin(t), 0.0 * t, -np.ones(n)]),
+        "mag": np.array([0.2, 0.0, 0.4])[:, None] + 0.0 * t,
+    }
+    if mag == "dead":
+        rows["mag"][:] = np.nan
+    sensors = {}
+    for name, r in rows.items():
+        if name == "mag" and mag == "absent":
+            continue
+        if separate:
+            sensors[name] = {a: np.array(v) for a, v in zip("xyz", r, strict=True)}
+        else:
+            buffer = np.ascontiguousarray(r)
+            buffer.setflags(write=False)
+            sensors[name] = dict(zip("xyz", buffer, strict=True))
+    return SegmentSignals(fs=100.0, segment="trunk", unit="trunk", **sensors)
+
+
+def test_the_ekf_compiles_nothing_whatever_its_units_layout_or_magnetometer() -> None:
+    """The trunk EKF reads calibrated column-major sensors in place; separate axes, a dead
+    or an absent magnetometer take other ways, which the warm-up covers too."""
+    from gaitscope.orientation import apply, get_algorithm
+
+    params = {p.name: p.default for p in get_algorithm("ekf").params}
+    before = compiled()
+    for separate in (False, True):
+        for mag in ("working", "dead", "absent"):
+            apply("ekf", _unit(separate, mag), params)
     after = compiled()
     new = {k: v - before.get(k, set()) for k, v in after.items() if v - before.get(k, set())}
     assert new == {}

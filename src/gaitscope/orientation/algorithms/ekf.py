@@ -49,6 +49,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from gaitscope.constants import STANDARD_GRAVITY
 from gaitscope.orientation.core.angle_unit import need
@@ -184,6 +185,17 @@ def _run(imu: ImuInputs, frame: str, params: dict[str, Any]) -> Orientation:
 _GENERIC = orientation_runner("ekf")
 
 
+def _column_major(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``a`` itself when column-major (a calibrated sensor's own buffer), else a read-only
+    column-major copy (a sensor whose axes are separate arrays): the kernel then has one
+    layout to be compiled for (``gaitscope._warmup``), whatever each sensor's calibration."""
+    if a.flags.f_contiguous:
+        return a
+    out = np.asfortranarray(a)
+    out.setflags(write=False)
+    return out
+
+
 def _apply_ekf(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrientation:
     """Run the EKF on one unit: its calibrated °/s and g columns read in place, each value
     converted to SI by the kernel as it reads it (the same products as the SI copies the
@@ -194,6 +206,7 @@ def _apply_ekf(signals: SegmentSignals, params: dict[str, Any]) -> SegmentOrient
     if signals.has("mag", ("x", "y", "z")):
         gyr, acc, mag = (signals.columns(s) for s in ("gyr", "acc", "mag"))
         if all(a.dtype == np.float64 for a in (gyr, acc, mag)):
+            gyr, acc, mag = (_column_major(a) for a in (gyr, acc, mag))
             imu = prepare_scaled_imu(
                 "algorithm 'ekf'", gyr, acc, mag, signals.fs, DEG, STANDARD_GRAVITY
             )
