@@ -48,6 +48,32 @@ def test_a_changed_description_or_schema_has_another_entry(cache_home: Path) -> 
     assert _spec_cache.cache_key(list(files)) == key
 
 
+def test_the_key_follows_the_parsing_and_validation_code(
+    cache_home: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A changed YAML parser, validation helper or registry (an editable install keeps its
+    version) is another entry, as a changed schema is."""
+    files = _registry.builtin_files()
+    key = _spec_cache.cache_key(files)
+    assert key is not None and _spec_cache._SOURCES
+    assert b"def load_yaml" in (_spec_cache._SOURCES[0] or b"")  # gaitscope/_yaml.py
+    assert b"def parse_yaml_model" in (_spec_cache._SOURCES[0] or b"")
+    monkeypatch.setattr(_spec_cache, "_SOURCES", [_spec_cache._SOURCES[0] + b"# edited"])
+    assert _spec_cache.cache_key(files) not in (None, key)
+
+
+def test_no_home_folder_is_no_error(cache_home: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """No ``$XDG_CACHE_HOME`` and no home folder (``Path.home()`` raises): validated as
+    without the cache."""
+
+    def no_home() -> Path:
+        raise RuntimeError("Could not determine home directory.")
+
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    monkeypatch.setattr(Path, "home", staticmethod(no_home))
+    assert "gaitwatch" in _registry.builtin_devices()
+
+
 def test_a_corrupt_entry_is_validated_again_and_replaced(cache_home: Path) -> None:
     key = _spec_cache.cache_key(_registry.builtin_files())
     cache_home.mkdir(parents=True)

@@ -51,6 +51,28 @@ def test_the_engine_writes_the_bytes_of_pyarrows_public_writer(
     assert read.schema.field("a/pitch/kf").metadata == {b"unit": b"deg", b"label": b"Pitch-KF"}
 
 
+@pytest.mark.parametrize(
+    "options", [{}, {"compression": "zstd"}, {"writer_engine_version": "V1"}], ids=repr
+)
+def test_the_engine_takes_the_public_writers_defaults_and_fixed_options(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, options: dict[str, str]
+) -> None:
+    """Options left out are the public class's (Snappy, dictionaries, statistics), not the
+    engine's own (no compression); the engine version is fixed as the public class fixes it."""
+    table = pa.table({"x": np.arange(1000.0) % 7, "name": ["left", "right"] * 500})
+    files = {}
+    for engine in (True, False):
+        monkeypatch.setattr(parquet_writer_module, "USE_ENGINE", engine)
+        out = tmp_path / f"engine_{engine}.parquet"
+        with parquet_writer(out, table.schema, **options) as writer:
+            writer.write_table(table)
+        files[engine] = out.read_bytes()
+    assert files[True] == files[False]
+    column = pq.ParquetFile(tmp_path / "engine_True.parquet").metadata.row_group(0).column(0)
+    assert column.compression == options.get("compression", "snappy").upper()
+    assert column.statistics is not None
+
+
 def test_the_writer_is_pyarrows_engine_on_the_path(tmp_path: Path) -> None:
     from pyarrow import _parquet
 

@@ -6,9 +6,9 @@ that first validation: 0.02-0.03 s of a ``gaitscope process`` start-up (issue 11
 the same seven YAML files each time. Their validated form is kept as a pickle in
 ``$XDG_CACHE_HOME/gaitscope/devices`` (``~/.cache/gaitscope/devices``, beside the numba
 kernels), named by a key that changes with anything the validation depends on — the files'
-names and texts, the schema's source (``_spec.py``), GaitScope's, pydantic's and Python's
-versions — so a changed description or schema is validated again, and its previous entry is
-never read. Unpickling gives the models as validated (pydantic restores their fields, no
+names and texts, the sources of the schema, the registry, the YAML parser and the validation
+helper (as imported), GaitScope's, pydantic's, PyYAML's and Python's versions — so a changed
+description, schema or parser is validated again, and its previous entry is never read. Unpickling gives the models as validated (pydantic restores their fields, no
 validator needed): the models are declared with ``defer_build`` and a run that finds the
 cache never builds a validator.
 
@@ -33,30 +33,52 @@ FOLDER = "devices"
 
 
 def cache_folder() -> Path:
-    """``$XDG_CACHE_HOME/gaitscope/devices``, or ``~/.cache/gaitscope/devices``."""
+    """``$XDG_CACHE_HOME/gaitscope/devices``, or ``~/.cache/gaitscope/devices``. Raises
+    OSError (or RuntimeError: no home folder) when there is none."""
     xdg = os.environ.get("XDG_CACHE_HOME")
     base = Path(xdg).expanduser() if xdg else Path.home() / ".cache"
     return base / "gaitscope" / FOLDER
 
 
-def cache_key(files: Sequence[tuple[str, str]]) -> str | None:
-    """The entry's name for these (file name, text) pairs: a SHA-256 of them, the schema's
-    source and the versions (None when the schema's source cannot be read)."""
-    import pydantic
-    import pydantic_core
-
-    from gaitscope import _version
-    from gaitscope.devices import _spec
+def _code_sources() -> bytes | None:
+    """The source of every module the validated descriptions depend on — the schema, the
+    YAML parsing and the validation around it — read as they are imported (a process that
+    imported older code keeps its key, not a newer file's); None when one cannot be read."""
+    from gaitscope import _validation, _yaml
+    from gaitscope.devices import _registry, _spec
 
     try:
-        schema = Path(_spec.__file__).read_bytes()
+        return b"\0".join(Path(m.__file__ or "").read_bytes() for m in
+                          (_spec, _registry, _validation, _yaml))  # fmt: skip
     except OSError:
         return None
+
+
+#: Read once, when the cache is first used (the models and parsers in memory are those).
+_SOURCES: list[bytes | None] = []
+
+
+def cache_key(files: Sequence[tuple[str, str]]) -> str | None:
+    """The entry's name for these (file name, text) pairs: a SHA-256 of them, the code's
+    sources (:func:`_code_sources`) and the versions of GaitScope, pydantic, PyYAML (and
+    whether its C parser is there) and Python; None when a source cannot be read."""
+    import pydantic
+    import pydantic_core
+    import yaml
+
+    from gaitscope import _version
+
+    if not _SOURCES:
+        _SOURCES.append(_code_sources())
+    sources = _SOURCES[0]
+    if sources is None:
+        return None
     h = hashlib.sha256()
-    versions = (_version.__version__, pydantic.VERSION, pydantic_core.__version__)
+    versions = (_version.__version__, pydantic.VERSION, pydantic_core.__version__,
+                yaml.__version__, getattr(yaml, "__with_libyaml__", False))  # fmt: skip
     for part in (*versions, sys.version, pickle.HIGHEST_PROTOCOL):
         h.update(f"{part}\0".encode())
-    h.update(schema)
+    h.update(sources)
     for name, text in files:
         h.update(f"\0{name}\0{len(text)}\0{text}".encode())
     return h.hexdigest()
@@ -66,7 +88,7 @@ def load_cached(key: str) -> dict[str, Any] | None:
     """The validated descriptions kept under ``key``, or None (no entry, or not readable)."""
     try:
         data = (cache_folder() / f"{key}.pickle").read_bytes()
-    except OSError:
+    except (OSError, RuntimeError):  # RuntimeError: no home folder to find the cache in
         return None
     try:
         specs = pickle.loads(data)
@@ -77,17 +99,17 @@ def load_cached(key: str) -> dict[str, Any] | None:
 
 def store(key: str, specs: dict[str, Any]) -> None:
     """Keep ``specs`` under ``key`` (written beside, then renamed; any failure ignored)."""
-    folder = cache_folder()
     try:
+        folder = cache_folder()
         folder.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{key}.", suffix=".tmp")
-    except OSError:
+    except (OSError, RuntimeError):
         return
     try:
         with os.fdopen(fd, "wb") as f:
             pickle.dump(specs, f, protocol=pickle.HIGHEST_PROTOCOL)
         os.replace(tmp, folder / f"{key}.pickle")
-    except (OSError, pickle.PicklingError):
+    except Exception:  # any value pickle refuses, a full disk…: the cache is only a cache
         with contextlib.suppress(OSError):
             os.unlink(tmp)
 

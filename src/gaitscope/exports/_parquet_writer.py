@@ -26,12 +26,16 @@ from typing import Any
 ENGINE_MODULE = "pyarrow._parquet"
 
 #: What ``pyarrow.parquet.ParquetWriter`` gives its engine where the engine's own default
-#: differs (format version, engine version and data page version); every other option's
-#: default is the same in both.
+#: differs: format, engine and data page versions, and Snappy, dictionaries and statistics
+#: (the engine's ``None`` is no compression); a caller's option replaces them, except the
+#: engine version, which the public class fixes (:func:`_engine_writer`).
 PUBLIC_DEFAULTS: dict[str, Any] = {
     "version": "2.6",
     "writer_engine_version": "V2",
     "data_page_version": "2.0",
+    "compression": "snappy",
+    "use_dictionary": True,
+    "write_statistics": True,
 }
 #: Write through the engine (False: through ``pyarrow.parquet.ParquetWriter``; same bytes).
 USE_ENGINE = True
@@ -47,7 +51,8 @@ def _engine_writer(path: Path, schema: Any, options: dict[str, Any]) -> Any | No
     if engine is None:
         return None
     try:
-        return engine(str(path), schema, **{**PUBLIC_DEFAULTS, **options})
+        fixed = {"writer_engine_version": PUBLIC_DEFAULTS["writer_engine_version"]}
+        return engine(str(path), schema, **{**PUBLIC_DEFAULTS, **options, **fixed})
     except TypeError:  # an engine with other arguments: the public writer knows them
         return None
 
