@@ -175,8 +175,10 @@ def bench_overhead(study: Path, repeats: int = 5) -> dict[str, Any]:
     tables. Planning and gathering are split into a cost per recording and a fixed cost per
     run (reported apart: 1,000 recordings share it). Writing counts until the worker could
     start its next recording (its outcome is written by the part's writer once the part's
-    flush ends), never less than the write's CPU time; its wall until the outcome is written
-    is printed as ``write_waited_s`` (the accounting before study7)."""
+    flush ends), never less than the write's CPU time — the cost to a recording with a
+    successor in its batch (a batch's last recording, and a study of fewer recordings than
+    the workers' slots, wait for the flush); its wall until the outcome is written is
+    printed as ``write_waited_s`` (the accounting before study7)."""
     from gaitscope.readers import sha256_file
 
     scratch = CACHE / "overhead"
