@@ -8,9 +8,10 @@ the same seven YAML files each time. Their validated form is kept as a pickle in
 kernels), named by a key that changes with anything the validation depends on — the files'
 names and texts, the sources of the schema, the registry, the YAML parser and the validation
 helper (as imported), GaitScope's, pydantic's, PyYAML's and Python's versions — so a changed
-description, schema or parser is validated again, and its previous entry is never read. Unpickling gives the models as validated (pydantic restores their fields, no
-validator needed): the models are declared with ``defer_build`` and a run that finds the
-cache never builds a validator.
+description, schema or parser is validated again, and its previous entry is never read.
+Unpickling gives the models as validated (pydantic restores their fields, no validator
+needed): the models are declared with ``defer_build`` and a run that finds the cache never
+builds a validator.
 
 An unreadable, corrupt or unwritable cache is no error: the descriptions are validated as
 before. The pickle is trusted as numba's cache beside it is: it is the user's own folder.
