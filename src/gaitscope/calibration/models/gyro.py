@@ -15,7 +15,6 @@ from numpy.typing import NDArray
 
 from gaitscope.calibration.models.model import (
     Calibration,
-    column_major_like,
     per_axis,
     register_model,
 )
@@ -47,11 +46,7 @@ class GyroCalibration(Calibration):
 
     def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
         """:meth:`apply`'s values, column-major (the same two operations per value)."""
-        arr, _ = self._as_2d(raw, "raw values", keep_numbers=True)  # int16 counts: no copy
-        out = column_major_like(arr)
-        np.subtract(arr, self.b, out=out)
-        np.divide(out, self.k, out=out)
-        return out
+        return self._two_ufuncs_by_axis(raw, np.subtract, self.b, np.divide, self.k)
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return values * self.k + self.b

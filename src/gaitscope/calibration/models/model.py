@@ -126,6 +126,18 @@ class Calibration(ABC):
         """
         return self.apply(raw)
 
+    def _two_ufuncs_by_axis(
+        self, raw: NDArray[np.float64], first: np.ufunc, a: Any, second: np.ufunc, b: Any
+    ) -> NDArray[np.float64]:
+        """``second(first(raw, a), b)`` written column-major: :meth:`apply_by_axis` of the
+        models whose values are two operations per value, in :meth:`_apply`'s order (int16
+        counts read as they are, without a float64 copy)."""
+        arr, _ = self._as_2d(raw, "raw values", keep_numbers=True)
+        out = column_major_like(arr)
+        first(arr, a, out=out)
+        second(out, b, out=out)
+        return out
+
     def inverse(self, values: ArrayLike) -> NDArray[np.float64]:
         """Raw values (unrounded) that calibrate to ``values``: what a simulator does."""
         arr, squeeze = self._as_2d(values, "physical values")

@@ -16,7 +16,6 @@ from numpy.typing import NDArray
 
 from gaitscope.calibration.models.model import (
     Calibration,
-    column_major_like,
     per_axis,
     register_model,
 )
@@ -45,11 +44,7 @@ class TwoPointCalibration(Calibration):
 
     def apply_by_axis(self, raw: NDArray[np.float64]) -> NDArray[np.float64]:
         """:meth:`apply`'s values, column-major (the same two operations per value)."""
-        arr, _ = self._as_2d(raw, "raw values", keep_numbers=True)  # int16 counts: no copy
-        out = column_major_like(arr)
-        np.multiply(arr, self.k, out=out)
-        np.add(out, self.b, out=out)
-        return out
+        return self._two_ufuncs_by_axis(raw, np.multiply, self.k, np.add, self.b)
 
     def _inverse(self, values: NDArray[np.float64]) -> NDArray[np.float64]:
         return (values - self.b) / self.k
