@@ -55,10 +55,11 @@ def test_the_key_follows_the_parsing_and_validation_code(
     version) is another entry, as a changed schema is."""
     files = _registry.builtin_files()
     key = _spec_cache.cache_key(files)
-    assert key is not None and _spec_cache._SOURCES
-    assert b"def load_yaml" in (_spec_cache._SOURCES[0] or b"")  # gaitscope/_yaml.py
-    assert b"def parse_yaml_model" in (_spec_cache._SOURCES[0] or b"")
-    monkeypatch.setattr(_spec_cache, "_SOURCES", [_spec_cache._SOURCES[0] + b"# edited"])
+    sources = _spec_cache._code_sources()
+    assert key is not None and sources is not None
+    assert b"def load_yaml" in sources  # gaitscope/_yaml.py
+    assert b"def parse_yaml_model" in sources  # gaitscope/_validation.py
+    monkeypatch.setattr(_spec_cache, "_code_sources", lambda: sources + b"# edited")
     assert _spec_cache.cache_key(files) not in (None, key)
 
 

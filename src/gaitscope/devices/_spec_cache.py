@@ -26,6 +26,7 @@ import pickle
 import sys
 import tempfile
 from collections.abc import Sequence
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -41,10 +42,11 @@ def cache_folder() -> Path:
     return base / "gaitscope" / FOLDER
 
 
+@cache
 def _code_sources() -> bytes | None:
     """The source of every module the validated descriptions depend on — the schema, the
-    YAML parsing and the validation around it — read as they are imported (a process that
-    imported older code keeps its key, not a newer file's); None when one cannot be read."""
+    YAML parsing and the validation around it — read once, at a process's first use (it
+    keeps that key though the files change later); None when one cannot be read."""
     from gaitscope import _validation, _yaml
     from gaitscope.devices import _registry, _spec
 
@@ -53,10 +55,6 @@ def _code_sources() -> bytes | None:
                           (_spec, _registry, _validation, _yaml))  # fmt: skip
     except OSError:
         return None
-
-
-#: Read once, when the cache is first used (the models and parsers in memory are those).
-_SOURCES: list[bytes | None] = []
 
 
 def cache_key(files: Sequence[tuple[str, str]]) -> str | None:
@@ -69,9 +67,7 @@ def cache_key(files: Sequence[tuple[str, str]]) -> str | None:
 
     from gaitscope import _version
 
-    if not _SOURCES:
-        _SOURCES.append(_code_sources())
-    sources = _SOURCES[0]
+    sources = _code_sources()
     if sources is None:
         return None
     h = hashlib.sha256()
