@@ -96,7 +96,9 @@ def fail(message: str, code: int = 2) -> typer.Exit:
     """Print ``error: message`` (one line, nothing else) and return the Exit to raise.
 
     The message is printed as it is: brackets in it (``time [s]``) are not rich markup."""
-    err_console.print(f"[bold red]error:[/bold red] {escape(message)}", highlight=False)
+    err_console.print(
+        f"[bold red]error:[/bold red] {escape(message)}", highlight=False, markup=True
+    )
     return typer.Exit(code)
 
 
@@ -154,9 +156,11 @@ app = typer.Typer(
 # Soft wrap: long messages (paths, warnings) are never broken into lines by rich, which in a
 # pipe would cut them at 80 columns. No emoji codes: ``:smile:`` in a file name, a unit label
 # or a message is printed as it is, not as 😄 (and rich's table of 3,600 emoji names, 4 ms of
-# every command's start-up, is never loaded).
-console = Console(soft_wrap=True, emoji=False)
-err_console = Console(stderr=True, soft_wrap=True, emoji=False)
+# every command's start-up, is never loaded). No markup by default: a file name, a CSV header
+# (``acc [m/s^2]``) or a message is printed as it is; a styled line passes ``markup=True`` and
+# escapes every value it inserts (tests/cli/test_markup.py checks both).
+console = Console(soft_wrap=True, emoji=False, markup=False)
+err_console = Console(stderr=True, soft_wrap=True, emoji=False, markup=False)
 
 
 def check_outputs(*targets: Path | None) -> None:
@@ -192,6 +196,12 @@ def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, indent=2, default=str) + "\n")
 
 
+def plain_column(text_format: str) -> TextColumn:
+    """A progress bar's text column that prints its text as it is: a stage or file name such
+    as ``walk [draft].sd`` is not rich markup."""
+    return TextColumn(text_format, markup=False)
+
+
 @contextlib.contextmanager
 def delayed_progress(description: str, enabled: bool = True) -> Iterator[None]:
     """Show an indeterminate progress bar if the block runs longer than PROGRESS_DELAY_S
@@ -201,7 +211,7 @@ def delayed_progress(description: str, enabled: bool = True) -> Iterator[None]:
         return
     progress = Progress(
         SpinnerColumn(),
-        TextColumn("{task.description}"),
+        plain_column("{task.description}"),
         BarColumn(),
         TimeElapsedColumn(),
         console=err_console,

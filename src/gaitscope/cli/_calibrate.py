@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
+from rich.markup import escape
 
 from gaitscope.calibration import (
     OverwriteNotConfirmedError,
@@ -143,17 +144,22 @@ def _print(report: FitReport, written: list[Path], as_json: bool, file: Path) ->
         colour = {"good": "green", "acceptable": "yellow", "poor": "red"}.get(
             q.verdict if q else "", "white"
         )
-        console.print(f"[bold]{report.unit} {sensor}[/bold]: {cal.model} calibration")
+        console.print(
+            f"[bold]{escape(report.unit)} {escape(sensor)}[/bold]: {escape(cal.model)} calibration",
+            markup=True,
+        )
         for key, value in cal.parameters().items():
             console.print(f"  {key}: {format_value(value)}")
         if q is not None:
-            console.print(f"  quality: [{colour}]{q.verdict}[/{colour}] — {q.summary}")
+            console.print(
+                f"  quality: [{colour}]{escape(q.verdict)}[/] — {escape(q.summary)}", markup=True
+            )
             if q.standard_errors:
                 console.print(f"  standard errors: {format_value(q.standard_errors)}")
             if q.condition_number is not None:
                 console.print(f"  condition number: {q.condition_number:.3g}")
             for warning in q.warnings:
-                console.print(f"  [yellow]•[/yellow] {warning}")
+                console.print(f"  [yellow]•[/yellow] {escape(warning)}", markup=True)
     for path in written:
         console.print(f"wrote {path}")
 

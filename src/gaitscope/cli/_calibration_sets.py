@@ -46,7 +46,7 @@ def calibration_list(
         ("id", "device", "origin", "entries", "label", "path"),
         [(s.id, s.device, s.origin, str(len(s.files)), s.label, str(s.path)) for s in sets],
     )
-    console.print(f"user folder: {user_root()}", highlight=False, markup=False)
+    console.print(f"user folder: {user_root()}", highlight=False)
 
 
 def _entry_summary(cal_set: CalibrationSet, unit: str, sensor: str) -> dict[str, Any]:
@@ -89,31 +89,34 @@ def calibration_show(
         print_json({**cal_set.summary(), "entries": entries})
         return
     console.print(
-        f"[bold]{escape(cal_set.id)}[/bold] ({cal_set.device}, {cal_set.origin}): "
-        f"{escape(cal_set.label)}"
+        f"[bold]{escape(cal_set.id)}[/bold] ({escape(cal_set.device)}, {escape(cal_set.origin)}): "
+        f"{escape(cal_set.label)}",
+        markup=True,
     )
     if cal_set.description:
-        console.print(cal_set.description, highlight=False, markup=False)
+        console.print(cal_set.description, highlight=False)
     for entry in entries:
-        model = escape(str(entry.get("model", "?")))
-        console.print(f"[bold]{entry['unit']} {entry['sensor']}[/bold]: {model}")
+        model = str(entry.get("model", "?"))
+        console.print(
+            f"[bold]{escape(entry['unit'])} {escape(entry['sensor'])}[/bold]: {escape(model)}",
+            markup=True,
+        )
         if "error" in entry:
-            console.print(f"  [red]{escape(entry['error'])}[/red]")
+            console.print(f"  [red]{escape(entry['error'])}[/red]", markup=True)
             continue
         console.print(
             f"  axes {', '.join(entry['axes'])}, {entry['raw_unit']} → {entry['physical_unit']}"
         )
         for key, value in entry["parameters"].items():
             text = format_value(value)
-            console.print(f"  {key}: {text if len(text) < 200 else text[:200] + '…'}", markup=False)
+            console.print(f"  {key}: {text if len(text) < 200 else text[:200] + '…'}")
         q = entry.get("quality")
         if q:
-            console.print(f"  quality: {q['verdict']} — {q['summary']}", markup=False)
+            console.print(f"  quality: {q['verdict']} — {q['summary']}")
         if entry.get("created") or entry.get("source"):
             console.print(
                 f"  {entry.get('created') or ''} {entry.get('source') or ''}".rstrip(),
                 highlight=False,
-                markup=False,
             )
 
 
@@ -130,4 +133,4 @@ def calibration_import_lab(
     from gaitscope.calibration import import_lab_folder
 
     for path in import_lab_folder(folder, out, force=force, device=device):
-        console.print(f"wrote {path}", markup=False)
+        console.print(f"wrote {path}")

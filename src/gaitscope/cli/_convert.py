@@ -29,5 +29,4 @@ def convert(
     write_table(out, table, fmt, overwrite=force)
     console.print(
         f"wrote {out} ({fmt}, {len(table.columns)} signals x {rec.n_samples} samples)",
-        markup=False,
     )

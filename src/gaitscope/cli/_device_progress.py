@@ -11,12 +11,11 @@ from rich.progress import (
     DownloadColumn,
     Progress,
     TaskID,
-    TextColumn,
     TimeRemainingColumn,
     TransferSpeedColumn,
 )
 
-from gaitscope.cli._app import err_console
+from gaitscope.cli._app import err_console, plain_column
 
 if TYPE_CHECKING:
     from gaitscope.device import DownloadProgress, ProgressCallback
@@ -30,9 +29,9 @@ def download_progress() -> Iterator[ProgressCallback | None]:
         yield None
         return
     bar = Progress(
-        TextColumn("{task.description:<28}"),
+        plain_column("{task.description:<28}"),
         BarColumn(),
-        TextColumn("{task.fields[blocks]}"),
+        plain_column("{task.fields[blocks]}"),
         DownloadColumn(binary_units=False),
         TransferSpeedColumn(),
         TimeRemainingColumn(),

@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 from typer.core import TyperGroup
 
@@ -66,7 +67,11 @@ def _default_id(out: Path) -> str:
 
 def _print_columns(found: Any) -> None:
     layout = found.text or found.binary
-    console.print(f"[bold]{found.path}[/bold]: {found.kind} sample, {found.n_rows} rows sniffed")
+    console.print(
+        f"[bold]{escape(str(found.path))}[/bold]: {escape(found.kind)} sample, "
+        f"{found.n_rows:d} rows sniffed",
+        markup=True,
+    )
     if found.text is not None:
         t = found.text
         delim = {"\t": "tab", "whitespace": "whitespace"}.get(t.delimiter, repr(t.delimiter))
@@ -137,7 +142,7 @@ def new_command(
         return
     _print_columns(found)
     for w in found.warnings:
-        console.print(f"[yellow]•[/yellow] {w}", highlight=False)
+        console.print(f"[yellow]•[/yellow] {escape(w)}", highlight=False, markup=True)
     console.print(f"wrote {out}", highlight=False)
     if proposal.edits:
         console.print("edit by hand (listed at the top of the file too):")
@@ -160,10 +165,12 @@ def check_command(
         print_json(report.model_dump(mode="json"))
         return
     console.print(
-        f"[bold]{report.sample}[/bold] read as [cyan]{report.name}[/cyan] ({report.format}): "
-        f"{report.fs:g} Hz, {report.n_samples} samples, {report.duration_s:.2f} s"
-        + (f", started {report.start_time}" if report.start_time else ""),
+        f"[bold]{escape(str(report.sample))}[/bold] read as [cyan]{escape(report.name)}[/cyan] "
+        f"({escape(report.format)}): "
+        f"{report.fs:g} Hz, {report.n_samples:d} samples, {report.duration_s:.2f} s"
+        + (f", started {escape(str(report.start_time))}" if report.start_time else ""),
         highlight=False,
+        markup=True,
     )
     table = Table("unit", "sensor", "axis", "channel", "sign", "raw min … max", "raw → unit")
     for s in report.sensors:
@@ -182,8 +189,12 @@ def check_command(
             )
     console.print(table)
     for w in report.warnings:
-        console.print(f"[yellow]warning[/yellow] {w}", highlight=False, soft_wrap=True)
+        console.print(
+            f"[yellow]warning[/yellow] {escape(w)}", highlight=False, soft_wrap=True, markup=True
+        )
     for h in report.hints:
-        console.print(f"[magenta]check[/magenta] {h}", highlight=False, soft_wrap=True)
+        console.print(
+            f"[magenta]check[/magenta] {escape(h)}", highlight=False, soft_wrap=True, markup=True
+        )
     if not report.warnings and not report.hints:
-        console.print("[green]no quality warnings, no unit hints[/green]")
+        console.print("[green]no quality warnings, no unit hints[/green]", markup=True)

@@ -136,10 +136,13 @@ def gait_command(
     else:
         _print_summary(result)
         if out is not None:
-            console.print(f"wrote {out} ({len(result.strides)} strides)", markup=False)
+            console.print(f"wrote {out} ({len(result.strides)} strides)")
         if sidecar is not None:
-            console.print(f"wrote {sidecar} (metadata and column descriptions)", markup=False)
+            console.print(f"wrote {sidecar} (metadata and column descriptions)")
     for warning in result.warnings:
         err_console.print(
-            f"[yellow]warning:[/yellow] {escape(str(warning))}", highlight=False, soft_wrap=True
+            f"[yellow]warning:[/yellow] {escape(str(warning))}",
+            highlight=False,
+            soft_wrap=True,
+            markup=True,
         )

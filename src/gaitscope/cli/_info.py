@@ -41,16 +41,16 @@ def load(file: Path, device: str | None, recording: int = 0, quiet: bool = False
 
 def _print_summary(rec: Recording) -> None:
     s = rec.summary()
-    console.print(f"[bold]{escape(str(s['file']))}[/bold]")
+    console.print(f"[bold]{escape(str(s['file']))}[/bold]", markup=True)
     console.print(
-        f"device [cyan]{escape(rec.device.name)}[/cyan] ({s['format']}), {s['fs']:g} Hz, "
-        f"{s['n_samples']} samples, {s['duration_s']:.2f} s"
-        + (f", started {s['start_time']}" if s["start_time"] else "")
+        f"device [cyan]{escape(rec.device.name)}[/cyan] ({escape(s['format'])}), {s['fs']:g} Hz, "
+        f"{s['n_samples']:d} samples, {s['duration_s']:.2f} s"
+        + (f", started {escape(str(s['start_time']))}" if s["start_time"] else ""),
+        markup=True,
     )
     if rec.metadata.prefix or rec.metadata.file_id is not None:
         console.print(
             f"file prefix {rec.metadata.prefix!r}, file number {rec.metadata.file_id}",
-            markup=False,
         )
     rows = [
         (unit["label"], sensor["id"], " ".join(sensor["axes"]), sensor["raw_unit"], sensor["unit"])
@@ -59,11 +59,16 @@ def _print_summary(rec: Recording) -> None:
     ]
     print_table(("unit", "sensor", "axes", "raw unit", "unit"), rows)
     if rec.warnings:
-        console.print(f"[yellow]{counted(len(rec.warnings), 'warning')}:[/yellow]")
+        console.print(
+            f"[yellow]{escape(counted(len(rec.warnings), 'warning'))}:[/yellow]", markup=True
+        )
         for w in rec.warnings:
-            console.print(f"  [yellow]•[/yellow] [bold]{w.kind}[/bold]: {escape(w.message)}")
+            console.print(
+                f"  [yellow]•[/yellow] [bold]{escape(w.kind)}[/bold]: {escape(w.message)}",
+                markup=True,
+            )
     else:
-        console.print("[green]no quality warnings[/green]")
+        console.print("[green]no quality warnings[/green]", markup=True)
 
 
 @app.command()

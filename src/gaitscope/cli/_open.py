@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.markup import escape
 
 from gaitscope.cli._app import app, console, err_console
 
@@ -87,10 +88,11 @@ def open_app(
     if host not in LOOPBACK_HOSTS:
         token = new_token()
         err_console.print(
-            f"[bold yellow]warning:[/bold yellow] serving on {host}: anyone who can reach this "
-            "address and has the URL with its token can read your data folders. Use it only on "
-            "a trusted network.",
+            f"[bold yellow]warning:[/bold yellow] serving on {escape(host)}: anyone who can reach "
+            "this address and has the URL with its token can read your data folders. Use it only "
+            "on a trusted network.",
             highlight=False,
+            markup=True,
         )
     extra = {"workspace_dir": workspace_dir} if workspace_dir is not None else {}
     settings = Settings(
@@ -108,7 +110,11 @@ def open_app(
     application = create_app(settings)
     sock = bind(host, port)
     url = url_of(settings, sock)
-    console.print(f"GaitScope is running at [bold]{url}[/bold] (Ctrl-C to stop)", highlight=False)
+    console.print(
+        f"GaitScope is running at [bold]{escape(url)}[/bold] (Ctrl-C to stop)",
+        highlight=False,
+        markup=True,
+    )
     if not no_browser:
         threading.Timer(0.5, lambda: webbrowser.open(url)).start()
     try:

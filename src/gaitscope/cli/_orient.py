@@ -35,7 +35,9 @@ def algorithms(
     if name:
         info = infos[0]
         console.print(
-            f"[bold]{info.name}[/bold] ({escape(info.label)}, {info.kind}): {escape(info.help)}"
+            f"[bold]{escape(info.name)}[/bold] ({escape(info.label)}, {escape(info.kind)}): "
+            f"{escape(info.help)}",
+            markup=True,
         )
         print_table(
             ("parameter", "label", "default", "range", "help"),
@@ -43,7 +45,7 @@ def algorithms(
         )
         for seg, values in info.segment_defaults.items():
             shown = ", ".join(f"{k} {v:g}" for k, v in values.items())
-            console.print(f"defaults on {seg}: {shown}", markup=False)
+            console.print(f"defaults on {seg}: {shown}")
         return
     rows = [
         (
@@ -58,4 +60,6 @@ def algorithms(
     ]
     print_table(("name", "label", "kind", "needs", "outputs", "source"), rows)
     for message in plugin_errors():
-        err_console.print(f"[yellow]warning:[/yellow] {escape(message)}", highlight=False)
+        err_console.print(
+            f"[yellow]warning:[/yellow] {escape(message)}", highlight=False, markup=True
+        )

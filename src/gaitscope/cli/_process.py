@@ -7,11 +7,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, Progress, TimeElapsedColumn
 
 from gaitscope.cli._app import (
     app,
     err_console,
+    plain_column,
     print_json,
     print_table,
 )
@@ -33,9 +34,9 @@ def run_with_progress(rec: Recording, config: ProcessingConfig, quiet: bool = Fa
     if quiet:
         return process(rec, config)
     with Progress(
-        TextColumn("{task.description:<40}"),
+        plain_column("{task.description:<40}"),
         BarColumn(),
-        TextColumn("{task.percentage:>3.0f}%"),
+        plain_column("{task.percentage:>3.0f}%"),
         TimeElapsedColumn(),
         console=err_console,
         transient=True,
@@ -57,9 +58,7 @@ def print_warnings(result: Result, limit: int = 4) -> None:
             shown = ", ".join(ids[:limit])
             more = f" and {len(ids) - limit} more" if len(ids) > limit else ""
             which = f" [{shown}{more}]"
-        err_console.print(
-            f"warning: {message}{which}", markup=False, highlight=False, soft_wrap=True
-        )
+        err_console.print(f"warning: {message}{which}", highlight=False, soft_wrap=True)
 
 
 def _config(config: Path | None, calibration: str | None, units: str | None) -> ProcessingConfig:

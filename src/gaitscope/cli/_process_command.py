@@ -58,7 +58,7 @@ def _import_in_background(module: str) -> None:
 def _tell(text: str) -> None:
     """One line on stdout as it is: no markup, and no highlighting (rich's highlighter
     compiles its patterns on first use, 0.02 s of every run)."""
-    console.print(text, markup=False, highlight=False)
+    console.print(text, highlight=False)
 
 
 def _load_layout(path: Path) -> Layout:

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
+from rich.markup import escape
 
 from gaitscope.cli._app import app, check_outputs, console, err_console
 from gaitscope.cli._info import DeviceOption, load
@@ -128,4 +129,9 @@ def report_command(
     if model.comparison is not None:
         warnings += model.comparison.warnings
     for warning in warnings:
-        err_console.print(f"[yellow]warning:[/yellow] {warning}", highlight=False, soft_wrap=True)
+        err_console.print(
+            f"[yellow]warning:[/yellow] {escape(warning)}",
+            highlight=False,
+            soft_wrap=True,
+            markup=True,
+        )

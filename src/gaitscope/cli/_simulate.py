@@ -108,10 +108,11 @@ def simulate_command(
     truth = sim.truth
     n_strides = sum(len(s) for s in truth.strides.values())
     console.print(
-        f"simulated [cyan]{escape(spec.name)}[/cyan]: {sim.n_samples} samples at {sim.fs:g} Hz "
-        f"({sim.n_samples / sim.fs:.1f} s), {n_strides} strides, "
-        f"{len(truth.mag_spikes)} magnetometer spike(s), seed {seed}"
-        + (", with a calibration part" if with_calibration else "")
+        f"simulated [cyan]{escape(spec.name)}[/cyan]: {sim.n_samples:d} samples at {sim.fs:g} Hz "
+        f"({sim.n_samples / sim.fs:.1f} s), {n_strides:d} strides, "
+        f"{len(truth.mag_spikes):d} magnetometer spike(s), seed {seed:d}"
+        + (", with a calibration part" if with_calibration else ""),
+        markup=True,
     )
     for path in written:
-        console.print(f"wrote {path}", markup=False)
+        console.print(f"wrote {path}")

@@ -7,19 +7,19 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
+from rich.markup import escape
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
     Progress,
     ProgressColumn,
-    TextColumn,
     TimeElapsedColumn,
     TimeRemainingColumn,
 )
 from rich.table import Table as RichTable
 from rich.text import Text
 
-from gaitscope.cli._app import app, console, err_console, print_json
+from gaitscope.cli._app import app, console, err_console, plain_column, print_json
 from gaitscope.exceptions import GaitScopeError
 
 if TYPE_CHECKING:
@@ -101,17 +101,18 @@ def _run(
 
     plan = plan_study(study, out)
     console.print(
-        f"study [cyan]{plan.study.name}[/cyan]: {len(plan.recordings)} recordings "
-        f"({_counts_line(plan.counts())}); results in {plan.out}",
+        f"study [cyan]{escape(plan.study.name)}[/cyan]: {len(plan.recordings):d} recordings "
+        f"({escape(_counts_line(plan.counts()))}); results in {escape(str(plan.out))}",
         highlight=False,
         soft_wrap=True,
+        markup=True,
     )
     progress = Progress(
-        TextColumn("{task.description}"),
+        plain_column("{task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
         HoursPerMinute(),
-        TextColumn("ETA"),
+        plain_column("ETA"),
         TimeRemainingColumn(),
         TimeElapsedColumn(),
         console=err_console,
@@ -169,10 +170,11 @@ def _print_report(report: Any, seconds: float) -> None:
         console.print(f"wrote {report.plan.out}/{name}", highlight=False, soft_wrap=True)
     if report.failed:
         err_console.print(
-            f"[yellow]{report.failed} recording(s) failed[/yellow]; the list and the errors "
-            f"are in {report.results['failures_file']}",
+            f"[yellow]{report.failed:d} recording(s) failed[/yellow]; the list and the errors "
+            f"are in {escape(str(report.results['failures_file']))}",
             highlight=False,
             soft_wrap=True,
+            markup=True,
         )
 
 
@@ -211,10 +213,11 @@ def status_command(
         )
         return
     console.print(
-        f"study [cyan]{plan.study.name}[/cyan]: {len(plan.recordings)} recordings; "
-        f"{_counts_line(counts)} (results in {plan.out})",
+        f"study [cyan]{escape(plan.study.name)}[/cyan]: {len(plan.recordings):d} recordings; "
+        f"{escape(_counts_line(counts))} (results in {escape(str(plan.out))})",
         highlight=False,
         soft_wrap=True,
+        markup=True,
     )
     if show_all:
         table = RichTable("recording", "status", "path", "error")
