@@ -5,13 +5,15 @@ Names are split into words at ``_ - . / space`` and lower-to-upper case changes
 ``acc``, ``x``). A sensor axis is a sensor word followed by ``x``/``y``/``z``, apart or
 joined (``acc_x``, ``GyrX``, ``Ax``, ``Hz``); the remaining words name the unit: a side
 (``left``, ``R``), a segment (``shank``, ``thigh``, ``foot``, ``arm``, ``trunk`` …) or a
-GaitWatch code (``RS`` right shank … ``TR`` trunk). Every table of words is here, once.
+GaitWatch code (``RS`` right shank … ``TR`` trunk). A unit in brackets or parentheses at
+the end (``acc_x [m/s^2]``, ``Gyroscope X (deg/s)``, ``Time (ms)``) is split off first and
+read as the unit the values are in (:data:`STATED_UNITS`). Every table of words is here, once.
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 Side = str  # "left" | "right" | "center"
 
@@ -68,6 +70,24 @@ UNIT_CODES: dict[str, tuple[Side, str]] = {
     "lf": ("left", "foot"),
     "tr": ("center", "trunk"),
 }
+#: Units a name states, as written (case kept: ``g`` is gravity, ``G`` gauss), and how
+#: GaitScope writes them (:data:`gaitscope.constants.UNIT_TO_SI`; ``s``/``ms``/``us`` for time).
+STATED_UNITS: dict[str, str] = {
+    "g": "g", "G": "G", "mg": "mg", "N": "N",
+    **dict.fromkeys(("m/s^2", "m/s2", "m/s²", "m s^-2", "m*s^-2", "ms^-2", "m s-2", "m/s/s",
+                     "m/sec^2", "m/sec2", "mps2"), "m/s^2"),
+    **dict.fromkeys(("deg/s", "°/s", "º/s", "dps", "deg s^-1", "deg s-1", "deg/sec",
+                     "degree/s", "degrees/s", "°s^-1"), "deg/s"),
+    **dict.fromkeys(("rad/s", "rad s^-1", "rad s-1", "rad/sec", "rads^-1"), "rad/s"),
+    **dict.fromkeys(("uT", "µT", "μT", "microtesla"), "uT"),
+    **dict.fromkeys(("gauss", "Gauss", "Gs"), "G"),
+    **dict.fromkeys(("deg", "°", "degrees"), "deg"),
+    "rad": "rad",
+    **dict.fromkeys(("counts", "count", "LSB", "lsb", "raw", "adc", "ADC", "digits"), "counts"),
+    **dict.fromkeys(("s", "sec", "secs", "seconds"), "s"),
+    **dict.fromkeys(("ms", "msec", "millis", "milliseconds"), "ms"),
+    **dict.fromkeys(("us", "µs", "μs", "usec", "microseconds"), "us"),
+}  # fmt: skip
 #: Words that say nothing about the unit.
 FILLER_WORDS = frozenset(("sensor", "imu", "raw", "data", "unit", "node", "device", "value"))
 
@@ -77,9 +97,19 @@ CODE_SIDES: dict[str, Side] = {"l": "left", "i": "left", "r": "right", "d": "rig
 _CODE_AXIS = re.compile(r"^(?P<sensor>[aghm])(?P<side>[lrdi])(?P<axis>[xyz])$")
 _CODE_CELL = re.compile(r"^p(?P<side>[lrdi])(?P<cell>\d{1,2})$")
 
+_UNIT_SUFFIX = re.compile(r"\s*[\[(]\s*(?P<unit>[^\[\]()]*?)\s*[\])]\s*$")
 _SPLIT = re.compile(r"[_\-./\s]+")
 _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])")
 _JOINED_AXIS = re.compile(r"^(?P<sensor>[a-z]+?)(?P<axis>[xyz])$")
+
+
+def split_unit(name: str) -> tuple[str, str | None]:
+    """``name`` without a unit in brackets or parentheses at its end, and that unit as written
+    (``"acc_x [m/s^2]"`` → ``("acc_x", "m/s^2")``; None when the name ends in none)."""
+    m = _UNIT_SUFFIX.search(name)
+    if m is None or not m["unit"] or not name[: m.start()].strip():
+        return name, None
+    return name[: m.start()].rstrip(), m["unit"]
 
 
 def words(name: str) -> list[str]:
@@ -102,6 +132,10 @@ class NameGuess:
     segment: str | None = None
     unit_words: tuple[str, ...] = ()
     reason: str = ""
+    #: The unit the name states (GaitScope's spelling, :data:`STATED_UNITS`), or None.
+    stated_unit: str | None = None
+    #: That unit as the name writes it, also when GaitScope does not know it (``[LSB/g]``).
+    written_unit: str | None = None
 
 
 def _unit_of(rest: list[str]) -> tuple[Side | None, str | None, tuple[str, ...]]:
@@ -131,8 +165,20 @@ def _sensor_axis(ws: list[str]) -> tuple[str, str, int] | None:
 
 
 def guess_from_name(name: str) -> NameGuess:
-    """What the column name ``name`` says about its content."""
-    ws = words(name)
+    """What the column name ``name`` says about its content (and the unit it states)."""
+    bare, written = split_unit(name)
+    guess = _guess_from_words(name, words(bare))
+    if written is None:
+        return guess
+    stated = STATED_UNITS.get(written)
+    if guess.role == "time" and stated in ("s", "ms", "us"):
+        guess = replace(guess, time_unit=stated)
+    said = f", in {stated}" if stated else f", in {written!r} (a unit GaitScope does not know)"
+    reason = guess.reason + said if guess.reason else ""
+    return replace(guess, stated_unit=stated, written_unit=written, reason=reason)
+
+
+def _guess_from_words(name: str, ws: list[str]) -> NameGuess:
     if not ws:
         return NameGuess()
     if len(ws) == 1 and (m := _CODE_AXIS.match(ws[0])):

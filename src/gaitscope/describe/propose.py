@@ -108,12 +108,6 @@ def _adc_range(columns: list[SniffedColumn], whole: bool) -> list[int] | None:
     return None
 
 
-def _axis_name(column: SniffedColumn) -> str:
-    text = (column.name or f"c{column.position}").lower()
-    name = re.sub(r"[^a-z0-9]+", "_", text).strip("_") or f"c{column.position}"
-    return name if name[0].isalpha() else f"c{name}"
-
-
 @dataclass
 class _Unit:
     side: str
@@ -141,10 +135,10 @@ def _units(sniff: SniffResult) -> list[_Unit]:
         key = (g.side or "center", g.segment, g.unit_words)
         unit = units.setdefault(key, _Unit(key[0], key[1], key[2], {}))
         sensor = g.sensor if g.role == "sensor" and g.sensor else "aux"
-        axis = g.axis if g.role == "sensor" and g.axis else _axis_name(c)
+        axis = g.axis if g.role == "sensor" and g.axis else c.axis_name
         axes = unit.sensors.setdefault(sensor, {})
         if axis in axes:  # the same axis twice: keep the second as an auxiliary channel
-            sensor, axis = "aux", _axis_name(c)
+            sensor, axis = "aux", c.axis_name
             axes = unit.sensors.setdefault(sensor, {})
         axes[axis] = c
     # a unit without a segment joins the one unit of its side that has one (IMU + insole)
@@ -165,7 +159,12 @@ def _sensor_spec(
         order = sorted(axes, key=lambda a: VECTOR_AXES.index(a) if a in VECTOR_AXES else 9)
         axes = {a: axes[a] for a in order}
     spec: dict[str, Any] = {"axes": {a: {"channel": c.ref} for a, c in axes.items()}}
-    if all(c.dtype == "int" for c in columns):
+    stated = {c.guess.unit for c in columns}
+    named = stated.pop() if len(stated) == 1 else None
+    if stated:  # more than one
+        said = ", ".join(f"{c.name}: {c.guess.unit or 'none'}" for c in columns)
+        edits.append(f"{where}: the axes' names state different units ({said}); check raw_unit")
+    if named == "counts" or (named is None and all(c.dtype == "int" for c in columns)):
         unit, calibration = COUNT_SENSORS[sensor]
         spec.update(raw_unit="counts", unit=unit, calibration=calibration)
         adc = _adc_range(columns, whole) if sensor in ("acc", "gyr") else None
@@ -178,7 +177,13 @@ def _sensor_spec(
         if calibration != "none":
             edits.append(f"{where}: raw counts; calibrate them ({calibration} model)")
     else:
-        raw = _physical_unit(sensor, columns)
+        by_size = _physical_unit(sensor, columns)
+        raw = named or by_size
+        if named and by_size not in (UNKNOWN_UNIT, named) and sensor in ("acc", "mag"):
+            edits.append(
+                f"{where}: the names say {named} but the values' size looks like {by_size}; "
+                "check raw_unit"
+            )
         unit = DISPLAY_UNITS.get(sensor, raw)
         spec.update(raw_unit=raw, unit=unit, calibration="none")
         if raw == UNKNOWN_UNIT:

@@ -17,6 +17,7 @@ is a guess to be checked: each column's guess says why (``reason``).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Literal
 
@@ -32,7 +33,7 @@ from gaitscope.describe._sniff_columns import (
     stats_of,
     to_numbers,
 )
-from gaitscope.describe._sniff_names import NameGuess, guess_from_name
+from gaitscope.describe._sniff_names import NameGuess, guess_from_name, split_unit
 from gaitscope.describe._sniff_text import sniff_shape
 from gaitscope.devices._spec import BinaryFormat, CsvFormat, FrameField
 from gaitscope.exceptions import DeviceError
@@ -61,6 +62,8 @@ class ColumnGuess(_Model):
     time_unit: Literal["s", "ms", "us", "samples"] | None = None
     wrap: int | None = None
     step: float | None = None
+    #: The unit a sensor column's name states (``acc_x [m/s^2]``), when it suits the sensor.
+    unit: str | None = None
     reason: str = ""
 
 
@@ -75,6 +78,9 @@ class SniffedColumn(_Model):
     n_empty: int = 0
     stats: ColumnStats | None = None
     guess: ColumnGuess = ColumnGuess()
+    #: The name an axis or channel made of this column gets (``acc_x [m/s^2]`` → ``acc_x``;
+    #: no name: ``c<position>``), in the proposal and in the app's editor alike.
+    axis_name: str = ""
 
 
 class TextLayout(_Model):
@@ -152,6 +158,7 @@ def _guess(name: str | None, values: NDArray[np.float64], position: int) -> Colu
             reason=f"{why}{timing.reason}",
         )
     if by_name.role == "sensor":
+        unit, why = _sensor_unit(by_name)
         return ColumnGuess(
             role="sensor",
             sensor=by_name.sensor,
@@ -159,9 +166,42 @@ def _guess(name: str | None, values: NDArray[np.float64], position: int) -> Colu
             side=by_name.side,
             segment=by_name.segment,
             unit_words=by_name.unit_words,
-            reason=by_name.reason,
+            unit=unit,
+            reason=by_name.reason + why,
         )
     return ColumnGuess(reason="nothing in its name or values says what it holds")
+
+
+#: The units each sensor's values can be in (``counts``: from a converter, calibrated later).
+SENSOR_UNITS: dict[str, tuple[str, ...]] = {
+    "acc": ("g", "mg", "m/s^2", "counts"),
+    "gyr": ("deg/s", "rad/s", "counts"),
+    "mag": ("uT", "G", "counts"),
+    "pressure": ("N", "counts"),
+    "reference": ("deg", "rad", "counts"),
+    "aux": ("counts",),
+}
+
+
+def _sensor_unit(guess: NameGuess) -> tuple[str | None, str]:
+    """The unit a sensor column's name states, if it suits the sensor, and a note when not."""
+    stated, sensor = guess.stated_unit, guess.sensor or "aux"
+    if stated is None:
+        return None, ""
+    if sensor == "acc" and stated == "G":  # a capital G on an accelerometer is gravity
+        return "g", " (G read as g, gravity)"
+    if stated in SENSOR_UNITS.get(sensor, ()):
+        return stated, ""
+    return None, f"; {stated} is not a unit of {sensor} values: left out"
+
+
+def axis_name_of(position: int, name: str | None) -> str:
+    """An axis or channel name from a column's name: lower case, its unit left out, every
+    other run of characters that are not letters or digits one ``_`` (``c<position>`` when
+    the name is empty or starts with a digit)."""
+    bare = split_unit(name)[0] if name else ""
+    text = re.sub(r"[^a-z0-9]+", "_", bare.lower()).strip("_")
+    return text if text[:1].isalpha() else f"c{text}" if text else f"c{position}"
 
 
 def _column(
@@ -192,6 +232,7 @@ def _column(
         n_empty=n_empty,
         stats=stats,
         guess=guess,
+        axis_name=axis_name_of(position, name),
     )
 
 

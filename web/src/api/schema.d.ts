@@ -1835,6 +1835,8 @@ export interface components {
             step: number | null;
             /** Time Unit */
             time_unit: ("s" | "ms" | "us" | "samples") | null;
+            /** Unit */
+            unit: string | null;
             /**
              * Unit Words
              * @default []
@@ -3989,6 +3991,11 @@ export interface components {
          * @description One column: where it is, its name, numeric type, statistics and the guess.
          */
         SniffedColumn: {
+            /**
+             * Axis Name
+             * @default
+             */
+            axis_name: string;
             /**
              * Dtype
              * @enum {string}

@@ -1,8 +1,8 @@
 import { describe, expect, it } from "vitest";
 import type { DeviceDraft, Sample } from "../api/client";
-import { axisName, deviceEditorReducer as reduce, INITIAL_EDITOR, previewIsCurrent, unitNames, type DeviceEditorAction } from "./deviceEditor";
+import { deviceEditorReducer as reduce, INITIAL_EDITOR, previewIsCurrent, unitNames, type DeviceEditorAction } from "./deviceEditor";
 
-const column = (position: number, name: string | null, dtype: "int" | "float" | "text") => ({ position, name, ref: name ?? position, dtype });
+const column = (position: number, name: string | null, dtype: "int" | "float" | "text", axis_name: string) => ({ position, name, ref: name ?? position, dtype, axis_name });
 const draft: DeviceDraft = {
   id: "belt",
   name: "Belt",
@@ -17,7 +17,7 @@ const draft: DeviceDraft = {
 const sample = {
   sample_id: "s",
   file_name: "belt.csv",
-  sniff: { columns: [column(1, "t", "float"), column(2, "ax", "float"), column(3, "left_sensor/gyr_x", "int"), column(4, null, "float")] },
+  sniff: { columns: [column(1, "t", "float", "t"), column(2, "ax", "float", "ax"), column(3, "left_sensor/gyr_x [LSB]", "int", "left_sensor_gyr_x"), column(4, null, "float", "c4")] },
   draft,
 } as unknown as Sample;
 
@@ -38,8 +38,7 @@ describe("the device editor", () => {
 
   it("gives a column made a sensor axis a unit, a sensor, an axis and counts for integers", () => {
     const s = run({ type: "loaded", sample, frame: null }, { type: "columnChanged", position: 3, change: { role: "sensor" } });
-    expect(s.draft!.columns[2]).toMatchObject({ unit: "imu", sensor: "aux", axis: "gyr_x", raw_unit: "counts" });
-    expect(axisName(column(4, null, "float") as never)).toBe("c4");
+    expect(s.draft!.columns[2]).toMatchObject({ unit: "imu", sensor: "aux", axis: "left_sensor_gyr_x", raw_unit: "counts" });
   });
 
   it("frees the columns of a removed unit", () => {

@@ -70,13 +70,6 @@ export function unitNames(side: DraftUnit["side"], segment: string): { id: strin
   return { id, label };
 }
 
-/** An axis name from a column's name ("left_sensor/acc_x" → "acc_x"; none: c<position>). */
-export function axisName(column: SniffedColumn): string {
-  const last = (column.name ?? "").split("/").pop() ?? "";
-  const name = last.toLowerCase().replace(/[^a-z0-9]+/g, "_").replace(/^_+|_+$/g, "");
-  return /^[a-z]/.test(name) ? name : `c${column.position}`;
-}
-
 /** What a column needs once its role changes: a time column a unit; a sensor column a unit
  * (the first), a sensor, an axis and a raw unit (counts for integers). */
 function withRole(column: DraftColumn, change: Partial<DraftColumn>, sniffed: SniffedColumn, draft: DeviceDraft): DraftColumn {
@@ -90,7 +83,7 @@ function withRole(column: DraftColumn, change: Partial<DraftColumn>, sniffed: Sn
       ...next,
       unit: next.unit ?? draft.units[0]?.id ?? null,
       sensor: next.sensor ?? "aux",
-      axis: next.axis ?? axisName(sniffed),
+      axis: next.axis ?? sniffed.axis_name, // named by the server, as in its proposal
       raw_unit: next.raw_unit ?? (sniffed.dtype === "int" ? "counts" : null),
     };
   }
