@@ -131,3 +131,5 @@ def test_the_xio_fusion_example_is_proposed_as_gyroscope_accelerometer_and_magne
     assert np.array_equal(rec.time, table[:, 0])
     assert np.array_equal(rec.raw(unit.id, "gyr").values, table[:, 1:4])
     assert np.array_equal(rec.raw(unit.id, "mag").values, table[:, 7:10])
+    # its magnetometer is held for five samples at a time, at its extremes too: not clipping
+    assert [w.kind for w in rec.warnings] == ["gap"]

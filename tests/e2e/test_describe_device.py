@@ -11,9 +11,11 @@ import re
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 import pytest
 from playwright.sync_api import Page, expect
 
+import gaitscope
 from gaitscope.devices import DeviceSpec, load_device, parse_device
 from tests.conftest import ROOT, data_root
 from tests.devices.test_propose import assert_same_numbers
@@ -174,3 +176,42 @@ def test_a_description_made_in_the_editor_reads_as_the_hand_written_one(
     chooser = page.get_by_role("dialog", name="Select device")
     expect(chooser).to_contain_text(re.compile(re.escape(f"{spec.name} (editor)")))
     page.shots("select-device")
+
+
+def test_units_stated_in_the_headers_come_proposed(page: Page) -> None:
+    """x-io Fusion's example CSV (``Gyroscope X (deg/s)`` … ``Magnetometer Z (uT)``): the
+    editor opens with every column's sensor, axis and raw unit proposed from its header, and
+    the description saved unchanged reads the file's numbers."""
+    sample = data_root() / "orientation" / "xio_fusion" / "Examples" / "Python" / "sensor_data.csv"
+    if not sample.is_file():
+        pytest.skip(f"real data file missing: {sample} (set GAITSCOPE_DATA)")
+    menu(page, "Preferences", "Describe a new device…")
+    dialog = page.get_by_role("dialog", name="Describe a new device")
+    dialog.get_by_label("Sample file").set_input_files(str(sample))
+    expect(dialog.get_by_label("Sniffed layout")).to_be_visible()
+
+    def field(label: str, n: int):
+        return dialog.get_by_label(f"{label} of column {n}", exact=True)
+
+    expect(field("Role", 1)).to_have_value("time")
+    expect(field("Time unit", 1)).to_have_value("s")
+    for first, sensor, raw_unit in ((2, "gyr", "deg/s"), (5, "acc", "g"), (8, "mag", "uT")):
+        for n, axis in zip(range(first, first + 3), "xyz", strict=True):
+            expect(field("Sensor", n)).to_have_value(sensor)
+            expect(field("Axis", n)).to_have_value(axis)
+            expect(field("Raw unit", n)).to_have_value(raw_unit)
+    dialog.get_by_label("Device id").fill("editor-xio")
+    expect(dialog.get_by_role("button", name="Save to my devices")).to_be_enabled(timeout=60_000)
+    expect(dialog.get_by_label("Reading")).to_contain_text("samples at")
+    expect(dialog).not_to_contain_text("saturated")  # its held magnetometer is not clipping
+    page.shots("proposed")
+    dialog.get_by_role("table", name="Sensors read").scroll_into_view_if_needed()
+    page.shots("reads")
+
+    written = save_description(dialog, "editor-xio")
+    table = np.loadtxt(sample, delimiter=",", skiprows=1)  # the file read independently
+    rec = gaitscope.read(sample, written)
+    (unit,) = rec.units
+    assert np.array_equal(rec.raw(unit, "gyr").values, table[:, 1:4])
+    assert np.array_equal(rec.raw(unit, "acc").values, table[:, 4:7])
+    assert np.array_equal(rec.raw(unit, "mag").values, table[:, 7:10])

@@ -41,6 +41,24 @@ def test_clipped_swing_is_saturated_but_a_still_pose_is_not() -> None:
     assert not mask[:, 1].any()
 
 
+def test_a_held_channel_at_its_extremes_is_not_clipped_but_a_long_plateau_is() -> None:
+    """A field updated at every fifth sample (x-io's example CSV holds its magnetometer so)
+    sits at its extremes for five samples, as at every other value: no clipping. The same
+    channel pinned at its top for 40 samples is."""
+    t = np.arange(0, 60, 0.05)
+    field = np.repeat(30 * np.sin(2 * np.pi * 0.2 * t) + 5 * np.sin(2 * np.pi * 1.3 * t), 5)
+    values = np.column_stack([field, field, field])
+    values[3000:3040, 1] = field.max() + 2.0  # pinned above every value for 40 samples
+    mask = saturation_mask(values, SPEC_3)
+    assert not mask[:, 0].any()
+    np.testing.assert_array_equal(np.flatnonzero(mask[:, 1]), np.arange(3000, 3040))
+    for lower in (True, False):
+        np.testing.assert_array_equal(
+            saturation_mask(values, SPEC_3, lower_plateaus=lower),
+            _reference_saturation(values, SPEC_3, lower),
+        )
+
+
 def test_converter_limits() -> None:
     values = np.column_stack([np.array([0, 5, 32767, 7, -32768] * 20), np.arange(100)])
     mask = saturation_mask(values, SPEC)
@@ -98,8 +116,11 @@ def _reference_saturation(values: np.ndarray, spec: SensorSpec, lower: bool) -> 
             continue
         d2 = np.diff(x.astype(np.float64), 2)
         sigma = max(1.4826 * float(np.median(np.abs(d2 - np.median(d2)))), 1.0 if integer else 0.0)
+        changes = [k for k in range(1, x.size) if x[k] != x[k - 1]]
+        lengths = [b - a for a, b in zip(changes, changes[1:], strict=False)]
+        hold = float(np.median(lengths)) if lengths else 1.0  # samples a value is held
         for s, e in runs:
-            if abs(float(x[s]) - float(x[s - 1])) > 6.0 * sigma:
+            if abs(float(x[s]) - float(x[s - 1])) > 6.0 * sigma and e - s > 2 * hold:
                 out[s:e, i] = True
     return out
 

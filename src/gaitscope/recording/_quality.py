@@ -17,6 +17,9 @@ CLIP_MIN_RUN = 3
 #: An integer channel is checked for clipping only when it spans at least this many counts
 #: (a channel that barely moves sits at its extremes naturally, e.g. quantised rest noise).
 CLIP_MIN_SPAN = 64
+#: A plateau is clipping only when it lasts more than this many times the channel's typical
+#: hold (:func:`_hold_length`): a held sensor sits at its extremes for a hold, as anywhere else.
+CLIP_HOLDS = 2.0
 #: How steep (in robust standard deviations of the second difference, at least one count) the
 #: approach to a plateau must be for the plateau to count as clipping rather than a still pose.
 CLIP_APPROACH_SIGMAS = 6.0
@@ -108,10 +111,21 @@ def _clipped(
     d2 = np.diff(x.astype(np.float64), 2)
     sigma = max(1.4826 * float(np.median(np.abs(d2 - np.median(d2)))), floor)
     mask = np.zeros(x.shape[0], dtype=bool)
+    hold: float | None = None
     for (start, stop), step in zip(runs, steps, strict=True):
         if step > CLIP_APPROACH_SIGMAS * sigma:
-            mask[start:stop] = True
+            hold = _hold_length(x) if hold is None else hold
+            if stop - start > CLIP_HOLDS * hold:
+                mask[start:stop] = True
     return mask
+
+
+def _hold_length(x: NDArray[np.number]) -> float:
+    """How many samples a value is typically held: the median length of the runs of equal
+    consecutive values (1 for a channel that changes at every sample, 5 for a magnetometer
+    updated at every fifth sample of the stream, as x-io's example holds its field)."""
+    changes = np.flatnonzero(x[1:] != x[:-1])
+    return float(np.median(np.diff(changes))) if changes.size > 1 else 1.0
 
 
 def saturation_mask(
