@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
@@ -117,7 +118,7 @@ def _reference_saturation(values: np.ndarray, spec: SensorSpec, lower: bool) -> 
         d2 = np.diff(x.astype(np.float64), 2)
         sigma = max(1.4826 * float(np.median(np.abs(d2 - np.median(d2)))), 1.0 if integer else 0.0)
         changes = [k for k in range(1, x.size) if x[k] != x[k - 1]]
-        lengths = [b - a for a, b in zip(changes, changes[1:], strict=False)]
+        lengths = [b - a for a, b in pairwise(changes)]
         hold = float(np.median(lengths)) if lengths else 1.0  # samples a value is held
         for s, e in runs:
             if abs(float(x[s]) - float(x[s - 1])) > 6.0 * sigma and e - s > 2 * hold:
