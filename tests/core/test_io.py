@@ -93,6 +93,14 @@ def test_a_whole_write_refused_leaves_the_old_file_and_no_temporary(
         write_whole_atomic(str(blocker / "k.parquet"), b"data")
 
 
+def test_a_whole_write_refuses_a_too_long_name_before_making_its_folder(tmp_path: Path) -> None:
+    """The name is refused before the missing folder is made: nothing is left behind."""
+    target = tmp_path / "recording=r1" / ("x" * 300 + ".parquet")
+    with pytest.raises(OutputError, match="file name is too long"):
+        write_whole_atomic(str(target), b"data")
+    assert os.listdir(tmp_path) == []
+
+
 def test_a_whole_writes_temporary_file_is_locked_and_cleaned_as_atomic_paths(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

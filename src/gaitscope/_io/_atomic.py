@@ -150,7 +150,8 @@ def write_whole_atomic(
     try:
         try:
             fd, tmp = create_temporary_at(target)
-        except FileNotFoundError:
+        except FileNotFoundError:  # a new folder: made only for a target that can be a file
+            check_target(Path(target))
             _make_folder(Path(folder))
             fd, tmp = create_temporary_at(target)
         try:
