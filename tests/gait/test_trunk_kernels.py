@@ -36,6 +36,27 @@ def test_window_ranges_are_the_sorted_windows_nearest_ranks(half: int) -> None:
         assert np.isnan(got).any()
 
 
+@pytest.mark.parametrize(
+    ("start", "step", "half"), [(5, 7, 20), (0, 32, 64), (3, 40, 64), (0, 9, 64), (17, 3, 5)]
+)
+def test_window_ranges_by_blocks_are_those_of_sorting(start: int, step: int, half: int) -> None:
+    """Windows whose starts are not block-aligned with sample 0, blocks barely larger than the
+    values kept, windows clipped at both ends, irregular spacing (the blocks follow the first
+    two centres): the same ranges as sorting each window."""
+    from gaitscope.gait.events.trunk_acc import _window_ranges
+
+    rng = np.random.default_rng(start + step + half)
+    x = np.round(rng.normal(size=1000), 1)  # many ties
+    x[300:320] = -np.inf  # a window of them only: -inf - -inf, NaN in both
+    centres = np.arange(start, x.shape[0] + half, step)
+    with np.errstate(invalid="ignore"):
+        want = _sorted_ranges(x, centres, half)
+        irregular = np.sort(rng.choice(x.shape[0], 60, replace=False))
+        want_irregular = _sorted_ranges(x, irregular, half)
+    assert np.array_equal(_window_ranges(x, centres, half), want, equal_nan=True)
+    assert np.array_equal(_window_ranges(x, irregular, half), want_irregular, equal_nan=True)
+
+
 def _python_periodicity(
     x: np.ndarray, window: int, hop: int, lo: int, hi: int
 ) -> tuple[np.ndarray, np.ndarray]:

@@ -112,6 +112,38 @@ def _turned(rate: FloatArray, time: FloatArray, fs: float) -> FloatArray:
     return out
 
 
+@njit(cache=True, nogil=True)
+def _kept_spans(
+    rate: FloatArray, time: FloatArray, turned: FloatArray, starts: np.ndarray,
+    stops: np.ndarray, min_angle: float, max_duration: float,
+) -> tuple[np.ndarray, FloatArray, FloatArray]:  # fmt: skip
+    """The spans that are turns (an angle ``turned[stop] - turned[start]`` of at least
+    ``min_angle`` in magnitude, a duration ``time[stop - 1] - time[start]`` of at most
+    ``max_duration``), their angles and their peak rates (the largest ``|rate|`` of the span,
+    NaN when it holds a NaN, as ``np.max`` takes it), in one pass (a turn is one in a dozen
+    spans)."""
+    m = starts.shape[0]
+    kept = np.empty(m, dtype=np.int64)
+    angles = np.empty(m)
+    peaks = np.empty(m)
+    k = 0
+    for j in range(m):
+        a, b = starts[j], stops[j]
+        angle = turned[b] - turned[a]
+        if not (abs(angle) >= min_angle and time[b - 1] - time[a] <= max_duration):
+            continue
+        peak = abs(rate[a])
+        for i in range(a + 1, b):
+            v = abs(rate[i])
+            if np.isnan(v) or np.isnan(peak):
+                peak = np.nan
+            elif v > peak:
+                peak = v
+        kept[k], angles[k], peaks[k] = j, angle, peak
+        k += 1
+    return kept[:k], angles[:k], peaks[:k]
+
+
 def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
     """Turns of the walker from one trunk unit (see the module docstring)."""
     frame = trunk_frame(unit)
@@ -125,17 +157,15 @@ def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
     if not starts.shape[0]:
         return []
     turned = _turned(rate, unit.time, float(unit.fs))
-    angles = turned[stops] - turned[starts]
-    durations = unit.time[stops - 1] - unit.time[starts]
-    kept = np.flatnonzero(
-        (np.abs(angles) >= params["min_angle_deg"]) & (durations <= params["max_duration_s"])
-    )  # the spans' angles and durations at once; a turn is one in a dozen spans
+    kept, angles, peaks = _kept_spans(
+        rate, unit.time, turned, starts, stops, float(params["min_angle_deg"]),
+        float(params["max_duration_s"]),
+    )  # fmt: skip
     turns = []
-    for k in kept.tolist():
+    for k, angle, peak in zip(kept.tolist(), angles.tolist(), peaks.tolist(), strict=True):
         a, b = int(starts[k]), int(stops[k])
-        peak = float(np.max(np.abs(rate[a:b])))
         turns.append(
-            Turn(float(unit.time[a]), float(unit.time[b - 1]), float(angles[k]), peak, unit.unit,
+            Turn(float(unit.time[a]), float(unit.time[b - 1]), angle, peak, unit.unit,
                  "trunk_turns")
         )  # fmt: skip
     return turns
