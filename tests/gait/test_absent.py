@@ -83,7 +83,20 @@ def test_the_templates_are_bounded_the_oldest_dropped_first(
         analyse(result, {"parameters": {"shank_stride_length": {"ankle_distance_m": metres}},
                          "disabled": ["leg_angles", "foot_trajectory", "pressure_loading",
                                       "arm_swing"]})  # fmt: skip
-    kept = [params for name, _, params in _absent._TEMPLATES if name == "shank_stride_length"]
+    kept = [
+        {k: v for k, _, v in params}["ankle_distance_m"]
+        for name, _, params in _absent._TEMPLATES
+        if name == "shank_stride_length"
+    ]
     assert len(_absent._TEMPLATES) == 3
-    assert ["'ankle_distance_m', 0.07" in p for p in kept] == [False, False, False]
-    assert all(any(f"'ankle_distance_m', {m}" in p for p in kept) for m in distances[1:])
+    assert kept == list(distances[1:])  # the first dropped
+
+
+def test_the_template_key_is_the_parameters_values_and_types() -> None:
+    """Parameters that differ (in a value, or only in its type: ``1`` and ``1.0`` may be
+    written differently in a column's description) have templates of their own."""
+    key = _absent._params_key
+    assert key({"a": 1.0, "b": "x"}) == key({"b": "x", "a": 1.0})
+    assert key({"a": 1.0}) != key({"a": 1.5})
+    assert key({"a": 1}) != key({"a": 1.0}) != key({"a": True})
+    assert key({"a": [1, 2]}) == repr([("a", [1, 2])]) != key({"a": [1, 3]})

@@ -22,21 +22,33 @@ Template = tuple[tuple[str, str, str, str], ...]
 
 #: (name, label, unit, description) of each column, by (estimator, its function, parameters):
 #: at most ``_MAX_TEMPLATES``, the oldest dropped first, read and written under the lock.
-_TEMPLATES: dict[tuple[str, Any, str], Template] = {}
+_TEMPLATES: dict[tuple[str, Any, Any], Template] = {}
 _TEMPLATES_LOCK = threading.Lock()
 _MAX_TEMPLATES = 64
 
 
-def _template(key: tuple[str, Any, str]) -> Template | None:
+def _template(key: tuple[str, Any, Any]) -> Template | None:
     with _TEMPLATES_LOCK:
         return _TEMPLATES.get(key)
 
 
-def _keep(key: tuple[str, Any, str], template: Template) -> None:
+def _keep(key: tuple[str, Any, Any], template: Template) -> None:
     with _TEMPLATES_LOCK:
         if key not in _TEMPLATES and len(_TEMPLATES) >= _MAX_TEMPLATES:
             _TEMPLATES.pop(next(iter(_TEMPLATES)))
         _TEMPLATES[key] = template
+
+
+def _params_key(params: dict[str, Any]) -> Any:
+    """The parameters as a dictionary key: each name with its value's type and the value when
+    every value is a plain scalar (``1`` and ``1.0`` stay apart, as in their repr), else the
+    repr of the sorted items."""
+    if all(type(v) in _SCALARS for v in params.values()):
+        return tuple(sorted((k, type(v).__name__, v) for k, v in params.items()))
+    return repr(sorted(params.items()))
+
+
+_SCALARS = frozenset((str, int, float, bool, type(None)))
 
 
 def lacks_its_units(info: GaitAlgorithmInfo, ctx: GaitContext) -> bool:
@@ -44,7 +56,7 @@ def lacks_its_units(info: GaitAlgorithmInfo, ctx: GaitContext) -> bool:
     return (
         info.source == "gaitscope"
         and bool(info.segments)
-        and not any(u.segment in info.segments for u in ctx.units.values())
+        and ctx.segments.isdisjoint(info.segments)
     )
 
 
@@ -56,7 +68,7 @@ def estimate(info: GaitAlgorithmInfo, ctx: GaitContext, params: dict[str, Any]) 
     if not lacks_its_units(info, ctx):
         out: ParameterOutput = info.run(ctx, params)
         return out
-    key = (info.name, info.run, repr(sorted(params.items())))
+    key = (info.name, info.run, _params_key(params))
     n = len(ctx.strides)
     template = _template(key)
     if template is not None:

@@ -60,6 +60,8 @@ STRIDE_BASE_COLUMNS: dict[str, tuple[str, str]] = {
     "excluded": ("", "Whether the stride is not measured (its parameters are NaN)."),
     "reason": ("", "Why the stride is excluded (empty when measured)."),
 }  # fmt: skip
+_BASE_UNITS = {k: u for k, (u, _) in STRIDE_BASE_COLUMNS.items()}
+_BASE_DESCRIPTIONS = {k: d for k, (_, d) in STRIDE_BASE_COLUMNS.items()}
 
 
 #: Below this many samples (summed over the units) the jobs run in the calling thread: each
@@ -383,8 +385,8 @@ def _analyse_events(
         "turning": strides.turning, "excluded": strides.excluded,
         "reason": strides.reason.astype(object),
     }  # fmt: skip
-    stride_units = {k: u for k, (u, _) in STRIDE_BASE_COLUMNS.items()} | col_units
-    descriptions = {k: d for k, (_, d) in STRIDE_BASE_COLUMNS.items()}
+    stride_units = {**_BASE_UNITS, **col_units}
+    descriptions = dict(_BASE_DESCRIPTIONS)
     descriptions |= {k: f"{p.description} [{p.algorithm}]".strip() for k, p in parameters.items()}
     table = Table(
         {**base, **values}, stride_units, descriptions,

@@ -5,6 +5,7 @@ angles in deg, rates in deg/s, speeds in m/s, cadence in steps/min."""
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping
 from typing import Any
 
@@ -42,7 +43,7 @@ def events_table(events: Mapping[tuple[str, str], Events], used: set[str]) -> Ta
     time = np.concatenate(times)
     cols = {k: _repeated(v, counts) for k, v in labels.items()}
     if contact_sides:
-        starts = np.concatenate(([0], np.cumsum(counts)))
+        starts = [0, *itertools.accumulate(counts)]  # Python ints: no array for a few blocks
         for block, sides in contact_sides.items():
             cols["side"][starts[block] : starts[block + 1]] = sides
     used_col = np.repeat(np.array(flags, dtype=bool), counts)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, TypeVar
 
 import numpy as np
@@ -491,3 +492,8 @@ class GaitContext:
     def segment_units(self, segment: str) -> list[GaitUnit]:
         """Every unit of one segment kind."""
         return [u for u in self.units.values() if u.segment == segment]
+
+    @cached_property
+    def segments(self) -> frozenset[str]:
+        """The segment kinds of :attr:`units` (read once: the units do not change)."""
+        return frozenset(u.segment for u in self.units.values())
