@@ -299,7 +299,7 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     """Each column as a new float64 array, NaN on the ``unmeasured`` rows: the rows of one
     (k, n) array, blanked at once, when every column has the n rows of the mask."""
     n = unmeasured.shape[0]
-    if not all(np.shape(c) == (n,) for c in columns):
+    if not all((c.shape if type(c) is np.ndarray else np.shape(c)) == (n,) for c in columns):
         out = [np.array(c, dtype=np.float64) for c in columns]
         for v in out:
             v[unmeasured] = np.nan
