@@ -256,3 +256,20 @@ def test_the_moving_mask_is_computed_when_first_read(gaitwatch_rec: gaitscope.Re
     np.testing.assert_array_equal(unit.moving, expected)
     assert unit.moving is unit.moving  # computed once
     assert len(inputs._made) == 1 and inputs.signals is inputs._made[0]
+
+
+def test_the_calibration_fingerprint_without_a_set_is_the_digest_of_nothing(
+    gaitwatch_rec: gaitscope.Recording,
+) -> None:
+    """Without a calibration set a unit hashes no entry (the cache key of an uncalibrated unit
+    is what it was); with one, the entries it uses make it differ per unit."""
+    import hashlib
+
+    from gaitscope.calibration import load_set
+    from gaitscope.pipeline._engine import calibration_fingerprint
+
+    empty = hashlib.sha256().hexdigest()
+    assert calibration_fingerprint(None, gaitwatch_rec, "trunk") == empty
+    shipped = load_set("gaitwatch-lab-2014")
+    prints = {u: calibration_fingerprint(shipped, gaitwatch_rec, u) for u in gaitwatch_rec.units}
+    assert empty not in prints.values() and len(set(prints.values())) == len(prints)

@@ -129,8 +129,14 @@ def unit_calibration_set(
     return dataclasses.replace(cal_set, files={**cal_set.files, **files}, _cache={})
 
 
+#: :func:`calibration_fingerprint` of a unit without a calibration set.
+_NO_CALIBRATION = hashlib.sha256().hexdigest()
+
+
 def calibration_fingerprint(cal_set: CalibrationSet | None, rec: Recording, unit: str) -> str:
     """SHA-256 of the calibration entries a unit uses (changes when a file changes)."""
+    if cal_set is None:  # no entry: the digest of nothing, without listing the sensors
+        return _NO_CALIBRATION
     h = hashlib.sha256()
     for sensor in rec.sensors(unit):
         if cal_set is not None and cal_set.has(unit, sensor):
