@@ -180,6 +180,7 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
     The bout detector's exclusions come later (:func:`gaitscope.gait._analyse.analyse`).
     """
     parts: list[dict[str, np.ndarray]] = []
+    labels: list[tuple[str, str]] = []  # each part's side and source label
     # each side's contacts, and each unit's unusable-sample counts, once (a trunk unit is
     # both sides' source)
     contacts = {side: src.events.contacts(src.side) for side, src in sources.items()}
@@ -243,10 +244,10 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             if o_ms.shape[0]:
                 both = np.isfinite(_first_between(o_ms, np.where(np.isfinite(fc), fc, hi), hi))
                 flag(both, "both legs swing at once (not walking)")
+        labels.append((side, src.label))
         parts.append(
             {
-                "side": np.full(n, side),
-                "source": np.full(n, src.label),
+                "part": np.full(n, len(labels) - 1, dtype=np.intp),
                 "ic": lo,
                 "fc": fc,
                 "next_ic": hi,
@@ -268,9 +269,12 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
     order = np.lexsort((cols["ic"],))  # time order across sides (each side stays in order)
     cols = {k: v[order] for k, v in cols.items()}
     n = cols["ic"].shape[0]
+    # each row's side and source from its part's (the text arrays of the parts' widest text,
+    # as concatenating one text array a part gave them)
+    sides, names = (np.array(texts) for texts in zip(*labels, strict=True))
     return StrideFrame(
-        side=cols["side"].astype(str),
-        source=cols["source"].astype(str),
+        side=sides[cols["part"]],
+        source=names[cols["part"]],
         ic=cols["ic"],
         fc=cols["fc"],
         next_ic=cols["next_ic"],
