@@ -23,36 +23,43 @@ FloatArray = NDArray[np.float64]
 PAIRWISE_BLOCK = 128
 
 
-@njit(cache=True, nogil=True)
-def pairwise_sum(x: FloatArray, lo: int, n: int) -> float:
-    """``np.sum(x[lo:lo + n])`` for a contiguous float64 ``x``, in NumPy's order (for ``n`` up
-    to 8192: NumPy sums longer arrays in buffer-sized chunks)."""
+@njit(cache=True, nogil=True, inline="always")
+def _short_sum(x: FloatArray, lo: int, n: int) -> float:
+    """:func:`pairwise_sum` of at most ``PAIRWISE_BLOCK`` values (no recursion: inlined into
+    the loops of :func:`block_means`, not called once a block)."""
     if n < 8:
         res = 0.0
         for i in range(lo, lo + n):
             res += x[i]
         return res
+    r0, r1, r2, r3 = x[lo], x[lo + 1], x[lo + 2], x[lo + 3]
+    r4, r5, r6, r7 = x[lo + 4], x[lo + 5], x[lo + 6], x[lo + 7]
+    i = 8
+    stop = n - n % 8
+    while i < stop:
+        j = lo + i
+        r0 += x[j]
+        r1 += x[j + 1]
+        r2 += x[j + 2]
+        r3 += x[j + 3]
+        r4 += x[j + 4]
+        r5 += x[j + 5]
+        r6 += x[j + 6]
+        r7 += x[j + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += x[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True, nogil=True)
+def pairwise_sum(x: FloatArray, lo: int, n: int) -> float:
+    """``np.sum(x[lo:lo + n])`` for a contiguous float64 ``x``, in NumPy's order (for ``n`` up
+    to 8192: NumPy sums longer arrays in buffer-sized chunks)."""
     if n <= PAIRWISE_BLOCK:
-        r0, r1, r2, r3 = x[lo], x[lo + 1], x[lo + 2], x[lo + 3]
-        r4, r5, r6, r7 = x[lo + 4], x[lo + 5], x[lo + 6], x[lo + 7]
-        i = 8
-        stop = n - n % 8
-        while i < stop:
-            j = lo + i
-            r0 += x[j]
-            r1 += x[j + 1]
-            r2 += x[j + 2]
-            r3 += x[j + 3]
-            r4 += x[j + 4]
-            r5 += x[j + 5]
-            r6 += x[j + 6]
-            r7 += x[j + 7]
-            i += 8
-        res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
-        while i < n:
-            res += x[lo + i]
-            i += 1
-        return res
+        return _short_sum(x, lo, n)
     half = n // 2
     half -= half % 8
     return pairwise_sum(x, lo, half) + pairwise_sum(x, lo + half, n - half)
@@ -73,6 +80,10 @@ def block_means(x: FloatArray, q: int) -> FloatArray:
     """``x[:len(x) // q * q].reshape(-1, q).mean(axis=1)`` (``x`` contiguous)."""
     n = x.shape[0] // q
     out = np.empty(n)
+    if q <= PAIRWISE_BLOCK:  # short blocks: the sum inlined (a call a block cost ~10 ns)
+        for k in range(n):
+            out[k] = _short_sum(x, k * q, q) / q
+        return out
     for k in range(n):
         out[k] = pairwise_sum(x, k * q, q) / q
     return out
