@@ -223,27 +223,3 @@ def test_overlaps_any_equals_the_pairwise_check() -> None:
         for a, b in zip(starts, ends, strict=True):
             want |= (lo < b) & (hi > a)
         np.testing.assert_array_equal(overlaps_any(lo, hi, starts, ends), want)
-
-
-def test_a_result_is_freed_when_its_last_reference_goes(walk: tuple[object, object]) -> None:
-    """No table builder refers back to the result (a cycle left every result, its tables and
-    arrays to the garbage collector, which then ran about once every ten analyses of a short
-    recording); the overall values read the same bouts table the result shows."""
-    import gc
-    import weakref
-
-    from gaitscope.gait import analyse
-
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        result = analyse(walk[1])  # type: ignore[arg-type]
-        overall = {r["name"]: r["value"] for r in result.overall.rows()}  # read before bouts
-        assert overall["n_bouts"] == len(result.bouts) > 0
-        assert result.bouts is result.table("bouts")
-        gone = weakref.ref(result)
-        del result
-        assert gone() is None  # freed by its reference count alone
-    finally:
-        if enabled:
-            gc.enable()

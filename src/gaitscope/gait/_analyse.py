@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Mapping
 from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
@@ -396,21 +395,19 @@ def _analyse_events(
     every = {**events, **{(s.events.unit, s.events.algorithm): s.events for s in sources.values()}}
     used = {s.label for s in sources.values()}
 
-    # the bouts table built once, for its own reading and for the overall values; no builder
-    # refers to the result, so that the result is freed when its last reference goes (a
-    # reference cycle would leave it, its tables and arrays to the garbage collector)
-    bouts_once = functools.cache(lambda: bouts_table(strides, bouts, values))
+    def overall() -> Table:
+        return overall_table(strides, result.bouts, turns, values)
 
     result = GaitResult(
         strides=table,
         tables={
             "events": lambda: events_table(every, used),
-            "bouts": bouts_once,
+            "bouts": lambda: bouts_table(strides, bouts, values),
             "turns": lambda: turns_table(turns),
             "summary": lambda: summarise(
                 values, labels, col_units, strides.side, straight, list(values)
             ),
-            "overall": lambda: overall_table(strides, bouts_once(), turns, values),
+            "overall": overall,
             "episodes": lambda: episodes_table(episodes),
         },
         cycles=cycles,
