@@ -59,6 +59,8 @@ STRIDE_BASE_COLUMNS: dict[str, tuple[str, str]] = {
     "excluded": ("", "Whether the stride is not measured (its parameters are NaN)."),
     "reason": ("", "Why the stride is excluded (empty when measured)."),
 }  # fmt: skip
+_BASE_UNITS = {k: u for k, (u, _) in STRIDE_BASE_COLUMNS.items()}
+_BASE_DESCRIPTIONS = {k: d for k, (_, d) in STRIDE_BASE_COLUMNS.items()}
 
 
 #: Below this many samples (summed over the units) the jobs run in the calling thread: each
@@ -296,7 +298,7 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     """Each column as a new float64 array, NaN on the ``unmeasured`` rows: the rows of one
     (k, n) array, blanked at once, when every column has the n rows of the mask."""
     n = unmeasured.shape[0]
-    if not all(np.shape(c) == (n,) for c in columns):
+    if not all((c.shape if type(c) is np.ndarray else np.shape(c)) == (n,) for c in columns):
         out = [np.array(c, dtype=np.float64) for c in columns]
         for v in out:
             v[unmeasured] = np.nan
@@ -382,8 +384,8 @@ def _analyse_events(
         "turning": strides.turning, "excluded": strides.excluded,
         "reason": strides.reason.astype(object),
     }  # fmt: skip
-    stride_units = {k: u for k, (u, _) in STRIDE_BASE_COLUMNS.items()} | col_units
-    descriptions = {k: d for k, (_, d) in STRIDE_BASE_COLUMNS.items()}
+    stride_units = {**_BASE_UNITS, **col_units}
+    descriptions = dict(_BASE_DESCRIPTIONS)
     descriptions |= {k: f"{p.description} [{p.algorithm}]".strip() for k, p in parameters.items()}
     table = Table(
         {**base, **values}, stride_units, descriptions,
