@@ -84,7 +84,7 @@ def test_the_templates_are_bounded_the_oldest_dropped_first(
                          "disabled": ["leg_angles", "foot_trajectory", "pressure_loading",
                                       "arm_swing"]})  # fmt: skip
     kept = [
-        {k: v for k, _, v in params}["ankle_distance_m"]
+        float({k: v for k, _, v in params}["ankle_distance_m"])  # a float keyed by its repr
         for name, _, params in _absent._TEMPLATES
         if name == "shank_stride_length"
     ]
@@ -99,4 +99,6 @@ def test_the_template_key_is_the_parameters_values_and_types() -> None:
     assert key({"a": 1.0, "b": "x"}) == key({"b": "x", "a": 1.0})
     assert key({"a": 1.0}) != key({"a": 1.5})
     assert key({"a": 1}) != key({"a": 1.0}) != key({"a": True})
+    assert key({"a": 0.0}) != key({"a": -0.0})  # written apart ("0.0", "-0.0")
+    assert key({"a": float("nan")}) == key({"a": float("nan")})  # a NaN finds its template
     assert key({"a": [1, 2]}) == repr([("a", [1, 2])]) != key({"a": [1, 3]})

@@ -41,10 +41,15 @@ def _keep(key: tuple[str, Any, Any], template: Template) -> None:
 
 def _params_key(params: dict[str, Any]) -> Any:
     """The parameters as a dictionary key: each name with its value's type and the value when
-    every value is a plain scalar (``1`` and ``1.0`` stay apart, as in their repr), else the
-    repr of the sorted items."""
+    every value is a plain scalar (``1`` and ``1.0`` stay apart, as in their repr; a float by
+    its repr, so ``-0.0`` is not ``0.0`` and a NaN finds its own key), else the repr of the
+    sorted items."""
     if all(type(v) in _SCALARS for v in params.values()):
-        return tuple(sorted((k, type(v).__name__, v) for k, v in params.items()))
+        return tuple(
+            sorted(
+                (k, type(v).__name__, repr(v) if type(v) is float else v) for k, v in params.items()
+            )
+        )
     return repr(sorted(params.items()))
 
 

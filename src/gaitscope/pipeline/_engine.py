@@ -139,7 +139,7 @@ def calibration_fingerprint(cal_set: CalibrationSet | None, rec: Recording, unit
         return _NO_CALIBRATION
     h = hashlib.sha256()
     for sensor in rec.sensors(unit):
-        if cal_set is not None and cal_set.has(unit, sensor):
+        if cal_set.has(unit, sensor):
             h.update(sensor.encode())
             h.update(calibration_text(cal_set.get(unit, sensor), "json").encode())
     return h.hexdigest()

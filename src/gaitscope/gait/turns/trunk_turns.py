@@ -121,7 +121,8 @@ def _kept_spans(
     ``min_angle`` in magnitude, a duration ``time[stop - 1] - time[start]`` of at most
     ``max_duration``), their angles and their peak rates (the largest ``|rate|`` of the span,
     NaN when it holds a NaN, as ``np.max`` takes it), in one pass (a turn is one in a dozen
-    spans)."""
+    spans). Units as the caller's: ``rate`` in deg/s, ``turned`` and ``min_angle`` in deg,
+    ``time`` and ``max_duration`` in s; the angles in deg and the peaks in deg/s."""
     m = starts.shape[0]
     kept = np.empty(m, dtype=np.int64)
     angles = np.empty(m)
