@@ -1,7 +1,9 @@
 """The ``gaitscope`` command line.
 
-Every command lives in its own module and registers itself on :data:`app` (the groups of
-:data:`~gaitscope.cli._app.LAZY_GROUPS` load when they are run). User errors
+Every command lives in its own module and registers itself on :data:`app` when that module
+is imported: when the command runs or the commands are listed
+(:data:`~gaitscope.cli._app.COMMAND_MODULES`; the groups of
+:data:`~gaitscope.cli._app.LAZY_GROUPS` when they are run). User errors
 (:class:`~gaitscope.exceptions.GaitScopeError`, and files the system refuses to write) are
 printed as one message and exit with status 2, Ctrl-C exits with 130; nothing the user did
 wrong shows a traceback.
@@ -17,22 +19,8 @@ import typer
 
 from gaitscope._version import __version__
 
-# Each command module registers its commands on `app` when imported (_blas_threads first:
-# one OpenBLAS thread, chosen before any of them imports NumPy).
-from gaitscope.cli import (  # noqa: F401
-    _blas_threads,
-    _calibration_sets,
-    _convert,
-    _device,
-    _devices,
-    _info,
-    _open,
-    _orient,
-    _process,
-    _report,
-    _simulate,
-    _study,
-)
+# One OpenBLAS thread, chosen before any command module imports NumPy.
+from gaitscope.cli import _blas_threads  # noqa: F401
 from gaitscope.cli._app import _Collection, app
 
 

@@ -15,7 +15,7 @@ import importlib
 import json
 import sys
 import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -29,6 +29,24 @@ from rich.text import Text
 from typer.core import TyperGroup
 
 from gaitscope.exceptions import GaitScopeError
+
+#: The module that registers each of the light commands and groups on :data:`app` when it
+#: is imported, in the order ``gaitscope --help`` lists them (commands, then groups, as typer
+#: does). A module is imported when its command runs (``gaitscope process`` loads none of
+#: them) or when the commands are listed; each command's help is its own (its docstring).
+COMMAND_MODULES = {
+    "info": "gaitscope.cli._info",
+    "convert": "gaitscope.cli._convert",
+    "open": "gaitscope.cli._open",
+    "algorithms": "gaitscope.cli._orient",
+    "signals": "gaitscope.cli._process",
+    "report": "gaitscope.cli._report",
+    "simulate": "gaitscope.cli._simulate",
+    "calibration": "gaitscope.cli._calibration_sets",
+    "device": "gaitscope.cli._device",
+    "devices": "gaitscope.cli._devices",
+    "study": "gaitscope.cli._study",
+}
 
 
 @dataclass(frozen=True)
@@ -101,19 +119,47 @@ def fail(message: str, code: int = 2) -> typer.Exit:
 
 
 class GaitScopeGroup(TyperGroup):
-    """The root group: user errors become one message and exit 2, Ctrl-C exits 130, and the
-    groups of :data:`LAZY_GROUPS` are imported on first use."""
+    """The root group: user errors become one message and exit 2, Ctrl-C exits 130, the
+    commands of :data:`COMMAND_MODULES` are imported when run or listed, and the groups of
+    :data:`LAZY_GROUPS` when run."""
+
+    def __init__(self, **attrs: Any) -> None:
+        super().__init__(**attrs)
+        self._imported: set[str] = set()  # command modules whose commands are in the group
+
+    def _register(self, modules: Iterable[str]) -> None:
+        """Import command modules and add what they registered on :data:`app`."""
+        pending = [m for m in modules if m not in self._imported]
+        if not pending:
+            return
+        for module in pending:
+            importlib.import_module(module)
+        self._imported.update(pending)
+        registered = typer.main.get_command(app)  # a group: the root has a callback
+        assert isinstance(registered, TyperGroup)
+        for name, command in registered.commands.items():
+            self.commands.setdefault(name, command)
 
     def list_commands(self, ctx: Any) -> list[str]:
-        return [*super().list_commands(ctx), *(n for n in LAZY_GROUPS if n not in self.commands)]
+        self._register(COMMAND_MODULES.values())
+        listed = [*COMMAND_MODULES, *LAZY_GROUPS]
+        return [
+            *(n for n in listed if n in self.commands or n in LAZY_GROUPS),
+            *(n for n in super().list_commands(ctx) if n not in listed),
+        ]
 
     def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        if cmd_name in COMMAND_MODULES and cmd_name not in self.commands:
+            self._register([COMMAND_MODULES[cmd_name]])
         command = super().get_command(ctx, cmd_name)
         if command is None and cmd_name in LAZY_GROUPS:  # listed by --help: a stand-in
             return TyperGroup(name=cmd_name, help=LAZY_GROUPS[cmd_name].help)
         return command
 
     def resolve_command(self, ctx: Any, args: list[str]) -> Any:
+        if args and not {args[0]} & {*self.commands, *COMMAND_MODULES, *LAZY_GROUPS}:
+            # not a command: every command loaded, so the error suggests any of them
+            self._register(COMMAND_MODULES.values())
         if args[:2] == ["report", "normative"] and not Path("normative").exists():
             # `gaitscope report FILE` is a command, so its `normative` group is routed here
             from gaitscope.cli._report_normative import normative_app
