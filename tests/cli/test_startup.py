@@ -221,6 +221,37 @@ def test_process_allocates_its_arrays_in_ordinary_pages(tmp_path: Path) -> None:
     assert last == "False"
 
 
+#: Makes a 24 MB array on one thread, frees it, makes another on a second thread and prints
+#: the second array's page faults (5,859 pages when its memory is new).
+REMAKE_ON_ANOTHER_THREAD = """
+import resource, threading
+import numpy as np
+out = []
+def faults():
+    return resource.getrusage(resource.RUSAGE_THREAD).ru_minflt
+def first():
+    a = np.ones(3_000_000)
+    del a
+def second():
+    before = faults()
+    b = np.ones(3_000_000)
+    out.append(faults() - before)
+for job in (first, second):
+    t = threading.Thread(target=job)
+    t.start()
+    t.join()
+print(out[0])
+"""
+
+
+@pytest.mark.skipif(not hasattr(os, "confstr"), reason="glibc's malloc (Linux) only")
+def test_process_reuses_freed_memory_on_any_thread(tmp_path: Path) -> None:
+    """Once ``gaitscope process`` runs, a freed array's memory is the next array's on any
+    thread (:mod:`gaitscope._heap`) instead of being unmapped and faulted in anew."""
+    env = {k: v for k, v in os.environ.items() if k != "NUMPY_MADVISE_HUGEPAGE"}
+    assert int(process_then(tmp_path, REMAKE_ON_ANOTHER_THREAD, env)) < 300
+
+
 #: Prints the thread count of the OpenBLAS that NumPy loaded ("none" without one).
 BLAS_THREADS = """
 import ctypes, numpy

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from gaitscope._heap import keep_freed_memory
 from gaitscope._numba_lock_events import drop_llvm_lock_events
 from gaitscope._pages import use_small_pages
 from gaitscope.cli._app import check_outputs, console
@@ -126,6 +127,9 @@ def process_command(
     # One recording's arrays, touched once before the process ends: ordinary pages, not
     # NumPy's huge pages (their compaction and zeroing on first touch cost 0.3-0.5 s).
     use_small_pages()
+    # Freed arrays' memory reused by the next ones, on any thread (before the read's threads
+    # start): not unmapped and faulted in again, 45,000 page faults of a one-hour card.
+    keep_freed_memory()
     # Its ≈ 24 cached kernels load with ≈ 4,400 calls into LLVM: without numba's lock events
     # around each (compile timers nobody reads here), 0.03-0.05 s of CPU less.
     drop_llvm_lock_events()
