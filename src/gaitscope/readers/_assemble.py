@@ -7,7 +7,7 @@ device needs a YAML file and no code.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import datetime
@@ -190,7 +190,7 @@ def assemble(
     table: ChannelTable,
     time: NDArray[np.float64],
     fs: float,
-    metadata: Metadata,
+    metadata: Metadata | Callable[[], Metadata],
     *,
     start_time: datetime | None = None,
     warnings: list[QualityFlag] | None = None,
@@ -199,6 +199,9 @@ def assemble(
 
     Sensors are processed on a thread pool (the numba kernels and large numpy operations
     release the GIL); results are collected in device order, so the output is deterministic.
+    ``metadata`` may be a function making it, called once the sensors are read: the file's
+    hash it waits for (hashed on a thread of its own) then runs beside the sensors' jobs
+    instead of before them.
     """
     jobs = [
         (unit.id, sensor, spec)
@@ -235,7 +238,7 @@ def assemble(
         device,
         time,
         sensors,
-        metadata,
+        metadata if isinstance(metadata, Metadata) else metadata(),
         fs,
         start_time=start_time,
         warnings=all_flags,

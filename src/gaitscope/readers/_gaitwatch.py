@@ -56,14 +56,17 @@ def read_gaitwatch(
     header_dict = header.to_dict()
     header_dict["recordings_on_card"] = n_on_card
     header_dict["recording_index"] = recording_index
-    metadata = Metadata(
-        source=path,
-        sha256=digest.result(),
-        format=kind,
-        file_id=header.file_number,
-        prefix=header.prefix or None,
-        header=header_dict,
-    )
+
+    def metadata() -> Metadata:  # once the sensors are read: the hash runs beside them
+        return Metadata(
+            source=path,
+            sha256=digest.result(),
+            format=kind,
+            file_id=header.file_number,
+            prefix=header.prefix or None,
+            header=header_dict,
+        )
+
     table = ChannelTable(columns=[values[:, c] for c in range(values.shape[1])], matrix=values)
     return assemble(
         path,
