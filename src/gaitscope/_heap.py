@@ -2,20 +2,20 @@
 
 By default glibc's ``malloc`` gives an allocation of 128 KiB or more (raised up to 32 MiB as
 such blocks are freed) a mapping of its own, unmapped when it is freed; gives each thread that
-allocates an arena (a heap) of its own, and returns a heap's free top to the system past a
-threshold. NumPy's arrays and numba's kernel outputs are such blocks: in ``gaitscope process``
-of a one-hour recording, hundreds of 5.8-23 MB arrays made and freed by two worker threads,
-each new one's pages faulted in (and zeroed) anew and each unmapping a TLB flush on the other
-cores running its threads. :func:`keep_freed_memory` makes every thread allocate from the one main
-heap, serves blocks up to 32 MiB (glibc's limit for the setting) from it and never shrinks it,
-so a freed array's memory, already faulted in, is what the next array of any thread gets:
-on the project's 2-core VM, ≈ 45,000 fewer page faults (of ≈ 215,000) and 0.1 s less CPU for
-that command. The memory is the system's again when the process ends, as a one-shot command's
-is at once (the console script does not tear its objects down). Values and files are the
+allocates an arena (a heap) of its own; and returns a heap's free top to the system past a
+threshold. NumPy's arrays and numba's kernel outputs are such blocks: ``gaitscope process``
+of a one-hour recording makes and frees many 5.8-23 MB arrays on two worker threads, each new
+one's pages faulted in (and zeroed) anew, each unmapping a TLB flush on the other cores
+running its threads. :func:`keep_freed_memory` makes every thread allocate from the one main
+heap, serves blocks up to 32 MiB (glibc's limit for the setting) from it and never shrinks
+it, so a freed array's memory, already faulted in, is what the next array of any thread
+gets: on the project's 2-core VM, ≈ 45,000 fewer page faults (of 208,000-217,000) and
+0.1-0.25 s less CPU for that command. The heap is the system's again when the process ends
+(at once: the console script does not tear its objects down). Values and files are the
 same; only where the bytes live changes.
 
 Called by the commands that read a recording once and exit, for the rest of the process,
-before their worker threads start (a thread allocating before it keeps its own arena). A C
+before their worker threads start (a thread that allocated before keeps its own arena). A C
 library without ``mallopt`` (musl, macOS, Windows) is left as it is.
 """
 
