@@ -8,7 +8,7 @@ device needs a YAML file and no code.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -20,7 +20,7 @@ from gaitscope._threads import max_threads
 from gaitscope._words import counted, word_for
 from gaitscope.devices import DeviceSpec, SensorSpec
 from gaitscope.exceptions import ReadError
-from gaitscope.readers._multiplex import demultiplex, native_spikes_on_grid
+from gaitscope.readers._multiplex import axis_spikes, demultiplex, spikes_on_grid
 from gaitscope.readers._refs import sensor_in_file
 from gaitscope.readers._values import screen_values
 from gaitscope.recording import Metadata, NativeSamples, QualityFlag, Recording, SensorArray
@@ -109,6 +109,20 @@ def _filled(values: NDArray[np.number], invalid: NDArray[np.bool_]) -> NDArray[n
     return out
 
 
+def _collect_scans(
+    scans: Sequence[tuple[Future[NDArray[np.bool_] | None], NDArray[np.float64]]], floor: float
+) -> list[NDArray[np.bool_] | None]:
+    """The spike scans' results, in order: those no other worker has started are taken back
+    from the queue and run here (the last first), then those running elsewhere are waited
+    for, so this job never waits for work queued behind it."""
+    here = {
+        i: axis_spikes(values, floor)
+        for i, (future, values) in reversed(list(enumerate(scans)))
+        if future.cancel()
+    }
+    return [here[i] if i in here else future.result() for i, (future, _) in enumerate(scans)]
+
+
 @dataclass
 class _SensorResult:
     array: SensorArray
@@ -124,8 +138,13 @@ def _read_sensor(
     unit: str,
     sensor: str,
     spec: SensorSpec,
+    pool: Executor,
 ) -> _SensorResult | None:
-    """Raw array, quality flags, spike mask and native samples of one sensor (None if absent)."""
+    """Raw array, quality flags, spike mask and native samples of one sensor (None if absent).
+
+    A multiplexed sensor's spike scans (one per axis, on its native samples) are queued on
+    ``pool`` once the stream is split, while this job resamples the axes: a worker done with
+    the other sensors takes them, and this job runs any still waiting."""
     flags: list[QualityFlag] = []
     mask: NDArray[np.bool_] | None = None
     invalid: NDArray[np.bool_] | None = None
@@ -136,7 +155,16 @@ def _read_sensor(
             raise ReadError(
                 path, f"{unit} {sensor}: channel {spec.multiplexed.channel} not in the file"
             )
-        demux = demultiplex(stream, time, spec.multiplexed)
+        floor = 1.0 if spec.raw_unit == "counts" else 0.0
+        scans: list[tuple[Future[NDArray[np.bool_] | None], NDArray[np.float64]]] = []
+
+        def queue_scans(axes: dict[str, NativeSamples]) -> None:
+            for axis in axes.values():
+                scans.append((pool.submit(axis_spikes, axis.values, floor), axis.values))
+
+        demux = demultiplex(
+            stream, time, spec.multiplexed, queue_scans if spec.detect_spikes else None
+        )
         values: NDArray[np.number] = demux.grid
         native = dict(demux.native)
         if demux.n_dropped:
@@ -154,8 +182,8 @@ def _read_sensor(
                 )
             )
         if spec.detect_spikes:
-            floor = 1.0 if spec.raw_unit == "counts" else 0.0
-            mask = native_spikes_on_grid(demux, time.shape[0], spec.multiplexed.resample, floor)
+            spikes = _collect_scans(scans, floor)
+            mask = spikes_on_grid(demux, spikes, time.shape[0], spec.multiplexed.resample)
     else:
         found = _axes_values(path, table, unit, sensor, spec)
         if found is None:
@@ -215,7 +243,7 @@ def assemble(
     # card's read on two threads). The results are still taken in device order.
     order = sorted(range(len(jobs)), key=lambda i: jobs[i][2].multiplexed is None)
     with ThreadPoolExecutor(max_workers=max_threads()) as pool:
-        futures = {i: pool.submit(_read_sensor, path, table, time, *jobs[i]) for i in order}
+        futures = {i: pool.submit(_read_sensor, path, table, time, *jobs[i], pool) for i in order}
         results = [futures[i].result() for i in range(len(jobs))]
     if all(r is None for r in results):
         raise ReadError(

@@ -8,6 +8,7 @@ sampled uniformly, which skews the axes against each other.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -78,12 +79,17 @@ def _split_by_range(
 
 
 def demultiplex(
-    stream: NDArray[np.number], time: NDArray[np.float64], spec: Multiplexed
+    stream: NDArray[np.number],
+    time: NDArray[np.float64],
+    spec: Multiplexed,
+    on_split: Callable[[dict[str, NativeSamples]], None] | None = None,
 ) -> DemuxResult:
     """Split a multiplexed channel into axes and resample each onto ``time``.
 
     A value belongs to the first range (in the description's order) holding it; the ranges
-    are told apart in one compiled pass over the stream."""
+    are told apart in one compiled pass over the stream. ``on_split`` is given each axis's
+    native samples once the stream is split, before the axes are resampled (to start work
+    that needs only those, such as their spike scans)."""
     v = stream.astype(np.float64)
     rules = spec.ranges
     order, counts = _split_by_range(
@@ -100,11 +106,13 @@ def demultiplex(
     for col, rule in enumerate(rules):
         idx = order[start : start + counts[col]]
         start += counts[col]
-        t_axis = time[idx]
-        v_axis = v[idx] + rule.offset
-        native[rule.axis] = NativeSamples(time=t_axis, values=v_axis)
+        native[rule.axis] = NativeSamples(time=time[idx], values=v[idx] + rule.offset)
         native_index[rule.axis] = idx
-        grid[:, col] = resample(t_axis, v_axis, time, spec.resample)
+    if on_split is not None:
+        on_split(native)
+    for col, rule in enumerate(rules):
+        axis = native[rule.axis]
+        grid[:, col] = resample(axis.time, axis.values, time, spec.resample)
     return DemuxResult(
         axes=tuple(r.axis for r in rules),
         grid=grid,
@@ -114,10 +122,19 @@ def demultiplex(
     )
 
 
-def native_spikes_on_grid(
-    result: DemuxResult, n: int, kind: str, floor: float = 1.0
+def axis_spikes(values: NDArray[np.float64], floor: float = 1.0) -> NDArray[np.bool_] | None:
+    """Spikes among one axis's native samples (Hampel filter), or None when it has fewer
+    than 8 samples (not checked)."""
+    if values.shape[0] < 8:
+        return None
+    return hampel_mask(values, floor=floor)
+
+
+def spikes_on_grid(
+    result: DemuxResult, spikes: Sequence[NDArray[np.bool_] | None], n: int, kind: str
 ) -> NDArray[np.bool_]:
-    """Detect spikes on each axis's native samples and flag the grid samples they affect.
+    """The grid samples the native spikes of each axis (``spikes``, in ``result.axes``'s
+    order, from :func:`axis_spikes`) affect.
 
     A native spike at stream position ``i_k`` influences the resampled signal between its
     neighbours: the positions strictly between ``i_{k-1}`` and ``i_{k+1}`` for linear
@@ -127,13 +144,21 @@ def native_spikes_on_grid(
     reach = 1 if kind == "linear" else 2
     mask = np.zeros((n, len(result.axes)), dtype=bool)
     for col, axis in enumerate(result.axes):
-        idx = result.native_index[axis]
-        values = result.native[axis].values
-        if idx.shape[0] < 8:
+        found = spikes[col]
+        if found is None:
             continue
-        spikes = np.flatnonzero(hampel_mask(values, floor=floor))
-        for k in spikes:
+        idx = result.native_index[axis]
+        for k in np.flatnonzero(found):
             lo = idx[k - reach] + 1 if k >= reach else 0
             hi = idx[k + reach] if k + reach < idx.shape[0] else n
             mask[lo:hi, col] = True
     return mask
+
+
+def native_spikes_on_grid(
+    result: DemuxResult, n: int, kind: str, floor: float = 1.0
+) -> NDArray[np.bool_]:
+    """Detect spikes on each axis's native samples and flag the grid samples they affect
+    (:func:`axis_spikes` of every axis, then :func:`spikes_on_grid`)."""
+    spikes = [axis_spikes(result.native[axis].values, floor) for axis in result.axes]
+    return spikes_on_grid(result, spikes, n, kind)

@@ -1,0 +1,88 @@
+"""The multiplexed magnetometer's spike scans (one per axis) are queued on the read's pool
+once its stream is split: a worker done with the other sensors takes them while the
+magnetometer's job resamples the axes, and the job runs those still queued itself — with one
+worker too. The spike mask is the one the scans give run in turn (``native_spikes_on_grid``)."""
+
+from __future__ import annotations
+
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gaitscope
+from gaitscope._threads import thread_limit
+from gaitscope.devices import load_device
+from gaitscope.readers import _assemble, _multiplex
+from gaitscope.readers._gaitwatch_sd import read_sd_values
+from gaitscope.readers._multiplex import demultiplex, native_spikes_on_grid
+from tests.readers.gaitwatch_files import card_image, smooth_data
+
+N = 3000
+
+
+def spiky_card(tmp_path: Path) -> Path:
+    data = smooth_data(N)
+    data[[301, 1201, 2401], 22] += 3000  # one spike on the y axis (positions 1 mod 3)
+    data[[600, 1500], 22] += 3000  # and two on x
+    path = tmp_path / "card.img"
+    path.write_bytes(card_image([data]))
+    return path
+
+
+def scan_threads(monkeypatch: pytest.MonkeyPatch) -> tuple[list[str], list[str]]:
+    """Record the threads the scans and the magnetometer's resampling run on; the resampling
+    is slowed (0.5 s an axis) so that the other worker, done with the plain sensors, is free."""
+    scans: list[str] = []
+    resamples: list[str] = []
+    real_scan, real_resample = _assemble.axis_spikes, _multiplex.resample
+
+    def axis_spikes(*args: object) -> object:
+        scans.append(threading.current_thread().name)
+        return real_scan(*args)  # type: ignore[arg-type]
+
+    def resample(*args: object) -> object:
+        resamples.append(threading.current_thread().name)
+        time.sleep(0.5)
+        return real_resample(*args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(_assemble, "axis_spikes", axis_spikes)
+    monkeypatch.setattr(_multiplex, "resample", resample)
+    return scans, resamples
+
+
+def expected_mask(path: Path) -> np.ndarray:
+    spec = load_device("gaitwatch").unit("trunk").sensors["mag"]
+    assert spec.multiplexed is not None
+    _, values, _, _ = read_sd_values(path)
+    time_s = np.arange(values.shape[0]) / 200.0
+    demux = demultiplex(values[:, 22], time_s, spec.multiplexed)
+    return native_spikes_on_grid(demux, values.shape[0], spec.multiplexed.resample, 1.0)
+
+
+def test_a_free_worker_takes_the_spike_scans(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = spiky_card(tmp_path)
+    expected = expected_mask(path)
+    scans, resamples = scan_threads(monkeypatch)
+    with thread_limit(2):
+        rec = gaitscope.read(path)
+    assert len(scans) == 3 and len(set(resamples)) == 1
+    assert set(scans) - set(resamples), "every scan ran on the magnetometer's own thread"
+    mask = rec.spike_mask("trunk", "mag")
+    assert mask is not None and expected[:, :2].any()
+    np.testing.assert_array_equal(mask, expected)
+
+
+def test_with_one_worker_the_job_runs_its_scans_itself(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = spiky_card(tmp_path)
+    scans, resamples = scan_threads(monkeypatch)
+    with thread_limit(1):
+        rec = gaitscope.read(path)
+    assert len(scans) == 3 and set(scans) == set(resamples)
+    np.testing.assert_array_equal(rec.spike_mask("trunk", "mag"), expected_mask(path))
