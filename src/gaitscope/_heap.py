@@ -14,9 +14,11 @@ gets: on the project's 2-core VM, ≈ 45,000 fewer page faults (of 208,000-217,0
 (at once: the console script does not tear its objects down). Values and files are the
 same; only where the bytes live changes.
 
-Called by the commands that read a recording once and exit, for the rest of the process,
-before their worker threads start (a thread that allocated before keeps its own arena). A C
-library without ``mallopt`` (musl, macOS, Windows) is left as it is.
+Called by the commands that read a recording once and exit — only in a process that ends
+with them (:class:`gaitscope.cli._app.OneShot`: the console script, not ``run()`` in a
+longer-lived process) — for the rest of the process, before their worker threads start (a
+thread that allocated before keeps its own arena). A C library without ``mallopt`` (musl,
+macOS, Windows) is left as it is.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ M_MMAP_THRESHOLD = -3
 M_ARENA_MAX = -8
 #: The largest block glibc serves from a heap on 64-bit systems (HEAP_MAX_SIZE / 2).
 LARGEST_HEAP_BLOCK = 32 << 20
-#: Free top of the heap kept (never trimmed while the process runs).
+#: Free top of the heap kept, in bytes (never trimmed while the process runs).
 KEEP_FREE_TOP = (1 << 31) - 1
 
 
@@ -52,14 +54,10 @@ def keep_freed_memory() -> bool:
     libc = _glibc()
     if libc is None:
         return False
-    return all(
-        libc.mallopt(param, value) == 1
-        for param, value in (
-            (M_ARENA_MAX, 1),
-            (M_MMAP_THRESHOLD, LARGEST_HEAP_BLOCK),
-            (M_TRIM_THRESHOLD, KEEP_FREE_TOP),
-        )
-    )
+    settings = ((M_ARENA_MAX, 1), (M_MMAP_THRESHOLD, LARGEST_HEAP_BLOCK),
+                (M_TRIM_THRESHOLD, KEEP_FREE_TOP))  # fmt: skip
+    taken = [libc.mallopt(param, value) == 1 for param, value in settings]  # each one tried
+    return all(taken)
 
 
 __all__ = ["keep_freed_memory"]

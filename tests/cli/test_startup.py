@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from gaitscope.simulate import simulate
+from tests.core.test_heap import MEASURABLE, REMADE_ARRAY_FAULTS
 
 #: What the processing commands need and the describing ones must not load.
 NUMERICS = ("numba", "scipy", "gaitscope.orientation", "gaitscope.pipeline")
@@ -35,18 +36,22 @@ def modules_after(code: str, env: dict[str, str] | None = None) -> set[str]:
     return set(json.loads(proc.stdout.rpartition("\0")[2]))
 
 
-def cli(*args: str) -> str:
-    """Code running ``gaitscope ARGS`` (``run`` returns the exit status, never exits)."""
-    return f"from gaitscope.cli import run\nrun({list(args)!r})"
+def cli(*args: str, one_shot: bool = False) -> str:
+    """Code running ``gaitscope ARGS`` (``run`` returns the exit status, never exits); with
+    ``one_shot`` as the console script runs it (the process ends with the command)."""
+    return f"from gaitscope.cli import run\nrun({list(args)!r}, one_shot={one_shot})"
 
 
-def process_then(tmp_path: Path, after: str, env: dict[str, str] | None = None) -> str:
+def process_then(
+    tmp_path: Path, after: str, env: dict[str, str] | None = None, one_shot: bool = True
+) -> str:
     """Run ``gaitscope process`` of a 12-second simulated walk to Parquet in a fresh
-    interpreter, then ``after``; the last line ``after`` printed (the run must have written)."""
+    interpreter (as the console script does, unless not ``one_shot``), then ``after``; the
+    last line ``after`` printed (the run must have written)."""
     path = tmp_path / "walk.mat"
     simulate("gaitwatch", 12.0, seed=2).write(path, truth=False)
     out = tmp_path / "walk.parquet"
-    code = cli("process", str(path), "--out", str(out)) + "\n" + after
+    code = cli("process", str(path), "--out", str(out), one_shot=one_shot) + "\n" + after
     proc = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env
     )
@@ -221,35 +226,58 @@ def test_process_allocates_its_arrays_in_ordinary_pages(tmp_path: Path) -> None:
     assert last == "False"
 
 
-#: Makes a 24 MB array on one thread, frees it, makes another on a second thread and prints
-#: the second array's page faults (5,859 pages when its memory is new).
-REMAKE_ON_ANOTHER_THREAD = """
-import resource, threading
-import numpy as np
-out = []
-def faults():
-    return resource.getrusage(resource.RUSAGE_THREAD).ru_minflt
-def first():
-    a = np.ones(3_000_000)
-    del a
-def second():
-    before = faults()
-    b = np.ones(3_000_000)
-    out.append(faults() - before)
-for job in (first, second):
-    t = threading.Thread(target=job)
-    t.start()
-    t.join()
-print(out[0])
-"""
-
-
-@pytest.mark.skipif(not hasattr(os, "confstr"), reason="glibc's malloc (Linux) only")
+@pytest.mark.skipif(not MEASURABLE, reason="glibc's malloc and per-thread page faults only")
 def test_process_reuses_freed_memory_on_any_thread(tmp_path: Path) -> None:
     """Once ``gaitscope process`` runs, a freed array's memory is the next array's on any
     thread (:mod:`gaitscope._heap`) instead of being unmapped and faulted in anew."""
     env = {k: v for k, v in os.environ.items() if k != "NUMPY_MADVISE_HUGEPAGE"}
-    assert int(process_then(tmp_path, REMAKE_ON_ANOTHER_THREAD, env)) < 300
+    after = REMADE_ARRAY_FAULTS + "print(remade_array_faults('another thread'))"
+    assert int(process_then(tmp_path, after, env)) < 300
+
+
+#: Four threads allocate at once, then glibc prints its heaps (arenas) on stderr.
+ARENAS = """
+import ctypes, threading
+import numpy as np
+start = threading.Barrier(4)
+def job():
+    start.wait()
+    blocks = [np.ones(1000) for _ in range(100)]
+threads = [threading.Thread(target=job) for _ in range(4)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+ctypes.CDLL(None).malloc_stats()
+"""
+
+
+@pytest.mark.skipif(not MEASURABLE, reason="glibc's malloc only")
+def test_process_run_in_a_longer_lived_process_keeps_its_settings(tmp_path: Path) -> None:
+    """``run(["process", ...])`` in a process that goes on (a notebook, a test, a server)
+    leaves glibc's heaps, NumPy's huge pages and numba's LLVM-lock events as they were: its
+    threads get heaps of their own, and the huge-page advice and the callbacks stay."""
+    path = tmp_path / "walk.mat"
+    simulate("gaitwatch", 12.0, seed=2).write(path, truth=False)
+    env = {k: v for k, v in os.environ.items() if k != "NUMPY_MADVISE_HUGEPAGE"}
+    arenas = {}
+    for one_shot in (False, True):
+        code = (
+            cli("process", str(path), "--out", str(tmp_path / f"{one_shot}.csv"), one_shot=one_shot)
+            + "\nfrom numpy._core import multiarray"
+            + "\nfrom gaitscope._numba_lock_events import numba_lock_callbacks"
+            + "\nprint(multiarray._get_madvise_hugepage(), len(numba_lock_callbacks()))"
+            + ARENAS
+        )
+        proc = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env
+        )
+        assert proc.returncode == 0, proc.stderr
+        huge, callbacks = proc.stdout.strip().splitlines()[-1].split()
+        arenas[one_shot] = proc.stderr.count("Arena ")
+        if not one_shot:
+            assert huge == "True" and int(callbacks) > 0
+    assert arenas[True] == 1 < arenas[False]  # one heap only where the process ends with it
 
 
 #: Prints the thread count of the OpenBLAS that NumPy loaded ("none" without one).

@@ -16,43 +16,53 @@ import pytest
 from gaitscope._heap import _glibc
 
 pytestmark = pytest.mark.skipif(
-    _glibc() is None or not hasattr(resource, "RUSAGE_THREAD"),
+    not (_glibc() is not None and hasattr(resource, "RUSAGE_THREAD")),
     reason="glibc's malloc and per-thread page-fault counts (Linux) only",
 )
 
-#: A 24 MB float64 array (a one-hour (N, 4) quaternion series) made, freed and made again:
-#: prints whether the setting was taken and the second array's page faults, made on the
-#: same thread as the first or on another.
-REMAKE = """
-import resource, sys, threading
+#: ``remade_array_faults(where)``: a 24 MB float64 array (a one-hour (N, 4) quaternion series)
+#: made, freed and made again, on the same thread as the first or on another; the second
+#: array's page faults.
+REMADE_ARRAY_FAULTS = """
+import resource, threading
 import numpy as np
-from gaitscope._heap import keep_freed_memory
-kept = keep_freed_memory() if sys.argv[1] == "keep" else None
-N = 3_000_000
 
-def faults():
+def _faults():
     return resource.getrusage(resource.RUSAGE_THREAD).ru_minflt
 
-def first():
-    a = np.ones(N)
-    del a
-
-def second(out):
-    before = faults()
-    b = np.ones(N)
-    out.append(faults() - before)
-
-out = []
-if sys.argv[2] == "same thread":
-    first()
-    second(out)
-else:
-    for job, args in ((first, ()), (second, (out,))):
-        t = threading.Thread(target=job, args=args)
-        t.start()
-        t.join()
-print(kept, out[0])
+def remade_array_faults(where):
+    def first():
+        a = np.ones(3_000_000)
+        del a
+    def second(out):
+        before = _faults()
+        b = np.ones(3_000_000)
+        out.append(_faults() - before)
+    out = []
+    if where == "same thread":
+        first()
+        second(out)
+    else:
+        for job, args in ((first, ()), (second, (out,))):
+            t = threading.Thread(target=job, args=args)
+            t.start()
+            t.join()
+    return out[0]
 """
+
+#: Prints whether the setting was taken and the remade array's page faults.
+REMAKE = (
+    REMADE_ARRAY_FAULTS
+    + """
+import sys
+from gaitscope._heap import keep_freed_memory
+kept = keep_freed_memory() if sys.argv[1] == "keep" else None
+print(kept, remade_array_faults(sys.argv[2]))
+"""
+)
+
+#: Whether this system can tell: glibc's malloc and per-thread page-fault counts.
+MEASURABLE = _glibc() is not None and hasattr(resource, "RUSAGE_THREAD")
 
 #: Pages of 24 MB.
 PAGES = 3_000_000 * 8 // 4096

@@ -1,7 +1,7 @@
 """The multiplexed magnetometer's spike scans (one per axis) are queued on the read's pool
 once its stream is split: a worker done with the other sensors takes them while the
 magnetometer's job resamples the axes, and the job runs those still queued itself — with one
-worker too. The spike mask is the one the scans give run in turn (``native_spikes_on_grid``)."""
+worker too. The spike mask flags the grid samples around each spike put in the card."""
 
 from __future__ import annotations
 
@@ -14,10 +14,7 @@ import pytest
 
 import gaitscope
 from gaitscope._threads import thread_limit
-from gaitscope.devices import load_device
 from gaitscope.readers import _assemble, _multiplex
-from gaitscope.readers._gaitwatch_sd import read_sd_values
-from gaitscope.readers._multiplex import demultiplex, native_spikes_on_grid
 from tests.readers.gaitwatch_files import card_image, smooth_data
 
 N = 3000
@@ -53,28 +50,27 @@ def scan_threads(monkeypatch: pytest.MonkeyPatch) -> tuple[list[str], list[str]]
     return scans, resamples
 
 
-def expected_mask(path: Path) -> np.ndarray:
-    spec = load_device("gaitwatch").unit("trunk").sensors["mag"]
-    assert spec.multiplexed is not None
-    _, values, _, _ = read_sd_values(path)
-    time_s = np.arange(values.shape[0]) / 200.0
-    demux = demultiplex(values[:, 22], time_s, spec.multiplexed)
-    return native_spikes_on_grid(demux, values.shape[0], spec.multiplexed.resample, 1.0)
+def expected_mask() -> np.ndarray:
+    """The grid samples each spike of :func:`spiky_card` affects: an axis's native samples are
+    every third grid sample, and the spline resampling them reaches two native samples to
+    each side, so a spike at grid sample ``s`` flags ``s - 5 … s + 5``."""
+    mask = np.zeros((N, 3), dtype=bool)
+    for axis, spikes in ((0, (600, 1500)), (1, (301, 1201, 2401))):
+        for s in spikes:
+            mask[s - 5 : s + 6, axis] = True
+    return mask
 
 
 def test_a_free_worker_takes_the_spike_scans(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     path = spiky_card(tmp_path)
-    expected = expected_mask(path)
     scans, resamples = scan_threads(monkeypatch)
     with thread_limit(2):
         rec = gaitscope.read(path)
     assert len(scans) == 3 and len(set(resamples)) == 1
     assert set(scans) - set(resamples), "every scan ran on the magnetometer's own thread"
-    mask = rec.spike_mask("trunk", "mag")
-    assert mask is not None and expected[:, :2].any()
-    np.testing.assert_array_equal(mask, expected)
+    np.testing.assert_array_equal(rec.spike_mask("trunk", "mag"), expected_mask())
 
 
 def test_with_one_worker_the_job_runs_its_scans_itself(
@@ -85,4 +81,4 @@ def test_with_one_worker_the_job_runs_its_scans_itself(
     with thread_limit(1):
         rec = gaitscope.read(path)
     assert len(scans) == 3 and set(scans) == set(resamples)
-    np.testing.assert_array_equal(rec.spike_mask("trunk", "mag"), expected_mask(path))
+    np.testing.assert_array_equal(rec.spike_mask("trunk", "mag"), expected_mask())

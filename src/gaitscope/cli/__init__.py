@@ -21,7 +21,7 @@ from gaitscope._version import __version__
 
 # One OpenBLAS thread, chosen before any command module imports NumPy.
 from gaitscope.cli import _blas_threads  # noqa: F401
-from gaitscope.cli._app import _Collection, app
+from gaitscope.cli._app import OneShot, _Collection, app
 
 
 def _version(value: bool) -> None:
@@ -39,8 +39,14 @@ def _root(
     """GaitScope: read, calibrate, orient and analyse body-worn IMU gait recordings."""
 
 
-def run(argv: list[str] | None = None) -> int:
-    """Run the CLI with ``argv`` and return the exit status (0 ok, 2 user error, 130 Ctrl-C)."""
+def run(argv: list[str] | None = None, *, one_shot: bool = False) -> int:
+    """Run the CLI with ``argv`` and return the exit status (0 ok, 2 user error, 130 Ctrl-C).
+
+    ``one_shot``: the process ends when the command does (the console script), so the
+    command may tune process-wide settings for its speed (:class:`~gaitscope.cli._app.OneShot`);
+    from then on for the rest of the process."""
+    if one_shot:
+        OneShot.active = True
     try:
         app(args=argv, prog_name="gaitscope")
     except SystemExit as exc:  # click's own handling: usage errors exit 2
@@ -63,7 +69,7 @@ def main() -> None:
     in a process of its own: :func:`run` in a longer-lived process changes nothing.
     """
     _Collection.pause()  # until the command's modules are loaded (resolve_command)
-    code = run()
+    code = run(one_shot=True)
     try:
         sys.stdout.flush()
         sys.stderr.flush()

@@ -81,6 +81,17 @@ LAZY_GROUPS = {
 }
 
 
+class OneShot:
+    """Whether the process ends when its command does: the console script says so
+    (:func:`gaitscope.cli.main`, ``run(one_shot=True)``). Only then does a command change
+    process-wide settings for its own speed — glibc's allocator (:mod:`gaitscope._heap`),
+    NumPy's huge pages (:mod:`gaitscope._pages`), numba's LLVM-lock events
+    (:mod:`gaitscope._numba_lock_events`): a server, a notebook or a test that calls
+    :func:`gaitscope.cli.run` keeps its own."""
+
+    active = False
+
+
 class _Collection:
     """The cyclic garbage collector, paused while a command's modules load.
 

@@ -17,7 +17,7 @@ import typer
 from gaitscope._heap import keep_freed_memory
 from gaitscope._numba_lock_events import drop_llvm_lock_events
 from gaitscope._pages import use_small_pages
-from gaitscope.cli._app import check_outputs, console
+from gaitscope.cli._app import OneShot, check_outputs, console
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config, _split, print_warnings, run_with_progress
@@ -124,15 +124,16 @@ def process_command(
 ) -> None:  # fmt: skip
     """Calibrate, orient and export: data (CSV/Parquet/HDF5/MAT) and figures (from a layout);
     ``--ALGORITHM.PARAMETER`` sets an orientation parameter on every unit that runs it."""
-    # One recording's arrays, touched once before the process ends: ordinary pages, not
-    # NumPy's huge pages (their compaction and zeroing on first touch cost 0.3-0.5 s).
-    use_small_pages()
-    # Freed arrays' memory reused by the next ones, on any thread (before the read's threads
-    # start): not unmapped and faulted in again, 45,000 page faults of a one-hour card.
-    keep_freed_memory()
-    # Its ≈ 24 cached kernels load with ≈ 4,400 calls into LLVM: without numba's lock events
-    # around each (compile timers nobody reads here), 0.03-0.05 s of CPU less.
-    drop_llvm_lock_events()
+    if OneShot.active:  # the process ends with the command: its settings may be tuned
+        # One recording's arrays, touched once before the process ends: ordinary pages, not
+        # NumPy's huge pages (their compaction and zeroing on first touch cost 0.3-0.5 s).
+        use_small_pages()
+        # Freed arrays' memory reused by the next ones, on any thread (before the read's
+        # threads start): not unmapped and faulted in again, 45,000 page faults of an hour.
+        keep_freed_memory()
+        # Its ≈ 24 cached kernels load with ≈ 4,400 calls into LLVM: without numba's lock
+        # events around each (compile timers nobody reads here), 0.03-0.05 s of CPU less.
+        drop_llvm_lock_events()
     # The figures' renderer, the layout and the workspace load only when asked for: a data
     # export does not pay for their imports.
     from gaitscope.exports import (

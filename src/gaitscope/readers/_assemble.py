@@ -109,17 +109,20 @@ def _filled(values: NDArray[np.number], invalid: NDArray[np.bool_]) -> NDArray[n
     return out
 
 
-def _collect_scans(
-    scans: Sequence[tuple[Future[NDArray[np.bool_] | None], NDArray[np.float64]]], floor: float
-) -> list[NDArray[np.bool_] | None]:
+#: A queued spike scan of one axis: its future and the native samples it scans.
+_Scan = tuple[Future[NDArray[np.bool_] | None], NDArray[np.float64]]
+
+
+def _collect_scans(scans: Sequence[_Scan], floor: float) -> list[NDArray[np.bool_] | None]:
     """The spike scans' results, in order: those no other worker has started are taken back
     from the queue and run here (the last first), then those running elsewhere are waited
-    for, so this job never waits for work queued behind it."""
-    here = {
-        i: axis_spikes(values, floor)
-        for i, (future, values) in reversed(list(enumerate(scans)))
-        if future.cancel()
-    }
+    for, so this job never waits for work queued behind it. ``floor``: the smallest spread
+    a scan assumes, in the raw unit (1 count for counts, else 0)."""
+    here: dict[int, NDArray[np.bool_] | None] = {}
+    for i in reversed(range(len(scans))):
+        future, values = scans[i]
+        if future.cancel():  # not started elsewhere: run it here
+            here[i] = axis_spikes(values, floor)
     return [here[i] if i in here else future.result() for i, (future, _) in enumerate(scans)]
 
 
@@ -149,14 +152,14 @@ def _read_sensor(
     mask: NDArray[np.bool_] | None = None
     invalid: NDArray[np.bool_] | None = None
     native: dict[str, NativeSamples] = {}
+    floor = 1.0 if spec.raw_unit == "counts" else 0.0  # spike scans' smallest spread
     if spec.multiplexed is not None:
         stream = table.find(spec.multiplexed.channel)
         if stream is None:
             raise ReadError(
                 path, f"{unit} {sensor}: channel {spec.multiplexed.channel} not in the file"
             )
-        floor = 1.0 if spec.raw_unit == "counts" else 0.0
-        scans: list[tuple[Future[NDArray[np.bool_] | None], NDArray[np.float64]]] = []
+        scans: list[_Scan] = []
 
         def queue_scans(axes: dict[str, NativeSamples]) -> None:
             for axis in axes.values():
@@ -193,7 +196,6 @@ def _read_sensor(
         if screened.flag is not None:
             flags.append(screened.flag)
         if spec.detect_spikes:
-            floor = 1.0 if spec.raw_unit == "counts" else 0.0
             clean = values if invalid is None else _filled(values, invalid)
             mask = np.column_stack(
                 [hampel_mask(clean[:, i], floor=floor) for i in range(values.shape[1])]

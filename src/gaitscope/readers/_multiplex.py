@@ -153,12 +153,3 @@ def spikes_on_grid(
             hi = idx[k + reach] if k + reach < idx.shape[0] else n
             mask[lo:hi, col] = True
     return mask
-
-
-def native_spikes_on_grid(
-    result: DemuxResult, n: int, kind: str, floor: float = 1.0
-) -> NDArray[np.bool_]:
-    """Detect spikes on each axis's native samples and flag the grid samples they affect
-    (:func:`axis_spikes` of every axis, then :func:`spikes_on_grid`)."""
-    spikes = [axis_spikes(result.native[axis].values, floor) for axis in result.axes]
-    return spikes_on_grid(result, spikes, n, kind)
