@@ -61,24 +61,17 @@ def expected_mask() -> np.ndarray:
     return mask
 
 
-def test_a_free_worker_takes_the_spike_scans(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+@pytest.mark.parametrize("workers", [2, 1])
+def test_a_free_worker_takes_the_spike_scans_and_alone_the_job_runs_them(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, workers: int
 ) -> None:
     path = spiky_card(tmp_path)
     scans, resamples = scan_threads(monkeypatch)
-    with thread_limit(2):
+    with thread_limit(workers):
         rec = gaitscope.read(path)
     assert len(scans) == 3 and len(set(resamples)) == 1
-    assert set(scans) - set(resamples), "every scan ran on the magnetometer's own thread"
-    np.testing.assert_array_equal(rec.spike_mask("trunk", "mag"), expected_mask())
-
-
-def test_with_one_worker_the_job_runs_its_scans_itself(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    path = spiky_card(tmp_path)
-    scans, resamples = scan_threads(monkeypatch)
-    with thread_limit(1):
-        rec = gaitscope.read(path)
-    assert len(scans) == 3 and set(scans) == set(resamples)
+    if workers == 2:
+        assert set(scans) - set(resamples), "every scan ran on the magnetometer's own thread"
+    else:  # no other worker: the magnetometer's job ran them all
+        assert set(scans) == set(resamples)
     np.testing.assert_array_equal(rec.spike_mask("trunk", "mag"), expected_mask())
