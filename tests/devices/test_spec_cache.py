@@ -85,6 +85,23 @@ def test_a_corrupt_entry_is_validated_again_and_replaced(cache_home: Path) -> No
     assert _spec_cache.load_cached(str(key)) == specs
 
 
+def test_a_new_entry_removes_the_entries_written_over_30_days_ago(cache_home: Path) -> None:
+    """Each upgrade leaves its entry behind: the next writer removes the stale ones and keeps
+    the recent ones (another installation's)."""
+    cache_home.mkdir(parents=True)
+    stale, recent = cache_home / "old-version.pickle", cache_home / "other-install.pickle"
+    killed = cache_home / ".old-version.x1y2.tmp"  # a killed writer's temporary file
+    days = 24 * 3600
+    for entry, age in ((stale, 31), (recent, 29), (killed, 31)):
+        entry.write_bytes(b"an entry")
+        os.utime(entry, (os.path.getatime(entry), os.path.getmtime(entry) - age * days))
+    _registry.builtin_devices()  # validates and stores its own entry
+    key = _spec_cache.cache_key(_registry.builtin_files())
+    assert sorted(p.name for p in cache_home.iterdir()) == sorted(
+        [f"{key}.pickle", "other-install.pickle"]
+    )
+
+
 def test_an_unwritable_cache_is_no_error(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     blocker = tmp_path / "file"
     blocker.write_text("a file where the cache folder would be")

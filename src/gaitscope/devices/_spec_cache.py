@@ -15,6 +15,9 @@ builds a validator.
 
 An unreadable, corrupt or unwritable cache is no error: the descriptions are validated as
 before. The pickle is trusted as numba's cache beside it is: it is the user's own folder.
+Each upgrade or edit leaves its previous entry (16 kB) behind; a new entry's writer removes
+the entries written more than :data:`PRUNE_AFTER_S` ago (an installation still using one
+validates once more and writes it again).
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ import os
 import pickle
 import sys
 import tempfile
+import time
 from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
@@ -32,6 +36,8 @@ from typing import Any
 
 #: Entries are named ``<key>.pickle`` in this folder of the cache.
 FOLDER = "devices"
+#: Entries written longer ago than this (seconds: 30 days) are removed by the next writer.
+PRUNE_AFTER_S = 30 * 24 * 3600.0
 
 
 def cache_folder() -> Path:
@@ -109,6 +115,21 @@ def store(key: str, specs: dict[str, Any]) -> None:
     except Exception:  # any value pickle refuses, a full disk…: the cache is only a cache
         with contextlib.suppress(OSError):
             os.unlink(tmp)
+        return
+    _prune(folder, keep=f"{key}.pickle")
+
+
+def _prune(folder: Path, keep: str) -> None:
+    """Remove the entries of ``folder`` (but ``keep``) written over PRUNE_AFTER_S ago, and
+    killed writers' temporary files as old."""
+    cutoff = time.time() - PRUNE_AFTER_S
+    with contextlib.suppress(OSError), os.scandir(folder) as entries:
+        for entry in entries:
+            ours = entry.name.endswith(".pickle") or entry.name.endswith(".tmp")
+            if ours and entry.name != keep:
+                with contextlib.suppress(OSError):
+                    if entry.stat().st_mtime < cutoff:
+                        os.unlink(entry.path)
 
 
 __all__ = ["FOLDER", "cache_folder", "cache_key", "load_cached", "store"]
