@@ -21,7 +21,7 @@ def _sorted_ranges(x: np.ndarray, centres: np.ndarray, half: int) -> np.ndarray:
 
 @pytest.mark.parametrize("half", [1, 3, 20, 64, 128])
 def test_window_ranges_are_the_sorted_windows_nearest_ranks(half: int) -> None:
-    from gaitscope.gait.events.trunk_acc import _window_ranges
+    from gaitscope.gait.events._local_range import _window_ranges
 
     rng = np.random.default_rng(half)
     x = rng.normal(size=3000)
@@ -43,7 +43,7 @@ def test_window_ranges_by_blocks_are_those_of_sorting(start: int, step: int, hal
     """Windows whose starts are not block-aligned with sample 0, blocks barely larger than the
     values kept, windows clipped at both ends, irregular spacing (the blocks follow the first
     two centres): the same ranges as sorting each window."""
-    from gaitscope.gait.events.trunk_acc import _window_ranges
+    from gaitscope.gait.events._local_range import _window_ranges
 
     rng = np.random.default_rng(start + step + half)
     x = np.round(rng.normal(size=1000), 1)  # many ties
@@ -135,7 +135,7 @@ def test_the_running_median_of_step_intervals_is_numpys(n: int) -> None:
 
 
 def test_local_ranges_are_interpolated_as_numpy_interpolates() -> None:
-    from gaitscope.gait.events.trunk_acc import _interp_samples
+    from gaitscope.gait.events._local_range import _interp_samples
 
     rng = np.random.default_rng(11)
     for m, step, n in ((1, 5, 9), (2, 7, 3), (40, 32, 1280), (40, 32, 1400), (300, 1, 290)):
