@@ -42,7 +42,9 @@ from gaitscope.exceptions import CalibrationError
 from gaitscope.recording import Recording
 
 # Loaded by `gaitscope calibrate ...` only (cli._app.LAZY_GROUPS, which holds its help line).
-calibrate_app = typer.Typer(help=LAZY_GROUPS["calibrate"].help, no_args_is_help=True)
+calibrate_app = typer.Typer(
+    help=LAZY_GROUPS["calibrate"].help, no_args_is_help=True, add_completion=False
+)
 
 #: Longest set name (``check_name``).
 MAX_SET_NAME = 64

@@ -77,11 +77,13 @@ def report_command(
     device: DeviceOption = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite an existing report.")] = False,
 ) -> None:  # fmt: skip
-    """A clinical gait report: parameters against normative bands, curves, variability,
-    turns and bouts, data quality and methods (and a second session beside it).
+    """A clinical gait report (PDF or HTML): parameters against normative bands.
 
-    `gaitscope report normative build RECORDINGS... -o lab.yaml` builds a normative set
-    from healthy recordings."""
+    Also the cycle curves, variability, turns, bouts, data quality and methods.
+
+    `--compare` puts a second session beside the first.
+
+    `gaitscope report normative build RECORDINGS... -o lab.yaml` builds normative bands."""
     from gaitscope.gait import GaitConfig
     from gaitscope.report import (
         Session,
