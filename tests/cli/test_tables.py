@@ -13,6 +13,7 @@ import pytest
 import gaitscope
 from gaitscope.simulate import simulate
 from tests.cli.runner import invoke
+from tests.conftest import require
 
 
 @pytest.fixture(scope="module")
@@ -65,3 +66,27 @@ def test_info(walk: Path) -> None:
     assert ["Center Trunk", "mag", "x y z", "counts", "G"] in table
     rec = gaitscope.read(walk)
     assert len(table) - 1 == sum(len(rec.device.unit(u).sensors) for u in rec.units)
+
+
+def test_gait_summary(tmp_path: Path) -> None:
+    walk = tmp_path / "walk30.mat"
+    simulate("gaitwatch", 30.0, seed=5).write(walk, truth=False)
+    table = rows("gait", walk)
+    assert table[0] == ["parameter", "unit", "left", "right", "both", "CV %", "SI %"]
+    cadence = next(r for r in table if r[0] == "Cadence")
+    assert cadence[1] == "steps/min"
+    mean, sd = (float(x) for x in cadence[4].split(" ± "))  # both sides
+    assert 80 < mean < 140 and 0 < sd < 20  # the simulated walker's ~105 steps/min
+
+
+def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -> None:
+    """gw02.csv's foot turning angle, about 0 ± 3 deg on each side: its CV (7,946 %) and SI
+    (+44,255 %) were printed; the toe-off angle, about −30 ± 8 deg on both, keeps them."""
+    table = rows("gait", require(data_dir / "ecnsole" / "gw02.csv"))
+    by_label = {r[0]: r for r in table[1:]}
+    for side in by_label["Turning angle"][2:4]:
+        mean, sd = (float(x) for x in side.split(" ± "))
+        assert abs(mean) <= sd
+    assert by_label["Turning angle"][5:] == ["–", "–"]
+    toe_off = by_label["Toe-off angle"]
+    assert float(toe_off[5]) > 10 and float(toe_off[6]) < 0  # left −32, right −27 deg

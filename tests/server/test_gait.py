@@ -7,12 +7,14 @@ from __future__ import annotations
 import io
 import json
 import zipfile
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from gaitscope import gait, process, read
+from gaitscope.gait import summary_lines
 from gaitscope.simulate import simulate
 from tests.server.conftest import TestClient
 from tests.server.test_jobs import _events
@@ -91,6 +93,9 @@ def test_the_summary_and_tables_are_the_librarys(client, walked, expected) -> No
         assert (row["mean"] is None) == bool(np.isnan(want))
         if row["mean"] is not None:
             assert row["mean"] == pytest.approx(want, rel=1e-12)
+    # the lines as shown are the library's (CV and SI where they mean something)
+    assert summary["lines"] == [asdict(line) for line in summary_lines(expected.summary)]
+    assert {line["parameter"] for line in summary["lines"]} == {p for p, _ in counts}
     columns = {c["name"]: c for c in summary["summary"]["columns"]}
     assert "Robinson" in columns["symmetry_index_pct"]["description"]  # the definition
     assert summary["sources"] == expected.sources

@@ -230,18 +230,23 @@ def check_outputs(*targets: Path | None) -> None:
             check_output(target)
 
 
-def print_table(headers: Sequence[str], rows: Sequence[Sequence[str]]) -> None:
-    """A rich table on a terminal; in a pipe or file, one tab-separated line per row (the
-    header first), never wrapped, so ``cut -f1`` or a spreadsheet reads it."""
+def print_table(
+    headers: Sequence[str], rows: Sequence[Sequence[Any]], *, title: str | None = None
+) -> None:
+    """A rich table on a terminal; in a pipe or file, one tab-separated line per row (a
+    ``# title`` line, then the header), never wrapped or cut, so ``cut -f1`` or a
+    spreadsheet reads it. A cell of None is empty."""
+    cells = [["" if c is None else str(c) for c in row] for row in rows]
     if console.is_terminal:
-        table = Table(*headers)
-        for row in rows:
-            table.add_row(*(Text(str(cell)) for cell in row))  # text, not markup
+        table = Table(*headers, title=title, title_justify="left")
+        for row in cells:
+            table.add_row(*(Text(cell) for cell in row))  # text, not markup
         console.print(table)
         return
-    for row in (headers, *rows):
-        cells = (" ".join(str(c).split()) for c in row)  # no tab or newline inside a cell
-        sys.stdout.write("\t".join(cells) + "\n")
+    lines = [] if title is None else [f"# {title}"]
+    for row in (list(headers), *cells):
+        lines.append("\t".join(" ".join(c.split()) for c in row))  # no tab or newline inside
+    sys.stdout.write("".join(line + "\n" for line in lines))
 
 
 #: Seconds a read may take before a progress bar appears.

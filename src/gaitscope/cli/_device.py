@@ -5,14 +5,12 @@ Not ``gaitscope devices`` (plural), which lists and writes device *descriptions*
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
-from rich.table import Table
 
-from gaitscope.cli._app import app, console, err_console, print_json
+from gaitscope.cli._app import app, console, err_console, print_json, print_table
 
 if TYPE_CHECKING:
     from gaitscope.device import DeviceInfo, DownloadResult, GaitWatch
@@ -53,19 +51,6 @@ def _open(port: str, baud: int, timeout: float) -> GaitWatch:
     return open_device(port, baudrate=baud, timeout_s=timeout)
 
 
-def print_table(title: str, columns: Sequence[str], rows: Sequence[Sequence[Any]]) -> None:
-    """A rich table on a terminal; plain TSV (a ``# title`` line, a header row) otherwise."""
-    if console.is_terminal:
-        table = Table(*columns, title=title, title_justify="left")
-        for row in rows:
-            table.add_row(*(str(v) for v in row))
-        console.print(table)
-        return
-    lines = [f"# {title}", "\t".join(columns)]
-    lines += ["\t".join("" if v is None else str(v) for v in row) for row in rows]
-    typer.echo("\n".join(lines))
-
-
 def _offset_text(offset: int | None) -> str:
     if offset is None:
         return "unknown (the device's clock bytes are no valid date)"
@@ -98,23 +83,24 @@ def list_command(
         (p.device, "yes" if p.likely_gaitwatch else "", p.description, p.hwid, p.reason)
         for p in ports
     ]
-    print_table("serial ports", ("port", "GaitWatch?", "description", "hardware id", "why"), rows)
+    print_table(
+        ("port", "GaitWatch?", "description", "hardware id", "why"), rows, title="serial ports"
+    )
 
 
 def _print_info(info: DeviceInfo) -> None:
     c = info.clock
     print_table(
-        f"GaitWatch on {info.port}: clock",
         ("field", "value"),
         [
             ("device clock", c.device.time.isoformat(sep=" ") if c.device.time else "invalid"),
             ("this computer", c.host.replace(microsecond=0).isoformat(sep=" ")),
             ("offset", _offset_text(c.offset_s)),
         ],
+        title=f"GaitWatch on {info.port}: clock",
     )
     s = info.setup
     print_table(
-        "setup (next recording)",
         ("field", "value"),
         [
             ("file number", s.file_number),
@@ -126,6 +112,7 @@ def _print_info(info: DeviceInfo) -> None:
             ("Mag / ACC / IMU settings", f"{list(s.mag_set)} {list(s.acc_set)} {list(s.imu_set)}"),
             ("channels", ", ".join(s.channel_names)),
         ],
+        title="setup (next recording)",
     )
     d = info.directory
     rows = [
@@ -143,10 +130,10 @@ def _print_info(info: DeviceInfo) -> None:
         for r in d.recordings
     ]
     print_table(
-        f"recordings ({d.header.n_files} of at most {d.header.max_files}; "
-        f"{d.header.next_free_block} of {d.header.max_blocks} blocks used)",
         ("#", "name", "start", "duration (s)", "rate (Hz)", "channels", "samples", "blocks", "MB"),
         rows,
+        title=f"recordings ({d.header.n_files} of at most {d.header.max_files}; "
+        f"{d.header.next_free_block} of {d.header.max_blocks} blocks used)",
     )
 
 

@@ -11,9 +11,8 @@ from typing import Annotated, Any
 
 import typer
 from rich.markup import escape
-from rich.table import Table as RichTable
 
-from gaitscope.cli._app import check_outputs, console, err_console, print_json
+from gaitscope.cli._app import check_outputs, console, err_console, print_json, print_table
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config as processing_config
@@ -25,6 +24,7 @@ from gaitscope.gait import (
     analyse,
     gait_config,
     list_algorithms,
+    summary_lines,
     write_strides,
 )
 
@@ -37,24 +37,16 @@ def _num(value: float | None) -> str:
 
 
 def _print_summary(result: GaitResult) -> None:
-    sides = ("left", "right", "both")
-    table = RichTable("parameter", "unit", *[f"{s} mean ± SD" for s in sides], "CV %", "SI %")
-    rows: dict[str, dict[str, dict[str, Any]]] = {}
-    for row in result.summary.rows():
-        rows.setdefault(row["parameter"], {})[row["side"]] = row
-    for per_side in rows.values():
-        first = next(iter(per_side.values()))
+    rows = []
+    for line in summary_lines(result.summary):
         cells = [
-            f"{_num(r['mean'])} ± {_num(r['sd'])}" if r is not None and r["n"] else "–"
-            for r in (per_side.get(side) for side in sides)
+            f"{_num(s.mean)} ± {_num(s.sd)}" if s is not None and s.n else "–"
+            for s in (line.left, line.right, line.both)
         ]
-        both = per_side.get("both", {})
-        si = both.get("symmetry_index_pct")
-        table.add_row(
-            first["label"], first["unit"], *cells, _num(both.get("cv_pct")),
-            "–" if si is None else f"{si:+.1f}",
-        )  # fmt: skip
-    console.print(table)
+        si = line.symmetry_index_pct
+        cv = line.both.cv_pct if line.both is not None else None
+        rows.append([line.label, line.unit, *cells, _num(cv), "–" if si is None else f"{si:+.1f}"])
+    print_table(["parameter", "unit", "left", "right", "both", "CV %", "SI %"], rows)
     overall = "; ".join(
         f"{r['label']} {r['value']:.4g}{' ' + r['unit'] if r['unit'] else ''}"
         for r in result.overall.rows()
@@ -62,8 +54,9 @@ def _print_summary(result: GaitResult) -> None:
     )
     console.print(overall, highlight=False)
     console.print(
-        "SI: symmetry index 100·(R − L)/(0.5·(R + L)); statistics over measured straight-walking "
-        "strides.",
+        "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: symmetry "
+        "index 100·(R − L)/(0.5·(R + L)); –: not measured, or a mean within one SD of zero "
+        "(CV and SI mean nothing there).",
         highlight=False,
     )
     for side, source in result.sources.items():

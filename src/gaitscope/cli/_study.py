@@ -16,10 +16,9 @@ from rich.progress import (
     TimeElapsedColumn,
     TimeRemainingColumn,
 )
-from rich.table import Table as RichTable
 from rich.text import Text
 
-from gaitscope.cli._app import app, console, err_console, plain_column, print_json
+from gaitscope.cli._app import app, console, err_console, plain_column, print_json, print_table
 from gaitscope.exceptions import GaitScopeError
 
 if TYPE_CHECKING:
@@ -220,8 +219,9 @@ def status_command(
         markup=True,
     )
     if show_all:
-        table = RichTable("recording", "status", "path", "error")
-        for r in plan.recordings:
-            error = (r.meta or {}).get("error", "") if r.status == "failed" else ""
-            table.add_row(r.task.rid, r.status, r.task.path, error)
-        console.print(table)
+        rows = [
+            (r.task.rid, r.status, r.task.path,
+             (r.meta or {}).get("error", "") if r.status == "failed" else "")
+            for r in plan.recordings
+        ]  # fmt: skip
+        print_table(("recording", "status", "path", "error"), rows)

@@ -49,6 +49,13 @@ from gaitscope.gait._registry import (
 )
 from gaitscope.gait._result import GaitResult, ParameterInfo
 from gaitscope.gait._summary import symmetry
+from gaitscope.gait._summary_lines import (
+    SideStats,
+    SummaryLine,
+    cv_means_something,
+    summary_lines,
+    symmetry_means_something,
+)
 from gaitscope.gait._table import Table
 from gaitscope.gait._types import (
     EVENT_KINDS,
@@ -91,8 +98,10 @@ __all__ = [
     "ParameterInfo",
     "ParameterOutput",
     "Processed",
+    "SideStats",
     "StrideColumn",
     "StrideFrame",
+    "SummaryLine",
     "Table",
     "Turn",
     "ValueInfo",
@@ -100,6 +109,7 @@ __all__ = [
     "analyse",
     "analyse_processed",
     "analyse_units",
+    "cv_means_something",
     "cycle_entry_id",
     "default_cache",
     "explicit_config",
@@ -115,7 +125,9 @@ __all__ = [
     "reload_plugins",
     "stride_entry_id",
     "summary_json",
+    "summary_lines",
     "symmetry",
+    "symmetry_means_something",
     "units_from_result",
     "write_strides",
     "write_summary",

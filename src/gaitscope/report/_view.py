@@ -7,6 +7,7 @@ from typing import Any
 
 import yaml
 
+from gaitscope.gait import cv_means_something, symmetry_means_something
 from gaitscope.report._format import sig, value_text
 from gaitscope.report._model import BandUse, Flag, ReportModel, SideValue, SummaryRow
 
@@ -18,10 +19,6 @@ def _mean_sd(v: SideValue, unit: str) -> str:
         return "–"
     sd = f" ± {sig(v.sd, 2)}" if v.sd is not None else ""
     return f"{sig(v.mean)}{sd}"
-
-
-def _away_from_zero(v: SideValue) -> bool:
-    return v.mean is not None and (v.sd is None or abs(v.mean) > v.sd)
 
 
 def _percent(x: float | None, *, signed: bool) -> str:
@@ -44,10 +41,12 @@ def _band(band: BandUse | None) -> str:
 
 
 def _summary_row(r: SummaryRow) -> dict[str, Any]:
-    # no CV or SI of a mean within one SD of zero (gw02's turning angle: CV 7946 %): as in
-    # the app's Gait screen; the model keeps the gait layer's numbers
-    cv = r.both.cv_pct if _away_from_zero(r.both) else None
-    sym = r.symmetry_index_pct if _away_from_zero(r.left) and _away_from_zero(r.right) else None
+    # no CV or SI where they mean nothing (gw02's turning angle: CV 7946 %), by the gait
+    # layer's rule (gait._summary_lines), as the CLI and the app's Gait screen show it; the
+    # model keeps the gait layer's numbers
+    cv = r.both.cv_pct if cv_means_something(r.both.mean, r.both.sd) else None
+    shown = symmetry_means_something(r.left.mean, r.left.sd, r.right.mean, r.right.sd)
+    sym = r.symmetry_index_pct if shown else None
     labelled = (("", r.band), ("CV ", r.cv_band), ("R/L ", r.symmetry_band))
     bands = [prefix + _band(b) for prefix, b in labelled if b is not None]
     return {

@@ -103,10 +103,37 @@ class GaitUnitOut(_Out):
     events: int
 
 
+class SideStatsOut(_Out):
+    """One side's statistics of a parameter over its measured straight-walking strides, in the
+    parameter's unit; ``cv_pct`` is null where it means nothing (a mean within one SD of 0)."""
+
+    n: int
+    mean: float | None
+    sd: float | None
+    cv_pct: float | None
+
+
+class SummaryLineOut(_Out):
+    """One parameter of the summary as it is shown: each side's statistics and the symmetry of
+    the side means, null where it means nothing (``gaitscope.gait.summary_lines``)."""
+
+    parameter: str
+    label: str
+    unit: str
+    left: SideStatsOut | None
+    right: SideStatsOut | None
+    both: SideStatsOut | None
+    symmetry_index_pct: float | None
+    symmetry_ratio: float | None
+
+
 class GaitSummaryOut(_Out):
     """The gait result of a processed session at a glance."""
 
     summary: GaitTableOut = Field(description="Per parameter and side: n, mean, SD, CV, SI.")
+    lines: list[SummaryLineOut] = Field(
+        description="The summary per parameter as shown: CV and SI only where they mean something."
+    )
     overall: GaitTableOut = Field(description="Recording values: strides, bouts, cadence...")
     sources: dict[str, str] = Field(description="Side -> detector@unit its strides come from.")
     warnings: list[str] = Field(description="What could not be measured and why.")

@@ -2904,6 +2904,11 @@ export interface components {
             config: {
                 [key: string]: unknown;
             };
+            /**
+             * Lines
+             * @description The summary per parameter as shown: CV and SI only where they mean something.
+             */
+            lines: components["schemas"]["SummaryLineOut"][];
             /** N Measured */
             n_measured: number;
             /** N Strides */
@@ -3902,6 +3907,21 @@ export interface components {
             sensors: components["schemas"]["SessionSensorOut"][];
         };
         /**
+         * SideStatsOut
+         * @description One side's statistics of a parameter over its measured straight-walking strides, in the
+         *     parameter's unit; ``cv_pct`` is null where it means nothing (a mean within one SD of 0).
+         */
+        SideStatsOut: {
+            /** Cv Pct */
+            cv_pct: number | null;
+            /** Mean */
+            mean: number | null;
+            /** N */
+            n: number;
+            /** Sd */
+            sd: number | null;
+        };
+        /**
          * SignalOut
          * @description A plottable, exportable signal.
          */
@@ -4240,6 +4260,26 @@ export interface components {
             label: string;
             /** Name */
             name: string;
+            /** Unit */
+            unit: string;
+        };
+        /**
+         * SummaryLineOut
+         * @description One parameter of the summary as it is shown: each side's statistics and the symmetry of
+         *     the side means, null where it means nothing (``gaitscope.gait.summary_lines``).
+         */
+        SummaryLineOut: {
+            both: components["schemas"]["SideStatsOut"] | null;
+            /** Label */
+            label: string;
+            left: components["schemas"]["SideStatsOut"] | null;
+            /** Parameter */
+            parameter: string;
+            right: components["schemas"]["SideStatsOut"] | null;
+            /** Symmetry Index Pct */
+            symmetry_index_pct: number | null;
+            /** Symmetry Ratio */
+            symmetry_ratio: number | null;
             /** Unit */
             unit: string;
         };

@@ -8,13 +8,10 @@ import {
   eventMarks,
   lineDecimals,
   marksIn,
-  meaningfulCv,
-  meaningfulSi,
   meanSd,
   sentence,
   signed,
   sortRows,
-  summaryLines,
   warningsAbout,
 } from "./gait";
 import { fromDraft, optionTabs, toDraft, toggle, type OptionsDraft } from "./gaitOptions";
@@ -40,26 +37,18 @@ describe("event marks", () => {
 });
 
 describe("summary", () => {
-  it("groups the rows per parameter with the symmetry of the both row", () => {
-    const lines = summaryLines(
-      table([
-        { parameter: "stride_time", label: "Stride time", unit: "s", side: "left", n: 3, mean: 1.1, sd: 0.01, cv_pct: 0.9 },
-        { parameter: "stride_time", label: "Stride time", unit: "s", side: "right", n: 2, mean: 1.2, sd: null, cv_pct: null },
-        { parameter: "stride_time", label: "Stride time", unit: "s", side: "both", n: 5, mean: 1.14, sd: 0.05, cv_pct: 4.4, symmetry_index_pct: 8.7, symmetry_ratio: 1.09 },
-      ]),
-    );
-    expect(lines).toHaveLength(1);
-    expect(lines[0].right).toEqual({ n: 2, mean: 1.2, sd: null, cv: null });
-    expect(lines[0].si).toBe(8.7);
-    expect(meanSd(lines[0].left, "s")).toBe("1.100 ± 0.010");
-    expect(meanSd(lines[0].right, "s")).toBe("1.200");
+  it("show a mean with as many decimals as its SD, and signed percentages", () => {
+    expect(meanSd({ n: 3, mean: 1.1, sd: 0.01, cv_pct: 0.9 }, "s")).toBe("1.100 ± 0.010");
+    expect(meanSd({ n: 2, mean: 1.2, sd: null, cv_pct: null }, "s")).toBe("1.200");
+    expect(meanSd(null, "s")).toBe("—");
     // a small spread keeps two significant digits, and the mean as many decimals
-    expect(meanSd({ n: 9, mean: 1.0294, sd: 0.0272, cv: 2.6 }, "deg")).toBe("1.029 ± 0.027");
-    expect(meanSd({ n: 9, mean: 0.8986, sd: 0.02, cv: 2.2 }, "m")).toBe("0.899 ± 0.020");
-    expect(meanSd({ n: 9, mean: 51.7, sd: 3.1, cv: 6 }, "deg")).toBe("51.7 ± 3.1");
+    expect(meanSd({ n: 9, mean: 1.0294, sd: 0.0272, cv_pct: 2.6 }, "deg")).toBe("1.029 ± 0.027");
+    expect(meanSd({ n: 9, mean: 0.8986, sd: 0.02, cv_pct: 2.2 }, "m")).toBe("0.899 ± 0.020");
+    expect(meanSd({ n: 9, mean: 51.7, sd: 3.1, cv_pct: 6 }, "deg")).toBe("51.7 ± 3.1");
     expect(signed(-0.04)).toBe("0.0");
     expect(signed(2.71)).toBe("+2.7");
     expect(signed(-1.25)).toBe("-1.3");
+    expect(signed(null)).toBe("—");
     expect(sentence("no walking bout found")).toBe("No walking bout found");
   });
 
@@ -68,11 +57,11 @@ describe("summary", () => {
       parameter: "p",
       label: "P",
       unit,
-      left: { n: 9, mean: 0.8986, sd: sds[0], cv: 1 },
-      right: { n: 9, mean: 0.8958, sd: sds[1], cv: 1 },
-      both: { n: 18, mean: 0.8972, sd: sds[2], cv: 1 },
-      si: 0,
-      ratio: 1,
+      left: { n: 9, mean: 0.8986, sd: sds[0], cv_pct: 1 },
+      right: { n: 9, mean: 0.8958, sd: sds[1], cv_pct: 1 },
+      both: { n: 18, mean: 0.8972, sd: sds[2], cv_pct: 1 },
+      symmetry_index_pct: 0,
+      symmetry_ratio: 1,
     });
     // 0.020, 0.0059, 0.015 m: three decimals on every side (0.0059 alone would take four)
     const length = line([0.02, 0.0059, 0.015], "m");
@@ -82,33 +71,6 @@ describe("summary", () => {
     expect(lineDecimals(line([0.38, 3.5, 2.4], "deg"))).toBe(1);
     // 0.001 and 0.1 m are two decades apart: the coarse side gives one decimal up
     expect(lineDecimals(line([0.001, 0.1, null], "m"))).toBe(3);
-  });
-
-  it("leave out CV and SI where a mean lies within one SD of zero (gw02's turning angle)", () => {
-    // gw02 foot turning angle: left -0.9 ± 3.2, right 0.9 ± 1.9 deg; CV 341 %, SI +44255 %
-    const turning = {
-      parameter: "turning_angle",
-      label: "Turning angle",
-      unit: "deg",
-      left: { n: 30, mean: -0.9, sd: 3.2, cv: 341.3 },
-      right: { n: 32, mean: 0.9, sd: 1.9, cv: 199.3 },
-      both: { n: 62, mean: 0.03, sd: 2.7, cv: 7946 },
-      si: 44255.4,
-      ratio: -1,
-    };
-    expect(meaningfulCv(turning.left)).toBeNull();
-    expect(meaningfulSi(turning)).toBeNull();
-    // toe-off angle: both negative, well away from zero
-    const toeOff = {
-      ...turning,
-      left: { n: 30, mean: -32.3, sd: 7.0, cv: 21.6 },
-      right: { n: 32, mean: -26.7, sd: 8.1, cv: 30.2 },
-      si: -18.9,
-    };
-    expect(meaningfulCv(toeOff.left)).toBe(21.6);
-    expect(meaningfulSi(toeOff)).toBe(-18.9);
-    // same signs but one side within its SD of zero
-    expect(meaningfulSi({ ...toeOff, right: { n: 3, mean: -1, sd: 2, cv: 200 } })).toBeNull();
   });
 
   it("find the warnings that name a parameter by its label, as whole words", () => {

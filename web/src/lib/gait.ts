@@ -1,12 +1,12 @@
 /**
  * The gait result as the Gait screen shows it, independent of React and uPlot: event marks for
- * the time plots, the summary grouped per parameter, the stride table's sorting and number
+ * the time plots, the summary lines' number formats, the stride table's sorting and number
  * formats, table column labels and the cycle sets paired left and right. Everything comes from
  * the server's tables (their columns carry units and descriptions), never from a list of
  * algorithms or parameters written here.
  */
 
-import type { GaitCycle, GaitTable } from "../api/client";
+import type { GaitCycle, GaitTable, SideStats, SummaryLine } from "../api/client";
 import { decimalsFor } from "./numbers";
 
 export type Side = "left" | "right";
@@ -53,49 +53,6 @@ export function marksIn(marks: EventMark[], t0: number, t1: number): EventMark[]
   return out;
 }
 
-/** A summary row's statistics on one side. */
-export interface SideStats {
-  n: number;
-  mean: number | null;
-  sd: number | null;
-  cv: number | null;
-}
-
-/** One parameter of the summary: its label and unit, each side's and both sides' statistics
- * and the symmetry index and ratio of the side means. */
-export interface SummaryLine {
-  parameter: string;
-  label: string;
-  unit: string;
-  left?: SideStats;
-  right?: SideStats;
-  both?: SideStats;
-  si: number | null;
-  ratio: number | null;
-}
-
-const num = (x: unknown): number | null => (typeof x === "number" && Number.isFinite(x) ? x : null);
-
-/** The summary table (one row per parameter and side) grouped per parameter, in its order. */
-export function summaryLines(summary: GaitTable): SummaryLine[] {
-  const lines = new Map<string, SummaryLine>();
-  for (const r of summary.rows) {
-    const parameter = String(r.parameter);
-    let line = lines.get(parameter);
-    if (!line) {
-      line = { parameter, label: String(r.label ?? parameter), unit: String(r.unit ?? ""), si: null, ratio: null };
-      lines.set(parameter, line);
-    }
-    const stats: SideStats = { n: num(r.n) ?? 0, mean: num(r.mean), sd: num(r.sd), cv: num(r.cv_pct) };
-    if (r.side === "left" || r.side === "right" || r.side === "both") line[r.side] = stats;
-    if (r.side === "both") {
-      line.si = num(r.symmetry_index_pct);
-      line.ratio = num(r.symmetry_ratio);
-    }
-  }
-  return [...lines.values()];
-}
-
 /** Decimals that show a spread `sd` with two significant digits, at least the unit's and at
  * most two more (0.027 deg is not "0.0"). */
 export function decimalsForSpread(sd: number | null, unit: string): number {
@@ -105,37 +62,19 @@ export function decimalsForSpread(sd: number | null, unit: string): number {
   return Math.min(base + 2, Math.max(base, needed));
 }
 
-/** A side's coefficient of variation, or null when its mean lies within one SD of zero (a
- * signed quantity such as a turning angle: the CV would be hundreds or thousands of percent
- * and mean nothing). */
-export function meaningfulCv(stats: SideStats | undefined): number | null {
-  if (!stats || stats.cv === null || stats.mean === null) return null;
-  return stats.sd !== null && Math.abs(stats.mean) <= stats.sd ? null : stats.cv;
-}
-
-/** The line's symmetry index, or null when the side means differ in sign or either lies within
- * one SD of zero (the index divides by the sides' mean: near zero it is meaningless). */
-export function meaningfulSi(line: SummaryLine): number | null {
-  const { left, right } = line;
-  if (line.si === null || !left || !right || left.mean === null || right.mean === null) return null;
-  if (Math.sign(left.mean) !== Math.sign(right.mean)) return null;
-  const nearZero = (s: SideStats) => s.sd !== null && Math.abs(s.mean ?? 0) <= s.sd;
-  return nearZero(left) || nearZero(right) ? null : line.si;
-}
-
 /** Decimals for a whole summary line, so that its sides line up: the coarsest side's, but
  * never so few that a side's SD loses its first significant digit. */
 export function lineDecimals(line: SummaryLine): number {
   const ds = (["left", "right", "both"] as const)
     .map((side) => line[side])
-    .filter((s): s is SideStats => s !== undefined && s.mean !== null)
+    .filter((s): s is SideStats => s !== null && s.mean !== null)
     .map((s) => decimalsForSpread(s.sd, line.unit));
   if (ds.length === 0) return decimalsFor(line.unit);
   return Math.max(Math.min(...ds), Math.max(...ds) - 1);
 }
 
 /** "1.23 ± 0.04" (or "—"); the mean with as many decimals as its SD (or `decimals`). */
-export function meanSd(stats: SideStats | undefined, unit: string, decimals?: number): string {
+export function meanSd(stats: SideStats | null, unit: string, decimals?: number): string {
   if (!stats || stats.mean === null) return "—";
   const d = decimals ?? decimalsForSpread(stats.sd, unit);
   const sd = stats.sd === null ? "" : ` ± ${stats.sd.toFixed(d)}`;

@@ -150,7 +150,7 @@ export function Gait({
           {summary.n_measured > 0 && (
             <>
               <h3>Summary per side</h3>
-              <GaitSummaryTable summary={summary.summary} warnings={summary.warnings} />
+              <GaitSummaryTable lines={summary.lines} summary={summary.summary} warnings={summary.warnings} />
               <h3>Gait cycle</h3>
               {pairs.length === 0 ? (
                 <p className="empty">No cycle curves (they need the leg units' orientation).</p>

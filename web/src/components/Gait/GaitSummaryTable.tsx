@@ -1,6 +1,6 @@
-import type { GaitTable } from "../../api/client";
+import type { GaitTable, SideStats, SummaryLine } from "../../api/client";
 import { inUnit } from "../../lib/numbers";
-import { lineDecimals, meaningfulCv, meaningfulSi, meanSd, signed, summaryLines, warningsAbout, type SideStats, type SummaryLine } from "../../lib/gait";
+import { lineDecimals, meanSd, signed, warningsAbout } from "../../lib/gait";
 
 const SIDES = [
   ["left", "Left"],
@@ -15,18 +15,26 @@ function description(table: GaitTable, column: string): string {
 /** Whether any side has a mean (a parameter no stride measured, such as arm swing without arm
  * units, is left out). */
 function measured(line: SummaryLine): boolean {
-  return [line.left, line.right, line.both].some((s) => s !== undefined && s.mean !== null);
+  return [line.left, line.right, line.both].some((s) => s !== null && s.mean !== null);
 }
 
-function count(stats: SideStats | undefined): string {
+function count(stats: SideStats | null): string {
   return stats ? String(stats.n) : "0";
 }
 
 /** The summary per side: mean ± SD and CV of each parameter on the left, the right and both,
  * the symmetry index of the side means, with the definitions the library gives; a ⚠ beside a
- * parameter the analysis warned about (values outside the physical range left out...). */
-export function GaitSummaryTable({ summary, warnings }: { summary: GaitTable; warnings: readonly string[] }) {
-  const lines = summaryLines(summary);
+ * parameter the analysis warned about (values outside the physical range left out...). The
+ * lines come from the library, which leaves out a CV or SI that means nothing. */
+export function GaitSummaryTable({
+  lines,
+  summary,
+  warnings,
+}: {
+  lines: readonly SummaryLine[];
+  summary: GaitTable;
+  warnings: readonly string[];
+}) {
   return (
     <div className="gait-summary">
       <table className="gait-table" aria-label="Summary per side">
@@ -78,13 +86,13 @@ export function GaitSummaryTable({ summary, warnings }: { summary: GaitTable; wa
                   {meanSd(line[side], line.unit, decimals)}
                 </td>,
                 <td key={`${side}-cv`} className="num">
-                  {inUnit(meaningfulCv(line[side]), "%")}
+                  {inUnit(line[side]?.cv_pct ?? null, "%")}
                 </td>,
                 <td key={`${side}-n`} className="num muted">
                   {count(line[side])}
                 </td>,
               ])}
-              <td className="num">{signed(meaningfulSi(line))}</td>
+              <td className="num">{signed(line.symmetry_index_pct)}</td>
             </tr>
             );
           })}

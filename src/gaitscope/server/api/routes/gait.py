@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from dataclasses import asdict
 from typing import TYPE_CHECKING, Annotated, Any
 
 from fastapi import APIRouter, Query, Response
@@ -19,6 +20,7 @@ from gaitscope.server._gait_schemas import (
     GaitSummaryOut,
     GaitTableOut,
     GaitUnitOut,
+    SummaryLineOut,
 )
 from gaitscope.server._scratch import scratch_folder, zip_files
 from gaitscope.server._sessions import Session
@@ -57,6 +59,8 @@ def gait_algorithms() -> list[GaitAlgorithmOut]:
 def gait_summary(session: SessionDep) -> GaitSummaryOut:
     """The summary per side, the recording's values, where each side's events come from, the
     warnings and the processed units with the number of events found on each."""
+    from gaitscope.gait import summary_lines
+
     gait = _gait(session)
     rec = session.recording
     found: dict[str, int] = {}
@@ -76,6 +80,7 @@ def gait_summary(session: SessionDep) -> GaitSummaryOut:
     excluded = gait.strides["excluded"]
     return GaitSummaryOut(
         summary=GaitTableOut(**gait.summary.to_json()),
+        lines=[SummaryLineOut(**asdict(line)) for line in summary_lines(gait.summary)],
         overall=GaitTableOut(**gait.overall.to_json()),
         sources=dict(gait.sources),
         warnings=list(gait.warnings),
