@@ -77,6 +77,8 @@ def test_gait_summary(tmp_path: Path) -> None:
     assert cadence[1] == "steps/min"
     mean, sd = (float(x) for x in cadence[4].split(" ± "))  # both sides
     assert 80 < mean < 140 and 0 < sd < 20  # the simulated walker's ~105 steps/min
+    # a parameter no stride measured is not listed (as in the app and the report)
+    assert all(any(c != "–" for c in r[2:5]) for r in table[1:])
 
 
 def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -> None:
@@ -88,5 +90,6 @@ def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -
         mean, sd = (float(x) for x in side.split(" ± "))
         assert abs(mean) <= sd
     assert by_label["Turning angle"][5:] == ["–", "–"]
+    assert "Arm swing" not in by_label  # insoles have no arm units: not measured, not listed
     toe_off = by_label["Toe-off angle"]
     assert float(toe_off[5]) > 10 and float(toe_off[6]) < 0  # left −32, right −27 deg

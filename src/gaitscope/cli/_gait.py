@@ -38,7 +38,7 @@ def _num(value: float | None) -> str:
 
 def _print_summary(result: GaitResult) -> None:
     rows = []
-    for line in summary_lines(result.summary):
+    for line in (line for line in summary_lines(result.summary) if line.measured):
         cells = [
             f"{_num(s.mean)} ± {_num(s.sd)}" if s is not None and s.n else "–"
             for s in (line.left, line.right, line.both)
@@ -56,7 +56,7 @@ def _print_summary(result: GaitResult) -> None:
     console.print(
         "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: symmetry "
         "index 100·(R − L)/(0.5·(R + L)); –: not measured, or a mean within one SD of zero "
-        "(CV and SI mean nothing there).",
+        "(CV and SI mean nothing there); parameters no stride measured are not listed.",
         highlight=False,
     )
     for side, source in result.sources.items():
