@@ -6,6 +6,8 @@
 
 from __future__ import annotations
 
+import json
+import re
 from pathlib import Path
 
 import pytest
@@ -93,3 +95,25 @@ def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -
     assert "Arm swing" not in by_label  # insoles have no arm units: not measured, not listed
     toe_off = by_label["Toe-off angle"]
     assert float(toe_off[5]) > 10 and float(toe_off[6]) < 0  # left −32, right −27 deg
+
+
+def test_gait_prints_the_freezing_episodes(tmp_path: Path) -> None:
+    """A simulated Parkinsonian walk with freezes: one line counting the episodes of the
+    result (``--json``) with their total and longest duration."""
+    sim = simulate("gaitwatch", 60.0, seed=2, preset="parkinson")
+    assert any(a["kind"] == "freeze" for a in sim.truth.activities)
+    path = tmp_path / "pd.mat"
+    sim.write(path, truth=False)
+    result = invoke("gait", path)
+    assert result.exit_code == 0, result.stderr
+    episodes = json.loads(invoke("gait", path, "--json").stdout)["episodes"]["rows"]
+    durations = [e["duration_s"] for e in episodes if e["kind"] == "freezing"]
+    assert durations
+    line = next(x for x in result.stdout.splitlines() if "freezing-of-gait episode" in x)
+    found = re.match(
+        r"(\d+) freezing-of-gait episodes?, ([\d.]+) s in all \(longest ([\d.]+) s", line
+    )
+    assert found is not None, line
+    assert int(found[1]) == len(durations)
+    assert float(found[2]) == pytest.approx(sum(durations), abs=0.05)
+    assert float(found[3]) == pytest.approx(max(durations), abs=0.05)

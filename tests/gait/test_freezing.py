@@ -75,6 +75,7 @@ def test_simulated_parkinsonian_freezes_are_found() -> None:
     freezes = [(a["start_s"], a["stop_s"]) for a in sim.truth.activities if a["kind"] == "freeze"]
     assert freezes
     ep = gait.analyse(process(sim.recording())).episodes
+    assert ep.units["duration_s"] == "s" and "0-1" in ep.descriptions["score"]  # its column help
     spans = list(zip(ep["start_s"], ep["end_s"], strict=True))
     for a, b in freezes:
         assert any(s < b and a < e for s, e in spans)

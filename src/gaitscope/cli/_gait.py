@@ -46,21 +46,45 @@ def _print_summary(result: GaitResult) -> None:
         si = line.symmetry_index_pct
         cv = line.both.cv_pct if line.both is not None else None
         rows.append([line.label, line.unit, *cells, _num(cv), "–" if si is None else f"{si:+.1f}"])
-    print_table(["parameter", "unit", "left", "right", "both", "CV %", "SI %"], rows)
+    if not rows:
+        console.print("No stride parameter measured.", highlight=False)
     overall = "; ".join(
         f"{r['label']} {r['value']:.4g}{' ' + r['unit'] if r['unit'] else ''}"
         for r in result.overall.rows()
         if r["value"] is not None
     )
+    if rows:
+        print_table(["parameter", "unit", "left", "right", "both", "CV %", "SI %"], rows)
+        console.print(
+            "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: "
+            "symmetry index 100·(R − L)/(0.5·(R + L)); –: not measured, or a mean within one SD "
+            "of zero (CV and SI mean nothing there); parameters no stride measured are not "
+            "listed.",
+            highlight=False,
+        )
     console.print(overall, highlight=False)
-    console.print(
-        "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: symmetry "
-        "index 100·(R − L)/(0.5·(R + L)); –: not measured, or a mean within one SD of zero "
-        "(CV and SI mean nothing there); parameters no stride measured are not listed.",
-        highlight=False,
-    )
     for side, source in result.sources.items():
         console.print(f"{side}: events from {source}", highlight=False)
+    for line in _episode_lines(result):
+        console.print(line, highlight=False)
+
+
+def _episode_lines(result: GaitResult) -> list[str]:
+    """One line per kind of episode (freezing of gait): how many, their total and longest
+    duration and when the longest started."""
+    table = result.episodes
+    lines = []
+    for kind in dict.fromkeys(str(k) for k in table["kind"]):
+        rows = [r for r in table.rows() if r["kind"] == kind]
+        longest = max(rows, key=lambda r: float(r["duration_s"]))
+        total = sum(float(r["duration_s"]) for r in rows)
+        name = "freezing-of-gait" if kind == "freezing" else kind
+        lines.append(
+            f"{len(rows)} {name} episode{'s' if len(rows) != 1 else ''}, {total:.1f} s in all "
+            f"(longest {float(longest['duration_s']):.1f} s from {float(longest['start_s']):.1f} "
+            f"s; by {longest['algorithm']} on {longest['unit']}; --json lists them)"
+        )
+    return lines
 
 
 def _algorithm_options() -> dict[str, Any]:

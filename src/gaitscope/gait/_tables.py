@@ -99,9 +99,20 @@ def episodes_table(episodes: list[Episodes]) -> Table:
     if not rows:
         return Table(
             {n: np.zeros(0, dtype=object if n in ("kind", "unit", "algorithm") else float)
-             for n in names}, units,
+             for n in names}, units, dict(EPISODE_DESCRIPTIONS),
         )  # fmt: skip
-    return table_from_rows(rows, names, units)
+    return table_from_rows(rows, names, units, dict(EPISODE_DESCRIPTIONS))
+
+
+#: What the episodes table's columns hold (the app's and the exports' column help).
+EPISODE_DESCRIPTIONS = {
+    "kind": "What the episode is: freezing (freezing of gait).",
+    "unit": "The unit or units whose signals found it (joined by +).",
+    "algorithm": "The episode detector (gait registry).",
+    "duration_s": "end_s - start_s.",
+    "score": "The episode's largest window score, 0-1: above 0.5 the detector's thresholds "
+    "are passed (a score, not a calibrated probability).",
+}
 
 
 def bouts_table(strides: StrideFrame, bouts: tuple[Any, ...], values: Mapping[str, Any]) -> Table:
