@@ -65,8 +65,8 @@ def _print_summary(result: GaitResult) -> None:
     console.print(overall, highlight=False)
     for side, source in result.sources.items():
         console.print(f"{side}: events from {source}", highlight=False)
-    for line in _episode_lines(result):
-        console.print(line, highlight=False)
+    for text in _episode_lines(result):
+        console.print(text, highlight=False)
 
 
 def _episode_lines(result: GaitResult) -> list[str]:
