@@ -16,6 +16,7 @@ from tests.e2e.flows import (
     body_part,
     check_signal,
     download,
+    listed_unit,
     load_from_data_root,
     put_signals,
     to_signal_lists,
@@ -203,3 +204,46 @@ def test_gait_screen_on_the_real_ecnsole_insoles(page: Page, data_dir) -> None:
     expect(strides).to_contain_text("measured")
     strides.scroll_into_view_if_needed()
     page.shots("gait-ecnsole-strides")
+
+
+@pytest.fixture(scope="module")
+def parkinsonian(sim_folder) -> tuple[str, list[tuple[float, float]]]:
+    """A simulated 60 s Parkinsonian walk (the simulator's preset: slow, short strides, freezes)
+    in a sub-folder of the served data root, and its true freezes (start, stop in s)."""
+    from gaitscope.simulate import simulate
+
+    sim = simulate("gaitwatch", 60.0, seed=2, preset="parkinson")
+    path = sim_folder / "parkinson" / "GaitWatch_parkinson.mat"
+    path.parent.mkdir(exist_ok=True)
+    sim.write(path)
+    freezes = [(a["start_s"], a["stop_s"]) for a in sim.truth.activities if a["kind"] == "freeze"]
+    return path.name, freezes
+
+
+def test_gait_screen_lists_the_freezes_of_a_parkinsonian_walk(
+    page: Page, sim_folder, parkinsonian
+) -> None:
+    name, freezes = parkinsonian
+    assert freezes
+    load_from_data_root(page, sim_folder.name, ["parkinson", name])
+    expect(page.get_by_role("heading", name="Magnetometer review")).to_be_visible()
+    page.get_by_role("button", name="Apply").click()
+    for label in ("Right Shank", "Left Shank", "Center Trunk"):
+        listed_unit(page, label).check()
+    page.get_by_role("button", name="Next").click()
+    check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
+    _to_results(page, ["Pitch-KF-Right Shank"])
+    screen = _gait_screen(page)
+    episodes = screen.get_by_role("table", name="Episodes")
+    expect(episodes).to_be_visible()
+    expect(episodes).to_contain_text("freezing")
+    starts = [float(x) for x in _column(episodes, "Start")]
+    ends = [float(x) for x in _column(episodes, "End")]
+    # every true freeze overlaps a listed episode (the simulator's truth)
+    for a, b in freezes:
+        assert any(s < b and a < e for s, e in zip(starts, ends, strict=True)), (a, b)
+    # the units are named as the app names them, not by their ids
+    units = _column(episodes, "Unit")
+    assert all("_" not in u for u in units), units
+    episodes.scroll_into_view_if_needed()
+    page.shots("gait-parkinsonian-episodes")

@@ -2,8 +2,17 @@ import type { GaitTable } from "../../api/client";
 import { columnLabel } from "../../lib/gait";
 import { inUnit } from "../../lib/numbers";
 
+/** Unit ids by their labels; an episode found on several units names each ("right_shank+trunk"
+ * → "Right Shank + Center Trunk"). */
+function unitNames(ids: string, units?: Map<string, string>): string {
+  return ids
+    .split("+")
+    .map((id) => units?.get(id) ?? id)
+    .join(" + ");
+}
+
 /** A small gait table (bouts, turns, episodes) with every column labelled with its unit; the
- * column's description is its header's tooltip; unit ids ("unit" column) shown by their label. */
+ * column's description is its header's tooltip; unit ids ("unit" column) shown by their labels. */
 export function GaitTableView({
   table,
   label,
@@ -41,7 +50,7 @@ export function GaitTableView({
                     {typeof v === "number"
                       ? inUnit(v, c.unit)
                       : c.name === "unit"
-                        ? (units?.get(String(v)) ?? String(v))
+                        ? unitNames(String(v), units)
                         : String(v ?? "—")}
                   </td>
                 );
