@@ -153,3 +153,15 @@ def test_implausible_values_are_not_reported() -> None:
     note = (f"Right Shank: {n} strides with a stride length outside 0.05–3 m (not possible in "
             "walking) are not reported")  # fmt: skip
     assert note in gait.warnings, gait.warnings
+
+
+def test_a_unit_without_the_sensor_a_detector_needs_is_named_in_plain_words() -> None:
+    """A shank with only an accelerometer (Daphnet's): no shank events, and the warning names
+    the missing sensor in words, not by its code ("needs gyr")."""
+    fs, n = 100.0, 2000
+    t = np.arange(n) / fs
+    acc = {"x": np.zeros(n), "y": np.zeros(n), "z": np.full(n, -1.0)}
+    unit = GaitUnit("ankle", "Ankle", "right", "shank", fs, t, acc=acc)
+    gait = analyse_units({"ankle": unit}, GaitConfig().resolve())
+    assert "Ankle: Shank gyroscope events need a gyroscope, which the unit lacks" in gait.warnings
+    assert len(gait.strides) == 0 and gait.sources == {}

@@ -31,6 +31,13 @@ REFERENCE = json.loads(
 )
 #: Labels renamed on purpose since the reference (reference value → today's).
 RENAMED = {("overall", "label"): {"Cadence": "Cadence (from mean stride time)"}}
+#: Warnings reworded on purpose since the reference (the sensors by name, not code).
+REWORDED = {
+    "Left Foot: Foot IMU events needs gyr, which the unit lacks":
+        "Left Foot: Foot IMU events need a gyroscope, which the unit lacks",
+    "Right Foot: Foot IMU events needs gyr, which the unit lacks":
+        "Right Foot: Foot IMU events need a gyroscope, which the unit lacks",
+}  # fmt: skip
 CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
 
 
@@ -80,4 +87,4 @@ def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
             assert have_sums.shape == want_sums.shape, (key, field)
             assert np.allclose(have_sums, want_sums, rtol=1e-9, atol=1e-9 * scale), (key, field)
     assert got["sources"] == expected["sources"]
-    assert got["warnings"] == expected["warnings"]
+    assert got["warnings"] == [REWORDED.get(w, w) for w in expected["warnings"]]

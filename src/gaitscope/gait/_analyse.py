@@ -122,6 +122,11 @@ def analyse(
     return analyse_units(units, plan)
 
 
+#: The sensors an algorithm requires, in the warnings' words.
+SENSOR_WORDS = {"acc": "an accelerometer", "gyr": "a gyroscope", "mag": "a magnetometer",
+                "pressure": "pressure cells"}  # fmt: skip
+
+
 def _run_events(
     units: Mapping[str, GaitUnit], plan: GaitPlan, warnings: list[str], pool: Executor
 ) -> tuple[dict[tuple[str, str], Events], dict[str, GaitAlgorithmInfo]]:
@@ -133,9 +138,8 @@ def _run_events(
         for info, params in plan.events.get(unit.segment, ()):
             missing = [s for s in info.requires if not unit.has(s)]
             if missing:
-                warnings.append(
-                    f"{unit.label}: {info.label} needs {', '.join(missing)}, which the unit lacks"
-                )
+                needs = " and ".join(SENSOR_WORDS.get(m, m) for m in missing)
+                warnings.append(f"{unit.label}: {info.label} need {needs}, which the unit lacks")
                 continue
             jobs[(unit.unit, info.name)] = submit(pool, info.run, unit, dict(params))  # type: ignore[arg-type]
             infos[info.name] = info
