@@ -3,11 +3,38 @@
 Names are split into words at ``_ - . / space`` and lower-to-upper case changes
 (``RS_GyrY`` → ``RS``, ``Gyr``, ``Y``; ``left_sensor/acc_x`` → ``left``, ``sensor``,
 ``acc``, ``x``). A sensor axis is a sensor word followed by ``x``/``y``/``z``, apart or
-joined (``acc_x``, ``GyrX``, ``Ax``, ``Hz``); the remaining words name the unit: a side
-(``left``, ``R``), a segment (``shank``, ``thigh``, ``foot``, ``arm``, ``trunk`` …) or a
-GaitWatch code (``RS`` right shank … ``TR`` trunk). A unit in brackets or parentheses at
-the end (``acc_x [m/s^2]``, ``Gyroscope X (deg/s)``, ``Time (ms)``) is split off first and
-read as the unit the values are in (:data:`STATED_UNITS`). Every table of words is here, once.
+joined (``acc_x``, ``GyrX``, ``Ax``, ``Hz``), with at most a range word between them
+(Shimmer's ``Accel_LN_X``, ``Accel_WR_X``: low-noise, wide-range) and calibration words
+after them (``Gyro_X_CAL``); the remaining words name the unit: a side (``left``, ``R``), a
+segment (``shank``, ``thigh``, ``foot``, ``arm``, ``trunk`` …) or a GaitWatch code (``RS``
+right shank … ``TR`` trunk). Every table of words is here, once.
+
+The unit the values are in, where the header states it (:data:`STATED_UNITS`), is read
+from one of three places, the first found:
+
+1. a row of units under the names (``ms``, ``m/(s^2)``, ``deg/s``, ``local_flux*``: Shimmer's
+   Consensys export; :mod:`gaitscope.describe._sniff_header` finds such rows);
+2. brackets or parentheses at the name's end (``acc_x [m/s^2]``, ``Gyroscope X (deg/s)``,
+   ``Time (ms)``);
+3. the name's last word, or last two or three words (:data:`LAST_WORD_UNITS`:
+   ``acc_x_g``, ``AccX_mg``, ``gyro_x_dps``, ``gyr_y_rad_s``, ``mag_x_uT``, ``accel_x_ms2``,
+   ``time_ms``, ``t_s``).
+
+The last word is ambiguous: ``g`` is a gyroscope word and gravity, ``m``/``h``/``b``
+magnetometer words, ``s``/``t`` time words, ``ms`` milliseconds (``ms2`` m/s²). So a
+last word counts as a unit only where **the rest of the name already names a sensor axis
+(accelerometer, gyroscope or magnetometer, sensor and axis both) or a time column**:
+``acc_x_g`` is an accelerometer's x in g, but ``g_x`` is the gyroscope's x (its last word is
+the axis), ``acc_g`` names no axis (no unit is read; the column stays unknown) and ``x_g`` no
+sensor. ``t_s`` is time in seconds (``t`` alone names time); ``gyro_x_s`` is a gyroscope axis
+whose last word is no gyroscope unit (left out, as a bracketed ``(s)`` would be), and so is
+``acc_x_ms`` (milliseconds, not m/s). ``m``,
+``h`` and ``b`` are no units, so ``acc_x_m`` stays unknown as before and ``m_x`` is the
+magnetometer's x. Case decides where it matters and only there: ``g`` gravity, ``G`` gauss
+(read as gravity on an accelerometer, as in brackets), ``mg`` milli-g; ``MG`` or ``mG``
+(milli-g or milligauss?) is a unit word GaitScope does not know (the axis is still read,
+the unit not); every other unit word is read in any case (``DPS``, ``UT``, ``MS``).
+``raw``/``counts``/``lsb``/``adc`` say counts; ``cal`` says calibrated, no unit.
 """
 
 from __future__ import annotations
@@ -90,6 +117,54 @@ STATED_UNITS: dict[str, str] = {
 }  # fmt: skip
 #: Words that say nothing about the unit.
 FILLER_WORDS = frozenset(("sensor", "imu", "raw", "data", "unit", "node", "device", "value"))
+#: Arbitrary units: values with a scale nobody states (Shimmer's magnetometer ``local_flux``
+#: is neither µT nor gauss). Never guessed from the values' size: the proposal asks for it.
+ARBITRARY_UNIT = "arbitrary"
+#: Units a row under the names may state beyond :data:`STATED_UNITS` (a trailing ``*``,
+#: Consensys's mark of default calibration parameters, is dropped first).
+ROW_UNITS: dict[str, str] = {
+    **dict.fromkeys(("m/(s^2)", "m/(s²)", "m/(s*s)", "(m/s^2)"), "m/s^2"),
+    **dict.fromkeys(("deg/(s)", "degrees/sec", "°/sec"), "deg/s"),
+    "raw": "counts",
+    **dict.fromkeys(("local_flux", "local flux", "a.u.", "au", "arb. units", "arbitrary"),
+                    ARBITRARY_UNIT),
+}  # fmt: skip
+#: Words a row under the names may hold that say whether values are calibrated, not their
+#: unit (``RAW`` does say counts: :data:`STATED_UNITS`).
+CALIBRATION_WORDS = frozenset(("cal", "calibrated", "uncal", "uncalibrated", "raw"))
+#: Cells of a unit row that state no unit.
+NO_UNIT_WORDS = frozenset(("no_units", "no units", "none", "n/a", "na", "-", "unitless"))
+#: Units GaitScope reads nothing from, which still mark a row of units (a Shimmer's GSR,
+#: PPG, pressure, temperature and battery columns).
+OTHER_UNIT_WORDS = frozenset(
+    ("mv", "v", "ma", "kohms", "kohm", "ohms", "ohm", "us", "µs", "ks", "ms", "kpa", "pa",
+     "hpa", "mbar", "bar", "%", "c", "°c", "degc", "degrees celsius", "celsius", "k", "bpm",
+     "hz", "rpm", "mmhg", "m", "mm", "cm", "lux")
+)  # fmt: skip
+#: Units a name's last word (or last two or three, joined by ``_``) states, written exactly
+#: so where case matters (``g`` gravity, ``G`` gauss, ``mg`` milli-g).
+LAST_WORD_UNITS_EXACT: dict[str, str] = {
+    "g": "g", "G": "G", "mg": "mg", "uT": "uT", "µT": "uT", "μT": "uT",
+}  # fmt: skip
+#: Those whose meaning depends on case: written otherwise (``MG``, ``mG``: milli-g or
+#: milligauss?) they are read as a unit word GaitScope does not know.
+CASE_DEPENDENT_UNITS = frozenset(("mg",))
+#: The same, in any case (looked up in lower case).
+LAST_WORD_UNITS: dict[str, str] = {
+    **dict.fromkeys(("ms2", "mps2", "m_s2", "m_s_2", "m_s^2", "mss", "m_s_s", "ms_2"), "m/s^2"),
+    **dict.fromkeys(("dps", "degps", "deg_s", "deg_per_s", "degpersec"), "deg/s"),
+    **dict.fromkeys(("rads", "radps", "rad_s", "rad_per_s", "radpersec"), "rad/s"),
+    **dict.fromkeys(("ut", "microtesla"), "uT"),
+    "gauss": "G",
+    **dict.fromkeys(("s", "sec", "secs", "seconds"), "s"),
+    **dict.fromkeys(("ms", "msec", "millis", "milliseconds"), "ms"),
+    **dict.fromkeys(("us", "usec", "micros", "microseconds"), "us"),
+    **dict.fromkeys(("raw", "counts", "lsb", "adc"), "counts"),
+}  # fmt: skip
+#: Words after a sensor axis that only say the values are calibrated (Shimmer's ``_CAL``).
+TRAILING_CALIBRATION_WORDS = frozenset(("cal", "calibrated"))
+#: Words between a sensor word and its axis (Shimmer's ``Accel_LN_X``, ``Accel_WR_X``).
+RANGE_WORDS = frozenset(("ln", "wr"))
 
 #: Side letters of three-character codes (``GDX``: gyroscope, right, X; ``PI1``: pressure,
 #: left, cell 1): L/R, and D/I (Spanish derecho/izquierdo, as the ECnsole insoles write).
@@ -99,6 +174,7 @@ _CODE_CELL = re.compile(r"^p(?P<side>[lrdi])(?P<cell>\d{1,2})$")
 
 _UNIT_SUFFIX = re.compile(r"\s*[\[(]\s*(?P<unit>[^\[\]()]*?)\s*[\])]\s*$")
 _SPLIT = re.compile(r"[_\-./\s]+")
+_WORD = re.compile(r"[^_\-./\s]+")
 _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])")
 _JOINED_AXIS = re.compile(r"^(?P<sensor>[a-z]+?)(?P<axis>[xyz])$")
 
@@ -158,27 +234,95 @@ def _sensor_axis(ws: list[str]) -> tuple[str, str, int] | None:
     """(sensor, axis, words used) from the end of ``ws``."""
     if len(ws) >= 2 and ws[-1] in ("x", "y", "z") and ws[-2] in SENSOR_WORDS:
         return SENSOR_WORDS[ws[-2]], ws[-1], 2
+    ranged = len(ws) >= 3 and ws[-2] in RANGE_WORDS and ws[-3] in SENSOR_WORDS
+    if ranged and ws[-1] in ("x", "y", "z"):
+        return SENSOR_WORDS[ws[-3]], ws[-1], 3
     m = _JOINED_AXIS.match(ws[-1]) if ws else None
     if m and m["sensor"] in SENSOR_WORDS:
         return SENSOR_WORDS[m["sensor"]], m["axis"], 1
     return None
 
 
-def guess_from_name(name: str) -> NameGuess:
-    """What the column name ``name`` says about its content (and the unit it states)."""
+def unit_in_cell(cell: str) -> str | None:
+    """The unit a header cell (a bracketed unit, a unit row's cell) writes, in GaitScope's
+    spelling (None when GaitScope does not know it)."""
+    text = cell.strip().strip('"').strip().rstrip("*").strip()
+    return STATED_UNITS.get(text) or ROW_UNITS.get(text) or ROW_UNITS.get(text.lower())
+
+
+def _last_word_unit(bare: str) -> tuple[str, str, str | None] | None:
+    """(the name before it, the unit as written, GaitScope's spelling) when the name's last
+    one to three words are a unit of :data:`LAST_WORD_UNITS` (the longest first); the
+    spelling is None for a case-dependent unit written in another case (``MG``)."""
+    parts = list(_WORD.finditer(bare))
+    for k in (3, 2, 1):
+        if len(parts) <= k:  # the unit cannot be all of the name
+            continue
+        joined = "_".join(p[0] for p in parts[-k:])
+        stated = LAST_WORD_UNITS_EXACT.get(joined) or LAST_WORD_UNITS.get(joined.lower())
+        if stated is not None or joined.lower() in CASE_DEPENDENT_UNITS:
+            start = parts[-k].start()
+            return bare[:start].rstrip("_-./ \t"), bare[start : parts[-1].end()], stated
+    return None
+
+
+def _names_an_axis_or_time(guess: NameGuess) -> bool:
+    return guess.role == "time" or (
+        guess.role == "sensor"
+        and guess.sensor in ("acc", "gyr", "mag")
+        and guess.axis in ("x", "y", "z")
+    )
+
+
+def _unit_as_last_word(name: str, bare: str) -> tuple[str, str, str | None] | None:
+    """:func:`_last_word_unit` where it counts: the rest of the name names a sensor axis or
+    time (the module's rule for ambiguous last words)."""
+    found = _last_word_unit(bare)
+    if found is None or not _names_an_axis_or_time(_guess_from_words(name, words(found[0]))):
+        return None
+    return found
+
+
+def name_without_unit(name: str) -> str:
+    """``name`` without the unit it states in brackets or as its last word(s), as
+    :func:`guess_from_name` reads it (``acc_x [g]`` and ``acc_x_g`` → ``acc_x``)."""
     bare, written = split_unit(name)
+    found = _unit_as_last_word(name, bare) if written is None else None
+    return found[0] if found is not None else bare
+
+
+def guess_from_name(name: str, unit_cell: str | None = None) -> NameGuess:
+    """What the column name ``name`` says about its content (and the unit it states).
+
+    ``unit_cell`` is what the header's rows of units under the names say for the column
+    (:func:`gaitscope.describe._sniff_header.column_unit`), when it has such rows: it states
+    the unit, before brackets or a last word in the name.
+    """
+    bare, written = split_unit(name)
+    stated = unit_in_cell(written) if written is not None else None
+    if written is None and (found := _unit_as_last_word(name, bare)) is not None:
+        bare, written, stated = found
+    if unit_cell is not None:
+        written, stated = unit_cell, unit_in_cell(unit_cell)
     guess = _guess_from_words(name, words(bare))
     if written is None:
         return guess
-    stated = STATED_UNITS.get(written)
     if guess.role == "time" and stated in ("s", "ms", "us"):
         guess = replace(guess, time_unit=stated)
-    said = f", in {stated}" if stated else f", in {written!r} (a unit GaitScope does not know)"
+    row = " (the unit row)" if unit_cell is not None else ""
+    if stated == ARBITRARY_UNIT:
+        said = f", in {written!r}{row}: arbitrary units, no scale stated"
+    elif stated:
+        said = f", in {stated}{row}"
+    else:
+        said = f", in {written!r}{row} (a unit GaitScope does not know)"
     reason = guess.reason + said if guess.reason else ""
     return replace(guess, stated_unit=stated, written_unit=written, reason=reason)
 
 
 def _guess_from_words(name: str, ws: list[str]) -> NameGuess:
+    while len(ws) > 1 and ws[-1] in TRAILING_CALIBRATION_WORDS:
+        ws = ws[:-1]
     if not ws:
         return NameGuess()
     if len(ws) == 1 and (m := _CODE_AXIS.match(ws[0])):

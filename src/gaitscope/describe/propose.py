@@ -28,6 +28,7 @@ from typing import Any
 
 import yaml
 
+from gaitscope.describe._sniff_names import ARBITRARY_UNIT
 from gaitscope.describe.sniff import SniffedColumn, SniffResult
 from gaitscope.devices._spec import DeviceSpec
 
@@ -176,6 +177,14 @@ def _sensor_spec(
             )
         if calibration != "none":
             edits.append(f"{where}: raw counts; calibrate them ({calibration} model)")
+    elif named == ARBITRARY_UNIT:  # a scale nobody states: never guessed from the size
+        spec.update(raw_unit=UNKNOWN_UNIT, unit=DISPLAY_UNITS.get(sensor, UNKNOWN_UNIT))
+        spec["calibration"] = "none"
+        edits.append(
+            f"{where}: the header states arbitrary units (a Shimmer's local_flux: neither uT "
+            "nor G, and not guessed from the values' size); give raw_unit and unit if its "
+            "scale is known"
+        )
     else:
         by_size = _physical_unit(sensor, columns)
         raw = named or by_size

@@ -33,7 +33,13 @@ from gaitscope.describe._sniff_columns import (
     stats_of,
     to_numbers,
 )
-from gaitscope.describe._sniff_names import NameGuess, guess_from_name, split_unit
+from gaitscope.describe._sniff_header import split_header
+from gaitscope.describe._sniff_names import (
+    ARBITRARY_UNIT,
+    NameGuess,
+    guess_from_name,
+    name_without_unit,
+)
 from gaitscope.describe._sniff_text import sniff_shape
 from gaitscope.devices._spec import BinaryFormat, CsvFormat, FrameField
 from gaitscope.exceptions import DeviceError
@@ -144,8 +150,10 @@ def parse_frame(text: str) -> list[FrameField]:
     return fields
 
 
-def _guess(name: str | None, values: NDArray[np.float64], position: int) -> ColumnGuess:
-    by_name = guess_from_name(name) if name else NameGuess()
+def _guess(
+    name: str | None, values: NDArray[np.float64], position: int, unit_cell: str | None = None
+) -> ColumnGuess:
+    by_name = guess_from_name(name, unit_cell) if name else NameGuess()
     time_ok = by_name.role == "time" or (by_name.role is None and position == 1)
     timing = guess_time(values, by_name.time_unit) if time_ok else None
     if timing is not None:
@@ -188,6 +196,8 @@ def _sensor_unit(guess: NameGuess) -> tuple[str | None, str]:
     stated, sensor = guess.stated_unit, guess.sensor or "aux"
     if stated is None:
         return None, ""
+    if stated == ARBITRARY_UNIT and sensor in ("acc", "gyr", "mag"):
+        return stated, ""
     if sensor == "acc" and stated == "G":  # a capital G on an accelerometer is gravity
         return "g", " (G read as g, gravity)"
     if stated in SENSOR_UNITS.get(sensor, ()):
@@ -196,17 +206,24 @@ def _sensor_unit(guess: NameGuess) -> tuple[str | None, str]:
 
 
 def axis_name_of(position: int, name: str | None) -> str:
-    """An axis or channel name from a column's name: lower case, its unit left out, every
-    other run of characters that are not letters or digits one ``_`` (``c<position>`` when
-    the name is empty or starts with a digit)."""
-    bare = split_unit(name)[0] if name else ""
+    """An axis or channel name from a column's name: lower case, its unit left out (in
+    brackets, or a last word read as one), every other run of characters that are not
+    letters or digits one ``_`` (``c<position>`` when the name is empty or starts with a
+    digit)."""
+    bare = name_without_unit(name) if name else ""
     text = re.sub(r"[^a-z0-9]+", "_", bare.lower()).strip("_")
     return text if text[:1].isalpha() else f"c{text}" if text else f"c{position}"
 
 
 def _column(
-    position: int, name: str | None, cells_or_values: list[str] | NDArray[np.float64]
+    position: int,
+    name: str | None,
+    cells_or_values: list[str] | NDArray[np.float64],
+    label: str | None = None,
+    unit_cell: str | None = None,
 ) -> SniffedColumn:
+    """One sniffed column; ``label`` is its name without the header's unit rows (``name``,
+    the reader's, joins them all) and ``unit_cell`` what those rows say (``column_unit``)."""
     if isinstance(cells_or_values, list):
         values, n_text, n_empty = to_numbers(cells_or_values)
     else:
@@ -218,8 +235,9 @@ def _column(
         dtype = "text"
     else:
         dtype = "int" if stats.integer else "float"
+    label = label or name
     guess = (
-        _guess(name, values, position)
+        _guess(label, values, position, unit_cell)
         if dtype in ("int", "float")
         else ColumnGuess(reason="not numeric: left out")
     )
@@ -232,7 +250,7 @@ def _column(
         n_empty=n_empty,
         stats=stats,
         guess=guess,
-        axis_name=axis_name_of(position, name),
+        axis_name=axis_name_of(position, label),
     )
 
 
@@ -307,6 +325,10 @@ def sniff_text(path: Path) -> SniffResult:
     from gaitscope.readers._text import header_names
 
     names = header_names(lines, fmt) if shape.header_rows else None
+    first = shape.skip_rows
+    header = split_header(
+        [split_cells(lines[first + k], shape.delimiter) for k in range(shape.header_rows)]
+    )
     body = [split_cells(ln, shape.delimiter) for ln in lines[shape.skip_rows + shape.header_rows :]]
     body = [row for row in body if row]
     width = max(len(names or []), shape.n_cells)
@@ -314,7 +336,9 @@ def sniff_text(path: Path) -> SniffResult:
     for k in range(width):
         cells = [row[k] if k < len(row) else "" for row in body]
         name = names[k] if names and k < len(names) and names[k] else None
-        columns.append(_column(k + 1, name, cells))
+        label = header.labels[k] if k < len(header.labels) else None
+        unit_cell = header.units[k] if k < len(header.units) else None
+        columns.append(_column(k + 1, name, cells, label, unit_cell))
     layout = TextLayout(
         delimiter=shape.delimiter,
         skip_rows=shape.skip_rows,
