@@ -253,6 +253,23 @@ def test_unit_rows_and_name_rows_are_told_apart() -> None:
     assert (raw.sensor, raw.axis, raw.stated_unit) == ("acc", "x", "counts")
 
 
+def test_quoted_names_over_a_unit_row(tmp_path: Path) -> None:
+    """Quotes around the header cells are no part of the names read (the channel names keep
+    them, as the reader does)."""
+    path = tmp_path / "s.csv"
+    rows = "\n".join(
+        f"{10 * i},{0.01 * (i % 7):.2f},{0.98 + 0.001 * (i % 5):.3f}" for i in range(40)
+    )
+    path.write_text('"sep=,"\n"Time","AccX","AccZ"\n"ms","g","g"\n' + rows + "\n")
+    sniff = sniff_file(path)
+    assert (sniff.column(2).guess.sensor, sniff.column(2).guess.unit) == ("acc", "g")
+    assert sniff.column(2).axis_name == "accx" and sniff.column(1).guess.time_unit == "ms"
+    proposal = propose_device(sniff, device_id="q")
+    rec = _read_back(path, proposal)
+    table = np.loadtxt(path, delimiter=",", skiprows=3)
+    assert np.array_equal(rec.raw(proposal.spec.units[0].id, "acc").values, table[:, 1:3])
+
+
 def test_two_rows_of_names_stay_names(tmp_path: Path) -> None:
     """gaitmap's layout (``left_sensor`` over ``acc_x``) is not a unit row."""
     path = tmp_path / "s.csv"

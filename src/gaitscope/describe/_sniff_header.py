@@ -70,8 +70,9 @@ def column_unit(cells: list[str]) -> str | None:
 
 @dataclass(frozen=True)
 class HeaderRows:
-    """A header's rows told apart: each column's name from the name rows (joined with ``/``)
-    and what its unit rows say (None: nothing, or no unit rows)."""
+    """A header's rows told apart: each column's name from the name rows (joined with ``/``,
+    without quotes around the cells) and what its unit rows say (None: nothing, or no unit
+    rows)."""
 
     unit_rows: int
     labels: list[str]
@@ -86,6 +87,7 @@ def split_header(rows: list[list[str]]) -> HeaderRows:
     width = max((len(r) for r in rows), default=0)
     padded = [r + [""] * (width - len(r)) for r in rows]
     names, units = padded[: len(rows) - n_units], padded[len(rows) - n_units :]
-    labels = ["/".join(r[c] for r in names if r[c]) for c in range(width)]
+    # quotes around a name are no part of it (the reader keeps them in the channel's name)
+    labels = ["/".join(r[c].strip('"') for r in names if r[c]) for c in range(width)]
     said = [column_unit([r[c] for r in units]) if units else None for c in range(width)]
     return HeaderRows(n_units, labels, said)
