@@ -239,6 +239,53 @@ def test_a_row_of_units_under_the_names_round_trips(
     assert np.array_equal(rec.raw(unit.id, "mag").values, table[:, 7:10])
 
 
+def test_a_consensys_export_with_its_other_channels(tmp_path: Path) -> None:
+    """Beside the IMU, Consensys writes the wide-range accelerometer, the battery and the
+    BMP280 barometer (``kPa``, ``Degrees Celsius``): the IMU stays one unit of its own (the
+    barometer is no foot's pressure cell that would pull the IMU onto a foot), and every
+    column is read."""
+    rng = np.random.default_rng(3)
+    n = 200
+    dev = "Shimmer_8665"
+    columns = [
+        ("Timestamp_Unix_CAL", "ms", 1.7e12 + 7.8125 * np.arange(n)),
+        *((f"Accel_LN_{a}_CAL", "m/(s^2)*", rng.normal(m, 0.2, n))
+          for a, m in zip("XYZ", (0, 0, 9.8), strict=True)),
+        ("Accel_WR_X_CAL", "m/(s^2)*", rng.normal(0, 0.3, n)),
+        ("Battery_CAL", "mV", rng.normal(3900, 5, n)),
+        *((f"Gyro_{a}_CAL", "deg/s*", rng.normal(0, 20, n)) for a in "XYZ"),
+        *((f"Mag_{a}_CAL", "local_flux*", rng.normal(0.3, 0.01, n)) for a in "XYZ"),
+        ("Pressure_BMP280_CAL", "kPa", rng.normal(101.3, 0.01, n)),
+        ("Temperature_BMP280_CAL", "Degrees Celsius", rng.normal(25, 0.1, n)),
+    ]  # fmt: skip
+    table = np.column_stack([v for _, _, v in columns])
+    lines = ['"sep=\t"', "\t".join(f"{dev}_{c}" for c, _, _ in columns) + "\t"]
+    lines += ["\t".join("CAL" for _ in columns) + "\t", "\t".join(u for _, u, _ in columns) + "\t"]
+    lines += ["\t".join(f"{x:.5f}" for x in row) + "\t" for row in table]
+    path = tmp_path / "consensys.csv"
+    path.write_text("\n".join(lines) + "\n")
+    table = np.loadtxt(path, delimiter="\t", skiprows=4, usecols=range(len(columns)))
+
+    sniff = sniff_file(path)
+    assert (sniff.column(13).guess.sensor, sniff.column(13).guess.axis) == ("aux", "air_pressure")
+    proposal = propose_device(sniff, device_id="consensys")
+    units = {u.id: u for u in proposal.spec.units}
+    imu = units["shimmer_8665"]
+    assert imu.segment == "body" and set(imu.sensors) == {"acc", "gyr", "mag", "aux"}
+    assert not any(s == "pressure" for u in units.values() for s in u.sensors)
+    rec = _read_back(path, proposal)
+    assert np.array_equal(rec.raw(imu.id, "acc").values, table[:, 1:4])
+    assert np.array_equal(rec.raw(imu.id, "gyr").values, table[:, 6:9])
+    assert np.array_equal(rec.raw(imu.id, "mag").values, table[:, 9:12])
+    read = {  # every other column, by its channel, read unchanged
+        a: rec.raw(u.id, "aux").values[:, k]
+        for u in units.values() if "aux" in u.sensors
+        for k, a in enumerate(u.sensors["aux"].axis_names)
+    }  # fmt: skip
+    assert np.array_equal(read["shimmer_8665_accel_wr_x_cal"], table[:, 4])
+    assert np.array_equal(read["air_pressure"], table[:, 12])
+
+
 def test_unit_rows_and_name_rows_are_told_apart() -> None:
     assert is_unit_row(["ms", "m/(s^2)*", "deg/s", "local_flux*"])
     assert is_unit_row(["CAL", "CAL", "RAW"])

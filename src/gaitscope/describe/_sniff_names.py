@@ -5,9 +5,10 @@ Names are split into words at ``_ - . / space`` and lower-to-upper case changes
 ``acc``, ``x``). A sensor axis is a sensor word followed by ``x``/``y``/``z``, apart or
 joined (``acc_x``, ``GyrX``, ``Ax``, ``Hz``), with at most a range word between them
 (Shimmer's ``Accel_LN_X``, ``Accel_WR_X``: low-noise, wide-range) and calibration words
-after them (``Gyro_X_CAL``); the remaining words name the unit: a side (``left``, ``R``), a
-segment (``shank``, ``thigh``, ``foot``, ``arm``, ``trunk`` …) or a GaitWatch code (``RS``
-right shank … ``TR`` trunk). Every table of words is here, once.
+after them (``Gyro_X_CAL``); a pressure word with a barometer word (``Pressure_BMP280``) is
+air pressure, an auxiliary channel, not a foot's cell; the remaining words name the unit: a
+side (``left``, ``R``), a segment (``shank``, ``thigh``, ``foot``, ``arm``, ``trunk`` …) or a
+GaitWatch code (``RS`` right shank … ``TR`` trunk). Every table of words is here, once.
 
 The unit the values are in, where the header states it (:data:`STATED_UNITS`), is read
 from one of three places, the first found:
@@ -69,6 +70,12 @@ AUX_WORDS: dict[str, str] = {
     **dict.fromkeys(("bat", "battery", "vbat", "anbat", "voltage"), "battery"),
 }
 PRESSURE_WORDS = frozenset(("pressure", "press", "fsr", "force", "grf", "load"))
+#: Words that make a pressure column a barometer's (an auxiliary channel, not a foot's cell:
+#: Shimmer's ``Pressure_BMP280_CAL``).
+BAROMETER_WORDS = frozenset(
+    ("baro", "barometer", "barometric", "air", "atmospheric", "altitude", "bmp085", "bmp180",
+     "bmp280", "bmp388", "bmp390", "bme280", "lps22", "lps22hb", "ms5611", "dps310")
+)  # fmt: skip
 SIDE_WORDS: dict[str, Side] = {
     **dict.fromkeys(("left", "l", "lt", "lft"), "left"),
     **dict.fromkeys(("right", "r", "rt", "rgt"), "right"),
@@ -353,6 +360,10 @@ def _guess_from_words(name: str, ws: list[str]) -> NameGuess:
             side, segment, other = _unit_of(rest)
             return NameGuess("sensor", "aux", AUX_WORDS[w], None, side, segment, (),
                              f"name {name!r}: {AUX_WORDS[w]}")  # fmt: skip
+        if w in PRESSURE_WORDS and any(r in BAROMETER_WORDS for r in rest):
+            side, segment, other = _unit_of(rest)
+            return NameGuess("sensor", "aux", "air_pressure", None, side, segment, (),
+                             f"name {name!r}: air pressure (a barometer)")  # fmt: skip
         if w in PRESSURE_WORDS:
             side, segment, other = _unit_of(rest)
             cell = "_".join(other) or "cell"
