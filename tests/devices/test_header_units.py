@@ -39,7 +39,8 @@ from gaitscope.devices import parse_device
         ("accel_x_ms2", "acc", "x", "m/s^2"),
         ("GYRO_X_DPS", "gyr", "x", "deg/s"),  # any case where case does not matter
         ("left_shank_acc_y_m_s_2", "acc", "y", "m/s^2"),
-        ("ax_raw", "acc", "x", "counts"),
+        ("ax_raw", "acc", "x", None),  # raw says unfiltered as often as counts: values decide
+        ("acc_x_raw_g", "acc", "x", "g"),
     ],
 )
 def test_a_unit_as_the_last_word_of_a_sensor_axis(
@@ -358,3 +359,118 @@ def test_axes_whose_last_words_state_different_units_are_flagged(tmp_path: Path)
     path = _write(tmp_path / "s.csv", ["t_s", "acc_x_g", "acc_y_mps2", "acc_z_g"], t, 3, 0.5)
     proposal = propose_device(sniff_file(path), device_id="s")
     assert any("the axes' names state different units" in e for e in proposal.edits)
+
+
+# --- what the review of the first version found ------------------------------------------
+
+
+def test_raw_floats_are_physical_values_not_counts(tmp_path: Path) -> None:
+    """``acc_x_raw`` (unfiltered) over values in g: counts would refuse every sample; whole
+    numbers under the same names stay counts to calibrate."""
+    t = np.arange(300) / 100.0
+    names = ["time", "acc_x_raw", "acc_y_raw", "acc_z_raw"]
+    path = _write(tmp_path / "raw.csv", names, t, 3, 0.5)
+    proposal = propose_device(sniff_file(path), device_id="raw")
+    acc = yaml.safe_load(proposal.yaml)["units"][0]["sensors"]["acc"]
+    assert acc["raw_unit"] == "g" and acc["calibration"] == "none"
+    rec = _read_back(path, proposal)
+    values = np.loadtxt(path, delimiter=",", skiprows=1)
+    assert np.array_equal(rec.raw(proposal.spec.units[0].id, "acc").values, values[:, 1:4])
+    counts = tmp_path / "counts.csv"
+    rows = "\n".join(f"{k / 100:.2f},{512 + k % 7},{500 - k % 5},{830 + k % 3}" for k in range(300))
+    counts.write_text(",".join(names) + "\n" + rows + "\n")
+    whole = yaml.safe_load(propose_device(sniff_file(counts), device_id="c").yaml)
+    assert whole["units"][0]["sensors"]["acc"]["raw_unit"] == "counts"
+
+
+def test_a_bracketed_raw_over_floats_is_an_edit(tmp_path: Path) -> None:
+    t = np.arange(300) / 100.0
+    names = ["time", "acc_x [raw]", "acc_y [raw]", "acc_z [raw]"]
+    proposal = propose_device(
+        sniff_file(_write(tmp_path / "r.csv", names, t, 3, 0.5)), device_id="r"
+    )
+    assert proposal.spec.units[0].sensors["acc"].raw_unit == "g"
+    assert any("says raw counts but the values are not whole numbers" in e for e in proposal.edits)
+
+
+def test_one_acceleration_in_three_units_keeps_every_column(tmp_path: Path) -> None:
+    """A phone app's export: the same axes in g, m/s^2 and mg. Every column is read, none is
+    overwritten by another with the same name once the unit is left out."""
+    t = np.arange(200) / 100.0
+    names = ["time", "acc_x", "acc_y", "acc_z", "acc_x_mps2", "acc_y_mps2", "acc_z_mps2",
+             "acc_x_mg", "acc_y_mg", "acc_z_mg"]  # fmt: skip
+    path = _write(tmp_path / "three.csv", names, t, 9, 0.5)
+    proposal = propose_device(sniff_file(path), device_id="three")
+    read = {
+        str(axis["channel"])
+        for unit in yaml.safe_load(proposal.yaml)["units"]
+        for sensor in unit["sensors"].values()
+        for axis in sensor["axes"].values()
+    }
+    assert read == set(names[1:])
+    _read_back(path, proposal)
+
+
+def test_a_force_plate_moment_is_no_magnetometer(tmp_path: Path) -> None:
+    """Vicon's force plate export: ``Mx`` over ``N.mm`` is a moment, not a magnetometer's x."""
+    path = tmp_path / "vicon.csv"
+    rows = "\n".join(f"{k},0,{k % 5}.0,1.0,700.{k % 9},12.5,-3.0,40.{k % 7}" for k in range(200))
+    path.write_text("Frame,Sub Frame,Fx,Fy,Fz,Mx,My,Mz\n,,N,N,N,N.mm,N.mm,N.mm\n" + rows + "\n")
+    found = sniff_file(path)
+    moments = [c for c in found.columns if (c.name or "").startswith("M")]
+    assert moments and all(c.guess.sensor != "mag" for c in moments)
+    proposal = propose_device(found, device_id="plate")
+    assert all("mag" not in u.sensors for u in proposal.spec.units)
+
+
+def test_a_time_unit_that_gives_no_plausible_rate_is_not_trusted(tmp_path: Path) -> None:
+    """``t_s`` rising by 10 would be 0.1 Hz: the values' own unit (ms, 100 Hz) is taken, and
+    the reason says why."""
+    path = tmp_path / "t.csv"
+    rows = "\n".join(f"{10 * k},0.01,0.02,0.98" for k in range(200))
+    path.write_text("t_s,acc_x,acc_y,acc_z\n" + rows + "\n")
+    time = next(c for c in sniff_file(path).columns if c.name == "t_s")
+    assert time.guess.time_unit == "ms"
+    assert "100 Hz" in time.guess.reason and "in s as named it would be 0.1 Hz" in time.guess.reason
+
+
+def test_rad_s_beyond_any_gyroscope_is_an_edit(tmp_path: Path) -> None:
+    t = np.arange(200) / 100.0
+    names = ["time", "gyr_x_rads", "gyr_y_rads", "gyr_z_rads"]
+    proposal = propose_device(
+        sniff_file(_write(tmp_path / "g.csv", names, t, 3, 80.0)), device_id="g"
+    )
+    assert any("beyond any gyroscope's range in rad/s" in e for e in proposal.edits)
+    slow = propose_device(sniff_file(_write(tmp_path / "s.csv", names, t, 3, 2.0)), device_id="s")
+    assert not any("beyond any gyroscope" in e for e in slow.edits)
+
+
+@pytest.mark.parametrize(
+    ("name", "sensor"),
+    [
+        ("air_bladder_pressure_L", "pressure"),  # a pneumatic insole's cell
+        ("heel_pressure_air", "pressure"),
+        ("Pressure_BMP280_CAL", "aux"),  # a barometer
+        ("baro_pressure", "aux"),
+    ],
+)
+def test_air_pressure_under_a_foot_is_a_cell_a_barometer_is_not(name: str, sensor: str) -> None:
+    assert guess_from_name(name).sensor == sensor
+
+
+def test_a_data_row_with_missing_values_is_no_unit_row() -> None:
+    assert not is_unit_row(["0.00", "-", "-", "-"])
+    assert not is_unit_row(["nan", "NaN", "-"])
+    assert is_unit_row(["ms", "-", "m/(s^2)", "deg/s"])
+
+
+@pytest.mark.parametrize(
+    ("cell", "unit"),
+    [("Seconds", "s"), ("MS", "ms"), ("Deg/s", "deg/s"), ("DEG/S", "deg/s"), ("Rad/s", "rad/s"),
+     ("UT", "uT"), ("M/S^2", "m/s^2"), ("Degrees", "deg"), ("g", "g"), ("G", "G"),
+     ("mg", "mg"), ("MG", None), ("mG", None)],
+)  # fmt: skip
+def test_unit_cells_in_any_case_where_case_says_nothing(cell: str, unit: str | None) -> None:
+    from gaitscope.describe._sniff_names import unit_in_cell
+
+    assert unit_in_cell(cell) == unit

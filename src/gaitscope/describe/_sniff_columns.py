@@ -91,6 +91,11 @@ def _wrap(v: NDArray[np.float64], step: float, back: NDArray[np.bool_]) -> int |
     return None
 
 
+#: Sampling rates (Hz) a body-worn sensor records at: a time unit stated in a name that
+#: gives a rate outside them is not the unit the values are in (``t_s`` rising by 10).
+PLAUSIBLE_HZ = (0.5, 20_000.0)
+
+
 def guess_time(values: NDArray[np.float64], unit_from_name: str | None) -> TimeGuess | None:
     """Whether ``values`` are time stamps or a sample counter, and how."""
     v = values[np.isfinite(values)]
@@ -112,15 +117,19 @@ def guess_time(values: NDArray[np.float64], unit_from_name: str | None) -> TimeG
         wrap = _wrap(v, step, back)
         if wrap is None:
             return None
-    unit = unit_from_name
-    if unit is None:
-        if integer and step == 1:
-            unit = "samples"
-        elif step < 1:
-            unit = "s"
-        else:
-            unit = "ms" if step < 1000 else "us"
+    if integer and step == 1:
+        by_values = "samples"
+    elif step < 1:
+        by_values = "s"
+    else:
+        by_values = "ms" if step < 1000 else "us"
+    unit, note = unit_from_name or by_values, ""
+    if unit_from_name is not None and unit_from_name not in ("samples", by_values):
+        stated_fs = 1.0 / (step * SECONDS_PER[unit_from_name])
+        if not PLAUSIBLE_HZ[0] <= stated_fs <= PLAUSIBLE_HZ[1]:  # the name's unit cannot be
+            unit = by_values
+            note = f"; in {unit_from_name} as named it would be {stated_fs:.4g} Hz"
     fs = None if unit == "samples" else 1.0 / (step * SECONDS_PER[unit])
     wraps = f", wrapping at {wrap}" if wrap else ""
     rate = f" ({fs:.4g} Hz)" if fs else ""
-    return TimeGuess(unit, wrap, step, fs, f"rises by {step:g} {unit}{wraps}{rate}")
+    return TimeGuess(unit, wrap, step, fs, f"rises by {step:g} {unit}{wraps}{rate}{note}")

@@ -10,9 +10,10 @@ read without them and the units from them.
 
 A header row below the first is a unit row when at least half of its non-empty cells are
 unit words (:data:`~gaitscope.describe._sniff_names.STATED_UNITS`, ``ROW_UNITS``,
-``OTHER_UNIT_WORDS``, calibration and no-unit words; a trailing ``*`` dropped) and none of
-its cells names a sensor axis. Unit rows are the rows from the bottom of the header up to
-the first that is not one; the rows above them are the names.
+``OTHER_UNIT_WORDS``, calibration and no-unit words; a trailing ``*`` dropped), none of its
+other cells names a sensor, a reference or an auxiliary channel, and none is a number.
+Unit rows are the rows from the bottom of the header up to the first that is not one; the
+rows above them are the names.
 """
 
 from __future__ import annotations
@@ -43,10 +44,19 @@ def is_unit_word(cell: str) -> bool:
     )
 
 
+def _is_number(cell: str) -> bool:
+    try:
+        float(_clean(cell))
+    except ValueError:
+        return False
+    return True
+
+
 def is_unit_row(cells: list[str]) -> bool:
-    """Whether a header row (not the first) holds units rather than names."""
+    """Whether a header row (not the first) holds units rather than names (a row with a
+    number in it is data: ``0.00,-,-,-`` is a sample with missing values)."""
     filled = [c for c in cells if _clean(c)]
-    if not filled:
+    if not filled or any(_is_number(c) for c in filled):
         return False
     if any(guess_from_name(c).role == "sensor" and not is_unit_word(c) for c in filled):
         return False

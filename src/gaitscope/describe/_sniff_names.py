@@ -8,7 +8,7 @@ joined (``acc_x``, ``GyrX``, ``Ax``, ``Hz``), with at most a range word between 
 after them (``Gyro_X_CAL``); a pressure word with a barometer word (``Pressure_BMP280``) is
 air pressure, an auxiliary channel, not a foot's cell; the remaining words name the unit: a
 side (``left``, ``R``), a segment (``shank``, ``thigh``, ``foot``, ``arm``, ``trunk`` …) or a
-GaitWatch code (``RS`` right shank … ``TR`` trunk). Every table of words is here, once.
+GaitWatch code (``RS`` right shank … ``TR`` trunk). The tables of words are all here.
 
 The unit the values are in, where the header states it (:data:`STATED_UNITS`), is read
 from one of three places, the first found:
@@ -71,9 +71,10 @@ AUX_WORDS: dict[str, str] = {
 }
 PRESSURE_WORDS = frozenset(("pressure", "press", "fsr", "force", "grf", "load"))
 #: Words that make a pressure column a barometer's (an auxiliary channel, not a foot's cell:
-#: Shimmer's ``Pressure_BMP280_CAL``).
+#: Shimmer's ``Pressure_BMP280_CAL``). Not ``air``: pneumatic insoles measure the air pressure
+#: in bladders under the foot (``air_bladder_pressure_L`` is a foot's cell).
 BAROMETER_WORDS = frozenset(
-    ("baro", "barometer", "barometric", "air", "atmospheric", "altitude", "bmp085", "bmp180",
+    ("baro", "barometer", "barometric", "atmospheric", "bmp085", "bmp180",
      "bmp280", "bmp388", "bmp390", "bme280", "lps22", "lps22hb", "ms5611", "dps310")
 )  # fmt: skip
 SIDE_WORDS: dict[str, Side] = {
@@ -148,6 +149,13 @@ OTHER_UNIT_WORDS = frozenset(
      "hpa", "mbar", "bar", "%", "c", "°c", "degc", "degrees celsius", "celsius", "k", "bpm",
      "hz", "rpm", "mmhg", "m", "mm", "cm", "lux")
 )  # fmt: skip
+#: Units of forces, moments and lengths: a column stating one is no IMU axis, whatever its
+#: name (a force plate's moment ``Mx`` in ``N.mm`` is not a magnetometer's x).
+NON_IMU_UNIT_WORDS = frozenset(
+    ("n", "kn", "n.mm", "n.m", "nm", "nmm", "n*m", "n·m", "n mm", "n m", "kg", "lbf", "lb",
+     "mm", "cm", "m", "kpa", "pa", "hpa", "mbar", "mv", "v", "ma", "%", "c", "°c", "degc",
+     "bpm", "lux")
+)  # fmt: skip
 #: Units a name's last word (or last two or three, joined by ``_``) states, written exactly
 #: so where case matters (``g`` gravity, ``G`` gauss, ``mg`` milli-g).
 LAST_WORD_UNITS_EXACT: dict[str, str] = {
@@ -166,10 +174,12 @@ LAST_WORD_UNITS: dict[str, str] = {
     **dict.fromkeys(("s", "sec", "secs", "seconds"), "s"),
     **dict.fromkeys(("ms", "msec", "millis", "milliseconds"), "ms"),
     **dict.fromkeys(("us", "usec", "micros", "microseconds"), "us"),
-    **dict.fromkeys(("raw", "counts", "lsb", "adc"), "counts"),
+    **dict.fromkeys(("counts", "lsb", "adc"), "counts"),
 }  # fmt: skip
-#: Words after a sensor axis that only say the values are calibrated (Shimmer's ``_CAL``).
-TRAILING_CALIBRATION_WORDS = frozenset(("cal", "calibrated"))
+#: Words after a sensor axis that say how the values were processed, not their unit
+#: (Shimmer's ``_CAL``; ``acc_x_raw`` is as often unfiltered g as converter counts, so the
+#: values decide).
+TRAILING_CALIBRATION_WORDS = frozenset(("cal", "calibrated", "raw", "uncal", "uncalibrated"))
 #: Words between a sensor word and its axis (Shimmer's ``Accel_LN_X``, ``Accel_WR_X``).
 RANGE_WORDS = frozenset(("ln", "wr"))
 
@@ -250,11 +260,25 @@ def _sensor_axis(ws: list[str]) -> tuple[str, str, int] | None:
     return None
 
 
+#: :data:`STATED_UNITS` in lower case, for cells written in another case (``Seconds``,
+#: ``DEG/S``, ``UT``), without the units whose case is their meaning (``g``/``G``, ``mg``).
+_STATED_ANY_CASE = {
+    k.lower(): v for k, v in STATED_UNITS.items() if k.lower() not in ("g", "mg", "gs")
+}
+
+
 def unit_in_cell(cell: str) -> str | None:
     """The unit a header cell (a bracketed unit, a unit row's cell) writes, in GaitScope's
-    spelling (None when GaitScope does not know it)."""
+    spelling (None when GaitScope does not know it). Case matters only where it is the
+    meaning: ``g`` gravity, ``G`` gauss, ``mg`` milli-g."""
     text = cell.strip().strip('"').strip().rstrip("*").strip()
-    return STATED_UNITS.get(text) or ROW_UNITS.get(text) or ROW_UNITS.get(text.lower())
+    lower = text.lower()
+    return (
+        STATED_UNITS.get(text)
+        or ROW_UNITS.get(text)
+        or ROW_UNITS.get(lower)
+        or _STATED_ANY_CASE.get(lower)
+    )
 
 
 def _last_word_unit(bare: str) -> tuple[str, str, str | None] | None:
@@ -314,6 +338,11 @@ def guess_from_name(name: str, unit_cell: str | None = None) -> NameGuess:
     guess = _guess_from_words(name, words(bare))
     if written is None:
         return guess
+    if _names_an_axis_or_time(guess) and guess.role == "sensor" and _non_imu(written, stated):
+        return NameGuess(
+            "sensor", "aux", None, None, guess.side, guess.segment, guess.unit_words,
+            f"name {name!r} in {written!r}: a force, moment or length, not an IMU axis",
+        )  # fmt: skip
     if guess.role == "time" and stated in ("s", "ms", "us"):
         guess = replace(guess, time_unit=stated)
     row = " (the unit row)" if unit_cell is not None else ""
@@ -325,6 +354,11 @@ def guess_from_name(name: str, unit_cell: str | None = None) -> NameGuess:
         said = f", in {written!r}{row} (a unit GaitScope does not know)"
     reason = guess.reason + said if guess.reason else ""
     return replace(guess, stated_unit=stated, written_unit=written, reason=reason)
+
+
+def _non_imu(written: str, stated: str | None) -> bool:
+    """Whether a stated unit is one no accelerometer, gyroscope or magnetometer reads in."""
+    return stated == "N" or written.strip().strip('"').strip().lower() in NON_IMU_UNIT_WORDS
 
 
 def _guess_from_words(name: str, ws: list[str]) -> NameGuess:

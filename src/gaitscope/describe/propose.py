@@ -19,6 +19,7 @@ What cannot be guessed (axis signs, segments, a sample counter's rate) is listed
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 from collections.abc import Iterable
@@ -82,6 +83,10 @@ def _largest(columns: Iterable[SniffedColumn]) -> float:
     return max((max(abs(c.stats.min), abs(c.stats.max)) for c in columns if c.stats), default=0)
 
 
+#: The largest rate (rad/s) a body-worn gyroscope reads (±2000 °/s is 34.9 rad/s).
+MAX_RAD_S = 35.0
+
+
 def _physical_unit(sensor: str, columns: list[SniffedColumn]) -> str:
     """The raw unit physical values are in, from their size (UNKNOWN_UNIT when unclear)."""
     if sensor == "acc":
@@ -141,6 +146,8 @@ def _units(sniff: SniffResult) -> list[_Unit]:
         if axis in axes:  # the same axis twice: keep the second as an auxiliary channel
             sensor, axis = "aux", c.axis_name
             axes = unit.sensors.setdefault(sensor, {})
+        if axis in axes:  # that name taken too (acc_x in m/s^2 and in mg): number it
+            axis = next(f"{axis}_{k}" for k in itertools.count(2) if f"{axis}_{k}" not in axes)
         axes[axis] = c
     # a unit without a segment joins the one unit of its side that has one (IMU + insole)
     for key, unit in list(units.items()):
@@ -165,7 +172,14 @@ def _sensor_spec(
     if stated:  # more than one
         said = ", ".join(f"{c.name}: {c.guess.unit or 'none'}" for c in columns)
         edits.append(f"{where}: the axes' names state different units ({said}); check raw_unit")
-    if named == "counts" or (named is None and all(c.dtype == "int" for c in columns)):
+    whole_numbers = all(c.dtype == "int" for c in columns)
+    if named == "counts" and not whole_numbers:
+        edits.append(
+            f"{where}: the header says raw counts but the values are not whole numbers; read "
+            "as physical values by their size, check raw_unit"
+        )
+        named = None
+    if named == "counts" or (named is None and whole_numbers):
         unit, calibration = COUNT_SENSORS[sensor]
         spec.update(raw_unit="counts", unit=unit, calibration=calibration)
         adc = _adc_range(columns, whole) if sensor in ("acc", "gyr") else None
@@ -181,9 +195,8 @@ def _sensor_spec(
         spec.update(raw_unit=UNKNOWN_UNIT, unit=DISPLAY_UNITS.get(sensor, UNKNOWN_UNIT))
         spec["calibration"] = "none"
         edits.append(
-            f"{where}: the header states arbitrary units (a Shimmer's local_flux: neither uT "
-            "nor G, and not guessed from the values' size); give raw_unit and unit if its "
-            "scale is known"
+            f"{where}: the header states arbitrary units (a.u., local_flux: no scale, and none "
+            "guessed from the values' size); give raw_unit and unit if the scale is known"
         )
     else:
         by_size = _physical_unit(sensor, columns)
@@ -192,6 +205,11 @@ def _sensor_spec(
             edits.append(
                 f"{where}: the names say {named} but the values' size looks like {by_size}; "
                 "check raw_unit"
+            )
+        if named == "rad/s" and _largest(columns) > MAX_RAD_S:
+            edits.append(
+                f"{where}: the names say rad/s but values reach {_largest(columns):g}, beyond "
+                f"any gyroscope's range in rad/s (~{MAX_RAD_S:g}); deg/s? check raw_unit"
             )
         unit = DISPLAY_UNITS.get(sensor, raw)
         spec.update(raw_unit=raw, unit=unit, calibration="none")
