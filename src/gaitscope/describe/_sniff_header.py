@@ -24,18 +24,15 @@ from gaitscope.describe._sniff_names import (
     CALIBRATION_WORDS,
     NO_UNIT_WORDS,
     OTHER_UNIT_WORDS,
+    clean_cell,
     guess_from_name,
     unit_in_cell,
 )
 
 
-def _clean(cell: str) -> str:
-    return cell.strip().strip('"').strip().rstrip("*").strip()
-
-
 def is_unit_word(cell: str) -> bool:
     """Whether a header cell is a unit, a calibration word (``CAL``, ``RAW``) or ``no_units``."""
-    text = _clean(cell).lower()
+    text = clean_cell(cell).lower()
     return bool(text) and (
         unit_in_cell(cell) is not None
         or text in CALIBRATION_WORDS
@@ -46,7 +43,7 @@ def is_unit_word(cell: str) -> bool:
 
 def _is_number(cell: str) -> bool:
     try:
-        float(_clean(cell))
+        float(clean_cell(cell))
     except ValueError:
         return False
     return True
@@ -55,7 +52,7 @@ def _is_number(cell: str) -> bool:
 def is_unit_row(cells: list[str]) -> bool:
     """Whether a header row (not the first) holds units rather than names (a row with a
     number in it is data: ``0.00,-,-,-`` is a sample with missing values)."""
-    filled = [c for c in cells if _clean(c)]
+    filled = [c for c in cells if clean_cell(c)]
     if not filled or any(_is_number(c) for c in filled):
         return False
     if any(guess_from_name(c).role == "sensor" and not is_unit_word(c) for c in filled):
@@ -67,14 +64,11 @@ def column_unit(cells: list[str]) -> str | None:
     """What a column's cells in the unit rows say its unit is, as written: the last that is
     neither a calibration nor a no-unit word; ``RAW`` when only that says something; else
     None (``CAL`` alone, ``no_units``)."""
-    said = [
-        _clean(c)
-        for c in cells
-        if _clean(c) and _clean(c).lower() not in CALIBRATION_WORDS | NO_UNIT_WORDS
-    ]
+    cleaned = [clean_cell(c) for c in cells]
+    said = [c for c in cleaned if c and c.lower() not in CALIBRATION_WORDS | NO_UNIT_WORDS]
     if said:
         return said[-1]
-    raw = [_clean(c) for c in cells if _clean(c).lower() == "raw"]
+    raw = [c for c in cleaned if c.lower() == "raw"]
     return raw[-1] if raw else None
 
 

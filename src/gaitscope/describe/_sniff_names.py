@@ -267,11 +267,16 @@ _STATED_ANY_CASE = {
 }
 
 
+def clean_cell(cell: str) -> str:
+    """A header cell without the spaces and quotes around it and Consensys's trailing ``*``."""
+    return cell.strip().strip('"').strip().rstrip("*").strip()
+
+
 def unit_in_cell(cell: str) -> str | None:
     """The unit a header cell (a bracketed unit, a unit row's cell) writes, in GaitScope's
     spelling (None when GaitScope does not know it). Case matters only where it is the
     meaning: ``g`` gravity, ``G`` gauss, ``mg`` milli-g."""
-    text = cell.strip().strip('"').strip().rstrip("*").strip()
+    text = clean_cell(cell)
     lower = text.lower()
     return (
         STATED_UNITS.get(text)
@@ -358,7 +363,7 @@ def guess_from_name(name: str, unit_cell: str | None = None) -> NameGuess:
 
 def _non_imu(written: str, stated: str | None) -> bool:
     """Whether a stated unit is one no accelerometer, gyroscope or magnetometer reads in."""
-    return stated == "N" or written.strip().strip('"').strip().lower() in NON_IMU_UNIT_WORDS
+    return stated == "N" or clean_cell(written).lower() in NON_IMU_UNIT_WORDS
 
 
 def _guess_from_words(name: str, ws: list[str]) -> NameGuess:
