@@ -299,15 +299,27 @@ def test_pendulum_excursions_are_the_double_integral_s_range_in_sample_order() -
 
     rng = np.random.default_rng(2)
     time = np.cumsum(rng.uniform(0.007, 0.009, 2000))
-    acc = np.sin(time * 11.0) + 0.1 * rng.normal(size=2000)
+    vertical = np.sin(time * 11.0) + 0.1 * rng.normal(size=2000)
     start = rng.integers(0, 1900, 60)
     stop = start + rng.integers(0, 100, 60)
     start[:3], stop[:3] = -1, -1  # windows the strides could not place
-    got = vertical_excursions(acc, time, start, stop, longest_window(start, stop))
+    # windows measured again: the same samples (a stride's second step, the next one's first),
+    # and the same first sample with another last one (not the same window)
+    start[40:50], stop[40:50] = start[10:20], stop[10:20]
+    start[50:55], stop[50:55] = start[20:25], stop[20:25] + 3
+    acc = vertical * 9.80665  # the NumPy product the kernel makes value by value
+    got = vertical_excursions(vertical, 9.80665, time, start, stop, longest_window(start, stop))
     want = [np.nan if a < 0 or b <= a + 1 else _python_excursion(acc, time, a, b)
             for a, b in zip(start, stop, strict=True)]  # fmt: skip
     assert np.array_equal(got, np.array(want), equal_nan=True)
-    assert np.isfinite(got[3:]).sum() > 50
+    assert np.isfinite(got[3:]).sum() > 40
+    assert np.array_equal(got[40:50], got[10:20], equal_nan=True)
+    empty = np.zeros(0, dtype=np.int64)
+    assert vertical_excursions(vertical, 9.80665, time, empty, empty, 0).shape == (0,)
+    one = np.array([5]), np.array([9])  # one window
+    assert vertical_excursions(vertical, 1.0, time, *one, 5)[0] == _python_excursion(
+        vertical, time, 5, 9
+    )
     assert longest_window(start, stop) == int((stop - start)[3:].max()) + 1
     assert longest_window(start[:3], stop[:3]) == 0
 
@@ -346,23 +358,6 @@ def test_window_indices_are_numpy_s_searchsorted_windows(order: str) -> None:
     got_a, got_b = _window_indices(time, start, stop)
     assert np.array_equal(got_a, a) and np.array_equal(got_b, b)
     assert (got_a >= 0).sum() > 300 and (got_a[10:15] == -1).all()
-
-
-def test_first_event_between_is_the_numpy_search() -> None:
-    from gaitscope.gait._strides import _first_after
-
-    rng = np.random.default_rng(8)
-    times = np.sort(rng.uniform(0.0, 100.0, 300))
-    lo = rng.uniform(-5.0, 105.0, 500)
-    hi = lo + rng.uniform(-1.0, 3.0, 500)
-    lo[:5], hi[5:10] = np.nan, np.nan
-    lo[10:15] = times[10:15]  # strictly after: the time itself is not inside
-    i = np.searchsorted(times, lo, side="right")  # the NumPy statements it replaces
-    found = np.where(i < times.shape[0], times[np.minimum(i, times.shape[0] - 1)], np.nan)
-    expected = np.where(found < hi, found, np.nan)
-    got = _first_after(times, lo, hi)
-    assert np.array_equal(got, expected, equal_nan=True)
-    assert np.isfinite(got).sum() > 100
 
 
 def test_sway_windows_with_unusable_samples_are_dropped_as_their_minimum_said() -> None:

@@ -28,9 +28,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from gaitscope.gait._registry import GaitAlgorithmInfo
+from gaitscope.gait._stride_kernel import side_strides
 from gaitscope.gait._types import SIDES, Events, FloatArray, GaitUnit, StrideFrame, other_side
 
 #: Margin (s) around a stride inside which unusable samples exclude it.
@@ -131,47 +131,18 @@ def resolve_coinciding_swings(sources: dict[str, SideSource]) -> dict[str, SideS
     return out
 
 
-def _first_between(times: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
-    """For each (lo, hi): the first of ``times`` (sorted) strictly inside, else NaN."""
-    if times.shape[0] == 0:
-        return np.full(lo.shape[0], np.nan)
-    return _first_after(
-        np.ascontiguousarray(times, dtype=np.float64), np.ascontiguousarray(lo, dtype=np.float64),
-        np.ascontiguousarray(hi, dtype=np.float64),
-    )  # fmt: skip
+def _counts(mask: np.ndarray) -> np.ndarray:
+    """``mask``'s running count from 0 (N + 1 values), empty when it is False throughout."""
+    return np.concatenate(([0], np.cumsum(mask))) if mask.any() else _NO_COUNT
 
 
-@njit(cache=True, nogil=True)
-def _first_after(times: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
-    """:func:`_first_between` in one pass: the first time after each ``lo``
-    (``np.searchsorted(times, lo, side="right")``) when it is before ``hi``."""
-    out = np.empty(lo.shape[0])
-    m = times.shape[0]
-    for k in range(lo.shape[0]):
-        i = np.searchsorted(times, lo[k], side="right")
-        out[k] = times[i] if i < m and times[i] < hi[k] else np.nan
-    return out
+#: The running count of a mask False throughout (:func:`_counts`).
+_NO_COUNT = np.zeros(0, dtype=np.int64)
+_NO_TIMES = np.zeros(0)
 
 
-def _any_between(mask: np.ndarray, time: FloatArray, lo: FloatArray, hi: FloatArray) -> np.ndarray:
-    """For each (lo, hi): whether ``mask`` is True at any sample time in [lo, hi]."""
-    return _any_counted(_counts(mask), time, lo, hi, lo.shape[0])
-
-
-def _counts(mask: np.ndarray) -> np.ndarray | None:
-    """``mask``'s running count from 0 (N + 1 values), None when it is False throughout."""
-    return np.concatenate(([0], np.cumsum(mask))) if mask.any() else None
-
-
-def _any_counted(
-    count: np.ndarray | None, time: FloatArray, lo: FloatArray, hi: FloatArray, n: int
-) -> np.ndarray:
-    """:func:`_any_between` from the mask's :func:`_counts` (``n``: the number of windows)."""
-    if count is None:
-        return np.zeros(n, dtype=bool)
-    a = np.searchsorted(time, lo, side="left")
-    b = np.searchsorted(time, hi, side="right")
-    return np.asarray(count[b] - count[a] > 0)
+def _times(values: FloatArray) -> FloatArray:
+    return np.ascontiguousarray(values, dtype=np.float64)
 
 
 def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUnit]) -> StrideFrame:
@@ -184,66 +155,41 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
     # each side's contacts, and each unit's unusable-sample counts, once (a trunk unit is
     # both sides' source)
     contacts = {side: src.events.contacts(src.side) for side, src in sources.items()}
-    unusable: dict[tuple[str, tuple[str, ...]], np.ndarray | None] = {}
+    unusable: dict[tuple[str, tuple[str, ...]], np.ndarray] = {}
     for side in SIDES:
         src = sources.get(side)
         if src is None:
             continue
         ev = src.events
-        ic = contacts[side] if src.side == side else ev.contacts(side)
-        lo, hi = ic[:-1], ic[1:]
-        n = lo.shape[0]
-        fc_all = ev.of("final_contact") if ev.contact_sides is None else np.zeros(0)
-        ms_all = ev.of("mid_swing") if ev.contact_sides is None else np.zeros(0)
-        fc = _first_between(fc_all, lo, hi)
-        ms = _first_between(ms_all, lo, hi)
+        ic = _times(contacts[side] if src.side == side else ev.contacts(side))
+        own = ev.contact_sides is None  # the source's own final contacts and mid-swings
+        other, o_fc, o_ms = _NO_TIMES, _NO_TIMES, _NO_TIMES
         opp = sources.get(other_side(side))
         if opp is not None:
-            oic = _first_between(contacts[other_side(side)], lo, hi)
-            o_fc = (
-                opp.events.of("final_contact") if opp.events.contact_sides is None else np.zeros(0)
-            )
-            ofc = _first_between(o_fc, lo, hi)
-            o_ms = opp.events.of("mid_swing") if opp.events.contact_sides is None else np.zeros(0)
-        else:
-            oic = ofc = np.full(n, np.nan)
-            o_ms = np.zeros(0)
-        reason = np.full(n, "", dtype=object)
+            other = _times(contacts[other_side(side)])
+            if opp.events.contact_sides is None:
+                o_fc = _times(opp.events.of("final_contact"))
+                o_ms = _times(opp.events.of("mid_swing")) if own else _NO_TIMES
         unit = units[ev.unit]
-
-        def flag(mask: np.ndarray, text: str, reason: np.ndarray = reason) -> None:
-            if mask.any():  # (no stride flagged: no pass over the reasons, Python strings)
-                reason[mask & (reason == "")] = text
-
         key = (ev.unit, tuple(src.info.requires))
         if key not in unusable:
             unusable[key] = _counts(~unit.usable(src.info.requires))
-        flag(
-            _any_counted(unusable[key], unit.time, lo - EDGE_S, hi + EDGE_S, n),
-            f"gap or unusable samples in {unit.label}",
-        )
         gyr_sat = unit.saturated.get("gyr")
-        if gyr_sat is not None:
-            swing_start = np.where(np.isfinite(fc), fc, lo)
-            flag(
-                _any_between(gyr_sat, unit.time, swing_start, hi),
-                f"saturated gyroscope ({unit.label}) during swing",
-            )
-        if opp is not None:
-            other = contacts[other_side(side)]
-            span = hi - lo
-            near = np.isfinite(_first_between(other, lo - span, hi + span))
-            frac = (oic - lo) / span
-            apart = ~(np.isfinite(frac) & (frac >= ALTERNATION[0]) & (frac <= ALTERNATION[1]))
-            flag(
-                near & apart, "the feet's contacts do not alternate (a spurious or missed contact)"
-            )
-        if ev.contact_sides is None:
-            if "final_contact" in src.info.outputs:
-                flag(~np.isfinite(fc), "no final contact found")
-            if o_ms.shape[0]:
-                both = np.isfinite(_first_between(o_ms, np.where(np.isfinite(fc), fc, hi), hi))
-                flag(both, "both legs swing at once (not walking)")
+        fc, ms, oic, ofc, code = side_strides(
+            ic, _times(ev.of("final_contact")) if own else _NO_TIMES,
+            _times(ev.of("mid_swing")) if own else _NO_TIMES, other, o_fc, o_ms,
+            _times(unit.time), unusable[key], _NO_COUNT if gyr_sat is None else _counts(gyr_sat),
+            EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
+        )  # fmt: skip
+        lo, hi = ic[:-1], ic[1:]
+        n = lo.shape[0]
+        reasons = np.array(
+            ("", f"gap or unusable samples in {unit.label}",
+             f"saturated gyroscope ({unit.label}) during swing",
+             "the feet's contacts do not alternate (a spurious or missed contact)",
+             "no final contact found", "both legs swing at once (not walking)"), dtype=object,
+        )  # fmt: skip
+        reason = reasons[code]
         labels.append((side, src.label))
         parts.append(
             {

@@ -39,25 +39,35 @@ PARAMS = (
 
 @njit(cache=True, nogil=True)
 def vertical_excursions(
-    acc: FloatArray, time: FloatArray, start: np.ndarray, stop: np.ndarray, longest: int
-) -> FloatArray:
-    """Per window: the vertical acceleration (m/s²) integrated twice (trapezoids), the
+    vertical: FloatArray, scale: float, time: FloatArray, start: np.ndarray, stop: np.ndarray,
+    longest: int,
+) -> FloatArray:  # fmt: skip
+    """Per window: the vertical acceleration (``vertical * scale``, m/s², each product as
+    NumPy's ``vertical * scale`` gives it) integrated twice (trapezoids), the
     velocity's mean and the position's linear drift removed, and the position's range (m).
     NaN for empty windows (``start < 0``). Two buffers of ``longest`` samples (at least the
-    longest window's) serve every window."""
+    longest window's) serve every window. A window of the same samples as the last one
+    measured from its first sample (a stride's second step is the next stride's first) takes
+    that one's range: the same operations on the same values."""
     k = start.shape[0]
     out = np.full(k, np.nan)
     v = np.empty(longest)
     p = np.empty(longest)
+    last = np.full(vertical.shape[0], -1, dtype=np.int64)  # last window measured from a sample
     for w in range(k):
         a, b = start[w], stop[w]
         if a < 0 or b <= a + 1:
             continue
+        if last[a] >= 0 and stop[last[a]] == b:
+            out[w] = out[last[a]]
+            continue
+        last[a] = w
         n = b - a + 1
         v[0] = 0.0
         total = 0.0 + v[0]
         for i in range(1, n):
-            v[i] = v[i - 1] + 0.5 * (acc[a + i - 1] + acc[a + i]) * (time[a + i] - time[a + i - 1])
+            acc0, acc1 = vertical[a + i - 1] * scale, vertical[a + i] * scale
+            v[i] = v[i - 1] + 0.5 * (acc0 + acc1) * (time[a + i] - time[a + i - 1])
             total += v[i]
         mean = total / n
         for i in range(n):
@@ -86,14 +96,15 @@ def pendulum_step_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterO
     if not trunks or len(st) == 0:
         return ParameterOutput()
     unit = trunks[0]
-    acc = trunk_frame(unit).vertical * GRAVITY  # m/s²
+    vertical = trunk_frame(unit).vertical  # g (× GRAVITY: m/s², in the kernel)
     l, k = params["sensor_height_m"], params["pendulum_correction"]
 
     # both steps of every stride in one pass: contact → opposite contact → next contact
     start = np.concatenate((st.ic, st.opposite_ic))
     stop = np.concatenate((st.opposite_ic, st.next_ic))
     a, b = window_indices(unit, start, stop)
-    h = np.minimum(vertical_excursions(acc, unit.time, a, b, longest_window(a, b)), l)
+    h = vertical_excursions(vertical, GRAVITY, unit.time, a, b, longest_window(a, b))
+    h = np.minimum(h, l)
     steps = k * 2.0 * np.sqrt(np.maximum(2.0 * l * h - h * h, 0.0))
     first, second = steps[: len(st)], steps[len(st) :]
     stride = first + second

@@ -1,0 +1,121 @@
+"""The stride builder's kernel against the NumPy statements of what it computes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gaitscope.gait._stride_kernel import side_strides
+
+EDGE = 0.05
+ALTERNATION = (0.15, 0.85)
+NONE = np.zeros(0)
+NO_COUNT = np.zeros(0, dtype=np.int64)
+
+
+def _first_between(times: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    if times.shape[0] == 0:
+        return np.full(lo.shape[0], np.nan)
+    i = np.searchsorted(times, lo, side="right")
+    found = times[np.minimum(i, times.shape[0] - 1)]
+    return np.where((i < times.shape[0]) & (found < hi), found, np.nan)
+
+
+def _any_between(count: np.ndarray, time: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    if count.shape[0] == 0:
+        return np.zeros(lo.shape[0], dtype=bool)
+    a = np.searchsorted(time, lo, side="left")
+    b = np.searchsorted(time, hi, side="right")
+    return count[b] - count[a] > 0
+
+
+def _numpy_side(
+    ic: np.ndarray, fc_all: np.ndarray, ms_all: np.ndarray, other: np.ndarray,
+    o_fc: np.ndarray, o_ms: np.ndarray, time: np.ndarray, unusable: np.ndarray,
+    saturated: np.ndarray, needs_fc: bool,
+) -> tuple[tuple[np.ndarray, ...], np.ndarray]:  # fmt: skip
+    """The stride builder's NumPy statements (before the kernel): columns and the first
+    exclusion (0: none) in the builder's order."""
+    lo, hi = ic[:-1], ic[1:]
+    fc = _first_between(fc_all, lo, hi)
+    code = np.zeros(lo.shape[0], dtype=np.int8)
+
+    def flag(mask: np.ndarray, value: int) -> None:
+        code[mask & (code == 0)] = value
+
+    flag(_any_between(unusable, time, lo - EDGE, hi + EDGE), 1)
+    flag(_any_between(saturated, time, np.where(np.isfinite(fc), fc, lo), hi), 2)
+    oic = _first_between(other, lo, hi)
+    span = hi - lo
+    near = np.isfinite(_first_between(other, lo - span, hi + span))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = (oic - lo) / span
+    apart = ~(np.isfinite(frac) & (frac >= ALTERNATION[0]) & (frac <= ALTERNATION[1]))
+    flag(near & apart, 3)
+    if needs_fc:
+        flag(~np.isfinite(fc), 4)
+    flag(np.isfinite(_first_between(o_ms, np.where(np.isfinite(fc), fc, hi), hi)), 5)
+    columns = (fc, _first_between(ms_all, lo, hi), oic, _first_between(o_fc, lo, hi))
+    return columns, code
+
+
+def _counts(mask: np.ndarray) -> np.ndarray:
+    return np.concatenate(([0], np.cumsum(mask)))
+
+
+def _case(seed: int) -> tuple[np.ndarray, ...]:
+    rng = np.random.default_rng(seed)
+    time = np.arange(3000) / 100.0
+    ic = np.sort(rng.choice(time[10:-10], 40, replace=False))  # on samples, and between
+    ic[::3] += 0.004
+    other = np.sort(ic[:-1] + np.diff(ic) * rng.uniform(0.0, 1.0, 39))
+    other = np.concatenate((other[:20], other[25:]))  # a stretch where the other side stops
+    fc_all = np.sort(ic[:-1] + np.diff(ic) * rng.uniform(0.1, 0.9, 39))[rng.random(39) > 0.2]
+    ms_all = np.sort(ic[:-1] + np.diff(ic) * rng.uniform(0.3, 1.2, 39))
+    o_fc = np.sort(rng.uniform(0.0, 30.0, 30))
+    o_ms = np.sort(np.concatenate((rng.uniform(0.0, 30.0, 15), ms_all[5:6])))  # one shared
+    return time, ic, fc_all, ms_all, other, o_fc, o_ms
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+@pytest.mark.parametrize("needs_fc", [True, False])
+def test_side_strides_are_the_builder_s_numpy_statements(seed: int, needs_fc: bool) -> None:
+    time, ic, fc_all, ms_all, other, o_fc, o_ms = _case(seed)
+    rng = np.random.default_rng(seed + 10)
+    unusable = _counts(rng.random(time.shape[0]) > 0.995)
+    saturated = _counts(rng.random(time.shape[0]) > 0.99)
+    args = (ic, fc_all, ms_all, other, o_fc, o_ms, time, unusable, saturated)
+    want_columns, want_code = _numpy_side(*args, needs_fc)
+    *columns, code = side_strides(*args, EDGE, ALTERNATION, needs_fc)
+    for got, want in zip(columns, want_columns, strict=True):
+        assert np.array_equal(got, want, equal_nan=True)
+    assert np.array_equal(code, want_code) and code.dtype == np.int8
+    assert {1, 2, 3, 5} <= set(code.tolist())  # the case reaches each exclusion
+
+
+def test_side_strides_without_other_events_masks_or_strides() -> None:
+    time, ic, *_ = _case(4)
+    args = (ic, NONE, NONE, NONE, NONE, NONE, time, NO_COUNT, NO_COUNT)
+    *columns, code = side_strides(*args, EDGE, ALTERNATION, True)
+    want_columns, want_code = _numpy_side(*args, True)
+    for got, want in zip(columns, want_columns, strict=True):
+        assert np.isnan(got).all() and np.array_equal(got, want, equal_nan=True)
+    assert (code == 4).all() and np.array_equal(code, want_code)  # no final contact: 4
+    for contacts in (ic[:1], NONE):  # one contact, none: no stride
+        *columns, code = side_strides(contacts, *args[1:], EDGE, ALTERNATION, True)
+        assert code.shape == (0,) and all(c.shape == (0,) for c in columns)
+
+
+def test_side_strides_ties_and_zero_length_strides() -> None:
+    time = np.arange(200) / 20.0
+    ic = np.array([1.0, 2.0, 2.0, 3.0, 4.0])  # a stride of no length (a repeated contact)
+    other = np.array([1.0, 1.1, 2.0, 3.0, 3.5])  # on contacts (not strictly inside), early
+    fc_all = np.array([2.0, 2.5, 3.5])
+    unusable = _counts(time == 3.0)  # on the last strides' contact
+    args = (ic, fc_all, fc_all, other, other, other, time, unusable, NO_COUNT)
+    *columns, code = side_strides(*args, EDGE, ALTERNATION, True)
+    want_columns, want_code = _numpy_side(*args, True)
+    for got, want in zip(columns, want_columns, strict=True):
+        assert np.array_equal(got, want, equal_nan=True)
+    assert np.array_equal(code, want_code)
+    assert code.tolist() == [3, 4, 1, 1]  # an empty stride has no final contact (nor its own)
