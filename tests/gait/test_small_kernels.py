@@ -74,6 +74,54 @@ def test_runs_of_each_side_are_numpys(seed: int) -> None:
         assert len(got) > 3
 
 
+def _python_bouts(
+    side: np.ndarray, ok: np.ndarray, ic: np.ndarray, next_ic: np.ndarray, max_break: float,
+    min_strides: int,
+) -> tuple[list[tuple[float, float]], np.ndarray]:  # fmt: skip
+    """The walking bouts and the strides inside them, as the detector's Python statements:
+    both sides' runs sorted, joined, kept with a long enough run; a stride inside the latest
+    bout starting before it when it ends by that bout's end."""
+    runs = []
+    for s in ("left", "right"):
+        rows = np.flatnonzero(side == s)
+        runs.extend(_numpy_runs(ok[rows], ic[rows], next_ic[rows]))
+    runs.sort()
+    merged: list[list[float]] = []
+    for start, end, count in runs:
+        if merged and start <= merged[-1][1] + max_break:
+            merged[-1][1], merged[-1][2] = max(merged[-1][1], end), max(merged[-1][2], count)
+        else:
+            merged.append([start, end, count])
+    bouts = [(s, e) for s, e, c in merged if c >= min_strides]
+    inside = np.zeros(ic.shape[0], dtype=bool)
+    if bouts:
+        starts, ends = np.array([b[0] for b in bouts]), np.array([b[1] for b in bouts])
+        latest = np.searchsorted(starts, ic + 1e-9, side="right") - 1
+        inside = (latest >= 0) & (next_ic <= ends[np.maximum(latest, 0)] + 1e-9)
+    return bouts, inside
+
+
+@pytest.mark.parametrize("seed", range(7))
+def test_bouts_are_the_joined_runs_of_both_sides(seed: int) -> None:
+    from gaitscope.gait.bouts.walking import _bouts
+
+    rng = np.random.default_rng(seed + 20)
+    n = [0, 1, 2, 40, 300, 300, 300][seed]
+    side = rng.choice(np.array(["left", "right", ""]), n, p=[0.48, 0.48, 0.04])
+    ic = np.sort(np.round(rng.uniform(0, 0.7 * n, n), 1))  # ties: runs starting together
+    next_ic = ic + rng.choice([0.9, 1.1, 3.0], n) * rng.uniform(0.5, 1.5, n)
+    ok = rng.random(n) > [0.0, 0.5, 0.1, 0.2, 0.05, 0.6, 0.3][seed]
+    max_break, min_strides = [(1.0, 3), (1.0, 1), (0.0, 1), (1.0, 3), (0.5, 2), (2.0, 3),
+                              (0.0, 1)][seed]  # fmt: skip
+    starts, ends, inside = _bouts(side == "left", side == "right", ok, ic, next_ic, max_break,
+                                  min_strides)  # fmt: skip
+    want_bouts, want_inside = _python_bouts(side, ok, ic, next_ic, max_break, min_strides)
+    assert list(zip(starts.tolist(), ends.tolist(), strict=True)) == want_bouts
+    assert np.array_equal(inside, want_inside)
+    if n >= 40:
+        assert want_bouts and 0 < inside.sum() < n
+
+
 def test_time_steps_above_a_gap_are_numpys() -> None:
     from gaitscope.gait._inputs import _steps_above
 

@@ -73,6 +73,45 @@ def _runs(
     return starts[:m], ends[:m], counts[:m]
 
 
+@njit(cache=True, nogil=True)
+def _bouts(
+    left: np.ndarray, right: np.ndarray, ok: np.ndarray, ic: np.ndarray, next_ic: np.ndarray,
+    max_break: float, min_strides: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """(start, end) of each bout and whether each stride lies inside one: each side's
+    :func:`_runs`, in order of their starts, joined while one starts by ``max_break`` after
+    the joined end (its end and longest run the largest), kept with a run of at least
+    ``min_strides``; a stride is inside the latest bout starting by its start (1 ns of slack)
+    when it ends by that bout's end (1 ns of slack)."""
+    s0, e0, c0 = _runs(left, ok, ic, next_ic)
+    s1, e1, c1 = _runs(right, ok, ic, next_ic)
+    starts, ends = np.concatenate((s0, s1)), np.concatenate((e0, e1))
+    counts = np.concatenate((c0, c1))
+    order = np.argsort(starts, kind="mergesort")  # (runs starting together join either way)
+    b_starts, b_ends = np.empty(starts.shape[0]), np.empty(starts.shape[0])
+    m = 0
+    start, end, longest = 0.0, 0.0, 0
+    for j in range(order.shape[0]):
+        r = order[j]
+        if j > 0 and starts[r] <= end + max_break:
+            end = max(end, ends[r])
+            longest = max(longest, counts[r])
+            continue
+        if j > 0 and longest >= min_strides:
+            b_starts[m], b_ends[m] = start, end
+            m += 1
+        start, end, longest = starts[r], ends[r], counts[r]
+    if order.shape[0] and longest >= min_strides:
+        b_starts[m], b_ends[m] = start, end
+        m += 1
+    inside = np.zeros(ic.shape[0], dtype=np.bool_)
+    if m:
+        for r in range(ic.shape[0]):
+            latest = np.searchsorted(b_starts[:m], ic[r] + 1e-9, side="right") - 1
+            inside[r] = latest >= 0 and next_ic[r] <= b_ends[latest] + 1e-9
+    return b_starts[:m], b_ends[:m], inside
+
+
 def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
     """Walking bouts of ``ctx.strides`` (see the module docstring)."""
     st = ctx.strides
@@ -84,26 +123,13 @@ def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
     for i in np.flatnonzero(bad_time):
         reasons[i] = f"stride time {duration[i]:.2f} s outside {lo:g}-{hi:g} s (not walking)"
     ok = ~st.excluded & ~bad_time
-    runs: list[tuple[float, float, int]] = []  # start, end, strides
-    for side in SIDES:
-        starts, ends, counts = _runs(st.side == side, ok, st.ic, st.next_ic)
-        runs.extend(zip(starts.tolist(), ends.tolist(), counts.tolist(), strict=True))
-    runs.sort()
-    merged: list[list[float]] = []  # start, end, longest run
-    for start, end, count in runs:
-        if merged and start <= merged[-1][1] + params["max_break_s"]:
-            merged[-1][1] = max(merged[-1][1], end)
-            merged[-1][2] = max(merged[-1][2], count)
-        else:
-            merged.append([start, end, count])
-    bouts = tuple(Bout(s, e) for s, e, c in merged if c >= params["min_bout_strides"])
+    starts, ends, inside = _bouts(
+        st.side == SIDES[0], st.side == SIDES[1], ok, np.ascontiguousarray(st.ic),
+        np.ascontiguousarray(st.next_ic), float(params["max_break_s"]),
+        int(params["min_bout_strides"]),
+    )  # fmt: skip
+    bouts = tuple(Bout(s, e) for s, e in zip(starts.tolist(), ends.tolist(), strict=True))
     short = f"not in a walking bout (fewer than {params['min_bout_strides']} consecutive strides)"
-    inside = np.zeros(n, dtype=bool)
-    if bouts:
-        starts = np.array([b.start_s for b in bouts])
-        ends = np.array([b.end_s for b in bouts])
-        latest = np.searchsorted(starts, st.ic + 1e-9, side="right") - 1  # bout starting before
-        inside = (latest >= 0) & (st.next_ic <= ends[np.maximum(latest, 0)] + 1e-9)
     reasons[ok & ~inside] = short
     return BoutOutput(bouts, reasons)
 
