@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from gaitscope.gait._stride_kernel import side_strides
+from gaitscope.gait._stride_kernel import merge_sides, side_strides
 
 EDGE = 0.05
 ALTERNATION = (0.15, 0.85)
@@ -55,7 +55,7 @@ def _numpy_side(
     if needs_fc:
         flag(~np.isfinite(fc), 4)
     flag(np.isfinite(_first_between(o_ms, np.where(np.isfinite(fc), fc, hi), hi)), 5)
-    columns = (fc, _first_between(ms_all, lo, hi), oic, _first_between(o_fc, lo, hi))
+    columns = (lo, fc, hi, _first_between(ms_all, lo, hi), oic, _first_between(o_fc, lo, hi))
     return columns, code
 
 
@@ -86,7 +86,7 @@ def test_side_strides_are_the_builder_s_numpy_statements(seed: int, needs_fc: bo
     saturated = _counts(rng.random(time.shape[0]) > 0.99)
     args = (ic, fc_all, ms_all, other, o_fc, o_ms, time, unusable, saturated)
     want_columns, want_code = _numpy_side(*args, needs_fc)
-    *columns, code = side_strides(*args, EDGE, ALTERNATION, needs_fc)
+    columns, code = side_strides(*args, EDGE, ALTERNATION, needs_fc)
     for got, want in zip(columns, want_columns, strict=True):
         assert np.array_equal(got, want, equal_nan=True)
     assert np.array_equal(code, want_code) and code.dtype == np.int8
@@ -96,14 +96,15 @@ def test_side_strides_are_the_builder_s_numpy_statements(seed: int, needs_fc: bo
 def test_side_strides_without_other_events_masks_or_strides() -> None:
     time, ic, *_ = _case(4)
     args = (ic, NONE, NONE, NONE, NONE, NONE, time, NO_COUNT, NO_COUNT)
-    *columns, code = side_strides(*args, EDGE, ALTERNATION, True)
+    columns, code = side_strides(*args, EDGE, ALTERNATION, True)
     want_columns, want_code = _numpy_side(*args, True)
+    assert np.isnan(columns[[1, 3, 4, 5]]).all()
     for got, want in zip(columns, want_columns, strict=True):
-        assert np.isnan(got).all() and np.array_equal(got, want, equal_nan=True)
+        assert np.array_equal(got, want, equal_nan=True)
     assert (code == 4).all() and np.array_equal(code, want_code)  # no final contact: 4
     for contacts in (ic[:1], NONE):  # one contact, none: no stride
-        *columns, code = side_strides(contacts, *args[1:], EDGE, ALTERNATION, True)
-        assert code.shape == (0,) and all(c.shape == (0,) for c in columns)
+        columns, code = side_strides(contacts, *args[1:], EDGE, ALTERNATION, True)
+        assert code.shape == (0,) and columns.shape == (6, 0)
 
 
 def test_side_strides_ties_and_zero_length_strides() -> None:
@@ -113,9 +114,71 @@ def test_side_strides_ties_and_zero_length_strides() -> None:
     fc_all = np.array([2.0, 2.5, 3.5])
     unusable = _counts(time == 3.0)  # on the last strides' contact
     args = (ic, fc_all, fc_all, other, other, other, time, unusable, NO_COUNT)
-    *columns, code = side_strides(*args, EDGE, ALTERNATION, True)
+    columns, code = side_strides(*args, EDGE, ALTERNATION, True)
     want_columns, want_code = _numpy_side(*args, True)
     for got, want in zip(columns, want_columns, strict=True):
         assert np.array_equal(got, want, equal_nan=True)
     assert np.array_equal(code, want_code)
     assert code.tolist() == [3, 4, 1, 1]  # an empty stride has no final contact (nor its own)
+
+
+def _sorted_together(
+    a: np.ndarray, code_a: np.ndarray, b: np.ndarray, code_b: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The stride builder's NumPy statements: the parts concatenated, in the order of a
+    stable sort of their contacts."""
+    cols = np.concatenate((a, b), axis=1)
+    code = np.concatenate((code_a, code_b))
+    part = np.repeat([0, 1], [a.shape[1], b.shape[1]])
+    order = np.lexsort((cols[0],))
+    return cols[:, order], code[order], part[order]
+
+
+@pytest.mark.parametrize("sizes", [(0, 0), (0, 3), (4, 0), (1, 1), (30, 29), (200, 3)])
+def test_two_sides_merge_in_a_stable_sort_s_order(sizes: tuple[int, int]) -> None:
+    rng = np.random.default_rng(sum(sizes))
+    parts = []
+    for n in sizes:
+        cols = rng.normal(size=(6, n))
+        cols[0] = np.sort(np.round(rng.uniform(0.0, 10.0, n), 1))  # ties within and across
+        parts.append((cols, rng.integers(0, 6, n).astype(np.int8)))
+    (a, code_a), (b, code_b) = parts
+    merged, cols, code, part = merge_sides(a, code_a, b, code_b)
+    want_cols, want_code, want_part = _sorted_together(a, code_a, b, code_b)
+    assert merged
+    assert np.array_equal(cols, want_cols) and np.array_equal(code, want_code)
+    assert np.array_equal(part, want_part) and code.dtype == np.int8
+    if min(sizes) > 1:
+        assert np.isin(cols[0, :20], b[0]).any() and np.isin(cols[0, :20], a[0]).any()
+
+
+def test_sides_out_of_order_or_with_nan_are_not_merged() -> None:
+    a = np.zeros((6, 3))
+    a[0] = [1.0, 3.0, 2.0]
+    b = np.zeros((6, 2))
+    b[0] = [1.0, 2.0]
+    code_a, code_b = np.zeros(3, dtype=np.int8), np.zeros(2, dtype=np.int8)
+    assert not merge_sides(a, code_a, b, code_b)[0]
+    assert not merge_sides(b, code_b, a, code_a)[0]
+    b[0, 1] = np.nan
+    assert not merge_sides(b, code_b, b, code_b)[0]
+    b[0] = [np.nan, 1.0]
+    assert not merge_sides(b, code_b, b, code_b)[0]
+
+
+@pytest.mark.parametrize("nan", [False, True])
+def test_the_builder_sorts_sides_it_cannot_merge(nan: bool) -> None:
+    from gaitscope.gait._strides import _in_time_order
+
+    rng = np.random.default_rng(3)
+    a, b = rng.normal(size=(6, 7)), rng.normal(size=(6, 5))  # contacts in no order
+    if nan:
+        a[0].sort()
+        b[0].sort()
+        b[0, 2] = np.nan
+    code_a, code_b = np.arange(7, dtype=np.int8) % 6, np.arange(5, dtype=np.int8)
+    got = _in_time_order([(a, code_a), (b, code_b)])
+    for g, w in zip(got, _sorted_together(a, code_a, b, code_b), strict=True):
+        assert np.array_equal(g, w, equal_nan=True)
+    cols, code, part = _in_time_order([(a, code_a)])  # one side: as it is
+    assert cols is a and code is code_a and np.array_equal(part, np.zeros(7))

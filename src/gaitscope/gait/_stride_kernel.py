@@ -18,6 +18,8 @@ from gaitscope.gait._types import FloatArray
 #: Exclusion codes of :func:`side_strides`, in the order the stride builder checks them (a
 #: stride takes the first that applies).
 NOT_EXCLUDED, UNUSABLE, SATURATED, NOT_ALTERNATING, NO_FINAL_CONTACT, BOTH_SWING = range(6)
+#: The rows of :func:`side_strides`'s columns.
+COLUMNS = ("ic", "fc", "next_ic", "mid_swing", "opposite_ic", "opposite_fc")
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -45,11 +47,12 @@ def side_strides(
     o_fc: FloatArray, o_ms: FloatArray, time: FloatArray, unusable: np.ndarray,
     saturated: np.ndarray, edge: float, alternation: tuple[float, float],
     needs_fc: bool,
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, np.ndarray]:  # fmt: skip
+) -> tuple[FloatArray, np.ndarray]:  # fmt: skip
     """The strides ``ic[k]`` to ``ic[k + 1]`` of one side (contacts ``ic``, sorted; times in
-    s): the first final contact, mid-swing, other side's contact and final contact strictly
+    s) as the rows of a (6, n) array — ``COLUMNS``: the contact, the first final contact,
+    the next contact, the first mid-swing, other side's contact and final contact strictly
     inside each (``fc_all``, ``ms_all``, ``other``, ``o_fc``: sorted, empty when there are
-    none; NaN when none is inside), and each stride's exclusion code (int8, the first that
+    none; NaN when none is inside) — and each stride's exclusion code (int8, the first that
     applies):
 
     * ``UNUSABLE``: a sample within ``edge`` of the stride where ``unusable`` (a running
@@ -63,21 +66,21 @@ def side_strides(
       the swing.
     """
     n = max(ic.shape[0] - 1, 0)
-    fc, ms, oic, ofc = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    cols = np.empty((6, n))
     code = np.zeros(n, dtype=np.int8)
     for k in range(n):
         lo, hi = ic[k], ic[k + 1]
         span = hi - lo
         f = _first_inside(fc_all, lo, hi)
         found = math.isfinite(f)
-        fc[k], ms[k] = f, _first_inside(ms_all, lo, hi)
-        oic[k], ofc[k] = _first_inside(other, lo, hi), _first_inside(o_fc, lo, hi)
+        cols[0, k], cols[1, k], cols[2, k], cols[3, k] = lo, f, hi, _first_inside(ms_all, lo, hi)
+        cols[4, k], cols[5, k] = _first_inside(other, lo, hi), _first_inside(o_fc, lo, hi)
         if _any_in(unusable, time, lo - edge, hi + edge):
             code[k] = UNUSABLE
         elif _any_in(saturated, time, f if found else lo, hi):
             code[k] = SATURATED
         elif math.isfinite(_first_inside(other, lo - span, hi + span)):  # the other walks
-            frac = (oic[k] - lo) / span if span != 0.0 else np.nan  # (x / 0 is not finite)
+            frac = (cols[4, k] - lo) / span if span != 0.0 else np.nan  # (x / 0 is not finite)
             if not (math.isfinite(frac) and frac >= alternation[0] and frac <= alternation[1]):
                 code[k] = NOT_ALTERNATING
         if code[k] == NOT_EXCLUDED:
@@ -85,4 +88,41 @@ def side_strides(
                 code[k] = NO_FINAL_CONTACT
             elif math.isfinite(_first_inside(o_ms, f if found else hi, hi)):
                 code[k] = BOTH_SWING
-    return fc, ms, oic, ofc, code
+    return cols, code
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _increasing(x: FloatArray) -> bool:
+    """Whether ``x`` holds no NaN and never decreases."""
+    ok = True
+    for i in range(x.shape[0]):
+        ok = ok and x[i] == x[i] and (i == 0 or x[i - 1] <= x[i])
+    return ok
+
+
+@njit(cache=True, nogil=True)
+def merge_sides(
+    a: FloatArray, code_a: np.ndarray, b: FloatArray, code_b: np.ndarray
+) -> tuple[bool, FloatArray, np.ndarray, np.ndarray]:  # fmt: skip
+    """Two sides' :func:`side_strides` in the time order of their contacts (the first row), as
+    a stable sort of ``a`` then ``b`` orders them (``a``'s first on ties): whether they could
+    be merged, the (6, n + m) rows, the codes and each row's side (0: ``a``, 1: ``b``).
+    Not merged (False, nothing else meant) when a side's contacts do not increase or hold a
+    NaN: the caller sorts them."""
+    n, m = a.shape[1], b.shape[1]
+    if not (_increasing(a[0]) and _increasing(b[0])):
+        return False, np.empty((6, 0)), np.empty(0, np.int8), np.empty(0, np.intp)
+    cols = np.empty((6, n + m))
+    code = np.empty(n + m, dtype=np.int8)
+    part = np.empty(n + m, dtype=np.intp)
+    i = j = 0
+    for r in range(n + m):
+        if j >= m or (i < n and not b[0, j] < a[0, i]):
+            cols[:, r] = a[:, i]
+            code[r], part[r] = code_a[i], 0
+            i += 1
+        else:
+            cols[:, r] = b[:, j]
+            code[r], part[r] = code_b[j], 1
+            j += 1
+    return True, cols, code, part

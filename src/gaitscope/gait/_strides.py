@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitscope.gait._registry import GaitAlgorithmInfo
-from gaitscope.gait._stride_kernel import side_strides
+from gaitscope.gait._stride_kernel import BOTH_SWING, NOT_EXCLUDED, merge_sides, side_strides
 from gaitscope.gait._types import SIDES, Events, FloatArray, GaitUnit, StrideFrame, other_side
 
 #: Margin (s) around a stride inside which unusable samples exclude it.
@@ -145,12 +145,37 @@ def _times(values: FloatArray) -> FloatArray:
     return np.ascontiguousarray(values, dtype=np.float64)
 
 
+#: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides` (each part's reasons
+#: are that many texts, the first "").
+_CODES = BOTH_SWING + 1
+
+
+def _in_time_order(
+    parts: list[tuple[FloatArray, np.ndarray]],
+) -> tuple[FloatArray, np.ndarray, np.ndarray]:
+    """The parts' (6, n) columns, codes and part numbers together, in the time order of their
+    contacts (a stable sort's: the earlier part's first on ties; merged in one pass)."""
+    if len(parts) == 1:
+        cols, code = parts[0]
+        return cols, code, np.zeros(code.shape[0], dtype=np.intp)
+    (a, code_a), (b, code_b) = parts
+    merged, cols, code, part = merge_sides(a, code_a, b, code_b)
+    if merged:
+        return cols, code, part
+    cols = np.concatenate([c for c, _ in parts], axis=1)  # contacts out of order, or NaN
+    code = np.concatenate([k for _, k in parts])
+    part = np.repeat(np.arange(len(parts)), [k.shape[0] for _, k in parts])
+    order = np.lexsort((cols[0],))
+    return cols[:, order], code[order], part[order]
+
+
 def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUnit]) -> StrideFrame:
     """Every stride of both sides (time order within a side), with exclusions by the events.
 
     The bout detector's exclusions come later (:func:`gaitscope.gait._analyse.analyse`).
     """
-    parts: list[dict[str, np.ndarray]] = []
+    parts: list[tuple[FloatArray, np.ndarray]] = []  # each side's columns and codes
+    texts: list[str] = []  # each part's reasons, by code
     labels: list[tuple[str, str]] = []  # each part's side and source label
     # each side's contacts, and each unit's unusable-sample counts, once (a trunk unit is
     # both sides' source)
@@ -175,34 +200,20 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
         if key not in unusable:
             unusable[key] = _counts(~unit.usable(src.info.requires))
         gyr_sat = unit.saturated.get("gyr")
-        fc, ms, oic, ofc, code = side_strides(
+        cols, code = side_strides(
             ic, _times(ev.of("final_contact")) if own else _NO_TIMES,
             _times(ev.of("mid_swing")) if own else _NO_TIMES, other, o_fc, o_ms,
             _times(unit.time), unusable[key], _NO_COUNT if gyr_sat is None else _counts(gyr_sat),
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
         )  # fmt: skip
-        lo, hi = ic[:-1], ic[1:]
-        n = lo.shape[0]
-        reasons = np.array(
+        texts.extend(
             ("", f"gap or unusable samples in {unit.label}",
              f"saturated gyroscope ({unit.label}) during swing",
              "the feet's contacts do not alternate (a spurious or missed contact)",
-             "no final contact found", "both legs swing at once (not walking)"), dtype=object,
+             "no final contact found", "both legs swing at once (not walking)")
         )  # fmt: skip
-        reason = reasons[code]
         labels.append((side, src.label))
-        parts.append(
-            {
-                "part": np.full(n, len(labels) - 1, dtype=np.intp),
-                "ic": lo,
-                "fc": fc,
-                "next_ic": hi,
-                "mid_swing": ms,
-                "opposite_ic": oic,
-                "opposite_fc": ofc,
-                "reason": reason,
-            }
-        )
+        parts.append((cols, code))
     if not parts:
         empty = np.zeros(0)
         return StrideFrame(
@@ -211,24 +222,22 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             excluded=np.zeros(0, dtype=bool), reason=np.zeros(0, dtype=object),
             turning=np.zeros(0, dtype=bool), bout=np.zeros(0, dtype=np.int64),
         )  # fmt: skip
-    cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-    order = np.lexsort((cols["ic"],))  # time order across sides (each side stays in order)
-    cols = {k: v[order] for k, v in cols.items()}
-    n = cols["ic"].shape[0]
+    cols, code, part = _in_time_order(parts)
+    n = code.shape[0]
     # each row's side and source from its part's (the text arrays of the parts' widest text,
-    # as concatenating one text array a part gave them)
-    sides, names = (np.array(texts) for texts in zip(*labels, strict=True))
+    # as concatenating one text array a part gave them); its reason from its part's texts
+    sides, names = (np.array(column) for column in zip(*labels, strict=True))
     return StrideFrame(
-        side=sides[cols["part"]],
-        source=names[cols["part"]],
-        ic=cols["ic"],
-        fc=cols["fc"],
-        next_ic=cols["next_ic"],
-        mid_swing=cols["mid_swing"],
-        opposite_ic=cols["opposite_ic"],
-        opposite_fc=cols["opposite_fc"],
-        excluded=cols["reason"] != "",
-        reason=cols["reason"],
+        side=sides[part],
+        source=names[part],
+        ic=cols[0],
+        fc=cols[1],
+        next_ic=cols[2],
+        mid_swing=cols[3],
+        opposite_ic=cols[4],
+        opposite_fc=cols[5],
+        excluded=code != NOT_EXCLUDED,
+        reason=np.array(texts, dtype=object)[part * _CODES + code],
         turning=np.zeros(n, dtype=bool),
         bout=np.full(n, -1, dtype=np.int64),
     )
