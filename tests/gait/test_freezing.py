@@ -146,14 +146,39 @@ def test_a_dead_vertical_accelerometer_is_one_without_two_different_finite_value
         assert _varies(x) is (not dead), x
 
 
-def test_the_running_mean_repeats_the_edge_values_as_np_pad_does() -> None:
-    from gaitscope.gait.episodes._freeze_windows import smooth
+def test_the_running_mean_of_votes_repeats_the_edge_values_as_np_pad_does() -> None:
+    from gaitscope.gait.episodes._freeze_windows import smoothed_votes
 
     rng = np.random.default_rng(8)
-    for size, windows in ((1, 3), (5, 3), (40, 4), (40, 7), (3, 9), (60, 1)):
-        x = rng.normal(size=size)
-        x[size // 2] = -np.inf  # a window without a vote
+    for size, windows in ((0, 3), (1, 3), (5, 3), (40, 4), (40, 7), (3, 9), (60, 1), (1, 1)):
+        fused = rng.normal(size=size)
+        fused[size // 2 :: 7] = [np.nan, np.inf, -np.inf][size % 3]  # windows without a vote
+        x = np.where(np.isfinite(fused), fused, -np.inf)  # the detector's NumPy statements
         half = windows // 2
-        padded = np.pad(x, (half, windows - 1 - half), mode="edge")
-        want = np.convolve(padded, np.ones(windows) / windows, mode="valid") if windows > 1 else x
-        assert np.array_equal(smooth(x, windows), want, equal_nan=True), (size, windows)
+        if size and windows > 1:
+            padded = np.pad(x, (half, windows - 1 - half), mode="edge")
+            want = np.convolve(padded, np.ones(windows) / windows, mode="valid")
+        else:
+            want = x
+        got = smoothed_votes(fused, windows)
+        assert np.array_equal(got, want, equal_nan=True), (size, windows)
+        assert got is not fused and not np.isnan(got).any()
+
+
+def test_the_freezing_score_is_the_logistic_of_the_smaller_margin() -> None:
+    from gaitscope.gait.episodes._freeze_windows import freeze_score
+
+    rng = np.random.default_rng(9)
+    log_fi, log_power = rng.normal(size=300), rng.normal(-4.0, 2.0, size=300)
+    log_fi[:10], log_power[5:15] = np.nan, np.nan  # one margin NaN, or both
+    log_fi[20:25], log_power[25:30] = -np.inf, np.inf
+    log_power[30] = np.log(6.7e-3)  # on the threshold: margin 0
+    a = (log_fi - np.log(1.5)) / 0.2  # the detectors' NumPy statements
+    b = (log_power - np.log(6.7e-3)) / 0.5
+    want = 1.0 / (1.0 + np.exp(-np.minimum.reduce((a, b))))
+    got = freeze_score(log_fi, log_power, 1.5, 6.7e-3, 0.2, 0.5)
+    assert np.array_equal(got, want, equal_nan=True)
+    one = np.isnan(a) != np.isnan(b)
+    assert np.array_equal(np.signbit(got[one]), np.signbit(want[one]))
+    assert np.isnan(got[:15]).all() and ((got > 0.5) & (got < 1.0)).any() and (got < 0.5).any()
+    assert freeze_score(np.zeros(0), np.zeros(0), 1.5, 6.7e-3, 0.2, 0.5).shape == (0,)

@@ -30,19 +30,63 @@ def dead_accelerometer(unit: GaitUnit) -> str | None:
     return None
 
 
-def margin_score(*margins: FloatArray) -> FloatArray:
-    """A 0–1 score that is above 0.5 exactly where every margin is positive: the logistic of
-    the smallest margin (not a calibrated probability)."""
-    return np.asarray(1.0 / (1.0 + np.exp(-np.minimum.reduce(margins))))
+@njit(cache=True, nogil=True)
+def _negated_margin(
+    log_fi: FloatArray, log_power: FloatArray, log_fi_threshold: float, fi_scale: float,
+    log_min_power: float, power_scale: float,
+) -> FloatArray:  # fmt: skip
+    """Minus the smaller of each window's two log-margins, ``(log_fi - log_fi_threshold) /
+    fi_scale`` and ``(log_power - log_min_power) / power_scale`` (a NaN margin when either
+    is, the one ``np.minimum`` returns: the first)."""
+    out = np.empty(log_fi.shape[0])
+    for k in range(log_fi.shape[0]):
+        a = (log_fi[k] - log_fi_threshold) / fi_scale
+        b = (log_power[k] - log_min_power) / power_scale
+        out[k] = -(a if a != a else b if b != b else a if a <= b else b)
+    return out
 
 
-def smooth(x: FloatArray, windows: int) -> FloatArray:
-    """Running mean over ``windows`` values (edges repeated)."""
+def freeze_score(
+    log_fi: FloatArray, log_power: FloatArray, fi_threshold: float, min_power_g2: float,
+    fi_scale: float, power_scale: float,
+) -> FloatArray:  # fmt: skip
+    """Each window's 0–1 freezing score, above 0.5 exactly where both the log freeze index
+    and the log power exceed their thresholds: the logistic of the smaller log-margin
+    (scaled by ``fi_scale``, ``power_scale``; not a calibrated probability). The margins in
+    numba, the logistic's exponential NumPy's."""
+    neg = _negated_margin(
+        np.ascontiguousarray(log_fi, dtype=np.float64),
+        np.ascontiguousarray(log_power, dtype=np.float64), float(np.log(fi_threshold)),
+        float(fi_scale), float(np.log(min_power_g2)), float(power_scale),
+    )  # fmt: skip
+    return np.asarray(1.0 / (1.0 + np.exp(neg)))
+
+
+@njit(cache=True, nogil=True)
+def _padded_votes(x: FloatArray, before: int, after: int) -> FloatArray:
+    """``x`` with its values that are not finite made −inf (no vote), its first value
+    repeated ``before`` times before it and its last ``after`` times after it."""
+    n = x.shape[0]
+    out = np.empty(n + before + after)
+    for i in range(n):
+        v = x[i]
+        out[before + i] = v if np.isfinite(v) else -np.inf
+    for i in range(before):
+        out[i] = out[before]
+    for i in range(after):
+        out[before + n + i] = out[before + n - 1]
+    return out
+
+
+def smoothed_votes(x: FloatArray, windows: int) -> FloatArray:
+    """Running mean over ``windows`` values (edges repeated) of ``x`` with its values that
+    are not finite made −inf (no vote): the padding in numba, the mean NumPy's
+    ``np.convolve``."""
+    x = np.ascontiguousarray(x, dtype=np.float64)
     if windows <= 1 or x.shape[0] == 0:
-        return x
+        return _padded_votes(x, 0, 0)
     half = windows // 2
-    # np.pad's "edge" values, without its Python-level machinery
-    padded = np.concatenate((np.full(half, x[0]), x, np.full(windows - 1 - half, x[-1])))
+    padded = _padded_votes(x, half, windows - 1 - half)
     return np.asarray(np.convolve(padded, np.ones(windows) / windows, mode="valid"))
 
 

@@ -29,7 +29,7 @@ from gaitscope.gait.episodes._freeze_features import (
 from gaitscope.gait.episodes._freeze_windows import (
     dead_accelerometer,
     episodes_from_scores,
-    margin_score,
+    freeze_score,
 )
 from gaitscope.params import ParamSpec
 
@@ -88,10 +88,8 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Episodes:
                         warnings=(f"{unit.label}: {dead}; no freezing assessed",))  # fmt: skip
     centres = window_centres(unit, params["hop_s"])
     log_fi, log_power = index_and_power(unit, centres, params["window_s"])
-    score = margin_score(
-        (log_fi - np.log(params["fi_threshold"])) / FI_SCALE,
-        (log_power - np.log(params["min_power_g2"])) / POWER_SCALE,
-    )
+    score = freeze_score(log_fi, log_power, params["fi_threshold"], params["min_power_g2"],
+                         FI_SCALE, POWER_SCALE)  # fmt: skip
     times = unit.time[centres]
     found = episodes_from_scores(times, score, params["hop_s"], params["merge_gap_s"],
                                  params["min_episode_s"], "freezing", unit.unit)  # fmt: skip

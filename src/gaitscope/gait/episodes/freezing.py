@@ -26,8 +26,8 @@ from gaitscope.gait.episodes._freeze_features import window_centres
 from gaitscope.gait.episodes._freeze_windows import (
     dead_accelerometer,
     episodes_from_scores,
-    margin_score,
-    smooth,
+    freeze_score,
+    smoothed_votes,
 )
 from gaitscope.gait.episodes.freeze_index import FI_SCALE, POWER_SCALE, index_and_power
 from gaitscope.gait.episodes.freeze_index import PARAMS as INDEX_PARAMS
@@ -83,12 +83,10 @@ def detect(units: list[GaitUnit], params: dict[str, Any]) -> Episodes:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)  # "mean of empty slice": no vote
             fused = np.nanmean(index, axis=0)
-    log_fi = smooth(np.where(np.isfinite(fused), fused, -np.inf), windows)
-    log_power = np.max(power, axis=0)
-    score = margin_score(
-        (log_fi - np.log(params["fi_threshold"])) / FI_SCALE,
-        (log_power - np.log(params["min_power_g2"])) / POWER_SCALE,
-    )
+    log_fi = smoothed_votes(fused, windows)
+    log_power = power[0] if power.shape[0] == 1 else np.max(power, axis=0)
+    score = freeze_score(log_fi, log_power, params["fi_threshold"], params["min_power_g2"],
+                         FI_SCALE, POWER_SCALE)  # fmt: skip
     times = first.time[centres]
     found = episodes_from_scores(times, score, params["hop_s"], params["merge_gap_s"],
                                  params["min_episode_s"], "freezing", name)  # fmt: skip
