@@ -143,3 +143,22 @@ def test_smooth_lowpass_is_the_block_low_pass_and_many_is_each(n: int) -> None:
     mixed = smooth_lowpass_many([signals[0], signals[0][:20]], 2.0, 100.0)
     assert np.array_equal(mixed[0], _smooth_by_numpy(signals[0], 2.0, 100.0))
     assert np.array_equal(mixed[1], lowpass(signals[0][:20], 2.0, 100.0))
+
+
+def test_the_finiteness_check_is_numpy_s_isfinite_all() -> None:
+    from gaitscope.gait._signal import _all_finite, _bridged
+
+    rng = np.random.default_rng(12)
+    cases = [np.zeros(0), np.ones(1), np.array([np.nan]), np.array([-np.inf]), rng.normal(size=9)]
+    for _ in range(300):
+        x = rng.choice([0.0, -0.0, 1e308, -5.0, np.nan, np.inf, -np.inf], size=rng.integers(0, 9))
+        cases += [x, np.stack((x, x), axis=1)[:, 1]]  # contiguous, and a strided column
+    for x in cases:
+        assert _all_finite(x) is bool(np.isfinite(x).all()), x
+        filled, bad = _bridged(x)
+        if np.isfinite(x).all():
+            assert filled is x and bad is None
+        else:
+            assert np.array_equal(bad, ~np.isfinite(x)) and np.isfinite(filled).all()
+    table = rng.normal(size=(4, 3))  # not one-dimensional: NumPy's own check
+    assert _bridged(table)[0] is table

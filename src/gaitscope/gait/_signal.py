@@ -53,9 +53,22 @@ def _design(cutoff_hz: float, fs: float) -> FloatArray:
     return np.array([*sos[0, :3], *sos[0, 4:], *zi[0]])
 
 
+@njit(cache=True, nogil=True)
+def _all_finite(x: FloatArray) -> bool:
+    """Whether every value of ``x`` is finite (``v - v`` is 0 for a finite value, NaN for a
+    NaN or an infinity; their sum, in one pass without a mask)."""
+    total = 0.0
+    for v in x:
+        total += v - v
+    return total == 0.0
+
+
 def _bridged(x: FloatArray) -> tuple[FloatArray, BoolArray | None]:
     """``x`` with its NaN runs bridged (:func:`fill_gaps`) and where they were (None when
-    every sample is finite): one finiteness pass for the filling and the restoring."""
+    every sample is finite): one finiteness pass for the filling and the restoring (none
+    but the check when every value is finite)."""
+    if x.ndim == 1 and _all_finite(x):
+        return x, None
     good = np.isfinite(x)
     if good.all():
         return x, None

@@ -71,7 +71,9 @@ def index_and_power(
     unit: GaitUnit, centres: np.ndarray, window_s: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """(K,) log freeze index and log power (g², 0.5–8 Hz) of the vertical acceleration."""
-    z = -fill_gaps(unit.axis("acc", "z"))
+    # the vertical acceleration's sign (z down) changes no band power: every operation on a
+    # window (its mean, centring, taper, transform, magnitude) gives its negation's exactly
+    z = fill_gaps(unit.axis("acc", "z"))
     n = max(8, round(window_s * unit.fs))
     loco, freeze = windowed_band_powers(z, centres, n, unit.fs, (LOCOMOTOR_HZ, FREEZE_HZ))
     return (

@@ -157,11 +157,13 @@ def _periodic_windows(
 
 @njit(cache=True, nogil=True)
 def _pick_steps(
-    signal: FloatArray, walking: np.ndarray, level: FloatArray, min_gap: int, reach: int
-) -> np.ndarray:
+    signal: FloatArray, walking: np.ndarray, share: float, local: FloatArray, min_gap: int,
+    reach: int,
+) -> np.ndarray:  # fmt: skip
     """Local maxima of ``signal`` inside walking whose prominence (height above the higher of
     the lowest points on either side, within ``reach`` samples or up to a higher sample) is
-    at least ``level`` there; of two closer than ``min_gap`` samples the higher survives."""
+    at least ``share * local`` there (the product NumPy's ``share * local`` gives); of two
+    closer than ``min_gap`` samples the higher survives."""
     n = signal.shape[0]
     out = np.empty(n, dtype=np.int64)
     m = 0
@@ -178,7 +180,7 @@ def _pick_steps(
         while j <= min(i + reach, n - 1) and signal[j] <= signal[i]:
             low_right = min(low_right, signal[j])
             j += 1
-        if signal[i] - max(low_left, low_right) < level[i]:
+        if signal[i] - max(low_left, low_right) < share * local[i]:
             continue
         if m > 0 and i - out[m - 1] < min_gap:
             if signal[i] > signal[out[m - 1]]:
@@ -342,11 +344,10 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     frame = trunk_frame(unit)
     walking = _walking(unit, frame.vertical, params)
     vertical = lowpass(frame.vertical, params["step_filter_hz"], unit.fs)
-    level = params["step_prominence"] * local_range(
-        vertical, max(4, round(params["range_window_s"] * unit.fs))
-    )
+    local = local_range(vertical, max(4, round(params["range_window_s"] * unit.fs)))
     samples = _pick_steps(
-        vertical, walking, level, max(1, round(params["min_step_s"] * unit.fs)),
+        vertical, walking, float(params["step_prominence"]), local,
+        max(1, round(params["min_step_s"] * unit.fs)),
         max(2, round(params["max_step_s"] * unit.fs)),
     )  # fmt: skip
     times = interp_time(unit.time, _refined(vertical, samples))
