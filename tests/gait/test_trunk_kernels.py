@@ -324,6 +324,32 @@ def test_pendulum_excursions_are_the_double_integral_s_range_in_sample_order() -
     assert longest_window(start[:3], stop[:3]) == 0
 
 
+def test_pendulum_lengths_are_the_numpy_statements() -> None:
+    from gaitscope.gait.parameters.pendulum_step_length import _lengths
+
+    rng = np.random.default_rng(6)
+    for n in (0, 1, 50):
+        h = rng.uniform(0.0, 0.2, 2 * n)
+        h[::7] = np.nan  # a step not measured
+        h[3::9] = 1.2  # above the pendulum's length: clipped to it
+        h[5::11] = 0.0
+        ic = np.sort(rng.uniform(0.0, 60.0, n))
+        next_ic = ic + rng.uniform(0.8, 1.4, n)
+        next_ic[2::13] = ic[2::13]  # a stride of no duration: an infinite or NaN speed
+        l, k = 0.95, 1.25
+        clipped = np.minimum(h, l)  # the estimator's NumPy statements
+        steps = k * 2.0 * np.sqrt(np.maximum(2.0 * l * clipped - clipped * clipped, 0.0))
+        want_stride = steps[:n] + steps[n:]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            want_speed = want_stride / (next_ic - ic)
+        stride, step, speed = _lengths(h, l, k, ic, next_ic)
+        assert np.array_equal(stride, want_stride, equal_nan=True)
+        assert np.array_equal(step, steps[n:], equal_nan=True)
+        assert np.array_equal(speed, want_speed, equal_nan=True)
+        if n == 50:
+            assert np.isinf(speed).any() and np.isnan(speed).any() and np.isfinite(speed).any()
+
+
 def test_right_steps_alternate_from_each_stretch_s_vote() -> None:
     from gaitscope.gait.events.trunk_acc import _right_steps
 

@@ -87,6 +87,28 @@ def vertical_excursions(
     return out
 
 
+@njit(cache=True, nogil=True, error_model="numpy")  # x / 0: inf or NaN, as NumPy gives
+def _lengths(
+    h: FloatArray, l: float, k: float, ic: FloatArray, next_ic: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:  # fmt: skip
+    """Stride length, step length (m) and gait speed (m/s) of the n strides from the
+    excursions ``h`` of their first steps then their second ones (2n values, m): each step
+    ``k * 2 * sqrt(max(2·l·h − h², 0))`` with ``h`` at most ``l`` (a NaN stays NaN), in
+    NumPy's order of the operations; the stride the sum of its steps, the speed the stride
+    over ``next_ic - ic``."""
+    n = ic.shape[0]
+    steps = np.empty(2 * n)
+    for j in range(2 * n):
+        e = h[j] if h[j] != h[j] or h[j] <= l else l
+        inner = 2.0 * l * e - e * e
+        steps[j] = k * 2.0 * np.sqrt(inner if inner != inner or inner >= 0.0 else 0.0)
+    stride, speed = np.empty(n), np.empty(n)
+    for r in range(n):
+        stride[r] = steps[r] + steps[n + r]
+        speed[r] = stride[r] / (next_ic[r] - ic[r])
+    return stride, steps[n:], speed
+
+
 def pendulum_step_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
     """Stride and step length (m) and gait speed (m/s) from the trunk (see the module)."""
     if ctx.segment_units("shank") or ctx.segment_units("foot"):
@@ -104,12 +126,7 @@ def pendulum_step_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterO
     stop = np.concatenate((st.opposite_ic, st.next_ic))
     a, b = window_indices(unit, start, stop)
     h = vertical_excursions(vertical, GRAVITY, unit.time, a, b, longest_window(a, b))
-    h = np.minimum(h, l)
-    steps = k * 2.0 * np.sqrt(np.maximum(2.0 * l * h - h * h, 0.0))
-    first, second = steps[: len(st)], steps[len(st) :]
-    stride = first + second
-    with np.errstate(invalid="ignore", divide="ignore"):
-        speed = stride / st.duration
+    stride, second, speed = _lengths(h, float(l), float(k), st.ic, st.next_ic)
     columns = (
         StrideColumn("stride_length", "Stride length", "m", stride, "Sum of the stride's two "
                      "steps, inverted-pendulum model of the lower back (no leg units)."),
