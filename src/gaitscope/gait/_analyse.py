@@ -12,6 +12,7 @@ from numba import njit
 from gaitscope._threads import InlineExecutor, max_threads
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate
+from gaitscope.gait._bout_rows import apply_bouts
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
 from gaitscope.gait._inputs import units_from_result
 from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
@@ -254,24 +255,6 @@ def walker_turns(turns: list[Turn], units: Mapping[str, GaitUnit]) -> list[Turn]
     return out
 
 
-def _apply_bouts(strides: StrideFrame, out: BoutOutput) -> None:
-    if out.bouts:
-        starts = np.array([b.start_s for b in out.bouts])
-        ends = np.array([b.end_s for b in out.bouts])
-        k = np.searchsorted(starts, strides.ic + 1e-9, side="right") - 1
-        inside = (k >= 0) & (strides.next_ic <= ends[np.maximum(k, 0)] + 1e-9)
-        strides.bout[inside & ~strides.excluded] = k[inside & ~strides.excluded]
-    outside = (strides.bout < 0) & ~strides.excluded
-    reasons = np.asarray(out.reasons, dtype=object)
-    rows = np.flatnonzero(outside)
-    given = reasons[rows[rows < reasons.shape[0]]].tolist()  # the detector's reason, if any
-    texts = [r if r else "not in a walking bout" for r in given]
-    texts += ["not in a walking bout"] * (rows.shape[0] - len(given))
-    if rows.shape[0]:
-        strides.reason[rows] = np.array([*texts, None], dtype=object)[:-1]
-        strides.excluded[rows] = True
-
-
 def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
     """Gait analysis of prepared :class:`GaitUnit` inputs with a resolved plan."""
     warnings: list[str] = [w for u in units.values() for w in u.warnings]
@@ -331,7 +314,7 @@ def _analyse_events(
     for info, params in plan.bouts:
         out: BoutOutput = info.run(ctx, dict(params))  # type: ignore[misc]
         bouts = out.bouts
-        _apply_bouts(strides, out)
+        apply_bouts(strides, out)
     if not events:
         warnings.append("no unit of this recording has an event detector (shank, trunk...)")
     elif not bouts:
