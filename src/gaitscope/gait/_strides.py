@@ -28,9 +28,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from gaitscope.gait._registry import GaitAlgorithmInfo
+from gaitscope.gait._stride_kernel import BOTH_SWING, NOT_EXCLUDED, merge_sides, side_strides
 from gaitscope.gait._types import SIDES, Events, FloatArray, GaitUnit, StrideFrame, other_side
 
 #: Margin (s) around a stride inside which unusable samples exclude it.
@@ -131,47 +131,42 @@ def resolve_coinciding_swings(sources: dict[str, SideSource]) -> dict[str, SideS
     return out
 
 
-def _first_between(times: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
-    """For each (lo, hi): the first of ``times`` (sorted) strictly inside, else NaN."""
-    if times.shape[0] == 0:
-        return np.full(lo.shape[0], np.nan)
-    return _first_after(
-        np.ascontiguousarray(times, dtype=np.float64), np.ascontiguousarray(lo, dtype=np.float64),
-        np.ascontiguousarray(hi, dtype=np.float64),
-    )  # fmt: skip
+def _counts(mask: np.ndarray) -> np.ndarray:
+    """``mask``'s running count from 0 (N + 1 values), empty when it is False throughout."""
+    return np.concatenate(([0], np.cumsum(mask))) if mask.any() else _NO_COUNT
 
 
-@njit(cache=True, nogil=True)
-def _first_after(times: FloatArray, lo: FloatArray, hi: FloatArray) -> FloatArray:
-    """:func:`_first_between` in one pass: the first time after each ``lo``
-    (``np.searchsorted(times, lo, side="right")``) when it is before ``hi``."""
-    out = np.empty(lo.shape[0])
-    m = times.shape[0]
-    for k in range(lo.shape[0]):
-        i = np.searchsorted(times, lo[k], side="right")
-        out[k] = times[i] if i < m and times[i] < hi[k] else np.nan
-    return out
+#: The running count of a mask False throughout (:func:`_counts`).
+_NO_COUNT = np.zeros(0, dtype=np.int64)
+_NO_TIMES = np.zeros(0)
 
 
-def _any_between(mask: np.ndarray, time: FloatArray, lo: FloatArray, hi: FloatArray) -> np.ndarray:
-    """For each (lo, hi): whether ``mask`` is True at any sample time in [lo, hi]."""
-    return _any_counted(_counts(mask), time, lo, hi, lo.shape[0])
+def _times(values: FloatArray) -> FloatArray:
+    return np.ascontiguousarray(values, dtype=np.float64)
 
 
-def _counts(mask: np.ndarray) -> np.ndarray | None:
-    """``mask``'s running count from 0 (N + 1 values), None when it is False throughout."""
-    return np.concatenate(([0], np.cumsum(mask))) if mask.any() else None
+#: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides` (each part's reasons
+#: are that many texts, the first "").
+_CODES = BOTH_SWING + 1
 
 
-def _any_counted(
-    count: np.ndarray | None, time: FloatArray, lo: FloatArray, hi: FloatArray, n: int
-) -> np.ndarray:
-    """:func:`_any_between` from the mask's :func:`_counts` (``n``: the number of windows)."""
-    if count is None:
-        return np.zeros(n, dtype=bool)
-    a = np.searchsorted(time, lo, side="left")
-    b = np.searchsorted(time, hi, side="right")
-    return np.asarray(count[b] - count[a] > 0)
+def _in_time_order(
+    parts: list[tuple[FloatArray, np.ndarray]],
+) -> tuple[FloatArray, np.ndarray, np.ndarray]:
+    """The parts' (6, n) columns, codes and part numbers together, in the time order of their
+    contacts (a stable sort's: the earlier part's first on ties; merged in one pass)."""
+    if len(parts) == 1:
+        cols, code = parts[0]
+        return cols, code, np.zeros(code.shape[0], dtype=np.intp)
+    (a, code_a), (b, code_b) = parts
+    merged, cols, code, part = merge_sides(a, code_a, b, code_b)
+    if merged:
+        return cols, code, part
+    cols = np.concatenate([c for c, _ in parts], axis=1)  # contacts out of order, or NaN
+    code = np.concatenate([k for _, k in parts])
+    part = np.repeat(np.arange(len(parts)), [k.shape[0] for _, k in parts])
+    order = np.lexsort((cols[0],))
+    return cols[:, order], code[order], part[order]
 
 
 def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUnit]) -> StrideFrame:
@@ -179,84 +174,46 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
 
     The bout detector's exclusions come later (:func:`gaitscope.gait._analyse.analyse`).
     """
-    parts: list[dict[str, np.ndarray]] = []
+    parts: list[tuple[FloatArray, np.ndarray]] = []  # each side's columns and codes
+    texts: list[str] = []  # each part's reasons, by code
     labels: list[tuple[str, str]] = []  # each part's side and source label
     # each side's contacts, and each unit's unusable-sample counts, once (a trunk unit is
     # both sides' source)
     contacts = {side: src.events.contacts(src.side) for side, src in sources.items()}
-    unusable: dict[tuple[str, tuple[str, ...]], np.ndarray | None] = {}
+    unusable: dict[tuple[str, tuple[str, ...]], np.ndarray] = {}
     for side in SIDES:
         src = sources.get(side)
         if src is None:
             continue
         ev = src.events
-        ic = contacts[side] if src.side == side else ev.contacts(side)
-        lo, hi = ic[:-1], ic[1:]
-        n = lo.shape[0]
-        fc_all = ev.of("final_contact") if ev.contact_sides is None else np.zeros(0)
-        ms_all = ev.of("mid_swing") if ev.contact_sides is None else np.zeros(0)
-        fc = _first_between(fc_all, lo, hi)
-        ms = _first_between(ms_all, lo, hi)
+        ic = _times(contacts[side] if src.side == side else ev.contacts(side))
+        own = ev.contact_sides is None  # the source's own final contacts and mid-swings
+        other, o_fc, o_ms = _NO_TIMES, _NO_TIMES, _NO_TIMES
         opp = sources.get(other_side(side))
         if opp is not None:
-            oic = _first_between(contacts[other_side(side)], lo, hi)
-            o_fc = (
-                opp.events.of("final_contact") if opp.events.contact_sides is None else np.zeros(0)
-            )
-            ofc = _first_between(o_fc, lo, hi)
-            o_ms = opp.events.of("mid_swing") if opp.events.contact_sides is None else np.zeros(0)
-        else:
-            oic = ofc = np.full(n, np.nan)
-            o_ms = np.zeros(0)
-        reason = np.full(n, "", dtype=object)
+            other = _times(contacts[other_side(side)])
+            if opp.events.contact_sides is None:
+                o_fc = _times(opp.events.of("final_contact"))
+                o_ms = _times(opp.events.of("mid_swing")) if own else _NO_TIMES
         unit = units[ev.unit]
-
-        def flag(mask: np.ndarray, text: str, reason: np.ndarray = reason) -> None:
-            if mask.any():  # (no stride flagged: no pass over the reasons, Python strings)
-                reason[mask & (reason == "")] = text
-
         key = (ev.unit, tuple(src.info.requires))
         if key not in unusable:
             unusable[key] = _counts(~unit.usable(src.info.requires))
-        flag(
-            _any_counted(unusable[key], unit.time, lo - EDGE_S, hi + EDGE_S, n),
-            f"gap or unusable samples in {unit.label}",
-        )
         gyr_sat = unit.saturated.get("gyr")
-        if gyr_sat is not None:
-            swing_start = np.where(np.isfinite(fc), fc, lo)
-            flag(
-                _any_between(gyr_sat, unit.time, swing_start, hi),
-                f"saturated gyroscope ({unit.label}) during swing",
-            )
-        if opp is not None:
-            other = contacts[other_side(side)]
-            span = hi - lo
-            near = np.isfinite(_first_between(other, lo - span, hi + span))
-            frac = (oic - lo) / span
-            apart = ~(np.isfinite(frac) & (frac >= ALTERNATION[0]) & (frac <= ALTERNATION[1]))
-            flag(
-                near & apart, "the feet's contacts do not alternate (a spurious or missed contact)"
-            )
-        if ev.contact_sides is None:
-            if "final_contact" in src.info.outputs:
-                flag(~np.isfinite(fc), "no final contact found")
-            if o_ms.shape[0]:
-                both = np.isfinite(_first_between(o_ms, np.where(np.isfinite(fc), fc, hi), hi))
-                flag(both, "both legs swing at once (not walking)")
+        cols, code = side_strides(
+            ic, _times(ev.of("final_contact")) if own else _NO_TIMES,
+            _times(ev.of("mid_swing")) if own else _NO_TIMES, other, o_fc, o_ms,
+            _times(unit.time), unusable[key], _NO_COUNT if gyr_sat is None else _counts(gyr_sat),
+            EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
+        )  # fmt: skip
+        texts.extend(
+            ("", f"gap or unusable samples in {unit.label}",
+             f"saturated gyroscope ({unit.label}) during swing",
+             "the feet's contacts do not alternate (a spurious or missed contact)",
+             "no final contact found", "both legs swing at once (not walking)")
+        )  # fmt: skip
         labels.append((side, src.label))
-        parts.append(
-            {
-                "part": np.full(n, len(labels) - 1, dtype=np.intp),
-                "ic": lo,
-                "fc": fc,
-                "next_ic": hi,
-                "mid_swing": ms,
-                "opposite_ic": oic,
-                "opposite_fc": ofc,
-                "reason": reason,
-            }
-        )
+        parts.append((cols, code))
     if not parts:
         empty = np.zeros(0)
         return StrideFrame(
@@ -265,24 +222,22 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             excluded=np.zeros(0, dtype=bool), reason=np.zeros(0, dtype=object),
             turning=np.zeros(0, dtype=bool), bout=np.zeros(0, dtype=np.int64),
         )  # fmt: skip
-    cols = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-    order = np.lexsort((cols["ic"],))  # time order across sides (each side stays in order)
-    cols = {k: v[order] for k, v in cols.items()}
-    n = cols["ic"].shape[0]
+    cols, code, part = _in_time_order(parts)
+    n = code.shape[0]
     # each row's side and source from its part's (the text arrays of the parts' widest text,
-    # as concatenating one text array a part gave them)
-    sides, names = (np.array(texts) for texts in zip(*labels, strict=True))
+    # as concatenating one text array a part gave them); its reason from its part's texts
+    sides, names = (np.array(column) for column in zip(*labels, strict=True))
     return StrideFrame(
-        side=sides[cols["part"]],
-        source=names[cols["part"]],
-        ic=cols["ic"],
-        fc=cols["fc"],
-        next_ic=cols["next_ic"],
-        mid_swing=cols["mid_swing"],
-        opposite_ic=cols["opposite_ic"],
-        opposite_fc=cols["opposite_fc"],
-        excluded=cols["reason"] != "",
-        reason=cols["reason"],
+        side=sides[part],
+        source=names[part],
+        ic=cols[0],
+        fc=cols[1],
+        next_ic=cols[2],
+        mid_swing=cols[3],
+        opposite_ic=cols[4],
+        opposite_fc=cols[5],
+        excluded=code != NOT_EXCLUDED,
+        reason=np.array(texts, dtype=object)[part * _CODES + code],
         turning=np.zeros(n, dtype=bool),
         bout=np.full(n, -1, dtype=np.int64),
     )

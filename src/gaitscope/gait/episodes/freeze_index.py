@@ -29,7 +29,7 @@ from gaitscope.gait.episodes._freeze_features import (
 from gaitscope.gait.episodes._freeze_windows import (
     dead_accelerometer,
     episodes_from_scores,
-    margin_score,
+    freeze_score,
 )
 from gaitscope.params import ParamSpec
 
@@ -71,7 +71,9 @@ def index_and_power(
     unit: GaitUnit, centres: np.ndarray, window_s: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """(K,) log freeze index and log power (g², 0.5–8 Hz) of the vertical acceleration."""
-    z = -fill_gaps(unit.axis("acc", "z"))
+    # the vertical acceleration's sign (z down) changes no band power: every operation on a
+    # window (its mean, centring, taper, transform, magnitude) gives its negation's exactly
+    z = fill_gaps(unit.axis("acc", "z"))
     n = max(8, round(window_s * unit.fs))
     loco, freeze = windowed_band_powers(z, centres, n, unit.fs, (LOCOMOTOR_HZ, FREEZE_HZ))
     return (
@@ -88,10 +90,8 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Episodes:
                         warnings=(f"{unit.label}: {dead}; no freezing assessed",))  # fmt: skip
     centres = window_centres(unit, params["hop_s"])
     log_fi, log_power = index_and_power(unit, centres, params["window_s"])
-    score = margin_score(
-        (log_fi - np.log(params["fi_threshold"])) / FI_SCALE,
-        (log_power - np.log(params["min_power_g2"])) / POWER_SCALE,
-    )
+    score = freeze_score(log_fi, log_power, params["fi_threshold"], params["min_power_g2"],
+                         FI_SCALE, POWER_SCALE)  # fmt: skip
     times = unit.time[centres]
     found = episodes_from_scores(times, score, params["hop_s"], params["merge_gap_s"],
                                  params["min_episode_s"], "freezing", unit.unit)  # fmt: skip
