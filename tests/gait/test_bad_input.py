@@ -11,7 +11,7 @@ import pytest
 from gaitscope import process
 from gaitscope.devices import load_device
 from gaitscope.exceptions import GaitScopeError, ParameterError
-from gaitscope.gait import GaitConfig, GaitUnit, analyse, analyse_units
+from gaitscope.gait import GaitConfig, GaitUnit, analyse, analyse_units, units_from_result
 from gaitscope.pipeline import Result
 from gaitscope.simulate import GroundTruth, simulate
 from tests.gait.recordings import subset
@@ -165,3 +165,22 @@ def test_a_unit_without_the_sensor_a_detector_needs_is_named_in_plain_words() ->
     gait = analyse_units({"ankle": unit}, GaitConfig().resolve())
     assert "Ankle: Shank gyroscope events need a gyroscope, which the unit lacks" in gait.warnings
     assert len(gait.strides) == 0 and gait.sources == {}
+
+
+def test_trunk_steps_without_a_gyroscope_say_why_no_stride_comes_from_them(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """A lower-back accelerometer alone (Daphnet's, an Axivity's): its steps are found, their
+    sides need the trunk's rotation, so the analysis says why it has no strides."""
+    _, result = walk
+    rec = subset(result.recording, units=("trunk",))
+    units = {
+        u: dataclasses.replace(g, gyr=None, mag=None)
+        for u, g in units_from_result(process(rec)).items()
+    }
+    gait = analyse_units(units, GaitConfig().resolve())
+    steps = int((gait.events["kind"] == "initial_contact").sum())
+    assert steps > 40 and len(gait.strides) == 0
+    note = (f"Center Trunk: {steps} steps found, but without a gyroscope their sides are "
+            "unknown, so no strides are built from them")  # fmt: skip
+    assert note in gait.warnings, gait.warnings

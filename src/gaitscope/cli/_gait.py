@@ -82,7 +82,7 @@ def _episode_lines(result: GaitResult) -> list[str]:
         lines.append(
             f"{len(rows)} {name} episode{'s' if len(rows) != 1 else ''}, {total:.1f} s in all "
             f"(longest {float(longest['duration_s']):.1f} s from {float(longest['start_s']):.1f} "
-            f"s; by {longest['algorithm']} on {longest['unit']}; --json lists them)"
+            "s; --json lists them)"
         )
     return lines
 

@@ -352,6 +352,11 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     )  # fmt: skip
     times = interp_time(unit.time, _refined(vertical, samples))
     warnings = [] if samples.shape[0] else [f"{unit.label}: no walking found in the trunk's motion"]
+    if samples.shape[0] and frame.yaw_rate is None:
+        warnings.append(
+            f"{unit.label}: {samples.shape[0]} steps found, but without a gyroscope their sides "
+            "are unknown, so no strides are built from them"
+        )
     return Events(
         unit=unit.unit,
         side=unit.side,
