@@ -203,3 +203,30 @@ def test_freezing_episodes_are_the_numpy_runs(seed: int) -> None:
         found.append(len(got))
     if n >= 400:
         assert max(found) > 10 and min(found) > 0
+
+
+def test_a_stride_with_a_nan_contact_is_no_walking_and_says_why() -> None:
+    """A detector's NaN contact gives a stride with no time: it is not plausible (its run
+    would join bouts by a NaN start), so it is left out with its reason and the other
+    strides form their bouts (the review's case: three runs of three strides)."""
+    from types import SimpleNamespace
+
+    from gaitscope.gait._types import StrideFrame
+    from gaitscope.gait.bouts.walking import PARAMS, detect_bouts
+
+    side = np.array(list("RRRLLLRRRL"))
+    side = np.where(side == "R", "right", "left")
+    ic = np.array([0, 1, 2, 5, 6, 7, 10, 11, 12, np.nan])
+    next_ic = np.array([1, 2, 3, 6, 7, 8, 11, 12, 13, 9.5])
+    n = ic.shape[0]
+    st = StrideFrame(
+        side=side, source=np.full(n, "x"), ic=ic, fc=np.full(n, np.nan), next_ic=next_ic,
+        mid_swing=np.full(n, np.nan), opposite_ic=np.full(n, np.nan),
+        opposite_fc=np.full(n, np.nan), excluded=np.zeros(n, dtype=bool),
+        reason=np.full(n, "", dtype=object), turning=np.zeros(n, dtype=bool),
+        bout=np.full(n, -1, dtype=np.int64),
+    )  # fmt: skip
+    out = detect_bouts(SimpleNamespace(strides=st), {p.name: p.default for p in PARAMS})
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(0.0, 3.0), (5.0, 8.0), (10.0, 13.0)]
+    assert out.reasons[9] == "no stride time (a contact time is not a number)"
+    assert not any(out.reasons[:9])

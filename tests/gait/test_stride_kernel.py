@@ -180,5 +180,54 @@ def test_the_builder_sorts_sides_it_cannot_merge(nan: bool) -> None:
     got = _in_time_order([(a, code_a), (b, code_b)])
     for g, w in zip(got, _sorted_together(a, code_a, b, code_b), strict=True):
         assert np.array_equal(g, w, equal_nan=True)
-    cols, code, part = _in_time_order([(a, code_a)])  # one side: as it is
-    assert cols is a and code is code_a and np.array_equal(part, np.zeros(7))
+    # one side: sorted too when its contacts are out of order or hold a NaN (a plugin's
+    # detector may give them so), as it is when they are in order
+    cols, code, part = _in_time_order([(a, code_a)])
+    want = np.lexsort((a[0],))
+    assert np.array_equal(cols, a[:, want], equal_nan=True) and np.array_equal(code, code_a[want])
+    assert np.array_equal(part, np.zeros(7))
+    ordered = a[:, want] if not nan else a
+    if not nan:
+        cols, code, _ = _in_time_order([(ordered, code_a[want])])
+        assert cols is ordered
+
+
+def test_one_side_out_of_order_gives_its_strides_in_time_order() -> None:
+    """A lone unit whose detector gave its contacts out of order: the stride table is in the
+    contacts' time order, as the NumPy sort of the code before the kernels gave it."""
+    from gaitscope.gait._registry import get_algorithm
+    from gaitscope.gait._strides import SideSource, build_strides
+    from gaitscope.gait._types import Events, GaitUnit
+
+    fs, n = 100.0, 600
+    t = np.arange(n) / fs
+    unit = GaitUnit("left_shank", "Left Shank", "left", "shank", fs, t, gyr={"y": np.zeros(n)})
+    ev = Events(
+        unit="left_shank", side="left", algorithm="shank_gyro", params={},
+        times={"initial_contact": np.array([1.0, 2.0, 1.5, 3.0]),
+               "final_contact": np.array([1.2, 1.7, 2.3, 2.6])},
+    )  # fmt: skip
+    src = SideSource("left", ev, get_algorithm("shank_gyro"))
+    st = build_strides({"left": src}, {"left_shank": unit})
+    assert list(st.ic) == sorted(st.ic)
+    assert (list(st.ic), list(st.next_ic)) == ([1.0, 1.5, 2.0], [2.0, 3.0, 1.5])
+
+
+def test_a_mask_of_another_length_than_the_samples_is_refused() -> None:
+    """The kernel reads a mask's running count by sample: a shorter one would be read past
+    its end (the NumPy indexing before raised)."""
+    from gaitscope.gait._registry import get_algorithm
+    from gaitscope.gait._strides import SideSource, build_strides
+    from gaitscope.gait._types import Events, GaitUnit
+
+    fs, n = 100.0, 600
+    t = np.arange(n) / fs
+    short = np.zeros(300, dtype=bool)
+    short[10] = True
+    unit = GaitUnit("left_shank", "Left Shank", "left", "shank", fs, t,
+                    gyr={"y": np.zeros(n)}, saturated={"gyr": short})  # fmt: skip
+    ev = Events(unit="left_shank", side="left", algorithm="shank_gyro", params={},
+                times={"initial_contact": np.array([1.0, 2.0, 3.0])})  # fmt: skip
+    with pytest.raises(ValueError, match="a sample mask of shape"):
+        build_strides({"left": SideSource("left", ev, get_algorithm("shank_gyro"))},
+                      {"left_shank": unit})  # fmt: skip

@@ -30,7 +30,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from gaitscope.gait._registry import GaitAlgorithmInfo
-from gaitscope.gait._stride_kernel import BOTH_SWING, NOT_EXCLUDED, merge_sides, side_strides
+from gaitscope.gait._stride_kernel import (
+    BOTH_SWING,
+    NO_FINAL_CONTACT,
+    NOT_ALTERNATING,
+    NOT_EXCLUDED,
+    SATURATED,
+    UNUSABLE,
+    merge_sides,
+    side_strides,
+)
 from gaitscope.gait._types import SIDES, Events, FloatArray, GaitUnit, StrideFrame, other_side
 
 #: Margin (s) around a stride inside which unusable samples exclude it.
@@ -131,8 +140,11 @@ def resolve_coinciding_swings(sources: dict[str, SideSource]) -> dict[str, SideS
     return out
 
 
-def _counts(mask: np.ndarray) -> np.ndarray:
-    """``mask``'s running count from 0 (N + 1 values), empty when it is False throughout."""
+def _counts(mask: np.ndarray, n: int) -> np.ndarray:
+    """``mask``'s running count from 0 (N + 1 values), empty when it is False throughout;
+    ``mask`` must be one value per sample (``n``: the kernel reads its count by sample)."""
+    if mask.shape != (n,):
+        raise ValueError(f"a sample mask of shape {mask.shape} for {n} samples")
     return np.concatenate(([0], np.cumsum(mask))) if mask.any() else _NO_COUNT
 
 
@@ -142,11 +154,26 @@ _NO_TIMES = np.zeros(0)
 
 
 def _times(values: FloatArray) -> FloatArray:
+    """Times (s) as the kernels take them: contiguous float64."""
     return np.ascontiguousarray(values, dtype=np.float64)
 
 
+def _reasons(label: str) -> tuple[str, ...]:
+    """The reason of each exclusion code of :func:`~gaitscope.gait._stride_kernel.side_strides`
+    (by code: the first, ``NOT_EXCLUDED``, ""), for a part whose source unit is ``label``."""
+    texts = {
+        NOT_EXCLUDED: "",
+        UNUSABLE: f"gap or unusable samples in {label}",
+        SATURATED: f"saturated gyroscope ({label}) during swing",
+        NOT_ALTERNATING: "the feet's contacts do not alternate (a spurious or missed contact)",
+        NO_FINAL_CONTACT: "no final contact found",
+        BOTH_SWING: "both legs swing at once (not walking)",
+    }
+    return tuple(texts[k] for k in range(_CODES))
+
+
 #: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides` (each part's reasons
-#: are that many texts, the first "").
+#: are that many texts, :func:`_reasons`).
 _CODES = BOTH_SWING + 1
 
 
@@ -157,11 +184,13 @@ def _in_time_order(
     contacts (a stable sort's: the earlier part's first on ties; merged in one pass)."""
     if len(parts) == 1:
         cols, code = parts[0]
-        return cols, code, np.zeros(code.shape[0], dtype=np.intp)
-    (a, code_a), (b, code_b) = parts
-    merged, cols, code, part = merge_sides(a, code_a, b, code_b)
-    if merged:
-        return cols, code, part
+        if bool((cols[0][1:] > cols[0][:-1]).all()):  # in order already (no NaN, no tie)
+            return cols, code, np.zeros(code.shape[0], dtype=np.intp)
+    else:
+        (a, code_a), (b, code_b) = parts
+        merged, cols, code, part = merge_sides(a, code_a, b, code_b)
+        if merged:
+            return cols, code, part
     cols = np.concatenate([c for c, _ in parts], axis=1)  # contacts out of order, or NaN
     code = np.concatenate([k for _, k in parts])
     part = np.repeat(np.arange(len(parts)), [k.shape[0] for _, k in parts])
@@ -198,20 +227,16 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
         unit = units[ev.unit]
         key = (ev.unit, tuple(src.info.requires))
         if key not in unusable:
-            unusable[key] = _counts(~unit.usable(src.info.requires))
+            unusable[key] = _counts(~unit.usable(src.info.requires), unit.time.shape[0])
         gyr_sat = unit.saturated.get("gyr")
+        saturated = _NO_COUNT if gyr_sat is None else _counts(gyr_sat, unit.time.shape[0])
         cols, code = side_strides(
             ic, _times(ev.of("final_contact")) if own else _NO_TIMES,
             _times(ev.of("mid_swing")) if own else _NO_TIMES, other, o_fc, o_ms,
-            _times(unit.time), unusable[key], _NO_COUNT if gyr_sat is None else _counts(gyr_sat),
+            _times(unit.time), unusable[key], saturated,
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
         )  # fmt: skip
-        texts.extend(
-            ("", f"gap or unusable samples in {unit.label}",
-             f"saturated gyroscope ({unit.label}) during swing",
-             "the feet's contacts do not alternate (a spurious or missed contact)",
-             "no final contact found", "both legs swing at once (not walking)")
-        )  # fmt: skip
+        texts.extend(_reasons(unit.label))
         labels.append((side, src.label))
         parts.append((cols, code))
     if not parts:

@@ -1,7 +1,8 @@
 """Walking bouts: runs of consecutive plausible strides, merged across the two sides.
 
 A stride is plausible when it is not already excluded and its time lies between
-``min_stride_s`` and ``max_stride_s`` (a longer one is a pause, or a missed contact). Each
+``min_stride_s`` and ``max_stride_s`` (a longer one is a pause, or a missed contact; a time
+that is no number, from a detector's NaN contact, is not plausible either). Each
 side's consecutive plausible strides form runs; runs of both sides that overlap, or are less
 than ``max_break_s`` apart, join into one bout. A bout needs a run of at least
 ``min_bout_strides`` strides on one side; the strides of shorter bouts, and implausible ones,
@@ -119,9 +120,14 @@ def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
     reasons = np.full(n, "", dtype=object)
     duration = st.duration
     lo, hi = params["min_stride_s"], params["max_stride_s"]
-    bad_time = ~st.excluded & ((duration < lo) | (duration > hi))
+    unknown = ~st.excluded & ~np.isfinite(duration)  # a contact time that is no number
+    bad_time = ~st.excluded & ((duration < lo) | (duration > hi)) | unknown
     for i in np.flatnonzero(bad_time):
-        reasons[i] = f"stride time {duration[i]:.2f} s outside {lo:g}-{hi:g} s (not walking)"
+        reasons[i] = (
+            "no stride time (a contact time is not a number)"
+            if unknown[i]
+            else f"stride time {duration[i]:.2f} s outside {lo:g}-{hi:g} s (not walking)"
+        )
     ok = ~st.excluded & ~bad_time
     starts, ends, inside = _bouts(
         st.side == SIDES[0], st.side == SIDES[1], ok, np.ascontiguousarray(st.ic),

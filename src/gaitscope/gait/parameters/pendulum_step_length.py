@@ -91,7 +91,8 @@ def vertical_excursions(
 def _lengths(
     h: FloatArray, l: float, k: float, ic: FloatArray, next_ic: FloatArray
 ) -> tuple[FloatArray, FloatArray, FloatArray]:  # fmt: skip
-    """Stride length, step length (m) and gait speed (m/s) of the n strides from the
+    """Stride length, step length (its second step's, the one ending at its next contact;
+    m) and gait speed (m/s) of the n strides from the
     excursions ``h`` of their first steps then their second ones (2n values, m): each step
     ``k * 2 * sqrt(max(2·l·h − h², 0))`` with ``h`` at most ``l`` (a NaN stays NaN), in
     NumPy's order of the operations; the stride the sum of its steps, the speed the stride
