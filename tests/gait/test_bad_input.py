@@ -184,3 +184,22 @@ def test_trunk_steps_without_a_gyroscope_say_why_no_stride_comes_from_them(
     note = (f"Center Trunk: {steps} steps found, but without a gyroscope their sides are "
             "unknown, so no strides are built from them")  # fmt: skip
     assert note in gait.warnings, gait.warnings
+
+
+def test_a_stride_across_a_pause_says_so() -> None:
+    """The simulated Parkinsonian walker pauses (10.7-17.2 s) and freezes (39.0-43.5 s): the
+    strides spanning them last 3-5 median strides and the other foot steps twice inside.
+    Their reason names the pause, not a spurious contact; strides of about a median stride
+    whose feet do not alternate keep that reason (real walks' turns: UNISS, gaitpdb)."""
+    sim = simulate("gaitwatch", 60.0, seed=2, preset="parkinson")
+    spans = [(a["start_s"], a["stop_s"]) for a in sim.truth.activities
+             if a["kind"] in ("pause", "freeze")]  # fmt: skip
+    st = analyse(process(sim.recording())).strides
+    paused = [i for i in range(len(st)) if st["reason"][i].startswith("a pause or freeze")]
+    assert paused
+    for i in paused:
+        assert any(st["ic_s"][i] < b and a < st["next_ic_s"][i] for a, b in spans)
+    assert not any("do not alternate" in r for r in st["reason"])
+    assert "a pause or freeze within it (over twice the median stride), or a missed contact" in (
+        set(st["reason"])
+    )

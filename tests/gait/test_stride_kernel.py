@@ -231,3 +231,20 @@ def test_a_mask_of_another_length_than_the_samples_is_refused() -> None:
     with pytest.raises(ValueError, match="a sample mask of shape"):
         build_strides({"left": SideSource("left", ev, get_algorithm("shank_gyro"))},
                       {"left_shank": unit})  # fmt: skip
+
+
+def test_only_long_strides_whose_feet_do_not_alternate_are_pauses() -> None:
+    from gaitscope.gait._stride_kernel import NOT_ALTERNATING, NOT_EXCLUDED
+    from gaitscope.gait._strides import PAUSED, _mark_pauses
+
+    ic = np.array([0.0, 1.0, 2.0, 3.0, 4.0, 9.0, 10.0])
+    nxt = np.array([1.0, 2.0, 3.0, 4.0, 9.0, 10.0, 12.5])  # 5 s and 2.5 s against a median 1 s
+    cols = np.zeros((6, 7))
+    cols[0], cols[2] = ic, nxt
+    code = np.array([0, 0, 0, NOT_ALTERNATING, NOT_ALTERNATING, 0, NOT_ALTERNATING], np.int8)
+    _mark_pauses(cols, code)
+    assert list(code) == [0, 0, 0, NOT_ALTERNATING, PAUSED, 0, PAUSED]
+    # a 5 s stride among two measured ones of 1 s: too few to know the side's median
+    few = np.array([NOT_EXCLUDED, NOT_ALTERNATING, NOT_EXCLUDED], np.int8)
+    _mark_pauses(cols[:, 3:6].copy(), few)
+    assert list(few) == [NOT_EXCLUDED, NOT_ALTERNATING, NOT_EXCLUDED]

@@ -17,7 +17,8 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
 * the other leg's mid-swing falls inside its swing (both legs in the air: not walking);
 * the other foot is walking (it has contacts within a stride time of this one) but has no
   contact inside the stride's middle (``ALTERNATION`` of it): the feet do not alternate, so
-  one of the contacts is spurious or missed;
+  one of the contacts is spurious or missed — or, when the stride lasts more than twice its
+  side's median stride, the walk paused or stopped within it (a freeze);
 * the bout detector leaves it out of every walking bout (with the detector's reason).
 """
 
@@ -158,6 +159,26 @@ def _times(values: FloatArray) -> FloatArray:
     return np.ascontiguousarray(values, dtype=np.float64)
 
 
+#: Exclusion code of a stride whose feet do not alternate and that lasts more than
+#: ``PAUSE_FACTOR`` times its side's median measured stride (set after the kernel).
+PAUSED = BOTH_SWING + 1
+PAUSE_FACTOR = 2.0
+
+
+def _mark_pauses(cols: FloatArray, code: np.ndarray) -> None:
+    """Recode (in place) the not-alternating strides of one side that last more than
+    ``PAUSE_FACTOR`` times the median of its measured strides (at least three) as ``PAUSED``:
+    the other foot stepping out of turn across a stop or a freeze says a pause, not a
+    spurious contact."""
+    flagged = code == NOT_ALTERNATING
+    if not flagged.any():
+        return
+    duration = cols[2] - cols[0]
+    measured = duration[code == NOT_EXCLUDED]
+    if measured.shape[0] >= 3:
+        code[flagged & (duration > PAUSE_FACTOR * float(np.median(measured)))] = PAUSED
+
+
 def _reasons(label: str) -> tuple[str, ...]:
     """The reason of each exclusion code of :func:`~gaitscope.gait._stride_kernel.side_strides`
     (by code: the first, ``NOT_EXCLUDED``, ""), for a part whose source unit is ``label``."""
@@ -168,13 +189,14 @@ def _reasons(label: str) -> tuple[str, ...]:
         NOT_ALTERNATING: "the feet's contacts do not alternate (a spurious or missed contact)",
         NO_FINAL_CONTACT: "no final contact found",
         BOTH_SWING: "both legs swing at once (not walking)",
+        PAUSED: "a pause or freeze within it (over twice the median stride), or a missed contact",
     }
     return tuple(texts[k] for k in range(_CODES))
 
 
-#: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides` (each part's reasons
-#: are that many texts, :func:`_reasons`).
-_CODES = BOTH_SWING + 1
+#: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides` and ``PAUSED``
+#: (each part's reasons are that many texts, :func:`_reasons`).
+_CODES = PAUSED + 1
 
 
 def _in_time_order(
@@ -236,6 +258,7 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             _times(unit.time), unusable[key], saturated,
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
         )  # fmt: skip
+        _mark_pauses(cols, code)
         texts.extend(_reasons(unit.label))
         labels.append((side, src.label))
         parts.append((cols, code))
