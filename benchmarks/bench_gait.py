@@ -153,15 +153,22 @@ def bench_lower_back() -> None:
             result = gait.analyse(process(r, config, cache=ResultCache()))
             len(result.strides), len(result.events)
 
+    # both sides' inputs made before the clock starts: GaitScope's recordings read, mobgap's
+    # datasets built from the same calibrated signals (reading and converting them is not
+    # mobgap's work; it was timed as mobgap's before, ~8 % of its time)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        inputs = [validation.mobgap_dataset(s, False) for s in UNISS_SUBJECTS]
+
     def theirs() -> None:
-        for s in UNISS_SUBJECTS:
-            validation.mobgap_contacts(s, False)
+        for found in inputs:
+            validation.run_mobgap(*found)
 
     ours()
     print(f"lower back, {len(recs)} UNISS recordings ({n} samples):")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        if validation.mobgap_contacts(UNISS_SUBJECTS[0], False) is None:
+        if inputs[0] is None:
             med, _ = _median_time(ours)
             print(f"  GaitScope process + gait.analyse: {med:.3f} s ({n / med:,.0f} samples/s)")
             print("  mobgap: not installed in this environment")

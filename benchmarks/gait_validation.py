@@ -310,10 +310,11 @@ def trunk_contacts(subject: str, params: Mapping[str, Any]) -> np.ndarray:
     )
 
 
-def mobgap_contacts(subject: str, impaired: bool) -> np.ndarray | None:
-    """mobgap's Mobilise-D pipeline (Healthy, or Impaired) on the same lower-back data; None
-    when mobgap is not installed. UNISS axes are already mobgap's sensor frame (x up, y
-    medio-lateral, z forward); acc in m/s², gyr in deg/s."""
+def mobgap_dataset(subject: str, impaired: bool) -> tuple[Any, Any, np.ndarray] | None:
+    """mobgap's input for one subject — its Mobilise-D pipeline class (Healthy, or Impaired)
+    and the lower-back data as its dataset — and the samples' times; None when mobgap is not
+    installed. UNISS axes are already mobgap's sensor frame (x up, y medio-lateral, z
+    forward); acc in m/s², gyr in deg/s."""
     try:
         import pandas as pd
         from mobgap.data import GaitDatasetFromData
@@ -333,9 +334,22 @@ def mobgap_contacts(subject: str, impaired: bool) -> np.ndarray | None:
                    "cohort": "PFF" if impaired else "HA"}},
         {subject: {"measurement_condition": "laboratory"}}, single_sensor_name="LowerBack",
     )  # fmt: skip
-    pipe = (MobilisedPipelineImpaired if impaired else MobilisedPipelineHealthy)()
-    ics = pipe.safe_run(ds[0]).raw_ic_list_
-    return np.sort(rec.time[np.asarray(ics["ic"], dtype=int)]) if len(ics) else np.zeros(0)
+    pipeline = MobilisedPipelineImpaired if impaired else MobilisedPipelineHealthy
+    return pipeline, ds, rec.time
+
+
+def run_mobgap(pipeline: Any, ds: Any, time: np.ndarray) -> np.ndarray:
+    """The initial contacts (s) a new instance of mobgap's pipeline finds in its dataset (what
+    the speed benchmark times: the data are read and converted before)."""
+    ics = pipeline().safe_run(ds[0]).raw_ic_list_
+    return np.sort(time[np.asarray(ics["ic"], dtype=int)]) if len(ics) else np.zeros(0)
+
+
+def mobgap_contacts(subject: str, impaired: bool) -> np.ndarray | None:
+    """mobgap's initial contacts of one subject's lower-back data (:func:`mobgap_dataset`);
+    None when mobgap is not installed."""
+    found = mobgap_dataset(subject, impaired)
+    return None if found is None else run_mobgap(*found)
 
 
 def _cadence_score(steps: list[Steps]) -> float:
