@@ -117,3 +117,18 @@ def test_gait_prints_the_freezing_episodes(tmp_path: Path) -> None:
     assert int(found[1]) == len(durations)
     assert float(found[2]) == pytest.approx(sum(durations), abs=0.05)
     assert float(found[3]) == pytest.approx(max(durations), abs=0.05)
+
+
+def test_devices_new_and_check(tmp_path: Path) -> None:
+    """The sniffed columns and what a description reads, one row per column or axis."""
+    sample = tmp_path / "wrist.csv"
+    rows_ = [f"{k * 20},{k % 7},{k % 5},{1000 + k % 3}" for k in range(100)]
+    sample.write_text("t_ms,acc_x,acc_y,acc_z\n" + "\n".join(rows_) + "\n")
+    out = tmp_path / "wrist.yaml"
+    table = rows("devices", "new", sample, "--out", out)
+    assert table[0] == ["#", "column", "type", "range", "guess", "why"]
+    assert [r[1] for r in table[1:]] == ["t_ms", "acc_x", "acc_y", "acc_z"]
+    assert table[2][4] == "acc x"
+    table = rows("devices", "check", out, sample)
+    assert table[0] == ["unit", "sensor", "axis", "channel", "sign", "raw min … max", "raw → unit"]
+    assert [r[2] for r in table[1:]] == ["x", "y", "z"] and table[1][5] == "0 … 6"

@@ -13,7 +13,6 @@ from typing import Annotated, Any
 
 import typer
 from rich.markup import escape
-from rich.table import Table
 from typer.core import TyperGroup
 
 from gaitscope._words import counted
@@ -87,7 +86,7 @@ def _print_columns(found: Any) -> None:
             f"{layout.frame_bytes}-byte frames after {layout.header_bytes} header bytes",
             highlight=False,
         )
-    table = Table("#", "column", "type", "range", "guess", "why")
+    rows = []
     for c in found.columns:
         g = c.guess
         what = (
@@ -98,8 +97,8 @@ def _print_columns(found: Any) -> None:
             else "?"
         )
         rng = f"{c.stats.min:g} … {c.stats.max:g}" if c.stats else ""
-        table.add_row(str(c.position), c.name or "", c.dtype, rng, what, g.reason)
-    console.print(table)
+        rows.append((c.position, c.name or "", c.dtype, rng, what, g.reason))
+    print_table(("#", "column", "type", "range", "guess", "why"), rows)
 
 
 @devices_app.command("new")
@@ -172,22 +171,23 @@ def check_command(
         highlight=False,
         markup=True,
     )
-    table = Table("unit", "sensor", "axis", "channel", "sign", "raw min … max", "raw → unit")
+    rows = []
     for s in report.sensors:
         for k, a in enumerate(s.axes):
             rng = "no valid value" if a.min is None else f"{a.min:g} … {a.max:g}"
             if a.n_invalid:
                 rng += f" ({a.n_invalid} invalid)"
-            table.add_row(
+            rows.append((
                 f"{s.unit_label} ({s.segment})" if k == 0 else "",
                 s.sensor if k == 0 else "",
                 a.axis,
-                str(a.channel),
+                a.channel,
                 f"{a.sign:+d}",
                 rng,
                 f"{s.raw_unit} → {s.calibrated_unit} ({s.calibration})" if k == 0 else "",
-            )
-    console.print(table)
+            ))  # fmt: skip
+    headers = ("unit", "sensor", "axis", "channel", "sign", "raw min … max", "raw → unit")
+    print_table(headers, rows)
     for w in report.warnings:
         console.print(
             f"[yellow]warning[/yellow] {escape(w)}", highlight=False, soft_wrap=True, markup=True
