@@ -25,6 +25,8 @@ SUMMARY_COLUMNS = [
     "symmetry_index_pct", "symmetry_ratio",
 ]  # fmt: skip
 SUMMARY_UNITS = {"cv_pct": "%", "symmetry_index_pct": "%"}
+#: The sides of the summary's rows, in their order.
+SUMMARY_SIDES = ("left", "right", "both")
 SUMMARY_DESCRIPTIONS = {
     "n": "Measured straight-walking strides (not excluded, not turning).",
     "sd": "Standard deviation (ddof 1), in the parameter's unit.",
@@ -79,7 +81,7 @@ def summarise(
     """The summary table of the stride columns ``values`` over the rows ``use``.
 
     Built column by column (three rows per parameter: left, right, both)."""
-    selected = {s: use if s == "both" else use & (side == s) for s in ("left", "right", "both")}
+    selected = {s: use if s == "both" else use & (side == s) for s in SUMMARY_SIDES}
     stats: list[tuple[int, float, float, float, float]] = []
     asym: list[float] = []
     for name in order:

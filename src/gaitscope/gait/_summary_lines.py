@@ -21,9 +21,8 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from gaitscope.gait._summary import SUMMARY_SIDES
 from gaitscope.gait._table import Table
-
-SIDES = ("left", "right", "both")
 
 
 def _finite(x: Any) -> float | None:
@@ -89,7 +88,7 @@ def summary_lines(summary: Table) -> list[SummaryLine]:
     lines = []
     for parameter, rows in grouped.items():
         stats: dict[str, SideStats | None] = {}
-        for side in SIDES:
+        for side in SUMMARY_SIDES:
             found = rows.get(side)
             if found is None:
                 stats[side] = None
