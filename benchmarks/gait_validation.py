@@ -10,15 +10,18 @@ leave-one-subject-out; ``uniss-shank-nested`` also chooses the contact filter ba
 folds; ``uniss-shank-group`` chooses them among the held-out subject's own group, from a grid
 that reaches the impact's peak; ``uniss-shank-refine`` refines each contact per stride,
 benchmarks/gait_shank_refine.py), ``uniss-back`` (the lower-back unit's steps and cadence, with
-mobgap's default pipeline when it is installed), ``simulator`` (5 seeds against the
-simulator's truth), and the foot sections of ``benchmarks/gait_feet_validation.py``
-(``gaitmap-foot``, ``gaitpdb-pressure``, ``daphnet-fog``, ``simulator-fog``, ``ecnsole``).
+and without its gyroscope, with mobgap's default pipeline when it is installed),
+``simulator`` (5 seeds against the simulator's truth), and the foot sections of
+``benchmarks/gait_feet_validation.py`` (``gaitmap-foot``, ``gaitpdb-pressure``, ``daphnet-fog``,
+``simulator-fog``, ``ecnsole``) and ``daphnet-steps`` (benchmarks/gait_steps_validation.py: the
+steps of unknown side).
 Prints the Markdown tables of VALIDATION.md.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import itertools
 import sys
 from collections.abc import Callable, Mapping
@@ -42,6 +45,7 @@ from tests.gait.datasets import (  # noqa: E402
 from tests.gait.walkway import Comparison, cadence_spm, compare_pass  # noqa: E402
 
 from gaitscope import gait, process  # noqa: E402
+from gaitscope.gait._config import plan_of_mapping  # noqa: E402
 from gaitscope.gait._signal import lowpass  # noqa: E402
 from gaitscope.pipeline import Result  # noqa: E402
 
@@ -310,6 +314,30 @@ def trunk_contacts(subject: str, params: Mapping[str, Any]) -> np.ndarray:
     )
 
 
+@cache
+def _step_bout_contacts(subject: str, key: Key) -> np.ndarray:
+    res = processed(subject)
+    cfg = {"events": {"shank": {}, "trunk": {"trunk_acc": dict(key)}}}
+    plan = plan_of_mapping(cfg, res.recording.device.gait, "device gait defaults")
+    units = {  # the lower-back gyroscope (and magnetometer) dropped after reading
+        u: dataclasses.replace(g, gyr=None, mag=None) if u == "lower_back" else g
+        for u, g in gait.units_from_result(res, plan.orientation).items()
+    }
+    out = gait.analyse_units(units, plan)
+    ev = out.events
+    t = np.asarray(ev["time_s"][(ev["unit"] == "lower_back") & (ev["kind"] == "initial_contact")])
+    inside = np.zeros(t.shape[0], dtype=bool)
+    for start, end in zip(out.bouts["start_s"], out.bouts["end_s"], strict=True):
+        inside |= (t >= start - 1e-9) & (t <= end + 1e-9)
+    return t[inside]
+
+
+def step_bout_contacts(subject: str, params: Mapping[str, Any]) -> np.ndarray:
+    """The lower-back unit without its gyroscope: the contacts inside the walking bouts of
+    steps whose sides are unknown (those its cadence and walking time come from)."""
+    return _step_bout_contacts(subject, _key(dict(params)))
+
+
 def mobgap_dataset(subject: str, impaired: bool) -> tuple[Any, Any, np.ndarray] | None:
     """mobgap's input for one subject — its Mobilise-D pipeline class (Healthy, or Impaired)
     and the lower-back data as its dataset — and the samples' times; None when mobgap is not
@@ -360,17 +388,22 @@ def _cadence_score(steps: list[Steps]) -> float:
 def section_uniss_back() -> None:
     """The lower-back unit alone: contacts and per-pass cadence vs the walkway."""
     print("### Lower back vs the GAITRite walkway (UNISS-UNIGE): steps and cadence\n")
-    held: dict[str, list[Steps]] = {g: [] for g in GROUPS}
-    chosen = []
-    for subject in UNISS_SUBJECTS:
-        train = [s for s in UNISS_SUBJECTS if s != subject]
-        best = min(
-            _grid(TRUNK_GRID),
-            key=lambda p: _cadence_score([compare_steps(s, trunk_contacts(s, p)) for s in train]),
-        )
-        chosen.append([subject, *best.values()])
-        held[uniss_group(subject)].append(compare_steps(subject, trunk_contacts(subject, best)))
-    methods: dict[str, dict[str, list[Steps]]] = {"GaitScope trunk_acc, held-out": held}
+    methods: dict[str, dict[str, list[Steps]]] = {}
+    chosen: dict[str, list[Any]] = {}
+    for name, contacts_of in (
+        ("GaitScope trunk_acc, held-out", trunk_contacts),
+        ("GaitScope trunk_acc without gyroscope (step bouts), held-out", step_bout_contacts),
+    ):
+        held: dict[str, list[Steps]] = {g: [] for g in GROUPS}
+        for subject in UNISS_SUBJECTS:
+            train = [s for s in UNISS_SUBJECTS if s != subject]
+            best = min(
+                _grid(TRUNK_GRID),
+                key=lambda p: _cadence_score([compare_steps(s, contacts_of(s, p)) for s in train]),
+            )
+            chosen.setdefault(subject, [subject]).extend(best.values())
+            held[uniss_group(subject)].append(compare_steps(subject, contacts_of(subject, best)))
+        methods[name] = held
     for impaired, name in (
         (False, "mobgap MobilisedPipelineHealthy"),
         (True, "mobgap MobilisedPipelineImpaired"),
@@ -396,8 +429,9 @@ def section_uniss_back() -> None:
     table(["group", "method", "IC sensitivity %", "false contacts", "timing bias ms",
            "timing SD ms", "cadence MAE steps/min", "worst pass steps/min",
            "passes within 1 step/min"], rows)  # fmt: skip
-    print("Trunk parameters chosen per held-out subject:\n")
-    table(["held out", *TRUNK_GRID], chosen)
+    print("Trunk parameters chosen per held-out subject (with / without the gyroscope):\n")
+    table(["held out", *TRUNK_GRID, *(f"{k} (no gyroscope)" for k in TRUNK_GRID)],
+          list(chosen.values()))  # fmt: skip
 
 
 def _pooled_steps(steps: list[Steps]) -> Steps:
@@ -464,6 +498,16 @@ def _feet_sections() -> dict[str, Callable[[], None]]:
 
 
 SECTIONS.update(_feet_sections())
+
+
+def _step_sections() -> dict[str, Callable[[], None]]:
+    """Steps whose sides are unknown on Daphnet (gait_steps_validation.py)."""
+    from gait_steps_validation import STEP_SECTIONS
+
+    return STEP_SECTIONS
+
+
+SECTIONS.update(_step_sections())
 
 
 def main() -> None:

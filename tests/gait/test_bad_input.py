@@ -167,23 +167,27 @@ def test_a_unit_without_the_sensor_a_detector_needs_is_named_in_plain_words() ->
     assert len(gait.strides) == 0 and gait.sources == {}
 
 
-def test_trunk_steps_without_a_gyroscope_say_why_no_stride_comes_from_them(
+def test_trunk_steps_without_a_gyroscope_say_what_comes_of_them(
     walk: tuple[GroundTruth, Result],
 ) -> None:
-    """A lower-back accelerometer alone (Daphnet's, an Axivity's): its steps are found, their
-    sides need the trunk's rotation, so the analysis says why it has no strides."""
+    """A lower-back accelerometer alone beside shank units with gyroscopes: the strides come
+    from the shanks, and the trunk's steps, whose sides need the trunk's rotation, say that no
+    strides are built from them (with the trunk alone: ``test_step_bouts``)."""
     _, result = walk
-    rec = subset(result.recording, units=("trunk",))
+    rec = subset(result.recording, units=("trunk", "left_shank", "right_shank"))
     units = {
-        u: dataclasses.replace(g, gyr=None, mag=None)
+        u: dataclasses.replace(g, gyr=None, mag=None) if g.segment == "trunk" else g
         for u, g in units_from_result(process(rec)).items()
     }
     gait = analyse_units(units, GaitConfig().resolve())
-    steps = int((gait.events["kind"] == "initial_contact").sum())
-    assert steps > 40 and len(gait.strides) == 0
-    note = (f"Center Trunk: {steps} steps found, but without a gyroscope their sides are "
-            "unknown, so no strides are built from them")  # fmt: skip
+    steps = int(
+        ((gait.events["kind"] == "initial_contact") & (gait.events["unit"] == "trunk")).sum()
+    )
+    assert steps > 40 and len(gait.strides) > 40
+    note = (f"Center Trunk: {steps} steps found without a gyroscope, so their sides are "
+            "unknown and no strides are built from them")  # fmt: skip
     assert note in gait.warnings, gait.warnings
+    assert "n_steps" not in set(gait.overall["name"])
 
 
 def test_a_stride_across_a_pause_says_so() -> None:

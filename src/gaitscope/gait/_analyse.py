@@ -18,6 +18,7 @@ from gaitscope.gait._inputs import units_from_result
 from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
 from gaitscope.gait._registry import GaitAlgorithmInfo
 from gaitscope.gait._result import GaitResult, ParameterInfo
+from gaitscope.gait._step_notes import no_bout_note, step_notes
 from gaitscope.gait._strides import build_strides, choose_sources, resolve_coinciding_swings
 from gaitscope.gait._summary import summarise
 from gaitscope.gait._table import Table
@@ -36,6 +37,7 @@ from gaitscope.gait._types import (
     Events,
     GaitContext,
     GaitUnit,
+    StepBouts,
     StrideFrame,
     Turn,
 )
@@ -315,16 +317,17 @@ def _analyse_events(
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
     )  # fmt: skip
     bouts: tuple[Any, ...] = ()
+    steps: StepBouts | None = None  # bouts of steps whose sides are unknown (no strides)
     for info, params in plan.bouts:
         out: BoutOutput = info.run(ctx, dict(params))  # type: ignore[misc]
-        bouts = out.bouts
+        bouts, steps = out.bouts, out.steps
         apply_bouts(strides, out)
+    warnings.extend(step_notes(events, units, steps, len(bouts)))
     if not events:
         warnings.append("no unit of this recording has an event detector (shank, trunk...)")
     elif not bouts:
         min_strides = plan.params_of("walking_bouts").get("min_bout_strides")
-        size = f" of at least {min_strides} strides" if min_strides else ""
-        warnings.append(f"no walking bout{size} found")
+        warnings.append(no_bout_note(min_strides, steps))
 
     values: dict[str, np.ndarray] = {}
     labels: dict[str, str] = {}
@@ -383,13 +386,13 @@ def _analyse_events(
     used = {s.label for s in sources.values()}
 
     def overall() -> Table:
-        return overall_table(strides, result.bouts, turns, values)
+        return overall_table(strides, result.bouts, turns, values, steps)
 
     result = GaitResult(
         strides=table,
         tables={
             "events": lambda: events_table(every, used),
-            "bouts": lambda: bouts_table(strides, bouts, values),
+            "bouts": lambda: bouts_table(strides, bouts, values, steps),
             "turns": lambda: turns_table(turns),
             "summary": lambda: summarise(
                 values, labels, col_units, strides.side, straight, list(values)

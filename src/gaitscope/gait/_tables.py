@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from gaitscope.gait._table import Table, table_from_rows
-from gaitscope.gait._types import Episodes, Events, StrideFrame, Turn
+from gaitscope.gait._types import Episodes, Events, StepBouts, StrideFrame, Turn
 from gaitscope.gait._value_catalogue import RECORDING_VALUES
 
 
@@ -115,16 +115,32 @@ EPISODE_DESCRIPTIONS = {
 }
 
 
-def bouts_table(strides: StrideFrame, bouts: tuple[Any, ...], values: Mapping[str, Any]) -> Table:
-    names = ["bout", "start_s", "end_s", "duration_s", "n_strides", "n_left", "n_right",
-             "n_turning", "cadence_spm", "gait_speed_m_s", "distance_m"]  # fmt: skip
+#: What the bouts table's columns hold (the app's and the exports' column help).
+BOUT_DESCRIPTIONS = {
+    "n_strides": "Measured strides in the bout (0 in a bout of steps whose sides are unknown).",
+    "n_steps": "Steps (one initial contact to the next, either side) in the bout: between the "
+    "contacts of its measured strides, or, in a bout of steps whose sides are unknown (no "
+    "unit gives strides: a trunk unit without a gyroscope), its plausible step intervals.",
+    "cadence_spm": "120 / mean stride time of the bout's measured strides; in a bout of steps "
+    "whose sides are unknown, 60 / mean step interval (pauses inside the bout left out).",
+    "gait_speed_m_s": "Mean stride speed (stride length / stride time) of its strides.",
+    "distance_m": "Bout duration times its mean stride speed.",
+}
+
+
+def bouts_table(
+    strides: StrideFrame, bouts: tuple[Any, ...], values: Mapping[str, Any],
+    steps: StepBouts | None = None,
+) -> Table:  # fmt: skip
+    names = ["bout", "start_s", "end_s", "duration_s", "n_strides", "n_steps", "n_left",
+             "n_right", "n_turning", "cadence_spm", "gait_speed_m_s", "distance_m"]  # fmt: skip
     units = {"start_s": "s", "end_s": "s", "duration_s": "s", "cadence_spm": "steps/min",
              "gait_speed_m_s": "m/s", "distance_m": "m"}  # fmt: skip
-    descriptions = {
-        "cadence_spm": "120 / mean stride time of the bout's measured strides.",
-        "gait_speed_m_s": "Mean stride speed (stride length / stride time) of its strides.",
-        "distance_m": "Bout duration times its mean stride speed.",
-    }
+    if steps is not None:
+        rows = [_step_bout_row(k, bout, steps) for k, bout in enumerate(bouts)]
+        if not rows:
+            return Table({n: np.zeros(0) for n in names}, units, dict(BOUT_DESCRIPTIONS))
+        return table_from_rows(rows, names, units, dict(BOUT_DESCRIPTIONS))
     speed = values.get("gait_speed")
     rows = []
     for k, bout in enumerate(bouts):
@@ -135,10 +151,12 @@ def bouts_table(strides: StrideFrame, bouts: tuple[Any, ...], values: Mapping[st
             if speed is not None and np.isfinite(speed[inside]).any()
             else np.nan
         )
+        contacts = np.unique(np.concatenate((strides.ic[inside], strides.next_ic[inside])))
         rows.append(
             {
                 "bout": k, "start_s": bout.start_s, "end_s": bout.end_s,
                 "duration_s": bout.end_s - bout.start_s, "n_strides": int(inside.sum()),
+                "n_steps": max(int(np.isfinite(contacts).sum()) - 1, 0),
                 "n_left": int((inside & (strides.side == "left")).sum()),
                 "n_right": int((inside & (strides.side == "right")).sum()),
                 "n_turning": int((inside & strides.turning).sum()),
@@ -147,13 +165,27 @@ def bouts_table(strides: StrideFrame, bouts: tuple[Any, ...], values: Mapping[st
             }
         )  # fmt: skip
     if not rows:
-        return Table({n: np.zeros(0) for n in names}, units, descriptions)
-    return table_from_rows(rows, names, units, descriptions)
+        return Table({n: np.zeros(0) for n in names}, units, dict(BOUT_DESCRIPTIONS))
+    return table_from_rows(rows, names, units, dict(BOUT_DESCRIPTIONS))
+
+
+def _step_bout_row(k: int, bout: Any, steps: StepBouts) -> dict[str, Any]:
+    """A bout of steps whose sides are unknown: no strides, no sides, no speed."""
+    dt = steps.intervals(k)
+    mean = float(np.mean(dt)) if dt.shape[0] else np.nan
+    return {
+        "bout": k, "start_s": bout.start_s, "end_s": bout.end_s,
+        "duration_s": bout.end_s - bout.start_s, "n_strides": 0, "n_steps": int(dt.shape[0]),
+        "n_left": 0, "n_right": 0, "n_turning": 0,
+        "cadence_spm": 60.0 / mean if mean > 0 else np.nan,
+        "gait_speed_m_s": np.nan, "distance_m": np.nan,
+    }  # fmt: skip
 
 
 def overall_table(
-    strides: StrideFrame, bouts: Table, turns: list[Turn], values: Mapping[str, Any]
-) -> Table:
+    strides: StrideFrame, bouts: Table, turns: list[Turn], values: Mapping[str, Any],
+    steps: StepBouts | None = None,
+) -> Table:  # fmt: skip
     straight = ~strides.excluded & ~strides.turning
     walking = float(np.sum(bouts["duration_s"])) if len(bouts) else 0.0
     distances = bouts["distance_m"] if len(bouts) else np.zeros(0)
@@ -171,6 +203,11 @@ def overall_table(
     speed = values.get("gait_speed")
     if speed is not None and np.isfinite(speed[straight]).any():
         found["gait_speed_m_s"] = float(np.nanmean(speed[straight]))
+    if steps is not None:  # bouts of steps whose sides are unknown: steps and their cadence
+        dt = steps.intervals()
+        found["n_steps"] = float(dt.shape[0])
+        if dt.shape[0]:
+            found["step_cadence_spm"] = 60.0 / float(np.mean(dt))
     # labels, units and definitions from the value catalogue, the one place they are written
     rows = [
         {"name": n, "label": info.label, "value": v, "unit": info.unit,

@@ -265,19 +265,48 @@ class Turn:
 
 @dataclass(frozen=True)
 class Bout:
-    """A walking bout: from its first stride's initial contact to its last stride's end (s)."""
+    """A walking bout: from its first stride's initial contact to its last stride's end (s);
+    a bout of steps whose sides are unknown, from its first step's contact to its last one's."""
 
     start_s: float
     end_s: float
 
 
 @dataclass(frozen=True, eq=False)
+class StepBouts:
+    """Walking bouts built from steps whose sides are unknown (a trunk unit without a
+    gyroscope), where no unit gives strides: which steps, and which bout each step lies in.
+
+    Attributes
+    ----------
+    source
+        The detector and unit the steps come from (``trunk_acc@lower_back``).
+    times
+        (K,) the steps' initial contacts (s), as the detector gave them (a NaN kept).
+    interval_bout
+        (K - 1,) per step interval (``times[k]`` to ``times[k + 1]``): the bout it lies in,
+        -1 outside every bout (a pause, an implausible interval, a bout too short).
+    """
+
+    source: str
+    times: FloatArray
+    interval_bout: NDArray[np.int64]
+
+    def intervals(self, bout: int | None = None) -> FloatArray:
+        """Step times (s) of the intervals inside bout ``bout`` (inside any bout when None)."""
+        inside = self.interval_bout >= 0 if bout is None else self.interval_bout == bout
+        return np.asarray(np.diff(self.times)[inside])
+
+
+@dataclass(frozen=True, eq=False)
 class BoutOutput:
     """What a bout detector returns: the bouts, and for every stride row why it is in none
-    (``""`` for strides inside a bout)."""
+    (``""`` for strides inside a bout); ``steps`` when the bouts are built from steps whose
+    sides are unknown (no unit gives strides)."""
 
     bouts: tuple[Bout, ...]
     reasons: NDArray[np.object_]
+    steps: StepBouts | None = None
 
 
 @dataclass(frozen=True, eq=False)

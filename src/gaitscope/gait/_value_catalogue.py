@@ -70,7 +70,12 @@ RECORDING_VALUES: dict[str, ValueInfo] = {
     "n_excluded": ValueInfo(
         "Strides not measured", "", "Strides left out, each with its reason in the stride table."
     ),
-    "n_bouts": ValueInfo("Walking bouts", "", "Periods of continuous walking."),
+    "n_bouts": ValueInfo(
+        "Walking bouts",
+        "",
+        "Periods of continuous walking: of strides, or, where no unit "
+        "gives strides, of steps whose sides are unknown (see the steps' values).",
+    ),
     "walking_time_s": ValueInfo("Walking time", "s", "The walking bouts' durations, summed."),
     "distance_m": ValueInfo(
         "Distance walked", "m", "Per bout, its duration times its mean stride speed; summed."
@@ -87,5 +92,20 @@ RECORDING_VALUES: dict[str, ValueInfo] = {
         "Gait speed",
         "m/s",
         "Mean stride speed (stride length / stride time) of the straight-walking strides.",
+    ),
+    "n_steps": ValueInfo(
+        "Steps in walking bouts (sides unknown)",
+        "",
+        "Where no unit gives strides but a unit's steps have no side (a trunk unit without a "
+        "gyroscope): the step intervals (one contact to the next) inside the walking bouts "
+        "built from them. The walking bouts and walking time are then these steps' bouts; "
+        "no stride parameter, no left or right value comes from them.",
+    ),
+    "step_cadence_spm": ValueInfo(
+        "Cadence (from steps, sides unknown)",
+        "steps/min",
+        "60 / the mean step interval (one contact to the next) inside the walking bouts built "
+        "from steps whose sides are unknown (a trunk unit without a gyroscope); pauses "
+        "inside a bout are left out.",
     ),
 }

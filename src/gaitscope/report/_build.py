@@ -235,6 +235,7 @@ def _one(
     summary = _summary(gait, chooser)
     curves = _curves(gait, chooser)  # before the normative section lists what applied
     has_gait = len(gait.strides) > 0
+    has_steps = not has_gait and "n_steps" in set(gait.overall["name"]) and len(gait.bouts) > 0
     model = ReportModel(
         header=_header(processed, patient, shift, created),
         summary=summary,
@@ -247,7 +248,7 @@ def _one(
             applied=chooser.applied,
             not_applied=chooser.not_applied,
         ),
-        findings=findings(summary, overall, gait, has_gait),
+        findings=findings(summary, overall, gait, has_gait, has_steps),
         curves=curves,
         strides=_strides(gait),
         turns=_rows(gait.turns, TurnRow),
@@ -256,6 +257,7 @@ def _one(
         quality=quality(gait, processed),
         methods=_methods(gait, processed, command),
         has_gait=has_gait,
+        has_steps=has_steps,
     )
     return model, chooser
 

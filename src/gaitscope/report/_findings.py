@@ -40,9 +40,13 @@ def _mean_sentence(row: SummaryRow) -> str | None:
 
 
 def findings(
-    summary: list[SummaryRow], overall: list[OverallValue], gait: GaitResult, has_gait: bool
-) -> list[str]:
-    """Plain-language findings outside the normative bands."""
+    summary: list[SummaryRow], overall: list[OverallValue], gait: GaitResult, has_gait: bool,
+    has_steps: bool = False,
+) -> list[str]:  # fmt: skip
+    """Plain-language findings outside the normative bands (or, from steps whose sides are
+    unknown, what was and was not measured)."""
+    if has_steps:
+        return [_steps_sentence(overall), *_freezing(gait)]
     if not has_gait:
         reasons = "; ".join(gait.warnings) or "no strides were detected"
         return [f"No walking was found in this recording ({reasons}); no gait parameters."]
@@ -63,10 +67,29 @@ def findings(
                 f"(SI {value_text(row.symmetry_index_pct, '%')}) is outside "
                 f"{_band(row.symmetry_band)}."
             )
-    freezing = [e for e in gait.episodes.rows() if e["kind"] == "freezing"]
-    if freezing:
-        total = sum(float(e["duration_s"]) for e in freezing)
-        out.append(f"{counted(len(freezing), 'freezing-of-gait episode')}, {total:.1f} s in all.")
+    out.extend(_freezing(gait))
     if not out:
         out.append("No parameter with a normative band lies outside it.")
     return out
+
+
+def _freezing(gait: GaitResult) -> list[str]:
+    """How many freezing-of-gait episodes, and their time (none: no sentence)."""
+    freezing = [e for e in gait.episodes.rows() if e["kind"] == "freezing"]
+    if not freezing:
+        return []
+    total = sum(float(e["duration_s"]) for e in freezing)
+    return [f"{counted(len(freezing), 'freezing-of-gait episode')}, {total:.1f} s in all."]
+
+
+def _steps_sentence(overall: list[OverallValue]) -> str:
+    """Walking from steps whose sides are unknown: what was measured, and what was not."""
+    got = {o.name: o.value for o in overall}
+    bouts, steps = int(got.get("n_bouts") or 0), int(got.get("n_steps") or 0)
+    walking, cadence = got.get("walking_time_s"), got.get("step_cadence_spm")
+    return (
+        f"Walking was found from steps whose sides are unknown (a trunk unit without a "
+        f"gyroscope): {counted(steps, 'step')} in {counted(bouts, 'walking bout')}, "
+        f"{value_text(walking, 's')} of walking, cadence {value_text(cadence, 'steps/min')}. "
+        "No stride parameter and no left or right value: they need the steps' sides."
+    )

@@ -190,6 +190,9 @@ class BoutRow(_Model):
     end_s: float
     duration_s: float
     n_strides: int
+    n_steps: int = Field(
+        default=0, description="Steps in the bout (of unknown side in a bout of steps)."
+    )
     n_left: int
     n_right: int
     n_turning: int
@@ -313,6 +316,12 @@ class ReportModel(_Model):
     methods: Methods
     comparison: Comparison | None = None
     has_gait: bool = Field(description="Whether any stride was found.")
+    has_steps: bool = Field(
+        default=False,
+        description="Whether, without strides, walking bouts of steps whose sides are unknown "
+        "were found (a trunk unit without a gyroscope: cadence and walking time, no stride "
+        "parameters).",
+    )
 
     def row(self, parameter: str) -> SummaryRow:
         """The summary row of one parameter."""

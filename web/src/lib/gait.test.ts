@@ -97,6 +97,7 @@ describe("stride table", () => {
     expect(columnLabel("start_s", "s")).toBe("Start (s)");
     expect(columnLabel("peak_rate_dps", "deg/s")).toBe("Peak rate (deg/s)");
     expect(columnLabel("n_strides", "")).toBe("Strides");
+    expect(columnLabel("n_steps", "")).toBe("Steps");
     expect(columnLabel("n_left", "")).toBe("Left strides");
     expect(columnLabel("direction", "")).toBe("Direction");
   });

@@ -123,10 +123,11 @@ export function sortRows<T extends Row>(rows: readonly T[], column: string, dire
 }
 
 /** A readable header for a column name and unit: "start_s" [s] → "Start (s)", "n_left" →
- * "Left strides", "peak_rate_dps" [deg/s] → "Peak rate (deg/s)". */
+ * "Left strides", "n_steps" → "Steps", "peak_rate_dps" [deg/s] → "Peak rate (deg/s)". */
 export function columnLabel(name: string, unit: string): string {
   const count = /^n_(.+)$/.exec(name);
-  if (count) return count[1] === "strides" ? "Strides" : `${capitalise(count[1].replace(/_/g, " "))} strides`;
+  if (count && (count[1] === "strides" || count[1] === "steps")) return capitalise(count[1]);
+  if (count) return `${capitalise(count[1].replace(/_/g, " "))} strides`;
   const bare = unit ? name.replace(/_(s|deg|dps|spm|m_s|m|pct|g)$/, "") : name;
   const text = capitalise(bare.replace(/_/g, " "));
   return unit ? `${text} (${unit})` : text;

@@ -7,6 +7,10 @@ side's consecutive plausible strides form runs; runs of both sides that overlap,
 than ``max_break_s`` apart, join into one bout. A bout needs a run of at least
 ``min_bout_strides`` strides on one side; the strides of shorter bouts, and implausible ones,
 are not walking and say why.
+
+Where no unit gives strides but a unit gives steps whose sides are unknown (a trunk unit
+without a gyroscope), the bouts are runs of plausible step intervals, the same parameters
+halved for a step (:mod:`gaitscope.gait.bouts._steps`).
 """
 
 from __future__ import annotations
@@ -18,25 +22,28 @@ from numba import njit
 
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import SIDES, Bout, BoutOutput, GaitContext
+from gaitscope.gait.bouts._steps import side_less_steps, step_bouts
 from gaitscope.params import ParamSpec
 
 PARAMS = (
     ParamSpec(
         name="min_bout_strides", label="Shortest bout", type="int", default=3, min=1, max=100,
-        help="Consecutive strides of one side a walking bout needs at least.",
+        help="Consecutive strides of one side a walking bout needs at least (twice as many "
+        "steps where the steps' sides are unknown).",
     ),
     ParamSpec(
         name="min_stride_s", label="Shortest stride", default=0.5, min=0.1, max=3.0, unit="s",
-        help="Strides shorter than this are not walking (an extra contact).",
+        help="Strides shorter than this are not walking (an extra contact); half of it for a "
+        "step whose side is unknown.",
     ),
     ParamSpec(
         name="max_stride_s", label="Longest stride", default=3.0, min=0.5, max=10.0, unit="s",
         help="Strides longer than this are a pause or a missed contact (cadence 60 steps/min "
-        "is a 2 s stride).",
+        "is a 2 s stride); half of it for a step whose side is unknown.",
     ),
     ParamSpec(
         name="max_break_s", label="Longest break", default=1.0, min=0.0, max=30.0, unit="s",
-        help="Runs of strides closer than this join into one bout.",
+        help="Runs of strides (or steps) closer than this join into one bout.",
     ),
 )  # fmt: skip
 
@@ -114,9 +121,15 @@ def _bouts(
 
 
 def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
-    """Walking bouts of ``ctx.strides`` (see the module docstring)."""
+    """Walking bouts of ``ctx.strides``, or of steps whose sides are unknown where no unit
+    gives strides (see the module docstring)."""
     st = ctx.strides
     n = len(st)
+    if n == 0 and not ctx.sources:
+        found = side_less_steps(ctx.events)
+        if found is not None:
+            bouts, steps = step_bouts(*found, params)
+            return BoutOutput(bouts, np.zeros(0, dtype=object), steps)
     reasons = np.full(n, "", dtype=object)
     duration = st.duration
     lo, hi = params["min_stride_s"], params["max_stride_s"]
@@ -147,6 +160,8 @@ register(
     params=PARAMS,
     outputs=("bouts",),
     help="Runs of consecutive strides of plausible duration, joined across both sides; a "
-    "bout needs a minimum number of consecutive strides.",
+    "bout needs a minimum number of consecutive strides. Where no unit gives strides, runs "
+    "of steps whose sides are unknown (a trunk unit without a gyroscope), with the stride "
+    "limits halved and twice as many steps.",
     references=("Kluge F et al. (2021) PLoS ONE 16:e0256541 (bout definitions)",),
 )(detect_bouts)

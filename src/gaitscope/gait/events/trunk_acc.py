@@ -17,7 +17,8 @@ yaw rates about the forward and downward axes), at a left one to the right; the 
 rates over ``side_window_s`` after each contact votes, and the steps of each stretch of
 regular steps take the alternating assignment most votes agree with (left and right steps
 alternate; a pause or an irregular interval starts a new stretch). Without a gyroscope the
-sides are unknown and no strides are built from the trunk.
+sides are unknown (``""``): no strides are built from the trunk, and where no other unit gives
+strides the walking bouts, walking time and cadence come from the steps alone.
 """
 
 from __future__ import annotations
@@ -352,11 +353,6 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     )  # fmt: skip
     times = interp_time(unit.time, _refined(vertical, samples))
     warnings = [] if samples.shape[0] else [f"{unit.label}: no walking found in the trunk's motion"]
-    if samples.shape[0] and frame.yaw_rate is None:
-        warnings.append(
-            f"{unit.label}: {samples.shape[0]} steps found, but without a gyroscope their sides "
-            "are unknown, so no strides are built from them"
-        )
     return Events(
         unit=unit.unit,
         side=unit.side,

@@ -74,10 +74,12 @@
 #for f in v.findings [- #f
 ]
 
-#if v.has_gait [
+#if v.has_gait or v.has_steps [
   == The recording
   #table(columns: v.overall.len(), ..v.overall.map(o => o.at(0)),
     ..v.overall.map(o => table.cell(align: right, o.at(1))))
+]
+#if v.has_gait [
   == Parameters per side
   #summary(v.summary_core)
   #muted[Statistics over the measured strides of straight walking (turning strides and strides not measured are left out). CV: coefficient of variation 100·SD/mean of both sides. SI: symmetry index 100·(R − L)/(0.5·(R + L)), positive when the right side's mean is larger; neither is shown for a mean within one SD of zero. L/R n: strides measured per side. ▼/▲ (shaded): below/above the normative band.]
@@ -147,8 +149,9 @@
     v.turns, columns: 6)
 } else [No turns found.]
 #if v.bouts.len() > 0 {
-  simple(([Bout], [Start \[s\]], [Duration \[s\]], [Strides], [Left/right], [Turning],
-    [Cadence \[steps/min\]], [Gait speed \[m/s\]], [Distance \[m\]]), v.bouts, columns: 9)
+  simple(([Bout], [Start \[s\]], [Duration \[s\]], [Strides], [Steps], [Left/right],
+    [Turning], [Cadence \[steps/min\]], [Gait speed \[m/s\]], [Distance \[m\]]), v.bouts,
+    columns: 10)
 } else [No walking bouts found.]
 #if v.episodes.len() > 0 [
   == Episodes

@@ -12,6 +12,9 @@ import { StrideTable } from "./StrideTable";
 import { useGaitResult } from "./useGaitResult";
 import "./gait.css";
 
+/** The bouts table's columns that count or measure strides: left out of bouts of steps. */
+const STRIDE_BOUT_COLUMNS = ["n_strides", "n_left", "n_right", "n_turning", "gait_speed_m_s", "distance_m"];
+
 const FORMATS = [
   ["csv", "CSV"],
   ["parquet", "Parquet"],
@@ -112,11 +115,14 @@ export function Gait({
   }
   const { summary } = data;
   const overall = summary.overall.rows.filter((r) => typeof r.value === "number");
+  // bouts of steps whose sides are unknown (a trunk unit without a gyroscope): no strides, so
+  // no stride columns; the recording's values are the steps' (cadence, walking time)
+  const stepBouts = summary.n_strides === 0 && data.bouts.rows.length > 0;
   return (
     <section className="screen gait" aria-label="Gait analysis">
       {head}
       <GaitNotes summary={summary} />
-      {summary.n_strides > 0 && (
+      {(summary.n_strides > 0 || stepBouts) && (
         <>
           <dl className="gait-overall" aria-label="Recording values">
             {overall.map((r) => (
@@ -140,13 +146,15 @@ export function Gait({
               ))}
             </dl>
           </details>
-          <p className="help sources">
-            Events:{" "}
-            {Object.entries(summary.sources)
-              .map(([side, source]) => `${side} from ${sourceText(summary, labels, source)}`)
-              .join("; ")}
-            .
-          </p>
+          {Object.keys(summary.sources).length > 0 && (
+            <p className="help sources">
+              Events:{" "}
+              {Object.entries(summary.sources)
+                .map(([side, source]) => `${side} from ${sourceText(summary, labels, source)}`)
+                .join("; ")}
+              .
+            </p>
+          )}
           {summary.n_measured > 0 && (
             <>
               <h3>Summary per side</h3>
@@ -163,10 +171,19 @@ export function Gait({
               )}
             </>
           )}
-          <h3>Strides</h3>
-          <StrideTable strides={data.strides} parameters={data.parameters} />
-          <h3>Walking bouts</h3>
-          <GaitTableView table={data.bouts} label="Walking bouts" empty="No walking bout." />
+          {!stepBouts && (
+            <>
+              <h3>Strides</h3>
+              <StrideTable strides={data.strides} parameters={data.parameters} />
+            </>
+          )}
+          <h3>{stepBouts ? "Walking bouts (from steps whose sides are unknown)" : "Walking bouts"}</h3>
+          <GaitTableView
+            table={data.bouts}
+            label="Walking bouts"
+            empty="No walking bout."
+            hide={stepBouts ? STRIDE_BOUT_COLUMNS : []}
+          />
           <h3>Turns</h3>
           <GaitTableView table={data.turns} label="Turns" empty="No turn found." hide={["algorithm"]} units={unitLabels} />
           {data.episodes.rows.length > 0 && (

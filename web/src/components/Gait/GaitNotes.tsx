@@ -2,10 +2,11 @@ import type { GaitSummary } from "../../api/client";
 import { sentence } from "../../lib/gait";
 
 /** What could not be measured, in plain sentences: no events at all (naming the units), the
- * strides not measured, and the analysis' own warnings. */
+ * strides not measured, and the analysis' own warnings (steps found without their sides say
+ * what came of them there). */
 export function GaitNotes({ summary }: { summary: GaitSummary }) {
   const notes: string[] = [];
-  if (summary.n_strides === 0) {
+  if (summary.n_strides === 0 && !summary.units.some((u) => u.events > 0)) {
     const units = summary.units.map((u) => u.label).join(", ");
     notes.push(`No gait events could be found for these units: ${units || "none processed"}.`);
   } else if (summary.n_measured === 0) {

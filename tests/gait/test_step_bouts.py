@@ -1,0 +1,223 @@
+"""Walking bouts of steps whose sides are unknown (issue 14 §1/§2): a lower-back accelerometer
+alone gives cadence and walking time from its steps, never a side or a stride parameter.
+
+Expected values come from the simulator's truth (its contacts and its pauses and freezes) or
+from step times written by hand, never from the code under test.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from gaitscope import process
+from gaitscope.gait import (
+    GaitConfig,
+    GaitResult,
+    analyse,
+    analyse_units,
+    get_algorithm,
+    units_from_result,
+)
+from gaitscope.gait._strides import build_strides
+from gaitscope.gait._types import Events, GaitContext
+from gaitscope.pipeline import Result
+from gaitscope.simulate import GroundTruth
+from tests.conftest import require
+from tests.gait.recordings import subset
+
+#: The walking_bouts defaults: strides 0.5-3 s, so a step 0.25-1.5 s; bouts of 3 strides,
+#: so of 6 steps; runs 1 s apart join.
+DEFAULTS = {"min_bout_strides": 3, "min_stride_s": 0.5, "max_stride_s": 3.0, "max_break_s": 1.0}
+
+
+def _trunk_without_gyroscope(result: Result) -> GaitResult:
+    """The simulated walk's lower-back unit alone, its gyroscope and magnetometer dropped
+    after reading (an accelerometer-only lower-back sensor: Daphnet's, an Axivity's)."""
+    rec = subset(result.recording, units=("trunk",))
+    units = {
+        u: dataclasses.replace(g, gyr=None, mag=None)
+        for u, g in units_from_result(process(rec)).items()
+    }
+    return analyse_units(units, GaitConfig().resolve())
+
+
+def _truth_walks(truth: GroundTruth) -> list[np.ndarray]:
+    """The true contacts (both feet, in time order) of each stretch of walking between the
+    simulator's pauses and freezes."""
+    ic = np.sort(
+        np.concatenate([truth.event_times[s]["initial_contact"] for s in ("left", "right")])
+    )
+    stops = [
+        (a["start_s"], a["stop_s"]) for a in truth.activities if a["kind"] in ("pause", "freeze")
+    ]
+    cut = np.zeros(ic.shape[0], dtype=bool)  # a stretch starts at the first contact after a stop
+    for _, stop in stops:
+        after = np.searchsorted(ic, stop)
+        if 0 < after < ic.shape[0]:
+            cut[after] = True
+    return [w for w in np.split(ic, np.flatnonzero(cut)) if w.shape[0] > 1]
+
+
+def _value(gait: GaitResult, name: str) -> float:
+    return gait.value(name)
+
+
+@pytest.mark.parametrize("fixture", ["walk", "parkinson"])
+def test_cadence_and_walking_time_from_a_lower_back_accelerometer_match_the_truth(
+    fixture: str, request: pytest.FixtureRequest
+) -> None:
+    """The default walker (105 steps/min, two turns) and the Parkinsonian one (70 steps/min, a
+    standing pause, two freezes): cadence within 1.5 steps/min of the true contacts', one bout
+    per true walking stretch covering it, walking time at most a step per bout end over the
+    stretches' (first to last true contact of each), no bout across a pause or a freeze, no
+    side and no stride."""
+    truth, result = request.getfixturevalue(fixture)
+    gait = _trunk_without_gyroscope(result)
+    walks = _truth_walks(truth)
+    intervals = np.concatenate([np.diff(w) for w in walks])
+    true_cadence = 60.0 / float(np.mean(intervals))
+    true_time = sum(float(w[-1] - w[0]) for w in walks)
+    assert len(gait.strides) == 0 and gait.sources == {}
+    assert abs(_value(gait, "step_cadence_spm") - true_cadence) < 1.5
+    # every true stretch lies in a bout, which may add a step at either end (gait initiation
+    # and the last step into standing, where the simulator's gait envelope is below one half
+    # and its truth counts no contact)
+    step = float(np.mean(intervals))
+    excess = _value(gait, "walking_time_s") - true_time
+    assert -0.2 < excess <= 2 * len(walks) * step * 1.1
+    assert 0 <= _value(gait, "n_steps") - intervals.shape[0] <= 2 * len(walks)  # as above
+    assert _value(gait, "n_strides") == 0
+    bouts = gait.bouts
+    assert len(bouts) == len(walks) and (bouts["n_strides"] == 0).all()
+    assert (bouts["n_left"] == 0).all() and (bouts["n_right"] == 0).all()
+    assert int(bouts["n_steps"].sum()) == _value(gait, "n_steps")
+    for a in truth.activities:
+        if a["kind"] in ("pause", "freeze", "stand"):  # standing gives no bout
+            middle = 0.5 * (a["start_s"] + a["stop_s"])
+            assert not ((bouts["start_s"] < middle) & (bouts["end_s"] > middle)).any(), a
+    # per bout: its cadence within 4 steps/min of the true stretch it covers (the last step
+    # into standing, shorter, moves a bout of six steps most)
+    for w, start, end, cadence in zip(walks, bouts["start_s"], bouts["end_s"],
+                                      bouts["cadence_spm"], strict=True):  # fmt: skip
+        assert start <= w[0] + 0.1 and end >= w[-1] - 0.1
+        assert abs(cadence - 60.0 / float(np.mean(np.diff(w)))) < 4.0
+    names = set(gait.overall["name"])
+    assert "cadence_spm" not in names and "gait_speed_m_s" not in names  # no stride values
+    assert len(gait.summary) == 0 or not np.isfinite(gait.summary["mean"]).any()
+    steps = int((gait.events["kind"] == "initial_contact").sum())
+    note = (f"Center Trunk: {steps} steps found without a gyroscope, so their sides are unknown: "
+            "cadence and walking time come from the steps; no stride parameters")  # fmt: skip
+    assert note in gait.warnings, gait.warnings
+    assert not any("no walking bout" in w for w in gait.warnings)
+
+
+def test_standing_without_a_gyroscope_gives_no_bout(walk: tuple[GroundTruth, Result]) -> None:
+    truth, result = walk
+    stand = next(a for a in truth.activities if a["kind"] == "stand")
+    rec = subset(result.recording, np.arange(stand["start"], stand["stop"]), units=("trunk",))
+    units = {
+        u: dataclasses.replace(g, gyr=None, mag=None)
+        for u, g in units_from_result(process(rec)).items()
+    }
+    gait = analyse_units(units, GaitConfig().resolve())
+    assert len(gait.bouts) == 0 and gait.value("walking_time_s") == 0
+
+
+def test_a_unit_with_a_gyroscope_keeps_its_strides(
+    walk: tuple[GroundTruth, Result], walk_gait: GaitResult
+) -> None:
+    """Strides exist (every unit has a gyroscope): no bout of steps, no step value; a bout of
+    strides counts the steps between its strides' contacts (the truth's, within two)."""
+    names = set(walk_gait.overall["name"])
+    assert "n_steps" not in names and "step_cadence_spm" not in names
+    assert (walk_gait.bouts["n_strides"] > 0).all()
+    true_steps = sum(np.diff(w).shape[0] for w in _truth_walks(walk[0]))
+    assert abs(int(walk_gait.bouts["n_steps"].sum()) - true_steps) <= 2
+
+
+def _bouts_of(times: list[float] | np.ndarray, **params: float) -> tuple[object, Events]:
+    """The walking_bouts detector on one trunk unit's side-less steps at ``times`` (s)."""
+    t = np.asarray(times, dtype=np.float64)
+    ev = Events("trunk", "center", "trunk_acc", {}, {"initial_contact": t},
+                contact_sides=np.full(t.shape[0], "", dtype="<U5"))  # fmt: skip
+    ctx = GaitContext({}, build_strides({}, {}), {("trunk", "trunk_acc"): ev})
+    info = get_algorithm("walking_bouts")
+    return info.run(ctx, info.validate({**DEFAULTS, **params})), ev
+
+
+def test_regular_steps_give_one_bout_of_their_cadence() -> None:
+    out, _ = _bouts_of(np.arange(10.0, 20.0 + 1e-9, 0.5))  # 21 contacts, 20 steps of 0.5 s
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(10.0, 20.0)]
+    assert out.steps is not None and out.steps.source == "trunk_acc@trunk"
+    assert (out.steps.interval_bout == 0).all()
+    assert 60.0 / np.mean(out.steps.intervals(0)) == pytest.approx(120.0)
+
+
+def test_one_step_gives_no_bout() -> None:
+    out, _ = _bouts_of([12.0])
+    assert out.bouts == () and out.steps is not None and out.steps.interval_bout.shape == (0,)
+
+
+def test_steps_all_over_the_longest_step_give_no_bout() -> None:
+    out, _ = _bouts_of(np.arange(0.0, 40.0, 2.0))  # 2 s steps: over 3 s / 2
+    assert out.bouts == () and (out.steps.interval_bout == -1).all()  # type: ignore[union-attr]
+
+
+def test_too_few_steps_give_no_bout() -> None:
+    out, _ = _bouts_of(np.arange(0.0, 2.6, 0.5))  # 5 step intervals, 6 needed
+    assert out.bouts == ()
+    out, _ = _bouts_of(np.arange(0.0, 3.1, 0.5))  # 6
+    assert len(out.bouts) == 1
+
+
+def test_a_nan_step_time_breaks_no_number() -> None:
+    """A contact time that is no number: its two intervals are left out, the runs either
+    side (1 s apart) join, the cadence is the other intervals'."""
+    t = np.arange(10.0, 20.0 + 1e-9, 0.5)
+    t[8] = np.nan
+    out, _ = _bouts_of(t)
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(10.0, 20.0)]
+    dt = out.steps.intervals(0)  # type: ignore[union-attr]
+    assert dt.shape == (18,) and np.allclose(dt, 0.5)
+    out, _ = _bouts_of(t, max_break_s=0.5)  # no longer joined: 7 and 11 intervals
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(10.0, 13.5), (14.5, 20.0)]
+    out, _ = _bouts_of(t[:12], max_break_s=0.5)  # 7 and 2 intervals: the 2 are no bout
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(10.0, 13.5)]
+    assert out.steps.interval_bout.tolist() == [0] * 7 + [-1] * 4  # type: ignore[union-attr]
+
+
+def test_a_pause_splits_the_bouts_and_is_not_walking_time() -> None:
+    t = np.concatenate((np.arange(0.0, 5.01, 0.5), np.arange(9.0, 14.01, 0.5)))
+    out, _ = _bouts_of(t)
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(0.0, 5.0), (9.0, 14.0)]
+    out, _ = _bouts_of(t, max_break_s=5.0)  # joined across the pause: the pause not a step
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(0.0, 14.0)]
+    assert out.steps.intervals(0).shape == (20,)  # type: ignore[union-attr]
+
+
+def test_daphnet_lower_back_gives_plausible_parkinsonian_cadence_and_walking_time() -> None:
+    """Daphnet S02R01 (Parkinson's disease; ankle, thigh and trunk accelerometers, no
+    gyroscope): no step reference exists, so the values are checked for plausibility —
+    cadence in the range of Parkinsonian gait (80-130 steps/min), the walking time inside the
+    labelled experiment (the walking tasks) between a third of it and all of it."""
+    from tests.gait.foot_datasets import daphnet_path, read_daphnet
+
+    require(daphnet_path("S02R01"))
+    rec = read_daphnet("S02R01")
+    gait = analyse(process(rec))
+    labelled = np.asarray(rec.raw("trunk", "reference")["freeze_label"]) > 0
+    experiment = float(labelled.sum()) / rec.fs
+    walking = np.zeros(rec.n_samples, dtype=bool)
+    for start, end in zip(gait.bouts["start_s"], gait.bouts["end_s"], strict=True):
+        walking |= (rec.time >= start) & (rec.time < end)
+    in_experiment = float((walking & labelled).sum()) / rec.fs
+    assert len(gait.strides) == 0 and len(gait.bouts) >= 3
+    assert (gait.bouts["n_strides"] == 0).all() and (gait.bouts["n_steps"] >= 6).all()
+    assert 80.0 < gait.value("step_cadence_spm") < 130.0
+    assert experiment / 3 < in_experiment <= experiment
+    assert gait.value("walking_time_s") == pytest.approx(float(walking.sum()) / rec.fs, abs=1.0)
+    assert any("cadence and walking time come from the steps" in w for w in gait.warnings)
+    assert not any("no walking bout" in w for w in gait.warnings)
