@@ -206,8 +206,8 @@ def view(model: ReportModel) -> dict[str, Any]:
                 f"{b.duration_s:.1f}",
                 str(b.n_strides),
                 str(b.n_steps),
-                f"{b.n_left}/{b.n_right}",
-                str(b.n_turning),
+                f"{b.n_left}/{b.n_right}" if b.n_strides else "–",  # steps: sides unknown
+                str(b.n_turning) if b.n_strides else "–",
                 value_text(b.cadence_spm, ""),
                 value_text(b.gait_speed_m_s, ""),
                 value_text(b.distance_m, ""),
