@@ -204,6 +204,8 @@ def overall_table(
     if speed is not None and np.isfinite(speed[straight]).any():
         found["gait_speed_m_s"] = float(np.nanmean(speed[straight]))
     if steps is not None:  # bouts of steps whose sides are unknown: steps and their cadence
+        if not turns:  # turns were not assessed: every built-in turn detector needs a gyroscope
+            del found["n_turns"]  # (or strides), so "0 turns" would claim what nobody saw
         dt = steps.intervals()
         found["n_steps"] = float(dt.shape[0])
         if dt.shape[0]:

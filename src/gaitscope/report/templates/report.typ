@@ -147,7 +147,7 @@
 #if v.turns.len() > 0 {
   simple(([Turn], [Start \[s\]], [Duration \[s\]], [Angle \[deg\]], [Direction], [Unit]),
     v.turns, columns: 6)
-} else [No turns found.]
+} else if v.has_steps [Turns were not assessed (they need a gyroscope).] else [No turns found.]
 #if v.bouts.len() > 0 {
   simple(([Bout], [Start \[s\]], [Duration \[s\]], [Strides], [Steps], [Left/right],
     [Turning], [Cadence \[steps/min\]], [Gait speed \[m/s\]], [Distance \[m\]]), v.bouts,

@@ -185,7 +185,13 @@ export function Gait({
             hide={stepBouts ? STRIDE_BOUT_COLUMNS : []}
           />
           <h3>Turns</h3>
-          <GaitTableView table={data.turns} label="Turns" empty="No turn found." hide={["algorithm"]} units={unitLabels} />
+          <GaitTableView
+            table={data.turns}
+            label="Turns"
+            empty={stepBouts ? "Turns not assessed (they need a gyroscope)." : "No turn found."}
+            hide={["algorithm"]}
+            units={unitLabels}
+          />
           {data.episodes.rows.length > 0 && (
             <>
               <h3>Episodes</h3>

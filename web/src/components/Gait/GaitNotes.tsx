@@ -6,9 +6,11 @@ import { sentence } from "../../lib/gait";
  * what came of them there). */
 export function GaitNotes({ summary }: { summary: GaitSummary }) {
   const notes: string[] = [];
-  if (summary.n_strides === 0 && !summary.units.some((u) => u.events > 0)) {
-    const units = summary.units.map((u) => u.label).join(", ");
-    notes.push(`No gait events could be found for these units: ${units || "none processed"}.`);
+  if (summary.n_strides === 0) {
+    if (!summary.units.some((u) => u.events > 0)) {
+      const units = summary.units.map((u) => u.label).join(", ");
+      notes.push(`No gait events could be found for these units: ${units || "none processed"}.`);
+    }
   } else if (summary.n_measured === 0) {
     notes.push(`None of the ${summary.n_strides} strides is measured, so there is nothing to summarise; the stride table gives each one's reason.`);
   } else if (summary.n_measured < summary.n_strides) {
