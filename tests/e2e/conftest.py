@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 import shutil
 from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -100,6 +101,25 @@ class Shots:
         return path
 
 
+@contextmanager
+def app_page(
+    browser, url: str, name: str, viewport: dict[str, int], timeout_ms: int = 20_000
+) -> Iterator[object]:
+    """A new page on the app at ``url`` with numbered screenshots (``page.shots``) under the
+    test's ``name``; fails on any JavaScript error once it is closed."""
+    context = browser.new_context(viewport=viewport, accept_downloads=True)
+    pg = context.new_page()
+    errors: list[str] = []
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    pg.set_default_timeout(timeout_ms)
+    pg.goto(url)
+    pg.shots = Shots(pg, name)
+    yield pg
+    pg.shots("end")
+    context.close()
+    assert errors == [], f"JavaScript errors: {errors}"
+
+
 @pytest.fixture
 def page(browser, server: RunningServer, request: pytest.FixtureRequest):
     import httpx
@@ -107,14 +127,5 @@ def page(browser, server: RunningServer, request: pytest.FixtureRequest):
     httpx.put(
         server.url + "api/device", json={"device": "gaitwatch"}, headers=server.headers, timeout=10
     )  # fresh state
-    context = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
-    pg = context.new_page()
-    errors: list[str] = []
-    pg.on("pageerror", lambda e: errors.append(str(e)))
-    pg.set_default_timeout(20_000)
-    pg.goto(server.url)
-    pg.shots = Shots(pg, request.node.name)
-    yield pg
-    pg.shots("end")
-    context.close()
-    assert errors == [], f"JavaScript errors: {errors}"
+    with app_page(browser, server.url, request.node.name, {"width": 1280, "height": 800}) as pg:
+        yield pg

@@ -72,6 +72,26 @@ def put_signals(page: Page, cells: list[int], names: list[str]) -> None:
     page.get_by_role("button", name="Add signals").click()
 
 
+def to_results(page: Page, signals: list[str]) -> None:
+    """From the signal lists (the signals checked) to Results with ``signals`` in a 1×1
+    figure, painted."""
+    page.get_by_role("button", name="Next").click()
+    expect(page.get_by_role("heading", name="Set structure of figures")).to_be_visible(
+        timeout=60_000
+    )
+    put_signals(page, [1], signals)
+    page.get_by_role("button", name="Next").click()
+    wait_painted(page, "Figure 1", 1)
+
+
+def gait_screen(page: Page):
+    """Results → the Gait screen (its region)."""
+    page.get_by_role("group", name="Gait").get_by_role("button", name="Gait analysis").click()
+    screen = page.get_by_role("region", name="Gait analysis")
+    expect(screen.get_by_role("heading", name="Gait analysis")).to_be_visible()
+    return screen
+
+
 def wait_painted(page: Page, figure: str, n_cells: int) -> None:
     for k in range(1, n_cells + 1):
         plot = page.get_by_role("figure", name=f"{figure}, cell {k}")

@@ -14,8 +14,8 @@ from playwright.sync_api import Page, expect
 
 from tests.conftest import require
 from tests.e2e.conftest import SIM_NAME, load_over_api
-from tests.e2e.flows import check_signal, download, menu
-from tests.e2e.test_gait_screen import _gait_screen, _to_results, gw02_feet_to_results
+from tests.e2e.flows import check_signal, download, gait_screen, menu, to_results
+from tests.e2e.test_gait_screen import gw02_feet_to_results
 
 pytestmark = pytest.mark.browser
 
@@ -24,7 +24,7 @@ EXTERNAL = re.compile(r"""(?:src|href)\s*=\s*["']?\s*(?:https?:)?//""", re.IGNOR
 
 def _app_cadence(page: Page) -> float:
     """The Gait summary's cadence over both sides (steps/min), as the app shows it."""
-    summary = _gait_screen(page).get_by_role("table", name="Summary per side")
+    summary = gait_screen(page).get_by_role("table", name="Summary per side")
     row = summary.get_by_role("row", name=re.compile(r"^Cadence"))
     return float(row.locator("td").nth(6).inner_text().split(" ± ")[0])
 
@@ -97,7 +97,7 @@ def test_create_report_for_a_simulated_walk(page: Page, sim_folder, server) -> N
 
     to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
     check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
-    _to_results(page, ["Pitch-KF-Right Shank"])
+    to_results(page, ["Pitch-KF-Right Shank"])
     cadence = _app_cadence(page)
     assert 80 < cadence < 140, cadence
     pdf, html = _create_report(page, "P-017", "OFF medication", "gaitwatch")
@@ -154,7 +154,7 @@ def test_create_report_with_your_own_normative_file(page: Page, sim_folder, tmp_
     page.set_viewport_size({"width": 1366, "height": 768})  # a common clinic laptop
     to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
     check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
-    _to_results(page, ["Pitch-KF-Right Shank"])
+    to_results(page, ["Pitch-KF-Right Shank"])
     menu(page, "File", "Create report…")
     dialog = page.get_by_role("dialog", name="Create report")
     expect(dialog.get_by_label("Normative set")).to_contain_text("UNISS-UNIGE elderly walkers")

@@ -16,27 +16,17 @@ from tests.e2e.flows import (
     body_part,
     check_signal,
     download,
+    gait_screen,
     listed_unit,
     load_from_data_root,
-    put_signals,
+    to_results,
     to_signal_lists,
-    wait_painted,
 )
 
 pytestmark = pytest.mark.browser
 
 ALL_UNITS = ["Right Shank", "Left Shank", "Right Thigh", "Left Thigh", "Center Trunk",
              "Right Arm", "Left Arm"]  # fmt: skip
-
-
-def _to_results(page: Page, signals: list[str]) -> None:
-    page.get_by_role("button", name="Next").click()
-    expect(page.get_by_role("heading", name="Set structure of figures")).to_be_visible(
-        timeout=60_000
-    )
-    put_signals(page, [1], signals)
-    page.get_by_role("button", name="Next").click()
-    wait_painted(page, "Figure 1", 1)
 
 
 def gw02_feet_to_results(page: Page, data_dir) -> None:
@@ -48,14 +38,7 @@ def gw02_feet_to_results(page: Page, data_dir) -> None:
     body_part(page, "Left Foot").click()
     page.get_by_role("button", name="Next").click()
     check_signal(page, "Orientation", re.compile("^Pitch-KF-Right Foot"))
-    _to_results(page, ["Pitch-KF-Right Foot"])
-
-
-def _gait_screen(page: Page):
-    page.get_by_role("group", name="Gait").get_by_role("button", name="Gait analysis").click()
-    screen = page.get_by_role("region", name="Gait analysis")
-    expect(screen.get_by_role("heading", name="Gait analysis")).to_be_visible()
-    return screen
+    to_results(page, ["Pitch-KF-Right Foot"])
 
 
 def _column(table, header: str) -> list[str]:
@@ -68,7 +51,7 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     to_signal_lists(page, sim_folder.name, SIM_NAME, ALL_UNITS)
     check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
     check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Left Shank"))
-    _to_results(page, ["Pitch-KF-Right Shank", "Pitch-KF-Left Shank"])
+    to_results(page, ["Pitch-KF-Right Shank", "Pitch-KF-Left Shank"])
 
     # event markers on the time plots, toggled
     gait = page.get_by_role("group", name="Gait")
@@ -85,7 +68,7 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     gait.get_by_label("Gait events").uncheck()
     expect(page.get_by_label("Gait event key")).to_be_hidden()
 
-    screen = _gait_screen(page)
+    screen = gait_screen(page)
     summary = screen.get_by_role("table", name="Summary per side")
     expect(summary).to_contain_text("Stride length (m)")
     expect(summary).to_contain_text("Cadence (steps/min)")
@@ -175,7 +158,7 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
 def test_gait_screen_on_the_real_ecnsole_insoles(page: Page, data_dir) -> None:
     require(data_dir / "ecnsole" / "gw02.csv")
     gw02_feet_to_results(page, data_dir)
-    screen = _gait_screen(page)
+    screen = gait_screen(page)
     # both feet's events from the insoles (gw02's IMUs and pressure cells both work)
     expect(screen.get_by_text(re.compile(r"^Events: "))).to_contain_text("Left Foot")
     expect(screen.get_by_text(re.compile(r"^Events: "))).to_contain_text("Right Foot")
@@ -232,8 +215,8 @@ def test_gait_screen_lists_the_freezes_of_a_parkinsonian_walk(
         listed_unit(page, label).check()
     page.get_by_role("button", name="Next").click()
     check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
-    _to_results(page, ["Pitch-KF-Right Shank"])
-    screen = _gait_screen(page)
+    to_results(page, ["Pitch-KF-Right Shank"])
+    screen = gait_screen(page)
     episodes = screen.get_by_role("table", name="Episodes")
     expect(episodes).to_be_visible()
     expect(episodes).to_contain_text("freezing")

@@ -15,8 +15,8 @@ from playwright.sync_api import Page, expect
 from gaitscope.server import Settings
 from gaitscope.server._serve import RunningServer, running
 from tests.conftest import ROOT, require
-from tests.e2e.conftest import CHROMIUM_ARGS, Shots  # noqa: F401  (the page's screenshots)
-from tests.e2e.flows import body_part, load_from_data_root, put_signals, wait_painted
+from tests.e2e.conftest import app_page
+from tests.e2e.flows import body_part, gait_screen, load_from_data_root, to_results
 from tests.gait.foot_datasets import daphnet_path
 
 pytestmark = [pytest.mark.browser, pytest.mark.realdata]
@@ -40,17 +40,9 @@ def daphnet_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Running
 
 @pytest.fixture
 def daphnet_page(browser, daphnet_server: RunningServer, request: pytest.FixtureRequest):
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    pg = context.new_page()
-    errors: list[str] = []
-    pg.on("pageerror", lambda e: errors.append(str(e)))
-    pg.set_default_timeout(30_000)
-    pg.goto(daphnet_server.url)
-    pg.shots = Shots(pg, request.node.name)
-    yield pg
-    pg.shots("end")
-    context.close()
-    assert errors == [], f"JavaScript errors: {errors}"
+    viewport = {"width": 1280, "height": 900}
+    with app_page(browser, daphnet_server.url, request.node.name, viewport, 30_000) as pg:
+        yield pg
 
 
 def test_gait_screen_on_accelerometers_alone(daphnet_page: Page) -> None:
@@ -65,16 +57,8 @@ def test_gait_screen_on_accelerometers_alone(daphnet_page: Page) -> None:
     page.get_by_role("group", name="Calibrated signals").get_by_role(
         "checkbox", name=re.compile(r"^Acceleration\(Z axis\)-Trunk-C")
     ).check()
-    page.get_by_role("button", name="Next").click()
-    expect(page.get_by_role("heading", name="Set structure of figures")).to_be_visible(
-        timeout=60_000
-    )
-    put_signals(page, [1], ["Acceleration(Z axis)-Trunk-C"])
-    page.get_by_role("button", name="Next").click()
-    wait_painted(page, "Figure 1", 1)
-    page.get_by_role("group", name="Gait").get_by_role("button", name="Gait analysis").click()
-    screen = page.get_by_role("region", name="Gait analysis")
-    expect(screen.get_by_role("heading", name="Gait analysis")).to_be_visible()
+    to_results(page, ["Acceleration(Z axis)-Trunk-C"])
+    screen = gait_screen(page)
     notes = screen.get_by_role("region", name="Gait notes")
     expect(notes).to_contain_text(
         "Trunk: 737 steps found without a gyroscope, so their sides are unknown: cadence and "
