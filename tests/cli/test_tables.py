@@ -119,6 +119,28 @@ def test_gait_prints_the_freezing_episodes(tmp_path: Path) -> None:
     assert float(found[3]) == pytest.approx(max(durations), abs=0.05)
 
 
+def test_gait_on_accelerometers_alone_prints_the_steps_values(data_dir: Path) -> None:
+    """Daphnet S02R01 (ankle, thigh and trunk accelerometers): no stride table, the steps'
+    walking time and cadence with their units on the values line (as ``--json`` gives them),
+    the warning saying what was and was not measured, and no "no walking bout" line."""
+    path = require(data_dir / "gait" / "daphnet_fog" / "S02R01.txt.gz")
+    device = Path(__file__).resolve().parents[2] / "benchmarks" / "devices" / "daphnet-fog.yaml"
+    result = invoke("gait", path, "--device", device)
+    assert result.exit_code == 0, result.stderr
+    overall = json.loads(invoke("gait", path, "--device", device, "--json").stdout)["overall"]
+    got = {r["name"]: r["value"] for r in overall["rows"]}
+    assert "No stride parameter measured." in result.stdout
+    line = next(x for x in result.stdout.splitlines() if x.startswith("Measured strides 0"))
+    assert f"Cadence (from steps, sides unknown) {got['step_cadence_spm']:.4g} steps/min" in line
+    assert f"Walking time {got['walking_time_s']:.4g} s" in line
+    assert "Steps in walking bouts (sides unknown) 674" in line and "Turns" not in line
+    assert (
+        "Trunk: 737 steps found without a gyroscope, so their sides are unknown: cadence "
+        "and walking time come from the steps; no stride parameters" in result.stderr
+    )
+    assert "no walking bout" not in result.stderr
+
+
 def test_devices_new_and_check(tmp_path: Path) -> None:
     """The sniffed columns and what a description reads, one row per column or axis."""
     sample = tmp_path / "wrist.csv"
