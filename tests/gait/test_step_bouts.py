@@ -138,6 +138,14 @@ def test_a_unit_with_a_gyroscope_keeps_its_strides(
     assert abs(int(walk_gait.bouts["n_steps"].sum()) - true_steps) <= 2
 
 
+def test_a_bout_of_one_legs_strides_counts_no_steps(walk: tuple[GroundTruth, Result]) -> None:
+    """One shank alone: the other foot's contacts are unseen, so its bout's steps are not
+    known (NaN), never its strides counted as steps."""
+    rec = subset(walk[1].recording, units=("right_shank",))
+    bouts = analyse(rec).bouts
+    assert len(bouts) == 1 and bouts["n_strides"][0] > 30 and np.isnan(bouts["n_steps"][0])
+
+
 def _bouts_of(times: list[float] | np.ndarray, **params: float) -> tuple[object, Events]:
     """The walking_bouts detector on one trunk unit's side-less steps at ``times`` (s)."""
     t = np.asarray(times, dtype=np.float64)

@@ -119,8 +119,9 @@ EPISODE_DESCRIPTIONS = {
 BOUT_DESCRIPTIONS = {
     "n_strides": "Measured strides in the bout (0 in a bout of steps whose sides are unknown).",
     "n_steps": "Steps (one initial contact to the next, either side) in the bout: between the "
-    "contacts of its measured strides, or, in a bout of steps whose sides are unknown (no "
-    "unit gives strides: a trunk unit without a gyroscope), its plausible step intervals.",
+    "contacts of its measured strides and the other foot's contacts inside them (not known, "
+    "NaN, when the other foot is not seen), or, in a bout of steps whose sides are unknown "
+    "(no unit gives strides: a trunk unit without a gyroscope), its plausible step intervals.",
     "cadence_spm": "120 / mean stride time of the bout's measured strides; in a bout of steps "
     "whose sides are unknown, 60 / mean step interval (pauses inside the bout left out).",
     "gait_speed_m_s": "Mean stride speed (stride length / stride time) of its strides.",
@@ -151,12 +152,12 @@ def bouts_table(
             if speed is not None and np.isfinite(speed[inside]).any()
             else np.nan
         )
-        contacts = np.unique(np.concatenate((strides.ic[inside], strides.next_ic[inside])))
+        n_steps = _steps_of_strides(strides, inside)
         rows.append(
             {
                 "bout": k, "start_s": bout.start_s, "end_s": bout.end_s,
                 "duration_s": bout.end_s - bout.start_s, "n_strides": int(inside.sum()),
-                "n_steps": max(int(np.isfinite(contacts).sum()) - 1, 0),
+                "n_steps": n_steps,
                 "n_left": int((inside & (strides.side == "left")).sum()),
                 "n_right": int((inside & (strides.side == "right")).sum()),
                 "n_turning": int((inside & strides.turning).sum()),
@@ -167,6 +168,17 @@ def bouts_table(
     if not rows:
         return Table({n: np.zeros(0) for n in names}, units, dict(BOUT_DESCRIPTIONS))
     return table_from_rows(rows, names, units, dict(BOUT_DESCRIPTIONS))
+
+
+def _steps_of_strides(strides: StrideFrame, inside: np.ndarray) -> int | float:
+    """The steps of a bout of strides: its strides' contacts and the other foot's contacts
+    inside them, less one; NaN when the other foot's contacts are not seen (one leg's unit
+    alone: its strides are not two steps one can count)."""
+    opposite = strides.opposite_ic[inside]
+    if not np.isfinite(opposite).any():
+        return np.nan
+    every = np.concatenate((strides.ic[inside], strides.next_ic[inside], opposite))
+    return max(int(np.unique(every[np.isfinite(every)]).shape[0]) - 1, 0)
 
 
 def _step_bout_row(k: int, bout: Any, steps: StepBouts) -> dict[str, Any]:

@@ -190,8 +190,10 @@ class BoutRow(_Model):
     end_s: float
     duration_s: float
     n_strides: int
-    n_steps: int = Field(
-        default=0, description="Steps in the bout (of unknown side in a bout of steps)."
+    n_steps: int | None = Field(
+        default=None,
+        description="Steps in the bout (of unknown side in a bout of steps); None when the "
+        "other foot is not seen.",
     )
     n_left: int
     n_right: int

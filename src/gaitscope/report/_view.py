@@ -205,7 +205,7 @@ def view(model: ReportModel) -> dict[str, Any]:
                 f"{b.start_s:.1f}",
                 f"{b.duration_s:.1f}",
                 str(b.n_strides),
-                str(b.n_steps),
+                "–" if b.n_steps is None else str(b.n_steps),
                 f"{b.n_left}/{b.n_right}" if b.n_strides else "–",  # steps: sides unknown
                 str(b.n_turning) if b.n_strides else "–",
                 value_text(b.cadence_spm, ""),
