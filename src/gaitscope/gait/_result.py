@@ -76,7 +76,9 @@ class GaitResult:
         Every event every detector found: ``unit``, ``algorithm``, ``side``, ``kind``,
         ``time_s``, ``used`` (whether it is the source of that side's strides).
     bouts
-        Walking bouts: ``start_s``, ``end_s``, ``duration_s``, strides per side, turning strides.
+        Walking bouts: ``start_s``, ``end_s``, ``duration_s``, strides per side, steps
+        (``n_steps``), turning strides; where no unit gives strides, bouts of steps whose sides
+        are unknown (0 strides, their steps and cadence).
     turns
         Turns: ``start_s``, ``end_s``, ``duration_s``, ``angle_deg`` (signed, positive
         clockwise seen from above), ``peak_rate_dps``, ``unit``, ``algorithm``.
@@ -85,7 +87,8 @@ class GaitResult:
         the ``both`` rows the symmetry index and ratio (see :mod:`gaitscope.gait._summary`).
     overall
         Recording-level values (``name``, ``label``, ``value``, ``unit``): strides, bouts,
-        walking time, distance walked, cadence, gait speed, turns.
+        walking time, distance walked, cadence, gait speed, turns; from steps whose sides are
+        unknown, ``n_steps`` and ``step_cadence_spm`` instead of the stride values.
     episodes
         Episodes (e.g. freezing of gait): ``kind``, ``unit``, ``start_s``, ``end_s``,
         ``duration_s``, ``score``.
