@@ -1,10 +1,11 @@
-"""Steps whose sides are unknown (VALIDATION.md, lower back): the Daphnet recordings.
+"""Steps whose sides are unknown (VALIDATION.md, lower back): Daphnet and the simulator.
 
-``--section daphnet-steps`` of ``benchmarks/gait_validation.py``: each Daphnet recording
-(Parkinson's disease; ankle, thigh and trunk accelerometers, no gyroscope) analysed with the
-defaults. No step reference exists: the steps, bouts, walking time and cadence are reported
-for plausibility, beside the recording's labelled experiment time (video label 1 or 2) and
-its labelled freezing time.
+``--section simulator-steps`` of ``benchmarks/gait_validation.py``: simulated GaitWatch
+walks, the trunk without its gyroscope, against the simulator's truth. ``--section
+daphnet-steps``: each Daphnet recording (Parkinson's disease; ankle, thigh and trunk
+accelerometers, no gyroscope) analysed with the defaults. No step reference exists: the
+steps, bouts, walking time and cadence are reported for plausibility, beside the recording's
+labelled experiment time (video label 1 or 2) and its labelled freezing time.
 """
 
 from __future__ import annotations
@@ -52,3 +53,42 @@ def section_daphnet_steps() -> None:
 
 
 STEP_SECTIONS: dict[str, Callable[[], None]] = {"daphnet-steps": section_daphnet_steps}
+
+
+def section_simulator_steps() -> None:
+    """Simulated GaitWatch walks, the trunk unit alone with its gyroscope dropped after
+    reading: cadence and walking time from its steps against the simulator's truth."""
+    import dataclasses
+
+    from tests.gait.recordings import subset
+    from tests.gait.simulated import truth_walks
+
+    from gait_validation import SIM_SEEDS, SIM_WALKERS, table
+    from gaitscope.simulate import simulate
+
+    print("### Simulated GaitWatch trunk without gyroscope vs the simulator's truth\n")
+    rows = []
+    for walker, params in SIM_WALKERS.items():
+        for seed in SIM_SEEDS:
+            sim = simulate("gaitwatch", 120.0, seed=seed, **params)
+            processed = process(subset(sim.recording(), units=("trunk",)))
+            units = {
+                u: dataclasses.replace(g, gyr=None, mag=None)
+                for u, g in gait.units_from_result(processed).items()
+            }
+            out = gait.analyse_units(units, gait.GaitConfig().resolve())
+            walks = truth_walks(sim.truth)
+            steps = np.concatenate([np.diff(w) for w in walks])
+            true_time = sum(float(w[-1] - w[0]) for w in walks)
+            rows.append([
+                walker, seed, len(walks), len(out.bouts), steps.shape[0],
+                int(out.value("n_steps")), 60.0 / float(np.mean(steps)),
+                out.value("step_cadence_spm") - 60.0 / float(np.mean(steps)),
+                true_time, out.value("walking_time_s") - true_time,
+            ])  # fmt: skip
+    table(["walker", "seed", "true walking stretches", "bouts", "true steps", "steps in bouts",
+           "true cadence steps/min", "cadence error steps/min", "true walking time s",
+           "walking time error s"], rows)  # fmt: skip
+
+
+STEP_SECTIONS["simulator-steps"] = section_simulator_steps

@@ -13,8 +13,8 @@ benchmarks/gait_shank_refine.py), ``uniss-back`` (the lower-back unit's steps an
 and without its gyroscope, with mobgap's default pipeline when it is installed),
 ``simulator`` (5 seeds against the simulator's truth), and the foot sections of
 ``benchmarks/gait_feet_validation.py`` (``gaitmap-foot``, ``gaitpdb-pressure``, ``daphnet-fog``,
-``simulator-fog``, ``ecnsole``) and ``daphnet-steps`` (benchmarks/gait_steps_validation.py: the
-steps of unknown side).
+``simulator-fog``, ``ecnsole``) and ``daphnet-steps``, ``simulator-steps``
+(benchmarks/gait_steps_validation.py: the steps of unknown side).
 Prints the Markdown tables of VALIDATION.md.
 """
 

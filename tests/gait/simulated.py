@@ -114,3 +114,20 @@ def score_simulation(seed: int, duration_s: float = 120.0, **params: Any) -> Sim
         n_measured=int(measured.sum()),
         n_steady=n_steady,
     )
+
+
+def truth_walks(truth: GroundTruth) -> list[np.ndarray]:
+    """The true contacts (both feet, in time order) of each stretch of walking between the
+    simulator's pauses and freezes."""
+    ic = np.sort(
+        np.concatenate([truth.event_times[s]["initial_contact"] for s in ("left", "right")])
+    )
+    stops = [
+        (a["start_s"], a["stop_s"]) for a in truth.activities if a["kind"] in ("pause", "freeze")
+    ]
+    cut = np.zeros(ic.shape[0], dtype=bool)  # a stretch starts at the first contact after a stop
+    for _, stop in stops:
+        after = np.searchsorted(ic, stop)
+        if 0 < after < ic.shape[0]:
+            cut[after] = True
+    return [w for w in np.split(ic, np.flatnonzero(cut)) if w.shape[0] > 1]

@@ -27,6 +27,7 @@ from gaitscope.pipeline import Result
 from gaitscope.simulate import GroundTruth
 from tests.conftest import require
 from tests.gait.recordings import subset
+from tests.gait.simulated import truth_walks
 
 #: The walking_bouts defaults: strides 0.5-3 s, so a step 0.25-1.5 s; bouts of 3 strides,
 #: so of 6 steps; runs 1 s apart join.
@@ -44,23 +45,6 @@ def _trunk_without_gyroscope(result: Result) -> GaitResult:
     return analyse_units(units, GaitConfig().resolve())
 
 
-def _truth_walks(truth: GroundTruth) -> list[np.ndarray]:
-    """The true contacts (both feet, in time order) of each stretch of walking between the
-    simulator's pauses and freezes."""
-    ic = np.sort(
-        np.concatenate([truth.event_times[s]["initial_contact"] for s in ("left", "right")])
-    )
-    stops = [
-        (a["start_s"], a["stop_s"]) for a in truth.activities if a["kind"] in ("pause", "freeze")
-    ]
-    cut = np.zeros(ic.shape[0], dtype=bool)  # a stretch starts at the first contact after a stop
-    for _, stop in stops:
-        after = np.searchsorted(ic, stop)
-        if 0 < after < ic.shape[0]:
-            cut[after] = True
-    return [w for w in np.split(ic, np.flatnonzero(cut)) if w.shape[0] > 1]
-
-
 def _value(gait: GaitResult, name: str) -> float:
     return gait.value(name)
 
@@ -76,7 +60,7 @@ def test_cadence_and_walking_time_from_a_lower_back_accelerometer_match_the_trut
     side and no stride."""
     truth, result = request.getfixturevalue(fixture)
     gait = _trunk_without_gyroscope(result)
-    walks = _truth_walks(truth)
+    walks = truth_walks(truth)
     intervals = np.concatenate([np.diff(w) for w in walks])
     true_cadence = 60.0 / float(np.mean(intervals))
     true_time = sum(float(w[-1] - w[0]) for w in walks)
@@ -134,7 +118,7 @@ def test_a_unit_with_a_gyroscope_keeps_its_strides(
     names = set(walk_gait.overall["name"])
     assert "n_steps" not in names and "step_cadence_spm" not in names
     assert (walk_gait.bouts["n_strides"] > 0).all()
-    true_steps = sum(np.diff(w).shape[0] for w in _truth_walks(walk[0]))
+    true_steps = sum(np.diff(w).shape[0] for w in truth_walks(walk[0]))
     assert abs(int(walk_gait.bouts["n_steps"].sum()) - true_steps) <= 2
 
 
