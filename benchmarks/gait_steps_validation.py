@@ -1,0 +1,94 @@
+"""Steps whose sides are unknown (VALIDATION.md, lower back): Daphnet and the simulator.
+
+``--section simulator-steps`` of ``benchmarks/gait_validation.py``: simulated GaitWatch
+walks, the trunk without its gyroscope, against the simulator's truth. ``--section
+daphnet-steps``: each Daphnet recording (Parkinson's disease; ankle, thigh and trunk
+accelerometers, no gyroscope) analysed with the defaults. No step reference exists: the
+steps, bouts, walking time and cadence are reported for plausibility, beside the recording's
+labelled experiment time (video label 1 or 2) and its labelled freezing time.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from gaitscope import gait, process
+
+
+def section_daphnet_steps() -> None:
+    """Per Daphnet recording: steps, bouts, walking time and cadence from the trunk's steps."""
+    from tests.gait.foot_datasets import DAPHNET_FILES, read_daphnet
+
+    from gait_validation import table
+
+    print("### Daphnet (Parkinson's disease, accelerometers only): steps of unknown side\n")
+    rows = []
+    for name in DAPHNET_FILES:
+        rec = read_daphnet(name)
+        out = gait.analyse(process(rec))
+        label = np.asarray(rec.raw("trunk", "reference")["freeze_label"])
+        ev = out.events
+        found = int(((ev["unit"] == "trunk") & (ev["kind"] == "initial_contact")).sum())
+        bouts = out.bouts
+        # walking time inside the labelled experiment: each bout's samples labelled 1 or 2
+        in_experiment = 0.0
+        for start, end in zip(bouts["start_s"], bouts["end_s"], strict=True):
+            inside = (rec.time >= start) & (rec.time < end)
+            in_experiment += float((label[inside] > 0).sum()) / rec.fs
+        per_bout = np.asarray(bouts["cadence_spm"], dtype=float)
+        rows.append([
+            name, f"{rec.time[-1] - rec.time[0]:.0f}", f"{(label > 0).sum() / rec.fs:.0f}",
+            f"{(label == 2).sum() / rec.fs:.0f}", found, int(out.value("n_steps")), len(bouts),
+            f"{out.value('walking_time_s'):.0f}", f"{in_experiment:.0f}",
+            out.value("step_cadence_spm"),
+            f"{np.min(per_bout):.0f}-{np.max(per_bout):.0f}" if per_bout.size else "-",
+            len(out.strides),
+        ])  # fmt: skip
+    table(["recording", "duration s", "experiment s (label 1-2)", "freezing s (label 2)",
+           "steps found", "steps in bouts", "bouts", "walking time s",
+           "walking time in the experiment s", "cadence steps/min", "bout cadences steps/min",
+           "strides"], rows)  # fmt: skip
+
+
+STEP_SECTIONS: dict[str, Callable[[], None]] = {"daphnet-steps": section_daphnet_steps}
+
+
+def section_simulator_steps() -> None:
+    """Simulated GaitWatch walks, the trunk unit alone with its gyroscope dropped after
+    reading: cadence and walking time from its steps against the simulator's truth."""
+    import dataclasses
+
+    from tests.gait.recordings import subset
+    from tests.gait.simulated import truth_walks
+
+    from gait_validation import SIM_SEEDS, SIM_WALKERS, table
+    from gaitscope.simulate import simulate
+
+    print("### Simulated GaitWatch trunk without gyroscope vs the simulator's truth\n")
+    rows = []
+    for walker, params in SIM_WALKERS.items():
+        for seed in SIM_SEEDS:
+            sim = simulate("gaitwatch", 120.0, seed=seed, **params)
+            processed = process(subset(sim.recording(), units=("trunk",)))
+            units = {
+                u: dataclasses.replace(g, gyr=None, mag=None)
+                for u, g in gait.units_from_result(processed).items()
+            }
+            out = gait.analyse_units(units, gait.GaitConfig().resolve())
+            walks = truth_walks(sim.truth)
+            steps = np.concatenate([np.diff(w) for w in walks])
+            true_time = sum(float(w[-1] - w[0]) for w in walks)
+            rows.append([
+                walker, seed, len(walks), len(out.bouts), steps.shape[0],
+                int(out.value("n_steps")), 60.0 / float(np.mean(steps)),
+                out.value("step_cadence_spm") - 60.0 / float(np.mean(steps)),
+                true_time, out.value("walking_time_s") - true_time,
+            ])  # fmt: skip
+    table(["walker", "seed", "true walking stretches", "bouts", "true steps", "steps in bouts",
+           "true cadence steps/min", "cadence error steps/min", "true walking time s",
+           "walking time error s"], rows)  # fmt: skip
+
+
+STEP_SECTIONS["simulator-steps"] = section_simulator_steps
