@@ -150,6 +150,13 @@ def _run_events(
     return events, infos
 
 
+#: Said when no unit can show the walker's turns (no turn detector suits any of them).
+TURN_BLIND = (
+    "no unit here shows the walker's turns (that needs a trunk unit with a gyroscope, or the "
+    "feet's units): turning strides are counted as straight walking"
+)
+
+
 def _submit_turns(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
 ) -> list[Job[list[Turn]]]:
@@ -278,6 +285,8 @@ def _analyse_with(
     turn_jobs = _submit_turns(units, plan, pool)
     events, infos = _run_events(units, plan, warnings, pool)
     turns = sorted((t for job in turn_jobs for t in job.result()), key=lambda t: t.start_s)
+    if plan.turns and not turn_jobs:
+        warnings.append(TURN_BLIND)
     return _analyse_events(units, plan, events, infos, turns, warnings, pool, episode_jobs)
 
 

@@ -26,7 +26,9 @@ Contact definitions (what the times mean):
 A swing counts only when its peak reaches ``min_swing_peak_dps`` and it lasts between
 ``min_swing_s`` and ``max_swing_s``: standing, sitting and small leg movements give none.
 Which swings make walking is decided later, per stride (the stride builder and the bout
-detector).
+detector). A unit whose walking rate has the shape of a reversed one (long forward waves,
+short fast backward ones: worn the other way round, or a wrong axis sign in its device
+description; :mod:`~gaitscope.gait.events._swing_direction`) gives no events and says so.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from gaitscope.gait._registry import register
 from gaitscope.gait._signal import fill_gaps, interp_time, lowpass, lowpass_many
 from gaitscope.gait._types import Events, FloatArray, GaitUnit
 from gaitscope.gait.events._shank_kernel import high_band_power, swing_events
+from gaitscope.gait.events._swing_direction import reversed_note
 from gaitscope.params import ParamSpec
 
 #: How long after the swing's zero crossing the rate's minimum is searched without an impact.
@@ -130,6 +133,15 @@ def _impact_magnitude(
     return np.sqrt(power)
 
 
+def _no_events(unit: GaitUnit, params: dict[str, Any], why: str) -> Events:
+    empty = np.zeros(0)
+    return Events(
+        unit=unit.unit, side=unit.side, algorithm="shank_gyro", params=dict(params),
+        times={"initial_contact": empty, "final_contact": empty, "mid_swing": empty},
+        strength={"mid_swing": empty}, warnings=(why,),
+    )  # fmt: skip
+
+
 def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     """Shank events of one unit (see the module docstring for the definitions)."""
     fs = unit.fs
@@ -141,6 +153,9 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
         + [params["impact_filter_hz"]] * len(axes),
         fs,
     )
+    reversed_rate = reversed_note(unit.label, swing, fs)
+    if reversed_rate is not None:
+        return _no_events(unit, params, reversed_rate)
     impact = _impact_magnitude(unit, axes, lows, params["impact_envelope_hz"])
     rows = swing_events(
         swing, contact, impact if impact is not None else np.zeros(1), impact is not None,
