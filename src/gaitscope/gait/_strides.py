@@ -19,6 +19,8 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   contact inside the stride's middle (``ALTERNATION`` of it): the feet do not alternate, so
   one of the contacts is spurious or missed — or, when the stride lasts more than twice its
   side's median stride, the walk paused or stopped within it (a freeze);
+* the other side has no events at all and the stride lasts more than twice its side's median
+  stride: a pause, a freeze or a missed swing, which the other foot cannot show;
 * the bout detector leaves it out of every walking bout (with the detector's reason).
 """
 
@@ -159,18 +161,21 @@ def _times(values: FloatArray) -> FloatArray:
     return np.ascontiguousarray(values, dtype=np.float64)
 
 
-#: Exclusion code of a stride whose feet do not alternate and that lasts more than
-#: ``PAUSE_FACTOR`` times its side's median measured stride (set after the kernel).
+#: Exclusion code of a stride that lasts more than ``PAUSE_FACTOR`` times its side's median
+#: measured stride while its feet do not alternate, or with no other side to check them
+#: (set after the kernel).
 PAUSED = BOTH_SWING + 1
 PAUSE_FACTOR = 2.0
 
 
-def _mark_pauses(cols: FloatArray, code: np.ndarray) -> None:
-    """Recode (in place) the not-alternating strides of one side that last more than
-    ``PAUSE_FACTOR`` times the median of its measured strides (at least three) as ``PAUSED``:
-    the other foot stepping out of turn across a stop or a freeze says a pause, not a
-    spurious contact."""
-    flagged = code == NOT_ALTERNATING
+def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
+    """Recode (in place) the strides of one side that last more than ``PAUSE_FACTOR`` times
+    the median of its measured strides (at least three) as ``PAUSED``: those whose feet do
+    not alternate (the other foot stepping out of turn across a stop or a freeze says a
+    pause, not a spurious contact), and, when the other side has no source (``alone``: its
+    steps cannot show it), the measured ones."""
+    candidate = NOT_EXCLUDED if alone else NOT_ALTERNATING
+    flagged = (code == candidate) | (code == NOT_ALTERNATING)
     if not flagged.any():
         return
     duration = cols[2] - cols[0]
@@ -258,7 +263,7 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             _times(unit.time), unusable[key], saturated,
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
         )  # fmt: skip
-        _mark_pauses(cols, code)
+        _mark_pauses(cols, code, alone=opp is None)
         texts.extend(_reasons(unit.label))
         labels.append((side, src.label))
         parts.append((cols, code))
