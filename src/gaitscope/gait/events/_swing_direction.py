@@ -5,7 +5,8 @@ short, fast forward wave a stride (the swing, about a third of the cycle) and on
 shallow backward wave (the stance, the shank rolling over the planted foot). Its samples
 while walking are therefore skewed towards positive values and spend less than half the time
 above zero. A unit mounted the other way round about its long axis (the left unit worn as the
-right one), or a device description with the wrong sign on the Y axis, flips both: the
+right one), or the wrong sign on the Y axis (in the device description, or in a calibration
+set's gain, which carries the sign), flips both: the
 detector would then take the stances for swings and report strides with about 20 % stance.
 
 Measured on the low-passed rate within ``WALK_MARGIN_S`` of a sample beyond ``WALK_DPS``
@@ -94,6 +95,6 @@ def reversed_note(label: str, rate: FloatArray, fs: float) -> str | None:
     return (
         f"{label}: its sagittal rate turns the wrong way for walking (long forward waves, "
         f"{100 * positive:.0f} % of the time, and short fast backward ones; skewness "
-        f"{skewness:+.2f}), so the unit looks mounted reversed or the device description has "
-        "the wrong sign on its Y axis: no events from it"
+        f"{skewness:+.2f}), so the unit looks mounted reversed, or its Y axis has the wrong "
+        "sign (in the device description or the calibration): no events from it"
     )

@@ -10,5 +10,6 @@ def implausible_note(
     walking) are not reported`` — ``what`` in lower case, the range in ``unit``."""
     strides = "1 stride" if count == 1 else f"{count} strides"
     verb = "is" if count == 1 else "are"
-    return (f"{unit_label}: {strides} with a {what} outside {lo:g}–{hi:g} {unit} (not possible "
+    span = f"{lo:g} to {hi:g}" if lo < 0 else f"{lo:g}–{hi:g}"  # "-30–120" would read badly
+    return (f"{unit_label}: {strides} with a {what} outside {span} {unit} (not possible "
             f"in walking) {verb} not reported")  # fmt: skip

@@ -6,7 +6,9 @@ knee bends), as in the signal catalogue. Per stride: knee flexion at initial con
 peak in swing (final contact to the next initial contact) and its range over the stride; the
 thigh's range of pitch over the stride (hip flexion–extension relative to the vertical) and
 its most flexed and most extended values. Cycle-normalised curves (101 points) of knee
-flexion, shank pitch and thigh pitch per side. Which orientation algorithm supplies the
+flexion, shank pitch and thigh pitch per side. A stride whose knee flexion leaves
+:data:`KNEE_PLAUSIBLE_DEG` (a unit worn reversed, a failed orientation) has none of its knee
+or thigh values or curves, with a note. Which orientation algorithm supplies the
 angles is the gait configuration's ``orientation`` (default: the unit's KF, else the first of
 its algorithms).
 """
@@ -27,6 +29,7 @@ from gaitscope.gait._types import (
     ParameterOutput,
     StrideColumn,
 )
+from gaitscope.gait.parameters._plausible import implausible_note
 from gaitscope.gait.parameters._stride_kernels import window_extremes
 from gaitscope.gait.parameters._stride_windows import window_indices
 
@@ -42,6 +45,11 @@ DESCRIBED = {
     "thigh_pitch_min": ("Thigh extension", "Smallest thigh pitch (hip extended) over the stride."),
     "thigh_rom": ("Hip flexion-extension range", "Thigh pitch range over the stride."),
 }
+
+
+#: Knee flexion (deg) walking stays within: a stride whose knee leaves it (a thigh or shank
+#: unit worn reversed, a failed orientation) has none of its knee values or curve reported.
+KNEE_PLAUSIBLE_DEG = (-30.0, 120.0)
 
 
 def _pitch(unit: GaitUnit | None) -> FloatArray | None:
@@ -74,6 +82,7 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
                              "its angle parameters are not measured")  # fmt: skip
         ic, nxt, fc = st.ic[rows], st.next_ic[rows], st.fc[rows]
         curves: dict[str, tuple[GaitUnit, FloatArray, str]] = {}
+        ok = np.ones(rows.shape[0], dtype=bool)  # strides whose knee stays plausible
         s_pitch, t_pitch = _pitch(shank), _pitch(thigh)
         if shank is not None and s_pitch is not None:
             curves["shank_pitch"] = (shank, s_pitch, "Shank pitch")
@@ -84,17 +93,26 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             cols["thigh_rom"][rows] = hi - lo
         if thigh is not None and shank is not None and t_pitch is not None and s_pitch is not None:
             knee = t_pitch - s_pitch
-            curves["knee_flexion"] = (thigh, knee, "Knee flexion")
-            cols["knee_flexion_ic"][rows] = np.interp(ic, thigh.time, knee)
-            _, peak = _extremes(thigh, knee, fc, nxt)
-            cols["knee_flexion_swing_peak"][rows] = peak
             lo, hi = _extremes(thigh, knee, ic, nxt)
-            cols["knee_rom"][rows] = hi - lo
+            low, high = KNEE_PLAUSIBLE_DEG
+            ok = ~((lo < low) | (hi > high))  # NaN extremes stay: no stride, nothing to say
+            if not ok.all():
+                count = int((~ok).sum())
+                notes.append(implausible_note(thigh.label, count, "knee flexion", low, high, "deg"))
+                for name in ("thigh_pitch_min", "thigh_pitch_max", "thigh_rom"):
+                    cols[name][rows[~ok]] = np.nan  # the thigh's angles are as suspect
+            knee_rows = rows[ok]
+            curves["knee_flexion"] = (thigh, knee, "Knee flexion")
+            cols["knee_flexion_ic"][knee_rows] = np.interp(ic[ok], thigh.time, knee)
+            _, peak = _extremes(thigh, knee, fc[ok], nxt[ok])
+            cols["knee_flexion_swing_peak"][knee_rows] = peak
+            cols["knee_rom"][knee_rows] = hi[ok] - lo[ok]
         for name, (unit, angle, label) in curves.items():
-            values = unit_cycles(unit, angle, ic, nxt)
-            cycles.append(
-                CycleSet(name, side, label, "deg", rows.astype(np.int64), values, "leg_angles")
-            )
+            kept = ok if name in ("knee_flexion", "thigh_pitch") else np.ones_like(ok)
+            values = unit_cycles(unit, angle, ic[kept], nxt[kept])
+            cycles.append(CycleSet(
+                name, side, label, "deg", rows[kept].astype(np.int64), values, "leg_angles"
+            ))  # fmt: skip
     columns = tuple(
         StrideColumn(k, DESCRIBED[k][0], "deg", v, DESCRIBED[k][1])
         for k, v in cols.items()
