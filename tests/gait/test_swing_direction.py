@@ -104,3 +104,18 @@ def test_real_shanks_are_never_called_reversed_and_their_reversed_copies_are(
             assert not _notes(turned.warnings)
         else:
             assert _notes(turned.warnings) and len(turned.strides) == 0, (subject, name)
+
+
+def test_a_shank_without_a_swing_says_how_fast_it_turned(walk: tuple[GroundTruth, Result]) -> None:
+    """A gyroscope in rad/s read as deg/s (57 times too small): the note gives the fastest
+    rate, which tells it from a recording without walking."""
+    shank = units_from_result(walk[1])["right_shank"]
+    assert shank.gyr is not None
+    fastest = float(np.nanmax(shank.gyr["y"])) / np.degrees(1.0)  # the raw rate's peak in rad/s
+    slow = dataclasses.replace(shank, gyr={**shank.gyr, "y": shank.gyr["y"] / np.degrees(1.0)})
+    gait = analyse_units({"right_shank": slow}, GaitConfig().resolve())
+    assert len(gait.strides) == 0
+    note = next(w for w in gait.warnings if w.startswith("Right Shank: no swing of at least 40"))
+    shown = float(note.split("fastest forward rate is ")[1].split(" deg/s")[0])
+    assert 0.6 * fastest < shown < 1.1 * fastest  # the low-passed peak: near the raw one
+    assert "walking swings a shank at 150–500 deg/s" in note

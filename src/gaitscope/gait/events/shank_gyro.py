@@ -133,6 +133,18 @@ def _impact_magnitude(
     return np.sqrt(power)
 
 
+def _no_swing_note(label: str, swing: FloatArray, least_dps: float) -> str:
+    """``Right Shank: no swing of at least 40 deg/s (its fastest forward rate is 6.2 deg/s;
+    walking swings a shank at 150–500 deg/s)``: the fastest rate tells no walking from a
+    gyroscope whose unit is not deg/s (rad/s read as deg/s is 57 times too small)."""
+    finite = swing[np.isfinite(swing)]
+    if finite.shape[0] == 0:
+        return f"{label}: no swing of at least {least_dps:g} deg/s"
+    fastest = float(finite.max())
+    return (f"{label}: no swing of at least {least_dps:g} deg/s (its fastest forward rate is "
+            f"{fastest:.3g} deg/s; walking swings a shank at 150–500 deg/s)")  # fmt: skip
+
+
 def _no_events(unit: GaitUnit, params: dict[str, Any], why: str) -> Events:
     empty = np.zeros(0)
     return Events(
@@ -167,9 +179,7 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     fc, ms, ic = (_times(unit, rows[:, j]) for j in (0, 1, 3))
     warnings = []
     if rows.shape[0] == 0:
-        warnings.append(
-            f"{unit.label}: no swing of at least {params['min_swing_peak_dps']:g} deg/s"
-        )
+        warnings.append(_no_swing_note(unit.label, swing, params["min_swing_peak_dps"]))
     return Events(
         unit=unit.unit,
         side=unit.side,
