@@ -43,8 +43,25 @@ def test_a_reversed_thigh_gives_no_knee_values_on_its_side(
     for name in (*KNEE, "thigh_pitch_max", "thigh_rom"):
         assert np.isnan(st[name][right]).all(), name
         np.testing.assert_array_equal(st[name][left], was[name][was["side"] == "left"])
-    note = [w for w in gait.warnings if w.startswith("Right Thigh: ") and "knee flexion" in w]
-    assert len(note) == 1 and "outside -30 to 120 deg (not possible in walking)" in note[0]
+    note = [w for w in gait.warnings if "knee flexion" in w]
+    measured = int((right & ~st["excluded"]).sum())
+    assert note == [f"Right Thigh and Right Shank: {measured} strides with a knee flexion outside "
+                    "-30 to 120 deg (not possible in walking) are not reported"]  # fmt: skip
     assert gait.cycles["right/knee_flexion"].values.shape[0] == 0
     assert gait.cycles["left/knee_flexion"].values.shape[0] > 10
     assert not any("knee flexion" in w for w in before.warnings)
+
+
+def test_a_reversed_thigh_leaves_no_stride_of_its_side_that_happened_to_stay_inside(
+    parkinson: tuple[GroundTruth, Result],
+) -> None:
+    """The Parkinsonian walker's knee bends little: reversed, a few of its strides stay
+    within the range by chance, with wrong values (-27 deg at contact where it is +8); most
+    do not, so the side's knee and thigh values are all dropped."""
+    units = dict(units_from_result(parkinson[1]))
+    units["right_thigh"] = _reversed(units["right_thigh"])
+    st = analyse_units(units, GaitConfig().resolve()).strides
+    right = st["side"] == "right"
+    assert (right & ~st["excluded"]).sum() > 20
+    for name in (*KNEE, "thigh_pitch_max", "thigh_pitch_min", "thigh_rom"):
+        assert np.isnan(st[name][right]).all(), name

@@ -69,17 +69,6 @@ def test_a_reversed_simulated_shank_gives_no_strides_and_says_why(
     assert "no events from it" in notes[0]
 
 
-def test_with_one_shank_reversed_the_other_side_still_comes_from_the_trunk(
-    walk: tuple[GroundTruth, Result],
-) -> None:
-    units = dict(units_from_result(walk[1]))
-    units["left_shank"] = _reversed(units["left_shank"])
-    gait = analyse_units(units, GaitConfig().resolve())
-    assert gait.sources["right"] == "shank_gyro@right_shank"
-    assert gait.sources.get("left", "").endswith("@trunk"), gait.sources
-    assert [n.split(":")[0] for n in _notes(gait.warnings)] == ["Left Shank"]
-
-
 needs_uniss = pytest.mark.skipif(
     not uniss_dir().is_dir(), reason=f"UNISS-UNIGE data not found at {uniss_dir()}"
 )
@@ -119,3 +108,21 @@ def test_a_shank_without_a_swing_says_how_fast_it_turned(walk: tuple[GroundTruth
     shown = float(note.split("fastest forward rate is ")[1].split(" deg/s")[0])
     assert 0.6 * fastest < shown < 1.1 * fastest  # the low-passed peak: near the raw one
     assert "walking swings a shank at 150–500 deg/s" in note
+
+
+@needs_uniss
+def test_with_one_real_shank_reversed_the_other_side_comes_from_the_lower_back() -> None:
+    """UNISS S001, the left shank reversed: no events from it, and the left side's strides
+    come from the lower back, whose steps carry their sides; both sides keep their strides.
+    (On simulated GaitWatch walks the trunk's sides come out swapped — the simulator rolls
+    the lower back the other way, docs/simulator.md — so this is checked on real data.)"""
+    from gaitscope import process
+
+    units = dict(units_from_result(process(uniss_recording("S001"))))
+    units["left_shank"] = _reversed(units["left_shank"])
+    gait = analyse_units(units, GaitConfig().resolve())
+    assert gait.sources == {"right": "shank_gyro@right_shank", "left": "trunk_acc@lower_back"}
+    assert [n.split(":")[0] for n in _notes(gait.warnings)] == ["Left Shank"]
+    st = gait.strides
+    for side in ("left", "right"):
+        assert ((st["side"] == side) & ~st["excluded"]).sum() >= 40, side

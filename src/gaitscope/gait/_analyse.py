@@ -287,9 +287,10 @@ def _analyse_with(
     turn_jobs = _submit_turns(units, plan, pool)
     events, infos = _run_events(units, plan, warnings, pool)
     turns = sorted((t for job in turn_jobs for t in job.result()), key=lambda t: t.start_s)
-    if plan.turns and not turn_jobs:
-        warnings.append(TURN_BLIND)
-    return _analyse_events(units, plan, events, infos, turns, warnings, pool, episode_jobs)
+    return _analyse_events(
+        units, plan, events, infos, turns, warnings, pool, episode_jobs,
+        turn_blind=bool(plan.turns) and not turn_jobs,
+    )  # fmt: skip
 
 
 def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
@@ -315,8 +316,10 @@ def _analyse_events(
     warnings: list[str],
     pool: Executor,
     episode_jobs: list[Job[Episodes]],
+    turn_blind: bool = False,
 ) -> GaitResult:
-    """Strides, bouts, parameters and the result from the events, turns and episodes."""
+    """Strides, bouts, parameters and the result from the events, turns and episodes
+    (``turn_blind``: no turn detector suited a unit, said when strides are measured)."""
     sources = resolve_coinciding_swings(choose_sources(events, infos, units))
     strides = build_strides(sources, units)
     _mark_turning(strides, turns, units)
@@ -345,6 +348,8 @@ def _analyse_events(
     cycles: dict[str, CycleSet] = {}
     measured = ~strides.excluded
     unmeasured = ~measured
+    if turn_blind and measured.any():
+        warnings.append(TURN_BLIND)
     estimates = [
         (info, params, submit(pool, estimate, info, ctx, dict(params)))
         for info, params in plan.parameters

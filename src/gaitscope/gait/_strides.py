@@ -19,8 +19,9 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   contact inside the stride's middle (``ALTERNATION`` of it): the feet do not alternate, so
   one of the contacts is spurious or missed — or, when the stride lasts more than twice its
   side's median stride, the walk paused or stopped within it (a freeze);
-* the other side has no events at all and the stride lasts more than twice its side's median
-  stride: a pause, a freeze or a missed swing, which the other foot cannot show;
+* the other side has no events at all and the stride lasts more than ``ALONE_PAUSE_FACTOR``
+  (1.75) times its side's median stride: a pause, a freeze or a missed swing, which the other
+  foot cannot show;
 * the bout detector leaves it out of every walking bout (with the detector's reason).
 """
 
@@ -166,6 +167,12 @@ def _times(values: FloatArray) -> FloatArray:
 #: (set after the kernel).
 PAUSED = BOTH_SWING + 1
 PAUSE_FACTOR = 2.0
+#: The same for a side without the other's events: lower, so that a missed swing (two strides
+#: merged, about twice the median) is caught whichever way its strides varied, and above the
+#: slowest turning strides of a lone real shank (UNISS-UNIGE: 1.6 times the median).
+ALONE_PAUSE_FACTOR = 1.75
+#: Exclusion code of such a stride of a side without the other's events.
+PAUSED_ALONE = PAUSED + 1
 
 
 def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
@@ -173,15 +180,17 @@ def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
     the median of its measured strides (at least three) as ``PAUSED``: those whose feet do
     not alternate (the other foot stepping out of turn across a stop or a freeze says a
     pause, not a spurious contact), and, when the other side has no source (``alone``: its
-    steps cannot show it), the measured ones."""
-    candidate = NOT_EXCLUDED if alone else NOT_ALTERNATING
-    flagged = (code == candidate) | (code == NOT_ALTERNATING)
-    if not flagged.any():
+    steps cannot show it), the measured ones of more than ``ALONE_PAUSE_FACTOR`` times it."""
+    if not alone and not (code == NOT_ALTERNATING).any():
         return
     duration = cols[2] - cols[0]
     measured = duration[code == NOT_EXCLUDED]
-    if measured.shape[0] >= 3:
-        code[flagged & (duration > PAUSE_FACTOR * float(np.median(measured)))] = PAUSED
+    if measured.shape[0] < 3:
+        return
+    median = float(np.median(measured))
+    code[(code == NOT_ALTERNATING) & (duration > PAUSE_FACTOR * median)] = PAUSED
+    if alone:
+        code[(code == NOT_EXCLUDED) & (duration > ALONE_PAUSE_FACTOR * median)] = PAUSED_ALONE
 
 
 def _reasons(label: str) -> tuple[str, ...]:
@@ -195,13 +204,16 @@ def _reasons(label: str) -> tuple[str, ...]:
         NO_FINAL_CONTACT: "no final contact found",
         BOTH_SWING: "both legs swing at once (not walking)",
         PAUSED: "a pause or freeze within it (over twice the median stride), or a missed contact",
+        PAUSED_ALONE: "a pause or freeze within it (over 1.75 times the median stride), or a "
+        "missed swing (the other foot's events are unknown)",
     }
     return tuple(texts[k] for k in range(_CODES))
 
 
-#: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides` and ``PAUSED``
+#: Exclusion codes of :func:`~gaitscope.gait._stride_kernel.side_strides`, ``PAUSED`` and
+#: ``PAUSED_ALONE``
 #: (each part's reasons are that many texts, :func:`_reasons`).
-_CODES = PAUSED + 1
+_CODES = PAUSED_ALONE + 1
 
 
 def _in_time_order(

@@ -140,7 +140,7 @@ def _no_swing_note(label: str, swing: FloatArray, least_dps: float) -> str:
     finite = swing[np.isfinite(swing)]
     if finite.shape[0] == 0:
         return f"{label}: no swing of at least {least_dps:g} deg/s"
-    fastest = float(finite.max())
+    fastest = max(float(finite.max()), 0.0)  # a rate never forward says 0
     return (f"{label}: no swing of at least {least_dps:g} deg/s (its fastest forward rate is "
             f"{fastest:.3g} deg/s; walking swings a shank at 150–500 deg/s)")  # fmt: skip
 

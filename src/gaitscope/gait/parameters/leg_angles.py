@@ -8,7 +8,8 @@ thigh's range of pitch over the stride (hip flexion–extension relative to the 
 its most flexed and most extended values. Cycle-normalised curves (101 points) of knee
 flexion, shank pitch and thigh pitch per side. A stride whose knee flexion leaves
 :data:`KNEE_PLAUSIBLE_DEG` (a unit worn reversed, a failed orientation) has none of its knee
-or thigh values or curves, with a note. Which orientation algorithm supplies the
+or thigh values or curves, with a note; when most of a side's measured strides do, none of
+that side's has them. Which orientation algorithm supplies the
 angles is the gait configuration's ``orientation`` (default: the unit's KF, else the first of
 its algorithms).
 """
@@ -50,6 +51,18 @@ DESCRIBED = {
 #: Knee flexion (deg) walking stays within: a stride whose knee leaves it (a thigh or shank
 #: unit worn reversed, a failed orientation) has none of its knee values or curve reported.
 KNEE_PLAUSIBLE_DEG = (-30.0, 120.0)
+
+
+def _plausible_knee(lo: FloatArray, hi: FloatArray, measured: np.ndarray) -> np.ndarray:
+    """Which strides keep their knee values: those whose knee flexion (``lo``..``hi``, deg)
+    stays within :data:`KNEE_PLAUSIBLE_DEG` — none of the side's when most of its measured
+    strides leave it (a unit worn reversed or an orientation gone wrong spoils them all,
+    including the few that happen to stay inside)."""
+    low, high = KNEE_PLAUSIBLE_DEG
+    bad = (lo < low) | (hi > high)  # NaN extremes stay: no stride, nothing to say
+    if 2 * int((bad & measured).sum()) > int(measured.sum()):
+        return np.zeros(bad.shape[0], dtype=bool)
+    return ~bad
 
 
 def _pitch(unit: GaitUnit | None) -> FloatArray | None:
@@ -94,11 +107,14 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         if thigh is not None and shank is not None and t_pitch is not None and s_pitch is not None:
             knee = t_pitch - s_pitch
             lo, hi = _extremes(thigh, knee, ic, nxt)
-            low, high = KNEE_PLAUSIBLE_DEG
-            ok = ~((lo < low) | (hi > high))  # NaN extremes stay: no stride, nothing to say
+            ok = _plausible_knee(lo, hi, ~st.excluded[rows])
             if not ok.all():
-                count = int((~ok).sum())
-                notes.append(implausible_note(thigh.label, count, "knee flexion", low, high, "deg"))
+                count = int((~ok & ~st.excluded[rows]).sum())
+                if count:
+                    notes.append(implausible_note(
+                        f"{thigh.label} and {shank.label}", count, "knee flexion",
+                        *KNEE_PLAUSIBLE_DEG, "deg",
+                    ))  # fmt: skip
                 for name in ("thigh_pitch_min", "thigh_pitch_max", "thigh_rom"):
                     cols[name][rows[~ok]] = np.nan  # the thigh's angles are as suspect
             knee_rows = rows[ok]
