@@ -94,8 +94,8 @@ test: install lint typecheck web-test pytest
 benchmarks: $(STAMP)
 	$(BIN)/python benchmarks/bench_read.py
 
-# This checkout's compiled kernels (numba does not recompile a kernel when a callee in another
-# module changes); .numba-cache is where earlier versions of this Makefile put them.
+# This checkout's compiled kernels, under every sources key (src/gaitscope/_numba_cache.py);
+# .numba-cache is where earlier versions of this Makefile put them.
 clean-numba:
 	test ! -x $(BIN)/python || $(BIN)/python -c \
 	  "from gaitscope._numba_cache import clear, cache_dir; print(len(clear()), 'folder(s) removed from', cache_dir())"

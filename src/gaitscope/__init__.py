@@ -22,9 +22,9 @@ from gaitscope import _numba_blas, _numba_cache, _numba_cached_load
 from gaitscope._lazy import lazy_exports
 from gaitscope._version import __version__
 
-_numba_cache.configure()
 _numba_blas.install()
 _numba_cached_load.install()
+_numba_cache.configure()  # last: its finder goes first, to choose the folder before numba loads
 
 if TYPE_CHECKING:
     from gaitscope.exceptions import GaitScopeError

@@ -1,28 +1,55 @@
-"""The one folder numba caches GaitScope's compiled kernels in.
+"""The one folder numba caches GaitScope's compiled kernels in, keyed by the kernels' sources.
 
 Every kernel is ``@njit(cache=True)``: compiled once (≈ 10 s for all of them), then loaded from
 the cache in milliseconds. Left to itself numba caches beside the sources (``__pycache__``),
 or in its own user folder when those are read-only, or wherever ``NUMBA_CACHE_DIR`` points —
 so ``make install`` (which compiles the kernels ahead of time, :mod:`gaitscope._warmup`), the
 tests and a user's later ``gaitscope`` runs could each use another cache and compile again.
-:func:`configure` (run by ``import gaitscope``, before any kernel module is imported) makes
-them agree: ``$NUMBA_CACHE_DIR`` when set, else ``$XDG_CACHE_HOME/gaitscope/numba``
-(``~/.cache/gaitscope/numba``).
+:func:`configure` (run by ``import gaitscope``) makes them agree: just before numba loads
+(or at once, if it already has) it points ``NUMBA_CACHE_DIR`` at :func:`cache_dir`, the
+folder ``kernels-<key>`` under :func:`root_dir` — ``$NUMBA_CACHE_DIR`` when the user set it,
+else ``$XDG_CACHE_HOME/gaitscope/numba`` (``~/.cache/gaitscope/numba``).
 
-Numba keys each cached kernel by its source file's path and content, so several checkouts
-or installations share the folder without mixing their kernels; a changed kernel recompiles
-itself. A changed *callee* in another module does not (numba does not track it): clear this
-installation's entries with :func:`clear` (``make clean-numba``).
+Numba keys each cached kernel by its own source file's content and its own bytecode: a kernel
+calling a kernel of another module keeps the callee's old machine code when only the callee's
+module changes. The ``<key>`` is a digest of every package module that defines a kernel (its
+path in the package and content), so any change to any kernel module starts a fresh folder,
+in which each kernel compiles again when first called, and kernels may call kernels of other
+modules. (A kernel also freezes the module-level values it reads: a kernel module's own, or
+another kernel module's, are covered; keep kernels from reading constants of other modules.)
+Checkouts with the same kernel sources share a folder; numba's entries inside it are named
+after each source folder's path, so they do not mix. The key costs one read of the package's
+modules (≈ 3–9 ms) in a process that loads numba, none in one that does not
+(``gaitscope --help``).
+
+The first time an installation uses a new key, its entries under the older keys (and in the
+root itself, where earlier versions put them) are deleted, and folders left empty removed, so
+the cache holds one set of kernels per installation. :func:`clear` (``make clean-numba``)
+deletes this installation's entries under every key.
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
+import hashlib
+import importlib.abc
+import importlib.machinery
 import os
 import shutil
 import sys
+from collections.abc import Sequence
 from pathlib import Path
+from types import ModuleType
 
 ENV = "NUMBA_CACHE_DIR"
+#: A keyed folder's name: this prefix and 16 hexadecimal digits of the sources' digest.
+PREFIX = "kernels-"
+KEY_DIGITS = 16
+#: What a module defining a kernel contains: a line starting with the decorator.
+KERNEL_MARK = b"\n@njit"
+#: The package this module belongs to.
+PACKAGE = Path(os.path.abspath(__file__)).parent
 
 
 def default_dir() -> Path:
@@ -32,21 +59,141 @@ def default_dir() -> Path:
     return base / "gaitscope" / "numba"
 
 
+def is_keyed(name: str) -> bool:
+    """Whether ``name`` is a keyed folder's (``kernels-`` and 16 lower-case hex digits)."""
+    digits = name.removeprefix(PREFIX)
+    return (
+        len(name) == len(PREFIX) + KEY_DIGITS
+        and name.startswith(PREFIX)
+        and all(c in "0123456789abcdef" for c in digits)
+    )
+
+
+def root_dir() -> Path:
+    """``$NUMBA_CACHE_DIR`` (the folder above it when it is a keyed folder :func:`configure`
+    chose, inherited by a child process), or :func:`default_dir`."""
+    chosen = os.environ.get(ENV)
+    if not chosen:
+        return default_dir()
+    path = Path(chosen)
+    return path.parent if is_keyed(path.name) else path
+
+
+def _read(path: str) -> bytes:
+    """A file's bytes (``os.read`` until the end: a third of ``open().read()``'s cost)."""
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        chunks = [os.read(fd, 1 << 16)]
+        while chunks[-1]:
+            chunks.append(os.read(fd, 1 << 16))
+    finally:
+        os.close(fd)
+    return b"".join(chunks)
+
+
+@functools.cache
+def _package_modules() -> tuple[tuple[str, bytes], ...]:
+    """Every module of the package: its path and, if it defines a kernel (a line starting
+    with ``@njit``), the SHA-256 of its content (else ``b""``); read once per process."""
+    found: list[tuple[str, bytes]] = []
+    pending = [str(PACKAGE)]
+    while pending:
+        with os.scandir(pending.pop()) as entries:
+            for entry in entries:
+                if entry.is_dir(follow_symlinks=False):
+                    if entry.name != "__pycache__" and not entry.name.startswith("."):
+                        pending.append(entry.path)
+                elif entry.name.endswith(".py"):
+                    data = _read(entry.path)
+                    kernel = KERNEL_MARK in data or data.startswith(KERNEL_MARK[1:])
+                    found.append((entry.path, hashlib.sha256(data).digest() if kernel else b""))
+    found.sort()
+    return tuple(found)
+
+
+def sources_key() -> str:
+    """16 hex digits of the SHA-256 of every kernel module's path in the package and the
+    SHA-256 of its content, in path order."""
+    digest = hashlib.sha256()
+    start = len(str(PACKAGE)) + 1
+    for path, content in _package_modules():
+        if content:
+            digest.update(path[start:].replace(os.sep, "/").encode() + b"\0" + content)
+    return digest.hexdigest()[:KEY_DIGITS]
+
+
 def cache_dir() -> Path:
-    """The folder numba caches the kernels in (``$NUMBA_CACHE_DIR`` or :func:`default_dir`)."""
-    return Path(os.environ[ENV]) if os.environ.get(ENV) else default_dir()
+    """The folder numba caches this installation's kernels in: ``root_dir()/kernels-<key>``."""
+    return root_dir() / (PREFIX + sources_key())
 
 
-def configure() -> None:
-    """Point numba at :func:`cache_dir` unless the user chose a folder (``NUMBA_CACHE_DIR``).
+def entry_name(folder: Path) -> str:
+    """The name numba gives, in its cache folder, to the entries of the sources in ``folder``
+    (``numba.core.caching._CacheLocator.get_suitable_cache_subpath``: the folder's name and
+    the SHA-1 of its absolute path), computed without importing numba."""
+    path = os.path.abspath(folder)
+    return f"{os.path.basename(path)}_{hashlib.sha1(path.encode()).hexdigest()}"
 
-    An unwritable folder is left to numba, which then falls back to its own locations.
-    """
-    if os.environ.get(ENV):
-        return
-    folder = default_dir()
+
+def _entry_names() -> set[str]:
+    """The entries' names of every package folder holding a module."""
+    return {
+        entry_name(Path(folder)) for folder in {os.path.dirname(p) for p, _ in _package_modules()}
+    }
+
+
+def _owner_mark(folder: Path) -> Path:
+    """The empty file saying this installation has used keyed ``folder`` (and pruned)."""
+    return folder / f"owner-{hashlib.sha1(str(PACKAGE).encode()).hexdigest()[:KEY_DIGITS]}"
+
+
+def _keyed_folders(root: Path) -> list[Path]:
+    try:
+        return sorted(p for p in root.iterdir() if is_keyed(p.name) and p.is_dir())
+    except OSError:
+        return []
+
+
+def installation_entries() -> list[Path]:
+    """This installation's folders in the cache, under every key and in the root itself."""
+    root = root_dir()
+    names = _entry_names()
+    bases = [root, *_keyed_folders(root)]
+    return sorted(base / name for base in bases for name in names if (base / name).is_dir())
+
+
+def _remove(entries: list[Path], root: Path, keep: Path | None = None) -> None:
+    """Delete ``entries``, this installation's marks in the keyed folders but ``keep``, and
+    keyed folders left empty."""
+    for entry in entries:
+        shutil.rmtree(entry, ignore_errors=True)
+    for folder in _keyed_folders(root):
+        if folder == keep:
+            continue
+        _owner_mark(folder).unlink(missing_ok=True)
+        with contextlib.suppress(OSError):  # removed only when empty: others' entries stay
+            folder.rmdir()
+
+
+def prune(current: Path) -> list[Path]:
+    """When this installation first uses keyed folder ``current``: delete its entries in the
+    other keyed folders and the root (older sources' kernels); return them."""
+    mark = _owner_mark(current)
+    if mark.exists():
+        return []
+    stale = [e for e in installation_entries() if e.parent != current]
+    _remove(stale, current.parent, keep=current)
+    mark.touch()
+    return stale
+
+
+def apply() -> None:
+    """Point numba at :func:`cache_dir` (and prune, :func:`prune`). An unwritable folder is
+    left to numba, which then falls back to its own locations."""
+    folder = cache_dir()
     try:
         folder.mkdir(parents=True, exist_ok=True)
+        prune(folder)
     except OSError:
         return
     os.environ[ENV] = str(folder)
@@ -55,24 +202,38 @@ def configure() -> None:
         config.reload_config()
 
 
-def installation_entries() -> list[Path]:
-    """This installation's folders in the cache (numba names them after each source folder)."""
-    from numba.core.caching import _CacheLocator
+class _BeforeNumba(importlib.abc.MetaPathFinder):
+    """Runs :func:`apply` when ``numba`` is first looked for, then lets the others find it."""
 
-    package = Path(os.path.abspath(__file__)).parent
-    folders = {p.parent for p in package.rglob("*.py")}
-    root = cache_dir()
-    entries = (root / _CacheLocator.get_suitable_cache_subpath(str(f / "x.py")) for f in folders)
-    return sorted(e for e in entries if e.is_dir())
+    fired = False
+
+    def find_spec(
+        self, fullname: str, path: Sequence[str] | None, target: ModuleType | None = None
+    ) -> importlib.machinery.ModuleSpec | None:
+        if fullname == "numba" and not self.fired:
+            self.fired = True
+            apply()
+        return None
+
+
+_FINDER = _BeforeNumba()
+
+
+def configure() -> None:
+    """Choose numba's cache folder now if numba is loaded, else just before it loads (first in
+    :data:`sys.meta_path`: run after the other finders' ``install``)."""
+    if "numba" in sys.modules:
+        apply()
+    elif _FINDER not in sys.meta_path:
+        sys.meta_path.insert(0, _FINDER)
 
 
 def clear() -> list[Path]:
-    """Delete this installation's compiled kernels (and numba's in-tree ones); return them."""
+    """Delete this installation's compiled kernels under every key (and numba's in-tree ones);
+    return the folders removed."""
     removed = installation_entries()
-    for entry in removed:
-        shutil.rmtree(entry, ignore_errors=True)
-    package = Path(os.path.abspath(__file__)).parent
+    _remove(removed, root_dir())
     for pattern in ("*.nbi", "*.nbc"):
-        for stale in package.rglob(f"__pycache__/{pattern}"):
+        for stale in PACKAGE.rglob(f"__pycache__/{pattern}"):
             stale.unlink(missing_ok=True)
     return removed

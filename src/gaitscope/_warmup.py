@@ -30,8 +30,9 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     from gaitscope.recording import Recording
 
-#: Seconds of each simulated recording: long enough for every stage (rests, walking, turns).
-DURATION_S = 12.0
+#: Seconds of each simulated recording: long enough for every stage (rests, walking, turns,
+#: and a walking bout: 12 s gave 4 strides and none, leaving the bouts' stride rows uncompiled).
+DURATION_S = 20.0
 #: Built-in devices the simulator models, and the formats their recordings come in.
 DEVICE_FORMATS = {"gaitwatch": ("mat", "mat73", "sd"), "ecnsole": ("csv",)}
 

@@ -191,26 +191,35 @@ def test_the_kernel_cache_is_chosen_before_numba_loads(
     tmp_path: Path, no_numba_env: dict[str, str]
 ) -> None:
     code = (
+        "import gaitscope, sys\n"
+        "assert 'numba' not in sys.modules\n"
         "import numpy as np\n"
         "from gaitscope.recording import _quality\n"
         "from numba.core import config\n"
         "_quality._extreme_runs(np.zeros(5, np.int8), 0.0, 1.0, True, 2)\n"
         "print(config.CACHE_DIR)"
     )
-    folder = tmp_path / "xdg" / "gaitscope" / "numba"
-    assert _run(code, no_numba_env) == str(folder)
+    root = tmp_path / "xdg" / "gaitscope" / "numba"
+    chosen = Path(_run(code, no_numba_env))
+    # One folder keyed by the kernels' sources, under the root.
+    assert chosen.parent == root and [p.name for p in root.iterdir()] == [chosen.name]
+    assert chosen.name.startswith("kernels-") and len(chosen.name) == len("kernels-") + 16
     # The kernel went there (not to __pycache__ beside the sources), keyed by its folder.
-    assert [p.name.partition("_")[0] for p in folder.iterdir()] == ["recording"]
-    assert list(folder.glob("recording_*/_quality._extreme_runs-*.nbi"))
+    assert sorted(p.name.partition("_")[0][:6] for p in chosen.iterdir()) == ["owner-", "record"]
+    assert list(chosen.glob("recording_*/_quality._extreme_runs-*.nbi"))
+    # A child process inherits the keyed folder as its NUMBA_CACHE_DIR and keeps it.
+    again = "import gaitscope, numba\nfrom numba.core import config\nprint(config.CACHE_DIR)"
+    assert _run(again, {**no_numba_env, "NUMBA_CACHE_DIR": str(chosen)}) == str(chosen)
     # make clean-numba removes this installation's kernels (and only those).
-    (folder / "other_0123").mkdir()
+    (chosen / "other_0123").mkdir()
     clear = "from gaitscope._numba_cache import clear\nprint(len(clear()))"
     assert _run(clear, no_numba_env) == "1"
-    assert [p.name for p in folder.iterdir()] == ["other_0123"]
-    # A folder the user chose stays theirs.
+    assert [p.name for p in chosen.iterdir()] == ["other_0123"]
+    # A folder the user chose stays theirs: the keyed folder goes under it.
     mine = tmp_path / "mine"
-    code = "import gaitscope\nfrom numba.core import config\nprint(config.CACHE_DIR)"
-    assert _run(code, {**no_numba_env, "NUMBA_CACHE_DIR": str(mine)}) == str(mine)
+    code = "import gaitscope, numba\nfrom numba.core import config\nprint(config.CACHE_DIR)"
+    env = {**no_numba_env, "NUMBA_CACHE_DIR": str(mine)}
+    assert _run(code, env) == str(mine / chosen.name)
 
 
 def test_process_allocates_its_arrays_in_ordinary_pages(tmp_path: Path) -> None:
