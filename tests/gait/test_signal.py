@@ -162,3 +162,26 @@ def test_the_finiteness_check_is_numpy_s_isfinite_all() -> None:
             assert np.array_equal(bad, ~np.isfinite(x)) and np.isfinite(filled).all()
     table = rng.normal(size=(4, 3))  # not one-dimensional: NumPy's own check
     assert _bridged(table)[0] is table
+
+
+@pytest.mark.parametrize("n", [0, 1, 3, 4, 500])
+def test_the_finite_low_pass_kernel_is_lowpass_or_declines(n: int) -> None:
+    """``lowpass_finite`` with ``lowpass_plan``'s arguments: ``lowpass``'s values (a copy
+    below 4 samples or at the Nyquist frequency), or ``False`` for a signal with a NaN or an
+    infinity, which ``lowpass`` bridges."""
+    from gaitscope.gait._signal import lowpass_finite, lowpass_plan
+
+    x = np.random.default_rng(n).normal(size=n).cumsum()
+    x[n // 3 : n // 2] = 0.5  # ties
+    for cutoff, fs in ((5.0, 100.0), (50.0, 100.0), (60.0, 100.0)):
+        c, pad = lowpass_plan(n, cutoff, fs)
+        done, y = lowpass_finite(c, x, pad)
+        assert done and np.array_equal(y, lowpass(x, cutoff, fs)), (cutoff, fs)
+        assert y is not x
+    for bad in (np.nan, np.inf):
+        if n >= 4:
+            gap = x.copy()
+            gap[n // 2] = bad
+            c, pad = lowpass_plan(n, 5.0, 100.0)
+            done, y = lowpass_finite(c, gap, pad)
+            assert not done and y is gap

@@ -405,3 +405,48 @@ def test_sway_windows_with_unusable_samples_are_dropped_as_their_minimum_said() 
     kept = start.copy()
     _drop_unusable(kept, stop.copy(), every)
     assert np.array_equal(kept, start)
+
+
+def _parts(unit: object, vertical: np.ndarray, params: dict) -> tuple[np.ndarray, ...]:
+    """The trunk detector's steps kernel by kernel: each low-pass bridging its gaps, then the
+    local range, the peaks and their refined positions."""
+    from gaitscope.gait._signal import lowpass
+    from gaitscope.gait.events._local_range import local_range
+    from gaitscope.gait.events.trunk_acc import _pick_steps, _refined, _walking
+
+    fs = unit.fs  # type: ignore[attr-defined]
+    walking = _walking(unit, vertical, params)  # type: ignore[arg-type]
+    filtered = lowpass(vertical, params["step_filter_hz"], fs)
+    local = local_range(filtered, max(4, round(params["range_window_s"] * fs)))
+    share, gap = float(params["step_prominence"]), max(1, round(params["min_step_s"] * fs))
+    samples = _pick_steps(filtered, walking, share, local, gap, round(params["max_step_s"] * fs))
+    return walking, samples, _refined(filtered, samples)
+
+
+@pytest.mark.parametrize("case", ["walk", "empty", "one", "flat", "nan", "slow", "fast"])
+def test_the_steps_in_one_call_are_those_kernel_by_kernel(case: str) -> None:
+    """``_steps`` (walking, step low-pass, local range, peaks and refinement in one kernel
+    call) equals the kernels one by one (each tested against NumPy above), on a walk, empty and
+    one-sample signals, a flat one (ties everywhere), one with a NaN (its low-passes bridge it:
+    the kernels one by one), and rates whose periodicity blocks are 1 and 8 samples."""
+    from types import SimpleNamespace
+
+    from gaitscope.gait.events.trunk_acc import PARAMS, _steps
+
+    params = {p.name: p.default for p in PARAMS}
+    fs = {"slow": 20.0, "fast": 200.0}.get(case, 128.0)
+    n = {"empty": 0, "one": 1}.get(case, int(30 * fs))
+    t = np.arange(n) / fs
+    rng = np.random.default_rng(n)
+    vertical = 0.3 * np.sin(2 * np.pi * 1.8 * t) + 0.05 * rng.normal(size=n)
+    vertical[: n // 4] *= 0.01  # standing first
+    if case == "flat":
+        vertical[:] = 0.125
+    if case == "nan":
+        vertical[n // 2] = np.nan
+    unit = SimpleNamespace(fs=fs, n_samples=n)
+    got, want = _steps(unit, vertical, params), _parts(unit, vertical, params)  # type: ignore[arg-type]
+    for g, w in zip(got, want, strict=True):
+        assert g.dtype == w.dtype and np.array_equal(g, w)
+    if case in ("walk", "nan", "fast"):
+        assert got[1].shape[0] > 20 and got[0].any() and not got[0].all()

@@ -101,6 +101,26 @@ def _passes(x: FloatArray, cutoff_hz: float, fs: float) -> bool:
     return cutoff_hz < fs / 2 and x.shape[0] >= 4
 
 
+def lowpass_plan(n: int, cutoff_hz: float, fs: float) -> tuple[FloatArray, int]:
+    """:func:`lowpass_finite`'s ``(coefficients, padding)`` for a signal of ``n`` samples:
+    the padding is −1 where :func:`lowpass` returns a copy."""
+    if not (cutoff_hz < fs / 2 and n >= 4):
+        return _design(0.25, 1.0), -1
+    return _design(float(cutoff_hz), float(fs)), min(3 * math.ceil(fs / cutoff_hz), n - 1)
+
+
+@njit(cache=True, nogil=True)
+def lowpass_finite(c: FloatArray, x: FloatArray, pad: int) -> tuple[bool, FloatArray]:
+    """``(True, lowpass(x, …))`` of a contiguous ``x`` whose every value is finite, for the
+    arguments :func:`lowpass_plan` gives; ``(False, x)`` when one is not (the caller bridges
+    its gaps with :func:`lowpass`), for kernels running a chain of low-passes in one call."""
+    if pad < 0:
+        return True, x.copy()
+    if not _all_finite(x):
+        return False, x
+    return True, filtfilt_one(c, x, pad)
+
+
 def _restore_gaps(bad: BoolArray | None, y: FloatArray) -> FloatArray:
     if bad is not None:
         y[bad] = np.nan

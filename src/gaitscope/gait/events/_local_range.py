@@ -5,7 +5,7 @@ Evaluated every quarter window on the signal decimated to at most 128 samples a 
 (:func:`local_range`), each window's range found by keeping its few smallest and largest
 values (:func:`_window_ranges`, blocks of the overlap shared between windows), then
 interpolated to every sample with NumPy's operations (:func:`_interp_samples`). The numba
-kernels call only kernels of this module (numba's cache does not follow callees elsewhere).
+kernels call only kernels of this module.
 """
 
 from __future__ import annotations
@@ -158,6 +158,7 @@ def _interp_samples(n: int, xp: np.ndarray, fp: FloatArray) -> FloatArray:
     return out
 
 
+@njit(cache=True, nogil=True)
 def local_range(x: FloatArray, window: int) -> FloatArray:
     """(N,) 5th-to-95th percentile range of ``x`` over ``window`` samples around each sample:
     evaluated every ``window // 4`` samples, on ``x`` decimated to at most 128 samples a

@@ -28,7 +28,13 @@ import numpy as np
 from numba import njit
 
 from gaitscope.gait._registry import register
-from gaitscope.gait._signal import interp_time, lowpass, refine_extremum
+from gaitscope.gait._signal import (
+    interp_time,
+    lowpass,
+    lowpass_finite,
+    lowpass_plan,
+    refine_extremum,
+)
 from gaitscope.gait._smooth_kernel import block_means, stretch_sums
 from gaitscope.gait._trunk_frame import trunk_frame
 from gaitscope.gait._types import Events, FloatArray, GaitUnit
@@ -191,18 +197,22 @@ def _pick_steps(
     return out[:m]
 
 
+def _walking_args(unit: GaitUnit, params: dict[str, Any]) -> tuple[int, float, int, int, int, int]:
+    """The periodicity's block length (samples), rate (Hz), window and hop (blocks), and
+    shortest and longest lags (blocks)."""
+    step = max(1, round(unit.fs / PERIODICITY_HZ))
+    rate = unit.fs / step
+    window = max(4, round(params["periodicity_window_s"] * rate))
+    lo = max(1, round(params["min_step_s"] * rate))
+    return step, rate, window, max(1, window // 4), lo, max(lo, round(params["max_step_s"] * rate))
+
+
 def _walking(unit: GaitUnit, vertical: FloatArray, params: dict[str, Any]) -> np.ndarray:
     """(N,) walking mask from the periodicity of the vertical acceleration."""
-    fs = unit.fs
-    step = max(1, round(fs / PERIODICITY_HZ))
+    step, rate, window, hop, lo, hi = _walking_args(unit, params)
     coarse = block_means(np.ascontiguousarray(vertical), step) if step > 1 else vertical
-    rate = fs / step
     band = coarse - lowpass(coarse, 0.5, rate)
     band = lowpass(band, min(3.5, 0.45 * rate), rate)
-    window = max(4, round(params["periodicity_window_s"] * rate))
-    hop = max(1, window // 4)
-    lo = max(1, round(params["min_step_s"] * rate))
-    hi = max(lo, round(params["max_step_s"] * rate))
     ok = _periodic_windows(
         np.ascontiguousarray(band), window, hop, lo, hi, float(params["min_periodicity"]),
         float(params["min_rms_g"]),
@@ -312,18 +322,33 @@ def _sides(
     if frame.yaw_rate is None or samples.shape[0] == 0:
         return np.full(samples.shape[0], "", dtype="<U5")
     width = max(1, round(params["side_window_s"] * unit.fs))
-    starts, signed = _side_votes(
-        samples, walking, frame.yaw_rate, frame.roll_rate, width, float(unit.fs)
-    )
-    stops = np.empty_like(starts)
-    stops[:-1], stops[-1] = starts[1:], samples.shape[0]
-    # each stretch's alternating sum is NumPy's own (pairwise, in chunks above 8192 values)
-    if (stops - starts).max() <= 8192:
-        sums = stretch_sums(signed, starts, stops)
-    else:
+    args = (samples, walking, frame.yaw_rate, frame.roll_rate, width, float(unit.fs))
+    done, right = _right_of_votes(*args)
+    if not done:  # a stretch of more than 8192 steps: NumPy sums it in chunks
+        starts, signed = _side_votes(*args)
+        stops = np.empty_like(starts)
+        stops[:-1], stops[-1] = starts[1:], samples.shape[0]
         bounds = zip(starts.tolist(), stops.tolist(), strict=True)
-        sums = np.array([np.sum(signed[a:b]) for a, b in bounds])
-    return np.where(_right_steps(starts, stops, sums), "right", "left")
+        right = _right_steps(starts, stops, np.array([np.sum(signed[a:b]) for a, b in bounds]))
+    return np.where(right, "right", "left")
+
+
+@njit(cache=True, nogil=True)
+def _right_of_votes(
+    samples: np.ndarray, walking: np.ndarray, yaw: FloatArray, roll: FloatArray, width: int,
+    fs: float,
+) -> tuple[bool, np.ndarray]:  # fmt: skip
+    """:func:`_side_votes`, each stretch's alternating sum (NumPy's own, pairwise) and
+    :func:`_right_steps` in one call: ``(True, right)``, or ``False`` first when a stretch
+    holds more than 8192 steps (NumPy then sums in chunks, which :func:`pairwise_sum` does
+    not)."""
+    starts, signed = _side_votes(samples, walking, yaw, roll, width, fs)
+    stops = np.empty_like(starts)
+    stops[:-1] = starts[1:]
+    stops[-1] = samples.shape[0]
+    if np.max(stops - starts) > 8192:
+        return False, np.zeros(0, np.bool_)
+    return True, _right_steps(starts, stops, stretch_sums(signed, starts, stops))
 
 
 @njit(cache=True, nogil=True)
@@ -339,18 +364,66 @@ def _right_steps(starts: np.ndarray, stops: np.ndarray, sums: FloatArray) -> np.
     return right
 
 
+@njit(cache=True, nogil=True)
+def _steps_kernel(
+    vertical: FloatArray, n: int, step: int, band_lo: FloatArray, band_lo_pad: int,
+    band_hi: FloatArray, band_hi_pad: int, window: int, hop: int, lo: int, hi: int,
+    min_periodicity: float, min_rms: float, smooth: FloatArray, smooth_pad: int,
+    range_window: int, share: float, min_gap: int, reach: int,
+) -> tuple[bool, np.ndarray, np.ndarray, FloatArray]:  # fmt: skip
+    """:func:`_walking`, the step low-pass, :func:`local_range`, :func:`_pick_steps` and
+    :func:`_refined` of a contiguous ``vertical`` in one call (the same kernels, the same
+    values): ``(True, walking, steps, their refined positions)``, or ``False`` first when a
+    low-passed signal holds a value that is not finite (:func:`_steps` then bridges it)."""
+    coarse = block_means(vertical, step) if step > 1 else vertical
+    done, low = lowpass_finite(band_lo, coarse, band_lo_pad)
+    if done:
+        done, band = lowpass_finite(band_hi, coarse - low, band_hi_pad)
+    if done:
+        done, filtered = lowpass_finite(smooth, vertical, smooth_pad)
+    if not done:
+        return False, np.zeros(0, np.bool_), np.zeros(0, np.int64), np.zeros(0)
+    ok = _periodic_windows(band, window, hop, lo, hi, min_periodicity, min_rms)
+    walking = _covered(ok, hop * step, window * step, n)
+    local = local_range(filtered, range_window)
+    samples = _pick_steps(filtered, walking, share, local, min_gap, reach)
+    return True, walking, samples, _refined(filtered, samples)
+
+
+def _steps(
+    unit: GaitUnit, vertical: FloatArray, params: dict[str, Any]
+) -> tuple[np.ndarray, np.ndarray, FloatArray]:
+    """The walking mask, the steps (samples) and their refined positions (:func:`detect`)."""
+    fs = unit.fs
+    step, rate, window, hop, lo, hi = _walking_args(unit, params)
+    range_window = max(4, round(params["range_window_s"] * fs))
+    share = float(params["step_prominence"])
+    min_gap = max(1, round(params["min_step_s"] * fs))
+    reach = max(2, round(params["max_step_s"] * fs))
+    x = np.ascontiguousarray(vertical, dtype=np.float64)
+    m = x.shape[0] // step if step > 1 else x.shape[0]
+    done, walking, samples, refined = _steps_kernel(
+        x, unit.n_samples, step, *lowpass_plan(m, 0.5, rate),
+        *lowpass_plan(m, min(3.5, 0.45 * rate), rate), window, hop, lo, hi,
+        float(params["min_periodicity"]), float(params["min_rms_g"]),
+        *lowpass_plan(x.shape[0], params["step_filter_hz"], fs), range_window, share,
+        min_gap, reach,
+    )  # fmt: skip
+    if done:
+        return walking, samples, refined
+    # a value not finite: the low-passes bridge it, one kernel at a time
+    walking = _walking(unit, vertical, params)
+    filtered = lowpass(vertical, params["step_filter_hz"], fs)
+    local = local_range(filtered, range_window)
+    samples = _pick_steps(filtered, walking, share, local, min_gap, reach)
+    return walking, samples, _refined(filtered, samples)
+
+
 def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     """Initial contacts (with sides) of a trunk unit (see the module docstring)."""
     frame = trunk_frame(unit)
-    walking = _walking(unit, frame.vertical, params)
-    vertical = lowpass(frame.vertical, params["step_filter_hz"], unit.fs)
-    local = local_range(vertical, max(4, round(params["range_window_s"] * unit.fs)))
-    samples = _pick_steps(
-        vertical, walking, float(params["step_prominence"]), local,
-        max(1, round(params["min_step_s"] * unit.fs)),
-        max(2, round(params["max_step_s"] * unit.fs)),
-    )  # fmt: skip
-    times = interp_time(unit.time, _refined(vertical, samples))
+    walking, samples, refined = _steps(unit, frame.vertical, params)
+    times = interp_time(unit.time, refined)
     warnings = [] if samples.shape[0] else [f"{unit.label}: no walking found in the trunk's motion"]
     if samples.shape[0] and frame.yaw_rate is None:
         warnings.append(
