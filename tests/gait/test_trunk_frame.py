@@ -63,3 +63,61 @@ def test_a_sensor_the_frame_found_finite_is_usable_where_the_unit_is_valid(walk:
     trunk_frame(spoiled)
     assert spoiled.cached("finite:acc") is None and spoiled.cached("finite:gyr") is True
     assert spoiled.usable(("acc",)).sum() == unit.valid.sum() - 10
+
+
+def _frame_kernel_by_kernel(unit: object) -> tuple[np.ndarray, ...]:
+    """The trunk frame one kernel at a time: each sensor's axes bridged and copied, the
+    gravity's smooth low-pass, the projections."""
+    from gaitscope.gait._signal import smooth_lowpass_many
+    from gaitscope.gait._trunk_frame import GRAVITY_FILTER_HZ, _axes_of, _project
+
+    has_gyr = unit.has("gyr", ("x", "y", "z"))  # type: ignore[attr-defined]
+    acc = _axes_of(unit, "acc")  # type: ignore[arg-type]
+    gravity = smooth_lowpass_many(acc, GRAVITY_FILTER_HZ, unit.fs, finite=True)  # type: ignore[attr-defined]
+    gyr = _axes_of(unit, "gyr") if has_gyr else acc  # type: ignore[arg-type]
+    return (*gravity, *_project(acc, gyr, tuple(gravity), has_gyr))
+
+
+@pytest.mark.parametrize(
+    "case", ["walk", "no gyroscope", "nan in acc", "nan in gyr", "flat", "short", "one", "empty"]
+)
+def test_the_frame_in_one_call_is_the_frame_kernel_by_kernel(case: str) -> None:
+    """``_trunk_frame`` (finite sensors: copies, gravity and projections in one kernel call)
+    equals the kernels one by one on a walk, without a gyroscope, with a NaN in either sensor
+    (bridged: the kernels one by one), flat sensors (ties) and recordings too short for the
+    gravity's blocks (one sample, none)."""
+    from gaitscope.gait import GaitUnit
+    from gaitscope.gait._trunk_frame import _trunk_frame
+
+    fs = 100.0
+    n = {"short": 50, "one": 1, "empty": 0}.get(case, 3000)
+    rng = np.random.default_rng(n)
+    t = np.arange(n) / fs
+    acc = np.column_stack([0.1 * np.sin(t), 0.2 * np.cos(3 * t), -1 + 0.3 * np.sin(11 * t)])
+    acc += 0.01 * rng.normal(size=(n, 3))
+    gyr = 30.0 * rng.normal(size=(n, 3))
+    if case == "flat":
+        acc[:] = [0.0, 0.0, -1.0]
+    if case == "nan in acc":
+        acc[n // 2, 1] = np.nan
+    if case == "nan in gyr":
+        gyr[n // 3, 2] = np.nan
+
+    def unit() -> GaitUnit:
+        sensors = {"acc": dict(zip("xyz", acc.T, strict=True))}
+        if case != "no gyroscope":
+            sensors["gyr"] = dict(zip("xyz", gyr.T, strict=True))
+        return GaitUnit("trunk", "Trunk", "center", "trunk", fs, t, **sensors)
+
+    one_call, by_kernel = _trunk_frame(unit()), _frame_kernel_by_kernel(unit())
+    got = (*one_call.gravity_axes, one_call.vertical, one_call.forward)
+    rates = (one_call.yaw_rate, one_call.roll_rate, one_call.pitch_rate)
+    want_rates = by_kernel[5:]
+    for g, w in zip(got, by_kernel[:5], strict=True):
+        assert g.dtype == w.dtype and np.array_equal(g, w, equal_nan=True)
+    if case == "no gyroscope":
+        assert rates == (None, None, None)
+    else:
+        assert all(
+            np.array_equal(g, w, equal_nan=True) for g, w in zip(rates, want_rates, strict=True)
+        )

@@ -201,7 +201,7 @@ def smooth_lowpass_many(
     no NaN left) and contiguous, so nothing is bridged again."""
     xs = [np.asarray(x, dtype=np.float64) for x in signals]
     q = max(1, int(fs / (8.0 * cutoff_hz)))
-    if q < 2 or any(x.shape[0] < 8 * q for x in xs):
+    if any(smooth_lowpass_q(x.shape[0], cutoff_hz, fs) == 1 for x in xs):
         if len(xs) == 1:
             return [lowpass(xs[0], cutoff_hz, fs)]
         return [smooth_lowpass_many([x], cutoff_hz, fs, finite=finite)[0] for x in xs]
@@ -213,6 +213,14 @@ def smooth_lowpass_many(
         interp_blocks(smooth, q, x.shape[0], out)
         outs.append(out)
     return outs
+
+
+def smooth_lowpass_q(n: int, cutoff_hz: float, fs: float) -> int:
+    """The block length :func:`smooth_lowpass` averages ``n`` samples over (at least 8 samples
+    per period of the cut-off), or 1 where it is :func:`lowpass` itself (a block would be one
+    sample, or ``n`` is shorter than 8 blocks)."""
+    q = max(1, int(fs / (8.0 * cutoff_hz)))
+    return 1 if q < 2 or n < 8 * q else q
 
 
 def fill_gaps(x: FloatArray) -> FloatArray:

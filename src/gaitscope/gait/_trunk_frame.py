@@ -18,7 +18,15 @@ from functools import cached_property
 import numpy as np
 from numba import njit
 
-from gaitscope.gait._signal import fill_gaps, smooth_lowpass_many
+from gaitscope.gait._lowpass_kernel import filtfilt_three
+from gaitscope.gait._signal import (
+    _all_finite,
+    fill_gaps,
+    lowpass_plan,
+    smooth_lowpass_many,
+    smooth_lowpass_q,
+)
+from gaitscope.gait._smooth_kernel import block_means, interp_blocks
 from gaitscope.gait._types import FloatArray, GaitUnit
 
 #: Low-pass cut-off (Hz) that leaves gravity (the sensor's slowly changing tilt).
@@ -177,12 +185,60 @@ def _axes_of(unit: GaitUnit, sensor: str) -> tuple[FloatArray, FloatArray, Float
     return x, y, z
 
 
+@njit(cache=True, nogil=True)
+def _frame_kernel(
+    ax: FloatArray, ay: FloatArray, az: FloatArray, gx: FloatArray, gy: FloatArray,
+    gz: FloatArray, has_gyr: bool, q: int, coef: FloatArray, pad: int,
+) -> tuple[bool, tuple[FloatArray, FloatArray, FloatArray], tuple[FloatArray, ...]]:  # fmt: skip
+    """:func:`_trunk_frame` of finite sensors in one call: the accelerometer's (and
+    gyroscope's) axes copied contiguous, the gravity as :func:`smooth_lowpass_many` gives it
+    (block means of ``q`` samples, low-passed together with ``coef`` and ``pad``, interpolated
+    back), and :func:`_project`'s five signals; ``False`` first when a value is not finite
+    (the caller then bridges it, one kernel at a time)."""
+    n = ax.shape[0]
+    empty = np.zeros(0)
+    fail = (False, (empty, empty, empty), (empty, empty, empty, empty, empty))
+    cx, cy, cz, finite = _finite_copies(ax, ay, az)
+    if not finite:
+        return fail
+    rx, ry, rz = cx, cy, cz
+    if has_gyr:
+        rx, ry, rz, finite = _finite_copies(gx, gy, gz)
+        if not finite:
+            return fail
+    mx, my, mz = block_means(cx, q), block_means(cy, q), block_means(cz, q)
+    if pad < 0:
+        sx, sy, sz = mx.copy(), my.copy(), mz.copy()
+    elif _all_finite(mx) and _all_finite(my) and _all_finite(mz):
+        sx, sy, sz = filtfilt_three(coef, mx, pad, coef, my, pad, coef, mz, pad)
+    else:
+        return fail
+    ux, uy, uz = np.empty(n), np.empty(n), np.empty(n)
+    interp_blocks(sx, q, n, ux)
+    interp_blocks(sy, q, n, uy)
+    interp_blocks(sz, q, n, uz)
+    out = _project((cx, cy, cz), (rx, ry, rz), (ux, uy, uz), has_gyr)
+    return True, (ux, uy, uz), out
+
+
 def _trunk_frame(unit: GaitUnit) -> TrunkFrame:
-    acc = _axes_of(unit, "acc")  # bridged, contiguous: nothing left to bridge
-    gx, gy, gz = smooth_lowpass_many(acc, GRAVITY_FILTER_HZ, unit.fs, finite=True)
     has_gyr = unit.has("gyr", ("x", "y", "z"))
-    gyr = _axes_of(unit, "gyr") if has_gyr else acc  # (not read without gyroscope)
-    out = _project(acc, gyr, (gx, gy, gz), has_gyr)
+    q = smooth_lowpass_q(unit.n_samples, GRAVITY_FILTER_HZ, unit.fs)
+    done = False
+    if q > 1:
+        ax, ay, az = (unit.axis("acc", a) for a in "xyz")
+        rx, ry, rz = (unit.axis("gyr", a) for a in "xyz") if has_gyr else (ax, ay, az)
+        coef, pad = lowpass_plan(unit.n_samples // q, GRAVITY_FILTER_HZ, unit.fs / q)
+        done, (gx, gy, gz), out = _frame_kernel(ax, ay, az, rx, ry, rz, has_gyr, q, coef, pad)
+    if done:
+        for sensor in ("acc", "gyr") if has_gyr else ("acc",):
+            if set(getattr(unit, sensor)) == {"x", "y", "z"}:  # every axis: finite
+                unit.remember(f"finite:{sensor}", True)  # (GaitUnit.usable scans it no more)
+    else:  # a value not finite (or a recording too short for blocks): one kernel at a time
+        acc = _axes_of(unit, "acc")  # bridged, contiguous: nothing left to bridge
+        gx, gy, gz = smooth_lowpass_many(acc, GRAVITY_FILTER_HZ, unit.fs, finite=True)
+        gyr = _axes_of(unit, "gyr") if has_gyr else acc  # (not read without gyroscope)
+        out = _project(acc, gyr, (gx, gy, gz), has_gyr)
     if not has_gyr:
         return TrunkFrame((gx, gy, gz), out[0], out[1], None, None, None)
     return TrunkFrame((gx, gy, gz), out[0], out[1], out[2], out[3], out[4])
