@@ -185,3 +185,27 @@ def test_the_finite_low_pass_kernel_is_lowpass_or_declines(n: int) -> None:
             c, pad = lowpass_plan(n, 5.0, 100.0)
             done, y = lowpass_finite(c, gap, pad)
             assert not done and y is gap
+
+
+@pytest.mark.parametrize("n", [0, 1, 40, 500, 3000])
+def test_the_finite_smooth_low_pass_kernel_is_smooth_lowpass_or_declines(n: int) -> None:
+    """``smooth_lowpass_finite`` with ``smooth_lowpass_plan``'s arguments: ``smooth_lowpass``'s
+    values (blocks, or the plain low-pass where a block would be one sample or the signal is
+    shorter than 8 blocks), or ``False`` for a signal with a NaN or an infinity."""
+    from gaitscope.gait._signal import (
+        smooth_lowpass,
+        smooth_lowpass_finite,
+        smooth_lowpass_plan,
+    )
+
+    x = np.random.default_rng(n).normal(size=n).cumsum()
+    x[n // 3 : n // 2] = -0.25  # ties
+    for cutoff, fs in ((0.25, 100.0), (5.0, 100.0), (40.0, 100.0)):
+        done, y = smooth_lowpass_finite(x, *smooth_lowpass_plan(n, cutoff, fs))
+        assert done and np.array_equal(y, smooth_lowpass(x, cutoff, fs)), (cutoff, fs)
+    for bad in (np.nan, -np.inf):
+        if n >= 4:
+            gap = x.copy()
+            gap[n // 2] = bad
+            done, y = smooth_lowpass_finite(gap, *smooth_lowpass_plan(n, 0.25, 100.0))
+            assert not done and y is gap

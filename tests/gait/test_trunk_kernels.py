@@ -225,9 +225,14 @@ def _numpy_turns(rate: np.ndarray, time: np.ndarray, fs: float, p: dict) -> list
     return out
 
 
-def test_trunk_turns_are_the_numpy_statement_s(monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("case", ["finite", "nan", "still"])
+def test_trunk_turns_are_the_numpy_statement_s(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The turns of the smoothly low-passed rate (``smooth_lowpass``, tested on its own) as
+    the NumPy statement finds them: with every rate finite (one kernel call), with a NaN
+    (bridged by the low-pass: the kernels one by one) and without any turn."""
     from types import SimpleNamespace
 
+    from gaitscope.gait._signal import smooth_lowpass
     from gaitscope.gait.turns import trunk_turns
 
     fs = 100.0
@@ -244,14 +249,18 @@ def test_trunk_turns_are_the_numpy_statement_s(monkeypatch: pytest.MonkeyPatch) 
         (4800, 1200, 20.0),
     ):
         rate[start : start + length] += peak * np.hanning(length)  # fmt: skip
+    if case == "nan":
+        rate[3500] = np.nan
+    if case == "still":
+        rate *= 0.01
     params = {s.name: s.default for s in trunk_turns.PARAMS}
     unit = SimpleNamespace(fs=fs, time=time, unit="trunk")
     frame = SimpleNamespace(yaw_rate=rate)
     monkeypatch.setattr(trunk_turns, "trunk_frame", lambda u: frame)
-    monkeypatch.setattr(trunk_turns, "smooth_lowpass", lambda x, c, f: x)  # the rate as given
     got = trunk_turns.detect_turns(unit, params)  # type: ignore[arg-type]
-    want = _numpy_turns(rate, time, fs, params)
-    assert len(want) >= 3
+    smooth = smooth_lowpass(rate, params["turn_filter_hz"], fs)
+    want = _numpy_turns(smooth, time, fs, params)
+    assert (len(want) >= 3) == (case != "still")
     assert [(t.start_s, t.end_s, t.angle_deg, t.peak_rate_dps) for t in got] == want
 
 

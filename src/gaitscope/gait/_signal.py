@@ -223,6 +223,36 @@ def smooth_lowpass_q(n: int, cutoff_hz: float, fs: float) -> int:
     return 1 if q < 2 or n < 8 * q else q
 
 
+def smooth_lowpass_plan(n: int, cutoff_hz: float, fs: float) -> tuple[int, FloatArray, int]:
+    """:func:`smooth_lowpass_finite`'s ``(q, coefficients, padding)`` for ``n`` samples."""
+    q = smooth_lowpass_q(n, cutoff_hz, fs)
+    return (
+        (q, *lowpass_plan(n // q, cutoff_hz, fs / q))
+        if q > 1
+        else (1, *lowpass_plan(n, cutoff_hz, fs))
+    )
+
+
+@njit(cache=True, nogil=True)
+def smooth_lowpass_finite(
+    x: FloatArray, q: int, c: FloatArray, pad: int
+) -> tuple[bool, FloatArray]:
+    """``(True, smooth_lowpass(x, …))`` of a contiguous ``x`` whose every value is finite, for
+    the arguments :func:`smooth_lowpass_plan` gives (its block means low-passed and
+    interpolated back, or :func:`lowpass_finite` where the blocks would be one sample);
+    ``(False, x)`` when a value is not finite."""
+    if q == 1:
+        return lowpass_finite(c, x, pad)
+    if not _all_finite(x):
+        return False, x
+    done, smooth = lowpass_finite(c, block_means(x, q), pad)
+    if not done:
+        return False, x
+    out = np.empty(x.shape[0])
+    interp_blocks(smooth, q, x.shape[0], out)
+    return True, out
+
+
 def fill_gaps(x: FloatArray) -> FloatArray:
     """``x`` with NaN runs replaced by linear interpolation (constant at the ends; zeros when
     every sample is NaN). ``x`` itself (not a copy) when it has no NaN: do not modify it."""

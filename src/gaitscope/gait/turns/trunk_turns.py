@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from gaitscope.gait._registry import register
-from gaitscope.gait._signal import smooth_lowpass
+from gaitscope.gait._signal import smooth_lowpass, smooth_lowpass_finite, smooth_lowpass_plan
 from gaitscope.gait._trunk_frame import trunk_frame
 from gaitscope.gait._types import FloatArray, GaitUnit, Turn
 from gaitscope.params import ParamSpec
@@ -145,23 +145,54 @@ def _kept_spans(
     return kept[:k], angles[:k], peaks[:k]
 
 
+@njit(cache=True, nogil=True)
+def _turns_kernel(
+    yaw: FloatArray, time: FloatArray, q: int, c: FloatArray, pad: int, peak_rate: float,
+    edge_rate: float, merge_s: float, fs: float, min_angle: float, max_duration: float,
+) -> tuple[bool, np.ndarray, np.ndarray, np.ndarray, FloatArray, FloatArray]:  # fmt: skip
+    """The turn rate's smooth low-pass, :func:`_spans`, :func:`_turned` and
+    :func:`_kept_spans` in one call (:func:`detect_turns`): ``(True, starts, stops, kept,
+    angles, peaks)``, or ``False`` first when a yaw rate is not finite (bridged by the
+    caller)."""
+    done, rate = smooth_lowpass_finite(yaw, q, c, pad)
+    none = np.zeros(0, np.int64)
+    if not done:
+        return False, none, none, none, np.zeros(0), np.zeros(0)
+    starts, stops = _spans(rate, time, peak_rate, edge_rate, merge_s)
+    if not starts.shape[0]:
+        return True, starts, stops, none, np.zeros(0), np.zeros(0)
+    turned = _turned(rate, time, fs)
+    kept, angles, peaks = _kept_spans(rate, time, turned, starts, stops, min_angle, max_duration)
+    return True, starts, stops, kept, angles, peaks
+
+
 def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
     """Turns of the walker from one trunk unit (see the module docstring)."""
     frame = trunk_frame(unit)
     if frame.yaw_rate is None:
         return []
-    rate = smooth_lowpass(frame.yaw_rate, params["turn_filter_hz"], unit.fs)
-    starts, stops = _spans(
-        rate, unit.time, float(params["peak_rate_dps"]), float(params["edge_rate_dps"]),
+    spans = (
+        float(params["peak_rate_dps"]),
+        float(params["edge_rate_dps"]),
         float(params["merge_s"]),
+    )
+    kept_if = (float(params["min_angle_deg"]), float(params["max_duration_s"]))
+    yaw, time = np.ascontiguousarray(frame.yaw_rate), unit.time
+    found = _turns_kernel(
+        yaw, time, *smooth_lowpass_plan(yaw.shape[0], params["turn_filter_hz"], unit.fs),
+        *spans, float(unit.fs), *kept_if,
     )  # fmt: skip
+    if found[0]:
+        _, starts, stops, kept, angles, peaks = found
+    else:  # a rate not finite: bridged by the low-pass
+        rate = smooth_lowpass(frame.yaw_rate, params["turn_filter_hz"], unit.fs)
+        starts, stops = _spans(rate, time, *spans)
+        if not starts.shape[0]:
+            return []
+        turned = _turned(rate, time, float(unit.fs))
+        kept, angles, peaks = _kept_spans(rate, time, turned, starts, stops, *kept_if)
     if not starts.shape[0]:
         return []
-    turned = _turned(rate, unit.time, float(unit.fs))
-    kept, angles, peaks = _kept_spans(
-        rate, unit.time, turned, starts, stops, float(params["min_angle_deg"]),
-        float(params["max_duration_s"]),
-    )  # fmt: skip
     turns = []
     for k, angle, peak in zip(kept.tolist(), angles.tolist(), peaks.tolist(), strict=True):
         a, b = int(starts[k]), int(stops[k])
