@@ -16,7 +16,10 @@ module changes. The ``<key>`` is a digest of every package module that defines a
 path in the package and content), so any change to any kernel module starts a fresh folder,
 in which each kernel compiles again when first called, and kernels may call kernels of other
 modules. (A kernel also freezes the module-level values it reads: a kernel module's own, or
-another kernel module's, are covered; keep kernels from reading constants of other modules.)
+another kernel module's, are covered; keep kernels from reading constants of other modules.
+A recursive kernel is called with its recursion's own argument types, or through a
+non-recursive kernel of its module: numba's cached code for a mix segfaults when loaded,
+numba issues 6061 and 6713.)
 Checkouts with the same kernel sources share a folder; numba's entries inside it are named
 after each source folder's path, so they do not mix. The key costs one read of the package's
 modules (≈ 3–9 ms) in a process that loads numba, none in one that does not
@@ -32,7 +35,6 @@ from __future__ import annotations
 
 import contextlib
 import functools
-import hashlib
 import importlib.abc
 import importlib.machinery
 import os
@@ -95,6 +97,8 @@ def _read(path: str) -> bytes:
 def _package_modules() -> tuple[tuple[str, bytes], ...]:
     """Every module of the package: its path and, if it defines a kernel (a line starting
     with ``@njit``), the SHA-256 of its content (else ``b""``); read once per process."""
+    import hashlib  # (here: its OpenSSL import, ~4 ms, only where numba loads)
+
     found: list[tuple[str, bytes]] = []
     pending = [str(PACKAGE)]
     while pending:
@@ -114,6 +118,8 @@ def _package_modules() -> tuple[tuple[str, bytes], ...]:
 def sources_key() -> str:
     """16 hex digits of the SHA-256 of every kernel module's path in the package and the
     SHA-256 of its content, in path order."""
+    import hashlib
+
     digest = hashlib.sha256()
     start = len(str(PACKAGE)) + 1
     for path, content in _package_modules():
@@ -131,6 +137,8 @@ def entry_name(folder: Path) -> str:
     """The name numba gives, in its cache folder, to the entries of the sources in ``folder``
     (``numba.core.caching._CacheLocator.get_suitable_cache_subpath``: the folder's name and
     the SHA-1 of its absolute path), computed without importing numba."""
+    import hashlib
+
     path = os.path.abspath(folder)
     return f"{os.path.basename(path)}_{hashlib.sha1(path.encode()).hexdigest()}"
 
@@ -144,6 +152,8 @@ def _entry_names() -> set[str]:
 
 def _owner_mark(folder: Path) -> Path:
     """The empty file saying this installation has used keyed ``folder`` (and pruned)."""
+    import hashlib
+
     return folder / f"owner-{hashlib.sha1(str(PACKAGE).encode()).hexdigest()[:KEY_DIGITS]}"
 
 
