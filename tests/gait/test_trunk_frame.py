@@ -79,18 +79,19 @@ def _frame_kernel_by_kernel(unit: object) -> tuple[np.ndarray, ...]:
 
 
 @pytest.mark.parametrize(
-    "case", ["walk", "no gyroscope", "nan in acc", "nan in gyr", "flat", "short", "one", "empty"]
+    "case",
+    ["walk", "no gyroscope", "nan in acc", "nan in gyr", "flat", "short", "one", "empty", "long"],
 )
 def test_the_frame_in_one_call_is_the_frame_kernel_by_kernel(case: str) -> None:
     """``_trunk_frame`` (finite sensors: copies, gravity and projections in one kernel call)
     equals the kernels one by one on a walk, without a gyroscope, with a NaN in either sensor
     (bridged: the kernels one by one), flat sensors (ties) and recordings too short for the
-    gravity's blocks (one sample, none)."""
+    gravity's blocks (one sample, none) or longer than one call takes."""
     from gaitscope.gait import GaitUnit
     from gaitscope.gait._trunk_frame import _trunk_frame
 
     fs = 100.0
-    n = {"short": 50, "one": 1, "empty": 0}.get(case, 3000)
+    n = {"short": 50, "one": 1, "empty": 0, "long": 20_000}.get(case, 3000)
     rng = np.random.default_rng(n)
     t = np.arange(n) / fs
     acc = np.column_stack([0.1 * np.sin(t), 0.2 * np.cos(3 * t), -1 + 0.3 * np.sin(11 * t)])

@@ -32,6 +32,14 @@ from gaitscope.gait._types import FloatArray, GaitUnit
 #: Low-pass cut-off (Hz) that leaves gravity (the sensor's slowly changing tilt).
 GRAVITY_FILTER_HZ = 0.25
 
+#: Longest recording (samples) whose frame is made in one kernel call (:func:`_frame_kernel`):
+#: its arrays (8 bytes a sample) stay below glibc's 128 KiB mmap threshold. Longer ones keep
+#: the kernels one by one: for an hour's trunk (720,000 samples) the one call held its
+#: 5.8 MB arrays in another order, and they were faulted in afresh at every call (20,000
+#: minor page faults against 8,600: +50 % CPU for the frame), while the saving is a few
+#: calls' overhead, which matters on short recordings only.
+ONE_CALL_SAMPLES = 16_384
+
 
 @dataclass(frozen=True, eq=False)
 class TrunkFrame:
@@ -225,7 +233,7 @@ def _trunk_frame(unit: GaitUnit) -> TrunkFrame:
     has_gyr = unit.has("gyr", ("x", "y", "z"))
     q = smooth_lowpass_q(unit.n_samples, GRAVITY_FILTER_HZ, unit.fs)
     done = False
-    if q > 1:
+    if q > 1 and unit.n_samples <= ONE_CALL_SAMPLES:
         ax, ay, az = (unit.axis("acc", a) for a in "xyz")
         rx, ry, rz = (unit.axis("gyr", a) for a in "xyz") if has_gyr else (ax, ay, az)
         coef, pad = lowpass_plan(unit.n_samples // q, GRAVITY_FILTER_HZ, unit.fs / q)
@@ -234,7 +242,7 @@ def _trunk_frame(unit: GaitUnit) -> TrunkFrame:
         for sensor in ("acc", "gyr") if has_gyr else ("acc",):
             if set(getattr(unit, sensor)) == {"x", "y", "z"}:  # every axis: finite
                 unit.remember(f"finite:{sensor}", True)  # (GaitUnit.usable scans it no more)
-    else:  # a value not finite (or a recording too short for blocks): one kernel at a time
+    else:  # a value not finite, a recording too short for blocks or long: kernel by kernel
         acc = _axes_of(unit, "acc")  # bridged, contiguous: nothing left to bridge
         gx, gy, gz = smooth_lowpass_many(acc, GRAVITY_FILTER_HZ, unit.fs, finite=True)
         gyr = _axes_of(unit, "gyr") if has_gyr else acc  # (not read without gyroscope)
