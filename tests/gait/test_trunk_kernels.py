@@ -225,18 +225,19 @@ def _numpy_turns(rate: np.ndarray, time: np.ndarray, fs: float, p: dict) -> list
     return out
 
 
-@pytest.mark.parametrize("case", ["finite", "nan", "still"])
+@pytest.mark.parametrize("case", ["finite", "nan", "still", "long"])
 def test_trunk_turns_are_the_numpy_statement_s(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
     """The turns of the smoothly low-passed rate (``smooth_lowpass``, tested on its own) as
     the NumPy statement finds them: with every rate finite (one kernel call), with a NaN
-    (bridged by the low-pass: the kernels one by one) and without any turn."""
+    (bridged by the low-pass: the kernels one by one), without any turn, and longer than one
+    call takes (the kernels one by one)."""
     from types import SimpleNamespace
 
     from gaitscope.gait._signal import smooth_lowpass
     from gaitscope.gait.turns import trunk_turns
 
     fs = 100.0
-    time = np.arange(6000) / fs
+    time = np.arange(18_000 if case == "long" else 6000) / fs
     time[3000:] += 0.5  # a gap in the time stamps
     rng = np.random.default_rng(7)
     rate = rng.normal(size=time.shape[0]) * 3.0
@@ -432,19 +433,20 @@ def _parts(unit: object, vertical: np.ndarray, params: dict) -> tuple[np.ndarray
     return walking, samples, _refined(filtered, samples)
 
 
-@pytest.mark.parametrize("case", ["walk", "empty", "one", "flat", "nan", "slow", "fast"])
+@pytest.mark.parametrize("case", ["walk", "empty", "one", "flat", "nan", "slow", "fast", "long"])
 def test_the_steps_in_one_call_are_those_kernel_by_kernel(case: str) -> None:
     """``_steps`` (walking, step low-pass, local range, peaks and refinement in one kernel
     call) equals the kernels one by one (each tested against NumPy above), on a walk, empty and
     one-sample signals, a flat one (ties everywhere), one with a NaN (its low-passes bridge it:
-    the kernels one by one), and rates whose periodicity blocks are 1 and 8 samples."""
+    the kernels one by one), rates whose periodicity blocks are 1 and 8 samples, and a signal
+    longer than one call takes (the kernels one by one)."""
     from types import SimpleNamespace
 
     from gaitscope.gait.events.trunk_acc import PARAMS, _steps
 
     params = {p.name: p.default for p in PARAMS}
     fs = {"slow": 20.0, "fast": 200.0}.get(case, 128.0)
-    n = {"empty": 0, "one": 1}.get(case, int(30 * fs))
+    n = {"empty": 0, "one": 1, "long": 20_000}.get(case, int(30 * fs))
     t = np.arange(n) / fs
     rng = np.random.default_rng(n)
     vertical = 0.3 * np.sin(2 * np.pi * 1.8 * t) + 0.05 * rng.normal(size=n)
@@ -457,5 +459,5 @@ def test_the_steps_in_one_call_are_those_kernel_by_kernel(case: str) -> None:
     got, want = _steps(unit, vertical, params), _parts(unit, vertical, params)  # type: ignore[arg-type]
     for g, w in zip(got, want, strict=True):
         assert g.dtype == w.dtype and np.array_equal(g, w)
-    if case in ("walk", "nan", "fast"):
+    if case in ("walk", "nan", "fast", "long"):
         assert got[1].shape[0] > 20 and got[0].any() and not got[0].all()

@@ -25,6 +25,15 @@ from gaitscope.orientation.core.butterworth import sos_zi
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
+#: Longest signal (samples) a chain of steps runs on in one kernel call (the trunk frame, the
+#: trunk's steps and turns): its arrays (8 bytes a sample) stay below glibc's 128 KiB mmap
+#: threshold. Longer ones keep the kernels one by one: on an hour's trunk (720,000 samples)
+#: the one calls held their 5.8 MB arrays in another order, faulted in afresh at every call
+#: (the frame: 20,000 minor page faults against 8,600; the hour's ``gait.analyse`` 5-19 %
+#: slower, paired), while what one call saves is a few calls' overhead, which matters on
+#: short recordings only.
+ONE_CALL_SAMPLES = 16_384
+
 
 def butter2_lowpass_sos(cutoff_hz: float, fs: float) -> FloatArray:
     """(1, 6) second-order section ``[b0, b1, b2, 1, a1, a2]`` of the Butterworth low-pass.

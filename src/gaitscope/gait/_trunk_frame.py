@@ -20,6 +20,7 @@ from numba import njit
 
 from gaitscope.gait._lowpass_kernel import filtfilt_three
 from gaitscope.gait._signal import (
+    ONE_CALL_SAMPLES,
     _all_finite,
     fill_gaps,
     lowpass_plan,
@@ -31,14 +32,6 @@ from gaitscope.gait._types import FloatArray, GaitUnit
 
 #: Low-pass cut-off (Hz) that leaves gravity (the sensor's slowly changing tilt).
 GRAVITY_FILTER_HZ = 0.25
-
-#: Longest recording (samples) whose frame is made in one kernel call (:func:`_frame_kernel`):
-#: its arrays (8 bytes a sample) stay below glibc's 128 KiB mmap threshold. Longer ones keep
-#: the kernels one by one: for an hour's trunk (720,000 samples) the one call held its
-#: 5.8 MB arrays in another order, and they were faulted in afresh at every call (20,000
-#: minor page faults against 8,600: +50 % CPU for the frame), while the saving is a few
-#: calls' overhead, which matters on short recordings only.
-ONE_CALL_SAMPLES = 16_384
 
 
 @dataclass(frozen=True, eq=False)

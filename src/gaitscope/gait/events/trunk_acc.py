@@ -29,6 +29,7 @@ from numba import njit
 
 from gaitscope.gait._registry import register
 from gaitscope.gait._signal import (
+    ONE_CALL_SAMPLES,
     interp_time,
     lowpass,
     lowpass_finite,
@@ -401,17 +402,18 @@ def _steps(
     min_gap = max(1, round(params["min_step_s"] * fs))
     reach = max(2, round(params["max_step_s"] * fs))
     x = np.ascontiguousarray(vertical, dtype=np.float64)
-    m = x.shape[0] // step if step > 1 else x.shape[0]
-    done, walking, samples, refined = _steps_kernel(
-        x, unit.n_samples, step, *lowpass_plan(m, 0.5, rate),
-        *lowpass_plan(m, min(3.5, 0.45 * rate), rate), window, hop, lo, hi,
-        float(params["min_periodicity"]), float(params["min_rms_g"]),
-        *lowpass_plan(x.shape[0], params["step_filter_hz"], fs), range_window, share,
-        min_gap, reach,
-    )  # fmt: skip
-    if done:
-        return walking, samples, refined
-    # a value not finite: the low-passes bridge it, one kernel at a time
+    if x.shape[0] <= ONE_CALL_SAMPLES:
+        m = x.shape[0] // step if step > 1 else x.shape[0]
+        done, walking, samples, refined = _steps_kernel(
+            x, unit.n_samples, step, *lowpass_plan(m, 0.5, rate),
+            *lowpass_plan(m, min(3.5, 0.45 * rate), rate), window, hop, lo, hi,
+            float(params["min_periodicity"]), float(params["min_rms_g"]),
+            *lowpass_plan(x.shape[0], params["step_filter_hz"], fs), range_window, share,
+            min_gap, reach,
+        )  # fmt: skip
+        if done:
+            return walking, samples, refined
+    # a value not finite (the low-passes bridge it) or a long signal: kernel by kernel
     walking = _walking(unit, vertical, params)
     filtered = lowpass(vertical, params["step_filter_hz"], fs)
     local = local_range(filtered, range_window)

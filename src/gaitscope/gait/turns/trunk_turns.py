@@ -17,7 +17,12 @@ import numpy as np
 from numba import njit
 
 from gaitscope.gait._registry import register
-from gaitscope.gait._signal import smooth_lowpass, smooth_lowpass_finite, smooth_lowpass_plan
+from gaitscope.gait._signal import (
+    ONE_CALL_SAMPLES,
+    smooth_lowpass,
+    smooth_lowpass_finite,
+    smooth_lowpass_plan,
+)
 from gaitscope.gait._trunk_frame import trunk_frame
 from gaitscope.gait._types import FloatArray, GaitUnit, Turn
 from gaitscope.params import ParamSpec
@@ -178,13 +183,13 @@ def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
     )
     kept_if = (float(params["min_angle_deg"]), float(params["max_duration_s"]))
     yaw, time = np.ascontiguousarray(frame.yaw_rate), unit.time
-    found = _turns_kernel(
-        yaw, time, *smooth_lowpass_plan(yaw.shape[0], params["turn_filter_hz"], unit.fs),
-        *spans, float(unit.fs), *kept_if,
-    )  # fmt: skip
-    if found[0]:
-        _, starts, stops, kept, angles, peaks = found
-    else:  # a rate not finite: bridged by the low-pass
+    done = False
+    if yaw.shape[0] <= ONE_CALL_SAMPLES:
+        done, starts, stops, kept, angles, peaks = _turns_kernel(
+            yaw, time, *smooth_lowpass_plan(yaw.shape[0], params["turn_filter_hz"], unit.fs),
+            *spans, float(unit.fs), *kept_if,
+        )  # fmt: skip
+    if not done:  # a rate not finite (bridged by the low-pass) or a long one: kernel by kernel
         rate = smooth_lowpass(frame.yaw_rate, params["turn_filter_hz"], unit.fs)
         starts, stops = _spans(rate, time, *spans)
         if not starts.shape[0]:
