@@ -26,8 +26,10 @@ modules (≈ 3–9 ms) in a process that loads numba, none in one that does not
 (``gaitscope --help``).
 
 The first time an installation uses a new key, its entries under the older keys (and in the
-root itself, where earlier versions put them) are deleted, and folders left empty removed, so
-the cache holds one set of kernels per installation. :func:`clear` (``make clean-numba``)
+root itself, where earlier versions put them) are deleted, and the keyed folders no
+installation marks any more removed with whatever else numba cached there (other packages'
+kernels, compiled again under the new key), so the cache holds one set of kernels per
+installation. :func:`clear` (``make clean-numba``)
 deletes this installation's entries under every key.
 """
 
@@ -172,16 +174,22 @@ def installation_entries() -> list[Path]:
     return sorted(base / name for base in bases for name in names if (base / name).is_dir())
 
 
-def _remove(entries: list[Path], root: Path, keep: Path | None = None) -> None:
-    """Delete ``entries``, this installation's marks in the keyed folders but ``keep``, and
-    keyed folders left empty."""
+def _remove(
+    entries: list[Path], root: Path, keep: Path | None = None, orphans: bool = False
+) -> None:
+    """Delete ``entries`` and this installation's marks in the keyed folders but ``keep``;
+    then the keyed folders left empty, or with ``orphans`` those no installation marks any
+    more, with what other packages' numba kernels cached there (compiled again under the new
+    key)."""
     for entry in entries:
         shutil.rmtree(entry, ignore_errors=True)
     for folder in _keyed_folders(root):
         if folder == keep:
             continue
         _owner_mark(folder).unlink(missing_ok=True)
-        with contextlib.suppress(OSError):  # removed only when empty: others' entries stay
+        if orphans and not any(folder.glob("owner-*")):  # another installation's mark keeps it
+            shutil.rmtree(folder, ignore_errors=True)
+        with contextlib.suppress(OSError):  # removed only when empty
             folder.rmdir()
 
 
@@ -192,7 +200,7 @@ def prune(current: Path) -> list[Path]:
     if mark.exists():
         return []
     stale = [e for e in installation_entries() if e.parent != current]
-    _remove(stale, current.parent, keep=current)
+    _remove(stale, current.parent, keep=current, orphans=True)
     mark.touch()
     return stale
 

@@ -85,17 +85,21 @@ def test_a_new_key_prunes_the_installations_older_entries_only(package: Path) ->
     root = cache.root_dir()
     mine, other = cache.entry_name(package / "sub"), "sub_" + "0" * 40
     old, shared = root / "kernels-000000000000000a", root / "kernels-000000000000000b"
+    orphan = root / "kernels-000000000000000c"  # only another package's kernels, no owner
     for folder in (old / mine, shared / mine, shared / other, root / mine, root / other):
         folder.mkdir(parents=True)
+    (orphan / "numba_pkg_0123").mkdir(parents=True)
+    (shared / "owner-0000000000000000").touch()  # another installation uses this key
     current = cache.cache_dir()
     current.mkdir()
     assert cache.installation_entries() == sorted([root / mine, old / mine, shared / mine])
     assert cache.prune(current) == sorted([root / mine, old / mine, shared / mine])
-    # Emptied keyed folders go; another installation's entries stay, in the root too.
+    # Unmarked keyed folders go; another installation's entries stay, in the root too.
     assert sorted(p.name for p in root.iterdir()) == sorted([other, shared.name, current.name])
-    assert [p.name for p in shared.iterdir()] == [other]
+    assert sorted(p.name for p in shared.iterdir()) == sorted([other, "owner-0000000000000000"])
     (old / mine).mkdir(parents=True)  # written since by an older process of these sources
     assert cache.prune(current) == []  # once per key: the mark says this one is pruned
     assert cache.clear() == [old / mine]
-    # Emptied (the mark gone with the entries), the keyed folders go; the others stay.
+    # clear(): the installation's entries and marks; the keyed folders left empty go.
     assert not old.exists() and not current.exists() and (root / other).is_dir()
+    assert shared.is_dir()
