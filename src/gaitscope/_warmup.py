@@ -33,6 +33,10 @@ if TYPE_CHECKING:
 #: Seconds of each simulated recording: long enough for every stage (rests, walking, turns,
 #: and a walking bout: 12 s gave 4 strides and none, leaving the bouts' stride rows uncompiled).
 DURATION_S = 20.0
+#: Seconds of one more GaitWatch walk (200 Hz), longer than the trunk's one-call kernels
+#: take (``gait._signal.ONE_CALL_SAMPLES``): its gait analysis runs them kernel by kernel, as
+#: a longer recording (or a calibration session's) does.
+LONG_S = 100.0
 #: Built-in devices the simulator models, and the formats their recordings come in.
 DEVICE_FORMATS = {"gaitwatch": ("mat", "mat73", "sd"), "ecnsole": ("csv",)}
 
@@ -137,6 +141,13 @@ def warm_up(verbose: bool = False) -> float:
                         f"  {device} ({fmt}): {n} signals, {strides} strides, "
                         f"{time.perf_counter() - start:.1f} s"
                     )
+        path = Path(tmp) / "gaitwatch-long.mat"
+        simulate("gaitwatch", LONG_S, seed=0).write(path, "mat", truth=False)
+        strides = _gait(read(path))
+        if verbose:
+            print(
+                f"  gaitwatch, {LONG_S:g} s: {strides} strides, {time.perf_counter() - start:.1f} s"
+            )
     return time.perf_counter() - start
 
 
