@@ -225,13 +225,19 @@ def _numpy_turns(rate: np.ndarray, time: np.ndarray, fs: float, p: dict) -> list
     return out
 
 
-def test_trunk_turns_are_the_numpy_statement_s(monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("case", ["finite", "nan", "still", "long"])
+def test_trunk_turns_are_the_numpy_statement_s(case: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The turns of the smoothly low-passed rate (``smooth_lowpass``, tested on its own) as
+    the NumPy statement finds them: with every rate finite (one kernel call), with a NaN
+    (bridged by the low-pass: the kernels one by one), without any turn, and longer than one
+    call takes (the kernels one by one)."""
     from types import SimpleNamespace
 
+    from gaitscope.gait._signal import smooth_lowpass
     from gaitscope.gait.turns import trunk_turns
 
     fs = 100.0
-    time = np.arange(6000) / fs
+    time = np.arange(18_000 if case == "long" else 6000) / fs
     time[3000:] += 0.5  # a gap in the time stamps
     rng = np.random.default_rng(7)
     rate = rng.normal(size=time.shape[0]) * 3.0
@@ -244,14 +250,18 @@ def test_trunk_turns_are_the_numpy_statement_s(monkeypatch: pytest.MonkeyPatch) 
         (4800, 1200, 20.0),
     ):
         rate[start : start + length] += peak * np.hanning(length)  # fmt: skip
+    if case == "nan":
+        rate[3500] = np.nan
+    if case == "still":
+        rate *= 0.01
     params = {s.name: s.default for s in trunk_turns.PARAMS}
     unit = SimpleNamespace(fs=fs, time=time, unit="trunk")
     frame = SimpleNamespace(yaw_rate=rate)
     monkeypatch.setattr(trunk_turns, "trunk_frame", lambda u: frame)
-    monkeypatch.setattr(trunk_turns, "smooth_lowpass", lambda x, c, f: x)  # the rate as given
     got = trunk_turns.detect_turns(unit, params)  # type: ignore[arg-type]
-    want = _numpy_turns(rate, time, fs, params)
-    assert len(want) >= 3
+    smooth = smooth_lowpass(rate, params["turn_filter_hz"], fs)
+    want = _numpy_turns(smooth, time, fs, params)
+    assert (len(want) >= 3) == (case != "still")
     assert [(t.start_s, t.end_s, t.angle_deg, t.peak_rate_dps) for t in got] == want
 
 
@@ -405,3 +415,49 @@ def test_sway_windows_with_unusable_samples_are_dropped_as_their_minimum_said() 
     kept = start.copy()
     _drop_unusable(kept, stop.copy(), every)
     assert np.array_equal(kept, start)
+
+
+def _parts(unit: object, vertical: np.ndarray, params: dict) -> tuple[np.ndarray, ...]:
+    """The trunk detector's steps kernel by kernel: each low-pass bridging its gaps, then the
+    local range, the peaks and their refined positions."""
+    from gaitscope.gait._signal import lowpass
+    from gaitscope.gait.events._local_range import local_range
+    from gaitscope.gait.events.trunk_acc import _pick_steps, _refined, _walking
+
+    fs = unit.fs  # type: ignore[attr-defined]
+    walking = _walking(unit, vertical, params)  # type: ignore[arg-type]
+    filtered = lowpass(vertical, params["step_filter_hz"], fs)
+    local = local_range(filtered, max(4, round(params["range_window_s"] * fs)))
+    share, gap = float(params["step_prominence"]), max(1, round(params["min_step_s"] * fs))
+    samples = _pick_steps(filtered, walking, share, local, gap, round(params["max_step_s"] * fs))
+    return walking, samples, _refined(filtered, samples)
+
+
+@pytest.mark.parametrize("case", ["walk", "empty", "one", "flat", "nan", "slow", "fast", "long"])
+def test_the_steps_in_one_call_are_those_kernel_by_kernel(case: str) -> None:
+    """``_steps`` (walking, step low-pass, local range, peaks and refinement in one kernel
+    call) equals the kernels one by one (each tested against NumPy above), on a walk, empty and
+    one-sample signals, a flat one (ties everywhere), one with a NaN (its low-passes bridge it:
+    the kernels one by one), rates whose periodicity blocks are 1 and 8 samples, and a signal
+    longer than one call takes (the kernels one by one)."""
+    from types import SimpleNamespace
+
+    from gaitscope.gait.events.trunk_acc import PARAMS, _steps
+
+    params = {p.name: p.default for p in PARAMS}
+    fs = {"slow": 20.0, "fast": 200.0}.get(case, 128.0)
+    n = {"empty": 0, "one": 1, "long": 20_000}.get(case, int(30 * fs))
+    t = np.arange(n) / fs
+    rng = np.random.default_rng(n)
+    vertical = 0.3 * np.sin(2 * np.pi * 1.8 * t) + 0.05 * rng.normal(size=n)
+    vertical[: n // 4] *= 0.01  # standing first
+    if case == "flat":
+        vertical[:] = 0.125
+    if case == "nan":
+        vertical[n // 2] = np.nan
+    unit = SimpleNamespace(fs=fs, n_samples=n)
+    got, want = _steps(unit, vertical, params), _parts(unit, vertical, params)  # type: ignore[arg-type]
+    for g, w in zip(got, want, strict=True):
+        assert g.dtype == w.dtype and np.array_equal(g, w)
+    if case in ("walk", "nan", "fast", "long"):
+        assert got[1].shape[0] > 20 and got[0].any() and not got[0].all()

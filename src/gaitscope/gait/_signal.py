@@ -25,6 +25,15 @@ from gaitscope.orientation.core.butterworth import sos_zi
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
+#: Longest signal (samples) a chain of steps runs on in one kernel call (the trunk frame, the
+#: trunk's steps and turns): its arrays (8 bytes a sample) stay below glibc's 128 KiB mmap
+#: threshold. Longer ones keep the kernels one by one: on an hour's trunk (720,000 samples)
+#: the one calls held their 5.8 MB arrays in another order, faulted in afresh at every call
+#: (the frame: 20,000 minor page faults against 8,600; the hour's ``gait.analyse`` 5-19 %
+#: slower, paired), while what one call saves is a few calls' overhead, which matters on
+#: short recordings only.
+ONE_CALL_SAMPLES = 16_384
+
 
 def butter2_lowpass_sos(cutoff_hz: float, fs: float) -> FloatArray:
     """(1, 6) second-order section ``[b0, b1, b2, 1, a1, a2]`` of the Butterworth low-pass.
@@ -99,6 +108,26 @@ def _kernel_args(
 def _passes(x: FloatArray, cutoff_hz: float, fs: float) -> bool:
     """Whether :func:`lowpass` filters ``x`` (else it returns a copy)."""
     return cutoff_hz < fs / 2 and x.shape[0] >= 4
+
+
+def lowpass_plan(n: int, cutoff_hz: float, fs: float) -> tuple[FloatArray, int]:
+    """:func:`lowpass_finite`'s ``(coefficients, padding)`` for a signal of ``n`` samples:
+    the padding is −1 where :func:`lowpass` returns a copy."""
+    if not (cutoff_hz < fs / 2 and n >= 4):
+        return _design(0.25, 1.0), -1
+    return _design(float(cutoff_hz), float(fs)), min(3 * math.ceil(fs / cutoff_hz), n - 1)
+
+
+@njit(cache=True, nogil=True)
+def lowpass_finite(c: FloatArray, x: FloatArray, pad: int) -> tuple[bool, FloatArray]:
+    """``(True, lowpass(x, …))`` of a contiguous ``x`` whose every value is finite, for the
+    arguments :func:`lowpass_plan` gives; ``(False, x)`` when one is not (the caller bridges
+    its gaps with :func:`lowpass`), for kernels running a chain of low-passes in one call."""
+    if pad < 0:
+        return True, x.copy()
+    if not _all_finite(x):
+        return False, x
+    return True, filtfilt_one(c, x, pad)
 
 
 def _restore_gaps(bad: BoolArray | None, y: FloatArray) -> FloatArray:
@@ -181,7 +210,7 @@ def smooth_lowpass_many(
     no NaN left) and contiguous, so nothing is bridged again."""
     xs = [np.asarray(x, dtype=np.float64) for x in signals]
     q = max(1, int(fs / (8.0 * cutoff_hz)))
-    if q < 2 or any(x.shape[0] < 8 * q for x in xs):
+    if any(smooth_lowpass_q(x.shape[0], cutoff_hz, fs) == 1 for x in xs):
         if len(xs) == 1:
             return [lowpass(xs[0], cutoff_hz, fs)]
         return [smooth_lowpass_many([x], cutoff_hz, fs, finite=finite)[0] for x in xs]
@@ -193,6 +222,44 @@ def smooth_lowpass_many(
         interp_blocks(smooth, q, x.shape[0], out)
         outs.append(out)
     return outs
+
+
+def smooth_lowpass_q(n: int, cutoff_hz: float, fs: float) -> int:
+    """The block length :func:`smooth_lowpass` averages ``n`` samples over (at least 8 samples
+    per period of the cut-off), or 1 where it is :func:`lowpass` itself (a block would be one
+    sample, or ``n`` is shorter than 8 blocks)."""
+    q = max(1, int(fs / (8.0 * cutoff_hz)))
+    return 1 if q < 2 or n < 8 * q else q
+
+
+def smooth_lowpass_plan(n: int, cutoff_hz: float, fs: float) -> tuple[int, FloatArray, int]:
+    """:func:`smooth_lowpass_finite`'s ``(q, coefficients, padding)`` for ``n`` samples."""
+    q = smooth_lowpass_q(n, cutoff_hz, fs)
+    return (
+        (q, *lowpass_plan(n // q, cutoff_hz, fs / q))
+        if q > 1
+        else (1, *lowpass_plan(n, cutoff_hz, fs))
+    )
+
+
+@njit(cache=True, nogil=True)
+def smooth_lowpass_finite(
+    x: FloatArray, q: int, c: FloatArray, pad: int
+) -> tuple[bool, FloatArray]:
+    """``(True, smooth_lowpass(x, …))`` of a contiguous ``x`` whose every value is finite, for
+    the arguments :func:`smooth_lowpass_plan` gives (its block means low-passed and
+    interpolated back, or :func:`lowpass_finite` where the blocks would be one sample);
+    ``(False, x)`` when a value is not finite."""
+    if q == 1:
+        return lowpass_finite(c, x, pad)
+    if not _all_finite(x):
+        return False, x
+    done, smooth = lowpass_finite(c, block_means(x, q), pad)
+    if not done:
+        return False, x
+    out = np.empty(x.shape[0])
+    interp_blocks(smooth, q, x.shape[0], out)
+    return True, out
 
 
 def fill_gaps(x: FloatArray) -> FloatArray:
