@@ -40,6 +40,7 @@ import functools
 import importlib.abc
 import importlib.machinery
 import os
+import re
 import shutil
 import sys
 from collections.abc import Sequence
@@ -50,8 +51,11 @@ ENV = "NUMBA_CACHE_DIR"
 #: A keyed folder's name: this prefix and 16 hexadecimal digits of the sources' digest.
 PREFIX = "kernels-"
 KEY_DIGITS = 16
-#: What a module defining a kernel contains: a line starting with the decorator.
-KERNEL_MARK = b"\n@njit"
+#: What a module defining a kernel contains: a numba decorator or call starting a line (any
+#: indentation, ``@njit``, ``@numba.njit``, ``@jit``, ``@vectorize``…) or ``njit(`` anywhere.
+KERNEL_MARK = re.compile(
+    rb"^[ \t]*@(?:numba\.)?(?:njit|jit|vectorize|guvectorize|cfunc|stencil)\b|\bnjit\(", re.M
+)
 #: The package this module belongs to.
 PACKAGE = Path(os.path.abspath(__file__)).parent
 
@@ -111,7 +115,7 @@ def _package_modules() -> tuple[tuple[str, bytes], ...]:
                         pending.append(entry.path)
                 elif entry.name.endswith(".py"):
                     data = _read(entry.path)
-                    kernel = KERNEL_MARK in data or data.startswith(KERNEL_MARK[1:])
+                    kernel = KERNEL_MARK.search(data) is not None
                     found.append((entry.path, hashlib.sha256(data).digest() if kernel else b""))
     found.sort()
     return tuple(found)
@@ -193,27 +197,45 @@ def _remove(
             folder.rmdir()
 
 
-def prune(current: Path) -> list[Path]:
+def prune(current: Path, orphans: bool = True) -> list[Path]:
     """When this installation first uses keyed folder ``current``: delete its entries in the
-    other keyed folders and the root (older sources' kernels); return them."""
+    other keyed folders and the root (older sources' kernels), and with ``orphans`` the keyed
+    folders no installation marks; return the entries. The mark is written first, so that
+    another installation pruning at the same moment never takes ``current`` for an orphan."""
     mark = _owner_mark(current)
     if mark.exists():
         return []
-    stale = [e for e in installation_entries() if e.parent != current]
-    _remove(stale, current.parent, keep=current, orphans=True)
     mark.touch()
+    stale = [e for e in installation_entries() if e.parent != current]
+    _remove(stale, current.parent, keep=current, orphans=orphans)
     return stale
 
 
+def _fallback_root() -> Path:
+    """A per-user folder in the temporary directory, for when the cache root is unusable."""
+    import tempfile
+
+    user = os.getuid() if hasattr(os, "getuid") else os.environ.get("USERNAME", "user")
+    return Path(tempfile.gettempdir()) / f"gaitscope-numba-{user}"
+
+
 def apply() -> None:
-    """Point numba at :func:`cache_dir` (and prune, :func:`prune`). An unwritable folder is
-    left to numba, which then falls back to its own locations."""
+    """Point numba at :func:`cache_dir` (and prune, :func:`prune`). When that folder cannot be
+    made or written, a keyed folder of the same name in a per-user temporary folder: never
+    numba's own unkeyed locations, where a changed callee would go unnoticed. A root the user
+    chose (``$NUMBA_CACHE_DIR``) may hold other kernels: only this installation's entries are
+    pruned there, no other folder."""
+    user_root = bool(os.environ.get(ENV))
     folder = cache_dir()
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        prune(folder)
+        prune(folder, orphans=not user_root)
     except OSError:
-        return
+        folder = _fallback_root() / folder.name
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError:
+            return
     os.environ[ENV] = str(folder)
     config = sys.modules.get("numba.core.config")
     if config is not None:  # numba imported before gaitscope: let it read the variable again

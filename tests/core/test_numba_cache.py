@@ -5,6 +5,7 @@ under older keys are pruned; clear() finds them under every key."""
 from __future__ import annotations
 
 import hashlib
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -103,3 +104,78 @@ def test_a_new_key_prunes_the_installations_older_entries_only(package: Path) ->
     # clear(): the installation's entries and marks; the keyed folders left empty go.
     assert not old.exists() and not current.exists() and (root / other).is_dir()
     assert shared.is_dir()
+
+
+@pytest.mark.parametrize(
+    "source",
+    [
+        "@njit(cache=True)\ndef f(x): ...\n",
+        "import numba\n@numba.njit\ndef f(x): ...\n",
+        "class A:\n    @njit\n    def f(x): ...\n",
+        "@jit(nopython=True)\ndef f(x): ...\n",
+        "@vectorize(['f8(f8)'])\ndef f(x): ...\n",
+        "def f(x): ...\ng = njit(cache=True)(f)\n",
+    ],
+)
+def test_every_way_of_making_a_kernel_marks_a_kernel_module(package: Path, source: str) -> None:
+    before = _key()
+    (package / "plain.py").write_text(source)
+    assert _key() != before
+
+
+@pytest.fixture
+def numba_config_untouched(monkeypatch: pytest.MonkeyPatch) -> None:
+    """apply() would make this process's numba read the test's folder again (and keep it
+    after the test): hide numba's config module from it for the test."""
+    monkeypatch.setitem(sys.modules, "numba.core.config", None)  # type: ignore[arg-type]
+
+
+@pytest.mark.usefixtures("numba_config_untouched")
+def test_a_root_the_user_chose_keeps_other_folders(
+    package: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """$NUMBA_CACHE_DIR set by the user: their own kernels' folders (keyed-looking or not)
+    stay; only this installation's entries under older keys go."""
+    root = cache.root_dir()
+    mine = cache.entry_name(package / "sub")
+    old, foreign = root / "kernels-000000000000000a", root / "kernels-000000000000000c"
+    (old / mine).mkdir(parents=True)
+    (foreign / "mine_0123").mkdir(parents=True)  # no owner mark: not GaitScope's
+    cache.apply()
+    assert (foreign / "mine_0123").is_dir() and not (old / mine).exists()
+    assert Path(cache.os.environ["NUMBA_CACHE_DIR"]) == cache.cache_dir()
+
+
+@pytest.mark.usefixtures("numba_config_untouched")
+def test_an_unusable_root_falls_back_to_a_keyed_temporary_folder(
+    package: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The root is a file: numba is never left to its own unkeyed folders (where a changed
+    callee would go unnoticed), but pointed at a keyed folder in the temporary directory."""
+    blocked = tmp_path / "blocked"
+    blocked.write_text("")
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(blocked))
+    monkeypatch.setattr(cache, "_fallback_root", lambda: tmp_path / "fallback")
+    cache.apply()
+    chosen = Path(cache.os.environ["NUMBA_CACHE_DIR"])
+    assert chosen == tmp_path / "fallback" / cache.cache_dir().name and chosen.is_dir()
+
+
+def test_pruning_marks_the_new_folder_before_removing_orphans(package: Path) -> None:
+    """Another installation pruning at the same moment must not take a folder just made for
+    an orphan: the owner mark is written before this prune removes anything."""
+    current = cache.cache_dir()
+    current.mkdir(parents=True)
+    seen: list[bool] = []
+    real = cache._remove
+
+    def watching(*args: object, **kwargs: object) -> None:
+        seen.append(any(current.glob("owner-*")))
+        real(*args, **kwargs)  # type: ignore[arg-type]
+
+    cache._remove = watching  # type: ignore[assignment]
+    try:
+        cache.prune(current)
+    finally:
+        cache._remove = real  # type: ignore[assignment]
+    assert seen == [True]
