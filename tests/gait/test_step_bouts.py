@@ -24,7 +24,7 @@ from gaitscope.gait import (
 from gaitscope.gait._strides import build_strides
 from gaitscope.gait._types import Events, GaitContext
 from gaitscope.pipeline import Result
-from gaitscope.simulate import GroundTruth
+from gaitscope.simulate import GroundTruth, simulate
 from tests.conftest import require
 from tests.gait.recordings import subset
 from tests.gait.simulated import truth_walks
@@ -130,12 +130,16 @@ def test_a_bout_of_one_legs_strides_counts_no_steps(walk: tuple[GroundTruth, Res
     assert len(bouts) == 1 and bouts["n_strides"][0] > 30 and np.isnan(bouts["n_steps"][0])
 
 
-def _bouts_of(times: list[float] | np.ndarray, **params: float) -> tuple[object, Events]:
-    """The walking_bouts detector on one trunk unit's side-less steps at ``times`` (s)."""
+def _bouts_of(
+    times: list[float] | np.ndarray, freezes: tuple[tuple[float, float], ...] = (),
+    **params: float,
+) -> tuple[object, Events]:  # fmt: skip
+    """The walking_bouts detector on one trunk unit's side-less steps at ``times`` (s), with
+    freezing-of-gait episodes ``freezes``."""
     t = np.asarray(times, dtype=np.float64)
     ev = Events("trunk", "center", "trunk_acc", {}, {"initial_contact": t},
                 contact_sides=np.full(t.shape[0], "", dtype="<U5"))  # fmt: skip
-    ctx = GaitContext({}, build_strides({}, {}), {("trunk", "trunk_acc"): ev})
+    ctx = GaitContext({}, build_strides({}, {}), {("trunk", "trunk_acc"): ev}, freezes=freezes)
     info = get_algorithm("walking_bouts")
     return info.run(ctx, info.validate({**DEFAULTS, **params})), ev
 
@@ -190,6 +194,54 @@ def test_a_pause_splits_the_bouts_and_is_not_walking_time() -> None:
     assert out.steps.intervals(0).shape == (20,)  # type: ignore[union-attr]
 
 
+def test_a_freeze_is_not_walking_and_splits_the_bout() -> None:
+    """Steps every 0.5 s from 0 to 20 s, a freeze from 8.2 to 8.9 s (shorter than the 1 s
+    break that joins runs): the intervals it touches (8.0-8.5, 8.5-9.0) are not walking, and
+    the runs either side stay two bouts."""
+    t = np.arange(0.0, 20.0 + 1e-9, 0.5)
+    out, _ = _bouts_of(t, freezes=((8.2, 8.9),))
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(0.0, 8.0), (9.0, 20.0)]
+    assert out.steps.intervals().shape == (38,)  # type: ignore[union-attr]
+    out, _ = _bouts_of(t, freezes=((30.0, 35.0),))  # a freeze elsewhere changes nothing
+    assert [(b.start_s, b.end_s) for b in out.bouts] == [(0.0, 20.0)]
+
+
+def test_the_freezes_of_a_simulated_parkinsonian_walk_are_not_walking() -> None:
+    """The Parkinsonian walker freezes at 37.0-41.5 s (seed 1, 60 s). With accelerometers
+    alone on the legs and the trunk (Daphnet's units) the trunk's 'steps' inside the freeze
+    made a bout reach 39.8 s; the freezing detector finds the freeze (38-40 s), and no bout
+    overlaps it now. (The trunk alone does not show this freeze to the detector: then its
+    steps still count.)"""
+    sim = simulate("gaitwatch", 60.0, seed=1, preset="parkinson")
+    units = {
+        u: dataclasses.replace(g, gyr=None, mag=None)
+        for u, g in units_from_result(process(sim.recording())).items()
+        if g.segment in ("trunk", "shank", "thigh")
+    }
+    gait = analyse_units(units, GaitConfig().resolve())
+    freezes = [(a["start_s"], a["stop_s"]) for a in sim.truth.activities if a["kind"] == "freeze"]
+    assert freezes and len(gait.bouts) >= 1 and len(gait.episodes) >= 1
+    for start, end in zip(gait.bouts["start_s"], gait.bouts["end_s"], strict=True):
+        for a, b in freezes:
+            assert end <= a + 0.5 or start >= b - 0.5, ((start, end), (a, b))
+
+
+def test_daphnet_freezing_is_not_walking_time() -> None:
+    """Daphnet S02R01: 55 s labelled as freezing by video. Its trembling and shuffling passed
+    for steps (54 of the 55 s were walking time); now at most a tenth is."""
+    from tests.gait.foot_datasets import daphnet_path, read_daphnet
+
+    require(daphnet_path("S02R01"))
+    rec = read_daphnet("S02R01")
+    gait = analyse(process(rec))
+    frozen = np.asarray(rec.raw("trunk", "reference")["freeze_label"]) == 2
+    walking = np.zeros(rec.n_samples, dtype=bool)
+    for start, end in zip(gait.bouts["start_s"], gait.bouts["end_s"], strict=True):
+        walking |= (rec.time >= start) & (rec.time < end)
+    assert frozen.sum() / rec.fs > 50.0
+    assert (walking & frozen).sum() <= 0.1 * frozen.sum()
+
+
 def test_daphnet_lower_back_gives_plausible_parkinsonian_cadence_and_walking_time() -> None:
     """Daphnet S02R01 (Parkinson's disease; ankle, thigh and trunk accelerometers, no
     gyroscope): no step reference exists, so the values are checked for plausibility —
@@ -213,3 +265,18 @@ def test_daphnet_lower_back_gives_plausible_parkinsonian_cadence_and_walking_tim
     assert gait.value("walking_time_s") == pytest.approx(float(walking.sum()) / rec.fs, abs=1.0)
     assert any("cadence and walking time come from the steps" in w for w in gait.warnings)
     assert not any("no walking bout" in w for w in gait.warnings)
+
+
+def test_a_unit_copied_without_its_gyroscope_forgets_what_was_derived_from_it(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """`dataclasses.replace(unit, gyr=None)` after an analysis with the gyroscope: the copy
+    must not keep the trunk frame (with its yaw rate) computed from it, so its steps have no
+    sides and no strides come from them."""
+    rec = subset(walk[1].recording, units=("trunk",))
+    units = dict(units_from_result(process(rec)))
+    with_gyro = analyse_units(units, GaitConfig().resolve())
+    assert (~with_gyro.strides["excluded"]).sum() > 20
+    without = {u: dataclasses.replace(g, gyr=None, mag=None) for u, g in units.items()}
+    gait = analyse_units(without, GaitConfig().resolve())
+    assert len(gait.strides) == 0 and len(gait.bouts) >= 1

@@ -36,7 +36,7 @@ def test_the_gait_summary_of_steps_whose_sides_are_unknown(tmp_path) -> None:
     assert cadence["unit"] == "steps/min"
     assert cadence["value"] == pytest.approx(expected.value("step_cadence_spm"), rel=1e-12)
     assert values["walking_time_s"]["value"] == pytest.approx(expected.value("walking_time_s"))
-    assert values["n_steps"]["value"] == expected.value("n_steps") > 600
+    assert values["n_steps"]["value"] == expected.value("n_steps") > 500
     assert "cadence_spm" not in values and "n_turns" not in values
     assert any("cadence and walking time come from the steps" in w for w in summary["warnings"])
     columns = {c["name"]: c for c in bouts["columns"]}

@@ -307,6 +307,17 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     return list(stacked)
 
 
+def _freezes(episode_jobs: list[Job[Episodes]]) -> tuple[tuple[float, float], ...]:
+    """``(start_s, end_s)`` of every freezing-of-gait episode (waiting for the detectors): the
+    walking bouts of steps whose sides are unknown leave them out."""
+    return tuple(
+        (e.start_s, e.end_s)
+        for job in episode_jobs
+        for e in job.result().episodes
+        if e.kind == "freezing"
+    )
+
+
 def _analyse_events(
     units: Mapping[str, GaitUnit],
     plan: GaitPlan,
@@ -327,6 +338,7 @@ def _analyse_events(
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
+        _freezes(episode_jobs) if not sources and len(strides) == 0 else (),
     )  # fmt: skip
     bouts: tuple[Any, ...] = ()
     steps: StepBouts | None = None  # bouts of steps whose sides are unknown (no strides)

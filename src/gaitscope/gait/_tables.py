@@ -157,7 +157,7 @@ def bouts_table(
             {
                 "bout": k, "start_s": bout.start_s, "end_s": bout.end_s,
                 "duration_s": bout.end_s - bout.start_s, "n_strides": int(inside.sum()),
-                "n_steps": n_steps,
+                "n_steps": float(n_steps),  # float in every table: NaN when unknown
                 "n_left": int((inside & (strides.side == "left")).sum()),
                 "n_right": int((inside & (strides.side == "right")).sum()),
                 "n_turning": int((inside & strides.turning).sum()),
@@ -187,7 +187,7 @@ def _step_bout_row(k: int, bout: Any, steps: StepBouts) -> dict[str, Any]:
     mean = float(np.mean(dt)) if dt.shape[0] else np.nan
     return {
         "bout": k, "start_s": bout.start_s, "end_s": bout.end_s,
-        "duration_s": bout.end_s - bout.start_s, "n_strides": 0, "n_steps": int(dt.shape[0]),
+        "duration_s": bout.end_s - bout.start_s, "n_strides": 0, "n_steps": float(dt.shape[0]),
         "n_left": 0, "n_right": 0, "n_turning": 0,
         "cadence_spm": 60.0 / mean if mean > 0 else np.nan,
         "gait_speed_m_s": np.nan, "distance_m": np.nan,

@@ -115,7 +115,7 @@ class GaitUnit:
     warnings: tuple[str, ...] = ()
     cell_positions: Mapping[str, tuple[float, float]] = field(default_factory=dict)
     pressure_unit: str = ""
-    _derived: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    _derived: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def derived(self, key: str, compute: Callable[[], T]) -> T:
         """A quantity computed from this unit's signals (e.g. its trunk frame), computed once
@@ -491,6 +491,10 @@ class GaitContext:
         Turns found (empty without a trunk unit).
     sources
         Side -> ``(unit id, algorithm)`` of the events its strides are built from.
+    freezes
+        ``(start_s, end_s)`` of the freezing-of-gait episodes, where walking bouts come from
+        steps whose sides are unknown (a freeze's trembling can pass for steps); empty
+        otherwise.
     """
 
     units: dict[str, GaitUnit]
@@ -498,6 +502,7 @@ class GaitContext:
     events: dict[tuple[str, str], Events]
     turns: tuple[Turn, ...] = ()
     sources: dict[str, tuple[str, str]] = field(default_factory=dict)
+    freezes: tuple[tuple[float, float], ...] = ()
 
     def final_contacts(self, side: str) -> FloatArray:
         """Sorted final contacts (s) of ``side``: those of the detector its strides come from

@@ -128,7 +128,7 @@ def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
     if n == 0 and not ctx.sources:
         found = side_less_steps(ctx.events)
         if found is not None:
-            bouts, steps = step_bouts(*found, params)
+            bouts, steps = step_bouts(*found, params, ctx.freezes)
             return BoutOutput(bouts, np.zeros(0, dtype=object), steps)
     reasons = np.full(n, "", dtype=object)
     duration = st.duration
