@@ -101,8 +101,8 @@ def _read(path: str) -> bytes:
 
 @functools.cache
 def _package_modules() -> tuple[tuple[str, bytes], ...]:
-    """Every module of the package: its path and, if it defines a kernel (a line starting
-    with ``@njit``), the SHA-256 of its content (else ``b""``); read once per process."""
+    """Every module of the package: its path and, if it defines a kernel (:data:`KERNEL_MARK`),
+    the SHA-256 of its content (else ``b""``); read once per process."""
     import hashlib  # (here: its OpenSSL import, ~4 ms, only where numba loads)
 
     found: list[tuple[str, bytes]] = []
