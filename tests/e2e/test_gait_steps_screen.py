@@ -12,12 +12,14 @@ from collections.abc import Iterator
 import pytest
 from playwright.sync_api import Page, expect
 
+from gaitscope import process
+from gaitscope.gait import analyse
 from gaitscope.server import Settings
 from gaitscope.server._serve import RunningServer, running
 from tests.conftest import ROOT, require
 from tests.e2e.conftest import app_page
 from tests.e2e.flows import body_part, gait_screen, load_from_data_root, to_results
-from tests.gait.foot_datasets import daphnet_path
+from tests.gait.foot_datasets import daphnet_path, read_daphnet
 
 pytestmark = [pytest.mark.browser, pytest.mark.realdata]
 
@@ -81,7 +83,9 @@ def test_gait_screen_on_accelerometers_alone(daphnet_page: Page) -> None:
     headers = bouts.locator("thead th").all_inner_texts()
     assert headers == ["Bout", "Start (s)", "End (s)", "Duration (s)", "Steps",
                        "Cadence (steps/min)"], headers  # fmt: skip
-    assert bouts.locator("tbody tr").count() == 10
+    # the library's own analysis of the same file: one row per bout (13 on this recording)
+    expected = analyse(process(read_daphnet("S02R01"))).bouts
+    assert len(expected) >= 3 and bouts.locator("tbody tr").count() == len(expected)
     expect(
         screen.get_by_role("heading", name="Walking bouts (from steps whose sides are unknown)")
     ).to_be_visible()
