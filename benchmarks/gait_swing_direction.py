@@ -9,7 +9,12 @@ rate reversed, and whether the unit is called reversed (VALIDATION.md, "Reversed
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from tests.gait.datasets import UNISS_SUBJECTS, uniss_dir, uniss_recording
 
 from gaitscope import process

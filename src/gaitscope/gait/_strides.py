@@ -20,7 +20,7 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   one of the contacts is spurious or missed — or, when the stride lasts more than twice its
   side's median stride, the walk paused or stopped within it (a freeze);
 * the other side has no events at all and the stride lasts more than ``ALONE_PAUSE_FACTOR``
-  (1.75) times its side's median stride: a pause, a freeze or a missed swing, which the other
+  (1.68) times its side's median stride: a pause, a freeze or a missed swing, which the other
   foot cannot show;
 * the bout detector leaves it out of every walking bout (with the detector's reason).
 """
@@ -168,9 +168,12 @@ def _times(values: FloatArray) -> FloatArray:
 PAUSED = BOTH_SWING + 1
 PAUSE_FACTOR = 2.0
 #: The same for a side without the other's events: lower, so that a missed swing (two strides
-#: merged, about twice the median) is caught whichever way its strides varied, and above the
-#: slowest turning strides of a lone real shank (UNISS-UNIGE: 1.6 times the median).
-ALONE_PAUSE_FACTOR = 1.75
+#: merged, about twice the median) is caught whichever way its strides varied. Chosen on the
+#: 14 real UNISS-UNIGE shanks analysed alone by the largest smaller share of strides the two
+#: shanks together measure kept and of merged stride pairs left out (the median of the tied
+#: factors); chosen so leaving one subject out: 1.60-1.69, held-out 98.7 % kept, 99.0 %
+#: caught (``benchmarks/gait_lone_shank_pause.py``, VALIDATION.md).
+ALONE_PAUSE_FACTOR = 1.68
 #: Exclusion code of such a stride of a side without the other's events.
 PAUSED_ALONE = PAUSED + 1
 
@@ -204,8 +207,8 @@ def _reasons(label: str) -> tuple[str, ...]:
         NO_FINAL_CONTACT: "no final contact found",
         BOTH_SWING: "both legs swing at once (not walking)",
         PAUSED: "a pause or freeze within it (over twice the median stride), or a missed contact",
-        PAUSED_ALONE: "a pause or freeze within it (over 1.75 times the median stride), or a "
-        "missed swing (the other foot's events are unknown)",
+        PAUSED_ALONE: f"a pause or freeze within it (over {ALONE_PAUSE_FACTOR:g} times the median "
+        "stride), or a missed swing (the other foot's events are unknown)",
     }
     return tuple(texts[k] for k in range(_CODES))
 
