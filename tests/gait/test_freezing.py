@@ -8,6 +8,8 @@ import numpy as np
 
 from gaitscope import gait, process
 from gaitscope.gait import GaitUnit, get_algorithm
+from gaitscope.gait._types import Episode, Episodes, StrideFrame
+from gaitscope.gait.episodes._walked_through import drop_walked_through
 from tests.conftest import require
 
 FS = 64.0
@@ -183,3 +185,71 @@ def test_the_freezing_score_is_the_logistic_of_the_smaller_margin() -> None:
     assert np.array_equal(np.signbit(got[one]), np.signbit(want[one]))
     assert np.isnan(got[:15]).all() and ((got > 0.5) & (got < 1.0)).any() and (got < 0.5).any()
     assert freeze_score(np.zeros(0), np.zeros(0), 1.5, 6.7e-3, 0.2, 0.5).shape == (0,)
+
+
+def _strides(spans: dict[str, list[tuple[float, float]]]) -> StrideFrame:
+    """Measured strides of each side from (initial contact, next initial contact) pairs (s)."""
+    rows = [(side, a, b) for side, pairs in spans.items() for a, b in pairs]
+    n = len(rows)
+    nan = np.full(n, np.nan)
+    return StrideFrame(
+        side=np.array([r[0] for r in rows]), source=np.array(["test"] * n),
+        ic=np.array([r[1] for r in rows]), fc=nan, next_ic=np.array([r[2] for r in rows]),
+        mid_swing=nan, opposite_ic=nan, opposite_fc=nan, excluded=np.zeros(n, bool),
+        reason=np.array([""] * n, dtype=object), turning=np.zeros(n, bool),
+        bout=np.zeros(n, np.int64),
+    )  # fmt: skip
+
+
+def _freezes(*spans: tuple[float, float]) -> list[Episodes]:
+    found = tuple(Episode("freezing", a, b, "shank+thigh") for a, b in spans)
+    return [Episodes("freezing", "shank+thigh", "freezing", {}, found)]
+
+
+def test_a_freeze_both_legs_walk_through_is_dropped_and_counted() -> None:
+    """Both legs stride (1 s strides, alternating) over 10-20 s: a 'freeze' at 12-15 s there
+    is walking; one at 30-33 s, where no stride is, stays."""
+    walk = {"left": [(t, t + 1.0) for t in np.arange(10.0, 20.0)],
+            "right": [(t + 0.5, t + 1.5) for t in np.arange(9.0, 20.0)]}  # fmt: skip
+    st = _strides(walk)
+    kept, note = drop_walked_through(_freezes((12.0, 15.0), (30.0, 33.0)), st,
+                                     ~st.excluded, None)  # fmt: skip
+    assert [(e.start_s, e.end_s) for e in kept[0].episodes] == [(30.0, 33.0)]
+    assert note == (
+        "1 possible freezing episode (3.0 s) dropped: both legs kept making measured strides "
+        "through it (walking, not a freeze)"
+    )
+
+
+def test_short_strides_one_leg_or_partial_cover_keep_the_freeze() -> None:
+    """Shuffling (covering strides under half the side's median length), one leg only, or
+    strides covering under 80 % of the episode: the episode stays, no note."""
+    walk = {"left": [(t, t + 1.0) for t in np.arange(0.0, 20.0)],
+            "right": [(t + 0.5, t + 1.5) for t in np.arange(0.0, 20.0)]}  # fmt: skip
+    st = _strides(walk)
+    length = np.where((st.ic >= 11.0) & (st.ic < 15.0), 0.2, 1.2)  # short from 11 to 15 s
+    kept, note = drop_walked_through(_freezes((12.0, 15.0)), st, ~st.excluded, length)
+    assert len(kept[0].episodes) == 1 and note is None
+    one_leg = _strides({"left": walk["left"]})
+    kept, note = drop_walked_through(_freezes((5.0, 8.0)), one_leg, ~one_leg.excluded, None)
+    assert len(kept[0].episodes) == 1 and note is None
+    gap = _strides({"left": walk["left"], "right": walk["right"][:6]})  # right ends at 6.5 s
+    kept, note = drop_walked_through(_freezes((5.0, 10.0)), gap, ~gap.excluded, None)
+    assert len(kept[0].episodes) == 1 and note is None  # right covers 1.5 of 5 s
+
+
+def test_no_freezing_inside_the_walkway_passes_of_a_post_stroke_walker() -> None:
+    """UNISS S022 (post-stroke, no Parkinson's) walks the GAITRite passes with measured strides
+    on both legs; the freeze index alone called 9.5 s of those passes freezing."""
+    from tests.gait.datasets import uniss_dir, uniss_passes, uniss_recording
+
+    require(uniss_dir())
+    result = gait.analyse(process(uniss_recording("S022")))
+    ep = result.episodes
+    inside = 0.0
+    for p in uniss_passes("S022"):
+        a, b = float(p.contacts.min()), float(p.contacts.max())
+        inside += sum(max(0.0, min(b, e) - max(a, s)) for s, e in zip(ep["start_s"], ep["end_s"],
+                                                                        strict=True))  # fmt: skip
+    assert inside <= 2.0, inside
+    assert any("dropped: both legs kept making measured strides" in w for w in result.warnings)

@@ -41,6 +41,7 @@ from gaitscope.gait._types import (
     StrideFrame,
     Turn,
 )
+from gaitscope.gait.episodes._walked_through import drop_walked_through
 
 if TYPE_CHECKING:
     from gaitscope.pipeline import ProcessingConfig, Result
@@ -391,6 +392,9 @@ def _analyse_events(
     episodes = [job.result() for job in episode_jobs]
     for found in episodes:
         warnings.extend(found.warnings)
+    episodes, walked = drop_walked_through(episodes, strides, measured, values.get("stride_length"))
+    if walked:
+        warnings.append(walked)
 
     base: dict[str, np.ndarray] = {
         "stride": np.arange(len(strides)), "side": strides.side.astype(object),
