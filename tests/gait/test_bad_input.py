@@ -53,7 +53,9 @@ def test_failed_orientation_drops_its_angles_with_a_warning(
         **result.units,
         "right_thigh": dataclasses.replace(thigh, orientation={**thigh.orientation, "kf": broken}),
     }
-    gait = analyse(dataclasses.replace(result, units=units))
+    broken_result = dataclasses.replace(result, units=units)
+    from_kf = {"parameters": {"leg_angles": {"angle_source": "orientation"}}}
+    gait = analyse(broken_result, from_kf)
     assert any("Right Thigh: orientation (kf) failed" in w for w in gait.warnings)
     st = gait.strides
     right = (st["side"] == "right") & ~st["excluded"]
@@ -61,6 +63,12 @@ def test_failed_orientation_drops_its_angles_with_a_warning(
     assert np.isnan(st["knee_flexion_ic"][right]).all()
     assert np.isfinite(st["knee_flexion_ic"][left]).all()
     assert "right/knee_flexion" not in gait.cycles and "left/knee_flexion" in gait.cycles
+    # the default angles come from the gyroscope and accelerometer, not the failed KF: the
+    # warning stays, the knee is measured on both sides
+    default = analyse(broken_result)
+    assert any("Right Thigh: orientation (kf) failed" in w for w in default.warnings)
+    assert np.isfinite(default.strides["knee_flexion_ic"][right]).all()
+    assert "right/knee_flexion" in default.cycles
 
 
 def test_strides_spanning_a_gap_are_dropped_and_counted(walk: tuple[GroundTruth, Result]) -> None:

@@ -39,6 +39,10 @@ REWORDED = {
         "Right Foot: Foot IMU events need a gyroscope, which the unit lacks",
 }  # fmt: skip
 CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
+#: Defaults changed on purpose since the reference, asked back to their old behaviour here (the
+#: new defaults are checked against the simulator's truth in ``test_simulated.py``): the leg
+#: angles now come from the gyroscope anchored at mid-stance, the reference's from the KF.
+OLD_BEHAVIOUR = {"parameters": {"leg_angles": {"angle_source": "orientation"}}}
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -49,7 +53,7 @@ def _same(a: Any, b: Any) -> bool:
 
 @pytest.mark.parametrize("name", CASES)
 def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
-    makers = cases()
+    makers = cases(OLD_BEHAVIOUR)
     if name not in makers:
         pytest.skip(f"{name}: its recording is not in $GAITSCOPE_DATA")
     expected = REFERENCE["cases"][name]

@@ -6,9 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from gaitscope import gait, process
 from gaitscope.gait import GaitResult
 from gaitscope.pipeline import Result
-from gaitscope.simulate import GroundTruth
+from gaitscope.simulate import GroundTruth, simulate
 from tests.gait.simulated import MATCH_S, _mae_ms
 
 
@@ -119,7 +120,8 @@ def test_knee_flexion_and_cycles(walk: tuple[GroundTruth, Result], walk_gait: Ga
                     st["knee_flexion_swing_peak"][i] - steady[j]["knee_flexion_swing_peak_deg"]
                 )
     assert len(errors) > 10
-    assert abs(np.mean(errors)) < 10.0  # the lab's KF on 2-axis accelerometers
+    # the gyroscope anchored at mid-stance (the lab's KF was 8.4 deg low here: VALIDATION.md)
+    assert abs(np.mean(errors)) < 1.0 and np.mean(np.abs(errors)) < 1.5
     cyc = walk_gait.cycles["right/knee_flexion"]
     assert cyc.values.shape[1] == 101 and cyc.unit == "deg"
     peak = int(np.argmax(cyc.mean))
@@ -138,3 +140,25 @@ def test_truth_strides_carry_their_parameters(walk: tuple[GroundTruth, Result]) 
     arm = truth.angles["right_arm"]["pitch"][s["start"] : s["stop"] + 1]
     assert s["arm_swing_deg"] == pytest.approx(float(np.ptp(arm)), abs=1e-5)
     assert s["arm_swing_deg"] == pytest.approx(30.0, rel=0.02)  # 2 x arm_swing_deg 15
+
+
+@pytest.mark.parametrize("fs", [50.0, 400.0])
+def test_knee_angles_do_not_depend_on_the_sampling_rate(fs: float) -> None:
+    """GaitWatch records at 50-400 Hz: the peak knee flexion in swing of the truth's steady
+    strides within 1.5 deg (mean absolute) at either end (the lab's KF, whose gains are per
+    sample: 3.6 deg low at 50 Hz, 14.4 deg at 400 Hz)."""
+    sim = simulate("gaitwatch", 40.0, seed=2, fs_hz=fs)
+    result = gait.analyse(process(sim.recording()))
+    st = result.strides
+    errors = []
+    for side in ("left", "right"):
+        steady = [s for s in sim.truth.strides[side] if s["steady"]]
+        starts = np.array([s["start_s"] for s in steady])
+        for i in np.flatnonzero(_measured(result, side)):
+            j = int(np.argmin(np.abs(starts - st["ic_s"][i])))
+            if abs(starts[j] - st["ic_s"][i]) < MATCH_S:
+                errors.append(
+                    st["knee_flexion_swing_peak"][i] - steady[j]["knee_flexion_swing_peak_deg"]
+                )
+    assert len(errors) > 20
+    assert np.mean(np.abs(errors)) < 1.5, np.mean(errors)

@@ -2,21 +2,29 @@
 
 # ruff: noqa: I001  (the import order is the order the app lists the algorithms in)
 
-from gaitscope.gait.events import shank_gyro  # noqa: F401
-from gaitscope.gait.events import trunk_acc  # noqa: F401
-from gaitscope.gait.turns import trunk_turns  # noqa: F401
-from gaitscope.gait.bouts import walking  # noqa: F401
-from gaitscope.gait.parameters import temporal  # noqa: F401
-from gaitscope.gait.parameters import shank_stride_length  # noqa: F401
-from gaitscope.gait.parameters import pendulum_step_length  # noqa: F401
-from gaitscope.gait.parameters import leg_angles  # noqa: F401
-from gaitscope.gait.parameters import arm_swing  # noqa: F401
-from gaitscope.gait.parameters import trunk_sway  # noqa: F401
-from gaitscope.gait.events import foot_imu  # noqa: F401
-from gaitscope.gait.parameters import foot_trajectory  # noqa: F401
-from gaitscope.gait.events import pressure_insole  # noqa: F401
-from gaitscope.gait.turns import foot_heading  # noqa: F401
-from gaitscope.gait.turns import stride_rhythm  # noqa: F401
-from gaitscope.gait.parameters import pressure_loading  # noqa: F401
-from gaitscope.gait.episodes import freezing  # noqa: F401
-from gaitscope.gait.episodes import freeze_index  # noqa: F401
+from gaitscope.gait.events import shank_gyro
+from gaitscope.gait.events import trunk_acc
+from gaitscope.gait.turns import trunk_turns
+from gaitscope.gait.bouts import walking
+from gaitscope.gait.parameters import temporal
+from gaitscope.gait.parameters import shank_stride_length
+from gaitscope.gait.parameters import pendulum_step_length
+from gaitscope.gait.parameters import leg_angles
+from gaitscope.gait.parameters import arm_swing
+from gaitscope.gait.parameters import trunk_sway
+from gaitscope.gait.events import foot_imu
+from gaitscope.gait.parameters import foot_trajectory
+from gaitscope.gait.events import pressure_insole
+from gaitscope.gait.turns import foot_heading
+from gaitscope.gait.turns import stride_rhythm
+from gaitscope.gait.parameters import pressure_loading
+from gaitscope.gait.episodes import freezing
+from gaitscope.gait.episodes import freeze_index
+
+#: The modules in app order: the registry lists their algorithms in this order whichever
+#: module was imported first.
+MODULES = (
+    shank_gyro, trunk_acc, trunk_turns, walking, temporal, shank_stride_length,
+    pendulum_step_length, leg_angles, arm_swing, trunk_sway, foot_imu, foot_trajectory,
+    pressure_insole, foot_heading, stride_rhythm, pressure_loading, freezing, freeze_index,
+)  # fmt: skip

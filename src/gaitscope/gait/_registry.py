@@ -206,7 +206,14 @@ _LOADED: list[bool] = []
 
 def _builtins() -> dict[str, GaitAlgorithmInfo]:
     if not _LOADED:  # import once (the registry is asked many times per analysis)
-        importlib.import_module("gaitscope.gait._builtins")
+        modules = importlib.import_module("gaitscope.gait._builtins").MODULES
+        rank = {m.__name__: k for k, m in enumerate(modules)}
+        # app order, not import order (a module imported early registers early)
+        ordered = sorted(
+            _BUILTINS.items(), key=lambda item: rank.get(item[1].run.__module__, len(rank))
+        )
+        _BUILTINS.clear()
+        _BUILTINS.update(ordered)
         _LOADED.append(True)
     return _BUILTINS
 

@@ -99,16 +99,19 @@ def result_json(result: Any, rec: Any) -> dict[str, Any]:
     }
 
 
-def cases() -> dict[str, Any]:
-    """Case name → a zero-argument function giving (recording, gait result)."""
+def cases(settings: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Case name → a zero-argument function giving (recording, gait result); ``settings``
+    (gait configuration keys) are added to every case's configuration — the test's way of
+    asking today's code for what an option's old behaviour gave (never set by :func:`main`)."""
     from gaitscope import gait, process
     from gaitscope.pipeline import ResultCache
     from gaitscope.simulate import simulate
     from tests.gait.datasets import uniss_dir, uniss_recording
     from tests.gait.foot_datasets import gaitmap_dir, gaitpdb_path, read_gaitmap, read_gaitpdb
 
-    def run(rec: Any, config: Any = None) -> tuple[Any, Any]:
-        return rec, gait.analyse(process(rec, cache=ResultCache()), config)
+    def run(rec: Any, config: dict[str, Any] | None = None) -> tuple[Any, Any]:
+        merged = {**(config or {}), **(settings or {})}
+        return rec, gait.analyse(process(rec, cache=ResultCache()), merged or None)
 
     out: dict[str, Any] = {
         "simulated_walk": lambda: run(simulate("gaitwatch", 40.0, seed=3).recording()),

@@ -8,6 +8,11 @@ moves only because the shank rotates about the still ankle, so its velocity is k
 ``ω × r`` with ``r`` from the ankle to the sensor (``ankle_distance`` up the shank, −Z body).
 The velocity's drift is removed linearly between the two, the result integrated to position,
 and the ankle's horizontal displacement is the stride length.
+
+The sagittal pitch between the two instants (the rate integrated from the accelerometer's
+pitch at ``a``, its drift removed to the accelerometer's pitch at ``b``) is also the leg
+angles' (:func:`anchored_pitch`): corrected once a stance, not every sample, so it neither
+depends on the sampling rate nor follows the swing's accelerations.
 """
 
 from __future__ import annotations
@@ -152,6 +157,64 @@ def strides_3d(
 
 
 @njit(cache=True, nogil=True)
+def _drift_free_pitch(
+    rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray,
+    i0: int, i1: int, half: int, theta: FloatArray,
+) -> None:  # fmt: skip
+    """Pitch (rad) at samples ``i0 … i1`` into ``theta`` (``i1 − i0 + 1`` values): the rate
+    integrated (trapezoids) from the accelerometer's pitch at ``i0`` (:func:`_sagittal_tilt`),
+    its drift removed linearly so that it ends on the accelerometer's pitch at ``i1``."""
+    n = i1 - i0
+    theta[0] = _sagittal_tilt(rate, acc_x, acc_z, time, i0, half)
+    for i in range(n):
+        dt = time[i0 + i + 1] - time[i0 + i]
+        theta[i + 1] = theta[i] + 0.5 * (rate[i0 + i] + rate[i0 + i + 1]) * dt
+    end = _sagittal_tilt(rate, acc_x, acc_z, time, i1, half)
+    span = time[i1] - time[i0]
+    for i in range(n + 1):
+        theta[i] -= (theta[n] - end) * (time[i0 + i] - time[i0]) / span
+
+
+@njit(cache=True, nogil=True)
+def anchored_pitch(
+    rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray,
+    anchors: NDArray[np.int64], max_gap: int, reach: int, half: int,
+) -> FloatArray:  # fmt: skip
+    """(N,) sagittal pitch (rad; NaN where not covered) from the rate anchored at every sample
+    of ``anchors`` (sorted mid-stance indices of one leg) on the accelerometer's pitch.
+
+    Between consecutive anchors at most ``max_gap`` samples apart: :func:`_drift_free_pitch`.
+    Before the first anchor of each run (and after its last) the rate is integrated from the
+    anchor's pitch for up to ``reach`` samples, uncorrected (the first stride's contact comes
+    before its mid-stance)."""
+    n = rate.shape[0]
+    out = np.full(n, np.nan)
+    m = anchors.shape[0]
+    k = 0
+    while k < m:
+        first = k  # a run of anchors, each within max_gap of the next
+        while k + 1 < m and 0 < anchors[k + 1] - anchors[k] <= max_gap:
+            k += 1
+        last = k
+        k += 1
+        a0, a1 = anchors[first], anchors[last]
+        if a0 < 0 or a1 >= n:
+            continue
+        for j in range(first, last):
+            i0, i1 = anchors[j], anchors[j + 1]
+            theta = np.empty(i1 - i0 + 1)
+            _drift_free_pitch(rate, acc_x, acc_z, time, i0, i1, half, theta)
+            out[i0 : i1 + 1] = theta
+        if first == last:
+            out[a0] = _sagittal_tilt(rate, acc_x, acc_z, time, a0, half)
+        for i in range(a0 - 1, max(a0 - reach, 0) - 1, -1):
+            out[i] = out[i + 1] - 0.5 * (rate[i] + rate[i + 1]) * (time[i + 1] - time[i])
+        for i in range(a1 + 1, min(a1 + reach, n - 1) + 1):
+            out[i] = out[i - 1] + 0.5 * (rate[i - 1] + rate[i]) * (time[i] - time[i - 1])
+    return out
+
+
+@njit(cache=True, nogil=True)
 def strides_sagittal(
     rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray,
     a: NDArray[np.int64], b: NDArray[np.int64], ankle_distance: float, half: int,
@@ -171,14 +234,8 @@ def strides_sagittal(
             continue
         n = i1 - i0
         theta = np.empty(n + 1)
-        theta[0] = _sagittal_tilt(rate, acc_x, acc_z, time, i0, half)
-        for i in range(n):
-            dt = time[i0 + i + 1] - time[i0 + i]
-            theta[i + 1] = theta[i] + 0.5 * (rate[i0 + i] + rate[i0 + i + 1]) * dt
-        end = _sagittal_tilt(rate, acc_x, acc_z, time, i1, half)
+        _drift_free_pitch(rate, acc_x, acc_z, time, i0, i1, half, theta)
         span = time[i1] - time[i0]
-        for i in range(n + 1):
-            theta[i] -= (theta[n] - end) * (time[i0 + i] - time[i0]) / span
         # forward (F) and down (D) components; X body = (cos θ, −sin θ), Z body = (sin θ, cos θ)
         vf = np.empty(n + 1)
         vd = np.empty(n + 1)

@@ -1,17 +1,28 @@
 """Leg angles per stride: knee flexion (thigh and shank), the thigh's flexion–extension cycle.
 
-From the orientation layer's sagittal angles (pitch, degrees; positive when the distal end is
-forward, ``docs/conventions.md``): knee flexion = thigh pitch − shank pitch (positive when the
-knee bends), as in the signal catalogue. Per stride: knee flexion at initial contact, its
-peak in swing (final contact to the next initial contact) and its range over the stride; the
-thigh's range of pitch over the stride (hip flexion–extension relative to the vertical) and
-its most flexed and most extended values. Cycle-normalised curves (101 points) of knee
-flexion, shank pitch and thigh pitch per side. A stride whose knee flexion leaves
-:data:`KNEE_PLAUSIBLE_DEG` (a unit worn reversed, a failed orientation) has none of its knee
-or thigh values or curves, with a note; when most of a side's measured strides do, none of
-that side's has them. Which orientation algorithm supplies the
-angles is the gait configuration's ``orientation`` (default: the unit's KF, else the first of
-its algorithms).
+Sagittal angles (pitch, degrees; positive when the distal end is forward,
+``docs/conventions.md``): knee flexion = thigh pitch − shank pitch (positive when the knee
+bends), as in the signal catalogue. Per stride: knee flexion at initial contact, its peak in
+swing (final contact to the next initial contact) and its range over the stride; the thigh's
+range of pitch over the stride (hip flexion–extension relative to the vertical) and its most
+flexed and most extended values. Cycle-normalised curves (101 points) of knee flexion, shank
+pitch and thigh pitch per side. A stride whose knee flexion leaves :data:`KNEE_PLAUSIBLE_DEG`
+(a unit worn reversed, a failed orientation) has none of its knee or thigh values or curves,
+with a note; when most of a side's measured strides do, none of that side's has them.
+
+Where the angles come from (``angle_source``):
+
+* ``mid_stance`` (default): each leg unit's gyroscope Y integrated between its leg's
+  consecutive mid-stances, starting on the accelerometer's pitch at one and its drift removed
+  to the accelerometer's pitch at the next (:func:`~._strapdown_kernel.anchored_pitch`; the
+  shank stride length's integration). The accelerometer is trusted only at mid-stance, where
+  the leg moves slowly, so the swing's accelerations do not pull the angle and the result
+  does not depend on the sampling rate. Simulated GaitWatch walks (VALIDATION.md, "Knee
+  angles"): knee RMS error 0.2–1.0° at 50–400 Hz, where the lab's KF gives 1.7–11° and
+  underestimates the knee's range more the faster it samples (its gains are per sample).
+* ``orientation``: the gait configuration's ``orientation`` algorithm (default the unit's KF,
+  else the first of its algorithms), as before. A unit without accelerometer X, Z and
+  gyroscope Y uses it too.
 """
 
 from __future__ import annotations
@@ -22,6 +33,7 @@ import numpy as np
 
 from gaitscope.gait._cycles import unit_cycles
 from gaitscope.gait._registry import register
+from gaitscope.gait._signal import fill_gaps
 from gaitscope.gait._types import (
     CycleSet,
     FloatArray,
@@ -31,8 +43,12 @@ from gaitscope.gait._types import (
     StrideColumn,
 )
 from gaitscope.gait.parameters._plausible import implausible_note
+from gaitscope.gait.parameters._strapdown_kernel import anchored_pitch
 from gaitscope.gait.parameters._stride_kernels import window_extremes
 from gaitscope.gait.parameters._stride_windows import window_indices
+from gaitscope.gait.parameters.shank_stride_length import PARAMS as STRIDE_PARAMS
+from gaitscope.gait.parameters.shank_stride_length import following_fc
+from gaitscope.params import ParamSpec
 
 #: Column name -> (label, description).
 DESCRIBED = {
@@ -65,10 +81,67 @@ def _plausible_knee(lo: FloatArray, hi: FloatArray, measured: np.ndarray) -> np.
     return ~bad
 
 
+PARAMS = (
+    ParamSpec(
+        name="angle_source", label="Angles from", type="choice", default="mid_stance",
+        choices=("mid_stance", "orientation"),
+        help="mid_stance: the gyroscope integrated between the leg's mid-stances, anchored on "
+        "the accelerometer there (independent of the sampling rate); orientation: the "
+        "gait configuration's orientation algorithm (e.g. the lab's KF).",
+    ),
+    *(p for p in STRIDE_PARAMS if p.name in ("mid_stance_fraction", "tilt_window_s")),
+)  # fmt: skip
+#: Consecutive mid-stances further apart than this (s; the walking bouts' longest stride) are
+#: not joined: the walk stopped between them.
+MAX_ANCHOR_GAP_S = 3.0
+#: How far (s) before a walk's first mid-stance and after its last the rate is integrated.
+REACH_S = 1.5
+
+
 def _pitch(unit: GaitUnit | None) -> FloatArray | None:
     if unit is None or "pitch" not in unit.angles:
         return None
     return np.asarray(unit.angles["pitch"], dtype=np.float64)
+
+
+def _anchored(
+    ctx: GaitContext, unit: GaitUnit, side: str, params: dict[str, Any]
+) -> FloatArray | None:
+    """``unit``'s pitch (deg) from its rate anchored at the mid-stances of ``side``'s stances
+    (NaN away from walking), or None without accelerometer X, Z and gyroscope Y."""
+    if not (unit.has("acc", ("x", "z")) and unit.has("gyr", ("y",))):
+        return None
+    st = ctx.strides
+    rows = st.of_side(side)
+    f = params["mid_stance_fraction"]
+    ic, fc, nxt = st.ic[rows], st.fc[rows], st.next_ic[rows]
+    times = np.concatenate(
+        [ic + f * (fc - ic), nxt + f * (following_fc(ctx, unit, side, nxt) - nxt)]
+    )
+    times = times[np.isfinite(times)]
+    if times.shape[0] == 0:
+        return None
+    anchors = np.unique(unit.sample(times)).astype(np.int64)
+    rad = anchored_pitch(
+        np.deg2rad(fill_gaps(unit.axis("gyr", "y"))), fill_gaps(unit.axis("acc", "x")),
+        fill_gaps(unit.axis("acc", "z")), np.ascontiguousarray(unit.time, dtype=np.float64),
+        anchors, round(MAX_ANCHOR_GAP_S * unit.fs), round(REACH_S * unit.fs),
+        max(0, round(params["tilt_window_s"] * unit.fs / 2)),
+    )  # fmt: skip
+    return np.rad2deg(rad)
+
+
+def _leg_pitch(
+    ctx: GaitContext, unit: GaitUnit | None, side: str, params: dict[str, Any]
+) -> FloatArray | None:
+    """The pitch (deg) the angle parameters use for ``unit`` (see the module docstring)."""
+    if unit is None:
+        return None
+    if params["angle_source"] == "mid_stance":
+        anchored = _anchored(ctx, unit, side, params)
+        if anchored is not None:
+            return anchored
+    return _pitch(unit)
 
 
 def _extremes(
@@ -89,14 +162,17 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         if rows.shape[0] == 0:
             continue
         shank, thigh = ctx.unit_for(side, "shank"), ctx.unit_for(side, "thigh")
-        for unit in (shank, thigh):
-            if unit is not None and _pitch(unit) is None:
+        s_pitch, t_pitch = (
+            _leg_pitch(ctx, shank, side, params),
+            _leg_pitch(ctx, thigh, side, params),
+        )
+        for unit, pitch in ((shank, s_pitch), (thigh, t_pitch)):
+            if unit is not None and pitch is None:
                 notes.append(f"{unit.label}: no pitch angle (orientation not computed or failed); "
                              "its angle parameters are not measured")  # fmt: skip
         ic, nxt, fc = st.ic[rows], st.next_ic[rows], st.fc[rows]
         curves: dict[str, tuple[GaitUnit, FloatArray, str]] = {}
         ok = np.ones(rows.shape[0], dtype=bool)  # strides whose knee stays plausible
-        s_pitch, t_pitch = _pitch(shank), _pitch(thigh)
         if shank is not None and s_pitch is not None:
             curves["shank_pitch"] = (shank, s_pitch, "Shank pitch")
         if thigh is not None and t_pitch is not None:
@@ -142,7 +218,9 @@ register(
     label="Knee and thigh angles",
     family="parameters",
     segments=("shank", "thigh"),
+    params=PARAMS,
     outputs=tuple(DESCRIBED),
     help="Knee flexion at contact, its peak in swing and its range; the thigh's "
-    "flexion-extension range; cycle-normalised knee, shank and thigh curves.",
+    "flexion-extension range; cycle-normalised knee, shank and thigh curves. Angles from the "
+    "gyroscope integrated between mid-stances (default) or from the orientation algorithm.",
 )(leg_angles)

@@ -52,7 +52,7 @@ PARAMS = (
 )  # fmt: skip
 
 
-def _following_fc(ctx: GaitContext, unit: GaitUnit, side: str, after: FloatArray) -> FloatArray:
+def following_fc(ctx: GaitContext, unit: GaitUnit, side: str, after: FloatArray) -> FloatArray:
     """The final contact following each time in ``after`` (the next stance's toe off)."""
     every = ctx.final_contacts(side)
     if every.shape[0] == 0:
@@ -87,7 +87,7 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             notes.append(f"{unit.label}: stride length needs acc X, Z and gyr Y; not measured")
             continue
         ic, fc, nxt = st.ic[rows], st.fc[rows], st.next_ic[rows]
-        fc_next = _following_fc(ctx, unit, side, nxt)
+        fc_next = following_fc(ctx, unit, side, nxt)
         half = max(0, round(params["tilt_window_s"] * unit.fs / 2))
         a = _positions(unit, ic + alpha * (fc - ic))
         b = _positions(unit, nxt + alpha * (fc_next - nxt))
