@@ -43,6 +43,12 @@ CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
 #: new defaults are checked against the simulator's truth in ``test_simulated.py``): the leg
 #: angles now come from the gyroscope anchored at mid-stance, the reference's from the KF.
 OLD_BEHAVIOUR = {"parameters": {"leg_angles": {"angle_source": "orientation"}}}
+#: Warnings no longer given on purpose: a unit's missing sensor is named only when no event
+#: detector runs on it (a pressure-only foot's events come from pressure; no gyroscope needed).
+DROPPED = {
+    "Left Foot: Foot IMU events need a gyroscope, which the unit lacks",
+    "Right Foot: Foot IMU events need a gyroscope, which the unit lacks",
+}
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -91,4 +97,5 @@ def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
             assert have_sums.shape == want_sums.shape, (key, field)
             assert np.allclose(have_sums, want_sums, rtol=1e-9, atol=1e-9 * scale), (key, field)
     assert got["sources"] == expected["sources"]
-    assert got["warnings"] == [REWORDED.get(w, w) for w in expected["warnings"]]
+    kept = [REWORDED.get(w, w) for w in expected["warnings"]]
+    assert got["warnings"] == [w for w in kept if w not in DROPPED]

@@ -291,3 +291,15 @@ def test_noise_onset_without_a_stance_or_a_swing_gives_no_contact() -> None:
                    pressure=late, cell_positions=POSITIONS)  # fmt: skip
     found = info.run(cut, info.validate(NOISE_ONSET)).times["initial_contact"]
     np.testing.assert_allclose(found, ic[1:], atol=1.5 / FS)
+
+
+def test_a_pressure_only_foot_is_not_warned_about_its_missing_gyroscope(data_dir: Path) -> None:
+    """gaitpdb's insoles have force cells and no IMU: their events come from pressure, so no
+    warning says the Foot IMU detector lacks a gyroscope (it said so for both feet)."""
+    from tests.gait.foot_datasets import gaitpdb_path, read_gaitpdb
+
+    require(gaitpdb_path("GaCo01_01"))
+    result = gait.analyse(process(read_gaitpdb("GaCo01_01")))
+    assert set(result.sources.values()) == {"pressure_insole@left_foot",
+                                            "pressure_insole@right_foot"}  # fmt: skip
+    assert not [w for w in result.warnings if "lacks" in w], result.warnings

@@ -139,14 +139,18 @@ def _run_events(
     jobs: dict[tuple[str, str], Job[Events]] = {}
     infos: dict[str, GaitAlgorithmInfo] = {}
     for unit in units.values():
+        lacking = []  # said only when no detector runs on the unit (a pressure-only foot
+        # needs no word about its missing gyroscope: its events come from pressure)
         for info, params in plan.events.get(unit.segment, ()):
             missing = [s for s in info.requires if not unit.has(s)]
             if missing:
                 needs = " and ".join(SENSOR_WORDS.get(m, m) for m in missing)
-                warnings.append(f"{unit.label}: {info.label} need {needs}, which the unit lacks")
+                lacking.append(f"{unit.label}: {info.label} need {needs}, which the unit lacks")
                 continue
             jobs[(unit.unit, info.name)] = submit(pool, info.run, unit, dict(params))  # type: ignore[arg-type]
             infos[info.name] = info
+        if not any(key[0] == unit.unit for key in jobs):
+            warnings.extend(lacking)
     events = {key: job.result() for key, job in jobs.items()}
     for ev in events.values():
         warnings.extend(ev.warnings)
