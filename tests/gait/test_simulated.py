@@ -106,19 +106,26 @@ def test_turns_match_the_walkway_ends(
     assert walk_gait.summary.rows()[2]["n"] == n_straight  # stride_time, both sides
 
 
-def test_knee_flexion_and_cycles(walk: tuple[GroundTruth, Result], walk_gait: GaitResult) -> None:
-    truth, _ = walk
-    st = walk_gait.strides
+def _peak_knee_errors(truth: GroundTruth, result: GaitResult) -> list[float]:
+    """Peak knee flexion in swing (deg) minus the truth's, for every measured stride starting
+    within MATCH_S of one of the truth's steady strides."""
+    st = result.strides
     errors = []
     for side in ("left", "right"):
         steady = [s for s in truth.strides[side] if s["steady"]]
         starts = np.array([s["start_s"] for s in steady])
-        for i in np.flatnonzero(_measured(walk_gait, side)):
+        for i in np.flatnonzero(_measured(result, side)):
             j = int(np.argmin(np.abs(starts - st["ic_s"][i])))
             if abs(starts[j] - st["ic_s"][i]) < MATCH_S:
                 errors.append(
                     st["knee_flexion_swing_peak"][i] - steady[j]["knee_flexion_swing_peak_deg"]
                 )
+    return errors
+
+
+def test_knee_flexion_and_cycles(walk: tuple[GroundTruth, Result], walk_gait: GaitResult) -> None:
+    truth, _ = walk
+    errors = _peak_knee_errors(truth, walk_gait)
     assert len(errors) > 10
     # the gyroscope anchored at mid-stance (the lab's KF was 8.4 deg low here: VALIDATION.md)
     assert abs(np.mean(errors)) < 1.0 and np.mean(np.abs(errors)) < 1.5
@@ -149,16 +156,6 @@ def test_knee_angles_do_not_depend_on_the_sampling_rate(fs: float) -> None:
     sample: 3.6 deg low at 50 Hz, 14.4 deg at 400 Hz)."""
     sim = simulate("gaitwatch", 40.0, seed=2, fs_hz=fs)
     result = gait.analyse(process(sim.recording()))
-    st = result.strides
-    errors = []
-    for side in ("left", "right"):
-        steady = [s for s in sim.truth.strides[side] if s["steady"]]
-        starts = np.array([s["start_s"] for s in steady])
-        for i in np.flatnonzero(_measured(result, side)):
-            j = int(np.argmin(np.abs(starts - st["ic_s"][i])))
-            if abs(starts[j] - st["ic_s"][i]) < MATCH_S:
-                errors.append(
-                    st["knee_flexion_swing_peak"][i] - steady[j]["knee_flexion_swing_peak_deg"]
-                )
+    errors = _peak_knee_errors(sim.truth, result)
     assert len(errors) > 20
     assert np.mean(np.abs(errors)) < 1.5, np.mean(errors)
