@@ -33,7 +33,6 @@ import numpy as np
 
 from gaitscope.gait._cycles import unit_cycles
 from gaitscope.gait._registry import register
-from gaitscope.gait._signal import fill_gaps
 from gaitscope.gait._types import (
     CycleSet,
     FloatArray,
@@ -47,7 +46,7 @@ from gaitscope.gait.parameters._strapdown_kernel import anchored_pitch
 from gaitscope.gait.parameters._stride_kernels import window_extremes
 from gaitscope.gait.parameters._stride_windows import window_indices
 from gaitscope.gait.parameters.shank_stride_length import PARAMS as STRIDE_PARAMS
-from gaitscope.gait.parameters.shank_stride_length import following_fc
+from gaitscope.gait.parameters.shank_stride_length import following_fc, sagittal_signals
 from gaitscope.params import ParamSpec
 
 #: Column name -> (label, description).
@@ -123,8 +122,7 @@ def _anchored(
         return None
     anchors = np.unique(unit.sample(times)).astype(np.int64)
     rad = anchored_pitch(
-        np.deg2rad(fill_gaps(unit.axis("gyr", "y"))), fill_gaps(unit.axis("acc", "x")),
-        fill_gaps(unit.axis("acc", "z")), np.ascontiguousarray(unit.time, dtype=np.float64),
+        *sagittal_signals(unit), np.ascontiguousarray(unit.time, dtype=np.float64),
         anchors, round(MAX_ANCHOR_GAP_S * unit.fs), round(REACH_S * unit.fs),
         max(0, round(params["tilt_window_s"] * unit.fs / 2)),
     )  # fmt: skip

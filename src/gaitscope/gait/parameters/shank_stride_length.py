@@ -61,6 +61,21 @@ def following_fc(ctx: GaitContext, unit: GaitUnit, side: str, after: FloatArray)
     return np.where(i < every.shape[0], every[np.minimum(i, every.shape[0] - 1)], np.nan)
 
 
+def sagittal_signals(unit: GaitUnit) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """(pitch rate rad/s, acceleration X g, acceleration Z g) of a unit, gaps bridged: what the
+    sagittal integration between mid-stances reads (computed once per unit, shared with the
+    leg angles)."""
+
+    def compute() -> tuple[FloatArray, FloatArray, FloatArray]:
+        return (
+            np.deg2rad(fill_gaps(unit.axis("gyr", "y"))),
+            np.ascontiguousarray(fill_gaps(unit.axis("acc", "x")), dtype=np.float64),
+            np.ascontiguousarray(fill_gaps(unit.axis("acc", "z")), dtype=np.float64),
+        )
+
+    return unit.derived("sagittal_signals", compute)
+
+
 def _positions(unit: GaitUnit, t: FloatArray) -> np.ndarray:
     out = np.full(t.shape[0], -1, dtype=np.int64)
     ok = np.isfinite(t)
@@ -99,9 +114,8 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             )
         else:
             values = strides_sagittal(
-                np.deg2rad(fill_gaps(unit.axis("gyr", "y"))), fill_gaps(unit.axis("acc", "x")),
-                fill_gaps(unit.axis("acc", "z")), unit.time, a, b, params["ankle_distance_m"], half,
-            )  # fmt: skip
+                *sagittal_signals(unit), unit.time, a, b, params["ankle_distance_m"], half
+            )
         values[(a < 0) | (b < 0)] = np.nan
         implausible = np.isfinite(values) & ((values < PLAUSIBLE_M[0]) | (values > PLAUSIBLE_M[1]))
         measured = ~st.excluded[rows]
