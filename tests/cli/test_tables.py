@@ -25,6 +25,14 @@ def walk(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
+@pytest.fixture(scope="module")
+def long_walk(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A 30 s simulated GaitWatch walk: walking bouts and every stride parameter."""
+    path = tmp_path_factory.mktemp("tables") / "long_walk.mat"
+    simulate("gaitwatch", 30.0, seed=5).write(path, truth=False)
+    return path
+
+
 def rows(*args: str | Path) -> list[list[str]]:
     result = invoke(*args)
     assert result.exit_code == 0, result.stderr
@@ -83,6 +91,41 @@ def test_gait_summary(tmp_path: Path) -> None:
     assert all(any(c != "–" for c in r[2:5]) for r in table[1:])
 
 
+def test_gait_writes_each_value_with_the_decimals_of_its_quantity(long_walk: Path) -> None:
+    """The summary table and the values line against ``--json``'s numbers, formatted here by
+    hand: a stride time to the millisecond, cadence to a tenth, a stride length and a speed
+    to the centimetre, CV and SI to a tenth of a percent, a walking time to a tenth of a
+    second, counts whole."""
+    result = invoke("gait", long_walk)
+    assert result.exit_code == 0, result.stderr
+    got = json.loads(invoke("gait", long_walk, "--json").stdout)
+    stats = {(r["parameter"], r["side"]): r for r in got["summary"]["rows"]}
+    table = [line.split("\t") for line in result.stdout.splitlines() if "\t" in line]
+    assert table[0] == ["parameter", "unit", "left", "right", "both", "CV %", "SI %"]
+    by_label = {r[0]: r for r in table[1:]}
+    for parameter, label, unit, d in (
+        ("stride_time", "Stride time", "s", 3), ("cadence", "Cadence", "steps/min", 1),
+        ("stride_length", "Stride length", "m", 2), ("gait_speed", "Gait speed", "m/s", 2),
+    ):  # fmt: skip
+        row = by_label[label]
+        assert row[1] == unit
+        for k, side in enumerate(("left", "right", "both")):
+            mean, sd = stats[(parameter, side)]["mean"], stats[(parameter, side)]["sd"]
+            assert row[2 + k] == f"{mean:.{d}f} ± {sd:.{d}f}", (label, side)
+        both = stats[(parameter, "both")]
+        assert row[5] == f"{both['cv_pct']:.1f}"
+        si = both["symmetry_index_pct"]
+        assert row[6] == ("0.0" if round(si, 1) == 0 else f"{si:+.1f}")
+    overall = {r["name"]: r["value"] for r in got["overall"]["rows"]}
+    line = next(x for x in result.stdout.splitlines() if x.startswith("Measured strides"))
+    assert f"Measured strides {overall['n_strides']:.0f};" in line
+    assert f"Walking bouts {overall['n_bouts']:.0f};" in line
+    assert f"Walking time {overall['walking_time_s']:.1f} s;" in line
+    assert f"Distance walked {overall['distance_m']:.1f} m;" in line
+    assert f"Cadence (from mean stride time) {overall['cadence_spm']:.1f} steps/min" in line
+    assert line.endswith(f"Gait speed {overall['gait_speed_m_s']:.2f} m/s")
+
+
 def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -> None:
     """gw02.csv's foot turning angle, about 0 ± 3 deg on each side: its CV (7,946 %) and SI
     (+44,255 %) were printed; the toe-off angle, about −30 ± 8 deg on both, keeps them."""
@@ -91,7 +134,7 @@ def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -
     for side in by_label["Turning angle"][2:4]:
         mean, sd = (float(x) for x in side.split(" ± "))
         assert abs(mean) <= sd
-    assert by_label["Turning angle"][5:] == ["–", "–"]
+    assert by_label["Turning angle"][5:] == ["—", "—"]
     assert "Arm swing" not in by_label  # insoles have no arm units: not measured, not listed
     toe_off = by_label["Toe-off angle"]
     assert float(toe_off[5]) > 10 and float(toe_off[6]) < 0  # left −32, right −27 deg
@@ -119,21 +162,30 @@ def test_gait_prints_the_freezing_episodes(tmp_path: Path) -> None:
     assert float(found[3]) == pytest.approx(max(durations), abs=0.05)
 
 
-def test_gait_on_accelerometers_alone_prints_the_steps_values(data_dir: Path) -> None:
+def test_gait_on_accelerometers_alone_prints_the_steps_values(
+    data_dir: Path, tmp_path: Path
+) -> None:
     """Daphnet S02R01 (ankle, thigh and trunk accelerometers): no stride table, the steps'
-    walking time and cadence with their units on the values line (as ``--json`` gives them),
-    the warning saying what was and was not measured, and no "no walking bout" line."""
+    walking time (to a tenth of a second) and cadence (to a tenth) with their units on the
+    values line (as ``--json`` gives them), the warning saying what was and was not
+    measured, and no "no walking bout" line; ``--out`` warns that the stride table it writes
+    holds its header only."""
     path = require(data_dir / "gait" / "daphnet_fog" / "S02R01.txt.gz")
     device = Path(__file__).resolve().parents[2] / "benchmarks" / "devices" / "daphnet-fog.yaml"
-    result = invoke("gait", path, "--device", device)
+    out = tmp_path / "strides.csv"
+    result = invoke("gait", path, "--device", device, "--out", out)
     assert result.exit_code == 0, result.stderr
     overall = json.loads(invoke("gait", path, "--device", device, "--json").stdout)["overall"]
     got = {r["name"]: r["value"] for r in overall["rows"]}
     assert "No stride parameter measured." in result.stdout
     line = next(x for x in result.stdout.splitlines() if x.startswith("Measured strides 0"))
-    assert f"Cadence (from steps, sides unknown) {got['step_cadence_spm']:.4g} steps/min" in line
-    assert f"Walking time {got['walking_time_s']:.4g} s" in line
-    assert f"Steps in walking bouts (sides unknown) {got['n_steps']:.4g}" in line
+    assert f"Cadence (from steps, sides unknown) {got['step_cadence_spm']:.1f} steps/min" in line
+    assert f"Walking time {got['walking_time_s']:.1f} s" in line
+    assert f"Steps in walking bouts (sides unknown) {got['n_steps']:.0f};" in line
+    assert f"no stride was found, so {out} holds the stride table's header only" in " ".join(
+        result.stderr.split()
+    )
+    assert len(out.read_text().splitlines()) == 1  # the header: no stride row
     assert got["n_steps"] > 300 and "Turns" not in line
     assert (
         "Trunk: 737 steps found without a gyroscope, so their sides are unknown: cadence "

@@ -22,7 +22,7 @@ def _check(result: GaitResult) -> None:
         assert (info.label, info.unit) == STRIDE_PARAMETERS[name][:2], name
     for row in result.overall.rows():
         expected = RECORDING_VALUES[row["name"]]
-        assert (row["label"], row["unit"], row["description"]) == expected, row["name"]
+        assert (row["label"], row["unit"], row["description"]) == expected[:3], row["name"]
 
 
 def test_the_catalogue_names_the_units_a_gaitwatch_walk_gives(walk_gait: GaitResult) -> None:

@@ -3,12 +3,15 @@ before the recording is read, and leaves nothing behind."""
 
 from __future__ import annotations
 
+import html as html_lib
+import re
 from pathlib import Path
 
 import pypdf
 import pytest
 
 from gaitscope.cli import run
+from tests.cli.runner import invoke
 
 PATIENT = "id: P-017\nname: Jane Doe\nage: 74\nsex: female\nsession_date: 2026-11-30\n"
 
@@ -77,3 +80,42 @@ def test_an_existing_report_needs_force(walk_file: Path, tmp_path: Path, capsys)
     assert out.read_text() == "old"
     assert run(["report", str(walk_file), "-o", str(out), "--force"]) == 0
     assert out.read_text().startswith("<!DOCTYPE html>")
+
+
+def _report_rows(text: str) -> dict[str, list[str]]:
+    """The report's summary rows: label → its cells (mean ± SD per side, CV, SI), the flags
+    (▼/▲) left out."""
+    out = {}
+    for label, cells in re.findall(
+        r"<tr><td>([^<]+)</td><td>[^<]*</td>\s*((?:<td class=\"num[^\"]*\">[^<]*</td>){5})", text
+    ):
+        found = re.findall(r"<td class=\"num[^\"]*\">([^<]*)</td>", cells)
+        out[html_lib.unescape(label)] = [
+            html_lib.unescape(c).removesuffix(" ▼").removesuffix(" ▲") for c in found
+        ]
+    return out
+
+
+def test_the_report_writes_the_numbers_as_the_cli_does(walk_file: Path, tmp_path: Path) -> None:
+    """The same recording: every summary cell and recording value of ``gaitscope gait`` reads
+    the same in the report's HTML."""
+    cli = invoke("gait", walk_file)
+    assert cli.exit_code == 0, cli.stderr
+    out = tmp_path / "walk.html"
+    assert run(["report", str(walk_file), "-o", str(out)]) == 0
+    text = out.read_text()
+    report = _report_rows(text)
+    table = [line.split("\t") for line in cli.stdout.splitlines() if "\t" in line][1:]
+    assert len(table) > 10
+    for row in table:
+        assert report[row[0]] == row[2:], row[0]
+    assert len(report["Stride time"][2].split(" ± ")[0].split(".")[1]) == 3
+    values = next(x for x in cli.stdout.splitlines() if x.startswith("Measured strides"))
+    recording = text[text.index("<h3>The recording</h3>") :]
+    labels = re.findall(r"<th>([^<]+)</th>", recording.split("</tr>")[0])
+    cells = re.findall(r"<td class=\"num\">([^<]*)</td>", recording.split("</tr>")[1])
+    shown = {html_lib.unescape(k): html_lib.unescape(v) for k, v in zip(labels, cells, strict=True)}
+    assert shown["Walking time"].endswith(" s") and "Walking time" in values
+    for label, value in shown.items():
+        if value != "—":
+            assert f"{label} {value}" in values, label

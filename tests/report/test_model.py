@@ -144,7 +144,7 @@ def test_flags_and_findings_follow_the_bands(walk: Session, patient) -> None:
     both = cadence.both.mean
     assert both is not None and both < 120  # the simulated walker: about 105 steps/min
     assert cadence.left.flag == cadence.right.flag == cadence.both.flag == "low"
-    assert f"Cadence {both:.3g} steps/min (both sides) is below the band 120–140" in " ".join(
+    assert f"Cadence {both:.1f} steps/min (both sides) is below the band 120–140" in " ".join(
         model.findings
     )
     stride = model.row("stride_time")
@@ -180,7 +180,7 @@ def test_default_bands_flag_the_slow_simulated_walker(walk: Session, patient) ->
     assert speed.band is not None and speed.band.low == 1.0 and speed.band.source == "cesari2005"
     mean = speed.both.mean
     assert mean is not None and mean < 1.0 and speed.both.flag == "low"
-    assert model.findings[0].startswith(f"Gait speed {mean:.3g} m/s (both sides) is below")
+    assert model.findings[0].startswith(f"Gait speed {mean:.2f} m/s (both sides) is below")
 
 
 def test_a_recording_without_gait_says_so(standing: Session) -> None:
@@ -233,8 +233,7 @@ def test_curve_bands_are_drawn_behind_matching_curves(walk: Session, patient) ->
 
 
 def test_format_never_shows_an_exponent_for_large_values() -> None:
-    from gaitscope.report._format import sig, value_text
+    from gaitscope.report._format import sig
 
     assert sig(121.7, 2) == "122" and sig(1234.6) == "1235" and sig(0.0123) == "0.0123"
     assert sig(105.2) == "105" and sig(2.345, 2) == "2.3"
-    assert value_text(2.1, "%") == "2.1 %" and value_text(None, "m") == "–"

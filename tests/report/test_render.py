@@ -46,9 +46,9 @@ def test_the_pdf_opens_with_the_summary_values_as_text(
     assert compared.header.sha256 in first.replace("\n", "")
     cadence = compared.row("cadence")
     assert cadence.both.mean is not None and cadence.both.sd is not None
-    assert f"{cadence.both.mean:.3g} ± {cadence.both.sd:.2g}" in first
+    assert f"{cadence.both.mean:.1f} ± {cadence.both.sd:.1f}" in first  # steps/min: a tenth
     speed = compared.row("gait_speed").left
-    assert f"{speed.mean:.3g} ± {speed.sd:.2g}" in first
+    assert f"{speed.mean:.2f} ± {speed.sd:.2f}" in first  # m/s: two decimals
     for section in ("Comparison with a second session", "Curves over the gait cycle",
                     "Turns and walking bouts", "Data quality", "Methods"):  # fmt: skip
         assert section in text
@@ -136,9 +136,11 @@ def test_html_and_pdf_show_the_same_digits(
     html: str, pdf: pypdf.PdfReader, compared: ReportModel
 ) -> None:
     text = _text(pdf)
-    for parameter in ("cadence", "stride_time", "knee_rom"):
+    # the gait layer's decimals, written out by hand: cadence and angles to a tenth, a stride
+    # time to the millisecond
+    for parameter, decimals in (("cadence", 1), ("stride_time", 3), ("knee_rom", 1)):
         v = compared.row(parameter).right
-        cell = f"{v.mean:.3g} ± {v.sd:.2g}"
+        cell = f"{v.mean:.{decimals}f} ± {v.sd:.{decimals}f}"
         assert cell in html and cell in text
     for finding in compared.findings:
         assert finding in html

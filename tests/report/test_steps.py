@@ -33,7 +33,7 @@ def test_a_report_of_steps_whose_sides_are_unknown(walk: Session) -> None:
     cadence = steps.gait.value("step_cadence_spm")
     (finding,) = model.findings
     assert finding.startswith("Walking was found from steps whose sides are unknown")
-    assert f"cadence {cadence:.0f} steps/min" in finding and "No stride parameter" in finding
+    assert f"cadence {cadence:.1f} steps/min" in finding and "No stride parameter" in finding
     (bout,) = model.bouts  # one bout of the whole walk (no turn splits it without a gyroscope)
     assert bout.n_strides == 0 and bout.n_steps > 60
     html = render_html(model)
@@ -43,8 +43,8 @@ def test_a_report_of_steps_whose_sides_are_unknown(walk: Session) -> None:
     row = re.search(r"<th>Distance \[m\]</th></tr>\s*<tr>(.*?)</tr>", html, re.S)
     assert row is not None
     cells = re.findall(r"<td[^>]*>(.*?)</td>", row.group(1))
-    assert cells[3:7] == ["0", str(bout.n_steps), "–", "–"], cells  # strides, steps, L/R, turning
+    assert cells[3:7] == ["0", str(bout.n_steps), "—", "—"], cells  # strides, steps, L/R, turning
     text = "".join(p.extract_text() for p in pypdf.PdfReader(io.BytesIO(render_pdf(model))).pages)
     text = re.sub(r"\s+", " ", text)  # the table's headers wrap
     assert "Cadence (from steps, sides unknown)" in text and "Parameters per side" not in text
-    assert f" 0 {bout.n_steps} – – " in text  # the bout's strides, steps, left/right, turning
+    assert f" 0 {bout.n_steps} — — " in text  # the bout's strides, steps, left/right, turning

@@ -115,6 +115,29 @@ def test_the_summary_and_tables_are_the_librarys(client, walked, expected) -> No
     assert r.status_code == 400 and "strides, events" in r.json()["detail"]
 
 
+def test_the_payload_carries_the_decimals_each_value_is_shown_with(client, walked) -> None:
+    """The app writes what the library says: each summary line, overall value and table
+    column carries its decimals (a stride time to the millisecond, a walking time and a
+    bout's duration to a tenth of a second, a stride length to the centimetre)."""
+    sid = walked["id"]
+    summary = client.get(f"/api/sessions/{sid}/gait").json()
+    lines = {line["parameter"]: line for line in summary["lines"]}
+    assert lines["stride_time"]["decimals"] == 3
+    assert lines["stride_length"]["decimals"] == 2
+    assert lines["cadence"]["decimals"] == 1 and lines["knee_rom"]["decimals"] == 1
+    assert {line["percent_decimals"] for line in lines.values()} == {1}
+    overall = {r["name"]: r["decimals"] for r in summary["overall"]["rows"]}
+    assert overall["walking_time_s"] == 1 and overall["n_strides"] == 0
+    assert overall["cadence_spm"] == 1 and overall["gait_speed_m_s"] == 2
+    strides = client.get(f"/api/sessions/{sid}/gait/tables/strides").json()
+    columns = {c["name"]: c["decimals"] for c in strides["columns"]}
+    assert columns["stride_time"] == 3 and columns["ic_s"] == 3 and columns["side"] is None
+    bouts = client.get(f"/api/sessions/{sid}/gait/tables/bouts").json()
+    columns = {c["name"]: c["decimals"] for c in bouts["columns"]}
+    assert columns["duration_s"] == 1 and columns["start_s"] == 1
+    assert columns["cadence_spm"] == 1 and columns["n_strides"] == 0
+
+
 def test_cycles_parameters_catalogue_and_warnings(client, walked, expected) -> None:
     sid = walked["id"]
     cycles = {c["id"]: c for c in client.get(f"/api/sessions/{sid}/gait/cycles").json()}

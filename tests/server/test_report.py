@@ -45,7 +45,7 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
     model = report.build(expected)
     value = model.row("cadence").both.mean
     assert value is not None
-    assert f"{value:.3g} ±" in html
+    assert f"{value:.1f} ±" in html
 
     r = client.post(
         f"/api/sessions/{sid}/report", json={**body, "format": "pdf", "anonymise": True}
@@ -54,8 +54,8 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
     pdf = pypdf.PdfReader(io.BytesIO(r.content))
     text = "".join(page.extract_text() for page in pdf.pages)
     assert len(pdf.pages) >= 1 and "P-017" in text and "Jane Doe" not in text
-    # the summary's cadence row: left, right, both mean ± SD (typst wraps the unit)
-    assert re.search(rf"Cadence steps/\s*min\s*\S+ ± \S+ \S+ ± \S+ {value:.3g} ±", text)
+    # the summary's cadence row: left, right, both mean ± SD (typst wraps the unit), to a tenth
+    assert re.search(rf"Cadence steps/\s*min\s*\S+ ± \S+ \S+ ± \S+ {value:.1f} ±", text)
 
 
 def test_a_second_session_is_put_beside_the_first(client, walked) -> None:

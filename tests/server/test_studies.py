@@ -77,6 +77,11 @@ def test_a_study_never_run_names_its_values_units_and_labels(
     assert values["stride_length_cv_pct"] == ("Stride length CV", "%")
     assert values["stride_time_n"] == ("Stride time: strides", "")
     assert values["n_strides"] == ("Measured strides", "")
+    # each with the decimals the app shows it with (the gait layer's rule)
+    decimals = {v["name"]: v["decimals"] for v in body["values"]}
+    assert decimals["stride_time_mean"] == 3 and decimals["stride_length_mean"] == 2
+    assert decimals["stride_length_cv_pct"] == 1 and decimals["stride_time_n"] == 0
+    assert decimals["walking_time_s"] == 1 and decimals["cadence_spm"] == 1
 
 
 def test_a_study_recording_opens_through_the_normal_load(

@@ -19,12 +19,17 @@ from gaitscope.cli._process import _config as processing_config
 from gaitscope.cli._process import run_with_progress
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait import (
+    MISSING,
     GaitConfig,
     GaitResult,
     analyse,
     gait_config,
     list_algorithms,
+    mean_sd_text,
+    number_text,
+    signed_text,
     summary_lines,
+    value_text,
     write_strides,
 )
 
@@ -32,24 +37,21 @@ from gaitscope.gait import (
 gait_app = typer.Typer()
 
 
-def _num(value: float | None) -> str:
-    return "–" if value is None else f"{value:.3g}"
-
-
 def _print_summary(result: GaitResult) -> None:
+    # every number as gait._display writes it (the report and the app write the same)
     rows = []
     for line in (line for line in summary_lines(result.summary) if line.measured):
         cells = [
-            f"{_num(s.mean)} ± {_num(s.sd)}" if s is not None and s.n else "–"
+            mean_sd_text(s.mean, s.sd, line.decimals) if s is not None and s.n else MISSING
             for s in (line.left, line.right, line.both)
         ]
-        si = line.symmetry_index_pct
         cv = line.both.cv_pct if line.both is not None else None
-        rows.append([line.label, line.unit, *cells, _num(cv), "–" if si is None else f"{si:+.1f}"])
+        si = signed_text(line.symmetry_index_pct, line.percent_decimals)
+        rows.append([line.label, line.unit, *cells, number_text(cv, line.percent_decimals), si])
     if not rows:
         console.print("No stride parameter measured.", highlight=False)
     overall = "; ".join(
-        f"{r['label']} {r['value']:.4g}{' ' + r['unit'] if r['unit'] else ''}"
+        f"{r['label']} {value_text(r['value'], r['decimals'], r['unit'])}"
         for r in result.overall.rows()
         if r["value"] is not None
     )
@@ -57,9 +59,9 @@ def _print_summary(result: GaitResult) -> None:
         print_table(["parameter", "unit", "left", "right", "both", "CV %", "SI %"], rows)
         console.print(
             "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: "
-            "symmetry index 100·(R − L)/(0.5·(R + L)); –: not measured, or a mean within one SD "
-            "of zero (CV and SI mean nothing there); parameters no stride measured are not "
-            "listed.",
+            f"symmetry index 100·(R − L)/(0.5·(R + L)); {MISSING}: not measured, or a mean "
+            "within one SD of zero (CV and SI mean nothing there); parameters no stride "
+            "measured are not listed.",
             highlight=False,
         )
     console.print(overall, highlight=False)
@@ -79,10 +81,15 @@ def _episode_lines(result: GaitResult) -> list[str]:
         longest = max(rows, key=lambda r: float(r["duration_s"]))
         total = sum(float(r["duration_s"]) for r in rows)
         name = "freezing-of-gait" if kind == "freezing" else kind
+
+        def seconds(value: float, column: str) -> str:
+            return value_text(value, table.decimals_of(column) or 0, "s")
+
         lines.append(
-            f"{len(rows)} {name} episode{'s' if len(rows) != 1 else ''}, {total:.1f} s in all "
-            f"(longest {float(longest['duration_s']):.1f} s from {float(longest['start_s']):.1f} "
-            "s; --json lists them)"
+            f"{len(rows)} {name} episode{'s' if len(rows) != 1 else ''}, "
+            f"{seconds(total, 'duration_s')} in all (longest "
+            f"{seconds(longest['duration_s'], 'duration_s')} from "
+            f"{seconds(longest['start_s'], 'start_s')}; --json lists them)"
         )
     return lines
 
@@ -144,6 +151,13 @@ def gait_command(
     rec = load(file, device, recording, quiet=as_json)
     result = analyse(run_with_progress(rec, proc, as_json), cfg)
     if out is not None:
+        if len(result.strides) == 0:
+            err_console.print(
+                f"[yellow]warning:[/yellow] no stride was found, so {escape(str(out))} holds "
+                "the stride table's header only (bouts of steps whose sides are unknown have "
+                "no strides; --json gives their values)",
+                highlight=False, soft_wrap=True, markup=True,
+            )  # fmt: skip
         write_strides(
             out, result, metadata=recording_metadata(rec), overwrite=force,
             csv_metadata=csv_metadata,

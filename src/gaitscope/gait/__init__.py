@@ -20,6 +20,17 @@ from gaitscope.gait._analyse import analyse, analyse_units
 from gaitscope.gait._catalogue import GaitEntry, cycle_entry_id, gait_catalogue, stride_entry_id
 from gaitscope.gait._config import GaitConfig, GaitPlan
 from gaitscope.gait._cycles import CYCLE_POINTS, normalise_cycles
+from gaitscope.gait._display import (
+    DURATION,
+    MISSING,
+    PERCENT_DECIMALS,
+    RATIO,
+    mean_sd_text,
+    number_text,
+    signed_text,
+    unit_decimals,
+    value_text,
+)
 from gaitscope.gait._export import (
     STRIDE_FORMATS,
     mat_variables,
@@ -72,13 +83,23 @@ from gaitscope.gait._types import (
     StrideFrame,
     Turn,
 )
-from gaitscope.gait._value_catalogue import RECORDING_VALUES, STRIDE_PARAMETERS, ValueInfo
+from gaitscope.gait._value_catalogue import (
+    RECORDING_VALUES,
+    STRIDE_PARAMETERS,
+    ValueInfo,
+    parameter_decimals,
+    recording_value_decimals,
+)
 
 __all__ = [
     "CYCLE_POINTS",
+    "DURATION",
     "ENTRY_POINT_GROUP",
     "EVENT_KINDS",
     "FAMILIES",
+    "MISSING",
+    "PERCENT_DECIMALS",
+    "RATIO",
     "RECORDING_VALUES",
     "STRIDE_FORMATS",
     "STRIDE_PARAMETERS",
@@ -118,17 +139,24 @@ __all__ = [
     "get_algorithm",
     "list_algorithms",
     "mat_variables",
+    "mean_sd_text",
     "normalise_cycles",
+    "number_text",
+    "parameter_decimals",
     "plugin_errors",
     "process_with_gait",
+    "recording_value_decimals",
     "register",
     "reload_plugins",
+    "signed_text",
     "stride_entry_id",
     "summary_json",
     "summary_lines",
     "symmetry",
     "symmetry_means_something",
+    "unit_decimals",
     "units_from_result",
+    "value_text",
     "write_strides",
     "write_summary",
 ]

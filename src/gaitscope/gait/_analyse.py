@@ -41,6 +41,7 @@ from gaitscope.gait._types import (
     StrideFrame,
     Turn,
 )
+from gaitscope.gait._value_catalogue import parameter_decimals
 
 if TYPE_CHECKING:
     from gaitscope.pipeline import ProcessingConfig, Result
@@ -406,6 +407,7 @@ def _analyse_events(
     table = Table(
         {**base, **values}, stride_units, descriptions,
         {"sources": {s: src.label for s, src in sources.items()}},
+        {k: parameter_decimals(k, u) for k, u in col_units.items()},
     )  # fmt: skip
     straight = measured & ~strides.turning
     every = {**events, **{(s.events.unit, s.events.algorithm): s.events for s in sources.values()}}

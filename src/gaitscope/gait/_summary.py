@@ -17,6 +17,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from gaitscope.gait._display import RATIO
 from gaitscope.gait._table import Table
 from gaitscope.gait._types import FloatArray
 
@@ -25,6 +26,11 @@ SUMMARY_COLUMNS = [
     "symmetry_index_pct", "symmetry_ratio",
 ]  # fmt: skip
 SUMMARY_UNITS = {"cv_pct": "%", "symmetry_index_pct": "%"}
+#: The summary's decimals where not its columns' units': the statistics in each row's unit
+#: differ per row (a summary line carries its own, :class:`gaitscope.gait.SummaryLine`).
+SUMMARY_DECIMALS: dict[str, int | None] = {
+    "mean": None, "sd": None, "median": None, "symmetry_ratio": RATIO,
+}  # fmt: skip
 #: The sides of the summary's rows, in their order.
 SUMMARY_SIDES = ("left", "right", "both")
 SUMMARY_DESCRIPTIONS = {
@@ -96,7 +102,7 @@ def summarise(
         return Table(
             {c: np.zeros(0, dtype=object if c in ("parameter", "label", "unit", "side") else float)
              for c in SUMMARY_COLUMNS},
-            dict(SUMMARY_UNITS), dict(SUMMARY_DESCRIPTIONS),
+            dict(SUMMARY_UNITS), dict(SUMMARY_DESCRIPTIONS), decimals=dict(SUMMARY_DECIMALS),
         )  # fmt: skip
     numbers = np.array([row[1:] for row in stats], dtype=np.float64).reshape(n_rows, 4)
     pairs = np.array(asym, dtype=np.float64).reshape(-1, 2, 3)
@@ -111,4 +117,6 @@ def summarise(
         "symmetry_index_pct": pairs[:, 0, :].reshape(-1).copy(),
         "symmetry_ratio": pairs[:, 1, :].reshape(-1).copy(),
     }  # fmt: skip
-    return Table(columns, dict(SUMMARY_UNITS), dict(SUMMARY_DESCRIPTIONS))
+    return Table(
+        columns, dict(SUMMARY_UNITS), dict(SUMMARY_DESCRIPTIONS), decimals=dict(SUMMARY_DECIMALS)
+    )

@@ -13,6 +13,9 @@ they are left out (``None``) by one rule, stated here once:
 * the symmetry index and ratio are shown when both side means are shown by that rule and
   have the same sign (a ratio of means of opposite sign, or an index over their near-zero
   average, is no asymmetry).
+
+Each line carries the decimals its means and SDs are written with and those of its CV and
+symmetry index, by :mod:`gaitscope.gait._display`'s rule (the app writes what it is given).
 """
 
 from __future__ import annotations
@@ -21,8 +24,10 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from gaitscope.gait._display import PERCENT_DECIMALS
 from gaitscope.gait._summary import SUMMARY_SIDES
 from gaitscope.gait._table import Table
+from gaitscope.gait._value_catalogue import parameter_decimals
 
 
 def _finite(x: Any) -> float | None:
@@ -62,7 +67,8 @@ class SideStats:
 @dataclass(frozen=True)
 class SummaryLine:
     """One parameter as shown: each side's statistics and the asymmetry of the side means
-    (``None`` where it means nothing, or where a side has no stride)."""
+    (``None`` where it means nothing, or where a side has no stride); ``decimals``: of its
+    means and SDs, ``percent_decimals``: of its CVs and symmetry index."""
 
     parameter: str
     label: str
@@ -72,6 +78,8 @@ class SummaryLine:
     both: SideStats | None
     symmetry_index_pct: float | None
     symmetry_ratio: float | None
+    decimals: int
+    percent_decimals: int = PERCENT_DECIMALS
 
     @property
     def measured(self) -> bool:
@@ -104,16 +112,18 @@ def summary_lines(summary: Table) -> list[SummaryLine]:
             and symmetry_means_something(left.mean, left.sd, right.mean, right.sd)
         )
         first = next(iter(rows.values()))
+        unit = str(first["unit"])
         lines.append(
             SummaryLine(
                 parameter=parameter,
                 label=str(first["label"]),
-                unit=str(first["unit"]),
+                unit=unit,
                 left=left,
                 right=right,
                 both=stats["both"],
                 symmetry_index_pct=_finite(both_row.get("symmetry_index_pct")) if shown else None,
                 symmetry_ratio=_finite(both_row.get("symmetry_ratio")) if shown else None,
+                decimals=parameter_decimals(parameter, unit),
             )
         )
     return lines

@@ -4,7 +4,9 @@ A :class:`Table` is a set of equal-length columns, each with a unit and a descri
 provenance). It converts to pyarrow (``to_arrow()``, or any library reading the Arrow
 PyCapsule interface: ``pyarrow.table(t)``, ``polars.DataFrame(t)``), to pandas
 (``to_pandas()``, needs pandas), to JSON-friendly rows, and writes CSV and Parquet files
-atomically. Each Arrow field carries ``unit`` and ``description`` in its metadata.
+atomically. Each Arrow field carries ``unit`` and ``description`` in its metadata. A numeric
+column also says how many decimals it is shown with (:meth:`Table.decimals_of`, by the rule of
+:mod:`gaitscope.gait._display`); its JSON form carries them for the app.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from numpy.typing import NDArray
 
 from gaitscope._io import atomic_path, write_text_atomic
 from gaitscope.exceptions import GaitScopeError
+from gaitscope.gait._display import unit_decimals
 
 if TYPE_CHECKING:
     import pyarrow as pa
@@ -41,12 +44,17 @@ class Table:
         Column name → what the column holds and which algorithm made it.
     metadata
         JSON-friendly table-level description (source, algorithms and parameters).
+    decimals
+        Column name → the decimals it is shown with, where they are not its unit's (a bout's
+        duration in s: 1; see :meth:`decimals_of`); None where they differ per row (the
+        summary's means, in each row's unit).
     """
 
     columns: dict[str, NDArray[Any]]
     units: dict[str, str] = field(default_factory=dict)
     descriptions: dict[str, str] = field(default_factory=dict)
     metadata: dict[str, Any] = field(default_factory=dict)
+    decimals: dict[str, int | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         lengths = {name: len(values) for name, values in self.columns.items()}
@@ -84,7 +92,19 @@ class Table:
             dict(self.units),
             dict(self.descriptions),
             dict(self.metadata),
+            dict(self.decimals),
         )
+
+    def decimals_of(self, name: str) -> int | None:
+        """The decimals column ``name`` is shown with: the table's where it says, else its
+        unit's (:mod:`gaitscope.gait._display`); None for a text or boolean column, or where
+        they differ per row."""
+        values = self[name]
+        if values.dtype == object or values.dtype == bool:
+            return None
+        if name in self.decimals:
+            return self.decimals[name]
+        return unit_decimals(self.units.get(name, ""))
 
     def rows(self) -> list[dict[str, Any]]:
         """One JSON-friendly dict per row (NaN as None)."""
@@ -92,13 +112,14 @@ class Table:
         return [dict(zip(cols, values, strict=True)) for values in zip(*cols.values(), strict=True)]
 
     def to_json(self) -> dict[str, Any]:
-        """Columns with their units and descriptions, and the rows."""
+        """Columns with their units, descriptions and decimals, and the rows."""
         return {
             "columns": [
                 {
                     "name": k,
                     "unit": self.units.get(k, ""),
                     "description": self.descriptions.get(k, ""),
+                    "decimals": self.decimals_of(k),
                 }
                 for k in self.columns
             ],
@@ -238,6 +259,7 @@ def table_from_rows(
     units: Mapping[str, str] | None = None,
     descriptions: Mapping[str, str] | None = None,
     metadata: Mapping[str, Any] | None = None,
+    decimals: Mapping[str, int | None] | None = None,
 ) -> Table:
     """A table from row dicts with the columns ``names`` (in that order)."""
     columns: dict[str, NDArray[Any]] = {}
@@ -255,4 +277,7 @@ def table_from_rows(
             columns[name] = np.zeros(0)
         else:
             columns[name] = np.array([np.nan if v is None else v for v in values], dtype=np.float64)
-    return Table(columns, dict(units or {}), dict(descriptions or {}), dict(metadata or {}))
+    return Table(
+        columns, dict(units or {}), dict(descriptions or {}), dict(metadata or {}),
+        dict(decimals or {}),
+    )  # fmt: skip

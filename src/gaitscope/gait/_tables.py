@@ -11,9 +11,10 @@ from typing import Any
 
 import numpy as np
 
+from gaitscope.gait._display import CLOCK_DECIMALS, DISTANCE, FRACTION
 from gaitscope.gait._table import Table, table_from_rows
 from gaitscope.gait._types import Episodes, Events, StepBouts, StrideFrame, Turn
-from gaitscope.gait._value_catalogue import RECORDING_VALUES
+from gaitscope.gait._value_catalogue import RECORDING_VALUES, recording_value_decimals
 
 
 def events_table(events: Mapping[tuple[str, str], Events], used: set[str]) -> Table:
@@ -83,9 +84,9 @@ def turns_table(turns: list[Turn]) -> Table:
     if not rows:
         return Table(
             {n: np.zeros(0, dtype=object if n in ("direction", "unit", "algorithm") else float)
-             for n in names}, units, descriptions,
+             for n in names}, units, descriptions, decimals=dict(CLOCK_DECIMALS),
         )  # fmt: skip
-    return table_from_rows(rows, names, units, descriptions)
+    return table_from_rows(rows, names, units, descriptions, decimals=CLOCK_DECIMALS)
 
 
 def episodes_table(episodes: list[Episodes]) -> Table:
@@ -96,12 +97,13 @@ def episodes_table(episodes: list[Episodes]) -> Table:
         for group in episodes for e in group.episodes
     ]  # fmt: skip
     units = {"start_s": "s", "end_s": "s", "duration_s": "s"}
+    decimals: dict[str, int | None] = {**CLOCK_DECIMALS, "score": FRACTION}
     if not rows:
         return Table(
             {n: np.zeros(0, dtype=object if n in ("kind", "unit", "algorithm") else float)
-             for n in names}, units, dict(EPISODE_DESCRIPTIONS),
+             for n in names}, units, dict(EPISODE_DESCRIPTIONS), decimals=decimals,
         )  # fmt: skip
-    return table_from_rows(rows, names, units, dict(EPISODE_DESCRIPTIONS))
+    return table_from_rows(rows, names, units, dict(EPISODE_DESCRIPTIONS), decimals=decimals)
 
 
 #: What the episodes table's columns hold (the app's and the exports' column help).
@@ -139,9 +141,7 @@ def bouts_table(
              "gait_speed_m_s": "m/s", "distance_m": "m"}  # fmt: skip
     if steps is not None:
         rows = [_step_bout_row(k, bout, steps) for k, bout in enumerate(bouts)]
-        if not rows:
-            return Table({n: np.zeros(0) for n in names}, units, dict(BOUT_DESCRIPTIONS))
-        return table_from_rows(rows, names, units, dict(BOUT_DESCRIPTIONS))
+        return _bouts_of(rows, names, units)
     speed = values.get("gait_speed")
     rows = []
     for k, bout in enumerate(bouts):
@@ -165,9 +165,17 @@ def bouts_table(
                 "gait_speed_m_s": v, "distance_m": v * (bout.end_s - bout.start_s),
             }
         )  # fmt: skip
+    return _bouts_of(rows, names, units)
+
+
+def _bouts_of(rows: list[dict[str, Any]], names: list[str], units: dict[str, str]) -> Table:
+    """The bouts table of ``rows`` (typed empty columns without)."""
+    decimals: dict[str, int | None] = {**CLOCK_DECIMALS, "distance_m": DISTANCE}
     if not rows:
-        return Table({n: np.zeros(0) for n in names}, units, dict(BOUT_DESCRIPTIONS))
-    return table_from_rows(rows, names, units, dict(BOUT_DESCRIPTIONS))
+        return Table(
+            {n: np.zeros(0) for n in names}, units, dict(BOUT_DESCRIPTIONS), decimals=decimals
+        )
+    return table_from_rows(rows, names, units, dict(BOUT_DESCRIPTIONS), decimals=decimals)
 
 
 def _steps_of_strides(strides: StrideFrame, inside: np.ndarray) -> int | float:
@@ -222,14 +230,22 @@ def overall_table(
         found["n_steps"] = float(dt.shape[0])
         if dt.shape[0]:
             found["step_cadence_spm"] = 60.0 / float(np.mean(dt))
-    # labels, units and definitions from the value catalogue, the one place they are written
+    # labels, units, definitions and decimals from the value catalogue, the one place they
+    # are written
     rows = [
         {"name": n, "label": info.label, "value": v, "unit": info.unit,
-         "description": info.description}
+         "description": info.description, "decimals": recording_value_decimals(n, info.unit)}
         for n, v in found.items()
         for info in (RECORDING_VALUES[n],)
     ]  # fmt: skip
     return table_from_rows(
-        rows, ["name", "label", "value", "unit", "description"],
-        descriptions={"description": "How the value is defined."},
-    )  # fmt: skip
+        rows, OVERALL_COLUMNS, descriptions=dict(OVERALL_DESCRIPTIONS), decimals={"value": None}
+    )
+
+
+#: The overall table's columns: one row per recording-level value.
+OVERALL_COLUMNS = ["name", "label", "value", "unit", "description", "decimals"]
+OVERALL_DESCRIPTIONS = {
+    "description": "How the value is defined.",
+    "decimals": "The decimals the value is shown with (gaitscope.gait._display).",
+}

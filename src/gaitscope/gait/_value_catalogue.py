@@ -14,14 +14,19 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from gaitscope.gait._display import DISTANCE, DURATION, FRACTION, unit_decimals
+
 
 class ValueInfo(NamedTuple):
-    """What a gait value is called, the unit it is in ("" when a count or a ratio) and how it
-    is defined (shown beside the value: a clinician must know which cadence a number is)."""
+    """What a gait value is called, the unit it is in ("" when a count or a ratio), how it
+    is defined (shown beside the value: a clinician must know which cadence a number is) and
+    the decimals it is written with where they are not its unit's (None: its unit's; the
+    rule is :mod:`gaitscope.gait._display`'s)."""
 
     label: str
     unit: str
     description: str = ""
+    decimals: int | None = None
 
 
 #: Per-stride parameters (stride-table columns) of the built-in estimators.
@@ -56,8 +61,8 @@ STRIDE_PARAMETERS: dict[str, ValueInfo] = {
     "heel_off_pct": ValueInfo("Heel off", "%"),
     "metatarsal_loading_s": ValueInfo("Metatarsal loading", "s"),
     "toe_loading_s": ValueInfo("Toe loading", "s"),
-    "heel_first": ValueInfo("Heel first", ""),
-    "rollover": ValueInfo("Heel-to-toe roll-over", ""),
+    "heel_first": ValueInfo("Heel first", "", decimals=FRACTION),
+    "rollover": ValueInfo("Heel-to-toe roll-over", "", decimals=FRACTION),
     "cop_progression": ValueInfo("CoP progression", "m"),
     "cop_ml_range": ValueInfo("CoP medio-lateral range", "m"),
 }
@@ -76,9 +81,14 @@ RECORDING_VALUES: dict[str, ValueInfo] = {
         "Periods of continuous walking: of strides, or, where no unit "
         "gives strides, of steps whose sides are unknown (see the steps' values).",
     ),
-    "walking_time_s": ValueInfo("Walking time", "s", "The walking bouts' durations, summed."),
+    "walking_time_s": ValueInfo(
+        "Walking time", "s", "The walking bouts' durations, summed.", decimals=DURATION
+    ),
     "distance_m": ValueInfo(
-        "Distance walked", "m", "Per bout, its duration times its mean stride speed; summed."
+        "Distance walked",
+        "m",
+        "Per bout, its duration times its mean stride speed; summed.",
+        decimals=DISTANCE,
     ),
     "n_turns": ValueInfo("Turns", "", "Turns found on the heading."),
     "cadence_spm": ValueInfo(
@@ -109,3 +119,17 @@ RECORDING_VALUES: dict[str, ValueInfo] = {
         "inside a bout are left out.",
     ),
 }
+
+
+def parameter_decimals(parameter: str, unit: str) -> int:
+    """The decimals a stride parameter is written with (``stride_time`` → 3, ``heel_first``
+    → 2): its entry's where it says, else its unit's (:mod:`gaitscope.gait._display`)."""
+    info = STRIDE_PARAMETERS.get(parameter)
+    return info.decimals if info is not None and info.decimals is not None else unit_decimals(unit)
+
+
+def recording_value_decimals(name: str, unit: str) -> int:
+    """The decimals a recording-level value is written with (``walking_time_s`` → 1,
+    ``cadence_spm`` → 1, ``n_strides`` → 0): its entry's where it says, else its unit's."""
+    info = RECORDING_VALUES.get(name)
+    return info.decimals if info is not None and info.decimals is not None else unit_decimals(unit)

@@ -15,7 +15,7 @@ import numpy as np
 
 from gaitscope._version import __version__
 from gaitscope.devices import unit_display_name
-from gaitscope.gait import GaitResult
+from gaitscope.gait import GaitResult, parameter_decimals
 from gaitscope.pipeline import Result
 from gaitscope.report._bands import BandChooser, flag
 from gaitscope.report._compare import comparison
@@ -127,6 +127,7 @@ def _summary(gait: GaitResult, bands: BandChooser) -> list[SummaryRow]:
                 core=name in CORE_PARAMETERS, left=values["left"], right=values["right"],
                 both=values["both"], symmetry_index_pct=si, symmetry_ratio=ratio, band=band,
                 cv_band=cv_band, symmetry_band=sym_band, symmetry_flag=flag(sym_value, sym_band),
+                decimals=parameter_decimals(name, both["unit"]),
             )
         )  # fmt: skip
     return rows
@@ -226,7 +227,13 @@ def _one(
     created: datetime,
 ) -> tuple[ReportModel, BandChooser]:
     overall = [
-        OverallValue(name=r["name"], label=r["label"], value=_num(r["value"]), unit=r["unit"])
+        OverallValue(
+            name=r["name"],
+            label=r["label"],
+            value=_num(r["value"]),
+            unit=r["unit"],
+            decimals=r["decimals"],
+        )
         for r in gait.overall.rows()
     ]
     speed = next((o.value for o in overall if o.name == "gait_speed_m_s"), None)
@@ -254,6 +261,14 @@ def _one(
         turns=_rows(gait.turns, TurnRow),
         bouts=_rows(gait.bouts, BoutRow),
         episodes=_rows(gait.episodes, EpisodeRow),
+        table_decimals={
+            name: {c: table.decimals_of(c) for c in table}
+            for name, table in (
+                ("turns", gait.turns),
+                ("bouts", gait.bouts),
+                ("episodes", gait.episodes),
+            )
+        },
         quality=quality(gait, processed),
         methods=_methods(gait, processed, command),
         has_gait=has_gait,

@@ -51,10 +51,13 @@ def comparison(this: ReportModel, other: ReportModel, normative: NormativeSet) -
                     change_kind=change.kind_label if change else None,
                     change_source=change.source if change else None,
                     exceeds=(abs(diff) >= change.value) if change and diff is not None else None,
+                    decimals=mine.decimals,
                 )
             )  # fmt: skip
     other_overall = {o.name: o.value for o in other.overall}
-    overall = [(o.label, o.unit, o.value, other_overall.get(o.name)) for o in this.overall]
+    overall = [
+        (o.label, o.unit, o.decimals, o.value, other_overall.get(o.name)) for o in this.overall
+    ]
     return Comparison(
         header=other.header, rows=rows, overall=overall, curves=other.curves,
         warnings=_warnings(this, other), citations=citations,

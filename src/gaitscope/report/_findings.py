@@ -9,8 +9,7 @@ the report, the band and its source key.
 from __future__ import annotations
 
 from gaitscope._words import counted
-from gaitscope.gait import GaitResult
-from gaitscope.report._format import value_text
+from gaitscope.gait import PERCENT_DECIMALS, RATIO, GaitResult, value_text
 from gaitscope.report._model import BandUse, OverallValue, SideValue, SummaryRow
 
 _WORD = {"low": "below", "high": "above"}
@@ -28,10 +27,10 @@ def _mean_sentence(row: SummaryRow) -> str | None:
     flagged = {s: v for s, v in sides.items() if v.flag is not None}
     if row.both.flag is not None and (len(flagged) == 2 or not flagged):
         assert row.both.flag is not None
-        return (f"{row.label} {value_text(row.both.mean, row.unit)} (both sides) is "
+        return (f"{row.label} {value_text(row.both.mean, row.decimals, row.unit)} (both sides) is "
                 f"{_WORD[row.both.flag]} {_band(band)}.")  # fmt: skip
     parts = [
-        f"{s} {value_text(v.mean, row.unit)} {_WORD[v.flag]}"  # type: ignore[index]
+        f"{s} {value_text(v.mean, row.decimals, row.unit)} {_WORD[v.flag]}"  # type: ignore[index]
         for s, v in flagged.items()
     ]
     if not parts:
@@ -56,15 +55,16 @@ def findings(
         if sentence:
             out.append(sentence)
         if row.cv_band is not None and row.both.cv_flag is not None:
+            cv = value_text(row.both.cv_pct, PERCENT_DECIMALS, "%")
             out.append(
-                f"{row.label} variability (CV {value_text(row.both.cv_pct, '%')}) is "
+                f"{row.label} variability (CV {cv}) is "
                 f"{_WORD[row.both.cv_flag]} {_band(row.cv_band)}."
             )
         if row.symmetry_band is not None and row.symmetry_flag is not None:
             ratio = row.symmetry_ratio
             out.append(
-                f"{row.label} is asymmetric: right/left ratio {value_text(ratio, '')} "
-                f"(SI {value_text(row.symmetry_index_pct, '%')}) is outside "
+                f"{row.label} is asymmetric: right/left ratio {value_text(ratio, RATIO, '')} "
+                f"(SI {value_text(row.symmetry_index_pct, PERCENT_DECIMALS, '%')}) is outside "
                 f"{_band(row.symmetry_band)}."
             )
     out.extend(_freezing(gait))
@@ -79,17 +79,22 @@ def _freezing(gait: GaitResult) -> list[str]:
     if not freezing:
         return []
     total = sum(float(e["duration_s"]) for e in freezing)
-    return [f"{counted(len(freezing), 'freezing-of-gait episode')}, {total:.1f} s in all."]
+    seconds = value_text(total, gait.episodes.decimals_of("duration_s") or 0, "s")
+    return [f"{counted(len(freezing), 'freezing-of-gait episode')}, {seconds} in all."]
 
 
 def _steps_sentence(overall: list[OverallValue]) -> str:
     """Walking from steps whose sides are unknown: what was measured, and what was not."""
-    got = {o.name: o.value for o in overall}
-    bouts, steps = int(got.get("n_bouts") or 0), int(got.get("n_steps") or 0)
-    walking, cadence = got.get("walking_time_s"), got.get("step_cadence_spm")
+    got = {o.name: o for o in overall}
+    bouts, steps = (int(got[n].value or 0) if n in got else 0 for n in ("n_bouts", "n_steps"))
+
+    def text(name: str) -> str:
+        o = got.get(name)
+        return value_text(None, 0, "") if o is None else value_text(o.value, o.decimals, o.unit)
+
     return (
         f"Walking was found from steps whose sides are unknown (a trunk unit without a "
         f"gyroscope): {counted(steps, 'step')} in {counted(bouts, 'walking bout')}, "
-        f"{value_text(walking, 's')} of walking, cadence {value_text(cadence, 'steps/min')}. "
+        f"{text('walking_time_s')} of walking, cadence {text('step_cadence_spm')}. "
         "No stride parameter and no left or right value: they need the steps' sides."
     )

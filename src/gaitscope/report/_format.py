@@ -1,4 +1,6 @@
-"""Number formatting of the report (the one place digits are chosen, for HTML and PDF)."""
+"""Number formatting of the report's normative bands (their limits come from the literature
+in its own precision: 3 significant digits). Gait values are written by the gait layer's
+rule (:mod:`gaitscope.gait._display`), as in the CLI and the app."""
 
 from __future__ import annotations
 
@@ -9,13 +11,3 @@ def sig(x: float, digits: int = 3) -> str:
     if abs(x) >= 10**digits:
         return f"{x:.0f}"
     return f"{x:.{digits}g}"
-
-
-def value_text(value: float | None, unit: str) -> str:
-    """A value with its unit, to 3 significant digits ("0.785 m/s", "2.1 %", "–")."""
-    if value is None:
-        return "–"
-    text = sig(value)
-    if unit == "%":
-        return f"{text} %"
-    return f"{text} {unit}" if unit else text

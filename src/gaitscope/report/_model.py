@@ -103,6 +103,7 @@ class SummaryRow(_Model):
     cv_band: BandUse | None = None
     symmetry_band: BandUse | None = None
     symmetry_flag: Flag | None = None
+    decimals: int = Field(description="Decimals of its means and SDs (gaitscope.gait._display).")
 
 
 class OverallValue(_Model):
@@ -112,6 +113,7 @@ class OverallValue(_Model):
     label: str
     value: float | None
     unit: str
+    decimals: int = Field(description="Decimals it is written with (gaitscope.gait._display).")
 
 
 class Normative(_Model):
@@ -286,6 +288,7 @@ class ComparisonRow(_Model):
     change_kind: str | None
     change_source: str | None
     exceeds: bool | None = Field(description="|difference| ≥ change (None: no change known).")
+    decimals: int = Field(description="Decimals of the values (gaitscope.gait._display).")
 
 
 class Comparison(_Model):
@@ -293,8 +296,8 @@ class Comparison(_Model):
 
     header: Header
     rows: list[ComparisonRow]
-    overall: list[tuple[str, str, float | None, float | None]] = Field(
-        description="(label, unit, this, other) of the recording-level values."
+    overall: list[tuple[str, str, int, float | None, float | None]] = Field(
+        description="(label, unit, decimals, this, other) of the recording-level values."
     )
     curves: list[Curve]
     warnings: list[str]
@@ -317,6 +320,11 @@ class ReportModel(_Model):
     quality: Quality
     methods: Methods
     comparison: Comparison | None = None
+    table_decimals: dict[str, dict[str, int | None]] = Field(
+        default_factory=dict,
+        description="Per table (turns, bouts, episodes), each column's decimals "
+        "(gaitscope.gait.Table.decimals_of).",
+    )
     has_gait: bool = Field(description="Whether any stride was found.")
     has_steps: bool = Field(
         default=False,

@@ -1,5 +1,6 @@
-"""The report model as display text: the one place numbers are formatted, so the HTML and
-the PDF show the same digits."""
+"""The report model as display text: the one place the report formats numbers, so the HTML
+and the PDF show the same digits — each gait value with the decimals the gait layer gives it
+(:mod:`gaitscope.gait._display`, as the CLI and the app write them; the model carries them)."""
 
 from __future__ import annotations
 
@@ -7,29 +8,23 @@ from typing import Any
 
 import yaml
 
-from gaitscope.gait import cv_means_something, symmetry_means_something
-from gaitscope.report._format import sig, value_text
+from gaitscope.gait import (
+    MISSING,
+    PERCENT_DECIMALS,
+    cv_means_something,
+    mean_sd_text,
+    number_text,
+    signed_text,
+    symmetry_means_something,
+    value_text,
+)
 from gaitscope.report._model import BandUse, Flag, ReportModel, SideValue, SummaryRow
 
 FLAG_TEXT = {"low": "▼", "high": "▲"}
 
 
-def _mean_sd(v: SideValue, unit: str) -> str:
-    if v.n == 0 or v.mean is None:
-        return "–"
-    sd = f" ± {sig(v.sd, 2)}" if v.sd is not None else ""
-    return f"{sig(v.mean)}{sd}"
-
-
-def _percent(x: float | None, *, signed: bool) -> str:
-    """A CV or SI: 2 significant digits, whole numbers from 100 % (a mean near 0), no -0.0."""
-    if x is None:
-        return "–"
-    if abs(x) >= 100:
-        return f"{x:+.0f}" if signed else f"{x:.0f}"
-    if abs(x) < 0.05:
-        return "0.0"
-    return f"{x:+.1f}" if signed else f"{x:.2g}"
+def _mean_sd(v: SideValue, decimals: int) -> str:
+    return MISSING if v.n == 0 else mean_sd_text(v.mean, v.sd, decimals)
 
 
 def _cell(text: str, flag: Flag | None = None) -> dict[str, Any]:
@@ -53,11 +48,11 @@ def _summary_row(r: SummaryRow) -> dict[str, Any]:
         "label": r.label,
         "unit": r.unit,
         "cells": [
-            _cell(_mean_sd(r.left, r.unit), r.left.flag),
-            _cell(_mean_sd(r.right, r.unit), r.right.flag),
-            _cell(_mean_sd(r.both, r.unit), r.both.flag),
-            _cell(_percent(cv, signed=False), r.both.cv_flag),
-            _cell(_percent(sym, signed=True), r.symmetry_flag),
+            _cell(_mean_sd(r.left, r.decimals), r.left.flag),
+            _cell(_mean_sd(r.right, r.decimals), r.right.flag),
+            _cell(_mean_sd(r.both, r.decimals), r.both.flag),
+            _cell(number_text(cv, PERCENT_DECIMALS), r.both.cv_flag),
+            _cell(signed_text(sym, PERCENT_DECIMALS), r.symmetry_flag),
         ],
         "n": f"{r.left.n}/{r.right.n}",
         "band": "; ".join(bands),
@@ -65,8 +60,9 @@ def _summary_row(r: SummaryRow) -> dict[str, Any]:
 
 
 def _seconds(x: float | None) -> str:
+    """The recording's duration ("12 min 5 s", "48.2 s")."""
     if x is None:
-        return "–"
+        return MISSING
     m, s = divmod(x, 60)
     return f"{int(m)} min {s:.0f} s" if m else f"{s:.1f} s"
 
@@ -75,25 +71,25 @@ def _header(h: Any) -> list[tuple[str, str]]:
     p = h.patient
     age = p.age_years()
     rows = [
-        ("Patient id", p.id or "–"),
-        ("Name", p.name or ("(removed)" if h.anonymised else "–")),
-        ("Age, sex", f"{age:g} y" if age is not None else "–"),
-        ("Session date", str(p.session_date) if p.session_date else "–"),
-        ("Condition", p.condition or "–"),
-        ("Clinician", p.clinician or ("(removed)" if h.anonymised else "–")),
-        ("Notes", p.notes or "–"),
+        ("Patient id", p.id or MISSING),
+        ("Name", p.name or ("(removed)" if h.anonymised else MISSING)),
+        ("Age, sex", f"{age:g} y" if age is not None else MISSING),
+        ("Session date", str(p.session_date) if p.session_date else MISSING),
+        ("Condition", p.condition or MISSING),
+        ("Clinician", p.clinician or ("(removed)" if h.anonymised else MISSING)),
+        ("Notes", p.notes or MISSING),
     ]
-    rows[2] = ("Age, sex", f"{rows[2][1]}, {p.sex or '–'}")
+    rows[2] = ("Age, sex", f"{rows[2][1]}, {p.sex or MISSING}")
     return rows
 
 
 def _recording(h: Any) -> list[tuple[str, str]]:
     return [
-        ("File", h.file_name or "–"),
+        ("File", h.file_name or MISSING),
         ("SHA-256", h.sha256),
         ("Device", f"{h.device_label} ({h.device_id})"),
-        ("Units", ", ".join(h.unit_name(u) for u in h.units) or "–"),
-        ("Recorded", h.start_time.replace("T", " ") if h.start_time else "–"),
+        ("Units", ", ".join(h.unit_name(u) for u in h.units) or MISSING),
+        ("Recorded", h.start_time.replace("T", " ") if h.start_time else MISSING),
         ("Duration", _seconds(h.duration_s)),
         ("GaitScope", h.gaitscope_version),
         ("Report built", h.created),
@@ -101,26 +97,11 @@ def _recording(h: Any) -> list[tuple[str, str]]:
 
 
 def _overall(model: ReportModel) -> list[tuple[str, str]]:
-    out = []
-    for o in model.overall:
-        if o.value is None:
-            text = "–"
-        elif o.unit == "":
-            text = f"{o.value:.0f}"
-        elif o.unit == "s":
-            text = _seconds(o.value)
-        else:
-            text = value_text(o.value, o.unit)
-        out.append((o.label, text))
-    return out
+    return [(o.label, value_text(o.value, o.decimals, o.unit)) for o in model.overall]
 
 
-def _signed(x: float | None) -> str:
-    return "–" if x is None else ("+" if x > 0 else "") + sig(x)
-
-
-def _triple(values: list[float | None]) -> str:
-    return " / ".join(value_text(v, "") for v in values)
+def _triple(values: list[float | None], decimals: int) -> str:
+    return " / ".join(number_text(v, decimals) for v in values)
 
 
 def _comparison(model: ReportModel) -> dict[str, Any] | None:
@@ -137,10 +118,12 @@ def _comparison(model: ReportModel) -> dict[str, Any] | None:
             only_here.append(p["label"])
             continue
         both = p["both"]
+        d = both.decimals
         rows.append({
-            "label": p["label"], "unit": p["unit"] or "–",
-            "this": _triple([r.this for r in sides]), "other": _triple([r.other for r in sides]),
-            "difference": " / ".join(_signed(r.difference) for r in sides),
+            "label": p["label"], "unit": p["unit"] or MISSING,
+            "this": _triple([r.this for r in sides], d),
+            "other": _triple([r.other for r in sides], d),
+            "difference": " / ".join(signed_text(r.difference, d) for r in sides),
             "change": f"{both.change:g} ({both.change_kind}, {both.change_source})"
             if both.change else "",
             "exceeds": {True: "yes", False: "no", None: ""}[both.exceeds],
@@ -152,7 +135,8 @@ def _comparison(model: ReportModel) -> dict[str, Any] | None:
         "rows": rows,
         "only_here": only_here,
         "overall": [
-            (label, value_text(a, unit), value_text(b, unit)) for label, unit, a, b in c.overall
+            (label, value_text(a, d, unit), value_text(b, d, unit))
+            for label, unit, d, a, b in c.overall
         ],
         "citations": c.citations,
     }
@@ -169,6 +153,14 @@ def view(model: ReportModel) -> dict[str, Any]:
     h = model.header
     q = model.quality
     m = model.methods
+    turns, bouts, episodes = (
+        model.table_decimals.get(t, {}) for t in ("turns", "bouts", "episodes")
+    )
+
+    def num(x: float | None, decimals: dict[str, int | None], column: str) -> str:
+        """A table's value with its column's decimals (the gait table's)."""
+        return number_text(x, decimals.get(column) or 0)
+
     return {
         "title": h.title,
         "anonymised": h.anonymised,
@@ -191,9 +183,9 @@ def view(model: ReportModel) -> dict[str, Any]:
         "turns": [
             [
                 str(t.turn + 1),
-                f"{t.start_s:.1f}",
-                f"{t.duration_s:.1f}",
-                "–" if t.angle_deg is None else f"{t.angle_deg:+.0f}",
+                num(t.start_s, turns, "start_s"),
+                num(t.duration_s, turns, "duration_s"),
+                signed_text(t.angle_deg, turns.get("angle_deg") or 0),
                 t.direction,
                 h.unit_name(t.unit),
             ]
@@ -202,20 +194,25 @@ def view(model: ReportModel) -> dict[str, Any]:
         "bouts": [
             [
                 str(b.bout + 1),
-                f"{b.start_s:.1f}",
-                f"{b.duration_s:.1f}",
+                num(b.start_s, bouts, "start_s"),
+                num(b.duration_s, bouts, "duration_s"),
                 str(b.n_strides),
-                "–" if b.n_steps is None else str(b.n_steps),
-                f"{b.n_left}/{b.n_right}" if b.n_strides else "–",  # steps: sides unknown
-                str(b.n_turning) if b.n_strides else "–",
-                value_text(b.cadence_spm, ""),
-                value_text(b.gait_speed_m_s, ""),
-                value_text(b.distance_m, ""),
+                MISSING if b.n_steps is None else str(b.n_steps),
+                f"{b.n_left}/{b.n_right}" if b.n_strides else MISSING,  # steps: sides unknown
+                str(b.n_turning) if b.n_strides else MISSING,
+                num(b.cadence_spm, bouts, "cadence_spm"),
+                num(b.gait_speed_m_s, bouts, "gait_speed_m_s"),
+                num(b.distance_m, bouts, "distance_m"),
             ]
             for b in model.bouts
         ],
         "episodes": [
-            [e.kind, f"{e.start_s:.1f}", f"{e.duration_s:.1f}", h.unit_name(e.unit)]
+            [
+                e.kind,
+                num(e.start_s, episodes, "start_s"),
+                num(e.duration_s, episodes, "duration_s"),
+                h.unit_name(e.unit),
+            ]
             for e in model.episodes
         ],
         "quality": {
@@ -231,13 +228,13 @@ def view(model: ReportModel) -> dict[str, Any]:
         },
         "methods": {
             "command": m.command,
-            "calibration": m.calibration_set or "–",
+            "calibration": m.calibration_set or MISSING,
             "calibration_files": [
                 f"{h.unit_name(u)} {s}: {f}"
                 for u, fs in m.calibration_files.items()
                 for s, f in fs.items()
             ],
-            "frame": m.frame or "–",
+            "frame": m.frame or MISSING,
             "orientation": [
                 f"{h.unit_name(unit)}: "
                 + "; ".join(
@@ -254,7 +251,7 @@ def view(model: ReportModel) -> dict[str, Any]:
                 width=90,
             ).strip(),
             "parameters": [
-                [p["label"], p["unit"] or "–", p["algorithm"], p["description"]]
+                [p["label"], p["unit"] or MISSING, p["algorithm"], p["description"]]
                 for p in m.parameters
             ],
             "versions": ", ".join(f"{k} {v}" for k, v in m.versions.items()),

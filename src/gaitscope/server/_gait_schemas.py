@@ -31,11 +31,14 @@ class GaitAlgorithmOut(_Out):
 
 
 class GaitColumnOut(_Out):
-    """A column of a gait table: its unit and what it holds (its provenance)."""
+    """A column of a gait table: its unit, what it holds (its provenance) and the decimals its
+    values are shown with (null: a text column, or decimals per row as in the overall
+    table's ``decimals`` column)."""
 
     name: str
     unit: str
     description: str
+    decimals: int | None
 
 
 class GaitTableOut(_Out):
@@ -125,6 +128,8 @@ class SummaryLineOut(_Out):
     both: SideStatsOut | None
     symmetry_index_pct: float | None
     symmetry_ratio: float | None
+    decimals: int = Field(description="Decimals of its means and SDs.")
+    percent_decimals: int = Field(description="Decimals of its CVs and symmetry index.")
 
 
 class GaitSummaryOut(_Out):

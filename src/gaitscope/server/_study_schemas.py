@@ -26,11 +26,13 @@ class StudyRunRequest(BaseModel):
 
 class StudyValueOut(_Out):
     """A numeric column of the study's summary table, its label and its unit (from the
-    results, else from the gait value catalogue: known before any recording is done)."""
+    results, else from the gait value catalogue: known before any recording is done) and the
+    decimals it is shown with (``gaitscope.study.value_decimals``)."""
 
     name: str
     label: str
     unit: str
+    decimals: int
 
 
 class StudyRecordingOut(_Out):

@@ -29,7 +29,7 @@ from gaitscope.study._run import (
     run_study,
     run_tasks,
 )
-from gaitscope.study._summary import ID_COLUMNS, summary_value_catalogue
+from gaitscope.study._summary import ID_COLUMNS, summary_value_catalogue, value_decimals
 from gaitscope.study._task import analyse_recording, run_recording
 
 __all__ = [
@@ -62,5 +62,6 @@ __all__ = [
     "run_study",
     "run_tasks",
     "summary_value_catalogue",
+    "value_decimals",
     "write_results",
 ]

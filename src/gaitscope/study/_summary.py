@@ -52,6 +52,33 @@ def summary_value_catalogue() -> dict[str, tuple[str, str]]:
     return catalogue
 
 
+def value_decimals(name: str, unit: str) -> int:
+    """The decimals a summary column ``name`` in ``unit`` is written with, by the gait layer's
+    rule (:mod:`gaitscope.gait._display`): a statistic of a parameter
+    (``stride_time_mean`` → 3, ``stride_time_cv_pct`` → 1, ``stride_time_n`` → 0) as the
+    summary line writes it, a recording-level value (``walking_time_s`` → 1) as the overall
+    table does, the recording's duration to a tenth of a second."""
+    from gaitscope.gait import (
+        DURATION,
+        PERCENT_DECIMALS,
+        RECORDING_VALUES,
+        parameter_decimals,
+        recording_value_decimals,
+    )
+
+    if name == "duration_s":
+        return DURATION
+    if name not in RECORDING_VALUES:
+        for stat in (*SUMMARY_STATS, "si_pct"):
+            if name.endswith(f"_{stat}"):
+                if stat == "n":
+                    return 0
+                if stat in ("cv_pct", "si_pct"):
+                    return PERCENT_DECIMALS
+                return parameter_decimals(name[: -len(stat) - 1], unit)
+    return recording_value_decimals(name, unit)
+
+
 #: Summary columns that are text; every other summary column is a float64 value.
 TEXT_COLUMNS = ("side", "status", "error")
 

@@ -2760,9 +2760,13 @@ export interface components {
         };
         /**
          * GaitColumnOut
-         * @description A column of a gait table: its unit and what it holds (its provenance).
+         * @description A column of a gait table: its unit, what it holds (its provenance) and the decimals its
+         *     values are shown with (null: a text column, or decimals per row as in the overall
+         *     table's ``decimals`` column).
          */
         GaitColumnOut: {
+            /** Decimals */
+            decimals: number | null;
             /** Description */
             description: string;
             /** Name */
@@ -4253,9 +4257,12 @@ export interface components {
         /**
          * StudyValueOut
          * @description A numeric column of the study's summary table, its label and its unit (from the
-         *     results, else from the gait value catalogue: known before any recording is done).
+         *     results, else from the gait value catalogue: known before any recording is done) and the
+         *     decimals it is shown with (``gaitscope.study.value_decimals``).
          */
         StudyValueOut: {
+            /** Decimals */
+            decimals: number;
             /** Label */
             label: string;
             /** Name */
@@ -4270,11 +4277,21 @@ export interface components {
          */
         SummaryLineOut: {
             both: components["schemas"]["SideStatsOut"] | null;
+            /**
+             * Decimals
+             * @description Decimals of its means and SDs.
+             */
+            decimals: number;
             /** Label */
             label: string;
             left: components["schemas"]["SideStatsOut"] | null;
             /** Parameter */
             parameter: string;
+            /**
+             * Percent Decimals
+             * @description Decimals of its CVs and symmetry index.
+             */
+            percent_decimals: number;
             right: components["schemas"]["SideStatsOut"] | null;
             /** Symmetry Index Pct */
             symmetry_index_pct: number | null;

@@ -6,11 +6,8 @@ import {
   columnLabel,
   cyclePairs,
   eventMarks,
-  lineDecimals,
   marksIn,
-  meanSd,
   sentence,
-  signed,
   sortRows,
   warningsAbout,
 } from "./gait";
@@ -37,40 +34,8 @@ describe("event marks", () => {
 });
 
 describe("summary", () => {
-  it("show a mean with as many decimals as its SD, and signed percentages", () => {
-    expect(meanSd({ n: 3, mean: 1.1, sd: 0.01, cv_pct: 0.9 }, "s")).toBe("1.100 ± 0.010");
-    expect(meanSd({ n: 2, mean: 1.2, sd: null, cv_pct: null }, "s")).toBe("1.200");
-    expect(meanSd(null, "s")).toBe("—");
-    // a small spread keeps two significant digits, and the mean as many decimals
-    expect(meanSd({ n: 9, mean: 1.0294, sd: 0.0272, cv_pct: 2.6 }, "deg")).toBe("1.029 ± 0.027");
-    expect(meanSd({ n: 9, mean: 0.8986, sd: 0.02, cv_pct: 2.2 }, "m")).toBe("0.899 ± 0.020");
-    expect(meanSd({ n: 9, mean: 51.7, sd: 3.1, cv_pct: 6 }, "deg")).toBe("51.7 ± 3.1");
-    expect(signed(-0.04)).toBe("0.0");
-    expect(signed(2.71)).toBe("+2.7");
-    expect(signed(-1.25)).toBe("-1.3");
-    expect(signed(null)).toBe("—");
+  it("writes a sentence with a capital first letter", () => {
     expect(sentence("no walking bout found")).toBe("No walking bout found");
-  });
-
-  it("line up a parameter's sides with the same decimals, keeping every SD's first digit", () => {
-    const line = (sds: (number | null)[], unit: string) => ({
-      parameter: "p",
-      label: "P",
-      unit,
-      left: { n: 9, mean: 0.8986, sd: sds[0], cv_pct: 1 },
-      right: { n: 9, mean: 0.8958, sd: sds[1], cv_pct: 1 },
-      both: { n: 18, mean: 0.8972, sd: sds[2], cv_pct: 1 },
-      symmetry_index_pct: 0,
-      symmetry_ratio: 1,
-    });
-    // 0.020, 0.0059, 0.015 m: three decimals on every side (0.0059 alone would take four)
-    const length = line([0.02, 0.0059, 0.015], "m");
-    expect(lineDecimals(length)).toBe(3);
-    expect(meanSd(length.right, "m", lineDecimals(length))).toBe("0.896 ± 0.006");
-    // 0.38 and 3.5 deg: one decimal, the small SD still shows a digit
-    expect(lineDecimals(line([0.38, 3.5, 2.4], "deg"))).toBe(1);
-    // 0.001 and 0.1 m are two decades apart: the coarse side gives one decimal up
-    expect(lineDecimals(line([0.001, 0.1, null], "m"))).toBe(3);
   });
 
   it("find the warnings that name a parameter by its label, as whole words", () => {

@@ -1,13 +1,11 @@
 /**
  * The gait result as the Gait screen shows it, independent of React and uPlot: event marks for
- * the time plots, the summary lines' number formats, the stride table's sorting and number
- * formats, table column labels and the cycle sets paired left and right. Everything comes from
- * the server's tables (their columns carry units and descriptions), never from a list of
- * algorithms or parameters written here.
+ * the time plots, the stride table's sorting, table column labels and the cycle sets paired
+ * left and right. Everything comes from the server's tables (their columns carry units,
+ * descriptions and decimals), never from a list of algorithms or parameters written here.
  */
 
-import type { GaitCycle, GaitTable, SideStats, SummaryLine } from "../api/client";
-import { decimalsFor } from "./numbers";
+import type { GaitCycle, GaitTable } from "../api/client";
 
 export type Side = "left" | "right";
 /** Left red, right green (the gait-lab convention). */
@@ -51,42 +49,6 @@ export function marksIn(marks: EventMark[], t0: number, t1: number): EventMark[]
   const out: EventMark[] = [];
   for (let i = lo; i < marks.length && marks[i].time <= t1; i++) out.push(marks[i]);
   return out;
-}
-
-/** Decimals that show a spread `sd` with two significant digits, at least the unit's and at
- * most two more (0.027 deg is not "0.0"). */
-export function decimalsForSpread(sd: number | null, unit: string): number {
-  const base = decimalsFor(unit);
-  if (sd === null || !(sd > 0)) return base;
-  const needed = 1 - Math.floor(Math.log10(sd));
-  return Math.min(base + 2, Math.max(base, needed));
-}
-
-/** Decimals for a whole summary line, so that its sides line up: the coarsest side's, but
- * never so few that a side's SD loses its first significant digit. */
-export function lineDecimals(line: SummaryLine): number {
-  const ds = (["left", "right", "both"] as const)
-    .map((side) => line[side])
-    .filter((s): s is SideStats => s !== null && s.mean !== null)
-    .map((s) => decimalsForSpread(s.sd, line.unit));
-  if (ds.length === 0) return decimalsFor(line.unit);
-  return Math.max(Math.min(...ds), Math.max(...ds) - 1);
-}
-
-/** "1.23 ± 0.04" (or "—"); the mean with as many decimals as its SD (or `decimals`). */
-export function meanSd(stats: SideStats | null, unit: string, decimals?: number): string {
-  if (!stats || stats.mean === null) return "—";
-  const d = decimals ?? decimalsForSpread(stats.sd, unit);
-  const sd = stats.sd === null ? "" : ` ± ${stats.sd.toFixed(d)}`;
-  return `${stats.mean.toFixed(d)}${sd}`;
-}
-
-/** A signed percentage with one decimal ("+2.7", "-1.2", "0.0"; never "-0.0"). */
-export function signed(value: number | null): string {
-  if (value === null) return "—";
-  const text = value.toFixed(1);
-  if (Number(text) === 0) return "0.0";
-  return value > 0 ? `+${text}` : text;
 }
 
 /** The warnings that name a parameter (by its label, as the gait layer writes them: "Right

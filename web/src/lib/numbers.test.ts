@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { inUnit, significant } from "./numbers";
+import { fixed, meanSd, signed, significant } from "./numbers";
 
 describe("significant", () => {
   it("writes significant digits, an exponent only when tiny or huge", () => {
@@ -20,19 +20,40 @@ describe("significant", () => {
   });
 });
 
-describe("inUnit", () => {
-  it("gives each unit its decimals and a count as a whole number", () => {
-    expect(inUnit(0.8976, "m")).toBe("0.90");
-    expect(inUnit(51.72, "deg")).toBe("51.7");
-    expect(inUnit(1.14449, "s")).toBe("1.144");
-    expect(inUnit(104.94, "steps/min")).toBe("104.9");
-    expect(inUnit(88, "")).toBe("88");
-    expect(inUnit(0.5, "")).toBe("0.50");
+describe("fixed", () => {
+  it("writes the decimals it is given, a count as a whole number", () => {
+    expect(fixed(0.8976, 2)).toBe("0.90");
+    expect(fixed(51.72, 1)).toBe("51.7");
+    expect(fixed(1.14449, 3)).toBe("1.144");
+    expect(fixed(268.482, 1)).toBe("268.5");
+    expect(fixed(88, 0)).toBe("88");
+    expect(fixed(0.5, 2)).toBe("0.50");
   });
   it("never writes -0 nor NaN", () => {
-    expect(inUnit(-0.001, "m")).toBe("0.00");
-    expect(inUnit(-0.04, "deg")).toBe("0.0");
-    expect(inUnit(null, "m")).toBe("—");
-    expect(inUnit(Number.NaN, "s")).toBe("—");
+    expect(fixed(-0.001, 2)).toBe("0.00");
+    expect(fixed(-0.04, 1)).toBe("0.0");
+    expect(fixed(-0.4, 0)).toBe("0");
+    expect(fixed(null, 2)).toBe("—");
+    expect(fixed(Number.NaN, 3)).toBe("—");
+    expect(fixed("1.2", 1)).toBe("—");
+  });
+  it("writes significant digits where the decimals differ per row (null)", () => {
+    expect(fixed(1.23456, null)).toBe("1.235");
+  });
+});
+
+describe("meanSd and signed", () => {
+  it("write mean and SD with the same decimals", () => {
+    expect(meanSd(1.0943, 0.0312, 3)).toBe("1.094 ± 0.031");
+    expect(meanSd(0.8986, 0.0204, 2)).toBe("0.90 ± 0.02");
+    expect(meanSd(1.2, null, 3)).toBe("1.200");
+    expect(meanSd(null, 0.1, 3)).toBe("—");
+    expect(meanSd(-0.01, 0.02, 1)).toBe("0.0 ± 0.0");
+  });
+  it("sign a value, never -0.0", () => {
+    expect(signed(-0.04, 1)).toBe("0.0");
+    expect(signed(2.71, 1)).toBe("+2.7");
+    expect(signed(-1.25, 1)).toBe("-1.3");
+    expect(signed(null, 1)).toBe("—");
   });
 });

@@ -1,8 +1,11 @@
 /**
  * Numbers as the app writes them, in one place: measured values of any size with a number of
- * significant digits (`significant`), and gait values with the decimals their unit deserves
- * (`inUnit`). Never "-0", never NaN: a missing value is "—".
+ * significant digits (`significant`), and gait values with the decimals the server gives each
+ * (`fixed`, `meanSd`, `signed`). Never "-0", never NaN: a missing value is "—".
  */
+
+/** How a missing value is written (as the CLI and the report write it). */
+export const MISSING = "—";
 
 export interface SignificantOptions {
   /** Below this magnitude (not 0) an exponent is written; 0: never. */
@@ -22,26 +25,28 @@ export function significant(v: number | null | undefined, digits: number, { smal
   return Number(v.toPrecision(digits)).toString();
 }
 
-/** Decimals for a gait value in `unit`: enough for a clinician, no more (stride times to the
- * millisecond, lengths to the centimetre, angles, rates and percentages to a tenth). */
-export function decimalsFor(unit: string): number {
-  switch (unit) {
-    case "s":
-      return 3;
-    case "m":
-    case "m/s":
-    case "":
-      return 2;
-    default:
-      return 1;
-  }
+/** A gait value with the `decimals` the server gives it (the library's rule,
+ * `gaitscope.gait._display`: the app keeps no table of its own): "1.094", "88"; "—" when
+ * missing; "0.00", never "-0.00". `null` decimals (a column whose decimals differ per row):
+ * four significant digits. */
+export function fixed(value: unknown, decimals: number | null | undefined): string {
+  if (typeof value !== "number" || !Number.isFinite(value)) return MISSING;
+  if (decimals === null || decimals === undefined) return significant(value, 4);
+  const text = value.toFixed(decimals);
+  return Number(text) === 0 ? text.replace(/^-/, "") : text;
 }
 
-/** A gait value for a table cell or a card: a whole count as it is ("88"), anything else with
- * its unit's decimals; "—" when missing; "0.00", never "-0.00". */
-export function inUnit(value: unknown, unit: string): string {
-  if (typeof value !== "number" || !Number.isFinite(value)) return "—";
-  if (unit === "" && Number.isInteger(value)) return String(value);
-  const text = value.toFixed(decimalsFor(unit));
-  return Number(text) === 0 ? text.replace(/^-/, "") : text;
+/** "1.094 ± 0.031" with the line's decimals (the mean alone without an SD; "—" without a
+ * mean): as the CLI and the report write it. */
+export function meanSd(mean: number | null | undefined, sd: number | null | undefined, decimals: number): string {
+  if (typeof mean !== "number" || !Number.isFinite(mean)) return MISSING;
+  if (typeof sd !== "number" || !Number.isFinite(sd)) return fixed(mean, decimals);
+  return `${fixed(mean, decimals)} ± ${fixed(sd, decimals)}`;
+}
+
+/** A signed value ("+2.7", "-1.3", "0.0"; never "-0.0"): a symmetry index. */
+export function signed(value: number | null | undefined, decimals: number): string {
+  const text = fixed(value, decimals);
+  if (text === MISSING || Number(text) === 0) return text;
+  return text.startsWith("-") ? text : `+${text}`;
 }

@@ -21,7 +21,7 @@ const study: Study = {
   results: "/x/results",
   counts: { done: 3, failed: 1, stale: 0, pending: 0 },
   columns: ["group", "condition"],
-  values: [{ name: "gait_speed_m_s", label: "Gait speed", unit: "m/s" }],
+  values: [{ name: "gait_speed_m_s", label: "Gait speed", unit: "m/s", decimals: 2 }],
   recordings: [rec("a", "PD", "normal", 0.9), rec("b", "PD", "fast", 1.1), rec("c", "control", "normal", 1.2), rec("d", "control", "fast", null, "failed")],
 };
 

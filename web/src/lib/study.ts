@@ -40,6 +40,11 @@ export function unitOf(study: Study, name: string): string {
   return study.values.find((v) => v.name === name)?.unit ?? "";
 }
 
+/** The decimals a summary column is shown with (the server's, by the library's rule). */
+export function decimalsOf(study: Study, name: string): number | null {
+  return study.values.find((v) => v.name === name)?.decimals ?? null;
+}
+
 /** The label of a summary column (the server's, from the gait value catalogue; the name when
  * unknown). */
 export function labelOf(study: Study, name: string): string {

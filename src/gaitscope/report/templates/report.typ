@@ -39,7 +39,7 @@
   columns: (2.5cm, 1.2cm, 2.55cm, 2.55cm, 2.55cm, 1.15cm, 1.15cm, 1.0cm, 1fr),
   table.header([Parameter], [Unit], [Left mean ± SD], [Right mean ± SD], [Both mean ± SD],
     [CV %], [SI %], [L/R n], [Normative band]),
-  ..rows.map(r => (r.label, if r.unit == "" { "–" } else { r.unit }, ..r.cells.map(cell),
+  ..rows.map(r => (r.label, if r.unit == "" { "—" } else { r.unit }, ..r.cells.map(cell),
     table.cell(align: right, r.n), text(size: 6.5pt, r.band))).flatten(),
 ))
 #let figure-of(p) = block(breakable: false, width: 100%)[
@@ -181,7 +181,7 @@ Reproduce this report with:
   ..if v.methods.calibration_files.len() > 0 {
     (("Calibration files", v.methods.calibration_files.join("; ")),) } else { () },
   ("Earth frame", v.methods.frame),
-  ("Events from", if v.methods.sources.len() > 0 { v.methods.sources.join("; ") } else { "–" }),
+  ("Events from", if v.methods.sources.len() > 0 { v.methods.sources.join("; ") } else { "—" }),
   ("Software", v.methods.versions),
 ))
 == Orientation algorithms and parameters

@@ -1,7 +1,7 @@
 import { useMemo, useState } from "react";
 import { api, saveDownload, type Download, type GaitSummary, type Session } from "../../api/client";
 import { cyclePairs } from "../../lib/gait";
-import { inUnit } from "../../lib/numbers";
+import { fixed } from "../../lib/numbers";
 import type { GaitConfigJson } from "../../lib/gaitOptions";
 import { CycleChart } from "./CycleChart";
 import { GaitNotes } from "./GaitNotes";
@@ -14,6 +14,9 @@ import "./gait.css";
 
 /** The bouts table's columns that count or measure strides: left out of bouts of steps. */
 const STRIDE_BOUT_COLUMNS = ["n_strides", "n_left", "n_right", "n_turning", "gait_speed_m_s", "distance_m"];
+
+/** Why the stride table cannot be exported (no stride was measured). */
+const NO_STRIDES = "No measured strides to export";
 
 const FORMATS = [
   ["csv", "CSV"],
@@ -58,6 +61,9 @@ export function Gait({
   const [busy, setBusy] = useState(false);
   const pairs = useMemo(() => (data ? cyclePairs(data.cycles) : []), [data]);
   const labels = useMemo(() => new Map((data?.algorithms ?? []).map((a) => [a.name, a.label])), [data]);
+  // nothing to export without a stride (a lower-back accelerometer alone gives steps, whose
+  // sides are unknown): the button says why rather than offering an empty file
+  const noStrides = data !== null && data.summary.n_strides === 0;
   const unitLabels = useMemo(() => new Map((data?.summary.units ?? []).map((u) => [u.unit, u.label])), [data]);
 
   const download = (request: () => Promise<Download>) => {
@@ -87,9 +93,19 @@ export function Gait({
             ))}
           </select>
         </label>
-        <button disabled={!data || busy} onClick={() => download(() => api.exportStrides(session.id, { format, lab_names: true, csv_metadata: "sidecar" }))}>
+        <button
+          disabled={!data || busy || noStrides}
+          title={noStrides ? NO_STRIDES : "The stride table, every stride with its parameters and status"}
+          aria-describedby={noStrides ? "no-stride-export" : undefined}
+          onClick={() => download(() => api.exportStrides(session.id, { format, lab_names: true, csv_metadata: "sidecar" }))}
+        >
           Export stride table
         </button>
+        {noStrides && (
+          <span className="help no-export" id="no-stride-export">
+            {NO_STRIDES}
+          </span>
+        )}
         <button disabled={!data || busy} onClick={() => download(() => api.exportGaitSummary(session.id))}>
           Export summary (JSON)
         </button>
@@ -129,7 +145,7 @@ export function Gait({
               <div key={String(r.name)} title={String(r.description ?? "")}>
                 <dt>{String(r.label)}</dt>
                 <dd>
-                  {inUnit(r.value, String(r.unit))}
+                  {fixed(r.value, typeof r.decimals === "number" ? r.decimals : null)}
                   {r.unit ? ` ${String(r.unit)}` : ""}
                 </dd>
               </div>

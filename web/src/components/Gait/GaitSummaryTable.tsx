@@ -1,6 +1,6 @@
 import type { GaitTable, SideStats, SummaryLine } from "../../api/client";
-import { inUnit } from "../../lib/numbers";
-import { lineDecimals, meanSd, signed, warningsAbout } from "../../lib/gait";
+import { fixed, meanSd, signed } from "../../lib/numbers";
+import { warningsAbout } from "../../lib/gait";
 
 const SIDES = [
   ["left", "Left"],
@@ -23,7 +23,7 @@ function count(stats: SideStats | null): string {
 }
 
 /** The summary per side: mean ± SD and CV of each parameter on the left, the right and both,
- * the symmetry index of the side means, with the definitions the library gives; a ⚠ beside a
+ * the symmetry index of the side means, with the definitions and decimals the library gives; a ⚠ beside a
  * parameter the analysis warned about (values outside the physical range left out...). The
  * lines come from the library, which leaves out a CV or SI that means nothing. */
 export function GaitSummaryTable({
@@ -68,7 +68,6 @@ export function GaitSummaryTable({
         </thead>
         <tbody>
           {lines.filter(measured).map((line) => {
-            const decimals = lineDecimals(line);
             const warned = warningsAbout(line.label, warnings);
             return (
             <tr key={line.parameter} className={warned.length ? "warned" : undefined}>
@@ -83,16 +82,16 @@ export function GaitSummaryTable({
               </th>
               {SIDES.map(([side]) => [
                 <td key={`${side}-m`} className="num group-start">
-                  {meanSd(line[side], line.unit, decimals)}
+                  {meanSd(line[side]?.mean, line[side]?.sd, line.decimals)}
                 </td>,
                 <td key={`${side}-cv`} className="num">
-                  {inUnit(line[side]?.cv_pct ?? null, "%")}
+                  {fixed(line[side]?.cv_pct, line.percent_decimals)}
                 </td>,
                 <td key={`${side}-n`} className="num muted">
                   {count(line[side])}
                 </td>,
               ])}
-              <td className="num">{signed(line.symmetry_index_pct)}</td>
+              <td className="num">{signed(line.symmetry_index_pct, line.percent_decimals)}</td>
             </tr>
             );
           })}

@@ -1,6 +1,6 @@
 import type { GaitTable } from "../../api/client";
 import { columnLabel } from "../../lib/gait";
-import { inUnit } from "../../lib/numbers";
+import { fixed } from "../../lib/numbers";
 
 /** Unit ids by their labels; an episode found on several units names each ("right_shank+trunk"
  * → "Right Shank + Center Trunk"). */
@@ -48,7 +48,7 @@ export function GaitTableView({
                 return (
                   <td key={c.name} className={typeof v === "number" ? "num" : undefined}>
                     {typeof v === "number"
-                      ? inUnit(v, c.unit)
+                      ? fixed(v, c.decimals)
                       : c.name === "unit"
                         ? unitNames(String(v), units)
                         : String(v ?? "—")}

@@ -1,7 +1,7 @@
 import { useState } from "react";
 import type { GaitParameter, GaitTable } from "../../api/client";
 import { SIDE_COLOURS, columnLabel, sortRows, type Row, type SortDirection } from "../../lib/gait";
-import { inUnit } from "../../lib/numbers";
+import { fixed } from "../../lib/numbers";
 
 /** Rows shown before "Show all". */
 const PAGE = 100;
@@ -12,6 +12,11 @@ interface Column {
   unit: string;
   description: string;
   cell: (row: Row) => string;
+}
+
+/** The column's decimals, as the server gives them. */
+function decimalsOf(strides: GaitTable, name: string): number | null {
+  return strides.columns.find((c) => c.name === name)?.decimals ?? null;
 }
 
 function status(row: Row): string {
@@ -34,17 +39,18 @@ function columnsOf(strides: GaitTable, parameters: GaitParameter[]): Column[] {
     base("stride", "#", (r) => String(r.stride)),
     base("side", "Side", (r) => String(r.side)),
     base("bout", "Bout", (r) => (typeof r.bout === "number" && r.bout >= 0 ? String(r.bout) : "—")),
-    base("ic_s", columnLabel("contact", "s"), (r) => inUnit(r.ic_s, "s")),
+    base("ic_s", columnLabel("contact", "s"), (r) => fixed(r.ic_s, decimalsOf(strides, "ic_s"))),
     { name: "reason", label: "Status", unit: "", description: "Why a stride is not measured, or whether it overlaps a turn.", cell: status },
   ];
   for (const p of parameters) {
     if (!info.has(p.name)) continue;
+    const decimals = decimalsOf(strides, p.name);
     out.push({
       name: p.name,
       label: p.unit ? `${p.label} (${p.unit})` : p.label,
       unit: p.unit,
       description: `${p.description} [${p.algorithm}]`,
-      cell: (r) => inUnit(r[p.name], p.unit),
+      cell: (r) => fixed(r[p.name], decimals),
     });
   }
   return out;

@@ -10,9 +10,9 @@ import type { Study, StudyRecording } from "../../api/client";
 import { SpeedBoxPlot, StrideCadenceScatter } from "./CohortPlots";
 
 const values = [
-  { name: "gait_speed_m_s", label: "Walking speed", unit: "km/h" },
-  { name: "cadence_spm", label: "Step rate", unit: "1/min" },
-  { name: "stride_length_mean", label: "Stride", unit: "cm" },
+  { name: "gait_speed_m_s", label: "Walking speed", unit: "km/h", decimals: 2 },
+  { name: "cadence_spm", label: "Step rate", unit: "1/min", decimals: 1 },
+  { name: "stride_length_mean", label: "Stride", unit: "cm", decimals: 2 },
 ];
 
 function rec(id: string, speed: number, cadence: number, stride: number): StudyRecording {

@@ -1,6 +1,6 @@
 import type { Study, StudyRecording } from "../../api/client";
-import { inUnit } from "../../lib/numbers";
-import { bothSides, labelOf, unitOf } from "../../lib/study";
+import { fixed } from "../../lib/numbers";
+import { bothSides, decimalsOf, labelOf, unitOf } from "../../lib/study";
 
 /** Summary values shown per recording (both sides), when the study has them. */
 export const TABLE_VALUES = ["gait_speed_m_s", "cadence_spm", "stride_length_mean", "stride_time_mean", "n_strides"];
@@ -55,7 +55,7 @@ export function StudyTable({
               </td>
               {values.map((v) => (
                 <td key={v} className="num">
-                  {inUnit(bothSides(r)[v], unitOf(study, v))}
+                  {fixed(bothSides(r)[v], decimalsOf(study, v))}
                 </td>
               ))}
               <td>

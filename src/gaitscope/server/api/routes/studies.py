@@ -59,14 +59,17 @@ def _catalogue_values(known: list[tuple[str, str]]) -> list[StudyValueOut]:
     """The summary columns: ``known`` (the results' names and units), then those the study
     layer's catalogue names that the results do not have yet, each with its label — so the
     app labels its axes and columns with their units before any recording is done."""
-    from gaitscope.study import summary_value_catalogue
+    from gaitscope.study import summary_value_catalogue, value_decimals
 
     catalogue = summary_value_catalogue()
-    out = [StudyValueOut(name=n, label=catalogue.get(n, (n, ""))[0], unit=u) for n, u in known]
     seen = {n for n, _ in known}
-    out += [StudyValueOut(name=n, label=lab, unit=u) for n, (lab, u) in catalogue.items()
-            if n not in seen]  # fmt: skip
-    return out
+    every = [*known, *((n, u) for n, (_, u) in catalogue.items() if n not in seen)]
+    return [
+        StudyValueOut(
+            name=n, label=catalogue.get(n, (n, ""))[0], unit=u, decimals=value_decimals(n, u)
+        )
+        for n, u in every
+    ]
 
 
 def _study_file(state: StateDep, root_index: int, relative: str) -> tuple[Path, Path]:

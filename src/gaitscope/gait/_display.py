@@ -1,0 +1,113 @@
+"""How a gait number is written wherever a clinician reads it — the CLI's ``gaitscope gait``,
+the report (HTML and PDF) and the app's Gait and study screens — stated once.
+
+**Decimals by quantity.** Each value is written with a fixed number of decimals, the precision
+a clinician reads it to, chosen by what the value *is* (a stride time and a walking time are
+both in seconds; one is read to the millisecond, the other to a tenth of a second):
+
+* a time between gait events — stride, step, stance, swing time, a contact's time on the
+  recording's clock (``ic_s``) — to the millisecond (3 decimals);
+* a duration of walking or of an episode, and the start or end of a bout, turn or episode,
+  to a tenth of a second (1 decimal, :data:`DURATION`);
+* lengths of a stride or step (m) to the centimetre and speeds (m/s) to the cm/s (2
+  decimals); a distance walked to a tenth of a metre (:data:`DISTANCE`);
+* percentages, angles (deg), angular rates (deg/s) and cadence (steps/min) to a tenth;
+* counts as whole numbers; a fraction 0–1 (the share of strides whose heel loaded first, a
+  detector's score) to a hundredth;
+* the coefficient of variation and the symmetry index to a tenth of a percent
+  (:data:`PERCENT_DECIMALS`; the symmetry index signed, "+2.7").
+
+A value's decimals are its unit's (:data:`UNIT_DECIMALS`) unless the place that defines the
+value says otherwise: :data:`~gaitscope.gait._value_catalogue.STRIDE_PARAMETERS` and
+:data:`~gaitscope.gait._value_catalogue.RECORDING_VALUES` (``ValueInfo.decimals``: walking
+time is a duration; looked up by ``parameter_decimals`` and ``recording_value_decimals``
+there), and the tables whose columns are durations (:data:`CLOCK_DECIMALS`: the bouts',
+turns' and episodes' start, end and duration; a bout's distance). Tables carry each column's
+decimals (:meth:`gaitscope.gait.Table.decimals_of`), the summary lines theirs
+(:class:`gaitscope.gait.SummaryLine`), so the app writes what the library says.
+
+**Mean ± SD** are written with the parameter's decimals, both ("1.094 ± 0.031"); the unit is
+in the row's or column's header of a table and after the value elsewhere ("Walking time
+268.5 s"). A spread below the precision reads as zero at that precision ("± 0.0 deg"): it is
+below what a clinician reads.
+
+**Never "-0.0"**: a value that rounds to zero is written unsigned. A missing value (None,
+NaN, not measured) is :data:`MISSING`, "—", in all three places.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+#: How a missing value is written (CLI, report, app).
+MISSING = "—"
+#: Decimals of a duration of walking or of an episode (a bout's start, a walking time): a
+#: tenth of a second.
+DURATION = 1
+#: Decimals of a distance walked (m; a bout's, the recording's): a tenth of a metre.
+DISTANCE = 1
+#: Decimals of a time between gait events (a stride time): a millisecond.
+EVENT_TIME = 3
+#: Decimals of a fraction 0–1 (the share of strides whose heel loaded first, a score).
+FRACTION = 2
+#: Decimals of a ratio (the symmetry ratio R/L: 1.02).
+RATIO = 2
+#: Decimals of the coefficient of variation and of the symmetry index (%).
+PERCENT_DECIMALS = 1
+#: Decimals of a value by its unit, where nothing more is said of it.
+UNIT_DECIMALS = {
+    "s": EVENT_TIME, "m": 2, "m/s": 2, "%": 1, "deg": 1, "deg/s": 1, "steps/min": 1, "": 0,
+}  # fmt: skip
+#: Decimals of a unit not listed (a pressure in N or in the sensor's counts): a tenth.
+OTHER_UNIT_DECIMALS = 1
+#: The columns of the bouts, turns and episodes tables that are durations, not event times.
+CLOCK_DECIMALS: dict[str, int | None] = {
+    "start_s": DURATION, "end_s": DURATION, "duration_s": DURATION,
+}  # fmt: skip
+
+
+def unit_decimals(unit: str) -> int:
+    """The decimals of a value in ``unit`` where nothing more is said of it
+    (:data:`UNIT_DECIMALS`)."""
+    return UNIT_DECIMALS.get(unit, OTHER_UNIT_DECIMALS)
+
+
+def _number(value: Any) -> float | None:
+    if value is None or isinstance(value, bool | str):
+        return None
+    x = float(value)
+    return x if math.isfinite(x) else None
+
+
+def number_text(value: Any, decimals: int) -> str:
+    """``value`` with ``decimals`` decimals ("1.094", "88"); never "-0.0"; :data:`MISSING`
+    when None or not finite."""
+    x = _number(value)
+    if x is None:
+        return MISSING
+    text = f"{x:.{decimals}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0 else text
+
+
+def value_text(value: Any, decimals: int, unit: str) -> str:
+    """``value`` and its unit ("268.5 s", "88"); the missing mark alone when missing."""
+    text = number_text(value, decimals)
+    return f"{text} {unit}" if unit and text != MISSING else text
+
+
+def signed_text(value: Any, decimals: int = PERCENT_DECIMALS) -> str:
+    """A signed value ("+2.7", "-1.2", "0.0"): a symmetry index or a difference."""
+    text = number_text(value, decimals)
+    if text == MISSING or float(text) == 0:
+        return text
+    return text if text.startswith("-") else f"+{text}"
+
+
+def mean_sd_text(mean: Any, sd: Any, decimals: int) -> str:
+    """ "1.094 ± 0.031" (a single stride: its mean alone; :data:`MISSING` without a mean)."""
+    if _number(mean) is None:
+        return MISSING
+    if _number(sd) is None:
+        return number_text(mean, decimals)
+    return f"{number_text(mean, decimals)} ± {number_text(sd, decimals)}"
