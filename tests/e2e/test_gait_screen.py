@@ -6,10 +6,12 @@ from __future__ import annotations
 import csv
 import re
 import zipfile
+from pathlib import Path
 
 import pytest
-from playwright.sync_api import Page, expect
+from playwright.sync_api import Locator, Page, expect
 
+from tests.cli.runner import invoke
 from tests.conftest import require
 from tests.e2e.conftest import SIM_NAME
 from tests.e2e.flows import (
@@ -47,6 +49,29 @@ def _column(table, header: str) -> list[str]:
     return table.locator(f"tbody tr td:nth-child({k + 1})").all_inner_texts()
 
 
+def _same_as_the_cli(summary: Locator, values: Locator, path: Path) -> None:
+    """Every number of the summary per side (mean ± SD per side, CV of both, SI) and every
+    recording value reads as ``gaitscope gait`` writes it for the same file (the decimals are
+    the library's, not the app's)."""
+    cli = invoke("gait", path)
+    assert cli.exit_code == 0, cli.stderr
+    table = [line.split("\t") for line in cli.stdout.splitlines() if "\t" in line][1:]
+    shown = {}
+    for row in summary.locator("tbody tr").all():
+        header = row.locator("th").inner_text().replace("⚠", "").strip()
+        shown[header] = row.locator("td").all_inner_texts()
+    assert len(table) == len(shown) > 10
+    for label, unit, left, right, both, cv, si in table:
+        cells = shown[f"{label} ({unit})" if unit else label]
+        assert [cells[0], cells[3], cells[6], cells[7], cells[9]] == [left, right, both, cv, si]
+    line = next(x for x in cli.stdout.splitlines() if x.startswith("Measured strides"))
+    cards = values.locator("div").all()
+    assert len(cards) == line.count(";") + 1
+    for card in cards:
+        text = f"{card.locator('dt').inner_text()} {card.locator('dd').inner_text()}"
+        assert text in line.split("; "), (text, line)
+
+
 def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     to_signal_lists(page, sim_folder.name, SIM_NAME, ALL_UNITS)
     check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
@@ -80,6 +105,7 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
         screen.get_by_text(re.compile(r"^Events: left from Shank gyroscope events"))
     ).to_be_visible()
     page.shots("gait-summary")
+    _same_as_the_cli(summary, screen.locator(".gait-overall"), sim_folder / SIM_NAME)
 
     charts = screen.get_by_role("figure", name=re.compile("over the gait cycle"))
     expect(charts.first).to_be_visible()

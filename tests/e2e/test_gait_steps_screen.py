@@ -1,8 +1,9 @@
 """The Gait screen on accelerometers alone (issue 14 §1/§2): a real Daphnet recording
 (``$GAITSCOPE_DATA/gait/daphnet_fog/S02R01.txt.gz``, ankle, thigh and trunk accelerometers, no
 gyroscope) read through its description in ``benchmarks/devices/``. The trunk's steps have no
-side: the screen shows the walking bouts, walking time and cadence from the steps with their
-units, says what was and was not measured, and nothing claims a stride."""
+side: the screen shows the walking bouts, walking time (to a tenth of a second) and cadence
+from the steps with their units, says what was and was not measured, nothing claims a stride
+and the stride table's export is disabled with its reason."""
 
 from __future__ import annotations
 
@@ -73,7 +74,20 @@ def test_gait_screen_on_accelerometers_alone(daphnet_page: Page) -> None:
     expect(values).to_contain_text(
         re.compile(r"Cadence \(from steps, sides unknown\)\s*1\d\d\.\d steps/min")
     )
-    expect(values).to_contain_text(re.compile(r"Walking time\s*\d+(\.\d+)? s"))
+    # a walking time to a tenth of a second, as the CLI and the report write it
+    library = analyse(process(read_daphnet("S02R01")))  # the library's own analysis
+    walking = library.value("walking_time_s")
+    card = values.locator("div").filter(has_text="Walking time")
+    expect(card.locator("dd")).to_have_text(f"{walking:.1f} s")
+    # no stride to export: the button is disabled and says why (no empty file offered)
+    export = screen.get_by_role("button", name="Export stride table")
+    expect(export).to_be_disabled()
+    expect(export).to_have_attribute("title", "No measured strides to export")
+    expect(export).to_have_accessible_description("No measured strides to export")
+    expect(screen.get_by_role("toolbar", name="Gait actions")).to_contain_text(
+        "No measured strides to export"
+    )
+    expect(screen.get_by_role("button", name="Export summary (JSON)")).to_be_enabled()
     expect(values).to_contain_text("Steps in walking bouts (sides unknown)")
     expect(values).not_to_contain_text("Turns")  # not assessed without a gyroscope
     expect(screen.get_by_role("table", name="Summary per side")).to_have_count(0)
@@ -84,7 +98,9 @@ def test_gait_screen_on_accelerometers_alone(daphnet_page: Page) -> None:
     assert headers == ["Bout", "Start (s)", "End (s)", "Duration (s)", "Steps",
                        "Cadence (steps/min)"], headers  # fmt: skip
     # the library's own analysis of the same file: one row per bout (13 on this recording)
-    expected = analyse(process(read_daphnet("S02R01"))).bouts
+    expected = library.bouts
+    durations = bouts.locator("tbody tr td:nth-child(4)").all_inner_texts()
+    assert durations == [f"{d:.1f}" for d in expected["duration_s"]], durations
     assert len(expected) >= 3 and bouts.locator("tbody tr").count() == len(expected)
     expect(
         screen.get_by_role("heading", name="Walking bouts (from steps whose sides are unknown)")

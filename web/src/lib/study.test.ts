@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import type { Study, StudyRecording } from "../api/client";
-import { boxStats, columnValues, filtered, groupedValues, runCounts, STATUS_FILTER, ticks } from "./study";
+import { boxStats, columnValues, filtered, groupedValues, runCounts, shownValues, STATUS_FILTER, ticks } from "./study";
 
 function rec(id: string, group: string, condition: string, speed: number | null, status: StudyRecording["status"] = "done"): StudyRecording {
   return {
@@ -24,6 +24,22 @@ const study: Study = {
   values: [{ name: "gait_speed_m_s", label: "Gait speed", unit: "m/s", decimals: 2 }],
   recordings: [rec("a", "PD", "normal", 0.9), rec("b", "PD", "fast", 1.1), rec("c", "control", "normal", 1.2), rec("d", "control", "fast", null, "failed")],
 };
+
+describe("study table columns", () => {
+  it("shows the cadence from steps as a column of its own, only when a recording has it", () => {
+    const withSteps: Study = {
+      ...study,
+      values: [
+        { name: "cadence_spm", label: "Cadence (from mean stride time)", unit: "steps/min", decimals: 1 },
+        { name: "step_cadence_spm", label: "Cadence (from steps, sides unknown)", unit: "steps/min", decimals: 1 },
+      ],
+    };
+    const strides = rec("a", "PD", "normal", 0.9);
+    const steps = { ...rec("b", "PD", "normal", null), values: { both: { step_cadence_spm: 114.6 } } };
+    expect(shownValues(withSteps, [strides], ["cadence_spm", "gait_speed_m_s"], ["step_cadence_spm"])).toEqual(["cadence_spm"]);
+    expect(shownValues(withSteps, [strides, steps], ["cadence_spm"], ["step_cadence_spm"])).toEqual(["cadence_spm", "step_cadence_spm"]);
+  });
+});
 
 describe("study filters and groups", () => {
   it("keeps the recordings every filter allows", () => {

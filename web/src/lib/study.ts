@@ -20,6 +20,16 @@ export function bothSides(rec: StudyRecording): Record<string, number | null | u
   return rec.values["both"] ?? {};
 }
 
+/** The summary columns a table shows: each of `always` the study knows, and each of `ifAny`
+ * the study knows when a recording has a value for it (the cadence from steps whose sides are
+ * unknown, `step_cadence_spm`, only beside recordings of a trunk accelerometer alone: a
+ * column of its own, labelled apart from the cadence from strides, never mixed into it). */
+export function shownValues(study: Study, recordings: StudyRecording[], always: string[], ifAny: string[]): string[] {
+  const known = new Set(study.values.map((v) => v.name));
+  const found = (v: string) => recordings.some((r) => typeof bothSides(r)[v] === "number");
+  return [...always.filter((v) => known.has(v)), ...ifAny.filter((v) => known.has(v) && found(v))];
+}
+
 /** The distinct values of a manifest column, sorted. */
 export function columnValues(study: Study, column: string): string[] {
   return [...new Set(study.recordings.map((r) => r.columns[column] ?? ""))].sort((a, b) => a.localeCompare(b));

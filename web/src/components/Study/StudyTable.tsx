@@ -1,9 +1,12 @@
 import type { Study, StudyRecording } from "../../api/client";
 import { fixed } from "../../lib/numbers";
-import { bothSides, decimalsOf, labelOf, unitOf } from "../../lib/study";
+import { bothSides, decimalsOf, labelOf, shownValues, unitOf } from "../../lib/study";
 
 /** Summary values shown per recording (both sides), when the study has them. */
 export const TABLE_VALUES = ["gait_speed_m_s", "cadence_spm", "stride_length_mean", "stride_time_mean", "n_strides"];
+/** Values shown when a recording has them: the steps' cadence and count (a trunk
+ * accelerometer alone gives steps whose sides are unknown, no strides). */
+export const STEP_VALUES = ["step_cadence_spm", "n_steps"];
 
 /** The study's recordings (those the filters keep): status, error, manifest columns and
  * summary values with their units; a done recording opens in the normal screens. */
@@ -18,8 +21,7 @@ export function StudyTable({
   busy: boolean;
   onOpen: (rec: StudyRecording) => void;
 }) {
-  const known = new Set(study.values.map((v) => v.name));
-  const values = TABLE_VALUES.filter((v) => known.has(v));
+  const values = shownValues(study, recordings, TABLE_VALUES, STEP_VALUES);
   return (
     <div className="study-table-wrap">
       <table className="study-table" aria-label="Study recordings">
