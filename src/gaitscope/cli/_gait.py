@@ -75,16 +75,16 @@ def _episode_lines(result: GaitResult) -> list[str]:
     """One line per kind of episode (freezing of gait): how many, their total and longest
     duration and when the longest started."""
     table = result.episodes
+
+    def seconds(value: float, column: str) -> str:
+        return value_text(value, table.decimals_of(column) or 0, "s")
+
     lines = []
     for kind in dict.fromkeys(str(k) for k in table["kind"]):
         rows = [r for r in table.rows() if r["kind"] == kind]
         longest = max(rows, key=lambda r: float(r["duration_s"]))
         total = sum(float(r["duration_s"]) for r in rows)
         name = "freezing-of-gait" if kind == "freezing" else kind
-
-        def seconds(value: float, column: str) -> str:
-            return value_text(value, table.decimals_of(column) or 0, "s")
-
         lines.append(
             f"{len(rows)} {name} episode{'s' if len(rows) != 1 else ''}, "
             f"{seconds(total, 'duration_s')} in all (longest "
