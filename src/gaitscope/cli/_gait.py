@@ -13,7 +13,13 @@ import typer
 from rich.markup import escape
 
 from gaitscope.cli._app import check_outputs, console, err_console, print_json, print_table
-from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
+from gaitscope.cli._info import (
+    CsvMetadataOption,
+    DeviceOption,
+    RecordingOption,
+    load,
+    print_recording_warnings,
+)
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config as processing_config
 from gaitscope.cli._process import run_with_progress
@@ -149,13 +155,18 @@ def gait_command(
             csv_metadata=csv_metadata,
         )  # fmt: skip
     if as_json:
-        print_json(result.to_json(strides=False) | {"file": str(file)})
+        recording_warnings = [w.to_dict() for w in rec.warnings]
+        print_json(
+            result.to_json(strides=False)
+            | {"file": str(file), "recording_warnings": recording_warnings}
+        )
     else:
         _print_summary(result)
         if out is not None:
             console.print(f"wrote {out} ({len(result.strides)} strides)")
         if sidecar is not None:
             console.print(f"wrote {sidecar} (metadata and column descriptions)")
+    print_recording_warnings(rec, err_console)
     for warning in result.warnings:
         err_console.print(
             f"[yellow]warning:[/yellow] {escape(str(warning))}",

@@ -17,8 +17,14 @@ import typer
 from gaitscope._heap import keep_freed_memory
 from gaitscope._numba_lock_events import drop_llvm_lock_events
 from gaitscope._pages import use_small_pages
-from gaitscope.cli._app import OneShot, check_outputs, console
-from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
+from gaitscope.cli._app import OneShot, check_outputs, console, err_console
+from gaitscope.cli._info import (
+    CsvMetadataOption,
+    DeviceOption,
+    RecordingOption,
+    load,
+    print_recording_warnings,
+)
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config, _split, print_warnings, run_with_progress
 from gaitscope.exceptions import GaitScopeError
@@ -162,10 +168,11 @@ def process_command(
     rec = load(file, device, recording)
     cfg = cfg.with_algorithm_params(params, rec.device, rec.units)
     result = run_with_progress(rec, cfg)
-    print_warnings(result)
     ids = _split(signals)
     if ids:
         result.select(ids)  # unknown ids are an error even before anything is written
+    print_recording_warnings(rec, err_console)  # an error above is the one message printed
+    print_warnings(result)
     if the_layout is not None:
         the_layout.check_signals(result.signals)
     if out is not None:

@@ -7,6 +7,7 @@ from importlib import resources
 from pathlib import Path
 
 from gaitscope._validation import parse_yaml_model
+from gaitscope._yaml import read_user_text
 from gaitscope.devices import _spec_cache
 from gaitscope.devices._spec import DeviceSpec
 from gaitscope.exceptions import DeviceError
@@ -63,9 +64,7 @@ def load_device(device: str | Path | DeviceSpec) -> DeviceSpec:
         return builtins[text]
     path = Path(text)
     if path.suffix.lower() in {".yaml", ".yml"} or path.exists():
-        if not path.is_file():
-            raise DeviceError(f"{path}: device description file not found")
-        return parse_device(path.read_text(encoding="utf-8"), str(path))
+        return parse_device(read_user_text(path, "device description file", DeviceError), str(path))
     known = ", ".join(sorted(builtins))
     raise DeviceError(
         f"unknown device {text!r}; built-in devices are: {known} (or give a YAML file)"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from gaitscope._yaml import read_user_text
 from gaitscope.devices._registry import parse_device
 from gaitscope.devices._spec import DeviceSpec
 from gaitscope.exceptions import DeviceError
@@ -32,8 +33,9 @@ def user_devices(folder: Path) -> tuple[list[tuple[DeviceSpec, Path]], list[str]
         return found, problems
     for path in sorted(folder.glob("*.yaml")):
         try:
-            found.append((parse_device(path.read_text(encoding="utf-8"), str(path)), path))
-        except (DeviceError, OSError, UnicodeDecodeError) as exc:
+            text = read_user_text(path, "device description file", DeviceError)
+            found.append((parse_device(text, str(path)), path))
+        except DeviceError as exc:
             problems.append(f"{path.name}: {exc}")
     return found, problems
 

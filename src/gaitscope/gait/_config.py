@@ -33,7 +33,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from gaitscope._validation import describe
-from gaitscope._yaml import load_yaml
+from gaitscope._yaml import load_yaml, read_user_text
 from gaitscope.exceptions import GaitScopeError, ParameterError
 from gaitscope.gait._registry import (
     GaitAlgorithmInfo,
@@ -74,10 +74,9 @@ class GaitConfig(BaseModel):
     def load(cls, path: str | Path) -> GaitConfig:
         """Read a YAML or JSON file; errors name the file and the field."""
         path = Path(path)
-        if not path.is_file():
-            raise GaitScopeError(f"{path}: gait configuration file not found")
+        text = read_user_text(path, "gait configuration file")
         try:
-            data = load_yaml(path.read_text(encoding="utf-8")) or {}
+            data = load_yaml(text) or {}
         except yaml.YAMLError as exc:
             raise GaitScopeError(f"{path}: not valid YAML/JSON ({exc})") from None
         if isinstance(data, dict) and "gait" in data:

@@ -46,7 +46,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from gaitscope._validation import describe
-from gaitscope._yaml import load_yaml
+from gaitscope._yaml import load_yaml, read_user_text
 from gaitscope.devices import DeviceSpec
 from gaitscope.exceptions import GaitScopeError, ParameterError
 from gaitscope.orientation import get_algorithm
@@ -95,10 +95,9 @@ class ProcessingConfig(BaseModel):
     def load(cls, path: str | Path) -> ProcessingConfig:
         """Read a YAML or JSON configuration file; errors name the file and the field."""
         path = Path(path)
-        if not path.is_file():
-            raise GaitScopeError(f"{path}: configuration file not found")
+        text = read_user_text(path, "configuration file")
         try:
-            data = load_yaml(path.read_text(encoding="utf-8")) or {}
+            data = load_yaml(text) or {}
         except yaml.YAMLError as exc:
             raise GaitScopeError(f"{path}: not valid YAML/JSON ({exc})") from None
         return cls.parse(data, str(path))

@@ -24,8 +24,9 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from gaitscope._yaml import read_user_text
 from gaitscope.exceptions import GaitScopeError
-from gaitscope.report._yaml_files import located_errors, parse_mapping, read_text
+from gaitscope.report._yaml_files import located_errors, parse_mapping
 
 #: The default normative set shipped with GaitScope.
 DEFAULT_NORMATIVE = Path(__file__).parent / "normative" / "healthy_adults.yaml"
@@ -206,7 +207,7 @@ def load_normative(path: str | Path | None = None) -> NormativeSet:
     if path is None:
         return default_normative()
     path = Path(path)
-    text = read_text(path, "normative file", NormativeError)
+    text = read_user_text(path, "normative file", NormativeError)
     return parse_normative(text, str(path)).model_copy(update={"path": str(path)})
 
 

@@ -24,8 +24,9 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from gaitscope._yaml import read_user_text
 from gaitscope.exceptions import GaitScopeError
-from gaitscope.report._yaml_files import located_errors, parse_mapping, read_text
+from gaitscope.report._yaml_files import located_errors, parse_mapping
 
 
 class PatientError(GaitScopeError):
@@ -89,7 +90,7 @@ def shift_datetime(value: datetime | None, shift_days: int | None) -> datetime |
 def load_patient(path: str | Path) -> PatientInfo:
     """Read a patient sidecar YAML; errors name the file, the line and the field."""
     path = Path(path)
-    text = read_text(path, "patient file", PatientError)
+    text = read_user_text(path, "patient file", PatientError)
     expected = "a patient file is a mapping (id, name, session_date, ...)"
     data = parse_mapping(text, str(path), expected, PatientError)
     try:

@@ -4,7 +4,6 @@ the file, the line and the field."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import yaml
@@ -52,16 +51,6 @@ def located_errors(text: str, errors: Sequence[tuple[Sequence[str | int], str]])
         field = ".".join(str(p) for p in loc) or "(top level)"
         items.append(f"line {line}, {field}: {message}" if line else f"{field}: {message}")
     return "; ".join(items)
-
-
-def read_text(path: Path, what: str, error: type[GaitScopeError]) -> str:
-    """The text of ``path``; ``error`` naming it and ``what`` it is when it cannot be read."""
-    try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise error(f"{path}: {what} not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise error(f"{path}: cannot read the {what} ({exc})") from None
 
 
 def parse_mapping(

@@ -28,6 +28,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from gaitscope._yaml import read_user_text
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait import GaitConfig
 from gaitscope.pipeline import ProcessingConfig
@@ -193,9 +194,7 @@ def load_study(path: str | Path) -> Study:
         Naming the file, the line and the field, and what was expected.
     """
     path = Path(path).expanduser().resolve()
-    if not path.is_file():
-        raise StudyError(f"{path}: study file not found")
-    text = path.read_text(encoding="utf-8")
+    text = read_user_text(path, "study file", StudyError)
     try:
         root = yaml.compose(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
         data = yaml.safe_load(text)

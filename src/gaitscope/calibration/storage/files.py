@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 
 from gaitscope._json import parse_json
-from gaitscope._yaml import load_yaml
+from gaitscope._yaml import load_yaml, read_user_text
 from gaitscope.calibration.models.model import Calibration, calibration_from_dict
 from gaitscope.calibration.storage.mat_files import load_mat_arrays
 from gaitscope.exceptions import CalibrationError
@@ -37,10 +37,7 @@ _VAR = re.compile(r"\$\{([A-Za-z_][A-Za-z0-9_]*)\}|\$([A-Za-z_][A-Za-z0-9_]*)")
 
 def parse_mapping(path: Path) -> dict[str, Any]:
     """The YAML/JSON mapping stored in ``path``; errors name the file."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise CalibrationError(f"{path}: cannot be read ({exc.strerror})") from None
+    text = read_user_text(path, "calibration file", CalibrationError)
     try:
         data = parse_json(text) if path.suffix.lower() == ".json" else load_yaml(text)
     except (yaml.YAMLError, json.JSONDecodeError) as exc:

@@ -1,0 +1,85 @@
+"""User errors of ``gaitscope gait`` / ``process``: one message naming the file or the field,
+exit 2, never a traceback; and what the reader found reaches the output."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from gaitscope.cli import run
+from gaitscope.devices._registry import builtin_files
+from gaitscope.simulate import simulate
+
+
+@pytest.fixture(scope="module")
+def walk(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    path = tmp_path_factory.mktemp("user-errors") / "walk.mat"
+    simulate("gaitwatch", 20.0, seed=3).write(path)
+    return path
+
+
+def _err(capsys: pytest.CaptureFixture[str]) -> str:
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    return " ".join(err.replace("│", " ").split())
+
+
+@pytest.mark.parametrize("encoding", ["utf-16", "utf-8-sig", "utf-8"])
+def test_a_config_in_utf16_or_with_a_bom_is_read(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], encoding: str
+) -> None:
+    config = tmp_path / "gait.yaml"
+    # "utf-16" writes a byte-order mark, as Windows' Notepad saves "Unicode"
+    config.write_text("# Zürich\nbouts: {walking_bouts: {min_bout_strides: 7}}\n", encoding)
+    assert run(["gait", str(walk), "--config", str(config), "--json"]) == 0
+    used = json.loads(capsys.readouterr().out)["config"]["bouts"]["walking_bouts"]
+    assert used["min_bout_strides"] == 7
+
+
+def test_a_latin1_file_is_one_message_naming_it_and_the_byte(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = "# Zürich\ngait: {}\n"
+    at = text.index("ü")  # one byte a character before it: all ASCII
+    processing = tmp_path / "latin1.yaml"
+    processing.write_bytes(text.encode("latin-1"))
+    assert run(["gait", str(walk), "--processing", str(processing)]) == 2
+    expected = f"{processing} is not UTF-8 text (byte 0xfc at position {at}): save it as UTF-8"
+    assert expected in _err(capsys)
+    assert run(["gait", str(walk), "--config", str(processing)]) == 2
+    assert expected in _err(capsys)
+    # a device description, a Windows "ANSI" name in it
+    name, builtin = next((n, t) for n, t in builtin_files() if n == "gaitwatch.yaml")
+    device = tmp_path / name
+    device.write_bytes(("# Lab Zürich\n" + builtin).encode("cp1252"))
+    assert run(["gait", str(walk), "--device", str(device)]) == 2
+    at = "# Lab Zürich".index("ü")
+    assert f"{device} is not UTF-8 text (byte 0xfc at position {at})" in _err(capsys)
+
+
+def test_a_folder_as_config_says_it_is_a_folder(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run(["gait", str(walk), "--config", str(tmp_path)]) == 2
+    assert f"{tmp_path}: is a folder, not a gait configuration file" in _err(capsys)
+
+
+def test_the_readers_warnings_reach_gait_text_and_json(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    card = tmp_path / "card.img"
+    simulate("gaitwatch", 30.0, seed=4).write(card)
+    data = card.read_bytes()
+    cut = tmp_path / "cut.img"
+    cut.write_bytes(data[: len(data) // 2 + 1])  # mid-block: the last block is incomplete
+    assert run(["gait", str(cut), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert "truncated" in [w["kind"] for w in out["recording_warnings"]]
+    assert run(["gait", str(cut)]) == 0
+    err = _err(capsys)
+    assert "recording: " in err and "truncated: the image ends at byte" in err
+    assert run(["gait", str(card), "--json"]) == 0  # the whole card: not truncated
+    whole = json.loads(capsys.readouterr().out)["recording_warnings"]
+    assert "truncated" not in [w["kind"] for w in whole]
