@@ -83,3 +83,56 @@ def test_the_readers_warnings_reach_gait_text_and_json(
     assert run(["gait", str(card), "--json"]) == 0  # the whole card: not truncated
     whole = json.loads(capsys.readouterr().out)["recording_warnings"]
     assert "truncated" not in [w["kind"] for w in whole]
+
+
+@pytest.mark.parametrize(
+    ("config", "expected"),
+    [
+        (
+            "orientation: kff\n",
+            "orientation: 'kff' is not an orientation algorithm; expected one of ",
+        ),
+        (
+            "events: {legs: {shank_gyro: {}}}\n",
+            "events: unknown segment 'legs'; expected one of foot, shank",
+        ),
+        ("bouts: {walking_bouts: {min_bout_strides: 0}}\n", "min_bout_strides"),
+    ],
+)
+def test_a_bad_value_in_a_config_file_names_the_file_and_the_field(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], config: str, expected: str
+) -> None:
+    path = tmp_path / "gait.yaml"
+    path.write_text(config, "utf-8")
+    assert run(["gait", str(walk), "--config", str(path)]) == 2
+    err = _err(capsys)
+    assert f"error: {path}: " in err and expected in err
+
+
+def test_an_orientation_not_computed_is_a_note_naming_it(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "gait.yaml"
+    path.write_text("orientation: mahony\n", "utf-8")  # an algorithm no unit runs by default
+    assert run(["gait", str(walk), "--config", str(path), "--json"]) == 0
+    warnings = json.loads(capsys.readouterr().out)["warnings"]
+    assert any("orientation mahony was not computed for it" in w for w in warnings), warnings
+
+
+def test_a_crossed_range_from_the_options_is_refused(
+    walk: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["--walking-bouts.min-stride-s", "2", "--walking-bouts.max-stride-s", "1"]
+    assert run(["gait", str(walk), *args]) == 2
+    expected = "parameter 'min_stride_s' (2 s) must be below 'max_stride_s' (1 s)"
+    assert expected in _err(capsys)
+
+
+def test_swings_refused_for_their_length_say_so(
+    walk: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert run(["gait", str(walk), "--shank-gyro.max-swing-s", "0.25", "--json"]) == 0
+    warnings = json.loads(capsys.readouterr().out)["warnings"]
+    length = [w for w in warnings if "(min_swing_s, max_swing_s)" in w]
+    assert length and all("longer" in w for w in length), warnings
+    assert not any("no swing of at least" in w for w in warnings), warnings

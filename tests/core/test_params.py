@@ -94,3 +94,29 @@ def test_a_parameter_set_is_an_object_of_optional_properties_and_nothing_else() 
         },
         "additionalProperties": False,
     }
+
+
+def test_a_min_above_its_max_is_refused_naming_both() -> None:
+    from gaitscope.params import validate_params
+
+    specs = [
+        ParamSpec(name="min_step_s", label="Shortest step", default=0.3, min=0.1, max=2, unit="s"),
+        ParamSpec(name="max_step_s", label="Longest step", default=1.0, min=0.1, max=2, unit="s"),
+        ParamSpec(name="min_rms_g", label="Least motion", default=0.05, unit="g"),  # no pair
+    ]
+    assert validate_params(specs, {"min_step_s": 0.5}, "t")["max_step_s"] == 1.0
+    for lo, hi in [(1.5, 1.0), (0.8, 0.8)]:  # crossed, and a range of one point
+        with pytest.raises(ParameterError) as raised:
+            validate_params(specs, {"min_step_s": lo, "max_step_s": hi}, "t")
+        assert str(raised.value).startswith(
+            f"t: parameter 'min_step_s' ({lo:g} s) must be below 'max_step_s' ({hi:g} s)"
+        )
+
+
+def test_every_registry_s_defaults_keep_min_below_max() -> None:
+    from gaitscope.gait import list_algorithms as gait_algorithms
+    from gaitscope.orientation import list_algorithms as orientation_algorithms
+    from gaitscope.params import validate_params
+
+    for info in [*gait_algorithms(), *orientation_algorithms()]:
+        validate_params(info.params, {}, info.name)  # raises on crossed defaults

@@ -92,7 +92,11 @@ class GaitConfig(BaseModel):
             config = cls.model_validate(data or {})
         except ValidationError as exc:
             raise GaitScopeError(f"{source}: invalid gait configuration: {describe(exc)}") from None
-        config.resolve()  # names and parameters are checked when the configuration is read
+        try:
+            config.resolve()  # names and parameters are checked when the configuration is read
+        except ParameterError as exc:  # said of the file (or the options) it came from
+            message = str(exc).removeprefix("gait configuration: ")
+            raise ParameterError(f"{source}: {message}") from None
         return config
 
     def with_params(self, params: dict[str, Params]) -> GaitConfig:
@@ -142,9 +146,16 @@ class GaitConfig(BaseModel):
     def _resolve(self) -> GaitPlan:
         for name in self.disabled:
             get_algorithm(name)  # raises naming the known ones
+        self._check_orientation()
         events: dict[str, tuple[tuple[GaitAlgorithmInfo, Params], ...]] = {}
-        segments = {s for a in list_algorithms("events") for s in a.segments} | set(self.events)
-        for segment in sorted(segments):
+        known = {s for a in list_algorithms("events") for s in a.segments}
+        for segment in self.events:
+            if segment not in known:
+                raise ParameterError(
+                    f"gait configuration: events: unknown segment {segment!r}; expected one of "
+                    f"{', '.join(sorted(known))}"
+                )
+        for segment in sorted(known):
             chosen = self.events.get(segment)
             if chosen is None:
                 chosen = {a.name: {} for a in _default_detectors(segment, self.disabled)}
@@ -160,6 +171,19 @@ class GaitConfig(BaseModel):
             episodes=self._family("episodes", self.episodes),
             orientation=self.orientation,
         )
+
+    def _check_orientation(self) -> None:
+        """An ``orientation`` that names no algorithm of the orientation registry is refused."""
+        if self.orientation is None:
+            return
+        from gaitscope.orientation import list_algorithms as orientation_algorithms
+
+        names = [a.name for a in orientation_algorithms()]
+        if self.orientation not in names:
+            raise ParameterError(
+                f"gait configuration: orientation: {self.orientation!r} is not an orientation "
+                f"algorithm; expected one of {', '.join(names)}"
+            )
 
     def _family(
         self, family: str, given: dict[str, Params], *, single: bool = False

@@ -69,7 +69,13 @@ def _angles(
     orientation = result.units[unit].orientation
     if choice is not None:
         if choice not in orientation:
-            return {}, None, []
+            label = result.recording.device.unit(unit).label
+            note = (
+                f"{label}: orientation {choice} was not computed for it (the processing did not "
+                f"run {choice} on this unit); angle parameters (knee flexion, pitch curves, "
+                "sway) are not measured for it"
+            )
+            return {}, None, [note]
         names = [choice]
     else:
         names = [n for n in ANGLE_PREFERENCE if n in orientation] or list(orientation)

@@ -209,7 +209,26 @@ def validate_params(
             f"{owner}: unknown {word_for(len(unknown), 'parameter')} {', '.join(unknown)}; known: "
             f"{known}"
         )
-    return {s.name: s.check(given.get(s.name, s.default), owner) for s in specs}
+    values = {s.name: s.check(given.get(s.name, s.default), owner) for s in specs}
+    check_pairs(by_name, values, owner)
+    return values
+
+
+def check_pairs(specs: Mapping[str, ParamSpec], values: Mapping[str, Any], owner: str) -> None:
+    """Every ``min_X`` below its ``max_X`` (the two bounds of one range, e.g. a walking bout's
+    ``min_stride_s`` and ``max_stride_s``), whatever the algorithm: a range whose bounds cross
+    would accept nothing. Raises :class:`ParameterError` naming both and their values."""
+    for name, spec in specs.items():
+        upper = f"max_{name[4:]}"
+        if not name.startswith("min_") or upper not in specs:
+            continue
+        lo, hi = values.get(name), values.get(upper)
+        if isinstance(lo, int | float) and isinstance(hi, int | float) and not lo < hi:
+            unit = f" {spec.unit}" if spec.unit else ""
+            raise ParameterError(
+                f"{owner}: parameter {name!r} ({lo:g}{unit}) must be below {upper!r} "
+                f"({hi:g}{unit}): the range they bound would hold nothing"
+            )
 
 
 def params_json_schema(specs: Sequence[ParamSpec], title: str = "") -> dict[str, Any]:

@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from gaitscope._words import counted
 from gaitscope.gait._registry import register
 from gaitscope.gait._signal import fill_gaps, interp_time, lowpass, lowpass_many
 from gaitscope.gait._types import Events, FloatArray, GaitUnit
@@ -145,6 +146,32 @@ def _no_swing_note(label: str, swing: FloatArray, least_dps: float) -> str:
             f"{fastest:.3g} deg/s; walking swings a shank at 150–500 deg/s)")  # fmt: skip
 
 
+def _no_swing_of_length_note(
+    label: str, swing: FloatArray, fs: float, least_dps: float, lengths_n: tuple[int, int]
+) -> str | None:
+    """``Right Shank: no swing lasting 0.1–0.25 s (min_swing_s, max_swing_s): its 31 forward
+    swings of at least 40 deg/s last 0.34–0.45 s (31 longer)`` when the swings fast enough
+    were all refused for their length (the kernel's rule, in samples); None when none was
+    fast enough (then the speed is what refused them)."""
+    positive = np.concatenate(([False], swing > 0.0, [False]))
+    edges = np.flatnonzero(np.diff(positive.astype(np.int8)))
+    starts, stops = edges[0::2], edges[1::2]
+    if starts.shape[0] == 0:
+        return None
+    fast = np.fmax.reduceat(np.where(np.isfinite(swing), swing, 0.0), starts) >= least_dps
+    if not fast.any():
+        return None
+    lengths = (stops - starts)[fast]
+    shortest, longest = lengths_n
+    n_short, n_long = int((lengths < shortest).sum()), int((lengths > longest).sum())
+    which = ", ".join(f"{n} {word}" for n, word in ((n_long, "longer"), (n_short, "shorter")) if n)
+    return (
+        f"{label}: no swing lasting {shortest / fs:.3g}–{longest / fs:.3g} s (min_swing_s, "
+        f"max_swing_s): its {counted(int(fast.sum()), 'forward swing')} of at least "
+        f"{least_dps:g} deg/s last {lengths.min() / fs:.3g}–{lengths.max() / fs:.3g} s ({which})"
+    )
+
+
 def _no_events(unit: GaitUnit, params: dict[str, Any], why: str) -> Events:
     empty = np.zeros(0)
     return Events(
@@ -169,17 +196,24 @@ def detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
     if reversed_rate is not None:
         return _no_events(unit, params, reversed_rate)
     impact = _impact_magnitude(unit, axes, lows, params["impact_envelope_hz"])
+    lengths_n = (
+        max(1, round(params["min_swing_s"] * fs)),
+        max(2, round(params["max_swing_s"] * fs)),
+    )
     rows = swing_events(
         swing, contact, impact if impact is not None else np.zeros(1), impact is not None,
-        params["min_swing_peak_dps"], max(1, round(params["min_swing_s"] * fs)),
-        max(2, round(params["max_swing_s"] * fs)), max(1, round(params["preswing_s"] * fs)),
+        params["min_swing_peak_dps"], *lengths_n, max(1, round(params["preswing_s"] * fs)),
         round(params["impact_before_s"] * fs), max(1, round(params["impact_after_s"] * fs)),
         params["min_impact_g"], params["impact_fraction"], max(1, round(FALLBACK_S * fs)),
     )  # fmt: skip
     fc, ms, ic = (_times(unit, rows[:, j]) for j in (0, 1, 3))
     warnings = []
     if rows.shape[0] == 0:
-        warnings.append(_no_swing_note(unit.label, swing, params["min_swing_peak_dps"]))
+        least = params["min_swing_peak_dps"]
+        warnings.append(
+            _no_swing_of_length_note(unit.label, swing, fs, least, lengths_n)
+            or _no_swing_note(unit.label, swing, least)
+        )
     return Events(
         unit=unit.unit,
         side=unit.side,
