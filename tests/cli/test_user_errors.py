@@ -136,3 +136,19 @@ def test_swings_refused_for_their_length_say_so(
     length = [w for w in warnings if "(min_swing_s, max_swing_s)" in w]
     assert length and all("longer" in w for w in length), warnings
     assert not any("no swing of at least" in w for w in warnings), warnings
+
+
+@pytest.mark.parametrize("command", ["gait", "process"])
+def test_an_existing_json_beside_a_csv_is_said_to_be_the_sidecar(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], command: str
+) -> None:
+    mine = tmp_path / "s022.json"
+    mine.write_text('{"my": "capture"}', "utf-8")  # the user's own --json capture
+    out = tmp_path / "s022.csv"
+    assert run([command, str(walk), "--out", str(out)]) == 2
+    err = _err(capsys)
+    assert f"{mine}: already exists, and it is where the CSV export writes its metadata" in err
+    assert "--csv-metadata embed" in err and "another name" in err
+    assert mine.read_text("utf-8") == '{"my": "capture"}' and not out.exists()
+    assert run([command, str(walk), "--out", str(out), "--csv-metadata", "embed"]) == 0
+    assert out.exists() and mine.read_text("utf-8") == '{"my": "capture"}'

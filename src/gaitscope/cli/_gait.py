@@ -23,7 +23,6 @@ from gaitscope.cli._info import (
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config as processing_config
 from gaitscope.cli._process import run_with_progress
-from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait import (
     GaitConfig,
     GaitResult,
@@ -133,16 +132,13 @@ def gait_command(
     params: dict[str, dict[str, Any]],
 ) -> None:  # fmt: skip
     """Gait events, strides and parameters: the summary per side (and the stride table)."""
-    from gaitscope.exports import WriteOptions, csv_sidecar, data_format, recording_metadata
+    from gaitscope.exports import WriteOptions, data_format, recording_metadata, refuse_existing
 
     WriteOptions(csv_metadata=csv_metadata)  # checked before reading
     sidecar = None
     # the format from the suffix, or one message naming the expected ones
-    if out is not None and data_format(out) == "csv" and csv_metadata == "sidecar":
-        sidecar = csv_sidecar(out)
-    for target in (out, sidecar):
-        if target is not None and target.exists() and not force:
-            raise GaitScopeError(f"{target} exists; pass --force to overwrite it")
+    if out is not None:
+        sidecar = refuse_existing(out, data_format(out), csv_metadata, force)
     check_outputs(out)
     proc = processing_config(processing, calibration, None)
     cfg = GaitConfig.load(config) if config else gait_config(proc)

@@ -147,6 +147,7 @@ def process_command(
         csv_sidecar,
         data_format,
         figure_format,
+        refuse_existing,
         storage_precision,
         write_table,
     )
@@ -155,6 +156,8 @@ def process_command(
     WriteOptions(csv_metadata=csv_metadata, csv_headers=csv_headers)  # checked before reading
     if data_fmt is not None:
         precision = storage_precision(data_fmt, precision)
+    if out is not None and data_fmt is not None:
+        refuse_existing(out, data_fmt, csv_metadata, force)  # before reading and processing
     fig_fmt = figure_format(fmt)
     if figures is not None and layout is None:
         raise GaitScopeError("--figures needs --layout (the figure layout JSON)")

@@ -40,6 +40,7 @@ if TYPE_CHECKING:
         data_format,
         mat_variables,
         matlab_name,
+        refuse_existing,
         storage_precision,
         write_table,
     )
@@ -79,6 +80,7 @@ _EXPORTS = {
     "data_format": "_writers",
     "mat_variables": "_writers",
     "matlab_name": "_writers",
+    "refuse_existing": "_writers",
     "storage_precision": "_writers",
     "write_table": "_writers",
 }
@@ -113,6 +115,7 @@ __all__ = [
     "raw_signal_id",
     "raw_table",
     "recording_metadata",
+    "refuse_existing",
     "render_layout",
     "series_color",
     "storage_precision",

@@ -97,6 +97,30 @@ def csv_sidecar(path: str | Path) -> Path:
     return Path(path).with_suffix(".json")
 
 
+def refuse_existing(
+    path: str | Path, fmt: str, csv_metadata: str = "sidecar", overwrite: bool = False
+) -> Path | None:
+    """The sidecar a CSV export of ``path`` writes (None for other formats or an embedded
+    header), refusing before any work an output that exists (unless ``overwrite``): a
+    sidecar the user never named says what it is and how to avoid it."""
+    path = Path(path)
+    sidecar = csv_sidecar(path) if fmt == "csv" and csv_metadata == "sidecar" else None
+    if sidecar == path:
+        raise GaitScopeError(f"{path}: a CSV export with a sidecar needs a name not ending .json")
+    if overwrite:
+        return sidecar
+    if path.exists():
+        raise GaitScopeError(f"{path}: already exists; pass --force to overwrite it")
+    if sidecar is not None and sidecar.exists():
+        raise GaitScopeError(
+            f"{sidecar}: already exists, and it is where the CSV export writes its metadata "
+            f"sidecar (beside {path.name}); pass --csv-metadata embed to keep the metadata in "
+            f"the CSV's first line, give the CSV another name, or --force to overwrite "
+            f"{sidecar.name}"
+        )
+    return sidecar
+
+
 def csv_columns(table: SignalTable, headers: str = "names") -> list[dict[str, str]]:
     """Each CSV column's header cell, id, display name and unit (time first)."""
     cols = [{"header": "Time [s]" if headers == "names" else "time [s]",
@@ -338,16 +362,9 @@ def write_table(
     if storage_precision(fmt, precision) == "float32":
         table = table.with_float32()
     path = Path(path)
-    sidecar, metadata = None, ""
-    if fmt == "csv" and options.csv_metadata == "sidecar":
-        sidecar = csv_sidecar(path)
-        if sidecar == path:
-            raise GaitScopeError(
-                f"{path}: a CSV export with a sidecar needs a name not ending .json"
-            )
-        for target in (path, sidecar):  # refuse before writing either
-            if not overwrite and target.exists():
-                raise GaitScopeError(f"{target}: already exists; pass --force to overwrite it")
+    metadata = ""
+    sidecar = refuse_existing(path, fmt, options.csv_metadata, overwrite)  # before either
+    if sidecar is not None:
         metadata = _csv_metadata(path, table, csv_columns(table, options.csv_headers))
     with atomic_path(path, overwrite=overwrite) as tmp:
         _WRITERS[fmt](tmp, table, options)
