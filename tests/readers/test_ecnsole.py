@@ -159,3 +159,12 @@ def test_backwards_time_is_refused(tmp_path: Path) -> None:
 def test_header_only(tmp_path: Path) -> None:
     with pytest.raises(ReadError, match="no data rows"):
         gaitscope.read(_write(tmp_path, []), "ecnsole")
+
+
+def test_a_semicolon_export_names_the_delimiter(tmp_path: Path) -> None:
+    path = tmp_path / "semi.csv"
+    row = ";".join(["0"] + ["1"] * 26)
+    path.write_text(HEADER.replace(",", ";") + "\n" + row + "\n", encoding="utf-8")
+    with pytest.raises(ReadError) as raised:
+        gaitscope.read(path, device="ecnsole")
+    assert "its first line is separated by ';', not ','" in str(raised.value)

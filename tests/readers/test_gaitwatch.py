@@ -124,7 +124,8 @@ def test_sd_image_with_several_recordings(tmp_path: Path) -> None:
     rec = gaitscope.read(path, recording=1)
     assert rec.n_samples == 900
     _check_channel_map(rec, second)
-    with pytest.raises(ReadError, match="recording 2 requested but the card holds 2"):
+    with pytest.raises(ReadError, match=r"recording 2 requested but the card holds 2, "
+                       r"numbered from 0 \(0 to 1\)"):  # fmt: skip
         gaitscope.read(path, recording=2)
 
 
@@ -170,8 +171,11 @@ def test_mat_without_variables(tmp_path: Path) -> None:
 
     path = tmp_path / "other.mat"
     scipy.io.savemat(path, {"x": np.zeros(3)})
-    with pytest.raises(ReadError, match="must hold the variables 'data' and 'FileHeader'"):
+    with pytest.raises(ReadError, match="must hold the variables 'data' and 'FileHeader'") as e:
         gaitscope.read(path)
+    assert "(this one holds 'x'); if it is another device's .mat file, pass --device" in str(
+        e.value
+    )
 
 
 def test_empty_and_unknown_files(tmp_path: Path) -> None:

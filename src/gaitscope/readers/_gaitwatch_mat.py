@@ -198,8 +198,12 @@ def header_from_fields(
 def _variables(path: Path) -> tuple[dict[str, Any], NDArray[Any]]:
     tree = load_mat(path)
     if "data" not in tree or "FileHeader" not in tree:
+        held = ", ".join(repr(k) for k in sorted(tree)[:6]) + (", …" if len(tree) > 6 else "")
         raise ReadError(
-            path, "a GaitWatch .mat file must hold the variables 'data' and 'FileHeader'"
+            path,
+            "a GaitWatch .mat file must hold the variables 'data' and 'FileHeader' (this one "
+            f"holds {held or 'none'}); if it is another device's .mat file, pass --device with "
+            "its description (a YAML file, or a built-in id: gaitscope devices lists them)",
         )
     fields = tree["FileHeader"]
     if not isinstance(fields, dict):

@@ -93,7 +93,11 @@ def read_sd_values(
             "firstBlock field equals its own block number (is this a GaitWatch card image?)",
         )
     if not 0 <= index < len(headers):
-        raise ReadError(path, f"recording {index} requested but the card holds {len(headers)}")
+        raise ReadError(
+            path,
+            f"recording {index} requested but the card holds {len(headers)}, numbered from 0 "
+            + (f"(0 to {len(headers) - 1})" if len(headers) > 1 else "(its one is 0)"),
+        )
     hb = headers[index]
     where = f"header block {hb}, byte offset {hb * BLOCK_SIZE}"
     header = GaitWatchHeader.unpack(bytes(blocks[hb]))

@@ -135,6 +135,24 @@ def _locate_bad_cell(
                 ) from None
 
 
+def _other_delimiter(line: str, fmt: CsvFormat) -> str:
+    """``"; its first line is separated by ';', not ','"`` when another common delimiter splits
+    the line the description reads its header from (a spreadsheet's export in another
+    locale), else ``""``."""
+    if fmt.delimiter == WHITESPACE:
+        return ""
+    for other in (";", ",", "\t", "|"):
+        if other != fmt.delimiter and len(split_cells(line, other)) > 1 >= len(
+            split_cells(line, fmt.delimiter)
+        ):
+            return (
+                f"; its first line is separated by {other!r}, not {fmt.delimiter!r} as the "
+                "description says (a spreadsheet export in another locale? set format.delimiter "
+                "in a copy of the description)"
+            )
+    return ""
+
+
 def parse_table(
     path: Path, text: str, fmt: CsvFormat, refs: Sequence[int | str] | None = None
 ) -> TextTable:
@@ -156,7 +174,11 @@ def parse_table(
         names = [str(i + 1) for i in range(len(split_cells(first, fmt.delimiter)))]
     used = _used_columns(names, refs)
     if not used:
-        raise ReadError(path, "none of the columns the device description uses is in the file")
+        raise ReadError(
+            path,
+            "none of the columns the device description uses is in the file"
+            + _other_delimiter(lines[fmt.skip_rows] if fmt.skip_rows < len(lines) else "", fmt),
+        )
     try:
         values = np.loadtxt(
             io.StringIO("\n".join(body)),

@@ -139,7 +139,7 @@ def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
         reasons[i] = (
             "no stride time (a contact time is not a number)"
             if unknown[i]
-            else f"stride time {duration[i]:.2f} s outside {lo:g}-{hi:g} s (not walking)"
+            else _time_beyond(float(duration[i]), lo, hi)
         )
     ok = ~st.excluded & ~bad_time
     starts, ends, inside = _bouts(
@@ -151,6 +151,18 @@ def detect_bouts(ctx: GaitContext, params: dict[str, Any]) -> BoutOutput:
     short = f"not in a walking bout (fewer than {params['min_bout_strides']} consecutive strides)"
     reasons[ok & ~inside] = short
     return BoutOutput(bouts, reasons)
+
+
+def _time_beyond(duration: float, lo: float, hi: float) -> str:
+    """``stride time 0.498 s, below 0.5 s (not walking)``: the time with the digits that tell
+    it from the bound it crosses (0.50 would hide why 0.498 is refused)."""
+    side, bound = ("below", lo) if duration < lo else ("above", hi)
+    text = f"{duration:.3g}"
+    for digits in range(4, 10):
+        if float(text) != bound:
+            break
+        text = f"{duration:.{digits}g}"
+    return f"stride time {text} s, {side} {bound:g} s (not walking)"
 
 
 register(
