@@ -79,7 +79,9 @@ def test_the_readers_warnings_reach_gait_text_and_json(
     assert "truncated" in [w["kind"] for w in out["recording_warnings"]]
     assert run(["gait", str(cut)]) == 0
     err = _err(capsys)
-    assert "recording: " in err and "truncated: the image ends at byte" in err
+    assert "warning: recording (truncated): the image ends at byte" in err
+    assert run(["process", str(cut)]) == 0
+    assert "warning: recording (truncated): the image ends at byte" in _err(capsys)
     assert run(["gait", str(card), "--json"]) == 0  # the whole card: not truncated
     whole = json.loads(capsys.readouterr().out)["recording_warnings"]
     assert "truncated" not in [w["kind"] for w in whole]

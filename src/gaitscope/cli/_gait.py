@@ -13,16 +13,10 @@ import typer
 from rich.markup import escape
 
 from gaitscope.cli._app import check_outputs, console, err_console, print_json, print_table
-from gaitscope.cli._info import (
-    CsvMetadataOption,
-    DeviceOption,
-    RecordingOption,
-    load,
-    print_recording_warnings,
-)
+from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config as processing_config
-from gaitscope.cli._process import run_with_progress
+from gaitscope.cli._process import print_recording_warnings, run_with_progress
 from gaitscope.gait import (
     GaitConfig,
     GaitResult,
@@ -136,10 +130,10 @@ def gait_command(
 
     WriteOptions(csv_metadata=csv_metadata)  # checked before reading
     sidecar = None
+    check_outputs(out)  # a folder, a name too long: before asking whether it exists
     # the format from the suffix, or one message naming the expected ones
     if out is not None:
         sidecar = refuse_existing(out, data_format(out), csv_metadata, force)
-    check_outputs(out)
     proc = processing_config(processing, calibration, None)
     cfg = GaitConfig.load(config) if config else gait_config(proc)
     cfg = cfg.with_params(params)
@@ -162,7 +156,7 @@ def gait_command(
             console.print(f"wrote {out} ({len(result.strides)} strides)")
         if sidecar is not None:
             console.print(f"wrote {sidecar} (metadata and column descriptions)")
-    print_recording_warnings(rec, err_console)
+    print_recording_warnings(rec)
     for warning in result.warnings:
         err_console.print(
             f"[yellow]warning:[/yellow] {escape(str(warning))}",

@@ -12,8 +12,6 @@ from gaitscope._words import counted
 from gaitscope.cli._app import app, console, delayed_progress, print_json, print_table
 
 if TYPE_CHECKING:
-    from rich.console import Console
-
     from gaitscope.recording import Recording
 
 DeviceOption = Annotated[
@@ -61,24 +59,16 @@ def _print_summary(rec: Recording) -> None:
     ]
     print_table(("unit", "sensor", "axes", "raw unit", "unit"), rows)
     if rec.warnings:
-        print_recording_warnings(rec, console, "")
+        console.print(
+            f"[yellow]{escape(counted(len(rec.warnings), 'warning'))}:[/yellow]", markup=True
+        )
+        for w in rec.warnings:
+            console.print(
+                f"  [yellow]•[/yellow] [bold]{escape(w.kind)}[/bold]: {escape(w.message)}",
+                markup=True,
+            )
     else:
         console.print("[green]no quality warnings[/green]", markup=True)
-
-
-def print_recording_warnings(rec: Recording, out: Console, heading: str = "recording: ") -> None:
-    """The reader's quality warnings (a truncated card, gaps, dead channels) under their own
-    heading, one bullet each (``gait`` and ``process`` print them on stderr)."""
-    if not rec.warnings:
-        return
-    count = escape(counted(len(rec.warnings), "warning"))
-    out.print(f"[yellow]{escape(heading)}{count}:[/yellow]", markup=True, soft_wrap=True)
-    for w in rec.warnings:
-        out.print(
-            f"  [yellow]•[/yellow] [bold]{escape(w.kind)}[/bold]: {escape(w.message)}",
-            markup=True,
-            soft_wrap=True,
-        )
 
 
 @app.command()

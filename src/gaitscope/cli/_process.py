@@ -61,6 +61,18 @@ def print_warnings(result: Result, limit: int = 4) -> None:
         err_console.print(f"warning: {message}{which}", highlight=False, soft_wrap=True)
 
 
+def print_recording_warnings(rec: Recording) -> None:
+    """The reader's quality warnings (a truncated card, gaps, dead channels) on stderr, one
+    ``warning: recording (KIND): …`` line each, before the analysis's own warnings."""
+    for w in rec.warnings:
+        err_console.print(
+            f"warning: recording ({w.kind}): {w.message}",
+            highlight=False,
+            soft_wrap=True,
+            markup=False,
+        )
+
+
 def _config(config: Path | None, calibration: str | None, units: str | None) -> ProcessingConfig:
     from gaitscope.pipeline import ProcessingConfig
 

@@ -17,16 +17,16 @@ import typer
 from gaitscope._heap import keep_freed_memory
 from gaitscope._numba_lock_events import drop_llvm_lock_events
 from gaitscope._pages import use_small_pages
-from gaitscope.cli._app import OneShot, check_outputs, console, err_console
-from gaitscope.cli._info import (
-    CsvMetadataOption,
-    DeviceOption,
-    RecordingOption,
-    load,
-    print_recording_warnings,
-)
+from gaitscope.cli._app import OneShot, check_outputs, console
+from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
-from gaitscope.cli._process import _config, _split, print_warnings, run_with_progress
+from gaitscope.cli._process import (
+    _config,
+    _split,
+    print_recording_warnings,
+    print_warnings,
+    run_with_progress,
+)
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.orientation import list_algorithms
 
@@ -156,14 +156,14 @@ def process_command(
     WriteOptions(csv_metadata=csv_metadata, csv_headers=csv_headers)  # checked before reading
     if data_fmt is not None:
         precision = storage_precision(data_fmt, precision)
-    if out is not None and data_fmt is not None:
-        refuse_existing(out, data_fmt, csv_metadata, force)  # before reading and processing
     fig_fmt = figure_format(fmt)
     if figures is not None and layout is None:
         raise GaitScopeError("--figures needs --layout (the figure layout JSON)")
     # A folder of figures is checked through a file in it (render_layout names them).
     figure_file = figures if figures is None or figures.suffix else figures / f"figure.{fig_fmt}"
     check_outputs(out, figure_file, workspace)
+    if out is not None and data_fmt is not None:
+        refuse_existing(out, data_fmt, csv_metadata, force)  # before reading and processing
     the_layout = _load_layout(layout) if layout else None
     cfg = _config(config, calibration, units)  # imports the pipeline
     if data_fmt in _WRITER_MODULES:
@@ -174,7 +174,7 @@ def process_command(
     ids = _split(signals)
     if ids:
         result.select(ids)  # unknown ids are an error even before anything is written
-    print_recording_warnings(rec, err_console)  # an error above is the one message printed
+    print_recording_warnings(rec)  # an error above is the one message printed
     print_warnings(result)
     if the_layout is not None:
         the_layout.check_signals(result.signals)
