@@ -109,6 +109,11 @@ def test_a_bad_value_in_a_config_file_names_the_file_and_the_field(
     assert run(["gait", str(walk), "--config", str(path)]) == 2
     err = _err(capsys)
     assert f"error: {path}: " in err and expected in err
+    processing = tmp_path / "processing.yaml"  # the same as a processing file's gait section
+    processing.write_text("gait:\n" + "".join(f"  {line}\n" for line in config.splitlines()))
+    assert run(["gait", str(walk), "--processing", str(processing)]) == 2
+    err = _err(capsys)
+    assert f"error: {processing} 'gait': " in err and expected in err
 
 
 def test_an_orientation_not_computed_is_a_note_naming_it(

@@ -135,7 +135,8 @@ def gait_command(
     if out is not None:
         sidecar = refuse_existing(out, data_format(out), csv_metadata, force)
     proc = processing_config(processing, calibration, None)
-    cfg = GaitConfig.load(config) if config else gait_config(proc)
+    where = str(processing) if processing else "processing configuration"  # named in errors
+    cfg = GaitConfig.load(config) if config else gait_config(proc, where=where)
     cfg = cfg.with_params(params)
     rec = load(file, device, recording, quiet=as_json)
     result = analyse(run_with_progress(rec, proc, as_json), cfg)

@@ -40,10 +40,11 @@ PROCESSING_SHARE = 0.95
 def gait_config(
     source: GaitConfig | ProcessingConfig | ProcessingPlan | Mapping[str, Any] | None,
     device: DeviceSpec | None = None,
+    where: str = "processing configuration",
 ) -> GaitConfig:
     """The gait options of a processing configuration (or plan, or a gait configuration),
     checked against the gait registry, with the device description's ``gait`` defaults (its
-    mounting) under them.
+    mounting) under them; ``where`` names the configuration in messages (its file).
 
     Raises
     ------
@@ -54,7 +55,7 @@ def gait_config(
         config = source
     else:
         section = source if source is None or isinstance(source, Mapping) else source.gait
-        config = GaitConfig.parse(dict(section or {}), "processing configuration 'gait'")
+        config = GaitConfig.parse(dict(section or {}), f"{where} 'gait'")
     if device is not None and device.gait:
         config = config.with_defaults(dict(device.gait), f"device {device.id!r} gait defaults")
     return config
