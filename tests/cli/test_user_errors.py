@@ -159,3 +159,15 @@ def test_an_existing_json_beside_a_csv_is_said_to_be_the_sidecar(
     assert mine.read_text("utf-8") == '{"my": "capture"}' and not out.exists()
     assert run([command, str(walk), "--out", str(out), "--csv-metadata", "embed"]) == 0
     assert out.exists() and mine.read_text("utf-8") == '{"my": "capture"}'
+
+
+def test_a_latin1_layout_is_one_message(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    layout = tmp_path / "layout.json"
+    text = '{"title": "Zürich", "figures": []}'
+    layout.write_bytes(text.encode("latin-1"))
+    args = ["--layout", str(layout), "--figures", str(tmp_path / "f.pdf")]
+    assert run(["process", str(walk), *args]) == 2
+    at = text.index("ü")
+    assert f"{layout} is not UTF-8 text (byte 0xfc at position {at})" in _err(capsys)

@@ -32,6 +32,7 @@ from pydantic import (
 
 from gaitscope._json import parse_json
 from gaitscope._validation import describe
+from gaitscope._yaml import read_user_text
 from gaitscope.exceptions import GaitScopeError
 
 MAX_ROWS = 3
@@ -150,10 +151,9 @@ class Layout(BaseModel):
     def load(cls, path: str | Path) -> Layout:
         """Read a layout JSON file."""
         path = Path(path)
+        text = read_user_text(path, "layout file", LayoutError)
         try:
-            data = parse_json(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise LayoutError(f"{path}: layout file not found") from None
+            data = parse_json(text)
         except json.JSONDecodeError as exc:
             raise LayoutError(f"{path}: not valid JSON ({exc})") from None
         return cls.parse(data, str(path))
