@@ -10,13 +10,12 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-from rich.markup import escape
 
-from gaitscope.cli._app import check_outputs, console, err_console, print_json, print_table
+from gaitscope.cli._app import check_outputs, console, print_json, print_table
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config as processing_config
-from gaitscope.cli._process import print_recording_warnings, run_with_progress
+from gaitscope.cli._process import print_recording_warnings, run_with_progress, warn
 from gaitscope.gait import (
     GaitConfig,
     GaitResult,
@@ -159,9 +158,4 @@ def gait_command(
             console.print(f"wrote {sidecar} (metadata and column descriptions)")
     print_recording_warnings(rec)
     for warning in result.warnings:
-        err_console.print(
-            f"[yellow]warning:[/yellow] {escape(str(warning))}",
-            highlight=False,
-            soft_wrap=True,
-            markup=True,
-        )
+        warn(str(warning))

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
+from rich.markup import escape
 from rich.progress import BarColumn, Progress, TimeElapsedColumn
 
 from gaitscope.cli._app import (
@@ -58,19 +59,24 @@ def print_warnings(result: Result, limit: int = 4) -> None:
             shown = ", ".join(ids[:limit])
             more = f" and {len(ids) - limit} more" if len(ids) > limit else ""
             which = f" [{shown}{more}]"
-        err_console.print(f"warning: {message}{which}", highlight=False, soft_wrap=True)
+        warn(f"{message}{which}")
 
 
 def print_recording_warnings(rec: Recording) -> None:
     """The reader's quality warnings (a truncated card, gaps, dead channels) on stderr, one
     ``warning: recording (KIND): …`` line each, before the analysis's own warnings."""
     for w in rec.warnings:
-        err_console.print(
-            f"warning: recording ({w.kind}): {w.message}",
-            highlight=False,
-            soft_wrap=True,
-            markup=False,
-        )
+        warn(f"recording ({w.kind}): {w.message}")
+
+
+def warn(message: str) -> None:
+    """``warning: MESSAGE`` on stderr (the word in yellow on a terminal), never wrapped."""
+    err_console.print(
+        f"[yellow]warning:[/yellow] {escape(message)}",
+        highlight=False,
+        soft_wrap=True,
+        markup=True,
+    )
 
 
 def _config(config: Path | None, calibration: str | None, units: str | None) -> ProcessingConfig:
