@@ -10,14 +10,12 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-from rich.markup import escape
 
-from gaitscope.cli._app import check_outputs, console, err_console, print_json, print_table
+from gaitscope.cli._app import check_outputs, console, print_json, print_table
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
 from gaitscope.cli._process import _config as processing_config
-from gaitscope.cli._process import run_with_progress
-from gaitscope.exceptions import GaitScopeError
+from gaitscope.cli._process import print_recording_warnings, run_with_progress, warn
 from gaitscope.gait import (
     MISSING,
     GaitConfig,
@@ -134,19 +132,17 @@ def gait_command(
     params: dict[str, dict[str, Any]],
 ) -> None:  # fmt: skip
     """Gait events, strides and parameters: the summary per side (and the stride table)."""
-    from gaitscope.exports import WriteOptions, csv_sidecar, data_format, recording_metadata
+    from gaitscope.exports import WriteOptions, data_format, recording_metadata, refuse_existing
 
     WriteOptions(csv_metadata=csv_metadata)  # checked before reading
     sidecar = None
+    check_outputs(out)  # a folder, a name too long: before asking whether it exists
     # the format from the suffix, or one message naming the expected ones
-    if out is not None and data_format(out) == "csv" and csv_metadata == "sidecar":
-        sidecar = csv_sidecar(out)
-    for target in (out, sidecar):
-        if target is not None and target.exists() and not force:
-            raise GaitScopeError(f"{target} exists; pass --force to overwrite it")
-    check_outputs(out)
+    if out is not None:
+        sidecar = refuse_existing(out, data_format(out), csv_metadata, force)
     proc = processing_config(processing, calibration, None)
-    cfg = GaitConfig.load(config) if config else gait_config(proc)
+    where = str(processing) if processing else "processing configuration"  # named in errors
+    cfg = GaitConfig.load(config) if config else gait_config(proc, where=where)
     cfg = cfg.with_params(params)
     rec = load(file, device, recording, quiet=as_json)
     result = analyse(run_with_progress(rec, proc, as_json), cfg)
@@ -163,17 +159,17 @@ def gait_command(
             csv_metadata=csv_metadata,
         )  # fmt: skip
     if as_json:
-        print_json(result.to_json(strides=False) | {"file": str(file)})
+        recording_warnings = [w.to_dict() for w in rec.warnings]
+        print_json(
+            result.to_json(strides=False)
+            | {"file": str(file), "recording_warnings": recording_warnings}
+        )
     else:
         _print_summary(result)
         if out is not None:
             console.print(f"wrote {out} ({len(result.strides)} strides)")
         if sidecar is not None:
             console.print(f"wrote {sidecar} (metadata and column descriptions)")
+    print_recording_warnings(rec)
     for warning in result.warnings:
-        err_console.print(
-            f"[yellow]warning:[/yellow] {escape(str(warning))}",
-            highlight=False,
-            soft_wrap=True,
-            markup=True,
-        )
+        warn(str(warning))

@@ -20,7 +20,13 @@ from gaitscope._pages import use_small_pages
 from gaitscope.cli._app import OneShot, check_outputs, console
 from gaitscope.cli._info import CsvMetadataOption, DeviceOption, RecordingOption, load
 from gaitscope.cli._param_options import with_namespaced_param_options
-from gaitscope.cli._process import _config, _split, print_warnings, run_with_progress
+from gaitscope.cli._process import (
+    _config,
+    _split,
+    print_recording_warnings,
+    print_warnings,
+    run_with_progress,
+)
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.orientation import list_algorithms
 
@@ -141,6 +147,7 @@ def process_command(
         csv_sidecar,
         data_format,
         figure_format,
+        refuse_existing,
         storage_precision,
         write_table,
     )
@@ -155,6 +162,8 @@ def process_command(
     # A folder of figures is checked through a file in it (render_layout names them).
     figure_file = figures if figures is None or figures.suffix else figures / f"figure.{fig_fmt}"
     check_outputs(out, figure_file, workspace)
+    if out is not None and data_fmt is not None:
+        refuse_existing(out, data_fmt, csv_metadata, force)  # before reading and processing
     the_layout = _load_layout(layout) if layout else None
     cfg = _config(config, calibration, units)  # imports the pipeline
     if data_fmt in _WRITER_MODULES:
@@ -162,10 +171,11 @@ def process_command(
     rec = load(file, device, recording)
     cfg = cfg.with_algorithm_params(params, rec.device, rec.units)
     result = run_with_progress(rec, cfg)
-    print_warnings(result)
     ids = _split(signals)
     if ids:
         result.select(ids)  # unknown ids are an error even before anything is written
+    print_recording_warnings(rec)  # an error above is the one message printed
+    print_warnings(result)
     if the_layout is not None:
         the_layout.check_signals(result.signals)
     if out is not None:
