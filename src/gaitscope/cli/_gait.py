@@ -148,12 +148,10 @@ def gait_command(
     result = analyse(run_with_progress(rec, proc, as_json), cfg)
     if out is not None:
         if len(result.strides) == 0:
-            err_console.print(
-                f"[yellow]warning:[/yellow] no stride was found, so {escape(str(out))} holds "
-                "the stride table's header only (bouts of steps whose sides are unknown have "
-                "no strides; --json gives their values)",
-                highlight=False, soft_wrap=True, markup=True,
-            )  # fmt: skip
+            warn(
+                f"no stride was found, so {out} holds the stride table's header only (bouts of "
+                "steps whose sides are unknown have no strides; --json gives their values)"
+            )
         write_strides(
             out, result, metadata=recording_metadata(rec), overwrite=force,
             csv_metadata=csv_metadata,
