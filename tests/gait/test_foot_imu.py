@@ -172,6 +172,36 @@ def test_gaitmap_strides_lengths_and_contacts(data_dir: Path) -> None:
     assert m["ic_sd"] <= 8.0 and abs(m["ic_bias"]) <= 5.0
 
 
+def test_gaitmap_turns_are_the_walker_turns_once(data_dir: Path) -> None:
+    """The walker's turns on gaitmap's walk: one per turn of the motion capture (runs of its
+    strides turning more than 20°, either foot, overlapping or a stride apart are one), and
+    the final turn, ending after the mocap's last stride, which both feet turn (their gyroscopes'
+    vertical rate integrates to more than 90° each) but about a stride apart, counted once."""
+    from tests.gait.foot_datasets import gaitmap_strides, read_gaitmap
+
+    require(data_dir / "gait" / "gaitmap" / "example_data" / "imu_sample.csv")
+    refs = gaitmap_strides()
+    spans: list[list[float]] = []
+    for r in sorted((r for r in refs if r.turning), key=lambda r: r.start_s):
+        if spans and r.start_s <= spans[-1][1] + 1.2:  # a stride apart: one turn
+            spans[-1][1] = max(spans[-1][1], r.end_s)
+        else:
+            spans.append([r.start_s, r.end_s])
+    processed = process(read_gaitmap())
+    turns = gait.analyse(processed, {"disabled": ["pressure_insole"]}).turns
+    end_ref = max(r.end_s for r in refs)
+    within = [k for k in range(len(turns)) if turns["end_s"][k] <= end_ref]
+    after = [k for k in range(len(turns)) if turns["end_s"][k] > end_ref]
+    assert len(within) == len(spans) == 1
+    time = processed.recording.time
+    late = time > end_ref
+    for unit in ("left_foot", "right_foot"):
+        gyr = np.asarray(processed.units[unit].calibrated["gyr"].values)[:, 2]
+        assert abs(np.trapezoid(gyr[late], time[late])) > 90.0  # deg/s integrated: deg
+    assert len(after) == 1
+    assert set(str(turns["unit"][after[0]]).split("+")) == {"left_foot", "right_foot"}
+
+
 def test_gaitmap_contacts_read_at_20_hz_stay_on_the_mocap_contacts(data_dir: Path) -> None:
     """gaitmap's foot IMUs read at ECnsole's 20 Hz (five sampling phases): the contact stays
     within 5 ms bias and 8 ms SD of motion capture (VALIDATION.md, "Initial contact at 20 Hz";

@@ -38,6 +38,11 @@ REWORDED = {
     "Right Foot: Foot IMU events needs gyr, which the unit lacks":
         "Right Foot: Foot IMU events need a gyroscope, which the unit lacks",
 }  # fmt: skip
+#: Turns merged on purpose since the reference (issue 14 §6): the two feet's turns of one
+#: walker turning the same way about a stride apart are one turn. Case → the reference's
+#: turn rows that are one turn now (their union's span, the feet's mean angle, the larger
+#: peak rate); the overall "Turns" count drops by one per merge.
+MERGED_TURNS = {"gaitmap_feet": [(1, 2)]}
 CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
 
 
@@ -47,12 +52,37 @@ def _same(a: Any, b: Any) -> bool:
     return type(a) is type(b) and a == b
 
 
+def _merge_turns(expected: dict[str, Any], merges: list[tuple[int, int]]) -> dict[str, Any]:
+    """The reference with the turn rows of :data:`MERGED_TURNS` merged (a copy)."""
+    out = json.loads(json.dumps(expected))
+    turns = out["tables"]["turns"]
+    drop = set()
+    for a, b in merges:
+        col = {k: v["values"] for k, v in turns.items()}
+        col["start_s"][a] = min(col["start_s"][a], col["start_s"][b])
+        col["end_s"][a] = max(col["end_s"][a], col["end_s"][b])
+        col["duration_s"][a] = col["end_s"][a] - col["start_s"][a]
+        col["angle_deg"][a] = (col["angle_deg"][a] + col["angle_deg"][b]) / 2
+        col["peak_rate_dps"][a] = max(col["peak_rate_dps"][a], col["peak_rate_dps"][b])
+        col["unit"][a] = f"{col['unit'][a]}+{col['unit'][b]}"
+        drop.add(b)
+    for v in turns.values():
+        v["values"] = [x for i, x in enumerate(v["values"]) if i not in drop]
+    turns["turn"]["values"] = list(range(len(turns["turn"]["values"])))
+    overall = out["tables"]["overall"]
+    k = overall["label"]["values"].index("Turns")
+    overall["value"]["values"][k] -= len(merges)
+    return out
+
+
 @pytest.mark.parametrize("name", CASES)
 def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
     makers = cases()
     if name not in makers:
         pytest.skip(f"{name}: its recording is not in $GAITSCOPE_DATA")
     expected = REFERENCE["cases"][name]
+    if name in MERGED_TURNS:
+        expected = _merge_turns(expected, MERGED_TURNS[name])
     rec, result = makers[name]()
     got = result_json(result, rec)
     if got["input_sha256"] != expected["input_sha256"]:

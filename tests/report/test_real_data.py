@@ -35,3 +35,19 @@ def test_gw02_report(data_dir: Path) -> None:
     cadence = model.row("cadence").both
     assert f"{cadence.mean:.3g} ± {cadence.sd:.2g}" in text and "gw02.csv" in text
     assert "gap" in render_html(model)
+
+
+def test_turning_strides_counted_are_the_measured_ones(data_dir: Path) -> None:
+    """insoles_subj11_01: of the strides flagged turning some are also excluded (not
+    measured); the report's "N turning strides are measured but left out" counts the others."""
+    path = require(data_dir / "ecnsole" / "insoles_subj11_01.csv")
+    processed = gaitscope.process(gaitscope.read(path))
+    gait = analyse(processed)
+    strides = gait.strides
+    turning = [bool(t) for t in strides["turning"]]
+    excluded = [bool(x) for x in strides["excluded"]]
+    measured_turning = sum(t and not x for t, x in zip(turning, excluded, strict=True))
+    assert sum(t and x for t, x in zip(turning, excluded, strict=True)) > 0  # the case exists
+    model = build(gait, processed)
+    assert model.quality.n_turning == measured_turning
+    assert f"{measured_turning} turning strides are measured" in render_html(model)

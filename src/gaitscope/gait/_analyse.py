@@ -241,31 +241,62 @@ def _overlaps_pairwise(
     return out
 
 
-def walker_turns(turns: list[Turn], units: Mapping[str, GaitUnit]) -> list[Turn]:
-    """The walker's turns: overlapping turns one detector found on the two feet's units are
-    one turn (their union, the mean of their angles and the larger peak rate)."""
+#: Largest gap (s) between two feet's turns of one walker that are one turn when the walker's
+#: stride time is unknown (no measured stride): about one stride.
+TURN_MERGE_GAP_S = 1.0
+
+
+def _same_turn(a: Turn, b: Turn, gap_s: float) -> bool:
+    """Two feet's turns that are one: one detector, other units, and overlapping, or turning
+    the same way less than ``gap_s`` apart (the feet alternate: one foot's last turning
+    stride can end before the other's first one starts)."""
+    if a.algorithm != b.algorithm or a.unit == b.unit:
+        return False
+    if a.start_s < b.end_s and b.start_s < a.end_s:
+        return True
+    return bool(
+        np.sign(a.angle_deg) == np.sign(b.angle_deg)
+        and a.start_s < b.end_s + gap_s and b.start_s < a.end_s + gap_s
+    )  # fmt: skip
+
+
+def _union(a: Turn, b: Turn) -> Turn:
+    angles = [x for x in (a.angle_deg, b.angle_deg) if np.isfinite(x)]
+    units = list(dict.fromkeys(a.unit.split("+") + b.unit.split("+")))
+    return Turn(
+        min(a.start_s, b.start_s), max(a.end_s, b.end_s),
+        float(np.mean(angles)) if angles else float("nan"),
+        float(np.fmax(a.peak_rate_dps, b.peak_rate_dps)), "+".join(units), b.algorithm,
+    )  # fmt: skip
+
+
+def walker_turns(
+    turns: list[Turn], units: Mapping[str, GaitUnit], gap_s: float = TURN_MERGE_GAP_S
+) -> list[Turn]:
+    """The walker's turns: the turns one detector found on the two feet's units that are the
+    same turn (overlapping, or the same direction less than ``gap_s`` apart: a stride) are one
+    turn (their union, the mean of the feet's angles and the larger peak rate)."""
     out: list[Turn] = []
-    for turn in turns:
+    for turn in sorted(turns, key=lambda t: t.start_s):
         side = units[turn.unit].side if turn.unit in units else "center"
         if side not in SIDES:  # a trunk unit's turn joins none (no pass over the others)
             out.append(turn)
             continue
         for k, seen in enumerate(out):
-            if (
-                seen.algorithm == turn.algorithm and seen.unit != turn.unit
-                and seen.start_s < turn.end_s and turn.start_s < seen.end_s
-            ):  # fmt: skip
-                angles = [a for a in (seen.angle_deg, turn.angle_deg) if np.isfinite(a)]
-                out[k] = Turn(
-                    min(seen.start_s, turn.start_s), max(seen.end_s, turn.end_s),
-                    float(np.mean(angles)) if angles else float("nan"),
-                    float(np.fmax(seen.peak_rate_dps, turn.peak_rate_dps)),
-                    f"{seen.unit}+{turn.unit}", turn.algorithm,
-                )  # fmt: skip
+            first = units.get(seen.unit.split("+")[0])
+            if first is not None and first.side in SIDES and _same_turn(seen, turn, gap_s):
+                out[k] = _union(seen, turn)
                 break
         else:
             out.append(turn)
     return out
+
+
+def _stride_time_s(strides: StrideFrame) -> float:
+    """The median time (s) of the measured strides, :data:`TURN_MERGE_GAP_S` without any."""
+    duration = (strides.next_ic - strides.ic)[~strides.excluded]
+    duration = duration[np.isfinite(duration)]
+    return float(np.median(duration)) if duration.shape[0] else TURN_MERGE_GAP_S
 
 
 def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
@@ -334,7 +365,7 @@ def _analyse_events(
     sources = resolve_coinciding_swings(choose_sources(events, infos, units))
     strides = build_strides(sources, units)
     _mark_turning(strides, turns, units)
-    turns = walker_turns(turns, units)
+    turns = walker_turns(turns, units, _stride_time_s(strides))
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},

@@ -17,7 +17,7 @@ from collections import Counter
 import numpy as np
 from numpy.typing import NDArray
 
-from gaitscope.gait import GaitResult
+from gaitscope.gait import GaitResult, Table
 from gaitscope.orientation import quat_rotate
 from gaitscope.pipeline import Result
 from gaitscope.report._model import ExclusionCount, Interval, MagneticTrace, Quality, QualityItem
@@ -109,6 +109,16 @@ def magnetic_trace(processed: Result, unit: str) -> MagneticTrace | None:
     )
 
 
+def _measured_turning(strides: Table) -> int:
+    """Turning strides that are measured (not excluded): those the statistics leave out only
+    because they turn; an excluded turning stride is counted among the exclusions."""
+    if not len(strides):
+        return 0
+    turning = np.asarray(strides["turning"], dtype=bool)
+    excluded = np.asarray(strides["excluded"], dtype=bool)
+    return int(np.sum(turning & ~excluded))
+
+
 def quality(gait: GaitResult, processed: Result | None) -> Quality:
     """The data-quality section of a report."""
     items: list[QualityItem] = []
@@ -142,5 +152,5 @@ def quality(gait: GaitResult, processed: Result | None) -> Quality:
         magnetic=magnetic,
         excluded=[ExclusionCount(reason=r, count=n) for r, n in reasons.most_common()],
         n_strides=len(strides),
-        n_turning=int(np.sum(strides["turning"])) if len(strides) else 0,
+        n_turning=_measured_turning(strides),
     )
