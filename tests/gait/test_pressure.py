@@ -81,8 +81,60 @@ def test_dead_cell_is_left_out_and_named() -> None:
     broken = GaitUnit(unit.unit, unit.label, unit.side, unit.segment, unit.fs, unit.time,
                       pressure=cells, cell_positions=POSITIONS)  # fmt: skip
     result = analyse_units({"right_foot": broken}, GaitConfig().resolve())
-    assert any("pressure cell met5 is dead (constant at 17)" in w for w in result.warnings)
+    # the lateral cell gone, the cells left (on the foot's medial side) give no CoP path
+    assert ("Right Foot: met5 cell reads nothing: the centre-of-pressure path is not "
+            "reported; contacts from the cells left") in result.warnings  # fmt: skip
     np.testing.assert_allclose(result.strides["ic_s"], ic[:-1], atol=2 / FS)
+    measured = ~result.strides["excluded"]
+    assert "cop_ml_range" not in result.strides.columns
+    assert np.isfinite(result.strides["foot_flat_pct"][measured]).all()  # heel and forefoot live
+
+
+def test_a_dead_heel_cell_leaves_no_heel_region_not_another_cell_as_the_heel() -> None:
+    """The heel cell dead: the regions stay the layout's (met1 is not made the heel), foot
+    flat, heel off, heel-first, roll-over and the CoP path are not reported, one warning says
+    so; the contacts come from the cells left (the forefoot lands 0.08 s after the heel in
+    this walk: its contacts are that much later, the stride time is unchanged)."""
+    unit, ic, _ = _insole()
+    cells = dict(unit.pressure or {})
+    cells["heel"] = np.full(unit.n_samples, 5.0)
+    broken = GaitUnit(unit.unit, unit.label, unit.side, unit.segment, unit.fs, unit.time,
+                      pressure=cells, cell_positions=POSITIONS)  # fmt: skip
+    result = analyse_units({"right_foot": broken}, GaitConfig().resolve())
+    notes = [w for w in result.warnings if "heel" in w]
+    assert notes == [
+        "Right Foot: heel cell reads nothing: foot flat, heel off and the "
+        "centre-of-pressure path are not reported; contacts from the cells left"
+    ]
+    st = result.strides
+    measured = ~st["excluded"]
+    assert measured.sum() >= 7
+    for name in ("foot_flat_pct", "heel_off_pct", "heel_first", "rollover", "cop_progression",
+                 "cop_ml_range"):  # fmt: skip
+        assert name not in st.columns or np.isnan(st[name][measured]).all(), name
+    np.testing.assert_allclose(st["ic_s"][measured], ic[:-1][measured] + 0.08, atol=2 / FS)
+    np.testing.assert_allclose(st["stride_time"][measured], 1.1, atol=2e-3)
+
+
+def test_insoles_subj11_right_foot_without_heel_reports_no_heel_values(data_dir: Path) -> None:
+    """ECnsole insoles_subj11_01: the right insole's heel and met5 cells barely load. Its foot
+    flat, heel off and CoP path are not reported (the left foot's are), and the report's
+    findings name no asymmetry of them."""
+    from gaitscope.report import build
+
+    path = require(data_dir / "ecnsole" / "insoles_subj11_01.csv")
+    processed = process(gaitscope.read(path))
+    result = gait.analyse(processed)
+    st = result.strides
+    notes = [w for w in result.warnings if "Right Foot:" in w and "heel" in w]
+    assert len(notes) == 1 and "met5 and heel cells" in notes[0], notes
+    for name in ("foot_flat_pct", "heel_off_pct", "cop_progression", "cop_ml_range"):
+        right = (st["side"] == "right") & ~st["excluded"]
+        left = (st["side"] == "left") & ~st["excluded"]
+        assert np.isnan(st[name][right]).all() and np.isfinite(st[name][left]).all(), name
+    text = " ".join(build(result, processed).findings)
+    for label in ("Foot flat", "Heel off", "CoP"):
+        assert f"{label} is asymmetric" not in text and f"{label} progression is" not in text
 
 
 def test_gap_inside_a_bout_drops_the_strides_spanning_it() -> None:
@@ -139,7 +191,7 @@ def test_dead_imu_insoles_still_give_strides_from_pressure(data_dir: Path) -> No
                                             "pressure_insole@right_foot"}  # fmt: skip
     assert (~result.strides["excluded"]).sum() >= 40
     assert any("no events from its IMU" in w for w in result.warnings)
-    assert any("barely loads" in w for w in result.warnings)  # the right heel and met5 cells
+    assert any("cells barely load" in w for w in result.warnings)  # the right heel and met5
 
 
 def test_a_pressure_only_insole_is_processed(tmp_path: Path) -> None:

@@ -14,7 +14,8 @@ the foot, or broke): both are left out, and the unit's notes say so.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numba import njit
@@ -26,6 +27,9 @@ from gaitscope.gait._types import FloatArray, GaitUnit
 WEAK_FRACTION = 0.05
 #: Percentile of a load taken as its typical peak (robust to single spikes).
 PEAK_PERCENTILE = 99.0
+#: Share of the layout's extent (along and across the foot) the live cells must span for a
+#: centre-of-pressure path.
+SPAN_FRACTION = 0.5
 
 
 @njit(cache=True, nogil=True)
@@ -80,6 +84,12 @@ class CellLoads:
         The loads' unit.
     notes
         Sentences about dead or weak cells.
+    layout
+        Every cell of the device description with its position (x forward, y right, m),
+        live or not: the regions are the layout's (which cell is the heel is anatomy, not
+        what is alive).
+    left_out
+        The device's cells left out (dead or weak), in the device's order.
     """
 
     names: tuple[str, ...]
@@ -89,19 +99,29 @@ class CellLoads:
     positions: FloatArray
     unit: str
     notes: tuple[str, ...] = field(default=())
+    layout: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    left_out: tuple[str, ...] = field(default=())
 
     @property
     def total(self) -> FloatArray:
         """(N,) the foot's total load (sum of the live cells)."""
         return np.asarray(np.sum(self.loads, axis=0)) if self.names else np.zeros(0)
 
-    def region(self, name: str) -> np.ndarray:
-        """Indices of the cells in one region: ``heel`` (the rear third of the cells' span
-        along the foot), ``forefoot`` (the front half), ``toe`` (the front-most 15 %) or
-        ``metatarsal`` (forefoot without toe); empty without positions."""
-        x = self.positions[:, 0]
+    def _layout_x(self) -> tuple[tuple[str, ...], FloatArray]:
+        """The layout's cells and their forward positions (the live cells' own positions
+        when the device gives no layout)."""
+        if self.layout:
+            names = tuple(self.layout)
+            return names, np.array([self.layout[n][0] for n in names], dtype=np.float64)
+        return self.names, np.asarray(self.positions[:, 0], dtype=np.float64)
+
+    def region_cells(self, name: str) -> tuple[str, ...]:
+        """The device's cells (live or not) in one region of the layout: ``heel`` (the rear
+        third of the cells' span along the foot), ``forefoot`` (the front half), ``toe`` (the
+        front-most 15 %) or ``metatarsal`` (forefoot without toe); empty without positions."""
+        names, x = self._layout_x()
         if not np.isfinite(x).all() or x.shape[0] < 2 or np.ptp(x) <= 0:
-            return np.zeros(0, dtype=np.intp)
+            return ()
         lo, span = float(np.min(x)), float(np.ptp(x))
         masks = {
             "heel": x <= lo + span / 3,
@@ -109,7 +129,64 @@ class CellLoads:
             "toe": x >= lo + 0.85 * span,
         }
         masks["metatarsal"] = masks["forefoot"] & ~masks["toe"]
-        return np.flatnonzero(masks[name])
+        return tuple(n for n, m in zip(names, masks[name], strict=True) if m)
+
+    def region(self, name: str) -> np.ndarray:
+        """Indices (into :attr:`names`) of the live cells in one region of the layout
+        (:meth:`region_cells`); empty without positions or when the region's cells are all
+        left out."""
+        inside = set(self.region_cells(name))
+        return np.array([k for k, n in enumerate(self.names) if n in inside], dtype=np.intp)
+
+    def dead_regions(self) -> tuple[str, ...]:
+        """The regions (``heel``, ``metatarsal``, ``toe``) the layout has cells in but whose
+        cells are all left out."""
+        return tuple(r for r in ("heel", "metatarsal", "toe")
+                     if self.region_cells(r) and self.region(r).shape[0] == 0)  # fmt: skip
+
+    def spans_foot(self) -> bool:
+        """Whether the live cells span the foot: at least half the layout's extent along and
+        across it (a centre of pressure from cells on one part of the foot only moves
+        between them: its path is not the foot's)."""
+        if not np.isfinite(self.positions).all() or self.positions.shape[0] < 2:
+            return False
+        if not self.layout:
+            return True
+        every = np.array(list(self.layout.values()), dtype=np.float64)
+        full = np.ptp(every, axis=0)
+        live = np.ptp(self.positions, axis=0)
+        return bool(np.all((full <= 0) | (live >= SPAN_FRACTION * full)))
+
+    def lost_note(self, label: str, dead: tuple[str, ...]) -> str | None:
+        """One sentence for the foot when left-out cells cost parameters (the heel or the
+        forefoot without a live cell: no foot flat or heel off; cells no longer spanning
+        the foot: no centre-of-pressure path), else None. ``dead``: the left-out cells that
+        read nothing (the others barely load)."""
+        lost = []
+        if any(self.region_cells(r) and self.region(r).shape[0] == 0
+               for r in ("heel", "forefoot")):  # fmt: skip
+            lost.append("foot flat, heel off")
+        if not self.spans_foot():
+            lost.append("the centre-of-pressure path")
+        if not lost or not self.left_out:
+            return None
+        weak = tuple(n for n in self.left_out if n not in dead)
+        said = [
+            f"{_and(d)} {'cell reads' if len(d) == 1 else 'cells read'} nothing"
+            for d in (tuple(n for n in self.left_out if n in dead),)
+            if d
+        ]
+        if weak:
+            said.append(
+                f"{_and(weak)} {'cell barely loads' if len(weak) == 1 else 'cells barely load'}"
+            )
+        verb = "are" if len(lost) > 1 else "is"
+        return (f"{label}: {'; '.join(said)}: {' and '.join(lost)} {verb} not reported; "
+                "contacts from the cells left")  # fmt: skip
+
+
+def _and(names: tuple[str, ...]) -> str:
+    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} and {names[-1]}"
 
 
 def cell_loads(unit: GaitUnit, baseline_window_s: float, unit_name: str = "") -> CellLoads:
@@ -135,9 +212,11 @@ def cell_loads(unit: GaitUnit, baseline_window_s: float, unit_name: str = "") ->
         names.append(name)
         rows.append(load)
         bases.append(base)
+    layout = {n: unit.cell_positions[n] for n in given if n in unit.cell_positions}
     if not names:
         empty = np.zeros((0, unit.n_samples))
-        return CellLoads((), empty, empty, np.zeros(0), np.zeros((0, 2)), unit_name, tuple(notes))
+        return CellLoads((), empty, empty, np.zeros(0), np.zeros((0, 2)), unit_name, tuple(notes),
+                         layout, tuple(given))  # fmt: skip
     loads = np.vstack(rows)
     peaks = np.array([np.nanpercentile(r, PEAK_PERCENTILE) for r in loads])
     weak = peaks < WEAK_FRACTION * float(np.max(peaks))
@@ -151,7 +230,11 @@ def cell_loads(unit: GaitUnit, baseline_window_s: float, unit_name: str = "") ->
     positions = np.array(
         [unit.cell_positions.get(n, (np.nan, np.nan)) for n in names], dtype=np.float64
     ).reshape(-1, 2)
-    return CellLoads(
+    live = {n for n, k in zip(names, keep, strict=True) if k}
+    cells = CellLoads(
         tuple(n for n, k in zip(names, keep, strict=True) if k), loads[keep],
         np.vstack(bases)[keep], peaks[keep], positions[keep], unit_name, tuple(notes),
+        layout, tuple(n for n in given if n not in live),
     )  # fmt: skip
+    lost = cells.lost_note(unit.label, tuple(n for n in given if n not in names))
+    return cells if lost is None else replace(cells, notes=(lost,))

@@ -20,8 +20,12 @@ _pressure_cells`) over a stride's stance (initial to final contact):
   and of the CoP's forward position (NaN in swing).
 
 Regions (heel: rear third of the cells' span along the foot; forefoot: front half; toe: the
-front-most 15 %; metatarsal: forefoot without toe) need the cells' positions; without them
-only the peak loads and the load curves are given.
+front-most 15 %; metatarsal: forefoot without toe) are those of the device's cell layout,
+dead cells included (which cell is the heel is anatomy, not what is alive), and need the
+cells' positions; without them only the peak loads and the load curves are given. A region
+whose cells are all dead or weak gives none of the values that need it (foot flat and heel
+off without a heel or forefoot cell), and the centre of pressure needs live cells spanning
+half the layout along and across the foot; the foot's warning says which cells read nothing.
 """
 
 from __future__ import annotations
@@ -89,10 +93,11 @@ def _onset(load: FloatArray | None, time: FloatArray, i: int, j: int, level: flo
 
 def centre_of_pressure(cells: CellLoads, min_fraction: float) -> tuple[FloatArray, FloatArray]:
     """(N,) forward and rightward CoP position (m); NaN where the foot carries less than
-    ``min_fraction`` of its typical peak or the cells have no positions."""
+    ``min_fraction`` of its typical peak, the cells have no positions or the live cells do
+    not span the foot (:meth:`CellLoads.spans_foot`: a dead heel or lateral cell)."""
     total = cells.total
     n = total.shape[0]
-    if not np.isfinite(cells.positions).all() or cells.positions.shape[0] < 2:
+    if not cells.spans_foot():
         return np.full(n, np.nan), np.full(n, np.nan)
     with np.errstate(invalid="ignore", divide="ignore"):
         x = cells.positions[:, 0] @ cells.loads / total
