@@ -4,10 +4,12 @@ a stride is either measured or absent with its reason."""
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+import gaitscope
 from gaitscope import process
 from gaitscope.devices import load_device
 from gaitscope.exceptions import GaitScopeError, ParameterError
@@ -207,3 +209,86 @@ def test_a_stride_across_a_pause_says_so() -> None:
     assert "a pause or freeze within it (over twice the median stride), or a missed contact" in (
         set(st["reason"])
     )
+
+
+def test_a_stride_far_beyond_the_walker_has_no_length() -> None:
+    """The simulated Parkinsonian walker (``gaitscope simulate --preset parkinson --duration
+    60``, seed 0) freezes at 36.96-41.46 s; a contact detected in the freeze's trembling ends
+    a right "stride" just before it whose integrated length was 3.0 m (the walker's true
+    strides: 0.6 m). No stride length beyond 2.5 times the truth's largest stride is
+    reported, and a note says which were dropped."""
+    sim = simulate("gaitwatch", 60.0, seed=0, preset="parkinson")
+    truth = [s["length_m"] for side in sim.truth.strides.values() for s in side]
+    result = analyse(process(sim.recording()))
+    st = result.strides
+    length = st["stride_length"][~st["excluded"]]
+    assert np.nanmax(length) < 2.5 * max(truth)
+    assert np.nanmax(st["gait_speed"][~st["excluded"]]) < 2.5 * 0.35  # the preset's speed
+    assert any("times the side's median" in w and "not a stride of this walker" in w
+               for w in result.warnings)  # fmt: skip
+
+
+def test_a_gyroscope_declared_in_rad_s_when_it_reads_deg_s_is_not_used(
+    tmp_path: Path, data_dir: Path
+) -> None:
+    """UNISS S001 read through a copy of its device description whose gyroscopes say rad/s
+    (they read deg/s): rates 57 times too large gave 66 turns, a 171° trunk sway and a summary
+    from one stride. Each unit's gyroscope is left out with one note naming the unit and the
+    likely cause; nothing from it is reported."""
+    from tests.conftest import require
+    from tests.gait.datasets import UNISS_DEVICE_FILE, uniss_dir
+
+    path = require(uniss_dir() / "S001-dataMIMU.mat")
+    text = UNISS_DEVICE_FILE.read_text()
+    device = tmp_path / "uniss-rad.yaml"
+    device.write_text(text.replace("raw_unit: deg/s, unit: deg/s", "raw_unit: rad/s, unit: deg/s"))
+    assert device.read_text() != text
+    result = analyse(process(gaitscope.read(path, device)))
+    notes = [w for w in result.warnings if "is the gyroscope's unit right" in w]
+    assert sorted(w.split(":")[0] for w in notes) == ["Left Shank", "Lower Back", "Right Shank"]
+    assert len(result.turns) == 0
+    st = result.strides
+    for name in ("stride_length", "trunk_roll_rms", "trunk_pitch_rms"):
+        assert name not in st.columns or not np.isfinite(st[name]).any(), name
+
+
+def test_turns_faster_than_people_turn_are_not_reported() -> None:
+    """The simulated GaitWatch walk's trunk gyroscope read 8 times too large (a range setting
+    mistaken in a device description: below the sustained 2000 °/s a unit's gyroscope is
+    dropped at): its three 180° turns (peaks ~140 °/s) would peak near 1,100 °/s. No turn
+    faster than 720 °/s is reported, and one note names the unit and the likely cause."""
+    sim = simulate("gaitwatch", 50.0, seed=3)
+    units = units_from_result(process(sim.recording()))
+    trunk = units["trunk"]
+    assert trunk.gyr is not None
+    fast = dataclasses.replace(trunk, gyr={a: 8.0 * np.asarray(v) for a, v in trunk.gyr.items()})
+    plain = analyse_units(units, GaitConfig().resolve())
+    assert len(plain.turns) == 3 and np.all(plain.turns["peak_rate_dps"] < 200)
+    result = analyse_units({**units, "trunk": fast}, GaitConfig().resolve())
+    assert np.all(result.turns["peak_rate_dps"] <= 720.0)
+    notes = [w for w in result.warnings if "people do not turn so fast" in w]
+    assert len(notes) == 1 and notes[0].startswith("Center Trunk: 3 turns at up to "), notes
+    assert "is the gyroscope's unit right in the device description?" in notes[0]
+
+
+def test_a_trunk_sway_beyond_30_degrees_is_not_reported() -> None:
+    """The simulated GaitWatch walk's trunk gyroscope with a 400 °/s wobble at 1/1.1 s added on
+    every axis (under the 2000 °/s a gyroscope is dropped at): integrated over a stride it
+    sways the trunk by ±70° (RMS ~50°), which no walker does. No sway is reported, with a
+    note per angle; the strides stay."""
+    sim = simulate("gaitwatch", 50.0, seed=3)
+    units = units_from_result(process(sim.recording()))
+    trunk = units["trunk"]
+    assert trunk.gyr is not None
+    wobble = 400.0 * np.sin(2 * np.pi * trunk.time / 1.1)
+    gyr = {a: np.asarray(v) + wobble for a, v in trunk.gyr.items()}
+    plain = analyse_units(units, GaitConfig().resolve()).strides
+    assert np.nanmax(plain["trunk_roll_rms"]) < 10.0
+    result = analyse_units({**units, "trunk": dataclasses.replace(trunk, gyr=gyr)},
+                           GaitConfig().resolve())  # fmt: skip
+    st = result.strides
+    assert len(st) == len(plain)
+    for name in ("trunk_roll_rms", "trunk_pitch_rms"):
+        assert name not in st.columns or not np.isfinite(st[name]).any(), name
+    for what in ("roll", "pitch"):
+        assert any(f"with a trunk {what} sway outside 0–30 deg" in w for w in result.warnings)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
@@ -41,6 +42,7 @@ from gaitscope.gait._types import (
     StrideFrame,
     Turn,
 )
+from gaitscope.gait.parameters._plausible import implausible_rate, plausible_turns
 
 if TYPE_CHECKING:
     from gaitscope.pipeline import ProcessingConfig, Result
@@ -299,9 +301,27 @@ def _stride_time_s(strides: StrideFrame) -> float:
     return float(np.median(duration)) if duration.shape[0] else TURN_MERGE_GAP_S
 
 
+def _without_implausible_gyroscopes(
+    units: Mapping[str, GaitUnit], warnings: list[str]
+) -> Mapping[str, GaitUnit]:
+    """``units`` with every gyroscope whose rates no walking gives dropped, the reason added
+    to ``warnings`` (its unit's algorithms that need it do not run: no value, not a wrong
+    one)."""
+    out = dict(units)
+    for name, unit in units.items():
+        note = implausible_rate(unit.label, dict(unit.gyr) if unit.gyr else None)
+        if note is not None:
+            warnings.append(note)
+            out[name] = dataclasses.replace(unit, gyr=None)
+    return out
+
+
 def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
-    """Gait analysis of prepared :class:`GaitUnit` inputs with a resolved plan."""
+    """Gait analysis of prepared :class:`GaitUnit` inputs with a resolved plan (a unit whose
+    gyroscope reads rates no walking gives has it left out:
+    :func:`~gaitscope.gait.parameters._plausible.implausible_rate`)."""
     warnings: list[str] = [w for u in units.values() for w in u.warnings]
+    units = _without_implausible_gyroscopes(units, warnings)
     workers = max_threads(4)
     if workers == 1 or sum(u.n_samples for u in units.values()) < INLINE_SAMPLES:
         return _analyse_with(units, plan, warnings, InlineExecutor())
@@ -318,6 +338,8 @@ def _analyse_with(
     turn_jobs = _submit_turns(units, plan, pool)
     events, infos = _run_events(units, plan, warnings, pool)
     turns = sorted((t for job in turn_jobs for t in job.result()), key=lambda t: t.start_s)
+    turns, turn_notes = plausible_turns(turns, {k: u.label for k, u in units.items()})
+    warnings.extend(turn_notes)
     return _analyse_events(
         units, plan, events, infos, turns, warnings, pool, episode_jobs,
         turn_blind=bool(plan.turns) and not turn_jobs,

@@ -1,6 +1,12 @@
-"""The note a parameter adds when it drops values that walking cannot produce."""
+"""The notes a parameter adds when it drops values that walking cannot produce: outside a
+fixed range (any walker), or beyond a multiple of the walker's own median stride."""
 
 from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from gaitscope.gait._types import Turn
 
 
 def implausible_note(
@@ -13,3 +19,97 @@ def implausible_note(
     span = f"{lo:g} to {hi:g}" if lo < 0 else f"{lo:g}–{hi:g}"  # "-30–120" would read badly
     return (f"{unit_label}: {strides} with a {what} outside {span} {unit} (not possible "
             f"in walking) {verb} not reported")  # fmt: skip
+
+
+#: A stride longer than this many times its side's median measured stride is not this
+#: walker's stride (a missed or a spurious contact, a freeze's trembling taken for a step).
+#: Over the real data sets (UNISS-UNIGE S001–S004, S022–S024 with the Opal shanks; gaitmap's
+#: feet) no measured stride exceeds 1.66 times its side's median (a stroke survivor, S022);
+#: 1.5 would drop 9 of their 736 measured strides, 1.75 and above none; 2.5 leaves half as
+#: much again above the largest (not fitted to a bad stride: the simulated one is 4.9 times).
+WALKER_FACTOR = 2.5
+#: Fewest measured strides of a side whose median the walker check uses.
+WALKER_MIN_STRIDES = 5
+
+
+def beyond_walker(
+    values: NDArray[np.float64], measured: NDArray[np.bool_], factor: float = WALKER_FACTOR
+) -> tuple[NDArray[np.bool_], float]:
+    """Strides of one side whose value exceeds ``factor`` times the median of the side's
+    measured finite values, and that median (NaN, and no stride flagged, with fewer than
+    :data:`WALKER_MIN_STRIDES` of them)."""
+    ok = measured & np.isfinite(values)
+    if int(ok.sum()) < WALKER_MIN_STRIDES:
+        return np.zeros(values.shape[0], dtype=bool), float("nan")
+    median = float(np.median(values[ok]))
+    with np.errstate(invalid="ignore"):
+        return np.isfinite(values) & (values > factor * median), median
+
+
+def beyond_walker_note(
+    unit_label: str, count: int, what: str, median: float, unit: str,
+    factor: float = WALKER_FACTOR,
+) -> str:  # fmt: skip
+    """``Right Shank: 1 stride with a stride length over 2.5 times the side's median (0.62 m)
+    is not reported (not a stride of this walker: a missed or spurious contact?)``."""
+    strides = "1 stride" if count == 1 else f"{count} strides"
+    verb = "is" if count == 1 else "are"
+    return (f"{unit_label}: {strides} with a {what} over {factor:g} times the side's median "
+            f"({median:.2f} {unit}) {verb} not reported (not a stride of this walker: a missed "
+            "or spurious contact?)")  # fmt: skip
+
+
+#: A gyroscope rate (deg/s, the norm of its axes) no walking segment sustains: feet peak near
+#: 800-1000 °/s in swing, shanks near 600 °/s, the trunk near 100 °/s, and most gyroscopes'
+#: range ends at ±2000 °/s.
+MAX_RATE_DPS = 2000.0
+#: Share of the unit's samples above :data:`MAX_RATE_DPS` that is sustained, not a spike.
+SUSTAINED_SHARE = 0.01
+
+
+def implausible_rate(label: str, gyr: dict[str, NDArray[np.float64]] | None) -> str | None:
+    """A note when a unit's gyroscope (deg/s) is beyond :data:`MAX_RATE_DPS` for more than
+    :data:`SUSTAINED_SHARE` of its samples (a wrong unit in the device description: rad/s
+    declared for deg/s multiplies the rates by 57), else None: ``Right Shank: rates up to
+    9,800 deg/s (over 2000 deg/s 40 % of the time): is the gyroscope's unit right in the
+    device description? Its gyroscope is not used``."""
+    if not gyr:
+        return None
+    rates = np.sqrt(sum(np.square(np.asarray(v, dtype=np.float64)) for v in gyr.values()))
+    finite = rates[np.isfinite(rates)]
+    if finite.shape[0] == 0:
+        return None
+    share = float(np.mean(finite > MAX_RATE_DPS))
+    if share <= SUSTAINED_SHARE:
+        return None
+    return (f"{label}: rates up to {float(np.max(finite)):,.0f} deg/s (over {MAX_RATE_DPS:g} "
+            f"deg/s {100 * share:.0f} % of the time): is the gyroscope's unit right in the "
+            "device description? Its gyroscope is not used")  # fmt: skip
+
+
+#: A turning rate (deg/s) people do not turn at while walking (two full turns a second; a
+#: fast 180° turn peaks near 200-400 °/s).
+MAX_TURN_RATE_DPS = 720.0
+
+
+def plausible_turns(turns: list[Turn], labels: dict[str, str]) -> tuple[list[Turn], list[str]]:
+    """The turns whose peak rate and mean rate (angle over duration) are at most
+    :data:`MAX_TURN_RATE_DPS`, and one note per unit whose turns are dropped (``labels``:
+    unit → its label)."""
+    kept: list[Turn] = []
+    dropped: dict[str, list[float]] = {}
+    for turn in turns:
+        mean = abs(turn.angle_deg) / turn.duration_s if turn.duration_s > 0 else float("inf")
+        fastest = float(np.fmax(turn.peak_rate_dps, mean))
+        if fastest > MAX_TURN_RATE_DPS:
+            dropped.setdefault(turn.unit, []).append(fastest)
+        else:
+            kept.append(turn)
+    notes = []
+    for unit, rates in dropped.items():
+        n = len(rates)
+        what = "1 turn" if n == 1 else f"{n} turns"
+        notes.append(f"{labels.get(unit, unit)}: {what} at up to {max(rates):,.0f} deg/s (over "
+                     f"{MAX_TURN_RATE_DPS:g} deg/s: people do not turn so fast) not reported: "
+                     "is the gyroscope's unit right in the device description?")  # fmt: skip
+    return kept, notes

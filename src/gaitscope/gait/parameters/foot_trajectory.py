@@ -10,7 +10,9 @@ accelerations are largest — the heel-strike impact, which clips a ±16 g accel
 not evenly in time; ``drift_power`` 0 is the plain linear correction). From it:
 
 * **stride length** — the sensor's horizontal displacement between the two mid-stances (the
-  two foot placements the stride joins); **gait speed** = stride length / stride time;
+  two foot placements the stride joins); **gait speed** = stride length / stride time; a
+  stride length over 2.5 times the side's median measured stride (not this walker's stride:
+  :data:`~gaitscope.gait.parameters._plausible.WALKER_FACTOR`) is not reported, with a note;
 * **foot clearance** — the sensor's highest point during the stride above the straight line
   between its heights at the two mid-stances (gaitmap's "max sensor lift"; the toe's or heel's
   own clearance would need the sensor's position on the shoe);
@@ -44,7 +46,11 @@ from gaitscope.gait._types import (
 )
 from gaitscope.gait.events.foot_imu import dead_gyroscope, foot_gyro, gyro_energy
 from gaitscope.gait.parameters._foot_kernel import SIDE_COLUMNS, foot_side, foot_strides, stacked
-from gaitscope.gait.parameters._plausible import implausible_note
+from gaitscope.gait.parameters._plausible import (
+    beyond_walker,
+    beyond_walker_note,
+    implausible_note,
+)
 from gaitscope.params import ParamSpec
 
 #: Values outside these ranges are not physically plausible for walking and are not reported.
@@ -238,6 +244,11 @@ def foot_trajectory(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput
                 notes.append(implausible_note(unit.label, int((bad & measured).sum()),
                                               DESCRIBED[name][0].lower(), lo, hi, "m"))  # fmt: skip
             v[bad] = np.nan
+        beyond, median = beyond_walker(values["stride_length"], measured)
+        if (beyond & measured).any():
+            notes.append(beyond_walker_note(unit.label, int((beyond & measured).sum()),
+                                            "stride length", median, "m"))  # fmt: skip
+        values["stride_length"][beyond] = np.nan
         for name, v in values.items():
             cols[name][rows] = v
         if cycle is not None:

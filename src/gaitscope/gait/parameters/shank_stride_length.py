@@ -8,6 +8,9 @@ the stride joins; :mod:`._strapdown_kernel`). Mid-stance is ``mid_stance_fractio
 from initial to final contact. A unit with 3-axis accelerometer and gyroscope is integrated in
 3-D (sensor misalignment and turns do not matter); a GaitWatch shank (gyroscope Y,
 accelerometer X and Z) in the sagittal plane. Gait speed is stride length / stride time.
+A stride length outside 0.05–3 m, or over 2.5 times its side's median measured stride
+(:data:`~gaitscope.gait.parameters._plausible.WALKER_FACTOR`: not this walker's stride), is
+not reported, with a note.
 
 ``ankle_distance_m`` is how far up the shank the sensor sits above the ankle joint (APDM and
 Mobilise-D "lower shank": ~0.1 m; GaitWatch's mid-shank units ~0.27 m); a device description
@@ -23,7 +26,11 @@ import numpy as np
 from gaitscope.gait._registry import register
 from gaitscope.gait._signal import fill_gaps
 from gaitscope.gait._types import FloatArray, GaitContext, GaitUnit, ParameterOutput, StrideColumn
-from gaitscope.gait.parameters._plausible import implausible_note
+from gaitscope.gait.parameters._plausible import (
+    beyond_walker,
+    beyond_walker_note,
+    implausible_note,
+)
 from gaitscope.gait.parameters._strapdown_kernel import strides_3d, strides_sagittal
 from gaitscope.params import ParamSpec
 
@@ -109,6 +116,11 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             count = int((implausible & measured).sum())
             notes.append(implausible_note(unit.label, count, "stride length", *PLAUSIBLE_M, "m"))
         values[implausible] = np.nan
+        beyond, median = beyond_walker(values, measured)
+        if (beyond & measured).any():
+            notes.append(beyond_walker_note(unit.label, int((beyond & measured).sum()),
+                                            "stride length", median, "m"))  # fmt: skip
+        values[beyond] = np.nan
         length[rows] = values
     with np.errstate(invalid="ignore", divide="ignore"):
         speed = length / st.duration

@@ -4,7 +4,8 @@ The trunk's rotation rates about the horizontal forward (roll) and lateral (pitc
 (gyroscope projected in the gravity-aligned frame of :mod:`gaitscope.gait._trunk_frame`) are
 integrated over each stride with their linear drift removed; the sway is the RMS of each
 angle about its mean over the stride (degrees). Needs a trunk unit with 3-axis accelerometer
-and gyroscope.
+and gyroscope. A sway above 30° (:data:`MAX_SWAY_DEG`, not walking) is not reported, with a
+note.
 """
 
 from __future__ import annotations
@@ -19,9 +20,13 @@ from numpy.typing import NDArray
 from gaitscope.gait._registry import register
 from gaitscope.gait._trunk_frame import trunk_frame
 from gaitscope.gait._types import GaitContext, ParameterOutput, StrideColumn
+from gaitscope.gait.parameters._plausible import implausible_note
 from gaitscope.gait.parameters._stride_windows import longest_window, window_indices
 
 FloatArray = NDArray[np.float64]
+#: RMS sway (deg) above which a stride's trunk roll or pitch is not walking (a few degrees in
+#: healthy and pathological gait; 30° would be a fall).
+MAX_SWAY_DEG = 30.0
 
 
 @njit(cache=True, nogil=True)
@@ -98,13 +103,21 @@ def trunk_sway(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
     _drop_unusable(a, b, unit.usable(("gyr",)))
     roll, pitch = _angle_rms(frame.roll_rate, frame.pitch_rate, unit.time, a, b,
                              longest_window(a, b))  # fmt: skip
+    notes = []
+    measured = ~st.excluded
+    for name, values in (("trunk roll sway", roll), ("trunk pitch sway", pitch)):
+        bad = np.isfinite(values) & (values > MAX_SWAY_DEG)
+        if (bad & measured).any():
+            notes.append(implausible_note(unit.label, int((bad & measured).sum()), name, 0.0,
+                                          MAX_SWAY_DEG, "deg"))  # fmt: skip
+        values[bad] = np.nan
     columns = (
         StrideColumn("trunk_roll_rms", "Trunk roll sway", "deg", roll, "RMS trunk roll about its "
                      "stride mean."),
         StrideColumn("trunk_pitch_rms", "Trunk pitch sway", "deg", pitch, "RMS trunk pitch about "
                      "its stride mean."),
     )  # fmt: skip
-    return ParameterOutput(columns=columns)
+    return ParameterOutput(columns=columns, notes=tuple(notes))
 
 
 register(
