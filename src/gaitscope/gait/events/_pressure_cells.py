@@ -166,6 +166,8 @@ class CellLoads:
         if any(self.region_cells(r) and self.region(r).shape[0] == 0
                for r in ("heel", "forefoot")):  # fmt: skip
             lost.append("foot flat, heel off")
+        if self.region_cells("heel") and self.region("heel").shape[0] == 0:
+            lost.append("stance, swing, step and double-support times")
         if not self.spans_foot():
             lost.append("the centre-of-pressure path")
         if not lost or not self.left_out:
@@ -181,8 +183,10 @@ class CellLoads:
                 f"{_and(weak)} {'cell barely loads' if len(weak) == 1 else 'cells barely load'}"
             )
         verb = "are" if len(lost) > 1 else "is"
-        return (f"{label}: {'; '.join(said)}: {' and '.join(lost)} {verb} not reported; "
-                "contacts from the cells left")  # fmt: skip
+        listed = lost[0] if len(lost) == 1 else f"{', '.join(lost[:-1])} and {lost[-1]}"
+        landing = " (the forefoot's landing)" if "stance" in listed else ""
+        return (f"{label}: {'; '.join(said)}: {listed} {verb} not reported; contacts from the "
+                f"cells left{landing}")  # fmt: skip
 
 
 def _and(names: tuple[str, ...]) -> str:

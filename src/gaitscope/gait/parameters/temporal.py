@@ -8,6 +8,11 @@ other foot's initial contact OIC and final contact OFC inside it:
 * step time = IC′ − OIC: the step of side S, from the other foot's contact to S's next one;
 * double support = (OFC − IC) + (FC − OIC), as % of the stride time (initial plus terminal
   double support; NaN unless both feet's contacts are known and in order).
+
+A foot whose contacts come from a pressure insole without a live heel cell lands, as the
+cells see it, when its forefoot loads (late by the heel-to-forefoot time): its stance and
+swing times are not reported, nor the step and double-support times (which join both feet's
+contacts); its stride time and cadence (contact to contact) are.
 """
 
 from __future__ import annotations
@@ -20,6 +25,8 @@ from numpy.typing import NDArray
 
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import GaitContext, ParameterOutput, StrideColumn
+from gaitscope.gait.events._pressure_cells import cell_loads
+from gaitscope.gait.events.pressure_insole import BASELINE_WINDOW_S
 
 FloatArray = NDArray[np.float64]
 
@@ -49,6 +56,22 @@ def _times(
     return stride, cadence, stance, swing, stance_pct, swing_pct, step, double
 
 
+def late_contact_sides(ctx: GaitContext) -> set[str]:
+    """Sides whose contacts come from a pressure insole whose layout has heel cells but none
+    live (the contact is the forefoot's landing)."""
+    out = set()
+    for side, (unit_id, algorithm) in ctx.sources.items():
+        unit = ctx.units.get(unit_id)
+        if algorithm != "pressure_insole" or unit is None:
+            continue
+        events = ctx.events.get((unit_id, algorithm))
+        given = events.params if events is not None else {}
+        cells = cell_loads(unit, float(given.get("baseline_window_s", BASELINE_WINDOW_S)))
+        if cells.region_cells("heel") and cells.region("heel").shape[0] == 0:
+            out.add(side)
+    return out
+
+
 def temporal(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
     """Stride, stance, swing, step and double-support times (see the module docstring)."""
     st = ctx.strides
@@ -56,6 +79,13 @@ def temporal(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         *(np.ascontiguousarray(v, dtype=np.float64)
           for v in (st.ic, st.fc, st.next_ic, st.opposite_ic, st.opposite_fc))
     )  # fmt: skip
+    late = late_contact_sides(ctx)
+    for side in late:
+        rows = st.of_side(side)
+        for v in (stance, swing, stance_pct, swing_pct):
+            v[rows] = np.nan
+    if late:
+        step[:], double[:] = np.nan, np.nan
     columns = (
         StrideColumn("stride_time", "Stride time", "s", stride, "Initial contact to the next "
                      "of the same foot."),
