@@ -74,13 +74,19 @@ def test_contacts_follow_the_load_through_baseline_drift_and_a_dead_imu() -> Non
     np.testing.assert_allclose(np.nanmax(result.cycles["right/pressure_heel"].mean), 400, rtol=0.05)
 
 
-def test_dead_cell_is_left_out_and_named() -> None:
+def _with_dead_cell(cell: str, level: float) -> tuple[gait.GaitResult, np.ndarray]:
+    """The analysis of :func:`_insole`'s right foot with ``cell`` constant at ``level`` (and
+    no IMU), and the true contacts."""
     unit, ic, _ = _insole()
     cells = dict(unit.pressure or {})
-    cells["met5"] = np.full(unit.n_samples, 17.0)
+    cells[cell] = np.full(unit.n_samples, level)
     broken = GaitUnit(unit.unit, unit.label, unit.side, unit.segment, unit.fs, unit.time,
                       pressure=cells, cell_positions=POSITIONS)  # fmt: skip
-    result = analyse_units({"right_foot": broken}, GaitConfig().resolve())
+    return analyse_units({"right_foot": broken}, GaitConfig().resolve()), ic
+
+
+def test_dead_cell_is_left_out_and_named() -> None:
+    result, ic = _with_dead_cell("met5", 17.0)
     # the lateral cell gone, the cells left (on the foot's medial side) give no CoP path
     assert ("Right Foot: met5 cell reads nothing: the centre-of-pressure path is not "
             "reported; contacts from the cells left") in result.warnings  # fmt: skip
@@ -96,12 +102,7 @@ def test_a_dead_heel_cell_leaves_no_heel_region_not_another_cell_as_the_heel() -
     so; the contacts come from the cells left (the forefoot lands 0.08 s after the heel in
     this walk: its contacts are that much later, so the stance, swing, step and double-support
     times are not reported; the stride time is unchanged)."""
-    unit, ic, _ = _insole()
-    cells = dict(unit.pressure or {})
-    cells["heel"] = np.full(unit.n_samples, 5.0)
-    broken = GaitUnit(unit.unit, unit.label, unit.side, unit.segment, unit.fs, unit.time,
-                      pressure=cells, cell_positions=POSITIONS)  # fmt: skip
-    result = analyse_units({"right_foot": broken}, GaitConfig().resolve())
+    result, ic = _with_dead_cell("heel", 5.0)
     notes = [w for w in result.warnings if "heel" in w]
     assert notes == [
         "Right Foot: heel cell reads nothing: foot flat, heel off, stance, swing, step and "
