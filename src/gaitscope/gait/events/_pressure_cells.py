@@ -194,7 +194,14 @@ def _and(names: tuple[str, ...]) -> str:
 
 
 def cell_loads(unit: GaitUnit, baseline_window_s: float, unit_name: str = "") -> CellLoads:
-    """Live cells, baselines and loads of ``unit``'s pressure sensor (see the module)."""
+    """Live cells, baselines and loads of ``unit``'s pressure sensor (see the module),
+    computed once per baseline window and shared (events, loading pattern, temporal)."""
+    key = f"cell_loads:{baseline_window_s!r}"
+    cells = unit.derived(key, lambda: _cell_loads(unit, baseline_window_s))
+    return cells if cells.unit == unit_name else replace(cells, unit=unit_name)
+
+
+def _cell_loads(unit: GaitUnit, baseline_window_s: float, unit_name: str = "") -> CellLoads:
     given = unit.pressure or {}
     names: list[str] = []
     rows: list[FloatArray] = []
