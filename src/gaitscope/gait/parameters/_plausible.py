@@ -26,18 +26,20 @@ def implausible_note(
 #: Over the real data sets (UNISS-UNIGE S001–S004, S022–S024 with the Opal shanks; gaitmap's
 #: feet) no measured stride exceeds 1.66 times its side's median (a stroke survivor, S022);
 #: 1.5 would drop 9 of their 736 measured strides, 1.75 and above none; 2.5 leaves half as
-#: much again above the largest (not fitted to a bad stride: the simulated one is 4.9 times).
+#: much again above the largest (not fitted to a bad stride: the simulated one is 4.9 times;
+#: VALIDATION.md, "A stride beyond the walker's").
 WALKER_FACTOR = 2.5
 #: Fewest measured strides of a side whose median the walker check uses.
 WALKER_MIN_STRIDES = 5
 
 
 def beyond_walker(
-    values: NDArray[np.float64], measured: NDArray[np.bool_], factor: float = WALKER_FACTOR
+    values: NDArray[np.float64], measured: NDArray[np.bool_], factor: float | None = None
 ) -> tuple[NDArray[np.bool_], float]:
     """Strides of one side whose value exceeds ``factor`` times the median of the side's
     measured finite values, and that median (NaN, and no stride flagged, with fewer than
-    :data:`WALKER_MIN_STRIDES` of them)."""
+    :data:`WALKER_MIN_STRIDES` of them); ``factor`` :data:`WALKER_FACTOR` unless given."""
+    factor = WALKER_FACTOR if factor is None else factor
     ok = measured & np.isfinite(values)
     if int(ok.sum()) < WALKER_MIN_STRIDES:
         return np.zeros(values.shape[0], dtype=bool), float("nan")
@@ -48,10 +50,11 @@ def beyond_walker(
 
 def beyond_walker_note(
     unit_label: str, count: int, what: str, median: float, unit: str,
-    factor: float = WALKER_FACTOR,
+    factor: float | None = None,
 ) -> str:  # fmt: skip
     """``Right Shank: 1 stride with a stride length over 2.5 times the side's median (0.62 m)
     is not reported (not a stride of this walker: a missed or spurious contact?)``."""
+    factor = WALKER_FACTOR if factor is None else factor
     strides = "1 stride" if count == 1 else f"{count} strides"
     verb = "is" if count == 1 else "are"
     return (f"{unit_label}: {strides} with a {what} over {factor:g} times the side's median "
