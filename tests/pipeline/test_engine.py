@@ -273,3 +273,28 @@ def test_the_calibration_fingerprint_without_a_set_is_the_digest_of_nothing(
     shipped = load_set("gaitwatch-lab-2014")
     prints = {u: calibration_fingerprint(shipped, gaitwatch_rec, u) for u in gaitwatch_rec.units}
     assert empty not in prints.values() and len(set(prints.values())) == len(prints)
+
+
+def test_the_same_file_through_another_device_description_is_processed_again(
+    tmp_path: Path,
+) -> None:
+    """A corrected device description (here the gyroscopes' raw unit) changes the data: one
+    cache gave the first description's processed signals for the second read of the same file
+    (keys held the file's digest and the processing plan, not the description)."""
+    import math
+
+    from tests.conftest import require
+    from tests.gait.datasets import UNISS_DEVICE_FILE, uniss_dir
+
+    path = require(uniss_dir() / "S001-dataMIMU.mat")
+    text = UNISS_DEVICE_FILE.read_text()
+    rad = tmp_path / "uniss-rad.yaml"
+    rad.write_text(text.replace("raw_unit: deg/s, unit: deg/s", "raw_unit: rad/s, unit: deg/s"))
+    cache: ResultCache = ResultCache()
+    first = process(gaitscope.read(path, UNISS_DEVICE_FILE), {"units": ["right_shank"]},
+                    cache=cache)  # fmt: skip
+    second = process(gaitscope.read(path, rad), {"units": ["right_shank"]}, cache=cache)
+    assert cache.hits == 0
+    deg = np.asarray(first.units["right_shank"].calibrated["gyr"].values)
+    scaled = np.asarray(second.units["right_shank"].calibrated["gyr"].values)
+    np.testing.assert_allclose(scaled, deg * (180.0 / math.pi), rtol=1e-9)

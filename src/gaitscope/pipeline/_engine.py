@@ -418,12 +418,15 @@ def process(
     tracker = Progress(total, progress, cancel)
     tracker.check()
     sha = recording.metadata.sha256
+    # the same file read through another device description (a corrected unit or sign) is
+    # other data: the description is part of every key
+    device = hashlib.sha256(recording.device.model_dump_json().encode()).hexdigest()
 
     results: dict[str, UnitResult] = {}
     todo: dict[str, tuple[UnitPlan, tuple[str, str]]] = {}
     for unit, unit_plan in plan.units.items():
         fingerprint = calibration_fingerprint(sets[unit], recording, unit)
-        key = (sha, unit_plan.key(fingerprint, plan.frame))
+        key = (sha, f"{device}:{unit_plan.key(fingerprint, plan.frame)}")
         cached = cache.get(key)
         if cached is not None:
             results[unit] = cached
