@@ -132,11 +132,22 @@ def test_trunk_sways_at_step_and_stride_frequency(clean_walk: Simulation) -> Non
         spectrum = np.abs(np.fft.rfft(x * np.hanning(x.size), 16 * x.size))
         freqs = np.fft.rfftfreq(16 * x.size, 1 / fs)
         assert freqs[np.argmax(spectrum)] == pytest.approx(expected, rel=0.05)
-    # Roll leans towards the stance leg: positive (right) at right mid-stance.
+    # The lower back rolls with the pelvis, whose swing side drops in single support: left side
+    # down (negative roll) through right single support (opposite toe off at 0.10 of the
+    # cycle to the opposite contact at 0.50), right side down through left single support; it
+    # rolls over in the 0.15 s after each contact, towards the swing side, and turns towards
+    # it (a left turn, negative yaw about the heading, after a right contact).
     roll = truth.angles["trunk"]["roll"]
-    mid_right = [s["start"] + int(0.25 * (s["stop"] - s["start"])) for s in strides]
-    mid_left = [s["start"] + int(0.75 * (s["stop"] - s["start"])) for s in strides]
-    assert np.mean(roll[mid_right]) > 2.0 and np.mean(roll[mid_left]) < -2.0
+    turn = truth.angles["trunk"]["yaw"] - truth.heading
+    lag = round(0.15 * fs)
+    for side, sign, offset in (("right", -1.0, 0.0), ("left", 1.0, 0.5)):
+        single = [s["start"] + int((offset + share) * (s["stop"] - s["start"]))
+                  for s in strides for share in (0.25, 0.35, 0.45)]  # fmt: skip
+        assert sign * np.mean(roll[single]) > 2.0, side
+        contacts = [s["start"] for s in _straight_strides(clean_walk, side)]
+        assert len(contacts) >= 10
+        assert sign * np.mean([roll[c + lag] - roll[c] for c in contacts]) > 1.5, side
+        assert sign * np.mean([turn[c + lag] - turn[c] for c in contacts]) > 0.5, side
 
 
 def test_pressure_rolls_from_heel_to_metatarsals_to_hallux(insole_walk: Simulation) -> None:

@@ -1,6 +1,7 @@
 """The trunk: forward lean, sway in roll and pitch, rotation in yaw, and the walking turns.
 
-The trunk rotates about the pelvis point (the lumbar pivot). Its angles (ZYX, rad):
+The trunk rotates about the pelvis point (the lumbar pivot). The upper trunk (the shoulders
+and arms hang from it) has the angles (ZYX, rad):
 
 * yaw ψ = walking heading (with its 180° turns) + trunk rotation, ±``ROTATION_DEG`` at
   stride frequency;
@@ -11,6 +12,27 @@ The trunk rotates about the pelvis point (the lumbar pivot). Its angles (ZYX, ra
 
 Medio-lateral sway is physically at stride frequency (the body leans over the right foot,
 then over the left); antero-posterior sway at step frequency.
+
+The trunk unit, worn on the lower back, follows the pelvis instead: the same pitch, but its
+roll is the pelvic obliquity, the pelvis dropping on the swing side in single support (the
+stance leg's hip abductors let it sag, Trendelenburg-like) while the upper trunk leans over
+the stance leg (the lumbar spine bends between them), and its yaw turns against the upper
+trunk's rotation::
+
+    φ_lb = −(OBLIQUITY_DEG·sin θ + OBLIQUITY_THIRD_DEG·sin 3θ),  θ = 2π(phase − OBLIQUITY_PHASE)
+    ψ_lb = heading − LOWER_BACK_ROTATION_DEG·sin 2π(phase − LOWER_BACK_ROTATION_PHASE)
+
+The roll is negative (left side down) from early right single support to early left single
+support: a rounded square wave, the pelvis rolling over to the swing side in the 0.15 s or so
+after each contact and staying there until the next one. The lower back turns left (negative
+yaw rate) from just before a right contact to a fifth of the cycle after it, then right. Both
+are the mean cycle of the UNISS-UNIGE elderly lower backs (S001–S004, strides from the
+walkway's right contacts, benchmarks/sim_trunk_roll.py): roll's first harmonic 3.3° crossing
+zero at 0.148 of the cycle (subjects 2.0–4.5°, 0.11–0.18), its third 1.3° (0.8–1.7°); yaw's
+first harmonic 2.4° (median; subjects 1.8–3.9°) crossing zero at −0.08 (S001–S003 −0.13 to
+−0.07; S004 +0.18). A symmetric gait has no even harmonics (half a cycle later the pelvis is
+the mirror image). The hips do not follow the lower back: they keep the pelvic rotation of
+:mod:`.gait` and no obliquity (the legs have no ab/adduction).
 """
 
 from __future__ import annotations
@@ -30,6 +52,14 @@ ROLL_STEP_HARMONIC_DEG = 0.5
 TRUNK_SENSOR_M = np.array([-0.08, 0.0, -0.20])
 #: Shoulder joints from the pelvis point in trunk axes (m); Y is multiplied by the side's sign.
 SHOULDER_M = np.array([0.0, 0.18, -0.45])
+#: Pelvic obliquity (the lower back's roll): first and third harmonics (°), and the phase of
+#: the gait cycle (from the right initial contact) where it crosses zero towards the left.
+OBLIQUITY_DEG = 3.3
+OBLIQUITY_THIRD_DEG = 1.1
+OBLIQUITY_PHASE = 0.15
+#: The lower back's rotation (°) and the phase where it crosses zero turning left.
+LOWER_BACK_ROTATION_DEG = 2.4
+LOWER_BACK_ROTATION_PHASE = -0.08
 
 
 def trunk_angles(gait: Gait, lean_deg: float) -> tuple[Jet, Jet, Jet]:
@@ -54,10 +84,21 @@ def trunk_motion(gait: Gait, lean_deg: float) -> Motion:
     )
 
 
+def lower_back_yaw_roll(gait: Gait) -> tuple[Jet, Jet]:
+    """Yaw and roll (rad) of the lower back (see the module docstring)."""
+    deg = np.deg2rad(1.0)
+    theta = (gait.phase - OBLIQUITY_PHASE) * (2.0 * np.pi)
+    sway = theta.sin() * OBLIQUITY_DEG + (theta * 3.0).sin() * OBLIQUITY_THIRD_DEG
+    turn = ((gait.phase - LOWER_BACK_ROTATION_PHASE) * (2.0 * np.pi)).sin()
+    yaw = gait.heading - gait.amplitude * turn * (LOWER_BACK_ROTATION_DEG * deg)
+    return yaw, gait.amplitude * sway * -deg
+
+
 def trunk_kinematics(gait: Gait, lean_deg: float) -> UnitKinematics:
-    """The trunk unit."""
-    yaw, pitch, roll = trunk_angles(gait, lean_deg)
-    motion = trunk_motion(gait, lean_deg)
+    """The trunk unit, on the lower back: the trunk's pitch, the lower back's yaw and roll."""
+    _, pitch, _ = trunk_angles(gait, lean_deg)
+    yaw, roll = lower_back_yaw_roll(gait)
+    motion = euler_motion(yaw, pitch, roll)
     sensor = attach(gait.pelvis, motion, TRUNK_SENSOR_M)
     return from_euler(yaw, pitch, roll, sensor, motion)
 
