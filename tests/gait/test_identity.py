@@ -11,7 +11,10 @@ reference's columns must be there, in their order.
 
 The expected values in ``reference/identity.json`` were computed by the commit named in the
 file (before the speed work of issue 14), by ``reference/make_identity_reference.py`` run in a
-throw-away worktree of that commit — never by the code under test.
+throw-away worktree of that commit — never by the code under test. When the simulator (not
+the analysis) changed, the simulated case was remade by that same commit's analysis on the new
+simulator's recording, written to a file and read by the old commit (the file's ``remade``
+names the commit, the recording's digest and why).
 """
 
 from __future__ import annotations

@@ -113,9 +113,8 @@ def test_a_shank_without_a_swing_says_how_fast_it_turned(walk: tuple[GroundTruth
 @needs_uniss
 def test_with_one_real_shank_reversed_the_other_side_comes_from_the_lower_back() -> None:
     """UNISS S001, the left shank reversed: no events from it, and the left side's strides
-    come from the lower back, whose steps carry their sides; both sides keep their strides.
-    (On simulated GaitWatch walks the trunk's sides come out swapped — the simulator rolls
-    the lower back the other way, docs/simulator.md — so this is checked on real data.)"""
+    come from the lower back, whose steps carry their sides; both sides keep their strides
+    (the same on a simulated walk: the next test)."""
     from gaitscope import process
 
     units = dict(units_from_result(process(uniss_recording("S001"))))
@@ -126,3 +125,35 @@ def test_with_one_real_shank_reversed_the_other_side_comes_from_the_lower_back()
     st = gait.strides
     for side in ("left", "right"):
         assert ((st["side"] == side) & ~st["excluded"]).sum() >= 40, side
+
+
+def test_with_one_simulated_shank_reversed_the_other_side_comes_from_the_trunk(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """The simulated walk, the left shank reversed: the left side's strides come from the
+    trunk, whose steps carry the sides of the truth's contacts (the simulated lower back
+    rolls and turns towards the swing side after a contact, as the real ones the trunk's
+    sides were set on)."""
+    truth, result = walk
+    units = dict(units_from_result(result))
+    units["left_shank"] = _reversed(units["left_shank"])
+    gait = analyse_units(units, GaitConfig().resolve())
+    assert gait.sources == {"right": "shank_gyro@right_shank", "left": "trunk_acc@trunk"}
+    # every trunk step against the nearest of the truth's contacts (either foot)
+    sides = ("right", "left")
+    contacts = np.concatenate([truth.event_times[s]["initial_contact"] for s in sides])
+    contact_side = np.repeat(sides, [len(truth.event_times[s]["initial_contact"]) for s in sides])
+    ev = gait.events
+    steps = ev.where((ev["algorithm"] == "trunk_acc") & (ev["kind"] == "initial_contact"))
+    gap = np.abs(steps["time_s"][:, None] - contacts[None, :])
+    nearest = np.argmin(gap, axis=1)
+    matched = gap[np.arange(len(steps)), nearest] < 0.1
+    assert matched.sum() >= 0.9 * len(contacts)
+    assert np.mean(steps["side"][matched] == contact_side[nearest[matched]]) >= 0.95
+    # the left strides are the trunk's, starting at the truth's left contacts
+    st = gait.strides
+    left = st.where((st["side"] == "left") & ~st["excluded"])
+    assert set(left["source"]) == {"trunk_acc@trunk"}
+    left_contacts = np.asarray(truth.event_times["left"]["initial_contact"])
+    off = np.min(np.abs(left["ic_s"][:, None] - left_contacts[None, :]), axis=1)
+    assert len(left) >= 0.8 * len(truth.strides["left"]) and np.mean(off < 0.1) >= 0.95

@@ -13,6 +13,20 @@ from a throw-away worktree of the commit before the change, e.g.::
         $REPO/tests/gait/reference/identity.json
     git worktree remove /tmp/gait-old
 
+When the simulator changes (not the analysis), the simulated case's recording changes and the
+old code's results for it no longer apply; its expected values are then remade by the same
+old commit's analysis on the new recording, written to a file by the new simulator::
+
+    $REPO/.venv/bin/python tests/gait/reference/make_identity_reference.py \
+        --write-simulated-walk /tmp/walk.mat                      # in $REPO: the new simulator
+    cd /tmp/gait-old && GAITSCOPE_DATA=... PYTHONPATH=src:. $REPO/.venv/bin/python \
+        tests/gait/reference/make_identity_reference.py --simulated-walk /tmp/walk.mat \
+        --only simulated_walk --merge $REPO/tests/gait/reference/identity.json \
+        --note "why"                                              # the old analysis
+
+``--merge`` keeps the other cases and the commit of the file, replaces the named case and
+records under ``remade`` which commit analysed which recording (its digest) and why.
+
 Cases: a simulated 7-unit GaitWatch walk (default processing and gait settings), and, when
 ``$GAITSCOPE_DATA`` holds them, gaitmap's two feet (the foot pipeline of bench_gait.py), a
 UNISS-UNIGE recording (shanks and lower back) and a gaitpdb walk (pressure insoles). Tables are
@@ -99,8 +113,14 @@ def result_json(result: Any, rec: Any) -> dict[str, Any]:
     }
 
 
-def cases() -> dict[str, Any]:
-    """Case name → a zero-argument function giving (recording, gait result)."""
+#: The simulated case's walk: ``simulate("gaitwatch", **SIMULATED_WALK)``.
+SIMULATED_WALK: dict[str, Any] = {"duration_s": 40.0, "seed": 3}
+
+
+def cases(simulated_walk: str | None = None) -> dict[str, Any]:
+    """Case name → a zero-argument function giving (recording, gait result); the simulated case
+    reads ``simulated_walk`` (a GaitWatch file) instead of simulating when given."""
+    import gaitscope
     from gaitscope import gait, process
     from gaitscope.pipeline import ResultCache
     from gaitscope.simulate import simulate
@@ -110,9 +130,12 @@ def cases() -> dict[str, Any]:
     def run(rec: Any, config: Any = None) -> tuple[Any, Any]:
         return rec, gait.analyse(process(rec, cache=ResultCache()), config)
 
-    out: dict[str, Any] = {
-        "simulated_walk": lambda: run(simulate("gaitwatch", 40.0, seed=3).recording()),
-    }
+    def walk() -> tuple[Any, Any]:
+        if simulated_walk is not None:
+            return run(gaitscope.read(simulated_walk, "gaitwatch"))
+        return run(simulate("gaitwatch", **SIMULATED_WALK).recording())
+
+    out: dict[str, Any] = {"simulated_walk": walk}
     if gaitmap_dir().is_dir():
         out["gaitmap_feet"] = lambda: run(read_gaitmap(), {"disabled": ["pressure_insole"]})
     if uniss_dir().is_dir():
@@ -122,20 +145,60 @@ def cases() -> dict[str, Any]:
     return out
 
 
-def main(path: str) -> None:
-    commit = subprocess.run(
+def _commit() -> str:
+    return subprocess.run(
         ["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=False
     ).stdout.strip()
+
+
+def main(argv: list[str]) -> None:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("path", nargs="?", default=str(Path(__file__).with_name("identity.json")))
+    parser.add_argument(
+        "--write-simulated-walk",
+        metavar="FILE",
+        help="only write the simulated case's recording (GaitWatch .mat) to FILE",
+    )
+    parser.add_argument(
+        "--simulated-walk", metavar="FILE", help="the simulated case's recording, read from FILE"
+    )
+    parser.add_argument("--only", action="append", help="compute only these cases")
+    parser.add_argument("--merge", metavar="JSON", help="replace the cases in this reference")
+    parser.add_argument("--note", default="", help="why the cases were remade (with --merge)")
+    args = parser.parse_args(argv)  # fmt: skip
+    if args.write_simulated_walk:
+        from gaitscope.simulate import simulate
+
+        simulate("gaitwatch", **SIMULATED_WALK).write(args.write_simulated_walk, truth=False)
+        print(f"wrote {args.write_simulated_walk} (simulator of commit {_commit()})")
+        return
+    commit = _commit()
     import gaitscope
 
     print(f"gaitscope from {gaitscope.__file__}, commit {commit}")
-    out: dict[str, Any] = {"commit": commit, "cases": {}}
-    for name, make in cases().items():
+    target = Path(args.merge or args.path)
+    out: dict[str, Any] = (
+        json.loads(target.read_text(), parse_constant=float)
+        if args.merge
+        else {"commit": commit, "cases": {}}
+    )
+    for name, make in cases(args.simulated_walk).items():
+        if args.only and name not in args.only:
+            continue
         rec, result = make()
         out["cases"][name] = result_json(result, rec)
+        if args.merge:
+            out.setdefault("remade", {})[name] = {
+                "analysis_commit": commit,
+                "recording": args.simulated_walk if name == "simulated_walk" else "as above",
+                "input_sha256": out["cases"][name]["input_sha256"],
+                "why": args.note,
+            }
         print(f"{name}: {len(result.strides)} strides")
-    Path(path).write_text(json.dumps(out, indent=None, separators=(",", ":")) + "\n")
+    target.write_text(json.dumps(out, indent=None, separators=(",", ":")) + "\n")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else str(Path(__file__).with_name("identity.json")))
+    main(sys.argv[1:])
