@@ -6,6 +6,9 @@ daphnet-steps``: each Daphnet recording (Parkinson's disease; ankle, thigh and t
 accelerometers, no gyroscope) analysed with the defaults. No step reference exists: the
 steps, bouts, walking time and cadence are reported for plausibility, beside the recording's
 labelled experiment time (video label 1 or 2) and its labelled freezing time.
+``--section simulator-trunk-sides``: simulated GaitWatch walks with the left shank reversed
+(so the left side's strides come from the trunk): the trunk's steps and their sides against
+the truth's contacts, and the left strides against the truth's.
 """
 
 from __future__ import annotations
@@ -92,3 +95,45 @@ def section_simulator_steps() -> None:
 
 
 STEP_SECTIONS["simulator-steps"] = section_simulator_steps
+
+
+def section_simulator_trunk_sides() -> None:
+    """Simulated GaitWatch walks, the left shank reversed: the trunk's step sides against the
+    truth's contacts, and the left side's strides (from the trunk) against the truth's."""
+    import dataclasses
+
+    from tests.gait.simulated import trunk_sides
+
+    from gait_validation import SIM_SEEDS, SIM_WALKERS, table
+    from gaitscope.simulate import simulate
+
+    print("### Simulated GaitWatch trunk as a side's source vs the simulator's truth\n")
+    rows = []
+    for walker, params in SIM_WALKERS.items():
+        for seed in SIM_SEEDS:
+            sim = simulate("gaitwatch", 120.0, seed=seed, **params)
+            units = dict(gait.units_from_result(process(sim.recording())))
+            shank = units["left_shank"]
+            assert shank.gyr is not None and shank.acc is not None
+            units["left_shank"] = dataclasses.replace(  # turned half a turn about its long axis
+                shank, gyr={**shank.gyr, "y": -shank.gyr["y"]},
+                acc={**shank.acc, "x": -shank.acc["x"]},
+            )  # fmt: skip
+            out = gait.analyse_units(units, gait.GaitConfig().resolve())
+            score = trunk_sides(sim.truth, out)
+            st = out.strides
+            left = st.where((st["side"] == "left") & ~st["excluded"])
+            true_ic = np.asarray(sim.truth.event_times["left"]["initial_contact"])
+            off = np.min(np.abs(left["ic_s"][:, None] - true_ic[None, :]), axis=1)
+            rows.append([
+                walker, seed, out.sources.get("left", "–"), score.n_contacts, score.n_steps,
+                score.n_matched, 100.0 * score.n_correct / max(score.n_matched, 1),
+                score.delay_ms, f"{len(left)} / {len(sim.truth.strides['left'])}",
+                1000.0 * float(np.mean(off[off < 0.15])),
+            ])  # fmt: skip
+    table(["walker", "seed", "left side's source", "true contacts", "trunk steps",
+           "steps matched (0.1 s)", "sides correct %", "step delay ms",
+           "left strides measured / in truth", "left IC mean abs ms"], rows)  # fmt: skip
+
+
+STEP_SECTIONS["simulator-trunk-sides"] = section_simulator_trunk_sides

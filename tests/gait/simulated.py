@@ -131,3 +131,32 @@ def truth_walks(truth: GroundTruth) -> list[np.ndarray]:
         if 0 < after < ic.shape[0]:
             cut[after] = True
     return [w for w in np.split(ic, np.flatnonzero(cut)) if w.shape[0] > 1]
+
+
+@dataclass(frozen=True)
+class TrunkSides:
+    """Trunk steps against the truth's contacts of either foot, each step matched to the
+    nearest within ``within_s``: the steps, those matched, those on the contact's side, the
+    contacts, and the matched steps' median delay (ms, the step after the contact)."""
+
+    n_steps: int
+    n_matched: int
+    n_correct: int
+    n_contacts: int
+    delay_ms: float
+
+
+def trunk_sides(truth: GroundTruth, result: GaitResult, within_s: float = 0.1) -> TrunkSides:
+    """The ``trunk_acc`` initial contacts of ``result`` scored by :class:`TrunkSides`."""
+    sides = ("right", "left")
+    contacts = np.concatenate([truth.event_times[s]["initial_contact"] for s in sides])
+    side = np.repeat(sides, [len(truth.event_times[s]["initial_contact"]) for s in sides])
+    ev = result.events
+    steps = ev.where((ev["algorithm"] == "trunk_acc") & (ev["kind"] == "initial_contact"))
+    gap = steps["time_s"][:, None] - contacts[None, :]
+    nearest = np.argmin(np.abs(gap), axis=1)
+    delay = gap[np.arange(len(steps)), nearest]
+    matched = np.abs(delay) < within_s
+    correct = steps["side"][matched] == side[nearest[matched]]
+    median = float(1000 * np.median(delay[matched])) if matched.any() else float("nan")
+    return TrunkSides(len(steps), int(matched.sum()), int(correct.sum()), len(contacts), median)

@@ -14,6 +14,7 @@ from gaitscope.gait.events._swing_direction import walking_shape
 from gaitscope.pipeline import Result
 from gaitscope.simulate import GroundTruth
 from tests.gait.datasets import UNISS_SUBJECTS, uniss_dir, uniss_recording
+from tests.gait.simulated import trunk_sides
 
 REVERSED = "its sagittal rate turns the wrong way for walking"
 
@@ -140,16 +141,9 @@ def test_with_one_simulated_shank_reversed_the_other_side_comes_from_the_trunk(
     gait = analyse_units(units, GaitConfig().resolve())
     assert gait.sources == {"right": "shank_gyro@right_shank", "left": "trunk_acc@trunk"}
     # every trunk step against the nearest of the truth's contacts (either foot)
-    sides = ("right", "left")
-    contacts = np.concatenate([truth.event_times[s]["initial_contact"] for s in sides])
-    contact_side = np.repeat(sides, [len(truth.event_times[s]["initial_contact"]) for s in sides])
-    ev = gait.events
-    steps = ev.where((ev["algorithm"] == "trunk_acc") & (ev["kind"] == "initial_contact"))
-    gap = np.abs(steps["time_s"][:, None] - contacts[None, :])
-    nearest = np.argmin(gap, axis=1)
-    matched = gap[np.arange(len(steps)), nearest] < 0.1
-    assert matched.sum() >= 0.9 * len(contacts)
-    assert np.mean(steps["side"][matched] == contact_side[nearest[matched]]) >= 0.95
+    score = trunk_sides(truth, gait)
+    assert score.n_matched >= 0.9 * score.n_contacts
+    assert score.n_correct >= 0.95 * score.n_matched
     # the left strides are the trunk's, starting at the truth's left contacts
     st = gait.strides
     left = st.where((st["side"] == "left") & ~st["excluded"])
