@@ -11,10 +11,16 @@ integrated roll rate, °, median). Contacts: the walkway's (GAITRite) for real d
 labelled with the side of the nearest shank contact; the truth's for simulated walks; and
 the shank detector's on both (the last column: the median time from the walkway's or the
 truth's contacts to the shank detector's).
-(docs/simulator.md "Limits"; VALIDATION.md "Simulated GaitWatch trunk".)
+Then, for UNISS S001–S004 (the elderly), their mean and simulated walks, the first and third
+harmonics of the mean stride cycle (from the right contacts) of the integrated, detrended roll
+and yaw: amplitude (°) and the phase of the cycle where the harmonic crosses zero going
+negative (the shapes the simulator's lower back takes, :mod:`gaitscope.simulate.body.trunk`).
+(docs/simulator.md "Trunk" and "Limits"; VALIDATION.md "Simulated GaitWatch trunk".)
 """
 
 from __future__ import annotations
+
+import itertools
 
 import numpy as np
 from tests.gait.datasets import UNISS_SUBJECTS, uniss_dir, uniss_passes, uniss_recording
@@ -57,6 +63,33 @@ def _delay(contacts: np.ndarray, gait: GaitResult) -> str:
     gap = shank[None, :] - contacts[:, None]
     nearest = gap[np.arange(contacts.shape[0]), np.argmin(np.abs(gap), axis=1)]
     return f"{1000 * np.median(nearest[np.abs(nearest) < 0.2]):+.0f}"
+
+
+def _cycle(unit: GaitUnit, rate: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """Mean over strides (right contact to the next, 0.6–2 s) of the integrated ``rate`` with
+    its drift and mean removed, on 100 points of the cycle."""
+    out = []
+    for a, b in itertools.pairwise(right):
+        if not 0.6 <= b - a <= 2.0:
+            continue
+        i, j = np.searchsorted(unit.time, [a, b])
+        angle = np.concatenate(([0.0], np.cumsum(rate[i:j]) / unit.fs))
+        angle -= angle[-1] * np.linspace(0.0, 1.0, angle.shape[0])
+        out.append(np.interp(np.arange(100) / 100, np.linspace(0.0, 1.0, angle.shape[0]), angle))
+    return np.mean(out, axis=0) - np.mean(out)
+
+
+def _harmonics(cycle: np.ndarray) -> str:
+    """First and third harmonics of a cycle: amplitude (°) and downward zero crossing."""
+    phase = np.arange(cycle.shape[0]) / cycle.shape[0]
+    cells = []
+    for k in (1, 3):
+        s = 2 * np.mean(cycle * np.sin(2 * np.pi * k * phase))
+        c = 2 * np.mean(cycle * np.cos(2 * np.pi * k * phase))
+        # s·sin + c·cos = A·sin(2πk·φ + δ): crosses zero going negative at 2πk·φ + δ = π
+        crossing = ((np.pi - np.arctan2(c, s)) / (2 * np.pi * k)) % (1 / k)
+        cells.append(f"{np.hypot(s, c):.2f} | {crossing:.3f}")
+    return " | ".join(cells)
 
 
 def _row(name: str, unit: GaitUnit, right: np.ndarray, left: np.ndarray, gait: GaitResult) -> str:
@@ -118,6 +151,35 @@ def _simulated(preset: str, seed: int) -> list[str]:
                  gait)]  # fmt: skip
 
 
+def _cycles(unit: GaitUnit, right: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    frame = trunk_frame(unit)
+    assert frame.roll_rate is not None and frame.yaw_rate is not None
+    return _cycle(unit, frame.roll_rate, right), _cycle(unit, frame.yaw_rate, right)
+
+
+def _harmonic_rows() -> None:
+    print("\n| recording | roll 1st ° | zero | roll 3rd ° | zero | yaw 1st ° | zero | yaw 3rd ° "
+          "| zero |")  # fmt: skip
+    print("|---" * 9 + "|")
+    real = []
+    if uniss_dir().is_dir():
+        for subject in UNISS_SUBJECTS[:4]:
+            result = process(uniss_recording(subject))
+            shanks = _shank_contacts(analyse(result))
+            contacts = np.concatenate([p.contacts for p in uniss_passes(subject)])
+            right = np.sort(_sided(contacts, *shanks)[0])
+            real.append(_cycles(units_from_result(result)["lower_back"], right))
+            print(f"| UNISS {subject} | {_harmonics(real[-1][0])} | {_harmonics(real[-1][1])} |")
+        mean = [np.mean([r[k] for r in real], axis=0) for k in (0, 1)]
+        print(f"| UNISS S001–S004 mean | {_harmonics(mean[0])} | {_harmonics(mean[1])} |")
+    for preset in ("default", "parkinson"):
+        extra = {"preset": preset} if preset != "default" else {}
+        sim = simulate("gaitwatch", 120.0, seed=1, **extra)
+        unit = units_from_result(process(sim.recording()))["trunk"]
+        roll, yaw = _cycles(unit, np.asarray(sim.truth.event_times["right"]["initial_contact"]))
+        print(f"| simulated {preset}, seed 1 | {_harmonics(roll)} | {_harmonics(yaw)} |")
+
+
 def main() -> None:
     head = " | ".join(f"{s} IC: {q}" for s in ("right", "left")
                       for q in ("roll °/s", "yaw °/s", "pitch °/s", "vertical g"))  # fmt: skip
@@ -129,6 +191,7 @@ def main() -> None:
     for preset in ("default", "parkinson"):
         for seed in SEEDS:
             print("\n".join(_simulated(preset, seed)), flush=True)
+    _harmonic_rows()
 
 
 if __name__ == "__main__":

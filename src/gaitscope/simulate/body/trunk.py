@@ -25,10 +25,12 @@ trunk's rotation::
 The roll is negative (left side down) from early right single support to early left single
 support: a rounded square wave, the pelvis rolling over to the swing side in the 0.15 s or so
 after each contact and staying there until the next one. The lower back turns left (negative
-yaw rate) from just before a right contact to a fifth of the cycle after it, then right. Both
-are the mean cycle of the UNISS-UNIGE elderly lower backs (S001–S004, strides from the
-walkway's right contacts, benchmarks/sim_trunk_roll.py): roll's first harmonic 3.3° crossing
-zero at 0.148 of the cycle (subjects 2.0–4.5°, 0.11–0.18), its third 1.3° (0.8–1.7°); yaw's
+yaw rate) from 0.17 of the cycle after a left contact to 0.17 after a right one, then right,
+facing the heading 0.08 of the cycle before each contact. Both are the mean cycle of the
+UNISS-UNIGE elderly lower backs (S001–S004, strides from the walkway's right contacts,
+benchmarks/sim_trunk_roll.py): roll's first harmonic 3.3° crossing zero at 0.148 of the cycle
+(subjects 2.0–4.5°, 0.11–0.18), its third 1.3° (0.8–1.7°; a third of the first is taken, as in
+a square wave); yaw's
 first harmonic 2.4° (median; subjects 1.8–3.9°) crossing zero at −0.08 (S001–S003 −0.13 to
 −0.07; S004 +0.18). A symmetric gait has no even harmonics (half a cycle later the pelvis is
 the mirror image). The hips do not follow the lower back: they keep the pelvic rotation of
