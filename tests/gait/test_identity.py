@@ -42,6 +42,16 @@ REWORDED = {
         "Right Foot: Foot IMU events need a gyroscope, which the unit lacks",
 }  # fmt: skip
 CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
+#: Defaults changed on purpose since the reference, asked back to their old behaviour here (the
+#: new defaults are checked against the simulator's truth in ``test_simulated.py``): the leg
+#: angles now come from the gyroscope anchored at mid-stance, the reference's from the KF.
+OLD_BEHAVIOUR = {"parameters": {"leg_angles": {"angle_source": "orientation"}}}
+#: Warnings no longer given on purpose: a unit's missing sensor is named only when no event
+#: detector runs on it (a pressure-only foot's events come from pressure; no gyroscope needed).
+DROPPED = {
+    "Left Foot: Foot IMU events need a gyroscope, which the unit lacks",
+    "Right Foot: Foot IMU events need a gyroscope, which the unit lacks",
+}
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -52,7 +62,7 @@ def _same(a: Any, b: Any) -> bool:
 
 @pytest.mark.parametrize("name", CASES)
 def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
-    makers = cases()
+    makers = cases(OLD_BEHAVIOUR)
     if name not in makers:
         pytest.skip(f"{name}: its recording is not in $GAITSCOPE_DATA")
     expected = REFERENCE["cases"][name]
@@ -90,4 +100,5 @@ def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
             assert have_sums.shape == want_sums.shape, (key, field)
             assert np.allclose(have_sums, want_sums, rtol=1e-9, atol=1e-9 * scale), (key, field)
     assert got["sources"] == expected["sources"]
-    assert got["warnings"] == [REWORDED.get(w, w) for w in expected["warnings"]]
+    kept = [REWORDED.get(w, w) for w in expected["warnings"]]
+    assert got["warnings"] == [w for w in kept if w not in DROPPED]

@@ -41,6 +41,8 @@ from gaitscope.gait._types import (
     StrideFrame,
     Turn,
 )
+from gaitscope.gait._value_catalogue import parameter_decimals
+from gaitscope.gait.episodes._walked_through import drop_walked_through
 
 if TYPE_CHECKING:
     from gaitscope.pipeline import ProcessingConfig, Result
@@ -138,14 +140,18 @@ def _run_events(
     jobs: dict[tuple[str, str], Job[Events]] = {}
     infos: dict[str, GaitAlgorithmInfo] = {}
     for unit in units.values():
+        lacking = []  # said only when no detector runs on the unit (a pressure-only foot
+        # needs no word about its missing gyroscope: its events come from pressure)
         for info, params in plan.events.get(unit.segment, ()):
             missing = [s for s in info.requires if not unit.has(s)]
             if missing:
                 needs = " and ".join(SENSOR_WORDS.get(m, m) for m in missing)
-                warnings.append(f"{unit.label}: {info.label} need {needs}, which the unit lacks")
+                lacking.append(f"{unit.label}: {info.label} need {needs}, which the unit lacks")
                 continue
             jobs[(unit.unit, info.name)] = submit(pool, info.run, unit, dict(params))  # type: ignore[arg-type]
             infos[info.name] = info
+        if not any(key[0] == unit.unit for key in jobs):
+            warnings.extend(lacking)
     events = {key: job.result() for key, job in jobs.items()}
     for ev in events.values():
         warnings.extend(ev.warnings)
@@ -391,6 +397,9 @@ def _analyse_events(
     episodes = [job.result() for job in episode_jobs]
     for found in episodes:
         warnings.extend(found.warnings)
+    episodes, walked = drop_walked_through(episodes, strides, measured, values.get("stride_length"))
+    if walked:
+        warnings.append(walked)
 
     base: dict[str, np.ndarray] = {
         "stride": np.arange(len(strides)), "side": strides.side.astype(object),
@@ -406,6 +415,7 @@ def _analyse_events(
     table = Table(
         {**base, **values}, stride_units, descriptions,
         {"sources": {s: src.label for s, src in sources.items()}},
+        {k: parameter_decimals(k, u) for k, u in col_units.items()},
     )  # fmt: skip
     straight = measured & ~strides.turning
     every = {**events, **{(s.events.unit, s.events.algorithm): s.events for s in sources.values()}}

@@ -117,9 +117,14 @@ def result_json(result: Any, rec: Any) -> dict[str, Any]:
 SIMULATED_WALK: dict[str, Any] = {"duration_s": 40.0, "seed": 3}
 
 
-def cases(simulated_walk: str | None = None) -> dict[str, Any]:
-    """Case name → a zero-argument function giving (recording, gait result); the simulated case
-    reads ``simulated_walk`` (a GaitWatch file) instead of simulating when given."""
+def cases(
+    settings: dict[str, Any] | None = None, simulated_walk: str | None = None
+) -> dict[str, Any]:
+    """Case name → a zero-argument function giving (recording, gait result); ``settings``
+    (gait configuration keys) are added to every case's configuration — the test's way of
+    asking today's code for what an option's old behaviour gave (never set by :func:`main`);
+    the simulated case reads ``simulated_walk`` (a GaitWatch file) instead of simulating when
+    given."""
     import gaitscope
     from gaitscope import gait, process
     from gaitscope.pipeline import ResultCache
@@ -127,8 +132,9 @@ def cases(simulated_walk: str | None = None) -> dict[str, Any]:
     from tests.gait.datasets import uniss_dir, uniss_recording
     from tests.gait.foot_datasets import gaitmap_dir, gaitpdb_path, read_gaitmap, read_gaitpdb
 
-    def run(rec: Any, config: Any = None) -> tuple[Any, Any]:
-        return rec, gait.analyse(process(rec, cache=ResultCache()), config)
+    def run(rec: Any, config: dict[str, Any] | None = None) -> tuple[Any, Any]:
+        merged = {**(config or {}), **(settings or {})}
+        return rec, gait.analyse(process(rec, cache=ResultCache()), merged or None)
 
     def walk() -> tuple[Any, Any]:
         if simulated_walk is not None:
@@ -184,7 +190,7 @@ def main(argv: list[str]) -> None:
         if args.merge
         else {"commit": commit, "cases": {}}
     )
-    for name, make in cases(args.simulated_walk).items():
+    for name, make in cases(simulated_walk=args.simulated_walk).items():
         if args.only and name not in args.only:
             continue
         rec, result = make()
