@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import hashlib
+import pickle
 import threading
 from collections.abc import Callable
 from concurrent.futures import Executor, Future
@@ -419,8 +420,9 @@ def process(
     tracker.check()
     sha = recording.metadata.sha256
     # the same file read through another device description (a corrected unit or sign) is
-    # other data: the description is part of every key
-    device = hashlib.sha256(recording.device.model_dump_json().encode()).hexdigest()
+    # other data: the description is part of every key (its pickle: dumping it as JSON would
+    # build pydantic's serializer, which a cached description never needs)
+    device = hashlib.sha256(pickle.dumps(recording.device, protocol=4)).hexdigest()
 
     results: dict[str, UnitResult] = {}
     todo: dict[str, tuple[UnitPlan, tuple[str, str]]] = {}
