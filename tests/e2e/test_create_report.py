@@ -64,8 +64,8 @@ def _check_files(pdf: Path, html: Path, cadence: float, patient_id: str) -> None
     assert len(reader.pages) >= 1
     text = "".join(page.extract_text() for page in reader.pages)
     assert patient_id in text and "Jane Doe" in text
-    # the report gives 3 significant digits of the cadence the app shows to one decimal
-    shown = {f"{cadence + d:.3g}" for d in (-0.05, 0.0, 0.05)}
+    # the report writes the cadence as the app does, to one decimal (gait._display)
+    shown = {f"{cadence:.1f}"}
     # the summary's cadence row: left, right, both mean ± SD (typst wraps the unit)
     row = re.search(r"Cadence steps/\s*min\s*\S+ ± \S+ \S+ ± \S+ (\S+) ±", text)
     assert row is not None and row.group(1) in shown, (shown, row)

@@ -15,6 +15,7 @@ from gaitscope.devices import load_device
 from gaitscope.exceptions import GaitScopeError, ParameterError
 from gaitscope.gait import GaitConfig, GaitUnit, analyse, analyse_units, units_from_result
 from gaitscope.pipeline import Result
+from gaitscope.recording import Recording, SensorArray
 from gaitscope.simulate import GroundTruth, simulate
 from tests.gait.recordings import subset
 
@@ -300,3 +301,86 @@ def test_a_trunk_sway_beyond_30_degrees_is_not_reported() -> None:
         assert name not in st.columns or not np.isfinite(st[name]).any(), name
     for what in ("roll", "pitch"):
         assert any(f"with a trunk {what} sway outside 0–30 deg" in w for w in result.warnings)
+
+
+def test_a_unit_whose_gyroscope_is_dropped_reports_no_angle_from_its_orientation(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """The right thigh's gyroscope read 57.3 times too large is dropped as impossible; its
+    orientation (the KF) integrated the same rates, so no knee or thigh value of the right
+    side is reported either (the KF's angles were the fallback without a gyroscope)."""
+    units = dict(units_from_result(walk[1]))
+    thigh = units["right_thigh"]
+    assert thigh.gyr is not None
+    units["right_thigh"] = dataclasses.replace(
+        thigh, gyr={a: 57.3 * np.asarray(v) for a, v in thigh.gyr.items()}
+    )
+    result = analyse_units(units, GaitConfig().resolve())
+    assert any(w.startswith("Right Thigh: rates up to") for w in result.warnings)
+    st = result.strides
+    right, left = st["side"] == "right", st["side"] == "left"
+    for name in ("knee_flexion_ic", "knee_flexion_swing_peak", "thigh_rom"):
+        assert not np.isfinite(st[name][right]).any(), name
+        assert np.isfinite(st[name][left & ~st["excluded"]]).all(), name
+
+
+def test_two_feet_turning_twice_are_two_turns() -> None:
+    """Each foot turns twice, the feet overlapping: two turns of about 90 deg, not one turn
+    holding all four (a merged turn took the same foot's next turn, averaging the angles)."""
+    from gaitscope.gait._analyse import walker_turns
+    from gaitscope.gait._types import Turn
+
+    t = np.arange(0.0, 20.0, 0.01)
+    feet = {s: GaitUnit(f"{s}_foot", f"{s.title()} Foot", s, "foot", 100.0, t,
+                        gyr={"z": np.zeros_like(t)}) for s in ("left", "right")}  # fmt: skip
+    turns = [
+        Turn(10.0, 12.0, 90.0, 100.0, "left_foot", "foot_heading"),
+        Turn(10.5, 12.5, 92.0, 100.0, "right_foot", "foot_heading"),
+        Turn(13.0, 15.0, 90.0, 100.0, "left_foot", "foot_heading"),
+        Turn(13.5, 15.5, 88.0, 100.0, "right_foot", "foot_heading"),
+    ]
+    merged = walker_turns(turns, {u.unit: u for u in feet.values()}, gap_s=1.1)
+    assert [(m.start_s, m.end_s, m.angle_deg) for m in merged] == [(10.0, 12.5, 91.0),
+                                                                    (13.0, 15.5, 89.0)]  # fmt: skip
+
+
+@pytest.mark.parametrize("kind", ["dropped", "nan"])
+def test_knee_angles_beside_a_gap_are_right_or_absent(
+    walk: tuple[GroundTruth, Result], kind: str
+) -> None:
+    """0.3 s of samples dropped (or NaN) in a straight: with samples dropped, a measured stride
+    beside the gap had a knee 7 deg off at contact (its mid-stance's tilt window integrated the
+    rate across the 0.3 s time step). Every measured
+    steady stride's knee at contact and peak in swing is now within 2 deg of the truth, or
+    absent."""
+    truth, result = walk
+    rec = result.recording
+    n = rec.n_samples
+    gap = np.arange(n // 2, n // 2 + 60)
+    if kind == "dropped":
+        rec = subset(rec, np.setdiff1d(np.arange(n), gap))
+    else:
+        sensors = {}
+        for u in rec.units:
+            for s in rec.sensors(u):
+                raw = rec.raw(u, s)
+                values = np.asarray(raw.values, dtype=float).copy()
+                values[gap] = np.nan
+                sensors[(u, s)] = SensorArray(u, s, raw.axes, values, raw.raw_unit)
+        meta = dataclasses.replace(rec.metadata, sha256=rec.metadata.sha256 + "-nan-gap")
+        rec = Recording(rec.device, rec.time, sensors, meta, rec.fs)
+    st = analyse(process(rec)).strides
+    checked = 0
+    for side in ("left", "right"):
+        steady = [s for s in truth.strides[side] if s["steady"]]
+        starts = np.array([s["start_s"] for s in steady])
+        for i in np.flatnonzero((st["side"] == side) & ~st["excluded"]):
+            j = int(np.argmin(np.abs(starts - st["ic_s"][i])))
+            true = steady[j]
+            if abs(true["start_s"] - st["ic_s"][i]) > 0.15:
+                continue  # not a steady stride of the truth (starting, turning)
+            for name in ("knee_flexion_ic", "knee_flexion_swing_peak"):
+                if np.isfinite(st[name][i]):
+                    assert abs(st[name][i] - true[f"{name}_deg"]) < 2.0, (side, st["ic_s"][i], name)
+                    checked += 1
+    assert checked > 60

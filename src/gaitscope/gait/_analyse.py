@@ -255,11 +255,12 @@ TURN_MERGE_GAP_S = 1.0
 
 
 def _same_turn(a: Turn, b: Turn, gap_s: float) -> bool:
-    """Two feet's turns that are one: one detector, other units, and overlapping, or turning
+    """Two feet's turns that are one: one detector, no unit in common (a merged turn holds
+    each foot's once), and overlapping, or turning
     the same way less than ``gap_s`` apart (the feet alternate: one foot's last turning
     stride can end before the other's first one starts)."""
-    if a.algorithm != b.algorithm or a.unit == b.unit:
-        return False
+    if a.algorithm != b.algorithm or set(a.unit.split("+")) & set(b.unit.split("+")):
+        return False  # a unit's next turn is another turn, even after a merge
     if a.start_s < b.end_s and b.start_s < a.end_s:
         return True
     return bool(
@@ -318,7 +319,8 @@ def _without_implausible_gyroscopes(
         note = implausible_rate(unit.label, dict(unit.gyr) if unit.gyr else None)
         if note is not None:
             warnings.append(note)
-            out[name] = dataclasses.replace(unit, gyr=None)
+            # its orientation integrated the same rates: its angles go too
+            out[name] = dataclasses.replace(unit, gyr=None, angles={})
     return out
 
 

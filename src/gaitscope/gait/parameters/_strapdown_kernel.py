@@ -176,40 +176,60 @@ def _drift_free_pitch(
 
 
 @njit(cache=True, nogil=True)
+def _clean(broken: NDArray[np.bool_], lo: int, hi: int) -> bool:
+    """Whether no sample of ``lo … hi`` is broken."""
+    for i in range(max(lo, 0), min(hi, broken.shape[0] - 1) + 1):  # noqa: SIM110 (numba)
+        if broken[i]:
+            return False
+    return True
+
+
+@njit(cache=True, nogil=True)
 def anchored_pitch(
     rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray,
-    anchors: NDArray[np.int64], max_gap: int, reach: int, half: int,
+    broken: NDArray[np.bool_], anchors: NDArray[np.int64], max_gap: int, reach: int, half: int,
 ) -> FloatArray:  # fmt: skip
     """(N,) sagittal pitch (rad; NaN where not covered) from the rate anchored at every sample
     of ``anchors`` (sorted mid-stance indices of one leg) on the accelerometer's pitch.
 
-    Between consecutive anchors at most ``max_gap`` samples apart: :func:`_drift_free_pitch`.
-    Before the first anchor of each run (and after its last) the rate is integrated from the
-    anchor's pitch for up to ``reach`` samples, uncorrected (the first stride's contact comes
-    before its mid-stance)."""
+    ``broken[i]``: sample ``i`` is unusable (a gap bridged, a non-finite value) or the time
+    step into it is not the recording's (dropped samples). An anchor whose tilt window holds
+    a broken sample is none; two anchors are joined only when none lies between them and they
+    are at most ``max_gap`` samples apart: :func:`_drift_free_pitch`. Before the first anchor
+    of each run (and after its last) the rate is integrated from the anchor's pitch for up to
+    ``reach`` samples, uncorrected, stopping at a broken sample (the first stride's contact
+    comes before its mid-stance)."""
     n = rate.shape[0]
     out = np.full(n, np.nan)
-    m = anchors.shape[0]
+    keep = np.zeros(anchors.shape[0], dtype=np.bool_)
+    for k in range(anchors.shape[0]):
+        a = anchors[k]
+        keep[k] = 0 <= a < n and _clean(broken, a - half, a + half)
+    good = anchors[keep]
+    m = good.shape[0]
     k = 0
     while k < m:
-        first = k  # a run of anchors, each within max_gap of the next
-        while k + 1 < m and 0 < anchors[k + 1] - anchors[k] <= max_gap:
+        first = k  # a run of anchors, each joined to the next
+        while (k + 1 < m and 0 < good[k + 1] - good[k] <= max_gap
+               and _clean(broken, good[k] + 1, good[k + 1])):  # fmt: skip
             k += 1
         last = k
         k += 1
-        a0, a1 = anchors[first], anchors[last]
-        if a0 < 0 or a1 >= n:
-            continue
+        a0, a1 = good[first], good[last]
         for j in range(first, last):
-            i0, i1 = anchors[j], anchors[j + 1]
+            i0, i1 = good[j], good[j + 1]
             theta = np.empty(i1 - i0 + 1)
             _drift_free_pitch(rate, acc_x, acc_z, time, i0, i1, half, theta)
             out[i0 : i1 + 1] = theta
         if first == last:
             out[a0] = _sagittal_tilt(rate, acc_x, acc_z, time, a0, half)
         for i in range(a0 - 1, max(a0 - reach, 0) - 1, -1):
+            if broken[i] or broken[i + 1]:
+                break
             out[i] = out[i + 1] - 0.5 * (rate[i] + rate[i + 1]) * (time[i + 1] - time[i])
         for i in range(a1 + 1, min(a1 + reach, n - 1) + 1):
+            if broken[i]:
+                break
             out[i] = out[i - 1] + 0.5 * (rate[i - 1] + rate[i]) * (time[i] - time[i - 1])
     return out
 
