@@ -5,8 +5,7 @@ default) and from the lab's KF (``angle_source: orientation``).
 ``.venv/bin/python benchmarks/gait_knee_angles.py`` (about 3 minutes). Per walker, rate and
 source: the knee flexion at initial contact and its peak in swing of every measured stride
 matched to one of the truth's steady strides (both contacts within 150 ms), as mean error ±
-SD and mean absolute error in degrees, and the RMS error of the knee curve (thigh − shank
-pitch) over the straight walking 15–45 s. Seeds 1–3, 60 s each.
+SD and mean absolute error in degrees. Seeds 1–3, 60 s each.
 """
 
 from __future__ import annotations

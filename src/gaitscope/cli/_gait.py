@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any
 
+import numpy as np
 import typer
 
 from gaitscope.cli._app import check_outputs, console, print_json, print_table
@@ -151,6 +152,11 @@ def gait_command(
             warn(
                 f"no stride was found, so {out} holds the stride table's header only (bouts of "
                 "steps whose sides are unknown have no strides; --json gives their values)"
+            )
+        elif not (~np.asarray(result.strides["excluded"], dtype=bool)).any():
+            warn(
+                f"no stride was measured, so {out} holds only strides left out, each with its "
+                "reason"
             )
         write_strides(
             out, result, metadata=recording_metadata(rec), overwrite=force,

@@ -10,7 +10,9 @@ both in seconds; one is read to the millisecond, the other to a tenth of a secon
 * a duration of walking or of an episode, and the start or end of a bout, turn or episode,
   to a tenth of a second (1 decimal, :data:`DURATION`);
 * lengths of a stride or step (m) to the centimetre and speeds (m/s) to the cm/s (2
-  decimals); a distance walked to a tenth of a metre (:data:`DISTANCE`);
+  decimals); a distance walked to a tenth of a metre (:data:`DISTANCE`); a length of a few
+  centimetres (a foot's clearance and lateral excursion, the centre of pressure's path) to the
+  millimetre (:data:`MILLIMETRE`);
 * percentages, angles (deg), angular rates (deg/s) and cadence (steps/min) to a tenth;
 * counts as whole numbers; a fraction 0–1 (the share of strides whose heel loaded first, a
   detector's score) to a hundredth;
@@ -47,6 +49,9 @@ MISSING = "—"
 DURATION = 1
 #: Decimals of a distance walked (m; a bout's, the recording's): a tenth of a metre.
 DISTANCE = 1
+#: Decimals of a small length (m): a foot's clearance and lateral excursion, the centre of
+#: pressure's path — a few centimetres, read to the millimetre.
+MILLIMETRE = 3
 #: Decimals of a time between gait events (a stride time): a millisecond.
 EVENT_TIME = 3
 #: Decimals of a fraction 0–1 (the share of strides whose heel loaded first, a score).

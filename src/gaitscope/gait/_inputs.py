@@ -72,8 +72,9 @@ def _angles(
             label = result.recording.device.unit(unit).label
             note = (
                 f"{label}: orientation {choice} was not computed for it (the processing did not "
-                f"run {choice} on this unit); angle parameters (knee flexion, pitch curves, "
-                "sway) are not measured for it"
+                f"run {choice} on this unit); the leg angles that take the orientation's angles "
+                "(angle_source: orientation, or a unit without gyroscope Y) are not measured "
+                "for it"
             )
             return {}, None, [note]
         names = [choice]
@@ -92,7 +93,8 @@ def _angles(
                 None,
                 [
                     f"{label}: orientation ({name}) failed on {100 * nan:.0f} % of the samples; "
-                    "angle parameters (knee flexion, pitch curves, sway) are not measured for it"
+                    "the leg angles that take the orientation's angles (angle_source: "
+                    "orientation, or a unit without gyroscope Y) are not measured for it"
                 ],
             )
         return dict(angles), name, []

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from gaitscope.gait._display import DISTANCE, DURATION, FRACTION, unit_decimals
+from gaitscope.gait._display import DISTANCE, DURATION, FRACTION, MILLIMETRE, unit_decimals
 
 
 class ValueInfo(NamedTuple):
@@ -52,9 +52,9 @@ STRIDE_PARAMETERS: dict[str, ValueInfo] = {
     "arm_leg_phase": ValueInfo("Arm-leg phase", "deg"),
     "trunk_roll_rms": ValueInfo("Trunk roll sway", "deg"),
     "trunk_pitch_rms": ValueInfo("Trunk pitch sway", "deg"),
-    "foot_clearance": ValueInfo("Foot clearance", "m"),
+    "foot_clearance": ValueInfo("Foot clearance", "m", decimals=MILLIMETRE),
     "turning_angle": ValueInfo("Turning angle", "deg"),
-    "lateral_excursion": ValueInfo("Lateral excursion", "m"),
+    "lateral_excursion": ValueInfo("Lateral excursion", "m", decimals=MILLIMETRE),
     "foot_strike_angle": ValueInfo("Foot-strike angle", "deg"),
     "toe_off_angle": ValueInfo("Toe-off angle", "deg"),
     "foot_flat_pct": ValueInfo("Foot flat", "%"),
@@ -63,8 +63,8 @@ STRIDE_PARAMETERS: dict[str, ValueInfo] = {
     "toe_loading_s": ValueInfo("Toe loading", "s"),
     "heel_first": ValueInfo("Heel first", "", decimals=FRACTION),
     "rollover": ValueInfo("Heel-to-toe roll-over", "", decimals=FRACTION),
-    "cop_progression": ValueInfo("CoP progression", "m"),
-    "cop_ml_range": ValueInfo("CoP medio-lateral range", "m"),
+    "cop_progression": ValueInfo("CoP progression", "m", decimals=MILLIMETRE),
+    "cop_ml_range": ValueInfo("CoP medio-lateral range", "m", decimals=MILLIMETRE),
 }
 
 #: Recording-level values (``GaitResult.overall``, ``GaitResult.value(name)``).

@@ -18,11 +18,12 @@ Where the angles come from (``angle_source``):
   shank stride length's integration). The accelerometer is trusted only at mid-stance, where
   the leg moves slowly, so the swing's accelerations do not pull the angle and the result
   does not depend on the sampling rate. Simulated GaitWatch walks (VALIDATION.md, "Knee
-  angles"): knee RMS error 0.2–1.0° at 50–400 Hz, where the lab's KF gives 1.7–11° and
-  underestimates the knee's range more the faster it samples (its gains are per sample).
+  angles"): the peak knee flexion in swing within 0.4° on average at 50–400 Hz, where the
+  lab's KF reads it 1.4–14.4° low, the lower the faster it samples (its gains are per sample).
 * ``orientation``: the gait configuration's ``orientation`` algorithm (default the unit's KF,
   else the first of its algorithms), as before. A unit without accelerometer X, Z and
-  gyroscope Y uses it too.
+  gyroscope Y uses it too, as does a side whose strides have no final contact to place a
+  mid-stance (its events from the lower back).
 """
 
 from __future__ import annotations
