@@ -5,6 +5,7 @@ expected texts are written out by hand."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from gaitscope.gait import (
     MISSING,
@@ -83,3 +84,22 @@ def test_study_columns_follow_the_same_rule() -> None:
     assert value_decimals("walking_time_s", "s") == 1
     assert value_decimals("step_cadence_spm", "steps/min") == 1
     assert value_decimals("duration_s", "s") == 1
+
+
+@pytest.mark.parametrize(
+    ("value", "low", "high", "decimals", "expected"),
+    [
+        (0.447, 0.449, None, 2, 3),  # "0.45" would sit inside a band from 0.449
+        (0.996, 1.0, None, 2, 3),  # "1.00" would sit on the limit it is below
+        (9.25, None, 9.22, 1, 2),  # a CV "9.2" would be under the 9.22 it is above
+        (1.0504, 0.952, 1.05, 2, 4),  # a ratio "1.05" / "1.050" on its upper limit
+        (0.5, 0.449, None, 2, 2),  # inside the band: the value's own decimals
+        (None, 0.449, None, 2, 2),
+    ],
+)
+def test_a_flagged_value_keeps_the_decimals_that_put_it_beyond_its_limit(
+    value: float | None, low: float | None, high: float | None, decimals: int, expected: int
+) -> None:
+    from gaitscope.gait import decimals_beyond
+
+    assert decimals_beyond(value, low, high, decimals) == expected

@@ -116,3 +116,21 @@ def mean_sd_text(mean: Any, sd: Any, decimals: int) -> str:
     if _number(sd) is None:
         return number_text(mean, decimals)
     return f"{number_text(mean, decimals)} ± {number_text(sd, decimals)}"
+
+
+def decimals_beyond(
+    value: float | None, low: float | None, high: float | None, decimals: int, most: int = 4
+) -> int:
+    """The decimals (at least ``decimals``, at most ``most``) that write ``value`` on its side
+    of a band's limit it lies beyond: a speed of 0.447 m/s flagged below a band from 0.449
+    must not read "0.45" (nor 0.996 below 1 read "1.00"). ``decimals`` when it is within
+    the band or unknown."""
+    if value is None or not math.isfinite(value):
+        return decimals
+    for d in range(decimals, max(decimals, most) + 1):
+        shown = round(value, d)
+        if (low is None or value >= low or shown < low) and (
+            high is None or value <= high or shown > high
+        ):
+            return d
+    return max(decimals, most)

@@ -9,7 +9,7 @@ the report, the band and its source key.
 from __future__ import annotations
 
 from gaitscope._words import counted
-from gaitscope.gait import PERCENT_DECIMALS, RATIO, GaitResult, value_text
+from gaitscope.gait import PERCENT_DECIMALS, RATIO, GaitResult, decimals_beyond, value_text
 from gaitscope.report._model import BandUse, OverallValue, SideValue, SummaryRow
 
 _WORD = {"low": "below", "high": "above"}
@@ -17,6 +17,11 @@ _WORD = {"low": "below", "high": "above"}
 
 def _band(band: BandUse) -> str:
     return f"the band {band.describe()} ({band.stratum}; {band.source})"
+
+
+def _beyond(value: float | None, band: BandUse, decimals: int, unit: str) -> str:
+    """A flagged value written with the decimals that keep it beyond the band's limit."""
+    return value_text(value, decimals_beyond(value, band.low, band.high, decimals), unit)
 
 
 def _mean_sentence(row: SummaryRow) -> str | None:
@@ -27,10 +32,10 @@ def _mean_sentence(row: SummaryRow) -> str | None:
     flagged = {s: v for s, v in sides.items() if v.flag is not None}
     if row.both.flag is not None and (len(flagged) == 2 or not flagged):
         assert row.both.flag is not None
-        return (f"{row.label} {value_text(row.both.mean, row.decimals, row.unit)} (both sides) is "
-                f"{_WORD[row.both.flag]} {_band(band)}.")  # fmt: skip
+        both = _beyond(row.both.mean, band, row.decimals, row.unit)
+        return f"{row.label} {both} (both sides) is {_WORD[row.both.flag]} {_band(band)}."
     parts = [
-        f"{s} {value_text(v.mean, row.decimals, row.unit)} {_WORD[v.flag]}"  # type: ignore[index]
+        f"{s} {_beyond(v.mean, band, row.decimals, row.unit)} {_WORD[v.flag]}"  # type: ignore[index]
         for s, v in flagged.items()
     ]
     if not parts:
@@ -55,7 +60,7 @@ def findings(
         if sentence:
             out.append(sentence)
         if row.cv_band is not None and row.both.cv_flag is not None:
-            cv = value_text(row.both.cv_pct, PERCENT_DECIMALS, "%")
+            cv = _beyond(row.both.cv_pct, row.cv_band, PERCENT_DECIMALS, "%")
             out.append(
                 f"{row.label} variability (CV {cv}) is "
                 f"{_WORD[row.both.cv_flag]} {_band(row.cv_band)}."
@@ -63,7 +68,8 @@ def findings(
         if row.symmetry_band is not None and row.symmetry_flag is not None:
             ratio = row.symmetry_ratio
             out.append(
-                f"{row.label} is asymmetric: right/left ratio {value_text(ratio, RATIO, '')} "
+                f"{row.label} is asymmetric: right/left ratio "
+                f"{_beyond(ratio, row.symmetry_band, RATIO, '')} "
                 f"(SI {value_text(row.symmetry_index_pct, PERCENT_DECIMALS, '%')}) is outside "
                 f"{_band(row.symmetry_band)}."
             )

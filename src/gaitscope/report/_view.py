@@ -12,6 +12,7 @@ from gaitscope.gait import (
     MISSING,
     PERCENT_DECIMALS,
     cv_means_something,
+    decimals_beyond,
     mean_sd_text,
     number_text,
     signed_text,
@@ -23,8 +24,21 @@ from gaitscope.report._model import BandUse, Flag, ReportModel, SideValue, Summa
 FLAG_TEXT = {"low": "▼", "high": "▲"}
 
 
-def _mean_sd(v: SideValue, decimals: int) -> str:
-    return MISSING if v.n == 0 else mean_sd_text(v.mean, v.sd, decimals)
+def _mean_sd(v: SideValue, decimals: int, band: BandUse | None = None) -> str:
+    """Mean ± SD; a mean flagged against ``band`` with the decimals that keep it beyond the
+    limit (0.447 below a band from 0.449 is not "0.45")."""
+    if v.n == 0:
+        return MISSING
+    if v.flag is not None and band is not None:
+        decimals = decimals_beyond(v.mean, band.low, band.high, decimals)
+    return mean_sd_text(v.mean, v.sd, decimals)
+
+
+def _cv_decimals(cv: float | None, r: Any) -> int:
+    """The CV's decimals: more when it is flagged against its band and would round onto it."""
+    if r.both.cv_flag is None or r.cv_band is None:
+        return PERCENT_DECIMALS
+    return decimals_beyond(cv, r.cv_band.low, r.cv_band.high, PERCENT_DECIMALS)
 
 
 def _cell(text: str, flag: Flag | None = None) -> dict[str, Any]:
@@ -48,10 +62,10 @@ def _summary_row(r: SummaryRow) -> dict[str, Any]:
         "label": r.label,
         "unit": r.unit,
         "cells": [
-            _cell(_mean_sd(r.left, r.decimals), r.left.flag),
-            _cell(_mean_sd(r.right, r.decimals), r.right.flag),
-            _cell(_mean_sd(r.both, r.decimals), r.both.flag),
-            _cell(number_text(cv, PERCENT_DECIMALS), r.both.cv_flag),
+            _cell(_mean_sd(r.left, r.decimals, r.band), r.left.flag),
+            _cell(_mean_sd(r.right, r.decimals, r.band), r.right.flag),
+            _cell(_mean_sd(r.both, r.decimals, r.band), r.both.flag),
+            _cell(number_text(cv, _cv_decimals(cv, r)), r.both.cv_flag),
             _cell(signed_text(sym, PERCENT_DECIMALS), r.symmetry_flag),
         ],
         "n": f"{r.left.n}/{r.right.n}",
