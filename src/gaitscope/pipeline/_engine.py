@@ -130,6 +130,24 @@ def unit_calibration_set(
     return dataclasses.replace(cal_set, files={**cal_set.files, **files}, _cache={})
 
 
+#: Digests of the device descriptions seen, by object (a description is shared by every
+#: recording read through it): (the description, its digest).
+_DEVICE_DIGESTS: dict[int, tuple[Any, str]] = {}
+
+
+def _device_digest(device: Any) -> str:
+    """SHA-256 of a device description's pickle (its JSON dump would build pydantic's
+    serializer, which a cached description never needs), computed once per object."""
+    seen = _DEVICE_DIGESTS.get(id(device))
+    if seen is not None and seen[0] is device:
+        return seen[1]
+    digest = hashlib.sha256(pickle.dumps(device, protocol=4)).hexdigest()
+    if len(_DEVICE_DIGESTS) > 256:
+        _DEVICE_DIGESTS.clear()
+    _DEVICE_DIGESTS[id(device)] = (device, digest)
+    return digest
+
+
 #: :func:`calibration_fingerprint` of a unit without a calibration set.
 _NO_CALIBRATION = hashlib.sha256().hexdigest()
 
@@ -422,7 +440,7 @@ def process(
     # the same file read through another device description (a corrected unit or sign) is
     # other data: the description is part of every key (its pickle: dumping it as JSON would
     # build pydantic's serializer, which a cached description never needs)
-    device = hashlib.sha256(pickle.dumps(recording.device, protocol=4)).hexdigest()
+    device = _device_digest(recording.device)
 
     results: dict[str, UnitResult] = {}
     todo: dict[str, tuple[UnitPlan, tuple[str, str]]] = {}

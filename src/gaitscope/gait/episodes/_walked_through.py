@@ -30,20 +30,24 @@ SHORT_STRIDE_FRACTION = 0.5
 
 
 def _walked(
-    start: float, end: float, ic: FloatArray, nxt: FloatArray, length: FloatArray | None
-) -> bool:
-    """Whether one side's measured strides (``ic`` → ``nxt``, lengths m or None) walk
-    through ``start``–``end`` (s)."""
-    overlap = np.clip(np.minimum(nxt, end) - np.maximum(ic, start), 0.0, None)
-    if end <= start or overlap.sum() < WALKED_COVER * (end - start):
+    start: float, end: float, ic: FloatArray, nxt: FloatArray, length: FloatArray | None,
+    median_length: float,
+) -> bool:  # fmt: skip
+    """Whether one side's measured strides (``ic`` → ``nxt``, sorted by ``ic``; lengths m or
+    None, their median ``median_length``) walk through ``start``–``end`` (s)."""
+    if end <= start:
         return False
-    if length is None:
+    lo = max(int(np.searchsorted(ic, start)) - 1, 0)  # the strides that can overlap
+    hi = int(np.searchsorted(ic, end))
+    overlap = np.clip(np.minimum(nxt[lo:hi], end) - np.maximum(ic[lo:hi], start), 0.0, None)
+    if overlap.sum() < WALKED_COVER * (end - start):
+        return False
+    if length is None or not np.isfinite(median_length):
         return True
-    known = np.isfinite(length)
-    covering = known & (overlap > 0)
-    if not covering.any():
+    covering = length[lo:hi][(overlap > 0) & np.isfinite(length[lo:hi])]
+    if covering.shape[0] == 0:
         return True
-    return bool(np.median(length[covering]) >= SHORT_STRIDE_FRACTION * np.median(length[known]))
+    return bool(np.median(covering) >= SHORT_STRIDE_FRACTION * median_length)
 
 
 def drop_walked_through(
@@ -59,8 +63,11 @@ def drop_walked_through(
         rows = measured & (strides.side == side)
         if not rows.any():
             return found, None
-        length = None if stride_length is None else stride_length[rows]
-        sides.append((strides.ic[rows], strides.next_ic[rows], length))
+        order = np.argsort(strides.ic[rows], kind="stable")
+        length = None if stride_length is None else stride_length[rows][order]
+        known = None if length is None else length[np.isfinite(length)]
+        median = float(np.median(known)) if known is not None and known.shape[0] else np.nan
+        sides.append((strides.ic[rows][order], strides.next_ic[rows][order], length, median))
     kept: list[Episodes] = []
     dropped: list[float] = []
     for episodes in found:
