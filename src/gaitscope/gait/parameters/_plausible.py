@@ -3,7 +3,10 @@ fixed range (any walker), or beyond a multiple of the walker's own median stride
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.gait._types import Turn
@@ -70,6 +73,27 @@ MAX_RATE_DPS = 2000.0
 SUSTAINED_SHARE = 0.01
 
 
+@njit(cache=True, nogil=True)
+def _rate_stats(
+    x: NDArray[np.float64], y: NDArray[np.float64], z: NDArray[np.float64],
+    weights: NDArray[np.float64], limit: float,
+) -> tuple[int, int, float]:  # fmt: skip
+    """(samples whose rate norm exceeds ``limit``, finite samples, largest finite norm) of
+    the axes with weight 1, in one pass (the hour's seven units: no temporaries)."""
+    over, finite, fastest = 0, 0, 0.0
+    lim2 = limit * limit
+    for i in range(x.shape[0]):
+        r2 = weights[0] * x[i] * x[i] + weights[1] * y[i] * y[i] + weights[2] * z[i] * z[i]
+        if not math.isfinite(r2):
+            continue
+        finite += 1
+        if r2 > lim2:
+            over += 1
+        if r2 > fastest:
+            fastest = r2
+    return over, finite, math.sqrt(fastest)
+
+
 def implausible_rate(label: str, gyr: dict[str, NDArray[np.float64]] | None) -> str | None:
     """A note when a unit's gyroscope (deg/s) is beyond :data:`MAX_RATE_DPS` for more than
     :data:`SUSTAINED_SHARE` of its samples (a wrong unit in the device description: rad/s
@@ -78,14 +102,17 @@ def implausible_rate(label: str, gyr: dict[str, NDArray[np.float64]] | None) -> 
     device description? Its gyroscope is not used``."""
     if not gyr:
         return None
-    rates = np.sqrt(sum(np.square(np.asarray(v, dtype=np.float64)) for v in gyr.values()))
-    finite = rates[np.isfinite(rates)]
-    if finite.shape[0] == 0:
+    axes = [np.ascontiguousarray(v, dtype=np.float64) for v in gyr.values()][:3]
+    while len(axes) < 3:  # a 1- or 2-axis gyroscope: the missing axes read nothing
+        axes.append(axes[0])
+    weights = np.array([1.0 if k < len(gyr) else 0.0 for k in range(3)])
+    over, finite, fastest = _rate_stats(axes[0], axes[1], axes[2], weights, MAX_RATE_DPS)
+    if finite == 0:
         return None
-    share = float(np.mean(finite > MAX_RATE_DPS))
+    share = over / finite
     if share <= SUSTAINED_SHARE:
         return None
-    return (f"{label}: rates up to {float(np.max(finite)):,.0f} deg/s (over {MAX_RATE_DPS:g} "
+    return (f"{label}: rates up to {fastest:,.0f} deg/s (over {MAX_RATE_DPS:g} "
             f"deg/s {100 * share:.0f} % of the time): is the gyroscope's unit right in the "
             "device description? Its gyroscope is not used")  # fmt: skip
 
