@@ -111,6 +111,12 @@ def test_a_min_above_its_max_is_refused_naming_both() -> None:
         assert str(raised.value).startswith(
             f"t: parameter 'min_step_s' ({lo:g} s) must be below 'max_step_s' ({hi:g} s)"
         )
+    # only the maximum given, below the default minimum: the message says which is the default
+    with pytest.raises(ParameterError) as raised:
+        validate_params(specs, {"max_step_s": 0.2}, "t")
+    assert str(raised.value).startswith(
+        "t: parameter 'min_step_s' (0.3 s, the default) must be below 'max_step_s' (0.2 s)"
+    )
 
 
 def test_every_registry_s_defaults_keep_min_below_max() -> None:

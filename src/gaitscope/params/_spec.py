@@ -210,14 +210,18 @@ def validate_params(
             f"{known}"
         )
     values = {s.name: s.check(given.get(s.name, s.default), owner) for s in specs}
-    check_pairs(by_name, values, owner)
+    check_pairs(by_name, values, owner, given=set(given))
     return values
 
 
-def check_pairs(specs: Mapping[str, ParamSpec], values: Mapping[str, Any], owner: str) -> None:
+def check_pairs(
+    specs: Mapping[str, ParamSpec], values: Mapping[str, Any], owner: str,
+    given: set[str] | None = None,
+) -> None:  # fmt: skip
     """Every ``min_X`` below its ``max_X`` (the two bounds of one range, e.g. a walking bout's
     ``min_stride_s`` and ``max_stride_s``), whatever the algorithm: a range whose bounds cross
-    would accept nothing. Raises :class:`ParameterError` naming both and their values."""
+    would accept nothing. Raises :class:`ParameterError` naming both and their values, and
+    which of them is the default (``given``: the names the user set)."""
     for name, spec in specs.items():
         upper = f"max_{name[4:]}"
         if not name.startswith("min_") or upper not in specs:
@@ -225,9 +229,14 @@ def check_pairs(specs: Mapping[str, ParamSpec], values: Mapping[str, Any], owner
         lo, hi = values.get(name), values.get(upper)
         if isinstance(lo, int | float) and isinstance(hi, int | float) and not lo < hi:
             unit = f" {spec.unit}" if spec.unit else ""
+
+            def origin(key: str) -> str:
+                return "" if given is None or key in given else ", the default"
+
             raise ParameterError(
-                f"{owner}: parameter {name!r} ({lo:g}{unit}) must be below {upper!r} "
-                f"({hi:g}{unit}): the range they bound would hold nothing"
+                f"{owner}: parameter {name!r} ({lo:g}{unit}{origin(name)}) must be below "
+                f"{upper!r} ({hi:g}{unit}{origin(upper)}): the range they bound would hold "
+                "nothing"
             )
 
 
