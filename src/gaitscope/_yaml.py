@@ -40,11 +40,14 @@ def read_user_text(path: Path, what: str, error: type[GaitScopeError] = GaitScop
     except OSError as exc:
         raise error(f"{path}: cannot read the {what} ({exc.strerror or exc})") from None
     codec = next((c for bom, c in _BOMS if data.startswith(bom)), "utf-8")
+    if codec == "utf-8" and b"\x00" in data[:2048]:  # UTF-16 saved without its mark
+        raise error(f"{path} looks like UTF-16 text without a byte-order mark: save it as UTF-8")
     try:
         return data.decode(codec)
     except UnicodeDecodeError as exc:
         byte = exc.object[exc.start]
+        encoding = "UTF-8" if codec == "utf-8" else "UTF-16 (it starts with UTF-16's mark)"
         raise error(
-            f"{path} is not UTF-8 text (byte 0x{byte:02x} at position {exc.start}): "
+            f"{path} is not {encoding} text (byte 0x{byte:02x} at position {exc.start}): "
             "save it as UTF-8"
         ) from None

@@ -59,6 +59,18 @@ def test_a_latin1_file_is_one_message_naming_it_and_the_byte(
     assert f"{device} is not UTF-8 text (byte 0xfc at position {at})" in _err(capsys)
 
 
+def test_utf16_without_its_mark_is_named_as_such(
+    walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """UTF-16 saved without a byte-order mark gave a YAML parser's 'control characters are not
+    allowed'; the message now says what the file is and what to do."""
+    config = tmp_path / "gait.yaml"
+    config.write_bytes("bouts: {walking_bouts: {min_bout_strides: 7}}\n".encode("utf-16-le"))
+    assert run(["gait", str(walk), "--config", str(config)]) == 2
+    err = _err(capsys)
+    assert f"{config} looks like UTF-16 text without a byte-order mark: save it as UTF-8" in err
+
+
 def test_a_folder_as_config_says_it_is_a_folder(
     walk: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
