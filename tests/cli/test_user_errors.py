@@ -183,3 +183,16 @@ def test_a_latin1_layout_is_one_message(
     assert run(["process", str(walk), *args]) == 2
     at = text.index("ü")
     assert f"{layout} is not UTF-8 text (byte 0xfc at position {at})" in _err(capsys)
+
+
+def test_dead_channels_are_said_once(data_dir: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """insoles_subj11_01.csv's dead IMUs: the reader's flag and the processing's note said the
+    same for each sensor (12 lines for 6 sensors); the processing's note alone stays."""
+    from tests.conftest import require
+
+    path = require(data_dir / "ecnsole" / "insoles_subj11_01.csv")
+    assert run(["gait", str(path)]) == 0
+    lines = capsys.readouterr().err.splitlines()
+    assert not [x for x in lines if "recording (dead_channel)" in x]
+    dead = [x for x in lines if "constant over the whole recording (dead)" in x]
+    assert len(dead) == 6, dead  # acc, gyr and mag of both feet

@@ -62,11 +62,18 @@ def print_warnings(result: Result, limit: int = 4) -> None:
         warn(f"{message}{which}")
 
 
+#: Reader warnings the processing restates for every sensor they concern (a dead channel's
+#: calibrated values are set to NaN, and that is said): not printed twice.
+RESTATED_KINDS = frozenset({"dead_channel"})
+
+
 def print_recording_warnings(rec: Recording) -> None:
-    """The reader's quality warnings (a truncated card, gaps, dead channels) on stderr, one
-    ``warning: recording (KIND): …`` line each, before the analysis's own warnings."""
+    """The reader's quality warnings (a truncated card, gaps) on stderr, one ``warning:
+    recording (KIND): …`` line each, before the analysis's own warnings (dead channels are
+    the processing's to say: :data:`RESTATED_KINDS`)."""
     for w in rec.warnings:
-        warn(f"recording ({w.kind}): {w.message}")
+        if w.kind not in RESTATED_KINDS:
+            warn(f"recording ({w.kind}): {w.message}")
 
 
 def warn(message: str) -> None:
