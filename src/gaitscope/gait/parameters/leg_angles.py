@@ -124,25 +124,20 @@ def _anchored(
     anchors = np.unique(unit.sample(times)).astype(np.int64)
     time = np.ascontiguousarray(unit.time, dtype=np.float64)
     rad = anchored_pitch(
-        *sagittal_signals(unit), time, _broken(unit, time), anchors,
+        *sagittal_signals(unit), time, _broken(unit), anchors,
         round(MAX_ANCHOR_GAP_S * unit.fs), round(REACH_S * unit.fs),
         max(0, round(params["tilt_window_s"] * unit.fs / 2)),
     )  # fmt: skip
     return np.rad2deg(rad)
 
 
-def _broken(unit: GaitUnit, time: FloatArray) -> np.ndarray:
-    """Samples the anchored integration must not use: a non-finite gyroscope Y or
-    accelerometer X, Z value (a gap the signals bridge), or a time step into the sample of
-    over 1.5 sampling periods (dropped samples)."""
-    broken = ~(
-        np.isfinite(unit.axis("gyr", "y"))
-        & np.isfinite(unit.axis("acc", "x"))
-        & np.isfinite(unit.axis("acc", "z"))
-    )
-    if time.shape[0] > 1:
-        broken[1:] |= np.diff(time) > 1.5 / unit.fs
-    return np.ascontiguousarray(broken)
+def _broken(unit: GaitUnit) -> np.ndarray:
+    """Samples the anchored integration must not use: those the unit marks invalid (beside a
+    gap of dropped samples, :attr:`GaitUnit.valid`) and those whose gyroscope Y or
+    accelerometer X, Z value is not finite (a gap the signals bridge)."""
+    ok = np.asarray(unit.valid, dtype=bool) & np.isfinite(unit.axis("gyr", "y"))
+    ok &= np.isfinite(unit.axis("acc", "x")) & np.isfinite(unit.axis("acc", "z"))
+    return np.ascontiguousarray(~ok)
 
 
 def _leg_pitch(
