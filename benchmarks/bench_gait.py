@@ -141,7 +141,7 @@ def bench_lower_back() -> None:
     if not uniss_dir().is_dir():
         print("lower back: UNISS-UNIGE data not found (set GAITSCOPE_DATA); skipped")
         return
-    validation = _validation("gait_validation")
+    validation = _validation("gait_sections.uniss_back")
     recs = {s: subset(uniss_recording(s), units=("lower_back",)) for s in UNISS_SUBJECTS}
     n = sum(r.n_samples for r in recs.values())
     # calibration and gait only: the trunk's steps need no orientation (the description's

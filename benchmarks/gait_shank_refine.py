@@ -28,7 +28,8 @@ from tests.gait.datasets import UNISS_SUBJECTS, uniss_group
 from tests.gait.walkway import Comparison
 
 from gaitscope.gait import units_from_result
-from gaitscope.gait.events.shank_gyro import _impact_magnitude
+from gaitscope.gait._signal import lowpass_many
+from gaitscope.gait.events.shank_gyro import _impact_axes, _impact_magnitude
 
 #: The window around each contact, the lags tried and the alignment rounds.
 HALF_WINDOW_S = 0.15
@@ -47,10 +48,12 @@ def _parabola(x: np.ndarray, j: int) -> float:
 
 def _envelope(subject: str, side: str, params: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
     """Sample times and the impact envelope of one shank, with the fold's filter bands."""
-    import gait_validation as gv
+    import gait_sections.uniss_shank as gv
 
     unit = units_from_result(gv.processed(subject))[f"{side}_shank"]
-    env = _impact_magnitude(unit, params["impact_filter_hz"], params["impact_envelope_hz"])
+    axes = _impact_axes(unit, params["impact_filter_hz"])
+    lows = lowpass_many(axes, [params["impact_filter_hz"]] * len(axes), unit.fs)
+    env = _impact_magnitude(unit, axes, lows, params["impact_envelope_hz"])
     assert env is not None, "the UNISS shanks have accelerometers"
     return unit.time, env
 
@@ -99,7 +102,7 @@ CHOSEN = "chosen in each fold"
 @cache
 def _refined(event: Any, subject: str, name: str) -> Any:
     """The detection of one subject with the fold's parameters, its contacts refined."""
-    import gait_validation as gv
+    import gait_sections.uniss_shank as gv
 
     det = gv._detect(event, (), subject)
     refine = REFINEMENTS[name]
@@ -118,7 +121,7 @@ def _refined(event: Any, subject: str, name: str) -> Any:
 
 def section_uniss_shank_refine() -> None:
     """Held-out shank contacts per group with each refinement (see the module)."""
-    import gait_validation as gv
+    import gait_sections.uniss_shank as gv
 
     print("### Shank contacts refined per stride, held out (UNISS-UNIGE)\n")
     names = [*REFINEMENTS, CHOSEN]

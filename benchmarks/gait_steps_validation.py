@@ -24,7 +24,7 @@ def section_daphnet_steps() -> None:
     """Per Daphnet recording: steps, bouts, walking time and cadence from the trunk's steps."""
     from tests.gait.foot_datasets import DAPHNET_FILES, read_daphnet
 
-    from gait_validation import table
+    from gait_sections.common import table
 
     print("### Daphnet (Parkinson's disease, accelerometers only): steps of unknown side\n")
     rows = []
@@ -66,7 +66,8 @@ def section_simulator_steps() -> None:
     from tests.gait.recordings import subset
     from tests.gait.simulated import truth_walks
 
-    from gait_validation import SIM_SEEDS, SIM_WALKERS, table
+    from gait_sections.common import table
+    from gait_sections.simulator import SIM_SEEDS, SIM_WALKERS
     from gaitscope.simulate import simulate
 
     print("### Simulated GaitWatch trunk without gyroscope vs the simulator's truth\n")
@@ -104,7 +105,8 @@ def section_simulator_trunk_sides() -> None:
 
     from tests.gait.simulated import trunk_sides
 
-    from gait_validation import SIM_SEEDS, SIM_WALKERS, table
+    from gait_sections.common import table
+    from gait_sections.simulator import SIM_SEEDS, SIM_WALKERS
     from gaitscope.simulate import simulate
 
     print("### Simulated GaitWatch trunk as a side's source vs the simulator's truth\n")

@@ -6,7 +6,7 @@ from typing import Any
 
 
 def table(header: list[str], rows: list[list[Any]]) -> None:
-    """A Markdown table (the format of gait_validation.py)."""
-    from gait_validation import table as markdown
+    """A Markdown table (the format of gait_sections/common.py)."""
+    from gait_sections.common import table as markdown
 
     markdown(header, rows)

@@ -1,0 +1,1 @@
+"""Sections of benchmarks/gait_validation.py, one module each."""
