@@ -225,16 +225,44 @@ def test_a_stride_far_beyond_the_walker_has_no_length() -> None:
     60``, seed 0) freezes at 36.96-41.46 s; a contact detected in the freeze's trembling ends
     a right "stride" just before it whose integrated length was 3.0 m (the walker's true
     strides: 0.6 m). No stride length beyond 2.5 times the truth's largest stride is
-    reported, and a note says which were dropped."""
+    reported, and a note says which were dropped. (By default the stride is dropped before
+    this check, its next stance being the freeze's: the check is asked for alone here.)"""
     sim = simulate("gaitwatch", 60.0, seed=0, preset="parkinson")
     truth = [s["length_m"] for side in sim.truth.strides.values() for s in side]
+    alone = {"parameters": {"shank_stride_length": {"max_next_stance": 1000.0}}}
+    for config, note in ((alone, "not a stride of this walker"), (None, "a freeze")):
+        result = analyse(process(sim.recording()), config)
+        st = result.strides
+        length = st["stride_length"][~st["excluded"]]
+        assert np.nanmax(length) < 2.5 * max(truth)
+        assert np.nanmax(st["gait_speed"][~st["excluded"]]) < 2.5 * 0.35  # the preset's speed
+        assert any(note in w for w in result.warnings), result.warnings
+
+
+@pytest.mark.parametrize("seed", [2, 4])
+def test_a_stride_into_a_freeze_has_no_length(seed: int) -> None:
+    """The simulated Parkinsonian walker's freezes begin half a second into a stance (seed 4:
+    right contact 76.96 s, freeze 79.25-83.75 s, toe off 83.2 s). That stance's mid-stance
+    falls in the trembling, where the ankle is not still: the stride before it integrated to
+    1.47 m (truth 0.63 m), under 2.5 times the side's median. Every straight stride's reported
+    length is within 30 % of the truth's stride it matches (the hanging leg model's straight
+    strides: within 13 %), and a note names the strides left without one."""
+    sim = simulate("gaitwatch", 120.0, seed=seed, preset="parkinson")
     result = analyse(process(sim.recording()))
     st = result.strides
-    length = st["stride_length"][~st["excluded"]]
-    assert np.nanmax(length) < 2.5 * max(truth)
-    assert np.nanmax(st["gait_speed"][~st["excluded"]]) < 2.5 * 0.35  # the preset's speed
-    assert any("times the side's median" in w and "not a stride of this walker" in w
-               for w in result.warnings)  # fmt: skip
+    errors = []
+    for side in ("left", "right"):
+        truth = [s for s in sim.truth.strides[side] if not s["turning"]]
+        starts = np.array([s["start_s"] for s in truth])
+        stops = np.array([s["stop_s"] for s in truth])
+        for i in np.flatnonzero((st["side"] == side) & np.isfinite(st["stride_length"])):
+            j = int(np.argmin(np.abs(starts - st["ic_s"][i])))
+            if abs(starts[j] - st["ic_s"][i]) < 0.15 and abs(stops[j] - st["next_ic_s"][i]) < 0.15:
+                errors.append(st["stride_length"][i] / truth[j]["length_m"] - 1)
+    assert len(errors) > 40
+    assert np.max(np.abs(errors)) < 0.3
+    assert any("next stances last over 2 times their own (a stop, a freeze or a missed step)"
+               in w for w in result.warnings), result.warnings  # fmt: skip
 
 
 def test_a_gyroscope_declared_in_rad_s_when_it_reads_deg_s_is_not_used(

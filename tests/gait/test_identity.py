@@ -49,8 +49,15 @@ MERGED_TURNS = {"gaitmap_feet": [(1, 2)]}
 CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
 #: Defaults changed on purpose since the reference, asked back to their old behaviour here (the
 #: new defaults are checked against the simulator's truth in ``test_simulated.py``): the leg
-#: angles now come from the gyroscope anchored at mid-stance, the reference's from the KF.
-OLD_BEHAVIOUR = {"parameters": {"leg_angles": {"angle_source": "orientation"}}}
+#: angles now come from the gyroscope anchored at mid-stance, the reference's from the KF; a
+#: shank stride whose next stance lasts over twice its own now has no stride length (S001's
+#: two strides into a stop; the simulated freezes' strides, VALIDATION.md "Simulated GaitWatch").
+OLD_BEHAVIOUR = {
+    "parameters": {
+        "leg_angles": {"angle_source": "orientation"},
+        "shank_stride_length": {"max_next_stance": 1000.0},
+    }
+}
 #: Warnings no longer given on purpose: a unit's missing sensor is named only when no event
 #: detector runs on it (a pressure-only foot's events come from pressure; no gyroscope needed).
 DROPPED = {

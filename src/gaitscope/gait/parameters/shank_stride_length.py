@@ -10,7 +10,10 @@ from initial to final contact. A unit with 3-axis accelerometer and gyroscope is
 accelerometer X and Z) in the sagittal plane. Gait speed is stride length / stride time.
 A stride length outside 0.05–3 m, or over 2.5 times its side's median measured stride
 (:data:`~gaitscope.gait.parameters._plausible.WALKER_FACTOR`: not this walker's stride), is
-not reported, with a note.
+not reported, with a note. So is that of a stride whose next stance lasts over
+``max_next_stance`` times its own (a stop, a freeze of gait, a missed step): that stance's
+mid-stance is not where the ankle stands still (a freeze's trembling legs), so the end of the
+integration is not known.
 
 ``ankle_distance_m`` is how far up the shank the sensor sits above the ankle joint (APDM and
 Mobilise-D "lower shank": ~0.1 m; GaitWatch's mid-shank units ~0.27 m); a device description
@@ -51,6 +54,11 @@ PARAMS = (
         help="Window around each mid-stance over which the accelerometer's tilt is averaged.",
     ),
     ParamSpec(
+        name="max_next_stance", label="Longest next stance", default=2.0, min=1.0, max=1000.0,
+        help="A stride whose next stance lasts over this many times its own stance (a stop, a "
+        "freeze, a missed step) has no stride length: where its ankle stands still is unknown.",
+    ),
+    ParamSpec(
         name="stride_model", label="Model", type="choice", default="auto",
         choices=("auto", "3d", "sagittal"),
         help="3-D integration (needs 3-axis accelerometer and gyroscope) or the sagittal plane; "
@@ -81,6 +89,19 @@ def sagittal_signals(unit: GaitUnit) -> tuple[FloatArray, FloatArray, FloatArray
         )
 
     return unit.derived("sagittal_signals", compute)
+
+
+def long_next_stance_note(unit_label: str, count: int, factor: float) -> str:
+    """``Right Shank: 1 stride whose next stance lasts over 2 times its own (a stop, a freeze
+    or a missed step) has no stride length (the ankle's still moment in that stance is not
+    known)``."""
+    if count == 1:
+        which = f"1 stride whose next stance lasts over {factor:g} times its own"
+        rest = "has no stride length (the ankle's still moment in that stance is not known)"
+    else:
+        which = f"{count} strides whose next stances last over {factor:g} times their own"
+        rest = "have no stride length (the ankle's still moment in those stances is not known)"
+    return f"{unit_label}: {which} (a stop, a freeze or a missed step) {rest}"
 
 
 def _positions(unit: GaitUnit, t: FloatArray) -> np.ndarray:
@@ -124,8 +145,14 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
                 *sagittal_signals(unit), unit.time, a, b, params["ankle_distance_m"], half
             )
         values[(a < 0) | (b < 0)] = np.nan
-        implausible = np.isfinite(values) & ((values < PLAUSIBLE_M[0]) | (values > PLAUSIBLE_M[1]))
         measured = ~st.excluded[rows]
+        with np.errstate(invalid="ignore"):
+            long_next = (fc_next - nxt) > params["max_next_stance"] * (fc - ic)
+        if (long_next & measured & np.isfinite(values)).any():
+            count = int((long_next & measured & np.isfinite(values)).sum())
+            notes.append(long_next_stance_note(unit.label, count, params["max_next_stance"]))
+        values[long_next] = np.nan
+        implausible = np.isfinite(values) & ((values < PLAUSIBLE_M[0]) | (values > PLAUSIBLE_M[1]))
         if (implausible & measured).any():
             count = int((implausible & measured).sum())
             notes.append(implausible_note(unit.label, count, "stride length", *PLAUSIBLE_M, "m"))
