@@ -183,3 +183,28 @@ def test_cli_refusals(walk_file: Path, tmp_path: Path, capsys, extra, message) -
     assert run(args) == 2
     assert message in capsys.readouterr().err.replace("\n", "")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_shipped_elderly_set_is_what_its_command_builds_today(tmp_path: Path) -> None:
+    """The shipped UNISS-UNIGE set was once built while the leg angles came from the KF; when
+    the default became the gyroscope anchored at mid-stance, its shank pitch band (up to 17.8°
+    away at 82 % of the cycle) was left behind. The command in its header, run on today's code,
+    gives the same bands and curves."""
+    import yaml
+
+    from tests.gait.datasets import uniss_dir
+
+    if not uniss_dir().is_dir():
+        pytest.skip(f"UNISS-UNIGE data not found in {uniss_dir()} (set GAITSCOPE_DATA)")
+    shipped = DEFAULT_NORMATIVE.parent / "uniss_unige_elderly.yaml"
+    files = [str(uniss_dir() / f"S00{k}-dataMIMU.mat") for k in range(1, 5)]
+    device = (
+        Path(__file__).resolve().parents[2] / "benchmarks" / "devices" / "uniss-unige-opal.yaml"
+    )
+    out = tmp_path / "rebuilt.yaml"
+    args = ["report", "normative", "build", *files, "--device", str(device), "--age", "65:",
+            "--source-key", "uniss_unige", "--source", "UNISS-UNIGE", "-o", str(out)]  # fmt: skip
+    assert run(args) == 0
+    want, got = yaml.safe_load(shipped.read_text()), yaml.safe_load(out.read_text())
+    assert got["bands"] == want["bands"]
+    assert got["curves"] == want["curves"]

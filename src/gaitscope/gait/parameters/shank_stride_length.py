@@ -104,6 +104,16 @@ def long_next_stance_note(unit_label: str, count: int, factor: float) -> str:
     return f"{unit_label}: {which} (a stop, a freeze or a missed step) {rest}"
 
 
+def _models_text(used: dict[str, str]) -> str:
+    """``sagittal shank integration``, or per unit when the units differ: ``3-D shank
+    integration for Left Shank, sagittal for Right Shank``."""
+    models = set(used.values())
+    if len(models) <= 1:
+        return f"{next(iter(models), 'shank')} shank integration".replace("shank shank", "shank")
+    parts = [f"{model} for {label}" for label, model in used.items()]
+    return f"shank integration, {', '.join(parts)}"
+
+
 def _positions(unit: GaitUnit, t: FloatArray) -> np.ndarray:
     out = np.full(t.shape[0], -1, dtype=np.int64)
     ok = np.isfinite(t)
@@ -116,6 +126,7 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
     st = ctx.strides
     length = np.full(len(st), np.nan)
     notes: list[str] = []
+    used: dict[str, str] = {}  # unit label -> the model its strides were integrated with
     alpha = params["mid_stance_fraction"]
     for side in ("left", "right"):
         unit = ctx.unit_for(side, "shank")
@@ -134,7 +145,8 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         half = max(0, round(params["tilt_window_s"] * unit.fs / 2))
         a = _positions(unit, ic + alpha * (fc - ic))
         b = _positions(unit, nxt + alpha * (fc_next - nxt))
-        if three_d and params["stride_model"] != "sagittal":
+        used[unit.label] = "3-D" if three_d and params["stride_model"] != "sagittal" else "sagittal"
+        if used[unit.label] == "3-D":
             gyr = np.column_stack([fill_gaps(unit.axis("gyr", x)) for x in "xyz"])
             acc = np.column_stack([fill_gaps(unit.axis("acc", x)) for x in "xyz"])
             values = strides_3d(
@@ -165,8 +177,7 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         length[rows] = values
     with np.errstate(invalid="ignore", divide="ignore"):
         speed = length / st.duration
-    model = {"3d": "3-D", "auto": "3-D or sagittal", "sagittal": "sagittal"}[params["stride_model"]]
-    described = f"Ankle displacement between mid-stances ({model} shank integration)."
+    described = f"Ankle displacement between mid-stances ({_models_text(used)})."
     columns = (
         StrideColumn("stride_length", "Stride length", "m", length, described),
         StrideColumn("gait_speed", "Gait speed", "m/s", speed, "Stride length / stride time."),
