@@ -49,7 +49,7 @@ def test_a_unit_of_its_segment_runs_the_estimator(walk: tuple[GroundTruth, Resul
     _absent._TEMPLATES.clear()
     analyse(subset(walk[1].recording, units=("trunk",)))  # templates made
     result = analyse(walk[1])  # every unit: the estimators measure
-    measured = ~result.strides["excluded"]
+    measured = ~result.strides["excluded"] & ~result.strides["turning"]  # straight walking
     assert measured.sum() > 20
     made_by = {"knee_rom": "leg_angles", "stride_length": "shank_stride_length",
                "arm_swing": "arm_swing"}  # fmt: skip

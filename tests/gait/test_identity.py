@@ -51,11 +51,12 @@ CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
 #: new defaults are checked against the simulator's truth in ``test_simulated.py``): the leg
 #: angles now come from the gyroscope anchored at mid-stance, the reference's from the KF; a
 #: shank stride whose next stance lasts over twice its own now has no stride length (S001's
-#: two strides into a stop; the simulated freezes' strides, VALIDATION.md "Simulated GaitWatch").
+#: two strides into a stop; the simulated freezes' strides, VALIDATION.md "Simulated GaitWatch")
+#: and a turning stride integrated in the sagittal plane has none (the simulated GaitWatch's).
 OLD_BEHAVIOUR = {
     "parameters": {
         "leg_angles": {"angle_source": "orientation"},
-        "shank_stride_length": {"max_next_stance": 1000.0},
+        "shank_stride_length": {"max_next_stance": 1000.0, "sagittal_turns": "keep"},
     }
 }
 #: Warnings no longer given on purpose: a unit's missing sensor is named only when no event

@@ -13,7 +13,9 @@ A stride length outside 0.05–3 m, or over 2.5 times its side's median measured
 not reported, with a note. So is that of a stride whose next stance lasts over
 ``max_next_stance`` times its own (a stop, a freeze of gait, a missed step): that stance's
 mid-stance is not where the ankle stands still (a freeze's trembling legs), so the end of the
-integration is not known.
+integration is not known. A turning stride integrated in the sagittal plane (a 1-axis
+gyroscope) has none either unless ``sagittal_turns`` is ``keep``: the plane does not follow the
+turn (simulated planted legs: 20-25 % mean error on turning strides, 0.7-1.3 % on straight ones).
 
 ``ankle_distance_m`` is how far up the shank the sensor sits above the ankle joint (APDM and
 Mobilise-D "lower shank": ~0.1 m; GaitWatch's mid-shank units ~0.27 m); a device description
@@ -64,6 +66,12 @@ PARAMS = (
         help="3-D integration (needs 3-axis accelerometer and gyroscope) or the sagittal plane; "
         "auto takes 3-D when the unit allows it.",
     ),
+    ParamSpec(
+        name="sagittal_turns", label="Turning strides (sagittal)", type="choice", default="drop",
+        choices=("drop", "keep"),
+        help="The sagittal integration cannot follow a turn: a turning stride's length is off "
+        "by 20-25 % on average (up to 150 %) on simulated walks. 'drop' leaves it out.",
+    ),
 )  # fmt: skip
 
 
@@ -102,6 +110,16 @@ def long_next_stance_note(unit_label: str, count: int, factor: float) -> str:
         which = f"{count} strides whose next stances last over {factor:g} times their own"
         rest = "have no stride length (the ankle's still moment in those stances is not known)"
     return f"{unit_label}: {which} (a stop, a freeze or a missed step) {rest}"
+
+
+def sagittal_turns_note(unit_label: str, count: int) -> str:
+    """``Right Shank: 12 turning strides have no stride length (integrated in the sagittal
+    plane, which a turn leaves)``."""
+    strides = "1 turning stride has" if count == 1 else f"{count} turning strides have"
+    return (
+        f"{unit_label}: {strides} no stride length (integrated in the sagittal plane, "
+        "which a turn leaves)"
+    )
 
 
 def _models_text(used: dict[str, str]) -> str:
@@ -164,6 +182,11 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             count = int((long_next & measured & np.isfinite(values)).sum())
             notes.append(long_next_stance_note(unit.label, count, params["max_next_stance"]))
         values[long_next] = np.nan
+        if used[unit.label] == "sagittal" and params["sagittal_turns"] == "drop":
+            turning = st.turning[rows] & measured & np.isfinite(values)
+            if turning.any():
+                notes.append(sagittal_turns_note(unit.label, int(turning.sum())))
+            values[st.turning[rows]] = np.nan
         implausible = np.isfinite(values) & ((values < PLAUSIBLE_M[0]) | (values > PLAUSIBLE_M[1]))
         if (implausible & measured).any():
             count = int((implausible & measured).sum())
