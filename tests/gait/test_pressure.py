@@ -106,15 +106,15 @@ def test_a_dead_heel_cell_leaves_no_heel_region_not_another_cell_as_the_heel() -
     notes = [w for w in result.warnings if "heel" in w]
     assert notes == [
         "Right Foot: heel cell reads nothing: foot flat, heel off, stance, swing, step and "
-        "double-support times and the centre-of-pressure path are not reported; contacts from "
-        "the cells left (the forefoot's landing)"
+        "double-support times, metatarsal and toe loading and the centre-of-pressure path are "
+        "not reported; contacts from the cells left (the forefoot's landing)"
     ]
     st = result.strides
     measured = ~st["excluded"]
     assert measured.sum() >= 7
     for name in ("foot_flat_pct", "heel_off_pct", "heel_first", "rollover", "cop_progression",
                  "cop_ml_range", "stance_pct", "swing_time", "step_time",
-                 "double_support_pct"):  # fmt: skip
+                 "double_support_pct", "metatarsal_loading_s", "toe_loading_s"):  # fmt: skip
         assert name not in st.columns or np.isnan(st[name][measured]).all(), name
     np.testing.assert_allclose(st["ic_s"][measured], ic[:-1][measured] + 0.08, atol=2 / FS)
     np.testing.assert_allclose(st["stride_time"][measured], 1.1, atol=2e-3)
@@ -122,9 +122,11 @@ def test_a_dead_heel_cell_leaves_no_heel_region_not_another_cell_as_the_heel() -
 
 def test_insoles_subj11_right_foot_without_heel_reports_no_heel_values(data_dir: Path) -> None:
     """ECnsole insoles_subj11_01: the right insole's heel and met5 cells barely load. Its foot
-    flat, heel off and CoP path are not reported (the left foot's are), nor its stance (its
-    contacts are the forefoot's landing, late: right stance 54 % against the left's 65 %), and
-    the report's findings name no asymmetry of them."""
+    flat, heel off and CoP path are not reported (the left foot's are), nor its stance nor
+    the times from contact to the metatarsals' and toe's loading (its contacts are the
+    forefoot's landing, late: right stance 54 % against the left's 65 %; toe loading 0.038 s
+    after it against the left's 0.179 s after a heel strike, an "SI" of −130 %), and the
+    report's findings name no asymmetry of them."""
     from gaitscope.report import build
 
     path = require(data_dir / "ecnsole" / "insoles_subj11_01.csv")
@@ -134,12 +136,20 @@ def test_insoles_subj11_right_foot_without_heel_reports_no_heel_values(data_dir:
     notes = [w for w in result.warnings if "Right Foot:" in w and "heel" in w]
     assert len(notes) == 1 and "met5 and heel cells" in notes[0], notes
     for name in ("foot_flat_pct", "heel_off_pct", "cop_progression", "cop_ml_range",
-                 "stance_pct"):  # fmt: skip
+                 "stance_pct", "metatarsal_loading_s", "toe_loading_s"):  # fmt: skip
         right = (st["side"] == "right") & ~st["excluded"]
         left = (st["side"] == "left") & ~st["excluded"]
         assert np.isnan(st[name][right]).all() and np.isfinite(st[name][left]).all(), name
     text = " ".join(build(result, processed).findings)
-    for label in ("Foot flat", "Heel off", "CoP", "Stance time", "Swing time"):
+    for label in (
+        "Foot flat",
+        "Heel off",
+        "CoP",
+        "Stance time",
+        "Swing time",
+        "Toe loading",
+        "Metatarsal loading",
+    ):
         assert f"{label} is asymmetric" not in text and f"{label} progression is" not in text
 
 

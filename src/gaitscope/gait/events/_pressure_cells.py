@@ -157,6 +157,11 @@ class CellLoads:
         live = np.ptp(self.positions, axis=0)
         return bool(np.all((full <= 0) | (live >= SPAN_FRACTION * full)))
 
+    def heel_lost(self) -> bool:
+        """Whether the layout has heel cells but none live: the foot's contacts are then the
+        forefoot's landing, and times from the contact are not a heel strike's."""
+        return bool(self.region_cells("heel")) and self.region("heel").shape[0] == 0
+
     def lost_note(self, label: str, dead: tuple[str, ...]) -> str | None:
         """One sentence for the foot when left-out cells cost parameters (the heel or the
         forefoot without a live cell: no foot flat or heel off; cells no longer spanning
@@ -166,8 +171,8 @@ class CellLoads:
         if any(self.region_cells(r) and self.region(r).shape[0] == 0
                for r in ("heel", "forefoot")):  # fmt: skip
             lost.append("foot flat, heel off")
-        if self.region_cells("heel") and self.region("heel").shape[0] == 0:
-            lost.append("stance, swing, step and double-support times")
+        if self.heel_lost():
+            lost.append("stance, swing, step and double-support times, metatarsal and toe loading")
         if not self.spans_foot():
             lost.append("the centre-of-pressure path")
         if not lost or not self.left_out:

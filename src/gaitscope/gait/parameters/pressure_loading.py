@@ -122,6 +122,7 @@ def _side(
     cop_x, cop_y = centre_of_pressure(cells, params["cop_min_fraction"])
     peaks = {name: np.full(m, np.nan) for name in cells.names}
     level = params["cell_fraction"]
+    heel_lost = cells.heel_lost()
     for k in range(m):
         if not (np.isfinite(ic[k]) and np.isfinite(fc[k])):
             continue
@@ -130,8 +131,9 @@ def _side(
         for c, name in enumerate(cells.names):
             peaks[name][k] = float(np.nanmax(cells.loads[c, i:j]))
         onsets = {r: _onset(load, t, i, j, level) for r, load in regions.items()}
-        out["metatarsal_loading_s"][k] = onsets["metatarsal"] - ic[k]
-        out["toe_loading_s"][k] = onsets["toe"] - ic[k]
+        if not heel_lost:  # else the contact is the forefoot's landing, not a heel strike
+            out["metatarsal_loading_s"][k] = onsets["metatarsal"] - ic[k]
+            out["toe_loading_s"][k] = onsets["toe"] - ic[k]
         h, mt, toe = onsets["heel"], onsets["metatarsal"], onsets["toe"]
         if np.isfinite([h, mt, toe]).all():
             out["heel_first"][k] = float(h <= mt and h <= toe)

@@ -67,7 +67,7 @@ def late_contact_sides(ctx: GaitContext) -> set[str]:
         events = ctx.events.get((unit_id, algorithm))
         given = events.params if events is not None else {}
         cells = cell_loads(unit, float(given.get("baseline_window_s", BASELINE_WINDOW_S)))
-        if cells.region_cells("heel") and cells.region("heel").shape[0] == 0:
+        if cells.heel_lost():
             out.add(side)
     return out
 
