@@ -51,3 +51,21 @@ def test_turning_strides_counted_are_the_measured_ones(data_dir: Path) -> None:
     model = build(gait, processed)
     assert model.quality.n_turning == measured_turning
     assert f"{measured_turning} turning strides are measured" in render_html(model)
+
+
+def test_a_dead_sensor_is_said_once_in_the_data_quality_section(data_dir: Path) -> None:
+    """insoles_subj11_01's six dead sensors (both feet's acc, gyr, mag): each is a row of the
+    quality table, and neither the processing's lines nor the gait analysis's restate it; each
+    algorithm not run is said once (the report said each dead sensor four times)."""
+    path = require(data_dir / "ecnsole" / "insoles_subj11_01.csv")
+    processed = gaitscope.process(gaitscope.read(path))
+    q = build(analyse(processed), processed).quality
+    lines = [i.message for i in q.items] + q.signal_warnings + q.gait_warnings
+    for foot in ("left_foot", "right_foot"):
+        for sensor in ("acc", "gyr", "mag"):
+            said = [m for m in lines if f"{foot} {sensor}" in m]
+            assert len(said) == 1, said
+        for algorithm in ("Acc", "Gyro", "KF", "EKF"):
+            said = [m for m in lines if m.startswith(f"{foot}: {algorithm} not run")]
+            assert len(said) == 1, said
+    assert len(lines) == len(set(lines))

@@ -119,6 +119,21 @@ def _measured_turning(strides: Table) -> int:
     return int(np.sum(turning & ~excluded))
 
 
+def _gait_only(gait: GaitResult, processed: Result | None) -> list[str]:
+    """The gait analysis's own warnings, once each: not those it carries over from the
+    processing (a dead sensor's calibrated values set to NaN, an algorithm not run), which the
+    section already lists."""
+    said: set[str] = set()
+    if processed is not None:
+        said = {w for u in processed.units.values() for w in u.warnings}
+        said |= {m for m, _ in processed.warning_summary()}
+    out: list[str] = []
+    for w in gait.warnings:
+        if w not in said and w not in out:
+            out.append(w)
+    return out
+
+
 def quality(gait: GaitResult, processed: Result | None) -> Quality:
     """The data-quality section of a report."""
     items: list[QualityItem] = []
@@ -132,7 +147,10 @@ def quality(gait: GaitResult, processed: Result | None) -> Quality:
                     count=flag.count,
                 )
             )  # fmt: skip
+        flagged = [i.message for i in items]
         for message, ids in processed.warning_summary():
+            if any(f in message for f in flagged):
+                continue  # a reader's flag restated (a dead channel): its table row says it
             which = f" ({', '.join(ids[:4])}{' …' if len(ids) > 4 else ''})" if ids else ""
             signal_warnings.append(message + which)
         for unit in processed.units:
@@ -148,7 +166,7 @@ def quality(gait: GaitResult, processed: Result | None) -> Quality:
     return Quality(
         items=items,
         signal_warnings=signal_warnings,
-        gait_warnings=list(gait.warnings),
+        gait_warnings=_gait_only(gait, processed),
         magnetic=magnetic,
         excluded=[ExclusionCount(reason=r, count=n) for r, n in reasons.most_common()],
         n_strides=len(strides),

@@ -139,11 +139,14 @@ def _foot_gyro(unit: GaitUnit) -> FootGyro:
 
 
 def _dead_axis(stats: FloatArray) -> str | None:
-    """The first axis (x, y, z) without two finite values or with a constant value, from
-    :func:`gyro_channels`' statistics."""
-    for axis, (count, low, high, first) in zip("xyz", stats, strict=True):
-        if count < 2:
-            return f"gyroscope {axis} has no finite value"
+    """Why the gyroscope is dead, from :func:`gyro_channels`' statistics: the axes (x, y, z)
+    without two finite values (``gyroscope x, y and z have no finite value``), else the first
+    with a constant value; None when every axis lives."""
+    empty = [axis for axis, row in zip("xyz", stats, strict=True) if row[0] < 2]
+    if empty:
+        axes = empty[0] if len(empty) == 1 else f"{', '.join(empty[:-1])} and {empty[-1]}"
+        return f"gyroscope {axes} {'has' if len(empty) == 1 else 'have'} no finite value"
+    for axis, (_, low, high, first) in zip("xyz", stats, strict=True):
         if float(high - low) == 0.0:
             return f"gyroscope {axis} is constant ({float(first):g} deg/s): the IMU is dead"
     return None
