@@ -106,3 +106,21 @@ def test_patient_files(tmp_path: Path) -> None:
     path.write_text("session_date: 30.11.2026\n")
     with pytest.raises(PatientError, match="line 1, session_date: Input should be a valid date"):
         load_patient(path)
+
+
+def test_a_patient_born_after_the_session_or_of_two_ages_is_refused(tmp_path: Path) -> None:
+    """A birth date after the session gave "Age -4 y" in the report; an age that contradicts
+    the dates was taken silently over them. Each names the line and field."""
+    path = tmp_path / "p.yaml"
+    path.write_text("birth_date: 2030-01-01\nsession_date: 2026-11-30\n")
+    with pytest.raises(PatientError) as err:
+        load_patient(path)
+    assert "line 2, session_date: Value error, the session (2026-11-30) is before the birth " \
+        "date (2030-01-01)" in str(err.value)  # fmt: skip
+    path.write_text("age: 75\nbirth_date: 1990-01-01\nsession_date: 2026-11-30\n")
+    with pytest.raises(PatientError) as err:
+        load_patient(path)
+    assert "session_date: Value error, the age given (75 y) is not the 36 y from birth_date to " \
+        "session_date" in str(err.value)  # fmt: skip
+    path.write_text("age: 36.5\nbirth_date: 1990-01-01\nsession_date: 2026-11-30\n")
+    assert load_patient(path).age_years() == 36.5  # within a year of the dates: kept

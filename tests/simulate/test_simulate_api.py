@@ -98,6 +98,25 @@ def test_cli_writes_a_recording_and_its_truth(tmp_path: Path) -> None:
     assert truth.parameters["seed"] == 1
 
 
+def test_pauses_that_do_not_fit_are_said(tmp_path: Path) -> None:
+    """Two 10-s pauses on a 10-m walkway (straights of ~9 s at 1.1 m/s) cannot be placed: the
+    truth has none, and the command says so instead of printing its strides as if they had
+    been; the Parkinsonian preset's pause and two freezes fit (120 s)."""
+    out = tmp_path / "p.mat"
+    result = invoke("simulate", "--duration", "120", "--pauses", "2", "--pause-s", "10",
+                    "--seed", "5", "--out", out)  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    truth = GroundTruth.load(out)
+    assert not [a for a in truth.activities if a["kind"] == "pause"]
+    said = " ".join(result.stderr.split())
+    assert "warning: 2 of 2 pauses (10 s) were not placed: no straight of the walkway is long " \
+        "enough (lengthen walkway_m, or shorten pause_s)" in said  # fmt: skip
+    fits = simulate("gaitwatch", 120.0, seed=5, preset="parkinson").truth
+    assert sorted(a["kind"] for a in fits.activities if a["kind"] in ("pause", "freeze")) == [
+        "freeze", "freeze", "pause"]  # fmt: skip
+    assert fits.unplaced_stops() is None
+
+
 def test_cli_options(tmp_path: Path) -> None:
     out = tmp_path / "card.img"
     args = ["--duration", "15", "--out", str(out), "--cadence", "90", "--speed", "0.8"]

@@ -10,6 +10,7 @@ from rich.markup import escape
 
 from gaitscope.cli._app import app, check_outputs, console, delayed_progress
 from gaitscope.cli._param_options import param_options
+from gaitscope.cli._process import warn
 from gaitscope.exceptions import ParameterError
 from gaitscope.simulate import SIMULATION_PARAMS
 
@@ -114,5 +115,8 @@ def simulate_command(
         + (", with a calibration part" if with_calibration else ""),
         markup=True,
     )
+    unplaced = truth.unplaced_stops()
+    if unplaced is not None:
+        warn(unplaced)
     for path in written:
         console.print(f"wrote {path}")

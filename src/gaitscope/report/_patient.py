@@ -22,7 +22,7 @@ from datetime import date, datetime, timedelta
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
 
 from gaitscope._yaml import read_user_text
 from gaitscope.exceptions import GaitScopeError
@@ -48,14 +48,28 @@ class PatientInfo(BaseModel):
     clinician: str | None = None
     notes: str | None = None
 
+    @field_validator("session_date")
+    @classmethod
+    def _after_birth(cls, session: date | None, info: ValidationInfo) -> date | None:
+        """A session after the birth date, at the age given (when both are given)."""
+        birth, age = info.data.get("birth_date"), info.data.get("age")
+        if session is None or birth is None:
+            return session
+        if birth > session:
+            raise ValueError(f"the session ({session}) is before the birth date ({birth})")
+        years = _whole_years(birth, session)
+        if age is not None and abs(age - years) > 1:
+            raise ValueError(f"the age given ({age:g} y) is not the {years:g} y from birth_date "
+                             "to session_date: give one, or make them agree")  # fmt: skip
+        return session
+
     def age_years(self) -> float | None:
         """``age``, else the whole years from ``birth_date`` to ``session_date``."""
         if self.age is not None:
             return self.age
         if self.birth_date is None or self.session_date is None:
             return None
-        b, s = self.birth_date, self.session_date
-        return float(s.year - b.year - ((s.month, s.day) < (b.month, b.day)))
+        return _whole_years(self.birth_date, self.session_date)
 
     def anonymised(self, shift_days: int) -> PatientInfo:
         """Without names, every date moved ``shift_days`` days earlier; the age is kept."""
@@ -73,6 +87,11 @@ class PatientInfo(BaseModel):
                 "age": age,
             }
         )
+
+
+def _whole_years(birth: date, on: date) -> float:
+    """Whole years from ``birth`` to ``on``."""
+    return float(on.year - birth.year - ((on.month, on.day) < (birth.month, birth.day)))
 
 
 def random_shift_days() -> int:

@@ -136,6 +136,25 @@ class GroundTruth:
         """Number of samples N."""
         return int(self.time.shape[0])
 
+    def unplaced_stops(self) -> str | None:
+        """``2 of 2 pauses (10 s) were not placed: no straight of the walkway is long enough
+        (lengthen walkway_m, or shorten pause_s)``, or None when every pause and
+        freeze asked for (``parameters``) is in ``activities``."""
+        missing = []
+        for kind, plural in (("pause", "pauses"), ("freeze", "freezes")):
+            asked = int(self.parameters.get(plural, 0) or 0)
+            placed = sum(a["kind"] == kind for a in self.activities)
+            if placed < asked:
+                length = float(self.parameters.get(f"{kind}_s", 0.0))
+                missing.append((f"{asked - placed} of {asked} {plural} ({length:g} s)", kind))
+        if not missing:
+            return None
+        what = " and ".join(m for m, _ in missing)
+        verb = "was" if what.startswith("1 of") and len(missing) == 1 else "were"
+        shorten = " or ".join(f"{kind}_s" for _, kind in missing)
+        return (f"{what} {verb} not placed: no straight of the walkway is long enough "
+                f"(lengthen walkway_m, or shorten {shorten})")  # fmt: skip
+
     def __repr__(self) -> str:
         strides = sum(len(s) for s in self.strides.values())
         return (
