@@ -207,3 +207,32 @@ def test_devices_new_and_check(tmp_path: Path) -> None:
     table = rows("devices", "check", out, sample)
     assert table[0] == ["unit", "sensor", "axis", "channel", "sign", "raw min … max", "raw → unit"]
     assert [r[2] for r in table[1:]] == ["x", "y", "z"] and table[1][5] == "0 … 6"
+
+
+def test_gait_says_when_every_measured_stride_turns(tmp_path: Path) -> None:
+    """A 1-m walkway with 1-s turns: every stride turns, so the straight-walking summary has
+    no row; the command says why, not "No stride parameter measured" beside "Measured
+    strides 88"."""
+    path = tmp_path / "turning.mat"
+    simulate("gaitwatch", 60.0, seed=7, walkway_m=1.0, turn_s=1.0).write(path)
+    result = invoke("gait", path)
+    assert result.exit_code == 0, result.stderr
+    measured = int(re.search(r"Measured strides (\d+);", result.stdout).group(1))  # type: ignore[union-attr]
+    assert measured > 20
+    assert (f"No straight-walking stride: all {measured} measured strides are turning"
+            in result.stdout)  # fmt: skip
+    assert "No stride parameter measured." not in result.stdout
+
+
+def test_gait_without_its_bout_detector_gives_no_walking_time(walk: Path, tmp_path: Path) -> None:
+    """With the walking-bout detector disabled the values line gave "Walking bouts 0; Walking
+    time 0.0 s" and warned "no walking bout found" for what nobody looked for."""
+    config = tmp_path / "no_bouts.yaml"
+    config.write_text("disabled: [walking_bouts]\n")
+    result = invoke("gait", walk, "--config", config)
+    assert result.exit_code == 0, result.stderr
+    line = next(x for x in result.stdout.splitlines() if x.startswith("Measured strides"))
+    assert "Walking bouts" not in line and "Walking time" not in line and "Distance" not in line
+    said = " ".join(result.stderr.split())
+    assert "walking bouts not assessed (the walking-bout detector is disabled)" in said
+    assert "no walking bout" not in said

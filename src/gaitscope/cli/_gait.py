@@ -48,7 +48,7 @@ def _print_summary(result: GaitResult) -> None:
         si = signed_text(line.symmetry_index_pct, line.percent_decimals)
         rows.append([line.label, line.unit, *cells, number_text(cv, line.percent_decimals), si])
     if not rows:
-        console.print("No stride parameter measured.", highlight=False)
+        console.print(_no_rows_line(result), highlight=False)
     overall = "; ".join(
         f"{r['label']} {value_text(r['value'], r['decimals'], r['unit'])}"
         for r in result.overall.rows()
@@ -68,6 +68,19 @@ def _print_summary(result: GaitResult) -> None:
         console.print(f"{side}: events from {source}", highlight=False)
     for text in _episode_lines(result):
         console.print(text, highlight=False)
+
+
+def _no_rows_line(result: GaitResult) -> str:
+    """Why the summary has no row: no stride measured, or every measured stride turning
+    (the statistics are of straight walking)."""
+    st = result.strides
+    measured = ~np.asarray(st["excluded"], dtype=bool) if len(st) else np.zeros(0, dtype=bool)
+    turning = np.asarray(st["turning"], dtype=bool) if len(st) else measured
+    if measured.any() and not (measured & ~turning).any():
+        n = int(measured.sum())
+        return (f"No straight-walking stride: all {n} measured strides are turning (the "
+                "statistics are of straight walking; the stride table lists them).")  # fmt: skip
+    return "No stride parameter measured."
 
 
 def _episode_lines(result: GaitResult) -> list[str]:

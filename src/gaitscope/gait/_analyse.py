@@ -167,6 +167,13 @@ TURN_BLIND = (
 )
 
 
+#: Said when the configuration disables every walking-bout detector.
+BOUTS_NOT_ASSESSED = (
+    "walking bouts not assessed (the walking-bout detector is disabled): no walking time, "
+    "distance or bout is given, and every stride counts as walking"
+)
+
+
 def _submit_turns(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
 ) -> list[Job[list[Turn]]]:
@@ -410,6 +417,8 @@ def _analyse_events(
     warnings.extend(step_notes(events, units, steps, len(bouts)))
     if not events:
         warnings.append("no unit of this recording has an event detector (shank, trunk...)")
+    elif not plan.bouts:
+        warnings.append(BOUTS_NOT_ASSESSED)
     elif not bouts:
         min_strides = plan.params_of("walking_bouts").get("min_bout_strides")
         warnings.append(no_bout_note(min_strides, steps))
@@ -477,7 +486,7 @@ def _analyse_events(
     used = {s.label for s in sources.values()}
 
     def overall() -> Table:
-        return overall_table(strides, result.bouts, turns, values, steps)
+        return overall_table(strides, result.bouts, turns, values, steps, bool(plan.bouts))
 
     result = GaitResult(
         strides=table,

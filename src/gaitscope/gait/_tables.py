@@ -204,8 +204,10 @@ def _step_bout_row(k: int, bout: Any, steps: StepBouts) -> dict[str, Any]:
 
 def overall_table(
     strides: StrideFrame, bouts: Table, turns: list[Turn], values: Mapping[str, Any],
-    steps: StepBouts | None = None,
+    steps: StepBouts | None = None, bouts_assessed: bool = True,
 ) -> Table:  # fmt: skip
+    """The recording's values; without ``bouts_assessed`` (no bout detector ran) no walking
+    bouts, walking time or distance, which would read 0 for what nobody looked for."""
     straight = ~strides.excluded & ~strides.turning
     walking = float(np.sum(bouts["duration_s"])) if len(bouts) else 0.0
     distances = bouts["distance_m"] if len(bouts) else np.zeros(0)
@@ -218,6 +220,9 @@ def overall_table(
         "distance_m": distance,
         "n_turns": float(len(turns)),
     }
+    if not bouts_assessed:
+        for name in ("n_bouts", "walking_time_s", "distance_m"):
+            del found[name]
     if straight.any():
         found["cadence_spm"] = 120.0 / float(np.mean(strides.duration[straight]))
     speed = values.get("gait_speed")
