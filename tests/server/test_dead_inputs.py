@@ -74,3 +74,21 @@ def test_real_dead_imu_names_each_stuck_value(client) -> None:
     assert "x (GIY) = 0, y (GIX) = 210, z (GIZ) = 0 counts" in gyr
     mag = by_id["right_foot/mag/y/raw"]["warnings"][0]["message"]
     assert "y (HDX) = -1792" in mag
+
+
+@pytest.mark.parametrize("where", [SIMULATED, REAL_FILE], ids=["simulated", "real"])
+def test_the_gait_notes_do_not_restate_the_processing(client, where: tuple[int, str]) -> None:
+    """The Gait screen's notes of dead-IMU insoles listed the processing's own warnings again
+    (a dead sensor's calibrated values set to NaN, each algorithm not run: 19 bullets on the
+    real file), beside the results screen's banner that shows them: the gait route gives the
+    gait analysis's own warnings, each once."""
+    sid, _ = _catalogue(client, where)
+    job = client.post(f"/api/sessions/{sid}/jobs", json={"config": {}}).json()
+    with client.stream("GET", f"/api/jobs/{job['id']}/events") as r:
+        for _ in r.iter_lines():
+            pass
+    notes = client.get(f"/api/sessions/{sid}/gait").json()["warnings"]
+    assert notes == client.get(f"/api/sessions/{sid}/gait/warnings").json()
+    assert notes and len(notes) == len(set(notes))
+    assert not [n for n in notes if "not run" in n or "set to NaN" in n], notes
+    assert any("no events from its IMU" in n for n in notes), notes  # the gait's own say

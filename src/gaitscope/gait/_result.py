@@ -4,11 +4,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from gaitscope.gait._config import GaitPlan
 from gaitscope.gait._table import Table
 from gaitscope.gait._types import CycleSet
+
+if TYPE_CHECKING:
+    from gaitscope.pipeline import Result
 
 
 @dataclass(frozen=True)
@@ -157,6 +160,20 @@ class GaitResult:
         }
         if strides:
             out["strides"] = self.strides.to_json()
+        return out
+
+    def own_warnings(self, processed: Result | None) -> list[str]:
+        """The gait analysis's own warnings, once each, without those it carries over from
+        ``processed`` (a dead sensor's calibrated values set to NaN, an algorithm not run),
+        which a report or a screen already shows with the processing's."""
+        said: set[str] = set()
+        if processed is not None:
+            said = {w for u in processed.units.values() for w in u.warnings}
+            said |= {m for m, _ in processed.warning_summary()}
+        out: list[str] = []
+        for w in self.warnings:
+            if w not in said and w not in out:
+                out.append(w)
         return out
 
     def value(self, name: str) -> float:

@@ -119,21 +119,6 @@ def _measured_turning(strides: Table) -> int:
     return int(np.sum(turning & ~excluded))
 
 
-def _gait_only(gait: GaitResult, processed: Result | None) -> list[str]:
-    """The gait analysis's own warnings, once each: not those it carries over from the
-    processing (a dead sensor's calibrated values set to NaN, an algorithm not run), which the
-    section already lists."""
-    said: set[str] = set()
-    if processed is not None:
-        said = {w for u in processed.units.values() for w in u.warnings}
-        said |= {m for m, _ in processed.warning_summary()}
-    out: list[str] = []
-    for w in gait.warnings:
-        if w not in said and w not in out:
-            out.append(w)
-    return out
-
-
 def quality(gait: GaitResult, processed: Result | None) -> Quality:
     """The data-quality section of a report."""
     items: list[QualityItem] = []
@@ -166,7 +151,7 @@ def quality(gait: GaitResult, processed: Result | None) -> Quality:
     return Quality(
         items=items,
         signal_warnings=signal_warnings,
-        gait_warnings=_gait_only(gait, processed),
+        gait_warnings=gait.own_warnings(processed),
         magnetic=magnetic,
         excluded=[ExclusionCount(reason=r, count=n) for r, n in reasons.most_common()],
         n_strides=len(strides),

@@ -1053,7 +1053,8 @@ export interface paths {
         };
         /**
          * Gait Warnings
-         * @description What could not be measured and why, in plain sentences.
+         * @description What could not be measured and why, in plain sentences (the processing's own warnings,
+         *     which the results screen shows, are not repeated).
          */
         get: operations["gait_warnings"];
         put?: never;

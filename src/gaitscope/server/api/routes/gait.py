@@ -83,7 +83,7 @@ def gait_summary(session: SessionDep) -> GaitSummaryOut:
         lines=[SummaryLineOut(**asdict(line)) for line in summary_lines(gait.summary)],
         overall=GaitTableOut(**gait.overall.to_json()),
         sources=dict(gait.sources),
-        warnings=list(gait.warnings),
+        warnings=gait.own_warnings(session.result),
         units=units,
         n_strides=len(gait.strides),
         n_measured=int((~excluded).sum()) if len(excluded) else 0,
@@ -102,8 +102,9 @@ def gait_table(name: str, session: SessionDep) -> GaitTableOut:
 
 @router.get("/sessions/{session_id}/gait/warnings")
 def gait_warnings(session: SessionDep) -> list[str]:
-    """What could not be measured and why, in plain sentences."""
-    return list(_gait(session).warnings)
+    """What could not be measured and why, in plain sentences (the processing's own warnings,
+    which the results screen shows, are not repeated)."""
+    return _gait(session).own_warnings(session.result)
 
 
 @router.get("/sessions/{session_id}/gait/parameters")
