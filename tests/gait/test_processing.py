@@ -232,3 +232,26 @@ def test_a_workspace_keeps_the_gait_options_and_reopens_to_the_same_result(
     assert again.gait.strides.csv_text() == first.gait.strides.csv_text()
     assert again.gait.summary.csv_text() == first.gait.summary.csv_text()
     assert "arm_swing" not in again.gait.parameters
+
+
+def test_cancel_pressed_during_the_gait_analysis_is_honoured(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """The app's Cancel pressed once "Gait analysis" showed was ignored: the job finished and
+    went on. The analysis runs to its end, and then the cancellation is raised."""
+    import threading
+
+    from gaitscope.exceptions import CancelledError
+    from gaitscope.gait import process_with_gait
+
+    cancel = threading.Event()
+    stages: list[str] = []
+
+    def progress(fraction: float, stage: str) -> None:
+        stages.append(stage)
+        if stage == "Gait analysis":
+            cancel.set()  # the user presses Cancel now
+
+    with pytest.raises(CancelledError):
+        process_with_gait(walk[1].recording, progress=progress, cancel=cancel)
+    assert stages[-1] == "Gait analysis" and "Done" not in stages

@@ -10,6 +10,7 @@ from pathlib import Path
 import pypdf
 import pytest
 
+import gaitscope
 from gaitscope.cli import run
 from tests.cli.runner import invoke
 
@@ -43,6 +44,12 @@ def test_report_writes_anonymised_html(walk_file: Path, tmp_path: Path) -> None:
     html = out.read_text()
     assert "P-017" in html and "Jane Doe" not in html and "2026-11-30" not in html
     assert "Anonymised: names removed, dates shifted." in html
+    # the file's name (GaitWatch names hold the recording's date and time) and its digest,
+    # which finds the file, are not in it: not in the header nor in the command to rebuild it
+    sha = gaitscope.read(walk_file).metadata.sha256
+    assert walk_file.name not in html and walk_file.stem not in html and sha not in html
+    assert "recording.mat" in html
+    assert "gaitscope report RECORDING --patient PATIENT.yaml --anonymise -o report.html" in html
 
 
 @pytest.mark.parametrize(

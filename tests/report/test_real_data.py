@@ -6,6 +6,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
+import numpy as np
 import pypdf
 import pytest
 
@@ -69,3 +70,21 @@ def test_a_dead_sensor_is_said_once_in_the_data_quality_section(data_dir: Path) 
             said = [m for m in lines if m.startswith(f"{foot}: {algorithm} not run")]
             assert len(said) == 1, said
     assert len(lines) == len(set(lines))
+
+
+def test_the_magnetometer_trace_covers_the_whole_recording(data_dir: Path) -> None:
+    """gw02.csv (80.4 s, 1,607 samples at 20 Hz, drawn as 600 points): the field's traces
+    stopped at 60.4 s, the first 1,200 samples, while the caption counted disturbances over
+    all of it. Now the last point is the mean of the recording's last samples."""
+    from gaitscope.report._quality import magnetic_trace
+
+    path = require(data_dir / "ecnsole" / "gw02.csv")
+    processed = gaitscope.process(gaitscope.read(path))
+    time = processed.recording.time
+    trace = magnetic_trace(processed, "right_foot")
+    assert trace is not None and len(trace.time_s) == 600
+    n = time.shape[0]
+    last = time[(599 * n) // 600 :]  # the last block: the samples after 599/600 of them
+    assert trace.time_s[-1] == pytest.approx(float(np.mean(last)), abs=1e-4)
+    assert trace.time_s[-1] > time[-1] - 0.2
+    assert trace.time_s[0] == pytest.approx(float(np.mean(time[: n // 600])), abs=1e-4)

@@ -51,9 +51,16 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
         f"/api/sessions/{sid}/report", json={**body, "format": "pdf", "anonymise": True}
     )
     assert r.status_code == 200 and r.headers["content-type"] == "application/pdf"
+    # anonymised: the download's name and the report hold neither the file's name (a GaitWatch
+    # file's name holds the recording's date and time) nor its digest
+    assert 'filename="anonymised_report.pdf"' in r.headers["content-disposition"]
     pdf = pypdf.PdfReader(io.BytesIO(r.content))
     text = "".join(page.extract_text() for page in pdf.pages)
     assert len(pdf.pages) >= 1 and "P-017" in text and "Jane Doe" not in text
+    assert "sim.mat" not in text and "recording.mat" in text
+    r = client.post(f"/api/sessions/{sid}/report", json={**body, "anonymise": True})
+    assert "sim.mat" not in r.text and "sim_report" not in r.text
+    assert "(removed: it would identify the file)" in r.text
     # the summary's cadence row: left, right, both mean ± SD (typst wraps the unit), to a tenth
     assert re.search(rf"Cadence steps/\s*min\s*\S+ ± \S+ \S+ ± \S+ {value:.1f} ±", text)
 

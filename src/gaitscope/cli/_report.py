@@ -41,12 +41,31 @@ def _analyse(
     return analyse(processed, gait), processed
 
 
-def _command(argv: dict[str, str | Path | None], flags: list[str], file: Path, out: Path) -> str:
-    parts = ["gaitscope", "report", str(file)]
+#: What an anonymised report's command writes for the files that can name the patient or
+#: date the recording (the recordings, the patient files, the report itself).
+_ANONYMOUS = {"--compare": "OTHER_RECORDING", "--patient": "PATIENT.yaml",
+              "--compare-patient": "OTHER_PATIENT.yaml"}  # fmt: skip
+
+
+def _command(
+    argv: dict[str, str | Path | None], file: Path, out: Path, anonymise: bool = False
+) -> str:
+    """The command that rebuilds the report; anonymised, without the recordings' and patient
+    files' names (a GaitWatch file's name holds its date and time) and with the settings
+    files by name only (their folders can name the patient)."""
+    parts = ["gaitscope", "report", "RECORDING" if anonymise else str(file)]
     for option, value in argv.items():
-        if value is not None:
+        if value is None:
+            continue
+        if anonymise:
+            parts += [option, _ANONYMOUS.get(option, Path(str(value)).name)]
+        else:
             parts += [option, str(value)]
-    return shlex.join([*parts, *flags, "-o", str(out)])
+    if anonymise:
+        parts += ["--anonymise", "-o", f"report{Path(out).suffix}"]
+    else:
+        parts += ["-o", str(out)]
+    return shlex.join(parts)
 
 
 @app.command("report")
@@ -120,7 +139,7 @@ def report_command(
         "--compare-patient": compare_patient, "--config": config, "--processing": processing,
         "--calibration": calibration, "--device": device,
     }  # fmt: skip
-    command = _command(options, ["--anonymise"] if anonymise else [], file, out)
+    command = _command(options, file, out, anonymise)
     model = build(
         gait, processed, patient=info, normative=norms, anonymise=anonymise, compare=session,
         command=command,

@@ -171,7 +171,8 @@ def process_with_gait(
 
     The configuration's ``gait`` section is checked before any processing starts. Progress
     runs to 95 % over the processing and then reports "Gait analysis"; ``cancel`` is honoured
-    before the gait step too. Both steps use their caches: changing only gait options
+    before the gait step and after it (the analysis itself is not interrupted: it takes
+    ~0.2 s on an hour). Both steps use their caches: changing only gait options
     recomputes only the gait analysis.
     """
     from gaitscope.exceptions import CancelledError
@@ -191,6 +192,8 @@ def process_with_gait(
     if progress is not None:
         progress(PROCESSING_SHARE, "Gait analysis")
     gait = analyse_processed(result, gait_cfg, cache=gait_cache)
+    if cancel is not None and cancel.is_set():  # pressed during the analysis: honoured too
+        raise CancelledError("processing cancelled")
     if progress is not None:
         progress(1.0, "Done")
     return Processed(result, gait)

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from functools import cache
 from importlib import metadata
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -75,8 +76,10 @@ def _header(
         title="Clinical gait report",
         patient=patient,
         anonymised=shift is not None,
-        file_name=source.name if source is not None else None,
-        sha256=rec.metadata.sha256 if rec is not None else "unknown",
+        file_name=_shown_name(source, shift is not None),
+        sha256=(ANONYMISED_SHA if shift is not None else rec.metadata.sha256)
+        if rec is not None
+        else "unknown",
         device_id=rec.device.id if rec is not None else "unknown",
         device_label=rec.device.name if rec is not None else "unknown",
         recording_format=rec.metadata.format if rec is not None else None,
@@ -89,6 +92,19 @@ def _header(
         gaitscope_version=__version__,
         created=created.isoformat(timespec="seconds"),
     )
+
+
+#: What an anonymised report writes for the file's digest (with the file at hand, the digest
+#: finds it, and its name often holds the recording's date: GaitWatch_1301_030214_1110.mat).
+ANONYMISED_SHA = "(removed: it would identify the file)"
+
+
+def _shown_name(source: Path | None, anonymised: bool) -> str | None:
+    """The recording's file name as the report shows it: ``recording.mat`` when anonymised
+    (device file names hold the date and time of the recording)."""
+    if source is None:
+        return None
+    return f"recording{source.suffix}" if anonymised else source.name
 
 
 def _side_value(row: dict[str, Any]) -> SideValue:
@@ -277,11 +293,18 @@ def _one(
     return model, chooser
 
 
-def default_command(file_name: str | None, compare: str | None = None) -> str:
-    """The command that rebuilds a report with the default settings."""
+def default_command(
+    file_name: str | None, compare: str | None = None, anonymise: bool = False
+) -> str:
+    """The command that rebuilds a report with the default settings (the files' names left
+    out of an anonymised report: they can hold the recording's date)."""
+    if anonymise:
+        file_name, compare = None, ("OTHER_RECORDING" if compare else None)
     parts = ["gaitscope", "report", file_name or "RECORDING"]
     if compare:
         parts += ["--compare", compare]
+    if anonymise:
+        parts.append("--anonymise")
     return " ".join([*parts, "-o", "report.pdf"])
 
 
@@ -325,7 +348,9 @@ def build(
     if compare is not None and compare.processed is not None:
         other_source = compare.processed.recording.metadata.source
         other_name = other_source.name if other_source is not None else None
-    command = command or default_command(file_name.name if file_name else None, other_name)
+    command = command or default_command(
+        file_name.name if file_name else None, other_name, anonymise
+    )
     model, _ = _one(gait, processed, patient, normative, shift, command, created)
     if compare is None:
         return model

@@ -61,7 +61,9 @@ def _svg(fig: Figure) -> str:
     return text[text.index("<svg") :]  # no XML prolog or DOCTYPE: inline in HTML
 
 
-def _figure(width: float, height: float, left: float = 0.6, bottom: float = 0.42) -> Figure:
+def _figure(
+    width: float, height: float, left: float = 0.6, bottom: float = 0.42, top: float = 0.12
+) -> Figure:
     """A figure with fixed margins in inches (matplotlib's constrained layout drew every
     figure twice: 40 % of the report's time)."""
     fig = Figure(figsize=(width, height))
@@ -69,7 +71,7 @@ def _figure(width: float, height: float, left: float = 0.6, bottom: float = 0.42
         left=left / width,
         right=1 - 0.12 / width,
         bottom=bottom / height,
-        top=1 - 0.12 / height,
+        top=1 - top / height,
         hspace=0.12,
     )
     return fig
@@ -181,7 +183,7 @@ def asymmetry_plot(model: ReportModel) -> Plot | None:
     if not rows:
         return None
     with rc_context(_RC):
-        fig = _figure(HALF_W, 0.28 * len(rows) + 0.7, left=1.45)
+        fig = _figure(HALF_W, 0.28 * len(rows) + 0.9, left=1.45, top=0.32)
         ax = fig.add_subplot()
         y = np.arange(len(rows))
         for k, side in enumerate(("left", "right")):
@@ -192,7 +194,9 @@ def asymmetry_plot(model: ReportModel) -> Plot | None:
         ax.invert_yaxis()
         ax.axvline(0, color="#333333", lw=0.8)
         ax.set_xlabel("side mean relative to both sides [%]")
-        ax.legend(fontsize=6.5, frameon=False, loc="lower right")
+        # above the bars, never over them (the largest asymmetry's bar reached its corner)
+        ax.legend(fontsize=6.5, frameon=False, loc="lower left", bbox_to_anchor=(0.0, 1.0),
+                  ncols=2, borderaxespad=0.2)  # fmt: skip
         svg = _svg(fig)
     return Plot("asymmetry", "Left and right",
                 "Each side's mean relative to the mean of both sides (0 = symmetric).", svg,

@@ -44,11 +44,17 @@ def _runs(mask: NDArray[np.bool_], time: NDArray[np.float64], min_s: float) -> l
 
 
 def _blocks(x: NDArray[np.float64], n: int) -> list[float | None]:
+    """``x`` as ``n`` means of consecutive blocks covering all of it (block lengths differ by
+    one at most; None where a block holds no finite value), or ``x`` itself when it is not
+    longer than ``n``."""
     if x.shape[0] <= n:
         return [None if not np.isfinite(v) else float(v) for v in x]
-    size = x.shape[0] // n
-    with np.errstate(invalid="ignore"):
-        means = np.nanmean(x[: size * n].reshape(n, size), axis=1) if size else x
+    starts = (np.arange(n) * x.shape[0]) // n
+    finite = np.isfinite(x)
+    sums = np.add.reduceat(np.where(finite, x, 0.0), starts)
+    counts = np.add.reduceat(finite.astype(np.int64), starts)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        means = sums / counts
     return [None if not np.isfinite(v) else round(float(v), 5) for v in means]
 
 

@@ -120,7 +120,7 @@ def create_report(request: ReportRequest, session: SessionDep, state: StateDep) 
     from gaitscope.report import render_html, render_pdf
 
     model = _model(request, session, state)
-    stem = f"{_stem(session)}_report"
+    stem = "anonymised_report" if request.anonymise else f"{_stem(session)}_report"
     body = render_pdf(model) if request.format == "pdf" else render_html(model).encode("utf-8")
     return Response(
         content=body,
