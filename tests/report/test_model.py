@@ -237,3 +237,22 @@ def test_format_never_shows_an_exponent_for_large_values() -> None:
 
     assert sig(121.7, 2) == "122" and sig(1234.6) == "1235" and sig(0.0123) == "0.0123"
     assert sig(105.2) == "105" and sig(2.345, 2) == "2.3"
+
+
+def test_freezing_episodes_are_stated_as_possible_with_what_else_raises_them() -> None:
+    """The freeze index also rises at turns and in shuffling walkers who do not freeze (four
+    "episodes" of a post-stroke walker at its turns and start, UNISS S022): the finding counts
+    the episodes as possible ones and says to confirm them."""
+    from gaitscope import gait, process
+    from gaitscope.simulate import simulate
+
+    sim = simulate("gaitwatch", 60.0, seed=2, preset="parkinson")
+    processed = process(sim.recording())
+    result = gait.analyse(processed)
+    n = sum(1 for e in result.episodes.rows() if e["kind"] == "freezing")
+    assert n >= 1
+    found = [f for f in build(result, processed).findings if "freezing" in f]
+    assert len(found) == 1
+    words = "episode" if n == 1 else "episodes"
+    assert found[0].startswith(f"{n} possible freezing-of-gait {words}, ")
+    assert "turns and shuffling also raise: confirm on video or by examination" in found[0]

@@ -82,6 +82,12 @@ def test_not_yaml_and_missing_files(tmp_path: Path) -> None:
     path = tmp_path / "good.yaml"
     path.write_text(GOOD)
     assert load_normative(path).path == str(path)
+    # a shipped set is named, not located in the installation (the app's reports gave the
+    # server's folder)
+    from gaitscope.report._normative import DEFAULT_NORMATIVE
+
+    shipped = load_normative(DEFAULT_NORMATIVE.parent / "uniss_unige_elderly.yaml")
+    assert shipped.path == "uniss_unige_elderly.yaml (shipped with GaitScope)"
 
 
 def test_a_band_in_another_unit_than_the_gait_layers_is_refused(walk: Session) -> None:

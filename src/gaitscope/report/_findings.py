@@ -86,7 +86,9 @@ def _freezing(gait: GaitResult) -> list[str]:
         return []
     total = sum(float(e["duration_s"]) for e in freezing)
     seconds = value_text(total, gait.episodes.decimals_of("duration_s") or 0, "s")
-    return [f"{counted(len(freezing), 'freezing-of-gait episode')}, {seconds} in all."]
+    episodes = counted(len(freezing), "possible freezing-of-gait episode")
+    return [f"{episodes}, {seconds} in all (from the legs' trembling frequency, which turns "
+            "and shuffling also raise: confirm on video or by examination)."]  # fmt: skip
 
 
 def _steps_sentence(overall: list[OverallValue]) -> str:

@@ -208,7 +208,10 @@ def load_normative(path: str | Path | None = None) -> NormativeSet:
         return default_normative()
     path = Path(path)
     text = read_user_text(path, "normative file", NormativeError)
-    return parse_normative(text, str(path)).model_copy(update={"path": str(path)})
+    # a shipped set by its name (not the installation's folder, which the app's reports gave)
+    shipped = path.resolve().parent == DEFAULT_NORMATIVE.resolve().parent
+    shown = f"{path.name} (shipped with GaitScope)" if shipped else str(path)
+    return parse_normative(text, str(path)).model_copy(update={"path": shown})
 
 
 @cache
