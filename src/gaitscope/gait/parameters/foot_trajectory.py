@@ -46,6 +46,7 @@ from gaitscope.gait._types import (
 )
 from gaitscope.gait.events.foot_imu import dead_gyroscope, foot_gyro, gyro_energy
 from gaitscope.gait.parameters._foot_kernel import SIDE_COLUMNS, foot_side, foot_strides, stacked
+from gaitscope.gait.parameters._foot_rate import MIN_RATE_HZ, low_rate_note
 from gaitscope.gait.parameters._plausible import (
     beyond_walker,
     beyond_walker_note,
@@ -82,6 +83,13 @@ PARAMS = (
         name="max_stance_s", label="Longest stance", default=2.0, min=0.2, max=10.0, unit="s",
         help="How far after the last contact of a walk the final zero-velocity instant is "
         "looked for.",
+    ),
+    ParamSpec(
+        name="min_sampling_rate_hz", label="Lowest sampling rate", default=MIN_RATE_HZ,
+        min=1.0, max=2000.0, unit="Hz", help="Below this rate the per-stride foot trajectory "
+        "is not reported: point samples miss the heel-strike transients and single strides "
+        "come out tens of centimetres off. Lower it only for a sensor that averages over its "
+        "sampling period (anti-aliased).",
     ),
 )  # fmt: skip
 
@@ -234,6 +242,10 @@ def foot_trajectory(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput
         if dead is not None:
             notes.append(f"{unit.label}: {dead}; stride length, foot clearance and turning "
                          "angle are not measured")  # fmt: skip
+            continue
+        slow = low_rate_note(unit.label, unit.fs, float(params["min_sampling_rate_hz"]))
+        if slow is not None:
+            notes.append(slow)
             continue
         values, cycle = _side(ctx, unit, rows, params)
         measured = ~st.excluded[rows]
