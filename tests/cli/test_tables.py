@@ -126,18 +126,19 @@ def test_gait_writes_each_value_with_the_decimals_of_its_quantity(long_walk: Pat
     assert line.endswith(f"Gait speed {overall['gait_speed_m_s']:.2f} m/s")
 
 
-def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -> None:
-    """gw02.csv's foot turning angle, about 0 ± 3 deg on each side: its CV (7,946 %) and SI
-    (+44,255 %) were printed; the toe-off angle, about −30 ± 8 deg on both, keeps them."""
+def test_gait_summary_of_the_20_hz_insoles_lists_no_foot_trajectory(data_dir: Path) -> None:
+    """gw02.csv (ECnsole, 20 Hz): the foot trajectory is withheld at that rate, so no stride
+    length, speed, clearance, turning or toe-off angle is listed (they read 0.73 ± 0.30 m,
+    single strides 0.10–1.51 m at a steady stride time), the stride times are. (The CV and SI
+    left out of a mean near 0: tests/gait/test_summary_lines.py on its earlier values.)"""
     table = rows("gait", require(data_dir / "ecnsole" / "gw02.csv"))
     by_label = {r[0]: r for r in table[1:]}
-    for side in by_label["Turning angle"][2:4]:
-        mean, sd = (float(x) for x in side.split(" ± "))
-        assert abs(mean) <= sd
-    assert by_label["Turning angle"][5:] == ["—", "—"]
+    for withheld in ("Stride length", "Gait speed", "Foot clearance", "Turning angle",
+                     "Toe-off angle", "Foot-strike angle", "Lateral excursion"):  # fmt: skip
+        assert withheld not in by_label, withheld
     assert "Arm swing" not in by_label  # insoles have no arm units: not measured, not listed
-    toe_off = by_label["Toe-off angle"]
-    assert float(toe_off[5]) > 10 and float(toe_off[6]) < 0  # left −32, right −27 deg
+    mean, _ = (float(x) for x in by_label["Stride time"][4].split(" ± "))
+    assert 1.4 < mean < 1.9  # about 1.6 s
 
 
 def test_gait_prints_the_freezing_episodes(tmp_path: Path) -> None:

@@ -12,7 +12,9 @@ from gaitscope.simulate import simulate
 
 @pytest.fixture(scope="module")
 def ecnsole_gait() -> GaitResult:
-    return analyse(process(simulate("ecnsole", 30.0, seed=1).recording()))
+    """An ECnsole walk at 100 Hz: at the insole's own 20 Hz the foot trajectory (clearance,
+    stride length...) is withheld (:mod:`gaitscope.gait.parameters._foot_rate`)."""
+    return analyse(process(simulate("ecnsole", 30.0, seed=1, fs_hz=100.0).recording()))
 
 
 def _check(result: GaitResult) -> None:

@@ -28,8 +28,9 @@ def test_two_sessions_side_by_side(walk: Recorded, insoles: Recorded, patient) -
     speed = rows[("gait_speed", "both")]
     assert speed.change == 0.05 and speed.change_source == "perera2006"
     assert speed.change_kind == "meaningful change"
-    diff = walk.gait.mean("gait_speed") - insoles.gait.mean("gait_speed")
-    assert speed.exceeds == (abs(diff) >= 0.05)
+    # the 20 Hz insoles' foot trajectory is withheld (too slow a rate): no speed to compare
+    assert speed.this == walk.gait.mean("gait_speed") and speed.other is None
+    assert speed.difference is None and speed.exceeds is None
     assert "perera2006" in c.citations
     # parameters only one device measures have no other value (knee angles: GaitWatch only)
     knee = rows[("knee_rom", "both")]

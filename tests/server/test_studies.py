@@ -55,7 +55,7 @@ def test_a_study_opens_with_statuses_errors_and_summary_values(
     done = [x for x in recs if x["status"] == "done"]
     for rec in done:
         row = next(s for s in summary if s["recording"] == rec["recording"] and s["side"] == "both")
-        assert rec["values"]["both"]["gait_speed_m_s"] == pytest.approx(row["gait_speed_m_s"])
+        assert rec["values"]["both"]["cadence_spm"] == pytest.approx(row["cadence_spm"])
         assert set(rec["values"]) == {"left", "right", "both"}
         assert rec["columns"]["group"] in ("PD", "HC")
 

@@ -64,15 +64,17 @@ def test_results_equal_a_sequential_run_and_failures_are_recorded(
     failed = summary[summary["status"] == "failed"]
     assert len(failed) == N_CORRUPT and all(failed["error"].str.len() > 0)
     assert "the file is empty" in " ".join(failed["error"])
-    # the summary's mean gait speed per side is the mean of the measured straight strides
+    # the summary's mean stride time per side is the mean of the measured straight strides
+    # (the demo's 20 Hz insoles have no gait speed: their foot trajectory is withheld)
     one = good[0]
     path = str((demo_study.parent / one[0]).resolve())
     rows = strides[(strides["path"] == path) & (strides["side"] == "left")]
-    measured = rows[~rows["excluded"] & ~rows["turning"]]["gait_speed"].dropna()
+    assert rows["gait_speed"].isna().all()
+    measured = rows[~rows["excluded"] & ~rows["turning"]]["stride_time"].dropna()
     left = done[(done["path"] == path) & (done["side"] == "left")]
-    assert left["gait_speed_mean"].item() == pytest.approx(measured.mean(), rel=1e-12)
-    assert pq.read_schema(out / "summary.parquet").field("gait_speed_mean").metadata == {
-        b"unit": b"m/s"
+    assert left["stride_time_mean"].item() == pytest.approx(measured.mean(), rel=1e-12)
+    assert pq.read_schema(out / "summary.parquet").field("stride_time_mean").metadata == {
+        b"unit": b"s"
     }
 
     failures = (out / "failures.csv").read_text().splitlines()
