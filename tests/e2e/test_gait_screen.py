@@ -193,17 +193,16 @@ def test_gait_screen_on_the_real_ecnsole_insoles(page: Page, data_dir) -> None:
     cadence = summary.get_by_role("row", name=re.compile(r"^Cadence"))
     both = float(cadence.locator("td").nth(6).inner_text().split(" ± ")[0])
     assert 55 < both < 95, both  # a slow walk (the library gives ~73 steps/min)
-    # the implausible stride length the foot trajectory left out is flagged beside it
-    length = summary.get_by_role("row", name=re.compile(r"^Stride length"))
-    expect(length.get_by_role("img", name=re.compile(r"^Warning: .*outside"))).to_be_visible()
+    # at the insoles' 20 Hz the foot trajectory is withheld: no stride length, speed,
+    # clearance, turning or toe-off angle is listed, and the notes say why, per foot
     notes = screen.get_by_role("region", name="Gait notes")
-    expect(notes).to_contain_text("not reported")
-    # no arm units: arm swing is not listed; the foot's turning angle (mean within one SD of
-    # zero) gets no CV or SI (the library's are hundreds and thousands of percent)
+    for foot in ("Left Foot", "Right Foot"):
+        expect(notes).to_contain_text(f"{foot}: sampled at 20 Hz, below the 100 Hz")
+    for withheld in ("Stride length", "Gait speed", "Foot clearance", "Turning angle",
+                     "Toe-off angle"):  # fmt: skip
+        expect(summary).not_to_contain_text(withheld)
+    # no arm units: arm swing is not listed
     expect(summary).not_to_contain_text("Arm swing")
-    turning = summary.get_by_role("row", name=re.compile(r"^Turning angle"))
-    cells = turning.locator("td").all_inner_texts()
-    assert cells[1] == cells[4] == cells[7] == cells[9] == "—", cells
     page.shots("gait-ecnsole")
     charts = screen.get_by_role("figure", name=re.compile("over the gait cycle"))
     expect(charts.first).to_be_visible()

@@ -19,11 +19,16 @@ from tests.e2e.flows import load_from_data_root, menu
 pytestmark = pytest.mark.browser
 
 N, CORRUPT = 8, 2
+#: The walks' rate: at the insoles' own 20 Hz their foot trajectory is withheld, and the
+#: cohort plots of gait speed and stride length would have nothing to show.
+FS_HZ = 100.0
 
 
 @pytest.fixture(scope="session")
 def analysed_study(sim_folder: Path) -> Path:
-    path = write_demo_study(sim_folder / "cohort", N, corrupt=CORRUPT, duration_s=20.0, seed=3)
+    path = write_demo_study(
+        sim_folder / "cohort", N, corrupt=CORRUPT, duration_s=20.0, seed=3, fs_hz=FS_HZ
+    )
     for r in plan_study(load_study(path)).recordings:
         run_recording(r.task)
     write_results(plan_study(load_study(path)))
@@ -186,7 +191,7 @@ def test_run_a_study_from_the_app_shows_progress_and_the_statuses_become_done(
     """A study never analysed (6 walks, 1 unreadable): Run → a progress bar with done/total,
     the failure listed with its error at the end, the table's statuses current."""
     n, corrupt = 6, 1
-    write_demo_study(sim_folder / "torun", n, corrupt=corrupt, duration_s=20.0, seed=5)
+    write_demo_study(sim_folder / "torun", n, corrupt=corrupt, duration_s=20.0, seed=5, fs_hz=FS_HZ)
     screen, table, run, progress = _start_run(page, sim_folder.name, "torun", n)
     expect(progress).to_have_attribute("max", str(n))
     expect(run.get_by_role("status")).to_contain_text(

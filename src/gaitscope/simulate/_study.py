@@ -24,12 +24,15 @@ def write_demo_study(
     duration_s: float = 20.0,
     device: str = "ecnsole",
     seed: int = 0,
+    fs_hz: float = 0.0,
 ) -> Path:
     """Write ``n_recordings`` simulated recordings (the last ``corrupt`` of them unreadable),
     ``manifest.csv`` (path, subject, session, condition, group, site) and ``study.yaml``.
 
     Subjects walk at speeds and cadences that differ by group and condition, so the cohort
-    plots have something to show. Returns the study file's path.
+    plots have something to show. ``fs_hz`` the sampling rate (0: the device's own; the
+    ECnsole's 20 Hz gives stride times but no foot trajectory — no stride length or gait
+    speed — below the 100 Hz it needs). Returns the study file's path.
     """
     from gaitscope.devices import load_device
     from gaitscope.simulate import format_for, simulate
@@ -50,8 +53,9 @@ def write_demo_study(
             speed = (0.9 if group == "PD" else 1.2) * (1.25 if condition == "fast" else 1.0)
             cadence = (100.0 if group == "PD" else 110.0) * (1.1 if condition == "fast" else 1.0)
             sim = simulate(
-                spec, seed=seed + i, duration_s=duration_s, speed_m_s=speed, cadence_spm=cadence
-            )
+                spec, seed=seed + i, duration_s=duration_s, speed_m_s=speed,
+                cadence_spm=cadence, fs_hz=fs_hz,
+            )  # fmt: skip
             sim.write(path, format_for(path, spec, None), truth=False)
         rows.append(
             {"path": f"data/{path.name}", "subject": subject, "session": "1",
