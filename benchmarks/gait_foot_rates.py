@@ -1,8 +1,8 @@
 """The foot IMU's per-stride trajectory at low sampling rates (gaitmap's data resampled).
 
-``GAITSCOPE_DATA=../shared/data .venv/bin/python benchmarks/gait_foot_rates.py`` (about a
-minute). gaitmap's example foot IMUs (204.8 Hz, both feet) are resampled to each rate at
-four phases (0, ¼, ½, ¾ of the new sampling period) and read through a copy of
+``GAITSCOPE_DATA=../shared/data .venv/bin/python benchmarks/gait_foot_rates.py`` (about 30 s
+at load average 13). gaitmap's example foot IMUs (204.8 Hz, both feet) are resampled to each
+rate at four phases (0, ¼, ½, ¾ of the new sampling period) and read through a copy of
 ``benchmarks/devices/gaitmap-imu.yaml`` with that ``sampling_rate_hz``; GaitScope's foot
 pipeline (defaults, pressure detector off, the low-rate guard off so that the values are
 measured) runs on each. Two samplers:
