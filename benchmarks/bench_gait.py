@@ -185,8 +185,9 @@ def bench_lower_back() -> None:
             peer, wall, cpu)  # fmt: skip
 
 
-#: Interleaved rounds of the lower-back comparison (mobgap takes ~20 s a round).
-LOWER_BACK_ROUNDS = 3
+#: Interleaved rounds of the lower-back comparison (mobgap takes ~1.5-3 s a round; seven
+#: rounds give a steadier median on a machine whose speed drifts).
+LOWER_BACK_ROUNDS = 7
 
 
 def _timed(run: Callable[[], None], repeats: int) -> tuple[float, float]:
