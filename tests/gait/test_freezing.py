@@ -11,6 +11,7 @@ from gaitscope.gait import GaitUnit, get_algorithm
 from gaitscope.gait._types import Episode, Episodes, StrideFrame
 from gaitscope.gait.episodes._walked_through import drop_walked_through
 from tests.conftest import require
+from tests.gait import freeze_oracle
 
 FS = 64.0
 
@@ -236,6 +237,64 @@ def test_short_strides_one_leg_or_partial_cover_keep_the_freeze() -> None:
     gap = _strides({"left": walk["left"], "right": walk["right"][:6]})  # right ends at 6.5 s
     kept, note = drop_walked_through(_freezes((5.0, 10.0)), gap, ~gap.excluded, None)
     assert len(kept[0].episodes) == 1 and note is None  # right covers 1.5 of 5 s
+
+
+def test_the_walked_through_kernel_equals_the_numpy_statements() -> None:
+    """The one-pass check against the NumPy statements it replaces (``freeze_oracle``): strides
+    in and out of time order, NaN contacts, excluded rows, a side without strides, lengths
+    absent, NaN or tied, episodes empty, reversed or covering over 128 strides (the pairwise
+    sum's halves), ends on contacts."""
+    rng = np.random.default_rng(7)
+    checked = dropped = 0
+    for trial in range(600):
+        n = int(rng.choice([0, 1, 3, 40, 300]))
+        ic = np.cumsum(rng.uniform(0.4, 0.6, n))  # the sides alternating, ~1 s strides
+        if trial % 2:
+            ic = np.round(ic, 1)  # contacts tied, episode ends on contacts
+        nxt = ic + rng.uniform(0.9, 1.1, n)
+        side = np.where(np.arange(n) % 2 == 0, "left", "right")
+        if trial % 6 == 0:
+            side = rng.choice(np.array(["left", "right"]), n)
+        if trial % 5 == 0:
+            shuffled = rng.permutation(n)
+            ic, nxt = ic[shuffled], nxt[shuffled]
+        if trial % 7 == 0 and n:
+            ic[rng.integers(0, n, 2)] = np.nan
+            nxt[rng.integers(0, n, 2)] = np.nan
+        measured = rng.random(n) > (0.0 if trial % 3 else 0.2)
+        length: np.ndarray | None = None
+        if trial % 4:
+            spread = 1.0 if trial % 8 == 1 else rng.uniform(0.9, 1.1, n)  # 1: tied lengths
+            length = rng.choice([0.3, 1.2, 1.3], n) * spread
+            length[rng.random(n) < 0.1] = np.nan
+        end_time = float(np.nanmax(nxt)) if np.isfinite(nxt).any() else 10.0
+        spans = []
+        for _ in range(int(rng.integers(0, 6))):
+            a = float(np.round(rng.uniform(-1.0, end_time + 1.0), 1))
+            spans.append((a, a + float(rng.choice([rng.uniform(0.5, 6.0), 200.0, 0.0, -1.0]))))
+        freezes = tuple(Episode("freezing", a, b, "u") for a, b in spans)
+        other = (Episode("other", 0.0, 5.0, "u"),)
+        found = [Episodes("freezing", "u", "freezing", {}, freezes),
+                 Episodes("other", "u", "other", {}, other)]  # fmt: skip
+        st = StrideFrame(
+            side=side, source=np.array(["x"] * n), ic=ic, fc=np.full(n, np.nan), next_ic=nxt,
+            mid_swing=np.full(n, np.nan), opposite_ic=np.full(n, np.nan),
+            opposite_fc=np.full(n, np.nan), excluded=~measured,
+            reason=np.array([""] * n, dtype=object), turning=np.zeros(n, bool),
+            bout=np.zeros(n, np.int64),
+        )  # fmt: skip
+        want = freeze_oracle.walked_through(spans, side, ic, nxt, measured, length)
+        kept, note = drop_walked_through(found, st, measured, length)
+        left = [(e.start_s, e.end_s) for e in kept[0].episodes]
+        if want is None or not any(want):
+            assert left == spans and note is None
+        else:
+            assert left == [s for s, w in zip(spans, want, strict=True) if not w]
+            assert note is not None and note.startswith(f"{sum(want)} possible freezing episode")
+            dropped += sum(want)
+        assert [(e.start_s, e.end_s) for e in kept[1].episodes] == [(0.0, 5.0)]
+        checked += len(spans)
+    assert dropped > 50 and checked > 2 * dropped, (dropped, checked)  # both outcomes met
 
 
 def test_no_freezing_inside_the_walkway_passes_of_a_post_stroke_walker() -> None:
