@@ -267,3 +267,73 @@ def test_a_side_without_the_other_calls_its_long_measured_strides_pauses() -> No
     assert list(alone) == [0, 0, 0, 0, PAUSED_ALONE, 0, 0, NO_FINAL_CONTACT]
     _mark_pauses(cols, code, alone=False)  # with the other side, measured strides stay
     assert list(code) == [NOT_EXCLUDED] * 7 + [NO_FINAL_CONTACT]
+
+
+def _pauses_numpy(cols: np.ndarray, code: np.ndarray, alone: bool) -> np.ndarray:
+    """The long-stride recoding as first written in NumPy (``_strides._mark_pauses``)."""
+    from gaitscope.gait._stride_kernel import NOT_ALTERNATING, NOT_EXCLUDED
+    from gaitscope.gait._strides import ALONE_PAUSE_FACTOR, PAUSE_FACTOR, PAUSED, PAUSED_ALONE
+
+    code = code.copy()
+    if not alone and not (code == NOT_ALTERNATING).any():
+        return code
+    duration = cols[2] - cols[0]
+    measured = duration[code == NOT_EXCLUDED]
+    if measured.shape[0] < 3:
+        return code
+    median = float(np.median(measured))
+    code[(code == NOT_ALTERNATING) & (duration > PAUSE_FACTOR * median)] = PAUSED
+    if alone:
+        code[(code == NOT_EXCLUDED) & (duration > ALONE_PAUSE_FACTOR * median)] = PAUSED_ALONE
+    return code
+
+
+@pytest.mark.parametrize("alone", [False, True])
+def test_the_pause_kernel_is_the_numpy_statements(alone: bool) -> None:
+    """Random sides (0-40 strides, codes of every kind, durations tied or spread, a NaN
+    contact among the measured in some): the kernel's recoding is NumPy's."""
+    from gaitscope.gait._strides import _mark_pauses
+
+    rng = np.random.default_rng(11)
+    changed = 0
+    for trial in range(400):
+        n = int(rng.integers(0, 40))
+        ic = np.cumsum(rng.uniform(0.8, 1.2, n))
+        span = rng.choice([1.0, 1.1, 2.0, 2.5, 3.5], n) if trial % 2 else rng.uniform(0.5, 4.0, n)
+        cols = np.full((6, n), np.nan)
+        cols[0], cols[2] = ic, ic + span
+        if trial % 9 == 0 and n:
+            cols[2, rng.integers(0, n)] = np.nan
+        code = rng.choice(np.arange(6, dtype=np.int8), n, p=[0.6, 0.05, 0.05, 0.2, 0.05, 0.05])
+        want = _pauses_numpy(cols, code, alone)
+        got = code.copy()
+        _mark_pauses(cols, got, alone)
+        assert got.dtype == np.int8 and np.array_equal(got, want)
+        changed += int((want != code).any())
+    assert changed > 30  # recoded sides (the rest: no pause, or too few measured)
+
+
+def test_the_stride_time_is_numpys_median() -> None:
+    """The turn-merge gap's stride time: NumPy's median of the finite durations of the
+    measured strides (even and odd counts, ties, NaN contacts), the default without any."""
+    from gaitscope.gait._analyse import TURN_MERGE_GAP_S, _stride_time_s
+    from gaitscope.gait._types import StrideFrame
+
+    rng = np.random.default_rng(12)
+    for trial in range(300):
+        n = int(rng.integers(0, 12))
+        ic = np.round(np.cumsum(rng.uniform(0.5, 1.5, n)), 1 if trial % 2 else 9)
+        nxt = ic + np.round(rng.uniform(0.8, 1.4, n), 1 if trial % 2 else 9)
+        nxt[rng.random(n) < 0.1] = np.nan
+        excluded = rng.random(n) < 0.3
+        nan = np.full(n, np.nan)
+        st = StrideFrame(
+            side=np.array(["left"] * n), source=np.array(["x"] * n), ic=ic, fc=nan, next_ic=nxt,
+            mid_swing=nan, opposite_ic=nan, opposite_fc=nan, excluded=excluded,
+            reason=np.array([""] * n, dtype=object), turning=np.zeros(n, bool),
+            bout=np.zeros(n, np.int64),
+        )  # fmt: skip
+        duration = (nxt - ic)[~excluded]
+        duration = duration[np.isfinite(duration)]
+        want = float(np.median(duration)) if duration.shape[0] else TURN_MERGE_GAP_S
+        assert _stride_time_s(st) == want

@@ -303,9 +303,33 @@ def walker_turns(
 
 def _stride_time_s(strides: StrideFrame) -> float:
     """The median time (s) of the measured strides, :data:`TURN_MERGE_GAP_S` without any."""
-    duration = (strides.next_ic - strides.ic)[~strides.excluded]
-    duration = duration[np.isfinite(duration)]
-    return float(np.median(duration)) if duration.shape[0] else TURN_MERGE_GAP_S
+    return float(
+        _median_duration(
+            np.ascontiguousarray(strides.ic, dtype=np.float64),
+            np.ascontiguousarray(strides.next_ic, dtype=np.float64),
+            np.ascontiguousarray(strides.excluded, dtype=np.bool_), TURN_MERGE_GAP_S,
+        )
+    )  # fmt: skip
+
+
+@njit(cache=True, nogil=True)
+def _median_duration(
+    ic: np.ndarray, next_ic: np.ndarray, excluded: np.ndarray, default: float
+) -> float:
+    """``np.median`` of the finite ``next_ic - ic`` of the rows not ``excluded`` (the middle
+    one sorted, or the two middle ones' sum halved), ``default`` without any."""
+    duration = np.empty(ic.shape[0])
+    m = 0
+    for k in range(ic.shape[0]):
+        d = next_ic[k] - ic[k]
+        if not excluded[k] and np.isfinite(d):
+            duration[m] = d
+            m += 1
+    if m == 0:
+        return default
+    duration[:m].sort()
+    half = m // 2
+    return float(duration[half] if m % 2 else (duration[half - 1] + duration[half]) / 2.0)
 
 
 def _without_implausible_gyroscopes(

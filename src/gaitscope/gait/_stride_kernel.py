@@ -126,3 +126,49 @@ def merge_sides(
             code[r], part[r] = code_b[j], 1
             j += 1
     return True, cols, code, part
+
+
+@njit(cache=True, nogil=True)
+def mark_pauses(
+    cols: FloatArray, code: np.ndarray, alone: bool, paused: int, paused_alone: int,
+    factor: float, alone_factor: float,
+) -> None:  # fmt: skip
+    """Recode (in place) one side's long strides, the NumPy statements of
+    :func:`gaitscope.gait._strides._mark_pauses` in two passes: with a stride that does not
+    alternate (or ``alone``) and at least three measured ones, ``NOT_ALTERNATING`` strides
+    lasting more than ``factor`` times the measured strides' median become ``paused`` and,
+    when ``alone``, measured ones over ``alone_factor`` times it ``paused_alone``. The median
+    is ``np.median``'s (the middle value of the sorted durations, or the two middle ones'
+    sum halved); a NaN duration among the measured makes it NaN, which no duration exceeds."""
+    n = code.shape[0]
+    if not alone:
+        found = False
+        for k in range(n):
+            if code[k] == NOT_ALTERNATING:
+                found = True
+                break
+        if not found:
+            return
+    measured = np.empty(n)
+    m = 0
+    for k in range(n):
+        if code[k] == NOT_EXCLUDED:
+            d = cols[2, k] - cols[0, k]
+            if d != d:
+                return  # the median NaN: nothing exceeds it
+            measured[m] = d
+            m += 1
+    if m < 3:
+        return
+    measured[:m].sort()
+    half = m // 2
+    median = measured[half] if m % 2 else (measured[half - 1] + measured[half]) / 2.0
+    limit = factor * median
+    alone_limit = alone_factor * median
+    for k in range(n):
+        d = cols[2, k] - cols[0, k]
+        if code[k] == NOT_ALTERNATING:
+            if d > limit:
+                code[k] = paused
+        elif alone and code[k] == NOT_EXCLUDED and d > alone_limit:
+            code[k] = paused_alone

@@ -28,6 +28,7 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -41,6 +42,7 @@ from gaitscope.gait._stride_kernel import (
     NOT_EXCLUDED,
     SATURATED,
     UNUSABLE,
+    mark_pauses,
     merge_sides,
     side_strides,
 )
@@ -184,18 +186,10 @@ def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
     not alternate (the other foot stepping out of turn across a stop or a freeze says a
     pause, not a spurious contact), and, when the other side has no source (``alone``: its
     steps cannot show it), the measured ones of more than ``ALONE_PAUSE_FACTOR`` times it."""
-    if not alone and not (code == NOT_ALTERNATING).any():
-        return
-    duration = cols[2] - cols[0]
-    measured = duration[code == NOT_EXCLUDED]
-    if measured.shape[0] < 3:
-        return
-    median = float(np.median(measured))
-    code[(code == NOT_ALTERNATING) & (duration > PAUSE_FACTOR * median)] = PAUSED
-    if alone:
-        code[(code == NOT_EXCLUDED) & (duration > ALONE_PAUSE_FACTOR * median)] = PAUSED_ALONE
+    mark_pauses(cols, code, alone, PAUSED, PAUSED_ALONE, PAUSE_FACTOR, ALONE_PAUSE_FACTOR)
 
 
+@functools.lru_cache(maxsize=64)
 def _reasons(label: str) -> tuple[str, ...]:
     """The reason of each exclusion code of :func:`~gaitscope.gait._stride_kernel.side_strides`
     (by code: the first, ``NOT_EXCLUDED``, ""), for a part whose source unit is ``label``."""
