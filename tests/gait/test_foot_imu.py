@@ -294,3 +294,45 @@ def test_trapezoid_cumulative_equals_numpy_cumsum_bit_for_bit() -> None:
         got = trapezoid_cumulative(x, t)
         np.testing.assert_array_equal(got, want)
         assert np.array_equal(np.signbit(got), np.signbit(want))
+
+
+def test_a_stride_dropped_for_its_length_drops_its_whole_trajectory() -> None:
+    """A simulated ECnsole walk whose left foot's accelerometer reads a 6 g push forward then
+    a 6 g pull back inside one swing (the velocity is back to zero at the next mid-stance, so
+    the zero-velocity update cannot see it: the sensor "travels" about 2.35 m more). That
+    stride's length leaves what walking can do and is not reported; its foot clearance,
+    turning angle and lateral excursion come from the same integration and are not reported
+    either (the note says so), while its foot pitch (the sagittal rate alone) and every other
+    stride keep the values of the clean recording."""
+    import dataclasses
+
+    from gaitscope.gait import units_from_result
+    from gaitscope.simulate import simulate
+
+    units = units_from_result(process(simulate("ecnsole", 40.0, seed=1).recording()))
+    clean = analyse_units(units, GaitConfig().resolve())
+    st = clean.strides
+    k = int(np.flatnonzero(st["side"] == "left")[5])
+    foot = units["left_foot"]
+    swing = np.flatnonzero((foot.time > st["fc_s"][k]) & (foot.time < st["next_ic_s"][k]))
+    half = swing.shape[0] // 2
+    assert half >= 3  # 0.15 s at 20 Hz each way
+    acc = {a: np.array(v, copy=True) for a, v in (foot.acc or {}).items()}
+    acc["x"][swing[:half]] += 6.0
+    acc["x"][swing[half : 2 * half]] -= 6.0
+    burst = analyse_units({**units, "left_foot": dataclasses.replace(foot, acc=acc)},
+                          GaitConfig().resolve())  # fmt: skip
+    sb = burst.strides
+    np.testing.assert_array_equal(sb["ic_s"], st["ic_s"])  # the events do not use the acc
+    trajectory = ("stride_length", "gait_speed", "foot_clearance", "turning_angle",
+                  "lateral_excursion")  # fmt: skip
+    assert all(np.isfinite(st[c][k]) for c in trajectory)
+    assert all(np.isnan(sb[c][k]) for c in trajectory)
+    others = np.arange(len(st)) != k
+    for column in (*trajectory, "foot_strike_angle", "toe_off_angle"):
+        np.testing.assert_array_equal(sb[column][others], st[column][others])
+    for column in ("foot_strike_angle", "toe_off_angle"):
+        assert sb[column][k] == st[column][k]
+    assert ("Left Foot: 1 stride with a stride length outside 0.05–3 m (not possible in walking)"
+            " is not reported; its foot clearance, turning angle and lateral excursion (the same"
+            " integration) are not reported either") in burst.warnings  # fmt: skip

@@ -12,7 +12,10 @@ not evenly in time; ``drift_power`` 0 is the plain linear correction). From it:
 * **stride length** — the sensor's horizontal displacement between the two mid-stances (the
   two foot placements the stride joins); **gait speed** = stride length / stride time; a
   stride length over 2.5 times the side's median measured stride (not this walker's stride:
-  :data:`~gaitscope.gait.parameters._plausible.WALKER_FACTOR`) is not reported, with a note;
+  :data:`~gaitscope.gait.parameters._plausible.WALKER_FACTOR`) is not reported, with a note,
+  and neither are the stride's foot clearance, turning angle and lateral excursion (the same
+  integration, which just failed; its foot pitch, the sagittal rate integrated on its own, is
+  kept);
 * **foot clearance** — the sensor's highest point during the stride above the straight line
   between its heights at the two mid-stances (gaitmap's "max sensor lift"; the toe's or heel's
   own clearance would need the sensor's position on the shoe);
@@ -101,6 +104,20 @@ DESCRIBED = {
     "toe_off_angle": ("Toe-off angle", "deg", "Foot pitch at final contact (toes down "
                       "negative)."),
 }  # fmt: skip
+
+
+#: The outputs of the same zero-velocity-aided integration as the stride length: a stride
+#: whose length is dropped (not possible in walking, or not this walker's) has them dropped
+#: too. The foot pitch and its contact angles are the sagittal rate integrated on its own
+#: between the zero-velocity instants (no accelerometer, no velocity): they are kept.
+_SAME_INTEGRATION = ("foot_clearance", "turning_angle", "lateral_excursion")
+
+
+def _with_it(count: int) -> str:
+    """What a stride-length note adds about the :data:`_SAME_INTEGRATION` outputs."""
+    whose = "its" if count == 1 else "their"
+    return (f"; {whose} foot clearance, turning angle and lateral excursion (the same "
+            "integration) are not reported either")  # fmt: skip
 
 
 def foot_acc(unit: GaitUnit) -> FloatArray:
@@ -237,18 +254,26 @@ def foot_trajectory(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput
             continue
         values, cycle = _side(ctx, unit, rows, params)
         measured = ~st.excluded[rows]
+        failed = np.zeros(rows.shape[0], dtype=bool)  # strides whose stride length is dropped
         for name, (lo, hi) in PLAUSIBLE.items():
             v = values[name]
             bad = np.isfinite(v) & ((v < lo) | (v > hi))
-            if (bad & measured).any():
-                notes.append(implausible_note(unit.label, int((bad & measured).sum()),
-                                              DESCRIBED[name][0].lower(), lo, hi, "m"))  # fmt: skip
+            count = int((bad & measured).sum())
+            if count:
+                note = implausible_note(unit.label, count, DESCRIBED[name][0].lower(), lo, hi,
+                                        "m")  # fmt: skip
+                notes.append(note + (_with_it(count) if name == "stride_length" else ""))
             v[bad] = np.nan
+            if name == "stride_length":
+                failed |= bad
         beyond, median = beyond_walker(values["stride_length"], measured)
-        if (beyond & measured).any():
-            notes.append(beyond_walker_note(unit.label, int((beyond & measured).sum()),
-                                            "stride length", median, "m"))  # fmt: skip
+        count = int((beyond & measured).sum())
+        if count:
+            notes.append(beyond_walker_note(unit.label, count, "stride length", median, "m")
+                         + _with_it(count))  # fmt: skip
         values["stride_length"][beyond] = np.nan
+        for name in _SAME_INTEGRATION:
+            values[name][failed | beyond] = np.nan
         for name, v in values.items():
             cols[name][rows] = v
         if cycle is not None:
