@@ -152,9 +152,13 @@ def test_implausible_values_are_not_reported() -> None:
         -(((u - 0.55) / 0.04) ** 2)
     )
     rate = swing + dips - 30.0 * (u < 0.6)
-    # the accelerometer claims a forward lunge of +-15 g within every swing
+    rate -= np.where(u < 0.6, rate.mean() / np.mean(u < 0.6), 0.0)  # pitch back each stride
+    # the accelerometer claims a forward lunge of +-15 g (along the floor) within every swing,
+    # read in the shank's frame as it pitches by what the gyroscope integrates to (the two
+    # agree on the rotation: the gyroscope keeps gravity still)
     lunge = np.where(u > 0.6, 15.0 * np.sin(2 * np.pi * (u - 0.6) / 0.4), 0.0)
-    acc = {"x": lunge, "z": np.full(n, -1.0)}
+    pitch = np.deg2rad(np.concatenate(([0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) / fs))))
+    acc = {"x": lunge * np.cos(pitch) + np.sin(pitch), "z": lunge * np.sin(pitch) - np.cos(pitch)}
     unit = GaitUnit("right_shank", "Right Shank", "right", "shank", fs, t, acc=acc, gyr={"y": rate})
     gait = analyse_units({"right_shank": unit}, GaitConfig().resolve())
     st = gait.strides
@@ -281,20 +285,37 @@ def test_turns_faster_than_people_turn_are_not_reported() -> None:
 
 
 def test_a_trunk_sway_beyond_30_degrees_is_not_reported() -> None:
-    """The simulated GaitWatch walk's trunk gyroscope with a 400 °/s wobble at 1/1.1 s added on
-    every axis (under the 2000 °/s a gyroscope is dropped at): integrated over a stride it
-    sways the trunk by ±70° (RMS ~50°), which no walker does. No sway is reported, with a
-    note per angle; the strides stay."""
+    """The simulated GaitWatch walk's trunk rocked by ±70° in roll and in pitch every 1.1 s
+    (a 400 °/s wobble, under the 2000 °/s a gyroscope is dropped at), its gyroscope and its
+    accelerometer turned with it (they agree: the gyroscope is not dropped for disagreeing
+    with gravity): RMS ~50°, which no walker does. No sway is reported, with a note per
+    angle; the strides stay."""
+    from scipy.spatial.transform import Rotation
+
     sim = simulate("gaitwatch", 50.0, seed=3)
     units = units_from_result(process(sim.recording()))
     trunk = units["trunk"]
-    assert trunk.gyr is not None
-    wobble = 400.0 * np.sin(2 * np.pi * trunk.time / 1.1)
-    gyr = {a: np.asarray(v) + wobble for a, v in trunk.gyr.items()}
+    assert trunk.gyr is not None and trunk.acc is not None
+    w = 2 * np.pi / 1.1
+    a = b = np.deg2rad(400.0 / w) * np.sin(w * trunk.time)  # roll a, then pitch b (body axes)
+    da = db = np.deg2rad(400.0) * np.cos(w * trunk.time)
+    extra = Rotation.from_rotvec(np.column_stack([a, 0 * a, 0 * a])) * Rotation.from_rotvec(
+        np.column_stack([0 * b, b, 0 * b]))  # fmt: skip
+    pitch_only = Rotation.from_rotvec(np.column_stack([0 * b, b, 0 * b]))
+    # the new body's rate: the old rate seen in it, plus the rocking's own rate
+    own = pitch_only.inv().apply(np.column_stack([da, 0 * da, 0 * da]))
+    own[:, 1] += db
+    old_gyr = np.column_stack([trunk.gyr[k] for k in "xyz"])
+    old_acc = np.column_stack([trunk.acc[k] for k in "xyz"])
+    gyr_xyz = extra.inv().apply(old_gyr) + np.rad2deg(own)
+    acc_xyz = extra.inv().apply(old_acc)
+    gyr = {k: gyr_xyz[:, i] for i, k in enumerate("xyz")}
+    acc = {k: acc_xyz[:, i] for i, k in enumerate("xyz")}
     plain = analyse_units(units, GaitConfig().resolve()).strides
     assert np.nanmax(plain["trunk_roll_rms"]) < 10.0
-    result = analyse_units({**units, "trunk": dataclasses.replace(trunk, gyr=gyr)},
+    result = analyse_units({**units, "trunk": dataclasses.replace(trunk, gyr=gyr, acc=acc)},
                            GaitConfig().resolve())  # fmt: skip
+    assert not [w for w in result.warnings if "away from gravity" in w]
     st = result.strides
     assert len(st) == len(plain)
     for name in ("trunk_roll_rms", "trunk_pitch_rms"):

@@ -43,8 +43,12 @@ def _foot_walk(
         fc.append(t0)
         ic.append(t0 + 0.46)
     noise = np.random.default_rng(1).normal(0.0, 0.5, (5, t.shape[0]))  # sensor noise
+    # gravity as the foot's accelerometer reads it while it pitches by the integrated rate
+    # (its gyroscope and accelerometer agree on the rotation)
+    pitch = np.deg2rad(np.concatenate(([0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) / FS))))
     unit = GaitUnit("right_foot", "Right Foot", "right", "foot", FS, t,
-                    acc={"x": noise[0] / 1000, "y": noise[1] / 1000, "z": noise[2] / 1000 - 1.0},
+                    acc={"x": noise[0] / 1000 + np.sin(pitch), "y": noise[1] / 1000,
+                         "z": noise[2] / 1000 - np.cos(pitch)},
                     gyr={"x": noise[3], "y": rate, "z": noise[4]})  # fmt: skip
     return unit, np.array(ic), np.array(fc)
 

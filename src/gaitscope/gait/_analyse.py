@@ -44,6 +44,7 @@ from gaitscope.gait._types import (
 )
 from gaitscope.gait._value_catalogue import parameter_decimals
 from gaitscope.gait.episodes._walked_through import drop_walked_through
+from gaitscope.gait.parameters._gravity_held import gravity_not_held
 from gaitscope.gait.parameters._plausible import implausible_rate, plausible_turns
 
 if TYPE_CHECKING:
@@ -311,12 +312,15 @@ def _stride_time_s(strides: StrideFrame) -> float:
 def _without_implausible_gyroscopes(
     units: Mapping[str, GaitUnit], warnings: list[str]
 ) -> Mapping[str, GaitUnit]:
-    """``units`` with every gyroscope whose rates no walking gives dropped, the reason added
-    to ``warnings`` (its unit's algorithms that need it do not run: no value, not a wrong
-    one)."""
+    """``units`` with every gyroscope whose rates no walking gives, or whose rotation does not
+    keep its accelerometer's gravity still (a wrong scale under any rate limit), dropped, the
+    reason added to ``warnings`` (its unit's algorithms that need it do not run: no value,
+    not a wrong one)."""
     out = dict(units)
     for name, unit in units.items():
         note = implausible_rate(unit.label, dict(unit.gyr) if unit.gyr else None)
+        if note is None:
+            note = gravity_not_held(unit)
         if note is not None:
             warnings.append(note)
             # its orientation integrated the same rates: its angles go too
@@ -326,8 +330,9 @@ def _without_implausible_gyroscopes(
 
 def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
     """Gait analysis of prepared :class:`GaitUnit` inputs with a resolved plan (a unit whose
-    gyroscope reads rates no walking gives has it left out:
-    :func:`~gaitscope.gait.parameters._plausible.implausible_rate`)."""
+    gyroscope reads rates no walking gives, or disagrees with its accelerometer, has it left
+    out: :func:`~gaitscope.gait.parameters._plausible.implausible_rate`,
+    :func:`~gaitscope.gait.parameters._gravity_held.gravity_not_held`)."""
     warnings: list[str] = [w for u in units.values() for w in u.warnings]
     units = _without_implausible_gyroscopes(units, warnings)
     workers = max_threads(4)

@@ -1,0 +1,145 @@
+"""Whether a unit's gyroscope agrees with its accelerometer: does its rotation keep gravity
+still?
+
+Over any few seconds the mean acceleration of a body segment is small (its velocity changes
+by a few m/s at most), so the mean specific force the accelerometer reads, expressed in a
+frame that does not rotate, is gravity: 1 g (within Δv / (g·T), under 0.1 g over 4 s). The
+gyroscope says how the sensor rotated; turning each sample of the accelerometer back into
+the sensor's frame at the window's start with it gives such a frame when the gyroscope is
+right. A gyroscope reading k times the true rotation (a wrong full-scale range in the device
+description: 8× is 250 °/s declared for 2000 °/s, and stays under any rate limit) turns the
+samples by k times the segment's tilt swings, and their mean loses part of gravity: on a
+simulated walk 4× keeps 0.33 g of it on a shank, 0.67 g on a thigh, 0.29 g on a foot. This
+does not depend on how fast the segment rotates, only on whether the rotation the gyroscope
+reports is the one the accelerometer sees.
+
+:func:`gravity_held` is the median over 4-s windows (2-s hops) of that mean's norm (g);
+:func:`gravity_not_held` is the note of a unit below :data:`MIN_GRAVITY_HELD_G`.
+
+It cannot see a wrong scale of a rotation about gravity itself (a turn turns gravity into
+itself, whatever the angle): a trunk, which tilts by only a few degrees while walking, keeps
+0.99 g at 4× and 0.88 g at 8× on a simulated walk, above the level; a unit without an
+accelerometer is not checked. Missing axes read zero (GaitWatch's legs: a pitch gyroscope,
+an accelerometer in the sagittal plane); windows with a gap or a non-finite sample are left
+out. Every helper the kernel calls is in this module (numba's cache does not notice a changed
+callee in another module).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+from gaitscope.gait._types import GaitUnit
+
+#: Window (s) over which the specific force is averaged, and the hop between windows.
+WINDOW_S = 4.0
+HOP_S = 2.0
+#: Fewest windows a unit needs for a verdict (a shorter recording is not judged).
+MIN_WINDOWS = 3
+#: A unit whose gyroscope keeps less of gravity than this (g, the median over its windows)
+#: disagrees with its accelerometer. Real recordings (VALIDATION.md, "A gyroscope's scale
+#: against gravity"): UNISS-UNIGE's shanks and lower backs 0.9997–1.025, gaitmap's feet
+#: 0.995–0.999, ECnsole's feet (gw02) 1.004–1.015, BROAD's 10 trials 1.001–1.010; the lowest,
+#: the Wagyromag pitch rig's 8 files, 0.842–0.920 (its gyroscope's pitch sign as read
+#: disagrees with its accelerometer: reversed, they keep 0.97–1.01 g). Simulated walks'
+#: gyroscopes at 4× keep 0.29–0.67 g on feet, shanks and thighs (a slow Parkinsonian walk's
+#: thighs 0.88 g: not caught; at 8× 0.52 g).
+MIN_GRAVITY_HELD_G = 0.75
+
+
+@njit(cache=True, nogil=True)
+def _held(
+    gyr: NDArray[np.float64], acc: NDArray[np.float64], time: NDArray[np.float64],
+    ok: NDArray[np.bool_], window: int, hop: int,
+) -> NDArray[np.float64]:  # fmt: skip
+    """(W,) per window of ``window`` samples (every ``hop``): the norm (g) of the mean of the
+    accelerometer ``acc`` (N, 3) turned into the sensor's frame at the window's first sample
+    by the gyroscope ``gyr`` (N, 3, rad/s; trapezoidal rate, exact rotation per step); NaN
+    where a sample is not ``ok`` or not finite, or time does not increase."""
+    n = gyr.shape[0]
+    count = 0 if n < window else (n - window) // hop + 1
+    out = np.full(count, np.nan)
+    for w in range(count):
+        a = w * hop
+        if not ok[a]:
+            continue
+        qw, qx, qy, qz = 1.0, 0.0, 0.0, 0.0
+        sx, sy, sz = acc[a, 0], acc[a, 1], acc[a, 2]
+        good = True
+        for j in range(a, a + window - 1):
+            dt = time[j + 1] - time[j]
+            if not ok[j + 1] or not dt > 0.0:
+                good = False
+                break
+            gx = 0.5 * (gyr[j, 0] + gyr[j + 1, 0])
+            gy = 0.5 * (gyr[j, 1] + gyr[j + 1, 1])
+            gz = 0.5 * (gyr[j, 2] + gyr[j + 1, 2])
+            rate = math.sqrt(gx * gx + gy * gy + gz * gz)
+            if rate * dt > 1e-12:
+                s = math.sin(0.5 * rate * dt) / rate
+                c = math.cos(0.5 * rate * dt)
+                dx, dy, dz = gx * s, gy * s, gz * s
+                ow = qw * c - qx * dx - qy * dy - qz * dz
+                ox = qw * dx + qx * c + qy * dz - qz * dy
+                oy = qw * dy - qx * dz + qy * c + qz * dx
+                oz = qw * dz + qx * dy - qy * dx + qz * c
+                norm = math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz)
+                qw, qx, qy, qz = ow / norm, ox / norm, oy / norm, oz / norm
+            vx, vy, vz = acc[j + 1, 0], acc[j + 1, 1], acc[j + 1, 2]
+            tx = 2.0 * (qy * vz - qz * vy)
+            ty = 2.0 * (qz * vx - qx * vz)
+            tz = 2.0 * (qx * vy - qy * vx)
+            sx += vx + qw * tx + (qy * tz - qz * ty)
+            sy += vy + qw * ty + (qz * tx - qx * tz)
+            sz += vz + qw * tz + (qx * ty - qy * tx)
+        total = sx * sx + sy * sy + sz * sz
+        if good and math.isfinite(total):
+            out[w] = math.sqrt(total) / window
+    return out
+
+
+def _stacked(unit: GaitUnit, sensor: str) -> NDArray[np.float64]:
+    """(N, 3) the sensor's x, y, z (a missing axis reads zero)."""
+    given = getattr(unit, sensor) or {}
+    zero = np.zeros(unit.n_samples)
+    return np.column_stack([np.asarray(given.get(a, zero), dtype=np.float64) for a in "xyz"])
+
+
+def gravity_held(unit: GaitUnit) -> float:
+    """The median over the unit's 4-s windows of the norm (g) of its accelerometer's mean in
+    the frame its gyroscope keeps still (1 g when they agree); NaN without a gyroscope or an
+    accelerometer, or with fewer than :data:`MIN_WINDOWS` whole windows."""
+    if not unit.has("gyr") or not unit.has("acc"):
+        return float("nan")
+    window = round(WINDOW_S * unit.fs)
+    hop = max(1, round(HOP_S * unit.fs))
+    if window < 2:
+        return float("nan")
+    gyr = np.deg2rad(_stacked(unit, "gyr"))
+    acc = _stacked(unit, "acc")
+    ok = np.asarray(unit.valid, dtype=bool) & np.isfinite(gyr).all(axis=1)
+    ok &= np.isfinite(acc).all(axis=1)
+    held = _held(gyr, acc, np.asarray(unit.time, dtype=np.float64), ok, window, hop)
+    held = held[np.isfinite(held)]
+    if held.shape[0] < MIN_WINDOWS:
+        return float("nan")
+    return float(np.median(held))
+
+
+def gravity_not_held(unit: GaitUnit) -> str | None:
+    """A note when the unit's gyroscope keeps less than :data:`MIN_GRAVITY_HELD_G` of
+    gravity (:func:`gravity_held`), else None: ``Right Shank: its gyroscope turns its
+    accelerometer's readings away from gravity (over 4 s they keep 0.33 g of 1 g; a right
+    gyroscope keeps about 1 g): is the gyroscope's range right in the device description? Its
+    gyroscope is not used``."""
+    held = gravity_held(unit)
+    if not held < MIN_GRAVITY_HELD_G:
+        return None
+    return (f"{unit.label}: its gyroscope turns its accelerometer's readings away from "
+            f"gravity (over {WINDOW_S:g} s they keep {held:.2f} g of 1 g; a right gyroscope "
+            "keeps about 1 g): is the gyroscope's range right in the device description? Its "
+            "gyroscope is not used")  # fmt: skip
