@@ -340,3 +340,57 @@ def test_a_stride_dropped_for_its_length_drops_its_whole_trajectory() -> None:
     assert ("Left Foot: 1 stride with a stride length outside 0.05–3 m (not possible in walking)"
             " is not reported; its foot clearance, turning angle and lateral excursion (the same"
             " integration) are not reported either") in burst.warnings  # fmt: skip
+
+
+def _foot_turns(unit: GaitUnit) -> list:
+    info = get_algorithm("foot_heading_turns")
+    return info.run(unit, info.validate({}))  # type: ignore[no-any-return]
+
+
+def test_gaitmap_a_foot_s_turn_spans_the_strides_its_angle_turned(data_dir: Path) -> None:
+    """Each foot of gaitmap's walk alone: a turn runs over the strides whose heading change
+    makes up its angle — the motion capture's strides of that foot (mid-stance to mid-stance,
+    heel → toe heading) lying inside the turn turn by its angle within 15° (the first turn;
+    the second ends after the motion capture) — and its mean rate (angle over duration) is at
+    most its fastest stride's (the right foot's second turn ended 0.40 s after its start,
+    at its stride's mid-swing, while its 161° were turned over the 2.49 s to the next
+    mid-stance: 399 °/s on average, its one stride 65 °/s)."""
+    from gaitscope.gait import units_from_result
+    from tests.gait.foot_datasets import gaitmap_strides, read_gaitmap
+
+    require(data_dir / "gait" / "gaitmap" / "example_data" / "imu_sample.csv")
+    units, refs = units_from_result(process(read_gaitmap())), gaitmap_strides()
+    end_ref = max(r.end_s for r in refs)
+    for side in ("left", "right"):
+        turns = _foot_turns(units[f"{side}_foot"])
+        assert len(turns) == 2
+        for turn in turns:
+            mean_rate = abs(turn.angle_deg) / (turn.end_s - turn.start_s)
+            assert mean_rate <= turn.peak_rate_dps * (1 + 1e-9), (side, turn)
+            if turn.end_s > end_ref:
+                continue
+            lo, hi = turn.start_s - 0.3, turn.end_s + 0.3
+            inside = [r.heading_deg for r in refs
+                      if r.side == side and r.start_s >= lo and r.end_s <= hi]  # fmt: skip
+            assert inside, (side, turn)
+            assert abs(sum(inside) - turn.angle_deg) <= 15.0, (side, turn, inside)
+
+
+def test_a_simulated_foot_turn_spans_its_heading_change() -> None:
+    """The simulated ECnsole walker's two 180° turns, each foot alone: the foot's true heading
+    (the simulator's yaw) changes between the turn's start and end by the turn's angle within
+    10° (ending at the last turning stride's mid-swing it had turned 69–133° of 167–178°)."""
+    from gaitscope.gait import units_from_result
+    from gaitscope.simulate import simulate
+
+    sim = simulate("ecnsole", 40.0, seed=1)
+    units = units_from_result(process(sim.recording()))
+    time = sim.recording().time
+    for unit in ("left_foot", "right_foot"):
+        yaw = np.rad2deg(np.unwrap(np.deg2rad(np.asarray(sim.truth.angles[unit]["yaw"]))))
+        turns = _foot_turns(units[unit])
+        assert len(turns) == 2
+        for turn in turns:
+            start, end = np.interp([turn.start_s, turn.end_s], time, yaw)
+            assert abs(turn.angle_deg) > 150.0
+            assert abs((end - start) - turn.angle_deg) <= 10.0, (unit, turn, end - start)

@@ -46,6 +46,12 @@ REWORDED = {
 #: turn rows that are one turn now (their union's span, the feet's mean angle, the larger
 #: peak rate); the overall "Turns" count drops by one per merge.
 MERGED_TURNS = {"gaitmap_feet": [(1, 2)]}
+#: Foot turns' ends moved on purpose since the reference (issue 14 §6): a foot's turn ends at
+#: the mid-stance its last turning stride ends at (the end of the span its angle is the
+#: heading turned over), not at that stride's mid-swing. Case → the reference's turn rows
+#: whose end moves to the first mid-stance of their unit(s) after it, read from the
+#: reference's own events table (gaitmap: 18.92 → 19.28 s, 34.20 → 36.28 s, 36.24 → 37.55 s).
+FOOT_TURN_ENDS = {"gaitmap_feet": (0, 1, 2)}
 CASES = ("simulated_walk", "gaitmap_feet", "uniss_S001", "gaitpdb_GaCo01_01")
 #: Defaults changed on purpose since the reference, asked back to their old behaviour here (the
 #: new defaults are checked against the simulator's truth in ``test_simulated.py``): the leg
@@ -63,6 +69,22 @@ def _same(a: Any, b: Any) -> bool:
     if isinstance(a, float) and isinstance(b, float):
         return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12) or (math.isnan(a) and math.isnan(b))
     return type(a) is type(b) and a == b
+
+
+def _foot_turn_ends(expected: dict[str, Any], rows: tuple[int, ...]) -> dict[str, Any]:
+    """The reference with the turn rows of :data:`FOOT_TURN_ENDS` ending at the next
+    mid-stance of their unit(s) (a copy)."""
+    out = json.loads(json.dumps(expected))
+    col = {k: v["values"] for k, v in out["tables"]["turns"].items()}
+    events = {k: v["values"] for k, v in out["tables"]["events"].items()}
+    for r in rows:
+        units = col["unit"][r].split("+")
+        after = [t for t, kind, unit in zip(events["time_s"], events["kind"], events["unit"],
+                                            strict=True)
+                 if kind == "mid_stance" and unit in units and t > col["end_s"][r]]  # fmt: skip
+        col["end_s"][r] = min(after)
+        col["duration_s"][r] = col["end_s"][r] - col["start_s"][r]
+    return out
 
 
 def _merge_turns(expected: dict[str, Any], merges: list[tuple[int, int]]) -> dict[str, Any]:
@@ -94,6 +116,8 @@ def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
     if name not in makers:
         pytest.skip(f"{name}: its recording is not in $GAITSCOPE_DATA")
     expected = REFERENCE["cases"][name]
+    if name in FOOT_TURN_ENDS:
+        expected = _foot_turn_ends(expected, FOOT_TURN_ENDS[name])
     if name in MERGED_TURNS:
         expected = _merge_turns(expected, MERGED_TURNS[name])
     rec, result = makers[name]()

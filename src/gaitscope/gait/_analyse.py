@@ -200,15 +200,23 @@ def _submit_episodes(
 
 
 def _mark_turning(strides: StrideFrame, turns: list[Turn], units: Mapping[str, GaitUnit]) -> None:
-    """Strides overlapping a turn turn; a turn seen by one foot's unit marks that foot's."""
+    """Strides overlapping a turn turn; a turn seen by one foot's unit marks that foot's
+    strides whose next contact falls inside it (start < next contact <= end: the strides
+    whose mid-stance-to-mid-stance heading makes up its angle, not the one whose loading
+    phase its last mid-stance ends)."""
     groups: dict[str, list[Turn]] = {}
     for turn in turns:
         side = units[turn.unit].side if turn.unit in units else "center"
         groups.setdefault(side if side in SIDES else "", []).append(turn)
     for side, group in groups.items():
-        hit = overlaps_any(strides.ic, strides.next_ic, np.array([t.start_s for t in group]),
-                           np.array([t.end_s for t in group]))  # fmt: skip
-        strides.turning[hit & ((strides.side == side) if side else True)] = True
+        starts = np.array([t.start_s for t in group])
+        ends = np.array([t.end_s for t in group])
+        if side:
+            nxt = strides.next_ic
+            hit = overlaps_any(nxt, nxt, starts, ends) | np.isin(nxt, ends)
+            strides.turning[hit & (strides.side == side)] = True
+        else:
+            strides.turning[overlaps_any(strides.ic, strides.next_ic, starts, ends)] = True
 
 
 def overlaps_any(

@@ -5,10 +5,12 @@ zero-velocity instants (mid-stances); between consecutive ones the trajectory ke
 :mod:`gaitscope.gait.parameters.foot_trajectory` integrates the heading turned. A stride
 that turns more than ``min_stride_deg`` is a turning stride; consecutive turning strides
 form a turn, kept when they turn ``min_angle_deg`` in all. A turn runs from the mid-stance
-its first turning stride starts from to the mid-swing of its last one, so that the strides
-of either foot overlapping it are the ones taking part in it. Its angle is the heading
-turned (positive clockwise seen from above: a right turn), its peak rate the fastest
-stride's mean turning rate.
+its first turning stride starts from to the mid-stance its last one ends at: the span over
+which its angle, the heading turned (positive clockwise seen from above: a right turn), was
+integrated, as a trunk turn's angle is its rate integrated from its start to its end
+(:mod:`.trunk_turns`). Its peak rate is the fastest stride's mean turning rate. The foot's
+strides that take part in it are those whose next contact falls inside it
+(:func:`gaitscope.gait._analyse.analyse_units` marks them turning).
 """
 
 from __future__ import annotations
@@ -41,7 +43,6 @@ def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
         return []
     events = default_events(unit)
     still = events.of("mid_stance")
-    swings = events.of("mid_swing")
     if still.shape[0] < 2:
         return []
     heading = stance_headings(unit, still)
@@ -57,11 +58,9 @@ def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
             j += 1
         angle = float(np.sum(heading[k : j + 1]))
         if abs(angle) >= params["min_angle_deg"]:
-            inside = swings[(swings > still[j]) & (swings < still[j + 1])]
-            end = float(inside[0]) if inside.shape[0] else float(still[j + 1])
             rates = np.abs(heading[k : j + 1]) / np.diff(still[k : j + 2])
-            turns.append(Turn(float(still[k]), end, angle, float(np.max(rates)), unit.unit,
-                              "foot_heading_turns"))  # fmt: skip
+            turns.append(Turn(float(still[k]), float(still[j + 1]), angle,
+                              float(np.max(rates)), unit.unit, "foot_heading_turns"))  # fmt: skip
         k = j + 1
     return turns
 
