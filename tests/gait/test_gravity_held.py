@@ -64,7 +64,7 @@ def test_too_short_or_without_an_accelerometer_is_not_judged() -> None:
     short = dataclasses.replace(unit, time=unit.time[:700], valid=None,
                                 acc={k: v[:700] for k, v in (unit.acc or {}).items()},
                                 gyr={k: v[:700] for k, v in (unit.gyr or {}).items()})  # fmt: skip
-    assert np.isnan(gravity_held(short))  # 7 s: two 4-s windows (2-s hops), three need 8 s
+    assert np.isnan(gravity_held(short))  # 7 s: one 4-s window; three need 12 s
     assert np.isnan(gravity_held(dataclasses.replace(unit, acc=None)))
 
 
@@ -100,6 +100,7 @@ def test_a_scaled_gyroscope_on_a_simulated_walk_is_not_used(gain: float) -> None
         assert said[0].endswith("Its gyroscope is not used")
     thighs = [w for w in result.warnings if NOT_HELD in w and "Thigh" in w]
     assert len(thighs) == 2
+    assert not [w for w in result.warnings if NOT_HELD in w and "Trunk" in w]  # not checked
     st = result.strides
     for column in (
         "knee_flexion_ic",

@@ -9,20 +9,21 @@ the sensor's frame at the window's start with it gives such a frame when the gyr
 right. A gyroscope reading k times the true rotation (a wrong full-scale range in the device
 description: 8× is 250 °/s declared for 2000 °/s, and stays under any rate limit) turns the
 samples by k times the segment's tilt swings, and their mean loses part of gravity: on a
-simulated walk 4× keeps 0.33 g of it on a shank, 0.67 g on a thigh, 0.29 g on a foot. This
+simulated walk 4× keeps 0.32–0.33 g of it on a shank, 0.67 g on a thigh, 0.26 g on a foot. This
 does not depend on how fast the segment rotates, only on whether the rotation the gyroscope
 reports is the one the accelerometer sees.
 
-:func:`gravity_held` is the median over 4-s windows (2-s hops) of that mean's norm (g);
+:func:`gravity_held` is the median over consecutive 4-s windows (at most
+:data:`MAX_WINDOWS`, spread over the recording) of that mean's norm (g);
 :func:`gravity_not_held` is the note of a unit below :data:`MIN_GRAVITY_HELD_G`.
 
 It cannot see a wrong scale of a rotation about gravity itself (a turn turns gravity into
 itself, whatever the angle): a trunk, which tilts by only a few degrees while walking, keeps
-0.99 g at 4× and 0.88 g at 8× on a simulated walk, above the level; a unit without an
-accelerometer is not checked. Missing axes read zero (GaitWatch's legs: a pitch gyroscope,
-an accelerometer in the sagittal plane); windows with a gap or a non-finite sample are left
-out. Every helper the kernel calls is in this module (numba's cache does not notice a changed
-callee in another module).
+0.99 g at 4× and 0.88 g at 8× on a simulated walk, above the level, so trunks are not
+checked (:data:`UNCHECKED_SEGMENTS`); nor is a unit without an accelerometer. Missing axes
+read zero (GaitWatch's legs: a pitch gyroscope, an accelerometer in the sagittal plane);
+windows with a gap or a non-finite sample are left out. Every helper the kernel calls is in
+this module (numba's cache does not notice a changed callee in another module).
 """
 
 from __future__ import annotations
@@ -35,36 +36,39 @@ from numpy.typing import NDArray
 
 from gaitscope.gait._types import GaitUnit
 
-#: Window (s) over which the specific force is averaged, and the hop between windows.
+#: Window (s) over which the specific force is averaged (consecutive windows).
 WINDOW_S = 4.0
-HOP_S = 2.0
-#: Fewest windows a unit needs for a verdict (a shorter recording is not judged).
+#: Fewest windows a unit needs for a verdict (a shorter recording is not judged), and the
+#: most it reads (a longer one's windows spread evenly over it: an hour costs as 2 minutes).
 MIN_WINDOWS = 3
+MAX_WINDOWS = 32
+#: Segments not checked: a trunk tilts by a few degrees while walking and turns about
+#: gravity, which no gyroscope scale changes (4× keeps 0.99 g, 8× 0.88–0.95 g on simulated
+#: walks): the check could not fire on one, and would cost the lower-back pipeline a third.
+UNCHECKED_SEGMENTS = ("trunk",)
 #: A unit whose gyroscope keeps less of gravity than this (g, the median over its windows)
 #: disagrees with its accelerometer. Real recordings (VALIDATION.md, "A gyroscope's scale
-#: against gravity"): UNISS-UNIGE's shanks and lower backs 0.9997–1.025, gaitmap's feet
-#: 0.995–0.999, ECnsole's feet (gw02) 1.004–1.015, BROAD's 10 trials 1.001–1.010; the lowest,
-#: the Wagyromag pitch rig's 8 files, 0.842–0.920 (its gyroscope's pitch sign as read
+#: against gravity"): UNISS-UNIGE's shanks 1.005–1.025 (lower backs 0.9999–1.007), gaitmap's
+#: feet 0.987–0.997, ECnsole's feet (gw02) 1.009–1.017, BROAD's 10 trials 1.001–1.009; the
+#: lowest, the Wagyromag pitch rig's 8 files, 0.842–0.924 (its gyroscope's pitch sign as read
 #: disagrees with its accelerometer: reversed, they keep 0.97–1.01 g). Simulated walks'
-#: gyroscopes at 4× keep 0.29–0.67 g on feet, shanks and thighs (a slow Parkinsonian walk's
-#: thighs 0.88 g: not caught; at 8× 0.52 g).
+#: gyroscopes at 4× keep 0.26–0.67 g on feet, shanks and thighs (a slow Parkinsonian walk's
+#: thighs 0.89 g: not caught; at 8× 0.52–0.54 g).
 MIN_GRAVITY_HELD_G = 0.75
 
 
 @njit(cache=True, nogil=True)
 def _held(
     gyr: NDArray[np.float64], acc: NDArray[np.float64], time: NDArray[np.float64],
-    ok: NDArray[np.bool_], window: int, hop: int,
+    ok: NDArray[np.bool_], starts: NDArray[np.int64], window: int,
 ) -> NDArray[np.float64]:  # fmt: skip
-    """(W,) per window of ``window`` samples (every ``hop``): the norm (g) of the mean of the
-    accelerometer ``acc`` (N, 3) turned into the sensor's frame at the window's first sample
-    by the gyroscope ``gyr`` (N, 3, rad/s; trapezoidal rate, exact rotation per step); NaN
-    where a sample is not ``ok`` or not finite, or time does not increase."""
-    n = gyr.shape[0]
-    count = 0 if n < window else (n - window) // hop + 1
-    out = np.full(count, np.nan)
-    for w in range(count):
-        a = w * hop
+    """(W,) per window of ``window`` samples from each of ``starts``: the norm (g) of the mean
+    of the accelerometer ``acc`` (N, 3) turned into the sensor's frame at the window's first
+    sample by the gyroscope ``gyr`` (N, 3, rad/s; trapezoidal rate, exact rotation per step);
+    NaN where a sample is not ``ok``, or time does not increase."""
+    out = np.full(starts.shape[0], np.nan)
+    for w in range(starts.shape[0]):
+        a = starts[w]
         if not ok[a]:
             continue
         qw, qx, qy, qz = 1.0, 0.0, 0.0, 0.0
@@ -102,11 +106,14 @@ def _held(
     return out
 
 
-def _stacked(unit: GaitUnit, sensor: str) -> NDArray[np.float64]:
-    """(N, 3) the sensor's x, y, z (a missing axis reads zero)."""
+def _stacked(unit: GaitUnit, sensor: str, at: NDArray[np.int64]) -> NDArray[np.float64]:
+    """(len(at), 3) the sensor's x, y, z at samples ``at`` (a missing axis reads zero)."""
     given = getattr(unit, sensor) or {}
-    zero = np.zeros(unit.n_samples)
-    return np.column_stack([np.asarray(given.get(a, zero), dtype=np.float64) for a in "xyz"])
+    out = np.zeros((at.shape[0], 3))
+    for k, axis in enumerate("xyz"):
+        if axis in given:
+            out[:, k] = np.asarray(given[axis], dtype=np.float64)[at]
+    return out
 
 
 def gravity_held(unit: GaitUnit) -> float:
@@ -116,14 +123,19 @@ def gravity_held(unit: GaitUnit) -> float:
     if not unit.has("gyr") or not unit.has("acc"):
         return float("nan")
     window = round(WINDOW_S * unit.fs)
-    hop = max(1, round(HOP_S * unit.fs))
-    if window < 2:
+    count = unit.n_samples // window if window >= 2 else 0
+    if count < MIN_WINDOWS:
         return float("nan")
-    gyr = np.deg2rad(_stacked(unit, "gyr"))
-    acc = _stacked(unit, "acc")
-    ok = np.asarray(unit.valid, dtype=bool) & np.isfinite(gyr).all(axis=1)
+    pick = np.unique(np.linspace(0, count - 1, min(count, MAX_WINDOWS)).round().astype(np.int64))
+    # only the picked windows' samples, one after the other (an hour's axes are not copied)
+    at = (pick[:, None] * window + np.arange(window)[None, :]).ravel()
+    gyr = np.deg2rad(_stacked(unit, "gyr", at))
+    acc = _stacked(unit, "acc", at)
+    ok = np.asarray(unit.valid, dtype=bool)[at] & np.isfinite(gyr).all(axis=1)
     ok &= np.isfinite(acc).all(axis=1)
-    held = _held(gyr, acc, np.asarray(unit.time, dtype=np.float64), ok, window, hop)
+    time = np.asarray(unit.time, dtype=np.float64)[at]
+    starts = np.arange(pick.shape[0], dtype=np.int64) * window
+    held = _held(gyr, acc, time, ok, starts, window)
     held = held[np.isfinite(held)]
     if held.shape[0] < MIN_WINDOWS:
         return float("nan")
@@ -132,10 +144,13 @@ def gravity_held(unit: GaitUnit) -> float:
 
 def gravity_not_held(unit: GaitUnit) -> str | None:
     """A note when the unit's gyroscope keeps less than :data:`MIN_GRAVITY_HELD_G` of
-    gravity (:func:`gravity_held`), else None: ``Right Shank: its gyroscope turns its
+    gravity (:func:`gravity_held`; a unit of :data:`UNCHECKED_SEGMENTS` is not checked),
+    else None: ``Right Shank: its gyroscope turns its
     accelerometer's readings away from gravity (over 4 s they keep 0.33 g of 1 g; a right
     gyroscope keeps about 1 g): is the gyroscope's range right in the device description? Its
     gyroscope is not used``."""
+    if unit.segment in UNCHECKED_SEGMENTS:
+        return None
     held = gravity_held(unit)
     if not held < MIN_GRAVITY_HELD_G:
         return None
