@@ -43,8 +43,12 @@ def _foot_walk(
         fc.append(t0)
         ic.append(t0 + 0.46)
     noise = np.random.default_rng(1).normal(0.0, 0.5, (5, t.shape[0]))  # sensor noise
+    # gravity as the foot's accelerometer reads it while it pitches by the integrated rate
+    # (its gyroscope and accelerometer agree on the rotation)
+    pitch = np.deg2rad(np.concatenate(([0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) / FS))))
     unit = GaitUnit("right_foot", "Right Foot", "right", "foot", FS, t,
-                    acc={"x": noise[0] / 1000, "y": noise[1] / 1000, "z": noise[2] / 1000 - 1.0},
+                    acc={"x": noise[0] / 1000 + np.sin(pitch), "y": noise[1] / 1000,
+                         "z": noise[2] / 1000 - np.cos(pitch)},
                     gyr={"x": noise[3], "y": rate, "z": noise[4]})  # fmt: skip
     return unit, np.array(ic), np.array(fc)
 
@@ -294,3 +298,99 @@ def test_trapezoid_cumulative_equals_numpy_cumsum_bit_for_bit() -> None:
         got = trapezoid_cumulative(x, t)
         np.testing.assert_array_equal(got, want)
         assert np.array_equal(np.signbit(got), np.signbit(want))
+
+
+def test_a_stride_dropped_for_its_length_drops_its_whole_trajectory() -> None:
+    """A simulated ECnsole walk whose left foot's accelerometer reads a 6 g push forward then
+    a 6 g pull back inside one swing (the velocity is back to zero at the next mid-stance, so
+    the zero-velocity update cannot see it: the sensor "travels" about 2.35 m more). That
+    stride's length leaves what walking can do and is not reported; its foot clearance,
+    turning angle and lateral excursion come from the same integration and are not reported
+    either (the note says so), while its foot pitch (the sagittal rate alone) and every other
+    stride keep the values of the clean recording."""
+    import dataclasses
+
+    from gaitscope.gait import units_from_result
+    from gaitscope.simulate import simulate
+
+    units = units_from_result(process(simulate("ecnsole", 40.0, seed=1).recording()))
+    clean = analyse_units(units, GaitConfig().resolve())
+    st = clean.strides
+    k = int(np.flatnonzero(st["side"] == "left")[5])
+    foot = units["left_foot"]
+    swing = np.flatnonzero((foot.time > st["fc_s"][k]) & (foot.time < st["next_ic_s"][k]))
+    half = swing.shape[0] // 2
+    assert half >= 3  # 0.15 s at 20 Hz each way
+    acc = {a: np.array(v, copy=True) for a, v in (foot.acc or {}).items()}
+    acc["x"][swing[:half]] += 6.0
+    acc["x"][swing[half : 2 * half]] -= 6.0
+    burst = analyse_units({**units, "left_foot": dataclasses.replace(foot, acc=acc)},
+                          GaitConfig().resolve())  # fmt: skip
+    sb = burst.strides
+    np.testing.assert_array_equal(sb["ic_s"], st["ic_s"])  # the events do not use the acc
+    trajectory = ("stride_length", "gait_speed", "foot_clearance", "turning_angle",
+                  "lateral_excursion")  # fmt: skip
+    assert all(np.isfinite(st[c][k]) for c in trajectory)
+    assert all(np.isnan(sb[c][k]) for c in trajectory)
+    others = np.arange(len(st)) != k
+    for column in (*trajectory, "foot_strike_angle", "toe_off_angle"):
+        np.testing.assert_array_equal(sb[column][others], st[column][others])
+    for column in ("foot_strike_angle", "toe_off_angle"):
+        assert sb[column][k] == st[column][k]
+    assert ("Left Foot: 1 stride with a stride length outside 0.05–3 m (not possible in walking)"
+            " is not reported; its foot clearance, turning angle and lateral excursion (the same"
+            " integration) are not reported either") in burst.warnings  # fmt: skip
+
+
+def _foot_turns(unit: GaitUnit) -> list:
+    info = get_algorithm("foot_heading_turns")
+    return info.run(unit, info.validate({}))  # type: ignore[no-any-return]
+
+
+def test_gaitmap_a_foot_s_turn_spans_the_strides_its_angle_turned(data_dir: Path) -> None:
+    """Each foot of gaitmap's walk alone: a turn runs over the strides whose heading change
+    makes up its angle — the motion capture's strides of that foot (mid-stance to mid-stance,
+    heel → toe heading) lying inside the turn turn by its angle within 15° (the first turn;
+    the second ends after the motion capture) — and its mean rate (angle over duration) is at
+    most its fastest stride's (the right foot's second turn ended 0.40 s after its start,
+    at its stride's mid-swing, while its 161° were turned over the 2.49 s to the next
+    mid-stance: 399 °/s on average, its one stride 65 °/s)."""
+    from gaitscope.gait import units_from_result
+    from tests.gait.foot_datasets import gaitmap_strides, read_gaitmap
+
+    require(data_dir / "gait" / "gaitmap" / "example_data" / "imu_sample.csv")
+    units, refs = units_from_result(process(read_gaitmap())), gaitmap_strides()
+    end_ref = max(r.end_s for r in refs)
+    for side in ("left", "right"):
+        turns = _foot_turns(units[f"{side}_foot"])
+        assert len(turns) == 2
+        for turn in turns:
+            mean_rate = abs(turn.angle_deg) / (turn.end_s - turn.start_s)
+            assert mean_rate <= turn.peak_rate_dps * (1 + 1e-9), (side, turn)
+            if turn.end_s > end_ref:
+                continue
+            lo, hi = turn.start_s - 0.3, turn.end_s + 0.3
+            inside = [r.heading_deg for r in refs
+                      if r.side == side and r.start_s >= lo and r.end_s <= hi]  # fmt: skip
+            assert inside, (side, turn)
+            assert abs(sum(inside) - turn.angle_deg) <= 15.0, (side, turn, inside)
+
+
+def test_a_simulated_foot_turn_spans_its_heading_change() -> None:
+    """The simulated ECnsole walker's two 180° turns, each foot alone: the foot's true heading
+    (the simulator's yaw) changes between the turn's start and end by the turn's angle within
+    10° (ending at the last turning stride's mid-swing it had turned 69–133° of 167–178°)."""
+    from gaitscope.gait import units_from_result
+    from gaitscope.simulate import simulate
+
+    sim = simulate("ecnsole", 40.0, seed=1)
+    units = units_from_result(process(sim.recording()))
+    time = sim.recording().time
+    for unit in ("left_foot", "right_foot"):
+        yaw = np.rad2deg(np.unwrap(np.deg2rad(np.asarray(sim.truth.angles[unit]["yaw"]))))
+        turns = _foot_turns(units[unit])
+        assert len(turns) == 2
+        for turn in turns:
+            start, end = np.interp([turn.start_s, turn.end_s], time, yaw)
+            assert abs(turn.angle_deg) > 150.0
+            assert abs((end - start) - turn.angle_deg) <= 10.0, (unit, turn, end - start)

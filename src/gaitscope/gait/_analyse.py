@@ -44,6 +44,7 @@ from gaitscope.gait._types import (
 )
 from gaitscope.gait._value_catalogue import parameter_decimals
 from gaitscope.gait.episodes._walked_through import drop_walked_through
+from gaitscope.gait.parameters._gravity_held import gravity_not_held
 from gaitscope.gait.parameters._plausible import implausible_rate, plausible_turns
 
 if TYPE_CHECKING:
@@ -206,15 +207,23 @@ def _submit_episodes(
 
 
 def _mark_turning(strides: StrideFrame, turns: list[Turn], units: Mapping[str, GaitUnit]) -> None:
-    """Strides overlapping a turn turn; a turn seen by one foot's unit marks that foot's."""
+    """Strides overlapping a turn turn; a turn seen by one foot's unit marks that foot's
+    strides whose next contact falls inside it (start < next contact <= end: the strides
+    whose mid-stance-to-mid-stance heading makes up its angle, not the one whose loading
+    phase its last mid-stance ends)."""
     groups: dict[str, list[Turn]] = {}
     for turn in turns:
         side = units[turn.unit].side if turn.unit in units else "center"
         groups.setdefault(side if side in SIDES else "", []).append(turn)
     for side, group in groups.items():
-        hit = overlaps_any(strides.ic, strides.next_ic, np.array([t.start_s for t in group]),
-                           np.array([t.end_s for t in group]))  # fmt: skip
-        strides.turning[hit & ((strides.side == side) if side else True)] = True
+        starts = np.array([t.start_s for t in group])
+        ends = np.array([t.end_s for t in group])
+        if side:
+            nxt = strides.next_ic
+            hit = overlaps_any(nxt, nxt, starts, ends) | np.isin(nxt, ends)
+            strides.turning[hit & (strides.side == side)] = True
+        else:
+            strides.turning[overlaps_any(strides.ic, strides.next_ic, starts, ends)] = True
 
 
 def overlaps_any(
@@ -342,12 +351,15 @@ def _median_duration(
 def _without_implausible_gyroscopes(
     units: Mapping[str, GaitUnit], warnings: list[str]
 ) -> Mapping[str, GaitUnit]:
-    """``units`` with every gyroscope whose rates no walking gives dropped, the reason added
-    to ``warnings`` (its unit's algorithms that need it do not run: no value, not a wrong
-    one)."""
+    """``units`` with every gyroscope whose rates no walking gives, or whose rotation does not
+    keep its accelerometer's gravity still (a wrong scale under any rate limit), dropped, the
+    reason added to ``warnings`` (its unit's algorithms that need it do not run: no value,
+    not a wrong one)."""
     out = dict(units)
     for name, unit in units.items():
         note = implausible_rate(unit.label, dict(unit.gyr) if unit.gyr else None)
+        if note is None:
+            note = gravity_not_held(unit)
         if note is not None:
             warnings.append(note)
             # its orientation integrated the same rates: its angles go too
@@ -357,8 +369,9 @@ def _without_implausible_gyroscopes(
 
 def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
     """Gait analysis of prepared :class:`GaitUnit` inputs with a resolved plan (a unit whose
-    gyroscope reads rates no walking gives has it left out:
-    :func:`~gaitscope.gait.parameters._plausible.implausible_rate`)."""
+    gyroscope reads rates no walking gives, or disagrees with its accelerometer, has it left
+    out: :func:`~gaitscope.gait.parameters._plausible.implausible_rate`,
+    :func:`~gaitscope.gait.parameters._gravity_held.gravity_not_held`)."""
     warnings: list[str] = [w for u in units.values() for w in u.warnings]
     units = _without_implausible_gyroscopes(units, warnings)
     workers = max_threads(4)
