@@ -313,14 +313,15 @@ def test_a_stride_dropped_for_its_length_drops_its_whole_trajectory() -> None:
     from gaitscope.gait import units_from_result
     from gaitscope.simulate import simulate
 
-    units = units_from_result(process(simulate("ecnsole", 40.0, seed=1).recording()))
+    # at 100 Hz: below it no foot trajectory is reported at all (test_foot_rate.py)
+    units = units_from_result(process(simulate("ecnsole", 40.0, seed=1, fs_hz=100.0).recording()))
     clean = analyse_units(units, GaitConfig().resolve())
     st = clean.strides
     k = int(np.flatnonzero(st["side"] == "left")[5])
     foot = units["left_foot"]
     swing = np.flatnonzero((foot.time > st["fc_s"][k]) & (foot.time < st["next_ic_s"][k]))
     half = swing.shape[0] // 2
-    assert half >= 3  # 0.15 s at 20 Hz each way
+    assert half >= 10  # 0.1 s or more each way
     acc = {a: np.array(v, copy=True) for a, v in (foot.acc or {}).items()}
     acc["x"][swing[:half]] += 6.0
     acc["x"][swing[half : 2 * half]] -= 6.0
