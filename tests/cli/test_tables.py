@@ -137,7 +137,11 @@ def test_gait_summary_leaves_out_a_cv_and_si_that_mean_nothing(data_dir: Path) -
     assert by_label["Turning angle"][5:] == ["—", "—"]
     assert "Arm swing" not in by_label  # insoles have no arm units: not measured, not listed
     toe_off = by_label["Toe-off angle"]
-    assert float(toe_off[5]) > 10 and float(toe_off[6]) < 0  # left −32, right −27 deg
+    left, right = (float(side.split(" ± ")[0]) for side in toe_off[2:4])
+    assert left < right < 0  # left −32, right −27 deg: the right side's mean is the larger
+    # its SI has the sign of R − L (it read −18.9 % over 0.5 (R + L) < 0)
+    assert float(toe_off[5]) > 10 and float(toe_off[6]) > 0
+    assert float(toe_off[6]) == pytest.approx(100 * (right - left) / (0.5 * -(left + right)), abs=1)
 
 
 def test_gait_prints_the_freezing_episodes(tmp_path: Path) -> None:

@@ -66,6 +66,30 @@ DROPPED = {
 }
 
 
+#: Summary values changed on purpose since the reference (issue 14 §2), recomputed here from
+#: the reference's own side means by their new definitions: the symmetry index is over the
+#: side means' magnitudes, 100 (R - L) / (0.5 (|R| + |L|)), so that it keeps the sign of R - L
+#: for negative means (it was over 0.5 (R + L)).
+SUMMARY_REDEFINED = ("symmetry_index_pct",)
+
+
+def _redefine_summary(expected: dict[str, Any]) -> dict[str, Any]:
+    """The reference with the summary values of :data:`SUMMARY_REDEFINED` recomputed from its
+    side means (a copy)."""
+    out = json.loads(json.dumps(expected))
+    summary = {k: v["values"] for k, v in out["tables"]["summary"].items()}
+    for k, side in enumerate(summary["side"]):
+        if side != "both" or summary["symmetry_index_pct"][k] is None:
+            continue
+        left, right = summary["mean"][k - 2], summary["mean"][k - 1]
+        assert summary["side"][k - 2 : k] == ["left", "right"]
+        if math.isfinite(summary["symmetry_index_pct"][k]):
+            summary["symmetry_index_pct"][k] = (
+                100.0 * (right - left) / (0.5 * (abs(right) + abs(left)))
+            )
+    return out
+
+
 def _same(a: Any, b: Any) -> bool:
     if isinstance(a, float) and isinstance(b, float):
         return math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-12) or (math.isnan(a) and math.isnan(b))
@@ -100,7 +124,7 @@ def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
     makers = cases(OLD_BEHAVIOUR)
     if name not in makers:
         pytest.skip(f"{name}: its recording is not in $GAITSCOPE_DATA")
-    expected = REFERENCE["cases"][name]
+    expected = _redefine_summary(REFERENCE["cases"][name])
     if name in MERGED_TURNS:
         expected = _merge_turns(expected, MERGED_TURNS[name])
     rec, result = makers[name]()

@@ -34,6 +34,26 @@ def test_summary_statistics_and_symmetry_index() -> None:
     assert symmetry(2.0, 2.0) == (0.0, 1.0)
 
 
+def test_symmetry_index_of_negative_means_has_the_sign_of_right_minus_left() -> None:
+    """gw02.csv's toe-off angle, L -32.3 deg and R -26.7 deg: the right side's mean is the
+    larger, so the index is positive (it was -18.9 %, over 0.5 (R + L) < 0)."""
+    side = np.array(["left", "left", "right", "right"])
+    values = {"toe_off_angle": np.array([-32.0, -32.6, -26.5, -26.9])}
+    t = summarise(
+        values, {"toe_off_angle": "Toe-off angle"}, {"toe_off_angle": "deg"}, side,
+        np.ones(4, dtype=bool), ["toe_off_angle"],
+    )  # fmt: skip
+    both = next(r for r in t.rows() if r["side"] == "both")
+    left, right = np.mean([-32.0, -32.6]), np.mean([-26.5, -26.9])
+    assert right > left
+    assert both["symmetry_index_pct"] == pytest.approx(100 * 5.6 / 29.5)
+    assert both["symmetry_index_pct"] == pytest.approx(100 * (right - left) / (0.5 * 59.0))
+    assert both["symmetry_ratio"] == pytest.approx(26.7 / 32.3)
+    # the index is antisymmetric in the sides, and the same for positive means
+    assert symmetry(-32.3, -26.7)[0] == pytest.approx(-100 * 5.6 / 29.5)
+    assert symmetry(32.3, 26.7)[0] == pytest.approx(100 * 5.6 / 29.5)
+
+
 def test_summary_statistics_are_numpys_to_the_last_bit() -> None:
     from gaitscope.gait._summary import _stats
 

@@ -38,7 +38,8 @@ def test_summary_numbers_are_the_stride_tables(walk: Session, parameter: str) ->
         np.mean(_measured(walk, parameter, "right")),
         np.mean(_measured(walk, parameter, "left")),
     )
-    assert row.symmetry_index_pct == pytest.approx(100 * (r - le) / (0.5 * (r + le)), rel=1e-9)
+    si = 100 * (r - le) / (0.5 * (abs(r) + abs(le)))
+    assert row.symmetry_index_pct == pytest.approx(si, rel=1e-9)
     assert row.symmetry_ratio == pytest.approx(r / le, rel=1e-12)
     assert row.unit == walk.gait.parameters[parameter].unit
 

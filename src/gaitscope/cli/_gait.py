@@ -58,7 +58,7 @@ def _print_summary(result: GaitResult) -> None:
         print_table(["parameter", "unit", "left", "right", "both", "CV %", "SI %"], rows)
         console.print(
             "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: "
-            f"symmetry index 100·(R − L)/(0.5·(R + L)); {MISSING}: not measured, or a mean "
+            f"symmetry index 100·(R − L)/(0.5·(|R| + |L|)); {MISSING}: not measured, or a mean "
             "within one SD of zero (CV and SI mean nothing there); parameters no stride "
             "measured are not listed.",
             highlight=False,

@@ -5,8 +5,9 @@ turning strides stay in the stride table. For each parameter and side (``left``,
 ``both``): number of strides, mean, standard deviation (ddof 1), coefficient of variation
 (CV = 100·SD/|mean| %) and median. The ``both`` rows carry the asymmetry of the side means:
 
-* symmetry index SI = 100·(R − L) / (0.5·(R + L)) % (Robinson et al. 1987), signed: positive
-  when the right side's mean is larger; 0 is perfect symmetry;
+* symmetry index SI = 100·(R − L) / (0.5·(|R| + |L|)) % (Robinson et al. 1987, over the
+  magnitudes so that a parameter of negative values, a toe-off angle, keeps the sign of R − L),
+  signed: positive when the right side's mean is larger; 0 is perfect symmetry;
 * symmetry ratio = R / L (1 is perfect symmetry).
 """
 
@@ -21,6 +22,8 @@ from gaitscope.gait._display import RATIO
 from gaitscope.gait._table import Table
 from gaitscope.gait._types import FloatArray
 
+#: The symmetry index's formula, as the summary's description, the CLI and the report state it.
+SI_FORMULA = "100*(R - L)/(0.5*(|R| + |L|))"
 SUMMARY_COLUMNS = [
     "parameter", "label", "unit", "side", "n", "mean", "sd", "cv_pct", "median",
     "symmetry_index_pct", "symmetry_ratio",
@@ -37,7 +40,7 @@ SUMMARY_DESCRIPTIONS = {
     "n": "Measured straight-walking strides (not excluded, not turning).",
     "sd": "Standard deviation (ddof 1), in the parameter's unit.",
     "cv_pct": "Coefficient of variation 100*SD/|mean|.",
-    "symmetry_index_pct": "Robinson symmetry index 100*(R - L)/(0.5*(R + L)) of the side means "
+    "symmetry_index_pct": f"Robinson symmetry index {SI_FORMULA} of the side means "
     "(positive: right larger); on the 'both' rows.",
     "symmetry_ratio": "Ratio of the side means R/L; on the 'both' rows.",
 }
@@ -67,10 +70,12 @@ def _stats(x: FloatArray) -> tuple[int, float, float, float, float]:
 
 
 def symmetry(right: float, left: float) -> tuple[float, float]:
-    """(symmetry index %, ratio R/L) of two side means (NaN when undefined)."""
+    """(symmetry index %, ratio R/L) of two side means (NaN when undefined): the index over
+    the means' magnitudes, so its sign is that of R − L (positive: right larger) for negative
+    means too (a toe-off angle of L −32.3°, R −26.7° is +18.9 %, not −18.9 %)."""
     if not (np.isfinite(right) and np.isfinite(left)):
         return np.nan, np.nan
-    half = 0.5 * (right + left)
+    half = 0.5 * (abs(right) + abs(left))
     si = 100.0 * (right - left) / half if half != 0 else np.nan
     ratio = right / left if left != 0 else np.nan
     return si, ratio
