@@ -69,8 +69,24 @@ DROPPED = {
 #: Summary values changed on purpose since the reference (issue 14 §2), recomputed here from
 #: the reference's own side means by their new definitions: the symmetry index is over the
 #: side means' magnitudes, 100 (R - L) / (0.5 (|R| + |L|)), so that it keeps the sign of R - L
-#: for negative means (it was over 0.5 (R + L)).
+#: for negative means (it was over 0.5 (R + L)); the arm-leg phase, an angle wrapped to +-180
+#: deg, has circular statistics (circular mean, SD sqrt(-2 ln R), the median about the mean;
+#: no CV, SI or ratio), recomputed from the reference's stride table by complex numbers.
 SUMMARY_REDEFINED = ("symmetry_index_pct",)
+CIRCULAR = ("arm_leg_phase",)
+
+
+def _circular(x: list[float]) -> tuple[float, float, float]:
+    """(circular mean, circular SD, median about the mean) in degrees of the finite ``x``."""
+    a = np.array([v for v in x if v is not None and math.isfinite(v)])
+    if not a.shape[0]:
+        return math.nan, math.nan, math.nan
+    z = np.mean(np.exp(1j * np.deg2rad(a)))
+    mean = float(np.angle(z, deg=True))
+    offsets = np.angle(np.exp(1j * np.deg2rad(a - mean)), deg=True)
+    median = float(np.angle(np.exp(1j * np.deg2rad(mean + np.median(offsets))), deg=True))
+    sd = float(np.rad2deg(np.sqrt(-2 * np.log(abs(z))))) if a.shape[0] > 1 else math.nan
+    return mean, sd, median
 
 
 def _redefine_summary(expected: dict[str, Any]) -> dict[str, Any]:
@@ -78,7 +94,21 @@ def _redefine_summary(expected: dict[str, Any]) -> dict[str, Any]:
     side means (a copy)."""
     out = json.loads(json.dumps(expected))
     summary = {k: v["values"] for k, v in out["tables"]["summary"].items()}
+    strides = {k: v["values"] for k, v in out["tables"]["strides"].items()}
+    straight = [not (e or t) for e, t in zip(strides["excluded"], strides["turning"], strict=True)]
+    for k, (name, side) in enumerate(zip(summary["parameter"], summary["side"], strict=True)):
+        if name not in CIRCULAR:
+            continue
+        x = [
+            v for v, s, use in zip(strides[name], strides["side"], straight, strict=True)
+            if use and side in (s, "both")
+        ]  # fmt: skip
+        summary["mean"][k], summary["sd"][k], summary["median"][k] = _circular(x)
+        for column in ("cv_pct", "symmetry_index_pct", "symmetry_ratio"):
+            summary[column][k] = math.nan
     for k, side in enumerate(summary["side"]):
+        if summary["parameter"][k] in CIRCULAR:
+            continue
         if side != "both" or summary["symmetry_index_pct"][k] is None:
             continue
         left, right = summary["mean"][k - 2], summary["mean"][k - 1]

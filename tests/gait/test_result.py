@@ -54,6 +54,54 @@ def test_symmetry_index_of_negative_means_has_the_sign_of_right_minus_left() -> 
     assert symmetry(32.3, 26.7)[0] == pytest.approx(100 * 5.6 / 29.5)
 
 
+def _circular(x: np.ndarray) -> tuple[float, float, float]:
+    """(circular mean, circular SD, median about the mean) in degrees, by complex numbers."""
+    z = np.mean(np.exp(1j * np.deg2rad(x)))
+    mean = float(np.angle(z, deg=True))
+    offsets = np.angle(np.exp(1j * np.deg2rad(x - mean)), deg=True)
+    median = float(np.angle(np.exp(1j * np.deg2rad(mean + np.median(offsets))), deg=True))
+    return mean, float(np.rad2deg(np.sqrt(-2 * np.log(abs(z))))), median
+
+
+def test_a_phase_wrapped_to_180_degrees_has_circular_statistics() -> None:
+    """Arm-leg phases about +-180 deg (anti-phase): the linear mean of 176.4, -176.4,
+    172.8 ... was about 0 ("in phase") with an SD of some 180 deg; the circular mean is
+    about 180 deg, the circular SD a few degrees; CV and symmetry are not defined."""
+    left = [176.4, -176.4, 172.8, -178.2, 179.0]
+    right = [-175.0, 177.5, -179.5, 174.0]
+    side = np.array(["left"] * len(left) + ["right"] * len(right))
+    values = {"arm_leg_phase": np.array(left + right), "arm_swing": np.array(left + right)}
+    t = summarise(
+        values, {}, {"arm_leg_phase": "deg", "arm_swing": "deg"}, side,
+        np.ones(side.shape[0], dtype=bool), ["arm_leg_phase", "arm_swing"],
+        circular={"arm_leg_phase"},
+    )  # fmt: skip
+    rows = {(r["parameter"], r["side"]): r for r in t.rows()}
+    for name, x in (("left", left), ("right", right), ("both", left + right)):
+        row = rows[("arm_leg_phase", name)]
+        mean, sd, median = _circular(np.array(x))
+        assert row["n"] == len(x)
+        assert row["mean"] == pytest.approx(mean, rel=1e-12)
+        assert row["sd"] == pytest.approx(sd, rel=1e-9) and 1.0 < row["sd"] < 5.0
+        assert row["median"] == pytest.approx(median, rel=1e-12)
+        assert abs(row["mean"]) > 176.0  # anti-phase, not the linear mean's ~0
+        assert row["cv_pct"] is None
+    assert rows[("arm_leg_phase", "both")]["symmetry_index_pct"] is None
+    assert rows[("arm_leg_phase", "both")]["symmetry_ratio"] is None
+    # the same numbers in a column not declared circular keep the linear statistics
+    assert rows[("arm_swing", "left")]["mean"] == pytest.approx(np.mean(left))
+    assert rows[("arm_swing", "left")]["sd"] > 100.0
+    # hand-made: 170 and -170 deg are 180 deg apart by 20 deg; their circular mean is 180
+    two = summarise(
+        {"p": np.array([170.0, -170.0])}, {}, {}, np.array(["left", "left"]),
+        np.ones(2, dtype=bool), ["p"], circular={"p"},
+    )  # fmt: skip
+    first = next(iter(two.rows()))
+    assert abs(first["mean"]) == pytest.approx(180.0)
+    # R = cos 10 deg: SD = sqrt(-2 ln cos 10 deg) rad
+    assert first["sd"] == pytest.approx(np.degrees(np.sqrt(-2 * np.log(np.cos(np.radians(10))))))
+
+
 def test_summary_statistics_are_numpys_to_the_last_bit() -> None:
     from gaitscope.gait._summary import _stats
 
@@ -84,6 +132,15 @@ def test_summary_table_of_a_walk_matches_numpy_row_by_row(walk_gait: GaitResult)
         x = np.asarray(st[name])[rows]
         x = x[np.isfinite(x)]
         assert t["n"][k] == x.shape[0], (name, side)
+        if walk_gait.parameters[name].circular:  # the arm-leg phase: circular statistics
+            assert name == "arm_leg_phase" and x.shape[0] > 10
+            mean, sd, median = _circular(x)
+            assert t["mean"][k] == pytest.approx(mean, rel=1e-12), (name, side)
+            assert t["sd"][k] == pytest.approx(sd, rel=1e-9), (name, side)
+            assert t["median"][k] == pytest.approx(median, rel=1e-12), (name, side)
+            assert np.isnan(t["cv_pct"][k]) and np.isnan(t["symmetry_index_pct"][k])
+            assert np.isnan(t["symmetry_ratio"][k])
+            continue
         if x.shape[0]:
             assert t["mean"][k] == np.mean(x) and t["median"][k] == np.median(x), (name, side)
         if x.shape[0] > 1:

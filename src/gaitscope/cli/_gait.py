@@ -59,8 +59,9 @@ def _print_summary(result: GaitResult) -> None:
         console.print(
             "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: "
             f"symmetry index 100·(R − L)/(0.5·(|R| + |L|)); {MISSING}: not measured, or a mean "
-            "within one SD of zero (CV and SI mean nothing there); parameters no stride "
-            "measured are not listed.",
+            "within one SD of zero (CV and SI mean nothing there), or not defined (an angle "
+            "wrapped to ±180°, the arm-leg phase: its circular mean ± SD); parameters no "
+            "stride measured are not listed.",
             highlight=False,
         )
     console.print(overall, highlight=False)

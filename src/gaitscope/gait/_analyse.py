@@ -440,8 +440,9 @@ def _analyse_events(
                 algorithm = f"{info.name}+{parameters[col.name].algorithm}"
             values[col.name], labels[col.name], col_units[col.name] = v, col.label, col.unit
             parameters[col.name] = ParameterInfo(
-                col.name, col.label, col.unit, algorithm, dict(params), col.description
-            )
+                col.name, col.label, col.unit, algorithm, dict(params), col.description,
+                col.circular,
+            )  # fmt: skip
         for cyc in output.cycles:
             keep = measured[cyc.stride]
             cycles[cyc.id] = CycleSet(
@@ -473,6 +474,7 @@ def _analyse_events(
         {k: parameter_decimals(k, u) for k, u in col_units.items()},
     )  # fmt: skip
     straight = measured & ~strides.turning
+    circular = {k for k, p in parameters.items() if p.circular}
     every = {**events, **{(s.events.unit, s.events.algorithm): s.events for s in sources.values()}}
     used = {s.label for s in sources.values()}
 
@@ -486,7 +488,7 @@ def _analyse_events(
             "bouts": lambda: bouts_table(strides, bouts, values, steps),
             "turns": lambda: turns_table(turns),
             "summary": lambda: summarise(
-                values, labels, col_units, strides.side, straight, list(values)
+                values, labels, col_units, strides.side, straight, list(values), circular
             ),
             "overall": overall,
             "episodes": lambda: episodes_table(episodes),

@@ -25,6 +25,8 @@ class ParameterInfo:
         The estimator's validated parameters.
     description
         How it is defined (events it is measured between, model used).
+    circular
+        Whether it is an angle wrapped to ±180° (circular statistics in the summary).
     """
 
     name: str
@@ -33,6 +35,7 @@ class ParameterInfo:
     algorithm: str
     params: dict[str, Any] = field(default_factory=dict)
     description: str = ""
+    circular: bool = False
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON types."""

@@ -9,12 +9,20 @@ turning strides stay in the stride table. For each parameter and side (``left``,
   magnitudes so that a parameter of negative values, a toe-off angle, keeps the sign of R − L),
   signed: positive when the right side's mean is larger; 0 is perfect symmetry;
 * symmetry ratio = R / L (1 is perfect symmetry).
+
+A ``circular`` parameter (an angle wrapped to ±180°, the arm–leg phase) has circular
+statistics in degrees (Mardia & Jupp 2000): the circular mean atan2(mean sin θ, mean cos θ),
+the circular SD √(−2 ln R̄) of the mean resultant length R̄, and the median of the angles
+unwrapped about the circular mean (within ±180° of it); its CV, symmetry index and ratio are
+not defined (NaN): a share of a mean angle, or a ratio of two, depends on where the circle is
+cut (phases of 176.4°, −176.4°, 172.8° … had a linear mean of −0.2 ± 186.5°, "in phase", for
+a circular mean of 179.8°, anti-phase).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 
 import numpy as np
 
@@ -38,11 +46,15 @@ SUMMARY_DECIMALS: dict[str, int | None] = {
 SUMMARY_SIDES = ("left", "right", "both")
 SUMMARY_DESCRIPTIONS = {
     "n": "Measured straight-walking strides (not excluded, not turning).",
-    "sd": "Standard deviation (ddof 1), in the parameter's unit.",
-    "cv_pct": "Coefficient of variation 100*SD/|mean|.",
+    "mean": "Mean, in the parameter's unit (an angle wrapped to +-180 deg, the arm-leg "
+    "phase: its circular mean).",
+    "sd": "Standard deviation (ddof 1), in the parameter's unit (an angle wrapped to +-180 "
+    "deg: its circular SD sqrt(-2 ln R), R the mean resultant length).",
+    "cv_pct": "Coefficient of variation 100*SD/|mean| (none for an angle wrapped to +-180 deg).",
     "symmetry_index_pct": f"Robinson symmetry index {SI_FORMULA} of the side means "
-    "(positive: right larger); on the 'both' rows.",
-    "symmetry_ratio": "Ratio of the side means R/L; on the 'both' rows.",
+    "(positive: right larger); on the 'both' rows (none for an angle wrapped to +-180 deg).",
+    "symmetry_ratio": "Ratio of the side means R/L; on the 'both' rows (none for an angle "
+    "wrapped to +-180 deg).",
 }
 
 
@@ -69,6 +81,26 @@ def _stats(x: FloatArray) -> tuple[int, float, float, float, float]:
     return int(n), mean, sd, cv, median
 
 
+def _circular_stats(x: FloatArray) -> tuple[int, float, float, float, float]:
+    """(n, circular mean, circular SD, NaN, median) in degrees of the finite angles of ``x``
+    (degrees; module docstring); the mean NaN where the angles cancel (R̄ = 0), the SD NaN
+    with one angle (as the linear SD's ddof 1)."""
+    x = x[np.isfinite(x)]
+    n = x.shape[0]
+    if n == 0:
+        return 0, np.nan, np.nan, np.nan, np.nan
+    rad = np.deg2rad(x)
+    c, s = float(np.cos(rad).sum() / n), float(np.sin(rad).sum() / n)
+    resultant = math.hypot(c, s)
+    if resultant < 1e-12:
+        return int(n), np.nan, np.nan, np.nan, np.nan
+    mean = math.degrees(math.atan2(s, c))
+    sd = math.degrees(math.sqrt(-2.0 * math.log(min(resultant, 1.0)))) if n > 1 else np.nan
+    about = (x - mean + 180.0) % 360.0 - 180.0  # each angle's offset from the mean, ±180°
+    median = (float(np.median(about)) + mean + 180.0) % 360.0 - 180.0
+    return int(n), mean, sd, np.nan, median
+
+
 def symmetry(right: float, left: float) -> tuple[float, float]:
     """(symmetry index %, ratio R/L) of two side means (NaN when undefined): the index over
     the means' magnitudes, so its sign is that of R − L (positive: right larger) for negative
@@ -88,8 +120,11 @@ def summarise(
     side: np.ndarray,
     use: np.ndarray,
     order: Sequence[str],
+    circular: Collection[str] = (),
 ) -> Table:
-    """The summary table of the stride columns ``values`` over the rows ``use``.
+    """The summary table of the stride columns ``values`` over the rows ``use``; the columns
+    named in ``circular`` (angles wrapped to ±180°) with circular statistics and no CV or
+    symmetry.
 
     Built column by column (three rows per parameter: left, right, both)."""
     selected = {s: use if s == "both" else use & (side == s) for s in SUMMARY_SIDES}
@@ -97,8 +132,12 @@ def summarise(
     asym: list[float] = []
     for name in order:
         column = values[name]
-        per_side = [_stats(column[rows_s]) for rows_s in selected.values()]
-        si, ratio = symmetry(per_side[1][1], per_side[0][1])
+        if name in circular:
+            per_side = [_circular_stats(column[rows_s]) for rows_s in selected.values()]
+            si, ratio = np.nan, np.nan
+        else:
+            per_side = [_stats(column[rows_s]) for rows_s in selected.values()]
+            si, ratio = symmetry(per_side[1][1], per_side[0][1])
         stats.extend(per_side)
         asym.extend((np.nan, np.nan, si, np.nan, np.nan, ratio))
     names = [name for name in order for _ in selected]

@@ -353,6 +353,8 @@ class StrideColumn:
     """One per-stride parameter an estimator adds to the stride table.
 
     ``values`` has one entry per stride row (NaN where the estimator could not measure it).
+    ``circular``: the values are an angle wrapped to ±180° (degrees), summarised by circular
+    statistics (circular mean and SD; no CV, no symmetry index: ``gaitscope.gait._summary``).
     """
 
     name: str
@@ -360,6 +362,7 @@ class StrideColumn:
     unit: str
     values: FloatArray
     description: str = ""
+    circular: bool = False
 
 
 @dataclass(frozen=True, eq=False)

@@ -67,9 +67,14 @@ def _subject_curves(gait: GaitResult) -> dict[str, tuple[str, np.ndarray, int]]:
 
 
 def _subject_parameters(gait: GaitResult) -> dict[str, tuple[str, str, float, int]]:
-    """Parameter → (label, unit, the subject's mean of both sides, strides)."""
+    """Parameter → (label, unit, the subject's mean of both sides, strides); none for a
+    circular parameter (an angle wrapped to ±180°: a linear mean of the subjects' circular
+    means would cut the circle where the summary does not)."""
     out = {}
     for row in gait.summary.rows():
+        info = gait.parameters.get(row["parameter"])
+        if info is not None and info.circular:
+            continue
         mean = row["mean"]
         if row["side"] == "both" and row["n"] > 0 and mean is not None and math.isfinite(mean):
             out[row["parameter"]] = (row["label"], row["unit"], float(mean), int(row["n"]))

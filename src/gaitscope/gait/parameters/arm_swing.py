@@ -6,8 +6,10 @@ contact to the next), the arm's sagittal rate (gyroscope Y, °/s) is integrated 
 drift removed (the arm is back where it started after one cycle); the swing range is the
 angle's peak-to-peak range (degrees; twice the amplitude of a sinusoidal swing). The
 arm–leg phase is when the arm is most forward, after the other foot's contact, as a share of
-the stride in degrees (0° in perfect coordination, wrapped to ±180°). The summary's symmetry
-index of ``arm_swing`` is the left–right asymmetry (a Parkinson's marker).
+the stride in degrees (0° in perfect coordination, wrapped to ±180°): a ``circular`` column,
+whose summary is the circular mean and SD (phases of 176° and −176° are about 180°, not 0°).
+The summary's symmetry index of ``arm_swing`` is the left–right asymmetry (a Parkinson's
+marker).
 """
 
 from __future__ import annotations
@@ -46,7 +48,8 @@ def arm_swing(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
                      "stride side's arm over the stride (drift-free integrated gyroscope Y)."),
         StrideColumn("arm_leg_phase", "Arm-leg phase", "deg", phase, "When the arm is most "
                      "forward after the other foot's contact, as a share of the stride (0 = in "
-                     "phase with the opposite leg)."),
+                     "phase with the opposite leg; an angle wrapped to +-180 deg, circular "
+                     "statistics).", circular=True),
     )  # fmt: skip
     return ParameterOutput(columns=columns, notes=tuple(notes))
 
