@@ -361,3 +361,52 @@ def test_a_pressure_only_foot_is_not_warned_about_its_missing_gyroscope(data_dir
     assert set(result.sources.values()) == {"pressure_insole@left_foot",
                                             "pressure_insole@right_foot"}  # fmt: skip
     assert not [w for w in result.warnings if "lacks" in w], result.warnings
+
+
+def _two_insoles(unit_name: str) -> gait.GaitResult:
+    """Two insoles in ``unit_name``, the left one reading half the right one's load."""
+    from dataclasses import replace
+
+    right, _, _ = _insole("right")
+    left, _, _ = _insole("left", offset=0.55)
+    left = replace(left, pressure={k: 0.5 * v for k, v in (left.pressure or {}).items()})
+    units = {
+        "right_foot": replace(right, pressure_unit=unit_name),
+        "left_foot": replace(left, pressure_unit=unit_name),
+    }
+    return analyse_units(units, GaitConfig().resolve())
+
+
+def test_peak_loads_in_raw_counts_of_two_insoles_have_no_symmetry() -> None:
+    """gw02.csv showed "Peak load, hallux 380.9 vs 87.7 counts, SI −125.2 %": two uncalibrated
+    insoles' counts are comparable within a cell, not between the insoles. In counts the peak
+    loads have no symmetry index or ratio (nor does the shown summary); in newtons they do,
+    and the timings of either keep theirs."""
+    for unit_name, has_symmetry in (("counts", False), ("N", True)):
+        result = _two_insoles(unit_name)
+        st = result.strides
+        use = ~np.asarray(st["excluded"]) & ~np.asarray(st["turning"])
+        rows = {(r["parameter"], r["side"]): r for r in result.summary.rows()}
+        lines = {line.parameter: line for line in gait.summary_lines(result.summary)}
+        for cell in POSITIONS:
+            name = f"peak_{cell}"
+            means = {
+                s: float(np.mean(np.asarray(st[name])[use & (np.asarray(st["side"]) == s)]))
+                for s in ("left", "right")
+            }
+            assert means["left"] == pytest.approx(0.5 * means["right"], rel=0.05)
+            both = rows[(name, "both")]
+            assert result.parameters[name].sides_comparable is has_symmetry
+            if has_symmetry:
+                r, lft = means["right"], means["left"]
+                assert both["symmetry_ratio"] == pytest.approx(r / lft, rel=1e-12)
+                assert both["symmetry_index_pct"] == pytest.approx(
+                    100 * (r - lft) / (0.5 * (r + lft)), rel=1e-9
+                )
+                assert lines[name].symmetry_index_pct is not None
+            else:
+                assert both["symmetry_index_pct"] is None and both["symmetry_ratio"] is None
+                assert lines[name].symmetry_index_pct is None
+                assert lines[name].symmetry_ratio is None
+            assert rows[(name, "left")]["mean"] == pytest.approx(means["left"], rel=1e-12)
+        assert rows[("heel_off_pct", "both")]["symmetry_ratio"] is not None

@@ -60,8 +60,8 @@ def _print_summary(result: GaitResult) -> None:
             "Mean ± SD over the measured straight-walking strides; CV of both sides; SI: "
             f"symmetry index 100·(R − L)/(0.5·(|R| + |L|)); {MISSING}: not measured, or a mean "
             "within one SD of zero (CV and SI mean nothing there), or not defined (an angle "
-            "wrapped to ±180°, the arm-leg phase: its circular mean ± SD); parameters no "
-            "stride measured are not listed.",
+            "wrapped to ±180°, the arm-leg phase: its circular mean ± SD; no SI for two "
+            "insoles' raw counts); parameters no stride measured are not listed.",
             highlight=False,
         )
     console.print(overall, highlight=False)

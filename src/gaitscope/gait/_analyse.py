@@ -441,7 +441,7 @@ def _analyse_events(
             values[col.name], labels[col.name], col_units[col.name] = v, col.label, col.unit
             parameters[col.name] = ParameterInfo(
                 col.name, col.label, col.unit, algorithm, dict(params), col.description,
-                col.circular,
+                col.circular, col.sides_comparable,
             )  # fmt: skip
         for cyc in output.cycles:
             keep = measured[cyc.stride]
@@ -475,6 +475,7 @@ def _analyse_events(
     )  # fmt: skip
     straight = measured & ~strides.turning
     circular = {k for k, p in parameters.items() if p.circular}
+    one_sided = {k for k, p in parameters.items() if not p.sides_comparable}
     every = {**events, **{(s.events.unit, s.events.algorithm): s.events for s in sources.values()}}
     used = {s.label for s in sources.values()}
 
@@ -488,7 +489,7 @@ def _analyse_events(
             "bouts": lambda: bouts_table(strides, bouts, values, steps),
             "turns": lambda: turns_table(turns),
             "summary": lambda: summarise(
-                values, labels, col_units, strides.side, straight, list(values), circular
+                values, labels, col_units, strides.side, straight, list(values), circular, one_sided
             ),
             "overall": overall,
             "episodes": lambda: episodes_table(episodes),

@@ -27,6 +27,9 @@ class ParameterInfo:
         How it is defined (events it is measured between, model used).
     circular
         Whether it is an angle wrapped to ±180° (circular statistics in the summary).
+    sides_comparable
+        Whether its left and right values are in one physical unit (False: an uncalibrated
+        sensor's raw counts; no symmetry index or ratio in the summary).
     """
 
     name: str
@@ -36,6 +39,7 @@ class ParameterInfo:
     params: dict[str, Any] = field(default_factory=dict)
     description: str = ""
     circular: bool = False
+    sides_comparable: bool = True
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON types."""

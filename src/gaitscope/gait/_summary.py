@@ -17,6 +17,11 @@ unwrapped about the circular mean (within ±180° of it); its CV, symmetry index
 not defined (NaN): a share of a mean angle, or a ratio of two, depends on where the circle is
 cut (phases of 176.4°, −176.4°, 172.8° … had a linear mean of −0.2 ± 186.5°, "in phase", for
 a circular mean of 179.8°, anti-phase).
+
+A parameter whose sides are not in one physical unit (``sides_comparable`` false: peak loads
+in the raw counts of two uncalibrated insoles, comparable within a cell, not between the
+insoles) has no symmetry index or ratio (NaN): gw02.csv's hallux read 380.9 vs 87.7 counts,
+"SI −125.2 %", an asymmetry of the sensors, not of the walker.
 """
 
 from __future__ import annotations
@@ -52,9 +57,10 @@ SUMMARY_DESCRIPTIONS = {
     "deg: its circular SD sqrt(-2 ln R), R the mean resultant length).",
     "cv_pct": "Coefficient of variation 100*SD/|mean| (none for an angle wrapped to +-180 deg).",
     "symmetry_index_pct": f"Robinson symmetry index {SI_FORMULA} of the side means "
-    "(positive: right larger); on the 'both' rows (none for an angle wrapped to +-180 deg).",
+    "(positive: right larger); on the 'both' rows (none for an angle wrapped to +-180 deg, "
+    "nor for raw sensor units such as counts).",
     "symmetry_ratio": "Ratio of the side means R/L; on the 'both' rows (none for an angle "
-    "wrapped to +-180 deg).",
+    "wrapped to +-180 deg, nor for raw sensor units such as counts).",
 }
 
 
@@ -121,10 +127,12 @@ def summarise(
     use: np.ndarray,
     order: Sequence[str],
     circular: Collection[str] = (),
+    incomparable: Collection[str] = (),
 ) -> Table:
     """The summary table of the stride columns ``values`` over the rows ``use``; the columns
     named in ``circular`` (angles wrapped to ±180°) with circular statistics and no CV or
-    symmetry.
+    symmetry, those in ``incomparable`` (each side in its own sensor's raw unit) with no
+    symmetry index or ratio.
 
     Built column by column (three rows per parameter: left, right, both)."""
     selected = {s: use if s == "both" else use & (side == s) for s in SUMMARY_SIDES}
@@ -137,7 +145,10 @@ def summarise(
             si, ratio = np.nan, np.nan
         else:
             per_side = [_stats(column[rows_s]) for rows_s in selected.values()]
-            si, ratio = symmetry(per_side[1][1], per_side[0][1])
+            si, ratio = (
+                (np.nan, np.nan) if name in incomparable
+                else symmetry(per_side[1][1], per_side[0][1])
+            )  # fmt: skip
         stats.extend(per_side)
         asym.extend((np.nan, np.nan, si, np.nan, np.nan, ratio))
     names = [name for name in order for _ in selected]

@@ -355,6 +355,8 @@ class StrideColumn:
     ``values`` has one entry per stride row (NaN where the estimator could not measure it).
     ``circular``: the values are an angle wrapped to ±180° (degrees), summarised by circular
     statistics (circular mean and SD; no CV, no symmetry index: ``gaitscope.gait._summary``).
+    ``sides_comparable``: False where the two sides' values are not in one physical unit (an
+    uncalibrated sensor's raw counts, each side's its own): no symmetry index or ratio.
     """
 
     name: str
@@ -363,6 +365,7 @@ class StrideColumn:
     values: FloatArray
     description: str = ""
     circular: bool = False
+    sides_comparable: bool = True
 
 
 @dataclass(frozen=True, eq=False)

@@ -15,7 +15,9 @@ _pressure_cells`) over a stride's stance (initial to final contact):
   of them (``cop_progression``) and its medio-lateral range (``cop_ml_range``). With four
   cells (ECnsole) the CoP is a coarse estimate: it moves between the cells' positions only;
 * **peak load** of every cell (the sensor's unit: N for force sensors, counts for raw
-  resistive cells);
+  resistive cells); in counts (or an unknown unit), or in different units on the two feet,
+  the two insoles' peak loads are not comparable (``sides_comparable`` false: no symmetry
+  index or ratio);
 * cycle-normalised curves (101 points, initial contact to the next) of every cell's load
   and of the CoP's forward position (NaN in swing).
 
@@ -63,6 +65,10 @@ PARAMS = (
         max=60.0, unit="s", help="Window of each cell's running unloaded level.",
     ),
 )  # fmt: skip
+
+#: Pressure units that are a sensor's own, not a physical quantity (an uncalibrated resistive
+#: cell's counts; an unknown unit): two insoles' values in them are not comparable.
+RAW_UNITS = frozenset({"counts", ""})
 
 #: Column name -> (label, unit or None for the sensor's, description).
 DESCRIBED: dict[str, tuple[str, str | None, str]] = {
@@ -161,6 +167,7 @@ def pressure_loading(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutpu
     n = len(st)
     cols: dict[str, FloatArray] = {}
     units: dict[str, str] = {}
+    side_units: set[str] = set()
     cycles: list[CycleSet] = []
     for side in ("left", "right"):
         unit = ctx.unit_for(side, "foot")
@@ -170,6 +177,7 @@ def pressure_loading(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutpu
         cells = cell_loads(unit, params["baseline_window_s"], unit.pressure_unit or "counts")
         if not cells.names:
             continue
+        side_units.add(cells.unit)
         values, side_cycles = _side(ctx, unit, cells, rows, params)
         for name, v in values.items():
             cols.setdefault(name, np.full(n, np.nan))[rows] = v
@@ -189,7 +197,11 @@ def pressure_loading(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutpu
                 units[name],
                 f"Largest load of the {cell} cell over the stance (above its baseline).",
             )
-        columns.append(StrideColumn(name, label, unit_name or "", v, text))
+        # peak loads of the two insoles: comparable in one physical unit only
+        physical = len(side_units) == 1 and not side_units & RAW_UNITS
+        comparable = name in DESCRIBED or physical
+        columns.append(StrideColumn(name, label, unit_name or "", v, text,
+                                    sides_comparable=comparable))  # fmt: skip
     return ParameterOutput(columns=tuple(columns), cycles=tuple(cycles))
 
 

@@ -82,7 +82,7 @@
 #if v.has_gait [
   == Parameters per side
   #summary(v.summary_core)
-  #muted[Statistics over the measured strides of straight walking (turning strides and strides not measured are left out). CV: coefficient of variation 100·SD/mean of both sides. SI: symmetry index 100·(R − L)/(0.5·(|R| + |L|)), positive when the right side's mean is larger; neither is shown for a mean within one SD of zero, nor for an angle wrapped to ±180° (the arm–leg phase: its circular mean ± SD). L/R n: strides measured per side. ▼/▲ (shaded): below/above the normative band.]
+  #muted[Statistics over the measured strides of straight walking (turning strides and strides not measured are left out). CV: coefficient of variation 100·SD/mean of both sides. SI: symmetry index 100·(R − L)/(0.5·(|R| + |L|)), positive when the right side's mean is larger; neither is shown for a mean within one SD of zero, nor for an angle wrapped to ±180° (the arm–leg phase: its circular mean ± SD); no SI for values in two sensors' raw units (insoles' counts). L/R n: strides measured per side. ▼/▲ (shaded): below/above the normative band.]
   #if v.summary_other.len() > 0 [
     == Other parameters
     #summary(v.summary_other)

@@ -101,7 +101,7 @@ export function GaitSummaryTable({
         Statistics over the measured strides of straight walking (turning and excluded strides are left out; they
         stay in the stride table). CV: {description(summary, "cv_pct")} SI: {description(summary, "symmetry_index_pct")} "—": not
         measured, or a mean within one SD of zero (CV and SI mean nothing there), or not defined (an angle wrapped to
-        ±180°, the arm–leg phase, has its circular mean ± SD and no CV or SI). Parameters no stride measured are not
+        ±180°, the arm–leg phase, has its circular mean ± SD and no CV or SI; two insoles' raw counts have no SI). Parameters no stride measured are not
         listed.
       </p>
     </div>
