@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -155,6 +156,31 @@ def test_summary_table_of_a_walk_matches_numpy_row_by_row(walk_gait: GaitResult)
                 assert t["symmetry_ratio"][k] == r / lft
         else:
             assert np.isnan(t["symmetry_index_pct"][k]) and np.isnan(t["symmetry_ratio"][k])
+
+
+def test_cycle_mean_and_sd_are_over_the_straight_strides_as_the_summary(
+    walk_gait: GaitResult,
+) -> None:
+    """The curves' mean ± SD leave the turning strides out, as the summary statistics and the
+    normative bands do (UNISS S002's right shank pitch max SD was 10.0 deg over every stride,
+    2.8 deg over the straight ones); every stride's curve stays in ``values``."""
+    st = walk_gait.strides
+    measured = ~np.asarray(st["excluded"], dtype=bool)
+    turning = np.asarray(st["turning"], dtype=bool)
+    seen_turns = False
+    for cycle in walk_gait.cycles.values():
+        rows = np.flatnonzero(measured & (np.asarray(st["side"]) == cycle.side))
+        assert list(cycle.stride) == list(rows)  # every measured stride, turning ones too
+        straight = ~turning[cycle.stride]
+        seen_turns |= bool((~straight).any())
+        x = cycle.values[straight]
+        assert cycle.n_straight == x.shape[0]
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            mean, sd = np.nanmean(x, axis=0), np.nanstd(x, axis=0, ddof=1)
+        np.testing.assert_allclose(cycle.mean, mean, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(cycle.sd, sd, rtol=1e-9, atol=1e-9)
+    assert seen_turns  # the walk's turns are in the curves' strides, out of their bands
 
 
 def test_cycles_are_101_points_from_contact_to_contact() -> None:

@@ -63,7 +63,12 @@ def test_every_summary_row_equals_gait_results(walk: Session) -> None:
 def test_curves_turns_bouts_are_the_gait_layers(walk: Session) -> None:
     model = build(walk.gait, walk.processed)
     knee = next(c for c in model.curves if c.id == "right/knee_flexion")
-    values = walk.gait.cycles["right/knee_flexion"].values
+    cycle = walk.gait.cycles["right/knee_flexion"]
+    # the band is over the straight-walking strides, as the summary (the stride table's rule)
+    straight = ~np.asarray(walk.gait.strides["turning"], dtype=bool)[cycle.stride]
+    assert 0 < straight.sum() < straight.shape[0]  # the walk turns: some strides are left out
+    values = cycle.values[straight]
+    assert cycle.values.shape[0] == straight.shape[0]  # every stride's curve is kept
     assert knee.n_strides == values.shape[0] and len(knee.mean) == 101
     np.testing.assert_allclose(np.array(knee.mean, float), values.mean(axis=0), rtol=1e-12)
     np.testing.assert_allclose(np.array(knee.sd, float), values.std(axis=0, ddof=1), rtol=1e-9)

@@ -143,11 +143,17 @@ def test_cycles_parameters_catalogue_and_warnings(client, walked, expected) -> N
     cycles = {c["id"]: c for c in client.get(f"/api/sessions/{sid}/gait/cycles").json()}
     shank = cycles["gait/right/shank_pitch_cycle"]
     want = expected.cycles["right/shank_pitch"]
-    assert shank["n"] == want.values.shape[0] and len(shank["percent"]) == 101
-    np.testing.assert_allclose(np.array(shank["mean"], dtype=float), want.mean)
+    # mean and n over the straight-walking strides (the summary's), every stride's curve kept
+    straight = ~np.asarray(expected.strides["turning"], dtype=bool)[want.stride]
+    assert shank["n"] == int(straight.sum()) <= want.values.shape[0]
+    assert len(shank["percent"]) == 101
+    np.testing.assert_allclose(
+        np.array(shank["mean"], dtype=float), want.values[straight].mean(axis=0), rtol=1e-12
+    )
     assert shank["unit"] == "deg" and shank["curves"] is None
     with_curves = client.get(f"/api/sessions/{sid}/gait/cycles?curves=true").json()
-    assert len(with_curves[0]["curves"]) == with_curves[0]["n"]
+    shank_curves = next(c for c in with_curves if c["id"] == "gait/right/shank_pitch_cycle")
+    assert len(shank_curves["curves"]) == want.values.shape[0]
     params = {p["name"]: p for p in client.get(f"/api/sessions/{sid}/gait/parameters").json()}
     assert params["stride_length"]["unit"] == "m"
     assert params["stride_length"]["algorithm"] == "shank_stride_length"

@@ -445,9 +445,10 @@ def _analyse_events(
             )  # fmt: skip
         for cyc in output.cycles:
             keep = measured[cyc.stride]
+            rows = cyc.stride[keep]
             cycles[cyc.id] = CycleSet(
-                cyc.name, cyc.side, cyc.label, cyc.unit, cyc.stride[keep], cyc.values[keep],
-                cyc.algorithm or info.name, dict(params),
+                cyc.name, cyc.side, cyc.label, cyc.unit, rows, cyc.values[keep],
+                cyc.algorithm or info.name, dict(params), strides.turning[rows].copy(),
             )  # fmt: skip
         warnings.extend(output.notes)
     episodes = [job.result() for job in episode_jobs]

@@ -373,6 +373,10 @@ class CycleSet:
     """Cycle-normalised curves of one quantity on one side: 101 points from 0 to 100 % of
     the gait cycle (initial contact to the next initial contact), one row per stride.
 
+    The mean and SD are over the strides of straight walking (``turning`` false), as the
+    summary statistics and the normative bands are; :attr:`values` keeps every stride's
+    curve, turning ones included.
+
     Attributes
     ----------
     name, side, label, unit
@@ -383,6 +387,9 @@ class CycleSet:
         (K, 101) the curves.
     algorithm, params
         Who made them.
+    turning
+        (K,) True for the strides in a turn (left out of :attr:`mean` and :attr:`sd`); None:
+        none is (an estimator's curves before the analysis marks them).
     """
 
     name: str
@@ -393,6 +400,7 @@ class CycleSet:
     values: FloatArray
     algorithm: str = ""
     params: dict[str, Any] = field(default_factory=dict)
+    turning: BoolArray | None = None
 
     @property
     def id(self) -> str:
@@ -400,18 +408,33 @@ class CycleSet:
         return f"{self.side}/{self.name}"
 
     @property
+    def straight(self) -> FloatArray:
+        """(S, 101) the curves of the straight-walking strides (``turning`` false)."""
+        if self.turning is None:
+            return self.values
+        return self.values[~np.asarray(self.turning, dtype=bool)]
+
+    @property
+    def n_straight(self) -> int:
+        """Strides the mean and SD are made of (the straight-walking ones)."""
+        return int(self.straight.shape[0])
+
+    @property
     def mean(self) -> FloatArray:
-        """(101,) mean curve over the strides."""
-        if self.values.shape[0] == 0:
+        """(101,) mean curve over the straight-walking strides."""
+        values = self.straight
+        if values.shape[0] == 0:
             return np.full(101, np.nan)
-        return _column_mean_sd(self.values, ddof=None)[0]
+        return _column_mean_sd(values, ddof=None)[0]
 
     @property
     def sd(self) -> FloatArray:
-        """(101,) standard deviation over the strides (ddof 1; NaN with one stride)."""
-        if self.values.shape[0] < 2:
+        """(101,) standard deviation over the straight-walking strides (ddof 1; NaN with
+        one stride)."""
+        values = self.straight
+        if values.shape[0] < 2:
             return np.full(101, np.nan)
-        return _column_mean_sd(self.values, ddof=1)[1]
+        return _column_mean_sd(values, ddof=1)[1]
 
 
 def _column_mean_sd(values: FloatArray, ddof: int | None) -> tuple[FloatArray, FloatArray]:

@@ -136,7 +136,7 @@ def _summary(gait: GaitResult, bands: BandChooser) -> list[SummaryRow]:
 def _curves(gait: GaitResult, bands: BandChooser) -> list[Curve]:
     curves = []
     for cid, cycle in gait.cycles.items():
-        if cycle.values.shape[0] == 0 or cycle.side not in ("left", "right"):
+        if cycle.n_straight == 0 or cycle.side not in ("left", "right"):
             continue
         with warnings.catch_warnings():  # points no stride has (the CoP in swing) are NaN
             warnings.simplefilter("ignore", RuntimeWarning)
@@ -144,7 +144,7 @@ def _curves(gait: GaitResult, bands: BandChooser) -> list[Curve]:
         curves.append(
             Curve(
                 id=cid, name=cycle.name, side=cycle.side,
-                label=cycle.label, unit=cycle.unit, n_strides=int(cycle.values.shape[0]),
+                label=cycle.label, unit=cycle.unit, n_strides=cycle.n_straight,
                 mean=[_num(v) for v in mean], sd=[_num(v) for v in sd],
                 algorithm=cycle.algorithm,
                 band=bands.choose_curve(cycle.name, cycle.unit, len(mean)),

@@ -12,7 +12,6 @@ strides), the stratum given by the caller and the source text.
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -42,20 +41,13 @@ class Subject:
 
 
 def _subject_curves(gait: GaitResult) -> dict[str, tuple[str, np.ndarray, int]]:
-    """Curve name → (unit, the subject's 101-point mean, strides used)."""
-    turning = np.asarray(gait.strides["turning"], dtype=bool) if len(gait.strides) else None
+    """Curve name → (unit, the subject's 101-point mean, strides used): each side's mean
+    over its straight-walking strides (``CycleSet.mean``, as the report draws it)."""
     sides: dict[str, list[tuple[str, np.ndarray, int]]] = {}
     for cycle in gait.cycles.values():
-        if cycle.side not in ("left", "right") or turning is None:
+        if cycle.side not in ("left", "right") or cycle.n_straight == 0:
             continue
-        keep = ~turning[cycle.stride]
-        values = cycle.values[keep]
-        if values.shape[0] == 0:
-            continue
-        with warnings.catch_warnings():  # points no stride has (the CoP in swing) stay NaN
-            warnings.simplefilter("ignore", RuntimeWarning)
-            side_mean = np.nanmean(values, axis=0)
-        sides.setdefault(cycle.name, []).append((cycle.unit, side_mean, int(values.shape[0])))
+        sides.setdefault(cycle.name, []).append((cycle.unit, cycle.mean, cycle.n_straight))
     out = {}
     for name, found in sides.items():
         out[name] = (

@@ -114,8 +114,9 @@ def _curve_plot(name: str, mine: list[Curve], theirs: list[Curve]) -> Plot:
         ax.set_ylabel(f"{mine[0].label} [{mine[0].unit}]")
         ax.legend(loc="best", fontsize=6.5, frameon=False)
         svg = _svg(fig)
-    caption = (f"{mine[0].label}: mean ± SD over the strides, initial contact to the next "
-               f"(0–100 %).")  # fmt: skip
+    caption = (f"{mine[0].label}: mean ± SD over the measured straight-walking strides "
+               f"(n per side; turning strides left out, as in the summary), initial contact "
+               f"to the next (0–100 %).")  # fmt: skip
     if mine[0].band is not None:
         b = mine[0].band
         caption += f" Grey: the normative band ({b.stratum}; {b.source})."

@@ -78,8 +78,9 @@ class GaitEntryOut(_Out):
 
 
 class GaitCycleOut(_Out):
-    """Cycle-normalised curves of one quantity on one side: mean and SD over the strides at
-    0–100 % of the gait cycle (101 points), and the strides' curves when asked for."""
+    """Cycle-normalised curves of one quantity on one side: mean and SD over the straight-
+    walking strides (turning ones left out, as in the summary) at 0–100 % of the gait cycle
+    (101 points), and every measured stride's curve when asked for."""
 
     id: str = Field(description="Catalogue id (gait/right/knee_flexion_cycle).")
     cycle: str = Field(description="Cycle set id (right/knee_flexion).")
@@ -87,7 +88,7 @@ class GaitCycleOut(_Out):
     label: str
     side: str
     unit: str
-    n: int = Field(description="Strides averaged.")
+    n: int = Field(description="Strides averaged: the straight-walking ones.")
     percent: list[float]
     mean: list[float | None]
     sd: list[float | None]

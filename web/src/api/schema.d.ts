@@ -2776,8 +2776,9 @@ export interface components {
         };
         /**
          * GaitCycleOut
-         * @description Cycle-normalised curves of one quantity on one side: mean and SD over the strides at
-         *     0–100 % of the gait cycle (101 points), and the strides' curves when asked for.
+         * @description Cycle-normalised curves of one quantity on one side: mean and SD over the straight-
+         *     walking strides (turning ones left out, as in the summary) at 0–100 % of the gait cycle
+         *     (101 points), and every measured stride's curve when asked for.
          */
         GaitCycleOut: {
             /** Algorithm */
@@ -2800,7 +2801,7 @@ export interface components {
             mean: (number | null)[];
             /**
              * N
-             * @description Strides averaged.
+             * @description Strides averaged: the straight-walking ones.
              */
             n: number;
             /** Name */

@@ -136,7 +136,7 @@ def gait_cycles(
         out.append(
             GaitCycleOut(
                 id=entry.id, cycle=cycle.id, name=entry.name, label=cycle.label, side=cycle.side,
-                unit=cycle.unit, n=int(cycle.values.shape[0]), percent=[float(x) for x in entry.x],
+                unit=cycle.unit, n=cycle.n_straight, percent=[float(x) for x in entry.x],
                 mean=_plain(cycle.mean), sd=_plain(cycle.sd),
                 curves=[_plain(row) for row in cycle.values] if curves else None,
                 algorithm=cycle.algorithm, params=dict(cycle.params),
