@@ -158,6 +158,8 @@ def test_cycles_parameters_catalogue_and_warnings(client, walked, expected) -> N
     assert params["stride_length"]["unit"] == "m"
     assert params["stride_length"]["algorithm"] == "shank_stride_length"
     assert params["stride_length"]["params"]["ankle_distance_m"] == 0.27
+    assert params["stride_length"]["circular"] is False  # linear statistics, with symmetry
+    assert params["stride_length"]["sides_comparable"] is True
     entries = {e["id"] for e in client.get(f"/api/sessions/{sid}/gait/catalogue").json()}
     assert {"gait/right/stride_length", "gait/right/knee_flexion_cycle"} <= entries
     assert client.get(f"/api/sessions/{sid}/gait/warnings").json() == list(expected.warnings)

@@ -2,10 +2,11 @@
 
 A built-in estimator that names its segments (``leg_angles``: shank and thigh) measures
 nothing on a recording without a unit of those segments: every column it adds is NaN, with
-no cycle curve and no note. Its column names, labels, units and descriptions depend on its
-parameters only, so the first such run is kept as a template and later ones fill it with NaN
-columns of the stride count (~20–60 µs of Python a call saved on a lower-back recording,
-which lacks five estimators' units). Plugins always run (their code is not known here).
+no cycle curve and no note. Its column names, labels, units, descriptions and flags
+(``circular``, ``sides_comparable``) depend on its parameters only, so the first such run is
+kept as a template and later ones fill it with NaN columns of the stride count (~20–60 µs
+of Python a call saved on a lower-back recording, which lacks five estimators' units).
+Plugins always run (their code is not known here).
 """
 
 from __future__ import annotations
@@ -18,10 +19,11 @@ import numpy as np
 from gaitscope.gait._registry import GaitAlgorithmInfo
 from gaitscope.gait._types import GaitContext, ParameterOutput, StrideColumn
 
-Template = tuple[tuple[str, str, str, str], ...]
+Template = tuple[tuple[str, str, str, str, bool, bool], ...]
 
-#: (name, label, unit, description) of each column, by (estimator, its function, parameters):
-#: at most ``_MAX_TEMPLATES``, the oldest dropped first, read and written under the lock.
+#: (name, label, unit, description, circular, sides_comparable) of each column, by
+#: (estimator, its function, parameters): at most ``_MAX_TEMPLATES``, the oldest dropped
+#: first, read and written under the lock.
 _TEMPLATES: dict[tuple[str, Any, Any], Template] = {}
 _TEMPLATES_LOCK = threading.Lock()
 _MAX_TEMPLATES = 64
@@ -78,8 +80,8 @@ def estimate(info: GaitAlgorithmInfo, ctx: GaitContext, params: dict[str, Any]) 
     template = _template(key)
     if template is not None:
         return ParameterOutput(
-            tuple(StrideColumn(name, label, unit, np.full(n, np.nan), text)
-                  for name, label, unit, text in template)
+            tuple(StrideColumn(name, label, unit, np.full(n, np.nan), text, circular, sides)
+                  for name, label, unit, text, circular, sides in template)
         )  # fmt: skip
     out = info.run(ctx, params)
     if (
@@ -88,5 +90,6 @@ def estimate(info: GaitAlgorithmInfo, ctx: GaitContext, params: dict[str, Any]) 
         and not out.notes
         and all(c.values.shape == (n,) and np.isnan(c.values).all() for c in out.columns)
     ):
-        _keep(key, tuple((c.name, c.label, c.unit, c.description) for c in out.columns))
+        _keep(key, tuple((c.name, c.label, c.unit, c.description, c.circular,
+                          c.sides_comparable) for c in out.columns))  # fmt: skip
     return out

@@ -50,6 +50,8 @@ class ParameterInfo:
             "algorithm": self.algorithm,
             "params": dict(self.params),
             "description": self.description,
+            "circular": self.circular,
+            "sides_comparable": self.sides_comparable,
         }
 
 

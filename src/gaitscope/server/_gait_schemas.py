@@ -59,6 +59,14 @@ class GaitParameterOut(_Out):
     algorithm: str
     params: dict[str, ParamValue]
     description: str
+    circular: bool = Field(
+        default=False,
+        description="An angle wrapped to ±180°: circular mean and SD, no CV or symmetry.",
+    )
+    sides_comparable: bool = Field(
+        default=True,
+        description="Left and right in one physical unit (false: raw counts; no symmetry).",
+    )
 
 
 class GaitEntryOut(_Out):

@@ -2884,6 +2884,12 @@ export interface components {
         GaitParameterOut: {
             /** Algorithm */
             algorithm: string;
+            /**
+             * Circular
+             * @description An angle wrapped to ±180°: circular mean and SD, no CV or symmetry.
+             * @default false
+             */
+            circular: boolean;
             /** Description */
             description: string;
             /** Label */
@@ -2894,6 +2900,12 @@ export interface components {
             params: {
                 [key: string]: number | boolean | string;
             };
+            /**
+             * Sides Comparable
+             * @description Left and right in one physical unit (false: raw counts; no symmetry).
+             * @default true
+             */
+            sides_comparable: boolean;
             /** Unit */
             unit: string;
         };
