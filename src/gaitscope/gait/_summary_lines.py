@@ -2,7 +2,9 @@
 that mean something.
 
 The summary table (:mod:`gaitscope.gait._summary`) keeps every number: a coefficient of
-variation 100·SD/|mean| and a symmetry index 100·(R − L)/(0.5·(|R| + |L|)) exist for any mean.
+variation 100·SD/|mean| and a symmetry index 100·(R − L)/(0.5·(|R| + |L|)) exist for any mean
+(but for the parameters where they are not defined and the table holds NaN: an angle wrapped
+to ±180°, values in two sensors' raw units; ``_summary``'s docstring).
 For a signed parameter whose mean lies near zero (a turning angle of −0.9 ± 3.2° left and
 +0.9 ± 1.9° right) they are thousands of percent and say nothing about variability or
 asymmetry. Where a parameter is *shown* — the CLI's table, the app's Gait screen, the report —
