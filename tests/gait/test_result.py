@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +33,74 @@ def test_summary_statistics_and_symmetry_index() -> None:
     assert rows["both"]["symmetry_ratio"] == pytest.approx(1.35 / 1.1)
     assert rows["left"]["symmetry_index_pct"] is None
     assert symmetry(2.0, 2.0) == (0.0, 1.0)
+
+
+def test_symmetry_index_of_negative_means_has_the_sign_of_right_minus_left() -> None:
+    """gw02.csv's toe-off angle, L -32.3 deg and R -26.7 deg: the right side's mean is the
+    larger, so the index is positive (it was -18.9 %, over 0.5 (R + L) < 0)."""
+    side = np.array(["left", "left", "right", "right"])
+    values = {"toe_off_angle": np.array([-32.0, -32.6, -26.5, -26.9])}
+    t = summarise(
+        values, {"toe_off_angle": "Toe-off angle"}, {"toe_off_angle": "deg"}, side,
+        np.ones(4, dtype=bool), ["toe_off_angle"],
+    )  # fmt: skip
+    both = next(r for r in t.rows() if r["side"] == "both")
+    left, right = np.mean([-32.0, -32.6]), np.mean([-26.5, -26.9])
+    assert right > left
+    assert both["symmetry_index_pct"] == pytest.approx(100 * 5.6 / 29.5)
+    assert both["symmetry_index_pct"] == pytest.approx(100 * (right - left) / (0.5 * 59.0))
+    assert both["symmetry_ratio"] == pytest.approx(26.7 / 32.3)
+    # the index is antisymmetric in the sides, and the same for positive means
+    assert symmetry(-32.3, -26.7)[0] == pytest.approx(-100 * 5.6 / 29.5)
+    assert symmetry(32.3, 26.7)[0] == pytest.approx(100 * 5.6 / 29.5)
+
+
+def _circular(x: np.ndarray) -> tuple[float, float, float]:
+    """(circular mean, circular SD, median about the mean) in degrees, by complex numbers."""
+    z = np.mean(np.exp(1j * np.deg2rad(x)))
+    mean = float(np.angle(z, deg=True))
+    offsets = np.angle(np.exp(1j * np.deg2rad(x - mean)), deg=True)
+    median = float(np.angle(np.exp(1j * np.deg2rad(mean + np.median(offsets))), deg=True))
+    return mean, float(np.rad2deg(np.sqrt(-2 * np.log(abs(z))))), median
+
+
+def test_a_phase_wrapped_to_180_degrees_has_circular_statistics() -> None:
+    """Arm-leg phases about +-180 deg (anti-phase): the linear mean of 176.4, -176.4,
+    172.8 ... was about 0 ("in phase") with an SD of some 180 deg; the circular mean is
+    about 180 deg, the circular SD a few degrees; CV and symmetry are not defined."""
+    left = [176.4, -176.4, 172.8, -178.2, 179.0]
+    right = [-175.0, 177.5, -179.5, 174.0]
+    side = np.array(["left"] * len(left) + ["right"] * len(right))
+    values = {"arm_leg_phase": np.array(left + right), "arm_swing": np.array(left + right)}
+    t = summarise(
+        values, {}, {"arm_leg_phase": "deg", "arm_swing": "deg"}, side,
+        np.ones(side.shape[0], dtype=bool), ["arm_leg_phase", "arm_swing"],
+        circular={"arm_leg_phase"},
+    )  # fmt: skip
+    rows = {(r["parameter"], r["side"]): r for r in t.rows()}
+    for name, x in (("left", left), ("right", right), ("both", left + right)):
+        row = rows[("arm_leg_phase", name)]
+        mean, sd, median = _circular(np.array(x))
+        assert row["n"] == len(x)
+        assert row["mean"] == pytest.approx(mean, rel=1e-12)
+        assert row["sd"] == pytest.approx(sd, rel=1e-9) and 1.0 < row["sd"] < 5.0
+        assert row["median"] == pytest.approx(median, rel=1e-12)
+        assert abs(row["mean"]) > 176.0  # anti-phase, not the linear mean's ~0
+        assert row["cv_pct"] is None
+    assert rows[("arm_leg_phase", "both")]["symmetry_index_pct"] is None
+    assert rows[("arm_leg_phase", "both")]["symmetry_ratio"] is None
+    # the same numbers in a column not declared circular keep the linear statistics
+    assert rows[("arm_swing", "left")]["mean"] == pytest.approx(np.mean(left))
+    assert rows[("arm_swing", "left")]["sd"] > 100.0
+    # hand-made: 170 and -170 deg are 180 deg apart by 20 deg; their circular mean is 180
+    two = summarise(
+        {"p": np.array([170.0, -170.0])}, {}, {}, np.array(["left", "left"]),
+        np.ones(2, dtype=bool), ["p"], circular={"p"},
+    )  # fmt: skip
+    first = next(iter(two.rows()))
+    assert abs(first["mean"]) == pytest.approx(180.0)
+    # R = cos 10 deg: SD = sqrt(-2 ln cos 10 deg) rad
+    assert first["sd"] == pytest.approx(np.degrees(np.sqrt(-2 * np.log(np.cos(np.radians(10))))))
 
 
 def test_summary_statistics_are_numpys_to_the_last_bit() -> None:
@@ -64,6 +133,15 @@ def test_summary_table_of_a_walk_matches_numpy_row_by_row(walk_gait: GaitResult)
         x = np.asarray(st[name])[rows]
         x = x[np.isfinite(x)]
         assert t["n"][k] == x.shape[0], (name, side)
+        if walk_gait.parameters[name].circular:  # the arm-leg phase: circular statistics
+            assert name == "arm_leg_phase" and x.shape[0] > 10
+            mean, sd, median = _circular(x)
+            assert t["mean"][k] == pytest.approx(mean, rel=1e-12), (name, side)
+            assert t["sd"][k] == pytest.approx(sd, rel=1e-9), (name, side)
+            assert t["median"][k] == pytest.approx(median, rel=1e-12), (name, side)
+            assert np.isnan(t["cv_pct"][k]) and np.isnan(t["symmetry_index_pct"][k])
+            assert np.isnan(t["symmetry_ratio"][k])
+            continue
         if x.shape[0]:
             assert t["mean"][k] == np.mean(x) and t["median"][k] == np.median(x), (name, side)
         if x.shape[0] > 1:
@@ -78,6 +156,31 @@ def test_summary_table_of_a_walk_matches_numpy_row_by_row(walk_gait: GaitResult)
                 assert t["symmetry_ratio"][k] == r / lft
         else:
             assert np.isnan(t["symmetry_index_pct"][k]) and np.isnan(t["symmetry_ratio"][k])
+
+
+def test_cycle_mean_and_sd_are_over_the_straight_strides_as_the_summary(
+    walk_gait: GaitResult,
+) -> None:
+    """The curves' mean ± SD leave the turning strides out, as the summary statistics and the
+    normative bands do (UNISS S002's right shank pitch max SD was 10.0 deg over every stride,
+    2.8 deg over the straight ones); every stride's curve stays in ``values``."""
+    st = walk_gait.strides
+    measured = ~np.asarray(st["excluded"], dtype=bool)
+    turning = np.asarray(st["turning"], dtype=bool)
+    seen_turns = False
+    for cycle in walk_gait.cycles.values():
+        rows = np.flatnonzero(measured & (np.asarray(st["side"]) == cycle.side))
+        assert list(cycle.stride) == list(rows)  # every measured stride, turning ones too
+        straight = ~turning[cycle.stride]
+        seen_turns |= bool((~straight).any())
+        x = cycle.values[straight]
+        assert cycle.n_straight == x.shape[0]
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            mean, sd = np.nanmean(x, axis=0), np.nanstd(x, axis=0, ddof=1)
+        np.testing.assert_allclose(cycle.mean, mean, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(cycle.sd, sd, rtol=1e-9, atol=1e-9)
+    assert seen_turns  # the walk's turns are in the curves' strides, out of their bands
 
 
 def test_cycles_are_101_points_from_contact_to_contact() -> None:

@@ -486,13 +486,15 @@ def _analyse_events(
                 algorithm = f"{info.name}+{parameters[col.name].algorithm}"
             values[col.name], labels[col.name], col_units[col.name] = v, col.label, col.unit
             parameters[col.name] = ParameterInfo(
-                col.name, col.label, col.unit, algorithm, dict(params), col.description
-            )
+                col.name, col.label, col.unit, algorithm, dict(params), col.description,
+                col.circular, col.sides_comparable,
+            )  # fmt: skip
         for cyc in output.cycles:
             keep = measured[cyc.stride]
+            rows = cyc.stride[keep]
             cycles[cyc.id] = CycleSet(
-                cyc.name, cyc.side, cyc.label, cyc.unit, cyc.stride[keep], cyc.values[keep],
-                cyc.algorithm or info.name, dict(params),
+                cyc.name, cyc.side, cyc.label, cyc.unit, rows, cyc.values[keep],
+                cyc.algorithm or info.name, dict(params), strides.turning[rows].copy(),
             )  # fmt: skip
         warnings.extend(output.notes)
     episodes = [job.result() for job in episode_jobs]
@@ -519,6 +521,8 @@ def _analyse_events(
         {k: parameter_decimals(k, u) for k, u in col_units.items()},
     )  # fmt: skip
     straight = measured & ~strides.turning
+    circular = {k for k, p in parameters.items() if p.circular}
+    one_sided = {k for k, p in parameters.items() if not p.sides_comparable}
     every = {**events, **{(s.events.unit, s.events.algorithm): s.events for s in sources.values()}}
     used = {s.label for s in sources.values()}
 
@@ -532,7 +536,7 @@ def _analyse_events(
             "bouts": lambda: bouts_table(strides, bouts, values, steps),
             "turns": lambda: turns_table(turns),
             "summary": lambda: summarise(
-                values, labels, col_units, strides.side, straight, list(values)
+                values, labels, col_units, strides.side, straight, list(values), circular, one_sided
             ),
             "overall": overall,
             "episodes": lambda: episodes_table(episodes),

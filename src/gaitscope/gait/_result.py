@@ -28,6 +28,11 @@ class ParameterInfo:
         The estimator's validated parameters.
     description
         How it is defined (events it is measured between, model used).
+    circular
+        Whether it is an angle wrapped to ±180° (circular statistics in the summary).
+    sides_comparable
+        Whether its left and right values are in one physical unit (False: an uncalibrated
+        sensor's raw counts; no symmetry index or ratio in the summary).
     """
 
     name: str
@@ -36,6 +41,8 @@ class ParameterInfo:
     algorithm: str
     params: dict[str, Any] = field(default_factory=dict)
     description: str = ""
+    circular: bool = False
+    sides_comparable: bool = True
 
     def to_json(self) -> dict[str, Any]:
         """Plain JSON types."""
@@ -46,6 +53,8 @@ class ParameterInfo:
             "algorithm": self.algorithm,
             "params": dict(self.params),
             "description": self.description,
+            "circular": self.circular,
+            "sides_comparable": self.sides_comparable,
         }
 
 

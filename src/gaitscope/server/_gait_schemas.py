@@ -59,6 +59,14 @@ class GaitParameterOut(_Out):
     algorithm: str
     params: dict[str, ParamValue]
     description: str
+    circular: bool = Field(
+        default=False,
+        description="An angle wrapped to ±180°: circular mean and SD, no CV or symmetry.",
+    )
+    sides_comparable: bool = Field(
+        default=True,
+        description="Left and right in one physical unit (false: raw counts; no symmetry).",
+    )
 
 
 class GaitEntryOut(_Out):
@@ -78,8 +86,9 @@ class GaitEntryOut(_Out):
 
 
 class GaitCycleOut(_Out):
-    """Cycle-normalised curves of one quantity on one side: mean and SD over the strides at
-    0–100 % of the gait cycle (101 points), and the strides' curves when asked for."""
+    """Cycle-normalised curves of one quantity on one side: mean and SD over the straight-
+    walking strides (turning ones left out, as in the summary) at 0–100 % of the gait cycle
+    (101 points), and every measured stride's curve when asked for."""
 
     id: str = Field(description="Catalogue id (gait/right/knee_flexion_cycle).")
     cycle: str = Field(description="Cycle set id (right/knee_flexion).")
@@ -87,7 +96,7 @@ class GaitCycleOut(_Out):
     label: str
     side: str
     unit: str
-    n: int = Field(description="Strides averaged.")
+    n: int = Field(description="Strides averaged: the straight-walking ones.")
     percent: list[float]
     mean: list[float | None]
     sd: list[float | None]

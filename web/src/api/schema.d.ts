@@ -2777,8 +2777,9 @@ export interface components {
         };
         /**
          * GaitCycleOut
-         * @description Cycle-normalised curves of one quantity on one side: mean and SD over the strides at
-         *     0–100 % of the gait cycle (101 points), and the strides' curves when asked for.
+         * @description Cycle-normalised curves of one quantity on one side: mean and SD over the straight-
+         *     walking strides (turning ones left out, as in the summary) at 0–100 % of the gait cycle
+         *     (101 points), and every measured stride's curve when asked for.
          */
         GaitCycleOut: {
             /** Algorithm */
@@ -2801,7 +2802,7 @@ export interface components {
             mean: (number | null)[];
             /**
              * N
-             * @description Strides averaged.
+             * @description Strides averaged: the straight-walking ones.
              */
             n: number;
             /** Name */
@@ -2884,6 +2885,12 @@ export interface components {
         GaitParameterOut: {
             /** Algorithm */
             algorithm: string;
+            /**
+             * Circular
+             * @description An angle wrapped to ±180°: circular mean and SD, no CV or symmetry.
+             * @default false
+             */
+            circular: boolean;
             /** Description */
             description: string;
             /** Label */
@@ -2894,6 +2901,12 @@ export interface components {
             params: {
                 [key: string]: number | boolean | string;
             };
+            /**
+             * Sides Comparable
+             * @description Left and right in one physical unit (false: raw counts; no symmetry).
+             * @default true
+             */
+            sides_comparable: boolean;
             /** Unit */
             unit: string;
         };
