@@ -2,7 +2,11 @@
 
 Signals are the calibrated ones (g, °/s), in body axes. A sample is invalid where the time
 stamps jump (a gap of dropped samples: ``GAP_MARGIN_S`` around it, since filters smear across
-the jump); NaN values (dead channels) are left to the algorithms, and the stride builder drops
+the jump) and, per unit, within ``GAP_MARGIN_S`` of a run of more than
+:data:`~gaitscope.recording._spikes.LONGEST_SPIKE` raw samples the reader found impossible
+(NaN in the file, or outside the sensor's range: :func:`unusable_mask`), since calibration
+bridges them with a straight line; shorter runs are spikes, interpolated. Other NaN values
+are left to the algorithms, and the stride builder drops
 strides where a sensor the event detector requires is not finite. Saturation masks are
 computed only for the sensors the reader flagged as saturated. The angles come from the
 orientation algorithm chosen in the configuration, else the first available of
@@ -21,6 +25,7 @@ from numpy.typing import NDArray
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._types import BoolArray, FloatArray, GaitUnit
 from gaitscope.recording._quality import saturation_mask
+from gaitscope.recording._spikes import LONGEST_SPIKE
 
 if TYPE_CHECKING:
     from gaitscope.pipeline import Result
@@ -36,6 +41,9 @@ GAP_FACTOR = 1.5
 GAP_MARGIN_S = 0.1
 #: Share of NaN angle samples above which a unit's orientation counts as failed.
 FAILED_FRACTION = 0.5
+#: Sensors whose impossible raw samples make a unit's samples unusable (the magnetometer's
+#: do not: no gait algorithm reads it).
+SCREENED_SENSORS = ("acc", "gyr", "pressure")
 
 
 def gap_mask(time: FloatArray, fs: float, margin_s: float = GAP_MARGIN_S) -> BoolArray:
@@ -49,6 +57,48 @@ def gap_mask(time: FloatArray, fs: float, margin_s: float = GAP_MARGIN_S) -> Boo
         hi = np.searchsorted(time, time[j + 1] + margin_s, side="right")
         bad[lo:hi] = True
     return bad
+
+
+def unusable_mask(
+    bad: BoolArray,
+    time: FloatArray,
+    margin_s: float = GAP_MARGIN_S,
+    longest: int = LONGEST_SPIKE,
+) -> BoolArray:
+    """(N,) True within ``margin_s`` of a run of more than ``longest`` True samples of ``bad``
+    (raw samples the reader set to NaN). A shorter run is a spike: the reader's spike scan
+    sees runs up to its half window, and calibration interpolates them like spikes."""
+    bad = np.asarray(bad, dtype=bool)
+    out = np.zeros(bad.shape[0], dtype=bool)
+    if not bad.any():
+        return out
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], bad.view(np.int8), [0]))))
+    for start, stop in zip(edges[::2], edges[1::2], strict=True):  # runs bad[start:stop]
+        if stop - start <= longest:
+            continue
+        lo = np.searchsorted(time, time[start] - margin_s)
+        hi = np.searchsorted(time, time[stop - 1] + margin_s, side="right")
+        out[lo:hi] = True
+    return out
+
+
+def _raw_unusable(result: Result, unit: str) -> BoolArray | None:
+    """:func:`unusable_mask` of the unit's :data:`SCREENED_SENSORS`' raw NaN samples (None:
+    none)."""
+    rec = result.recording
+    bad: BoolArray | None = None
+    for sensor in rec.sensors(unit):
+        if sensor not in SCREENED_SENSORS:
+            continue
+        values = rec.raw(unit, sensor).values
+        if values.dtype.kind != "f":
+            continue  # integer samples: the reader found none impossible
+        rows = ~np.isfinite(values).all(axis=1)
+        bad = rows if bad is None else bad | rows
+    if bad is None or not bad.any():
+        return None
+    mask = unusable_mask(bad, rec.time)
+    return mask if mask.any() else None
 
 
 @njit(cache=True, nogil=True)
@@ -134,6 +184,7 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
             a: src.position for a, src in (cells.axes or {}).items() if src.position is not None
         } if cells is not None else {}  # fmt: skip
         angles, algorithm, notes = _angles(result, unit_id, orientation)
+        unusable = _raw_unusable(result, unit_id)
         warnings = [*unit_result.warnings, *notes]
         out[unit_id] = GaitUnit(
             unit=unit_id,
@@ -148,7 +199,7 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
             pressure=sensors.get("pressure"),
             angles=angles,
             orientation=algorithm,
-            valid=~gaps,
+            valid=~gaps if unusable is None else ~(gaps | unusable),
             saturated=saturated,
             warnings=tuple(warnings),
             cell_positions=positions,

@@ -18,7 +18,9 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
 * the other foot is walking (it has contacts within a stride time of this one) but has no
   contact inside the stride's middle (``ALTERNATION`` of it): the feet do not alternate, so
   one of the contacts is spurious or missed — or, when the stride lasts more than twice its
-  side's median stride, the walk paused or stopped within it (a freeze);
+  side's median stride, the walk paused or stopped within it (a freeze); where the other
+  foot's unit has unusable samples inside the stride its contacts there are unknown, so the
+  stride is judged as a side without the other's events (below), with no other contact;
 * the other side has no events at all and the stride lasts more than ``ALONE_PAUSE_FACTOR``
   (1.68) times its side's median stride: a pause, a freeze or a missed swing, which the other
   foot cannot show;
@@ -196,6 +198,55 @@ def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
         code[(code == NOT_EXCLUDED) & (duration > ALONE_PAUSE_FACTOR * median)] = PAUSED_ALONE
 
 
+def _blind_other(
+    cols: FloatArray,
+    code: np.ndarray,
+    other_unusable: np.ndarray,
+    time: FloatArray,
+    needs_fc: bool,
+    o_ms: FloatArray,
+) -> None:
+    """Recode (in place) the ``NOT_ALTERNATING`` strides inside which the other foot's unit has
+    unusable samples (``other_unusable``: their running count, empty when none): the other
+    foot's contacts there are unknown, not missing, so the stride takes the checks that
+    follow the alternation's (a final contact, the other leg's mid-swing in its swing) and,
+    if measured, the lone side's pause check; its other-side columns become NaN."""
+    if other_unusable.shape[0] == 0:
+        return
+    for k in np.flatnonzero(code == NOT_ALTERNATING):
+        lo, hi = cols[0, k], cols[2, k]
+        a, b = np.searchsorted(time, lo), np.searchsorted(time, hi, side="right")
+        if other_unusable[b] - other_unusable[a] == 0:
+            continue
+        cols[4, k] = cols[5, k] = np.nan
+        f = cols[1, k]
+        if needs_fc and not np.isfinite(f):
+            code[k] = NO_FINAL_CONTACT
+        elif ((o_ms > (f if np.isfinite(f) else hi)) & (o_ms < hi)).any():
+            code[k] = BOTH_SWING
+        else:
+            code[k] = BLIND_OTHER
+
+
+#: Exclusion code, for a while, of a stride measured by :func:`_blind_other`: recoded to
+#: ``NOT_EXCLUDED`` or ``PAUSED_ALONE`` by :func:`_mark_blind_pauses`.
+BLIND_OTHER = -1
+
+
+def _mark_blind_pauses(cols: FloatArray, code: np.ndarray) -> None:
+    """Recode :data:`BLIND_OTHER` strides: ``PAUSED_ALONE`` when they last more than
+    ``ALONE_PAUSE_FACTOR`` times the median of the side's measured strides (at least three),
+    else ``NOT_EXCLUDED``."""
+    blind = code == BLIND_OTHER
+    if not blind.any():
+        return
+    duration = cols[2] - cols[0]
+    measured = duration[code == NOT_EXCLUDED]
+    code[blind] = NOT_EXCLUDED
+    if measured.shape[0] >= 3:
+        code[blind & (duration > ALONE_PAUSE_FACTOR * float(np.median(measured)))] = PAUSED_ALONE
+
+
 def _reasons(label: str) -> tuple[str, ...]:
     """The reason of each exclusion code of :func:`~gaitscope.gait._stride_kernel.side_strides`
     (by code: the first, ``NOT_EXCLUDED``, ""), for a part whose source unit is ``label``."""
@@ -278,7 +329,17 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             _times(unit.time), unusable[key], saturated,
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
         )  # fmt: skip
+        if opp is not None and (code == NOT_ALTERNATING).any():
+            o_unit = units[opp.events.unit]
+            o_key = (opp.events.unit, tuple(opp.info.requires))
+            if o_key not in unusable:
+                unusable[o_key] = _counts(~o_unit.usable(opp.info.requires), o_unit.time.shape[0])
+            _blind_other(
+                cols, code, unusable[o_key], _times(o_unit.time),
+                own and "final_contact" in src.info.outputs, o_ms,
+            )  # fmt: skip
         _mark_pauses(cols, code, alone=opp is None)
+        _mark_blind_pauses(cols, code)
         texts.extend(_reasons(unit.label))
         labels.append((side, src.label))
         parts.append((cols, code))

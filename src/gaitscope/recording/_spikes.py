@@ -17,6 +17,11 @@ from numpy.typing import NDArray
 
 #: Scale turning a median absolute deviation into a standard deviation for Gaussian noise.
 MAD_TO_SIGMA = 1.4826
+#: Neighbours on each side of a sample in the spike scan's median (window 11 samples).
+HALF_WINDOW = 5
+#: Longest run of bad samples the scan can call spikes (samples): a longer run fills over
+#: half the window, so the window's median is the run itself.
+LONGEST_SPIKE = HALF_WINDOW
 
 
 @njit(cache=True, nogil=True)
@@ -69,7 +74,7 @@ def noise_sigma(x: NDArray[Any]) -> float:
 
 def hampel_mask(
     x: NDArray[Any],
-    half_window: int = 5,
+    half_window: int = HALF_WINDOW,
     n_sigmas: float = 5.0,
     floor: float = 0.0,
 ) -> NDArray[np.bool_]:

@@ -13,7 +13,9 @@ A stride length outside 0.05–3 m, or over 2.5 times its side's median measured
 not reported, with a note. So is that of a stride whose next stance lasts over
 ``max_next_stance`` times its own (a stop, a freeze of gait, a missed step): that stance's
 mid-stance is not where the ankle stands still (a freeze's trembling legs), so the end of the
-integration is not known. A turning stride integrated in the sagittal plane (a 1-axis
+integration is not known; and that of a stride whose next stance (contact to final contact)
+holds unusable samples (a run of impossible samples, a gap: :attr:`GaitUnit.valid`), whose
+events there are unknown. A turning stride integrated in the sagittal plane (a 1-axis
 gyroscope) has none either unless ``sagittal_turns`` is ``keep``: the plane does not follow the
 turn (simulated planted legs: 20-25 % mean error on turning strides, 0.7-1.3 % on straight ones).
 
@@ -99,6 +101,32 @@ def sagittal_signals(unit: GaitUnit) -> tuple[FloatArray, FloatArray, FloatArray
     return unit.derived("sagittal_signals", compute)
 
 
+def unusable_next_stance_note(unit_label: str, count: int) -> str:
+    """``Right Shank: 1 stride whose next stance holds unusable samples has no stride length
+    (that stance's events are not known)``."""
+    which = (
+        "1 stride whose next stance holds"
+        if count == 1
+        else (f"{count} strides whose next stances hold")
+    )
+    has = "has" if count == 1 else "have"
+    return (f"{unit_label}: {which} unusable samples (a gap or impossible samples) {has} no "
+            "stride length (that stance's events are not known)")  # fmt: skip
+
+
+def _unusable_between(unit: GaitUnit, lo: FloatArray, hi: FloatArray) -> np.ndarray:
+    """Whether ``unit`` has a sample not :attr:`GaitUnit.valid` from ``lo`` to ``hi`` (s; NaN:
+    False), per pair."""
+    invalid = ~np.asarray(unit.valid, dtype=bool)
+    if not invalid.any():
+        return np.zeros(lo.shape[0], dtype=bool)
+    count = np.concatenate(([0], np.cumsum(invalid)))
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    a = np.searchsorted(unit.time, np.where(ok, lo, 0.0))
+    b = np.searchsorted(unit.time, np.where(ok, hi, 0.0), side="right")
+    return ok & (count[b] > count[a])
+
+
 def long_next_stance_note(unit_label: str, count: int, factor: float) -> str:
     """``Right Shank: 1 stride whose next stance lasts over 2 times its own (a stop, a freeze
     or a missed step) has no stride length (the ankle's still moment in that stance is not
@@ -176,6 +204,11 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             )
         values[(a < 0) | (b < 0)] = np.nan
         measured = ~st.excluded[rows]
+        unknown = _unusable_between(unit, nxt, fc_next)
+        if (unknown & measured & np.isfinite(values)).any():
+            count = int((unknown & measured & np.isfinite(values)).sum())
+            notes.append(unusable_next_stance_note(unit.label, count))
+        values[unknown] = np.nan
         with np.errstate(invalid="ignore"):
             long_next = (fc_next - nxt) > params["max_next_stance"] * (fc - ic)
         if (long_next & measured & np.isfinite(values)).any():
