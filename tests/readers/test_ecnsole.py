@@ -147,6 +147,36 @@ def test_ragged_row(tmp_path: Path) -> None:
         gaitscope.read(_write(tmp_path, rows))
 
 
+def test_a_last_line_cut_off_is_dropped_with_a_truncated_flag(tmp_path: Path) -> None:
+    """A logger losing power mid-write: the file ends inside its last line (no line end)."""
+    rows = [_row(t, 1 + t // 50) for t in range(0, 500, 50)]
+    path = tmp_path / "cut.csv"
+    path.write_text(HEADER + "\n" + "\n".join(rows) + "\n" + _row(500, 99)[:20])
+    rec = gaitscope.read(path)
+    assert rec.n_samples == 10
+    np.testing.assert_allclose(rec.time, np.arange(10) * 0.05)
+    assert np.array_equal(rec.raw("right_foot", "pressure").values[:, 0], np.arange(1, 11))
+    (flag,) = rec.flags("truncated")
+    assert flag.message == (
+        "the file ends inside line 12 (7 of its 27 cells, no line end: cut off while being "
+        "written?): that line was dropped and the 10 complete rows before it were read"
+    )
+
+
+def test_a_short_line_is_refused_in_the_middle_or_with_its_line_end(tmp_path: Path) -> None:
+    rows = [_row(0), _row(50), _row(100)]
+    with pytest.raises(ReadError, match=r"line 3\): expected 27 cells, found 3"):
+        gaitscope.read(_write(tmp_path, [rows[0], "50,1,2", rows[2]]))
+    # complete but for its last line, which has its line end: not cut off while written
+    with pytest.raises(ReadError, match=r"line 4\): expected 27 cells, found 3"):
+        gaitscope.read(_write(tmp_path, [rows[0], rows[1], "100,1,2"], "end.csv"))
+    # a full last line without a line end is read whole
+    path = tmp_path / "full.csv"
+    path.write_text(HEADER + "\n" + "\n".join(rows))
+    rec = gaitscope.read(path)
+    assert rec.n_samples == 3 and not rec.flags("truncated")
+
+
 def test_backwards_time_is_refused(tmp_path: Path) -> None:
     rows = [_row(0), _row(50), _row(30000), _row(100)]
     with pytest.raises(

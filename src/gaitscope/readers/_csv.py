@@ -20,7 +20,7 @@ from gaitscope.readers._refs import used_channels
 from gaitscope.readers._start_time import sidecar_start_time
 from gaitscope.readers._text import parse_table, read_text
 from gaitscope.readers._timeline import timeline
-from gaitscope.recording import Metadata, Recording
+from gaitscope.recording import Metadata, QualityFlag, Recording
 
 
 def _as_counts(values: NDArray[np.float64]) -> NDArray[np.number]:
@@ -51,6 +51,21 @@ def read_csv(path: Path, device: DeviceSpec, *, sha256: Future[str] | None = Non
         columns=[_as_counts(c) for c in values.T], names=parsed.names, positions=parsed.positions
     )
     start = sidecar_start_time(path, fmt.start_time)
+    flags = list(line.flags)
+    if parsed.truncated is not None:
+        number, cells, before = parsed.truncated
+        flags.insert(
+            0,
+            QualityFlag(
+                kind="truncated",
+                message=(
+                    f"the file ends inside line {number} ({cells} of its {before} cells, no line "
+                    f"end: cut off while being written?): that line was dropped and the "
+                    f"{parsed.values.shape[0]} complete rows before it were read"
+                ),
+                count=1,
+            ),
+        )
     return assemble(
-        path, device, table, line.time, line.fs, metadata, start_time=start, warnings=line.flags
+        path, device, table, line.time, line.fs, metadata, start_time=start, warnings=flags
     )

@@ -111,6 +111,9 @@ class TextTable:
     positions: list[int]
     values: NDArray[np.float64]
     first_line: int
+    #: The cut-off last line dropped (:func:`cut_last_line`): its 1-based number, its cells
+    #: and the line before it's, else None.
+    truncated: tuple[int, int, int] | None = None
 
 
 def _locate_bad_cell(
@@ -153,6 +156,17 @@ def _other_delimiter(line: str, fmt: CsvFormat) -> str:
     return ""
 
 
+def cut_last_line(text: str, body: list[str], delimiter: str) -> tuple[int, int] | None:
+    """The cells of ``body``'s last line and of the line before it when the text ends
+    without a line end inside a line shorter than the one before (a logger that lost power
+    mid-write), else None. A short line elsewhere, or one ending the text with its line end,
+    is the file's: it is refused where it stands."""
+    if len(body) < 2 or text.endswith(("\n", "\r")):
+        return None
+    last, before = (len(split_cells(ln, delimiter)) for ln in body[-2:][::-1])
+    return (last, before) if last < before else None
+
+
 def parse_table(
     path: Path, text: str, fmt: CsvFormat, refs: Sequence[int | str] | None = None
 ) -> TextTable:
@@ -169,6 +183,11 @@ def parse_table(
         body.pop()
     if not body:
         raise ReadError(path, "no data rows after the header")
+    truncated = None
+    cut = cut_last_line(text, body, fmt.delimiter)
+    if cut is not None:
+        truncated = (pos + len(body), *cut)
+        body.pop()
     if names is None:
         first = next((ln for ln in body if ln.strip()), "")
         names = [str(i + 1) for i in range(len(split_cells(first, fmt.delimiter)))]
@@ -201,6 +220,7 @@ def parse_table(
         positions=[i + 1 for i in order],
         values=values,
         first_line=pos + 1,
+        truncated=truncated,
     )
 
 
