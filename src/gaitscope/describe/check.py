@@ -22,6 +22,7 @@ from pydantic import BaseModel, ConfigDict
 from gaitscope.constants import UNIT_TO_SI
 from gaitscope.devices._registry import load_device
 from gaitscope.devices._spec import DeviceSpec, SensorSpec
+from gaitscope.recording._unit_check import value_unit_hints
 
 
 class _Model(BaseModel):
@@ -99,20 +100,7 @@ def unit_hints(where: str, sensor: str, spec: SensorSpec, values: NDArray[np.flo
         if spec.calibration == "none" and spec.unit != "counts":
             hints.append(f"{where}: counts cannot become {spec.unit} without a calibration model")
         return hints
-    if values.ndim != 2 or values.shape[1] != 3 or sensor not in ("acc", "gyr", "mag"):
-        return hints
-    norm = float(np.nanmedian(np.linalg.norm(values, axis=1)))
-    peak = float(np.nanmax(np.abs(values))) if np.isfinite(values).any() else 0.0
-    if sensor == "acc" and spec.raw_unit == "g" and 6 < norm < 15:
-        hints.append(f"{where}: the vector's median length is {norm:.3g} g: m/s^2, not g?")
-    if sensor == "acc" and spec.raw_unit == "m/s^2" and 0.6 < norm < 1.5:
-        hints.append(f"{where}: the vector's median length is {norm:.3g} m/s^2: g, not m/s^2?")
-    if sensor == "gyr" and spec.raw_unit == "rad/s" and peak > 30:
-        hints.append(f"{where}: peaks at {peak:.3g} rad/s: deg/s, not rad/s?")
-    if sensor == "mag" and spec.raw_unit == "uT" and norm < 2:
-        hints.append(f"{where}: the field's median is {norm:.3g} uT: gauss, not uT?")
-    if sensor == "mag" and spec.raw_unit == "G" and norm > 5:
-        hints.append(f"{where}: the field's median is {norm:.3g} G: uT, not gauss?")
+    hints += value_unit_hints(where, sensor, spec, values)
     return hints
 
 
@@ -161,6 +149,7 @@ def check_device(device: str | Path | DeviceSpec, sample: str | Path) -> Descrip
         duration_s=rec.duration,
         start_time=rec.start_time.isoformat() if rec.start_time else None,
         sensors=sensors,
-        warnings=[f"{w.kind}: {w.message}" for w in rec.warnings],
+        # a wrong unit is among the hints (the reader's flag says the same)
+        warnings=[f"{w.kind}: {w.message}" for w in rec.warnings if w.kind != "wrong_unit"],
         hints=hints,
     )

@@ -11,7 +11,8 @@ strides where a sensor the event detector requires is not finite. Saturation mas
 computed only for the sensors the reader flagged as saturated. The angles come from the
 orientation algorithm chosen in the configuration, else the first available of
 :data:`ANGLE_PREFERENCE`; a unit whose orientation failed (NaN angles) gets no angles and a
-warning.
+warning. An accelerometer the reader flagged ``wrong_unit`` (its values do not look like the
+description's unit) is left out, with a note.
 """
 
 from __future__ import annotations
@@ -151,6 +152,16 @@ def _angles(
     return {}, None, []
 
 
+def wrong_unit_note(label: str, raw_unit: str) -> str:
+    """``Lower Back: its accelerometer's values do not look like m/s^2 …``."""
+    return (
+        f"{label}: its accelerometer's values do not look like {raw_unit}, the unit the device "
+        "description gives (see the recording's wrong_unit warning); the accelerometer is not "
+        "used: what is measured from it (stride length, gait speed, clearance, the trunk's "
+        "steps and sway) is not"
+    )
+
+
 def units_from_result(result: Result, orientation: str | None = None) -> dict[str, GaitUnit]:
     """One :class:`GaitUnit` per processed unit of ``result``.
 
@@ -166,6 +177,7 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
         raise GaitScopeError("the recording has fewer than two samples; nothing to analyse")
     gaps = gap_mask(rec.time, rec.fs)
     saturated_sensors = {(f.unit, f.sensor) for f in rec.flags("saturation")}
+    wrong_unit = {(f.unit, f.sensor) for f in rec.flags("wrong_unit")}
     out: dict[str, GaitUnit] = {}
     for unit_id, unit_result in result.units.items():
         spec = rec.device.unit(unit_id)
@@ -186,6 +198,9 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
         angles, algorithm, notes = _angles(result, unit_id, orientation)
         unusable = _raw_unusable(result, unit_id)
         warnings = [*unit_result.warnings, *notes]
+        if (unit_id, "acc") in wrong_unit:
+            sensors.pop("acc", None)
+            warnings.append(wrong_unit_note(spec.label, spec.sensors["acc"].raw_unit))
         out[unit_id] = GaitUnit(
             unit=unit_id,
             label=spec.label,

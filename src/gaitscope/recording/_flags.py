@@ -17,6 +17,7 @@ FlagKind = Literal[
     "out_of_range",
     "header_field",
     "counter_backwards",
+    "wrong_unit",
 ]
 
 
@@ -31,7 +32,8 @@ class QualityFlag:
         ``saturation``, ``mag_spikes``, ``truncated``, ``dropped_values``, ``out_of_range``
         (raw values the sensor cannot produce, set to NaN), ``header_field`` (an informative
         header field that was not valid and was ignored), ``counter_backwards`` (a sample
-        counter that stepped back where no wrap explains it)).
+        counter that stepped back where no wrap explains it), ``wrong_unit`` (raw values that do
+        not look like the unit the description gives: an accelerometer in g declared m/s²)).
     message
         One sentence for a person, saying what was found and what GaitScope did.
     unit, sensor, axes

@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 from gaitscope._words import counted
 from gaitscope.devices import SensorSpec
 from gaitscope.recording._flags import QualityFlag
+from gaitscope.recording._unit_check import value_unit_hints
 
 #: Minimum run of identical samples at a channel's extreme to call it clipping.
 CLIP_MIN_RUN = 3
@@ -158,8 +159,22 @@ def saturation_mask(
 def check_sensor(
     unit: str, sensor: str, axes: tuple[str, ...], values: NDArray[np.number], spec: SensorSpec
 ) -> list[QualityFlag]:
-    """Dead-channel and saturation flags for one sensor."""
-    flags: list[QualityFlag] = []
+    """Dead-channel, saturation and wrong-unit flags for one sensor."""
+    flags: list[QualityFlag] = [
+        QualityFlag(
+            kind="wrong_unit",
+            message=(
+                f"{hint} Check raw_unit of {unit} {sensor} in the device description (its values "
+                f"are read as {spec.raw_unit})"
+                + ("; the gait analysis does not use this accelerometer" if sensor == "acc" else "")
+            ),
+            unit=unit,
+            sensor=sensor,
+            axes=tuple(axes),
+            count=values.shape[0],
+        )
+        for hint in value_unit_hints(f"{unit} {sensor}", sensor, spec, values)
+    ]
     dead = dead_axes(values)
     if dead:
         names = tuple(axes[i] for i in dead)
