@@ -23,7 +23,9 @@ Contact definitions (what the times mean):
   norm is below ``still_dps``.
 
 A swing counts only when its peak reaches ``min_swing_peak_dps`` and it lasts between
-``min_swing_s`` and ``max_swing_s``: standing and small foot movements give none. A dead
+``min_swing_s`` and ``max_swing_s``: standing and small foot movements give none. A foot whose
+rate turns the wrong way for walking (mounted the other way round,
+:mod:`~gaitscope.gait.events._foot_direction`) gives no events and says so. A dead
 gyroscope (constant, or without a finite value) gives no events and says so; another
 detector on the same foot (the pressure cells) then carries its events.
 """
@@ -39,6 +41,7 @@ import numpy as np
 from gaitscope.gait._registry import register
 from gaitscope.gait._signal import fill_gaps, interp_time, lowpass, lowpass_many
 from gaitscope.gait._types import Events, FloatArray, GaitUnit
+from gaitscope.gait.events._foot_direction import reversed_foot_note
 from gaitscope.gait.events._foot_kernel import (
     POSITION_COLUMNS,
     finite_sorted_columns,
@@ -222,6 +225,12 @@ def _detect(unit: GaitUnit, params: dict[str, Any]) -> Events:
         )  # fmt: skip
     fs = unit.fs
     swing, contact, energy = _filtered(unit, gyro, params)
+    reversed_rate = reversed_foot_note(unit.label, contact, energy < params["still_dps"], fs)
+    if reversed_rate is not None:
+        return Events(
+            unit=unit.unit, side=unit.side, algorithm="foot_imu", params=dict(params),
+            times={}, warnings=(reversed_rate,),
+        )  # fmt: skip
     positions, peaks = foot_event_positions(
         swing, contact, energy,
         float(params["min_swing_peak_dps"]), max(1, round(params["min_swing_s"] * fs)),
