@@ -32,7 +32,8 @@ def value_unit_hints(
     finite = np.isfinite(values).all(axis=1)
     if not finite.any():
         return []
-    norm = float(np.median(np.linalg.norm(values[finite], axis=1)))
+    with np.errstate(over="ignore"):  # a cell of 1e200 (a fuzzed file): its norm is inf
+        norm = float(np.median(np.linalg.norm(values[finite], axis=1)))
     peak = float(np.max(np.abs(values[finite])))
     hints = []
     if sensor == "acc" and spec.raw_unit == "g" and 6 < norm < 15:
