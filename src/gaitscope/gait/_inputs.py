@@ -12,7 +12,7 @@ computed only for the sensors the reader flagged as saturated. The angles come f
 orientation algorithm chosen in the configuration, else the first available of
 :data:`ANGLE_PREFERENCE`; a unit whose orientation failed (NaN angles) gets no angles and a
 warning. An accelerometer the reader flagged ``wrong_unit`` (its values do not look like the
-description's unit) is left out, with a note.
+description's unit) is left out, and the orientation's angles with it, with a note.
 """
 
 from __future__ import annotations
@@ -157,8 +157,9 @@ def wrong_unit_note(label: str, raw_unit: str) -> str:
     return (
         f"{label}: its accelerometer's values do not look like {raw_unit}, the unit the device "
         "description gives (see the recording's wrong_unit warning); the accelerometer is not "
-        "used: what is measured from it (stride length, gait speed, clearance, the trunk's "
-        "steps and sway) is not"
+        "used, nor the orientation's angles made with it: what is measured from them (stride "
+        "length, gait speed, clearance, the trunk's steps and sway, the orientation's leg "
+        "angles) is not"
     )
 
 
@@ -199,7 +200,9 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
         unusable = _raw_unusable(result, unit_id)
         warnings = [*unit_result.warnings, *notes]
         if (unit_id, "acc") in wrong_unit:
+            # the orientation took its gravity from the same values: its angles go too
             sensors.pop("acc", None)
+            angles, algorithm = {}, None
             warnings.append(wrong_unit_note(spec.label, spec.sensors["acc"].raw_unit))
         out[unit_id] = GaitUnit(
             unit=unit_id,
