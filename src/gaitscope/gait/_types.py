@@ -85,8 +85,10 @@ class GaitUnit:
     orientation
         Name of the orientation algorithm the angles come from, or None.
     valid
-        (N,) False near a gap in the time stamps (dropped samples); strides spanning it are
-        dropped. NaN values (dead channels) are the algorithms' to handle.
+        (N,) False near a gap in the time stamps (dropped samples) and near a run of raw
+        samples the reader found impossible (NaN in the file, out of range: bridged in the
+        calibrated signals); strides spanning either are dropped. Other NaN values (dead
+        channels) are the algorithms' to handle.
     saturated
         Sensor → (N,) True where any axis sits at the converter's or the sensor's limit.
     warnings
