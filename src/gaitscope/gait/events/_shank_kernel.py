@@ -56,8 +56,10 @@ def swing_events(
       window from ``lo_n`` before to ``hi_n`` after the swing's falling zero crossing, where
       the envelope ``impact`` of the high-frequency acceleration last rises through
       ``fraction`` of the window's peak before that peak (interpolated), if the peak reaches
-      ``min_impact``; otherwise the first local minimum of ``contact`` below zero
-      within ``fallback_n`` samples after the crossing.
+      ``min_impact`` (the window's start when the envelope is already above that level
+      there: the contact is never extrapolated before the window); otherwise the first
+      local minimum of ``contact`` below zero within ``fallback_n`` samples after the
+      crossing.
 
     Returns
     -------
@@ -97,11 +99,17 @@ def swing_events(
             top = argmax_between(impact, z - lo_n, z + hi_n + 1)
             if top >= 0 and impact[top] >= min_impact:
                 level = fraction * impact[top]
+                first = max(z - lo_n, 1)
                 j = top
-                while j > max(z - lo_n, 1) and impact[j - 1] >= level:
+                while j > first and impact[j - 1] >= level:
                     j -= 1
                 below, above = impact[j - 1], impact[j]
-                out[k, 3] = j - 1 + (level - below) / (above - below) if above > below else j
+                if not below < level:
+                    # already above the level at the window's start: the onset is not in
+                    # the window, the contact is its start (never extrapolated before it)
+                    out[k, 3] = j
+                else:
+                    out[k, 3] = j - 1 + min(max((level - below) / (above - below), 0.0), 1.0)
                 out[k, 5] = impact[top]
                 found = True
         if not found:

@@ -14,9 +14,10 @@ Contact definitions (what the times mean):
   ``impact_envelope_hz`` (the envelope's square); in the window from
   ``impact_before_s`` before to ``impact_after_s`` after the swing's falling zero crossing,
   the contact is where that envelope last rises through ``impact_fraction`` of the window's
-  peak before the peak (a threshold crossing, interpolated between
-  samples). It marks the start of the impact, and works for soft, flat-foot
-  landings whose peak is ill defined. Without an accelerometer, or when the peak stays
+  peak before the peak (a threshold crossing, interpolated between samples; the window's
+  start when the envelope is already above that level there, never extrapolated before it).
+  It marks the start of the impact, and works for soft, flat-foot landings whose peak is ill
+  defined. Without an accelerometer, or when the peak stays
   below ``min_impact_g``, the first local minimum of the rate below zero after the crossing
   (low-passed at ``contact_filter_hz``);
 * **final contact** — the minimum of the rate (low-passed at ``contact_filter_hz``) in the
