@@ -59,6 +59,11 @@ OLD_BEHAVIOUR = {
         "shank_stride_length": {"max_next_stance": 1000.0, "sagittal_turns": "keep"},
     }
 }
+#: Rules of the stride builder changed on purpose since the reference, set back here (module
+#: → constant → its old value): a stride holding two or more of the other foot's contacts
+#: (a missed swing, two strides merged) no longer alternates (issue 14 §1; gaitpdb GaCo01_01's
+#: stride 40 and S001's strides across the stops were measured).
+OLD_RULES = {"gaitscope.gait._strides": {"MOST_OPPOSITE_INSIDE": 1_000_000}}
 #: Warnings no longer given on purpose: a unit's missing sensor is named only when no event
 #: detector runs on it (a pressure-only foot's events come from pressure; no gyroscope needed).
 DROPPED = {
@@ -97,7 +102,12 @@ def _merge_turns(expected: dict[str, Any], merges: list[tuple[int, int]]) -> dic
 
 
 @pytest.mark.parametrize("name", CASES)
-def test_results_equal_the_code_before_the_speed_work(name: str) -> None:
+def test_results_equal_the_code_before_the_speed_work(
+    name: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    for module, rules in OLD_RULES.items():
+        for constant, value in rules.items():
+            monkeypatch.setattr(f"{module}.{constant}", value)
     makers = cases(OLD_BEHAVIOUR)
     if name not in makers:
         pytest.skip(f"{name}: its recording is not in $GAITSCOPE_DATA")

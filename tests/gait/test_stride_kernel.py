@@ -51,6 +51,8 @@ def _numpy_side(
     with np.errstate(divide="ignore", invalid="ignore"):
         frac = (oic - lo) / span
     apart = ~(np.isfinite(frac) & (frac >= ALTERNATION[0]) & (frac <= ALTERNATION[1]))
+    inside = np.searchsorted(other, hi, side="left") - np.searchsorted(other, lo, side="right")
+    apart |= inside > 1
     flag(near & apart, 3)
     if needs_fc:
         flag(~np.isfinite(fc), 4)
@@ -86,7 +88,7 @@ def test_side_strides_are_the_builder_s_numpy_statements(seed: int, needs_fc: bo
     saturated = _counts(rng.random(time.shape[0]) > 0.99)
     args = (ic, fc_all, ms_all, other, o_fc, o_ms, time, unusable, saturated)
     want_columns, want_code = _numpy_side(*args, needs_fc)
-    columns, code = side_strides(*args, EDGE, ALTERNATION, needs_fc)
+    columns, code = side_strides(*args, EDGE, ALTERNATION, needs_fc, 1)
     for got, want in zip(columns, want_columns, strict=True):
         assert np.array_equal(got, want, equal_nan=True)
     assert np.array_equal(code, want_code) and code.dtype == np.int8
@@ -96,14 +98,14 @@ def test_side_strides_are_the_builder_s_numpy_statements(seed: int, needs_fc: bo
 def test_side_strides_without_other_events_masks_or_strides() -> None:
     time, ic, *_ = _case(4)
     args = (ic, NONE, NONE, NONE, NONE, NONE, time, NO_COUNT, NO_COUNT)
-    columns, code = side_strides(*args, EDGE, ALTERNATION, True)
+    columns, code = side_strides(*args, EDGE, ALTERNATION, True, 1)
     want_columns, want_code = _numpy_side(*args, True)
     assert np.isnan(columns[[1, 3, 4, 5]]).all()
     for got, want in zip(columns, want_columns, strict=True):
         assert np.array_equal(got, want, equal_nan=True)
     assert (code == 4).all() and np.array_equal(code, want_code)  # no final contact: 4
     for contacts in (ic[:1], NONE):  # one contact, none: no stride
-        columns, code = side_strides(contacts, *args[1:], EDGE, ALTERNATION, True)
+        columns, code = side_strides(contacts, *args[1:], EDGE, ALTERNATION, True, 1)
         assert code.shape == (0,) and columns.shape == (6, 0)
 
 
@@ -114,12 +116,30 @@ def test_side_strides_ties_and_zero_length_strides() -> None:
     fc_all = np.array([2.0, 2.5, 3.5])
     unusable = _counts(time == 3.0)  # on the last strides' contact
     args = (ic, fc_all, fc_all, other, other, other, time, unusable, NO_COUNT)
-    columns, code = side_strides(*args, EDGE, ALTERNATION, True)
+    columns, code = side_strides(*args, EDGE, ALTERNATION, True, 1)
     want_columns, want_code = _numpy_side(*args, True)
     for got, want in zip(columns, want_columns, strict=True):
         assert np.array_equal(got, want, equal_nan=True)
     assert np.array_equal(code, want_code)
     assert code.tolist() == [3, 4, 1, 1]  # an empty stride has no final contact (nor its own)
+
+
+def test_a_stride_holding_two_of_the_other_foot_s_contacts_does_not_alternate() -> None:
+    """Left contacts each second but one stride of 2.2 s (a missed swing: 3 → 5.2 s) over
+    which the right foot lands twice (3.5 and 4.6 s), its first at 23 % of the stride: the
+    feet do not alternate, and at over twice the 1 s median stride it is a pause; a stride
+    of 1.5 s with two right contacts (a spurious one) does not alternate either."""
+    from gaitscope.gait._strides import PAUSED, _mark_pauses
+
+    time = np.arange(1000) / 100.0
+    ic = np.array([0.0, 1.0, 2.0, 3.0, 5.2, 6.2, 7.2, 8.7])
+    other = np.array([0.5, 1.5, 2.5, 3.5, 4.6, 5.7, 6.7, 7.7, 8.0])
+    args = (ic, NONE, NONE, other, NONE, NONE, time, NO_COUNT, NO_COUNT)
+    cols, code = side_strides(*args, EDGE, ALTERNATION, False, 1)
+    assert code.tolist() == [0, 0, 0, 3, 0, 0, 3]
+    assert cols[4].tolist() == [0.5, 1.5, 2.5, 3.5, 5.7, 6.7, 7.7]  # the first inside
+    _mark_pauses(cols, code, alone=False)
+    assert code.tolist() == [0, 0, 0, PAUSED, 0, 0, 3]
 
 
 def _sorted_together(

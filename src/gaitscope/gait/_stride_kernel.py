@@ -31,6 +31,14 @@ def _first_inside(times: FloatArray, lo: float, hi: float) -> float:
 
 
 @njit(cache=True, nogil=True, inline="always")
+def _count_inside(times: FloatArray, lo: float, hi: float) -> int:
+    """How many of ``times`` (sorted) are strictly between ``lo`` and ``hi``."""
+    a = np.searchsorted(times, lo, side="right")
+    b = np.searchsorted(times, hi, side="left")
+    return max(int(b - a), 0)
+
+
+@njit(cache=True, nogil=True, inline="always")
 def _any_in(count: np.ndarray, time: FloatArray, lo: float, hi: float) -> bool:
     """Whether the mask whose running count (from 0, N + 1 values; empty: a mask False
     throughout) is ``count`` is True at a sample time in [lo, hi]."""
@@ -46,7 +54,7 @@ def side_strides(
     ic: FloatArray, fc_all: FloatArray, ms_all: FloatArray, other: FloatArray,
     o_fc: FloatArray, o_ms: FloatArray, time: FloatArray, unusable: np.ndarray,
     saturated: np.ndarray, edge: float, alternation: tuple[float, float],
-    needs_fc: bool,
+    needs_fc: bool, most_inside: int,
 ) -> tuple[FloatArray, np.ndarray]:  # fmt: skip
     """The strides ``ic[k]`` to ``ic[k + 1]`` of one side (contacts ``ic``, sorted; times in
     s) as the rows of a (6, n) array — ``COLUMNS``: the contact, the first final contact,
@@ -60,7 +68,9 @@ def side_strides(
     * ``SATURATED``: a sample of the swing (final contact, else the stride's start, to its end)
       where ``saturated`` (a running count, empty when none) counts one;
     * ``NOT_ALTERNATING``: the other side has a contact within a stride time of this one but
-      none inside ``alternation`` (shares of the stride from its start);
+      its first inside the stride is not inside ``alternation`` (shares of the stride from its
+      start), or it has more than ``most_inside`` inside (over one: a missed swing, two
+      strides merged);
     * ``NO_FINAL_CONTACT``: ``needs_fc`` and no final contact inside;
     * ``BOTH_SWING``: an ``o_ms`` (the other leg's mid-swings, empty when not checked) inside
       the swing.
@@ -81,7 +91,8 @@ def side_strides(
             code[k] = SATURATED
         elif math.isfinite(_first_inside(other, lo - span, hi + span)):  # the other walks
             frac = (cols[4, k] - lo) / span if span != 0.0 else np.nan  # (x / 0 is not finite)
-            if not (math.isfinite(frac) and frac >= alternation[0] and frac <= alternation[1]):
+            middle = math.isfinite(frac) and frac >= alternation[0] and frac <= alternation[1]
+            if not middle or _count_inside(other, lo, hi) > most_inside:  # or two strides
                 code[k] = NOT_ALTERNATING
         if code[k] == NOT_EXCLUDED:
             if needs_fc and not found:

@@ -15,10 +15,11 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   are then unknown);
 * it has no final contact (from a detector that gives final contacts);
 * the other leg's mid-swing falls inside its swing (both legs in the air: not walking);
-* the other foot is walking (it has contacts within a stride time of this one) but has no
-  contact inside the stride's middle (``ALTERNATION`` of it): the feet do not alternate, so
-  one of the contacts is spurious or missed — or, when the stride lasts more than twice its
-  side's median stride, the walk paused or stopped within it (a freeze);
+* the other foot is walking (it has contacts within a stride time of this one) but its
+  first contact inside the stride is not in the stride's middle (``ALTERNATION`` of it), or
+  it has more than one inside: the feet do not alternate, so one of the contacts is spurious
+  or missed (a missed swing merges two strides) — or, when the stride lasts more than twice
+  its side's median stride, the walk paused or stopped within it (a freeze);
 * the other side has no events at all and the stride lasts more than ``ALONE_PAUSE_FACTOR``
   (1.68) times its side's median stride: a pause, a freeze or a missed swing, which the other
   foot cannot show;
@@ -50,6 +51,9 @@ from gaitscope.gait._types import SIDES, Events, FloatArray, GaitUnit, StrideFra
 EDGE_S = 0.05
 #: Share of a stride (from its start) within which the other foot's contact must fall.
 ALTERNATION = (0.15, 0.85)
+#: Most contacts of the other foot a stride alternating with it holds (two: a missed swing,
+#: two strides merged, or a spurious contact).
+MOST_OPPOSITE_INSIDE = 1
 
 
 @dataclass(frozen=True)
@@ -277,6 +281,7 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             _times(ev.of("mid_swing")) if own else _NO_TIMES, other, o_fc, o_ms,
             _times(unit.time), unusable[key], saturated,
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
+            MOST_OPPOSITE_INSIDE,
         )  # fmt: skip
         _mark_pauses(cols, code, alone=opp is None)
         texts.extend(_reasons(unit.label))
