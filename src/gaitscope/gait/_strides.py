@@ -20,9 +20,11 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   it has more than one inside: the feet do not alternate, so one of the contacts is spurious
   or missed (a missed swing merges two strides) — or, when the stride lasts more than twice
   its side's median stride, the walk paused or stopped within it (a freeze);
-* the other side has no events at all and the stride lasts more than ``ALONE_PAUSE_FACTOR``
-  (1.68) times its side's median stride: a pause, a freeze or a missed swing, which the other
-  foot cannot show;
+* the other side has no events at all, or both sides' contacts are one trunk unit's steps
+  (whose sides alternate by construction), and the stride lasts more than
+  ``ALONE_PAUSE_FACTOR`` (1.68) times its side's median stride: a pause, a freeze or a missed
+  swing, which the other foot cannot show (a trunk's steps through quiet standing: the
+  simulated stride 3.79 → 6.11 s into the first walk);
 * the bout detector leaves it out of every walking bout (with the detector's reason).
 """
 
@@ -186,8 +188,9 @@ def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
     """Recode (in place) the strides of one side that last more than ``PAUSE_FACTOR`` times
     the median of its measured strides (at least three) as ``PAUSED``: those whose feet do
     not alternate (the other foot stepping out of turn across a stop or a freeze says a
-    pause, not a spurious contact), and, when the other side has no source (``alone``: its
-    steps cannot show it), the measured ones of more than ``ALONE_PAUSE_FACTOR`` times it."""
+    pause, not a spurious contact), and, when the other side has no source or shares this
+    side's (one trunk unit's steps; ``alone``: its steps cannot show it), the measured ones of
+    more than ``ALONE_PAUSE_FACTOR`` times it."""
     if not alone and not (code == NOT_ALTERNATING).any():
         return
     duration = cols[2] - cols[0]
@@ -212,7 +215,7 @@ def _reasons(label: str) -> tuple[str, ...]:
         BOTH_SWING: "both legs swing at once (not walking)",
         PAUSED: "a pause or freeze within it (over twice the median stride), or a missed contact",
         PAUSED_ALONE: f"a pause or freeze within it (over {ALONE_PAUSE_FACTOR:g} times the median "
-        "stride), or a missed swing (the other foot's events are unknown)",
+        "stride), or a missed swing (the other foot's own events are unknown)",
     }
     return tuple(texts[k] for k in range(_CODES))
 
@@ -283,7 +286,9 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
             MOST_OPPOSITE_INSIDE,
         )  # fmt: skip
-        _mark_pauses(cols, code, alone=opp is None)
+        # one trunk unit's steps on both sides alternate by construction: they cannot show a
+        # pause either
+        _mark_pauses(cols, code, alone=opp is None or opp.events is ev)
         texts.extend(_reasons(unit.label))
         labels.append((side, src.label))
         parts.append((cols, code))
