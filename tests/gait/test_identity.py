@@ -63,7 +63,12 @@ OLD_BEHAVIOUR = {
 #: → constant → its old value): a stride holding two or more of the other foot's contacts
 #: (a missed swing, two strides merged) no longer alternates (issue 14 §1; gaitpdb GaCo01_01's
 #: stride 40 and S001's strides across the stops were measured).
-OLD_RULES = {"gaitscope.gait._strides": {"MOST_OPPOSITE_INSIDE": 1_000_000}}
+#: Turns outside walking (calibration manoeuvres, standing) are no walker's turns and the
+#: others are clipped to the walking they overlap (issue 14 §6): set back here too.
+OLD_RULES = {
+    "gaitscope.gait._strides": {"MOST_OPPOSITE_INSIDE": 1_000_000},
+    "gaitscope.gait._analyse": {"WALKING_TURNS_ONLY": False},
+}
 #: Warnings no longer given on purpose: a unit's missing sensor is named only when no event
 #: detector runs on it (a pressure-only foot's events come from pressure; no gyroscope needed).
 DROPPED = {

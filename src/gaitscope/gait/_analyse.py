@@ -249,6 +249,30 @@ def _overlaps_pairwise(
     return out
 
 
+#: Whether the walker's turns are only those that overlap walking, clipped to it (False: every
+#: turn found, in calibration manoeuvres and standing too, as before issue 14 §6).
+WALKING_TURNS_ONLY = True
+
+
+def walking_turns(turns: list[Turn], strides: StrideFrame, bouts: Any) -> list[Turn]:
+    """The turns that overlap walking — a walking bout (``start_s``, ``end_s``) or a measured
+    stride (contact to next contact) — each clipped to the walking it overlaps (from the
+    first such span's start to the last one's end; its angle and peak rate are the whole
+    turn's): a turn in calibration manoeuvres or while standing is no walker's turn."""
+    measured = ~strides.excluded
+    lo = np.concatenate([[b.start_s for b in bouts], strides.ic[measured]]).astype(np.float64)
+    hi = np.concatenate([[b.end_s for b in bouts], strides.next_ic[measured]]).astype(np.float64)
+    out = []
+    for turn in turns:
+        hit = (lo < turn.end_s) & (hi > turn.start_s)
+        if not hit.any():
+            continue
+        start = max(turn.start_s, float(lo[hit].min()))
+        end = min(turn.end_s, float(hi[hit].max()))
+        out.append(dataclasses.replace(turn, start_s=start, end_s=end))
+    return out
+
+
 #: Largest gap (s) between two feet's turns of one walker that are one turn when the walker's
 #: stride time is unknown (no measured stride): about one stride.
 TURN_MERGE_GAP_S = 1.0
@@ -394,8 +418,6 @@ def _analyse_events(
     (``turn_blind``: no turn detector suited a unit, said when strides are measured)."""
     sources = resolve_coinciding_swings(choose_sources(events, infos, units))
     strides = build_strides(sources, units)
-    _mark_turning(strides, turns, units)
-    turns = walker_turns(turns, units, _stride_time_s(strides))
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
@@ -407,6 +429,11 @@ def _analyse_events(
         out: BoutOutput = info.run(ctx, dict(params))  # type: ignore[misc]
         bouts, steps = out.bouts, out.steps
         apply_bouts(strides, out)
+    if WALKING_TURNS_ONLY:
+        turns = walking_turns(turns, strides, bouts)
+    _mark_turning(strides, turns, units)
+    turns = walker_turns(turns, units, _stride_time_s(strides))
+    ctx = dataclasses.replace(ctx, turns=tuple(turns))
     warnings.extend(step_notes(events, units, steps, len(bouts)))
     if not events:
         warnings.append("no unit of this recording has an event detector (shank, trunk...)")
