@@ -15,15 +15,18 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   are then unknown);
 * it has no final contact (from a detector that gives final contacts);
 * the other leg's mid-swing falls inside its swing (both legs in the air: not walking);
-* the other foot is walking (it has contacts within a stride time of this one) but has no
-  contact inside the stride's middle (``ALTERNATION`` of it): the feet do not alternate, so
-  one of the contacts is spurious or missed — or, when the stride lasts more than twice its
-  side's median stride, the walk paused or stopped within it (a freeze); where the other
+* the other foot is walking (it has contacts within a stride time of this one) but its
+  first contact inside the stride is not in the stride's middle (``ALTERNATION`` of it), or
+  it has more than one inside: the feet do not alternate, so one of the contacts is spurious
+  or missed (a missed swing merges two strides) — or, when the stride lasts more than twice
+  its side's median stride, the walk paused or stopped within it (a freeze); where the other
   foot's unit has unusable samples inside the stride its contacts there are unknown, so the
   stride is judged as a side without the other's events (below), with no other contact;
-* the other side has no events at all and the stride lasts more than ``ALONE_PAUSE_FACTOR``
-  (1.68) times its side's median stride: a pause, a freeze or a missed swing, which the other
-  foot cannot show;
+* the other side has no events at all, or both sides' contacts are one trunk unit's steps
+  (whose sides alternate by construction), and the stride lasts more than
+  ``ALONE_PAUSE_FACTOR`` (1.68) times its side's median stride: a pause, a freeze or a missed
+  swing, which the other foot cannot show (a trunk's steps through quiet standing: the
+  simulated stride 3.79 → 6.11 s into the first walk);
 * the bout detector leaves it out of every walking bout (with the detector's reason).
 """
 
@@ -54,6 +57,9 @@ from gaitscope.gait._types import SIDES, Events, FloatArray, GaitUnit, StrideFra
 EDGE_S = 0.05
 #: Share of a stride (from its start) within which the other foot's contact must fall.
 ALTERNATION = (0.15, 0.85)
+#: Most contacts of the other foot a stride alternating with it holds (two: a missed swing,
+#: two strides merged, or a spurious contact).
+MOST_OPPOSITE_INSIDE = 1
 
 
 @dataclass(frozen=True)
@@ -186,8 +192,9 @@ def _mark_pauses(cols: FloatArray, code: np.ndarray, alone: bool) -> None:
     """Recode (in place) the strides of one side that last more than ``PAUSE_FACTOR`` times
     the median of its measured strides (at least three) as ``PAUSED``: those whose feet do
     not alternate (the other foot stepping out of turn across a stop or a freeze says a
-    pause, not a spurious contact), and, when the other side has no source (``alone``: its
-    steps cannot show it), the measured ones of more than ``ALONE_PAUSE_FACTOR`` times it."""
+    pause, not a spurious contact), and, when the other side has no source or shares this
+    side's (one trunk unit's steps; ``alone``: its steps cannot show it), the measured ones of
+    more than ``ALONE_PAUSE_FACTOR`` times it."""
     mark_pauses(cols, code, alone, PAUSED, PAUSED_ALONE, PAUSE_FACTOR, ALONE_PAUSE_FACTOR)
 
 
@@ -253,7 +260,7 @@ def _reasons(label: str) -> tuple[str, ...]:
         BOTH_SWING: "both legs swing at once (not walking)",
         PAUSED: "a pause or freeze within it (over twice the median stride), or a missed contact",
         PAUSED_ALONE: f"a pause or freeze within it (over {ALONE_PAUSE_FACTOR:g} times the median "
-        "stride), or a missed swing (the other foot's events are unknown)",
+        "stride), or a missed swing (the other foot's own events are unknown)",
     }
     return tuple(texts[k] for k in range(_CODES))
 
@@ -322,6 +329,7 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
             _times(ev.of("mid_swing")) if own else _NO_TIMES, other, o_fc, o_ms,
             _times(unit.time), unusable[key], saturated,
             EDGE_S, ALTERNATION, own and "final_contact" in src.info.outputs,
+            MOST_OPPOSITE_INSIDE,
         )  # fmt: skip
         if opp is not None and (code == NOT_ALTERNATING).any():
             o_unit = units[opp.events.unit]
@@ -332,7 +340,9 @@ def build_strides(sources: Mapping[str, SideSource], units: Mapping[str, GaitUni
                 cols, code, unusable[o_key], _times(o_unit.time),
                 own and "final_contact" in src.info.outputs, o_ms,
             )  # fmt: skip
-        _mark_pauses(cols, code, alone=opp is None)
+        # one trunk unit's steps on both sides alternate by construction: they cannot show a
+        # pause either
+        _mark_pauses(cols, code, alone=opp is None or opp.events is ev)
         _mark_blind_pauses(cols, code)
         texts.extend(_reasons(unit.label))
         labels.append((side, src.label))
