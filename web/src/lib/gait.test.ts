@@ -9,6 +9,7 @@ import {
   marksIn,
   sentence,
   sortRows,
+  strideStatus,
   warningsAbout,
 } from "./gait";
 import { fromDraft, optionTabs, toDraft, toggle, type OptionsDraft } from "./gaitOptions";
@@ -57,6 +58,18 @@ describe("stride table", () => {
     expect(sortRows(rows, "v", "ascending").map((r) => r.v)).toEqual([1, 2, null]);
     expect(sortRows(rows, "v", "descending").map((r) => r.v)).toEqual([2, 1, null]);
     expect(sortRows(rows, "s", "descending").map((r) => r.s)).toEqual(["c", "b", "a"]);
+  });
+  it("sorts the Status column by the text shown, reversed by the second click", () => {
+    const rows = [
+      { stride: 0, excluded: false, turning: false, reason: "" },
+      { stride: 1, excluded: true, turning: false, reason: "implausible stride time" },
+      { stride: 2, excluded: false, turning: true, reason: "" },
+      { stride: 3, excluded: true, turning: false, reason: "bout edge" },
+    ];
+    // "measured" < "not measured: bout edge" < "not measured: implausible…" < "turning (…)"
+    expect(sortRows(rows, "reason", "ascending", strideStatus).map((r) => r.stride)).toEqual([0, 3, 1, 2]);
+    expect(sortRows(rows, "reason", "descending", strideStatus).map((r) => r.stride)).toEqual([2, 1, 3, 0]);
+    expect(strideStatus(rows[1])).toBe("not measured: implausible stride time");
   });
   it("labels columns with their unit", () => {
     expect(columnLabel("start_s", "s")).toBe("Start (s)");

@@ -66,15 +66,27 @@ export function sentence(text: string): string {
 
 export type SortDirection = "ascending" | "descending";
 
+/** A stride's status as the stride table shows it: why it is not measured, or whether it
+ * overlaps a turn. */
+export function strideStatus(row: Row): string {
+  if (row.excluded === true) return `not measured: ${String(row.reason || "excluded")}`;
+  return row.turning === true ? "turning (measured, not in the summary)" : "measured";
+}
+
 /** `rows` sorted by `column` (numbers by value, text alphabetically; missing values last in
- * both directions). Stable. */
-export function sortRows<T extends Row>(rows: readonly T[], column: string, direction: SortDirection): T[] {
+ * both directions), or by `valueOf(row)` when given (the text a column shows). Stable. */
+export function sortRows<T extends Row>(
+  rows: readonly T[],
+  column: string,
+  direction: SortDirection,
+  valueOf: (row: T) => unknown = (row) => row[column],
+): T[] {
   const sign = direction === "ascending" ? 1 : -1;
   return rows
-    .map((row, i) => ({ row, i }))
+    .map((row, i) => ({ row, i, v: valueOf(row) }))
     .sort((a, b) => {
-      const x = a.row[column];
-      const y = b.row[column];
+      const x = a.v;
+      const y = b.v;
       const xMissing = x === null || x === undefined || x === "";
       const yMissing = y === null || y === undefined || y === "";
       if (xMissing || yMissing) return xMissing === yMissing ? a.i - b.i : xMissing ? 1 : -1;

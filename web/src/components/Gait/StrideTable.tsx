@@ -1,6 +1,6 @@
 import { useState } from "react";
 import type { GaitParameter, GaitTable } from "../../api/client";
-import { SIDE_COLOURS, columnLabel, sortRows, type Row, type SortDirection } from "../../lib/gait";
+import { SIDE_COLOURS, columnLabel, sortRows, strideStatus, type Row, type SortDirection } from "../../lib/gait";
 import { fixed } from "../../lib/numbers";
 
 /** Rows shown before "Show all". */
@@ -19,11 +19,6 @@ function decimalsOf(strides: GaitTable, name: string): number | null {
   return strides.columns.find((c) => c.name === name)?.decimals ?? null;
 }
 
-function status(row: Row): string {
-  if (row.excluded === true) return `not measured: ${String(row.reason || "excluded")}`;
-  return row.turning === true ? "turning (measured, not in the summary)" : "measured";
-}
-
 /** The columns: stride, side, bout, contact time, the status (why a stride is not measured),
  * then every parameter (its label and unit from the result). */
 function columnsOf(strides: GaitTable, parameters: GaitParameter[]): Column[] {
@@ -40,7 +35,7 @@ function columnsOf(strides: GaitTable, parameters: GaitParameter[]): Column[] {
     base("side", "Side", (r) => String(r.side)),
     base("bout", "Bout", (r) => (typeof r.bout === "number" && r.bout >= 0 ? String(r.bout) : "—")),
     base("ic_s", columnLabel("contact", "s"), (r) => fixed(r.ic_s, decimalsOf(strides, "ic_s"))),
-    { name: "reason", label: "Status", unit: "", description: "Why a stride is not measured, or whether it overlaps a turn.", cell: status },
+    { name: "reason", label: "Status", unit: "", description: "Why a stride is not measured, or whether it overlaps a turn.", cell: strideStatus },
   ];
   for (const p of parameters) {
     if (!info.has(p.name)) continue;
@@ -62,7 +57,8 @@ export function StrideTable({ strides, parameters }: { strides: GaitTable; param
   const [sort, setSort] = useState<{ column: string; direction: SortDirection }>({ column: "stride", direction: "ascending" });
   const [all, setAll] = useState(false);
   const columns = columnsOf(strides, parameters);
-  const rows = sortRows(strides.rows, sort.column, sort.direction);
+  // the Status column sorts by the text it shows (a blank reason is "measured"), the others by value
+  const rows = sortRows(strides.rows, sort.column, sort.direction, sort.column === "reason" ? strideStatus : undefined);
   const shown = all ? rows : rows.slice(0, PAGE);
   const sortBy = (column: string) =>
     setSort((s) => ({ column, direction: s.column === column && s.direction === "ascending" ? "descending" : "ascending" }));
