@@ -188,3 +188,50 @@ def test_create_report_for_the_real_ecnsole_insoles(page: Page, data_dir) -> Non
     cadence = _app_cadence(page)
     pdf, html = _create_report(page, "GW02", "insoles, comfortable speed", "ecnsole")
     _check_files(pdf, html, cadence, "GW02")
+
+
+def test_create_report_patient_fields_age_and_refusal(page: Page, sim_folder) -> None:
+    """Every patient field of the library is offered; without an age the dialog says the
+    age-stratified bands will not be applied; a birth date after the session is refused beside
+    the field (the dialog keeps what was typed); with the age the age band is used."""
+    from tests.e2e.flows import to_signal_lists
+
+    to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
+    check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
+    to_results(page, ["Pitch-KF-Right Shank"])
+    menu(page, "File", "Create report…")
+    dialog = page.get_by_role("dialog", name="Create report")
+    expect(dialog.get_by_label("Normative set")).to_contain_text("Healthy adults")
+    for label in ("Birth date", "Age (years)", "Session date", "Clinician"):
+        expect(dialog.get_by_label(label, exact=True)).to_be_visible()
+    sex = dialog.get_by_role("combobox", name=re.compile("^Sex"))
+    expect(sex.locator("option")).to_have_text(["not given", "Female", "Male", "Other"])
+    note = dialog.get_by_role("note")
+    expect(note).to_contain_text(
+        "Age not known: the set's bands for an age range will not be applied"
+    )
+    page.shots("patient-age-unknown")
+
+    dialog.get_by_label("Birth date").fill("2030-01-02")
+    dialog.get_by_label("Session date").fill("2026-11-30")
+    expect(note).to_be_hidden()  # an age from the dates (the server checks them)
+    dialog.get_by_role("button", name="Preview").click()
+    refusal = dialog.locator(".report-field", has_text="Session date").get_by_role("alert")
+    expect(refusal).to_have_text(
+        "the session (2026-11-30) is before the birth date (2030-01-02)", timeout=30_000
+    )
+    expect(dialog.get_by_label("Session date")).to_have_attribute("aria-invalid", "true")
+    expect(page.get_by_role("alertdialog")).to_have_count(0)  # said in the dialog, not over it
+    expect(dialog.get_by_label("Birth date")).to_have_value("2030-01-02")
+    page.shots("patient-birth-after-session")
+
+    dialog.get_by_label("Birth date").fill("")
+    expect(refusal).to_have_count(0)
+    dialog.get_by_label("Session date").fill("")
+    dialog.get_by_label("Age (years)").fill("72")
+    sex.select_option("female")
+    expect(note).to_be_hidden()
+    dialog.get_by_role("button", name="Preview").click()
+    preview = dialog.frame_locator("iframe[title='Report preview']")
+    expect(preview.get_by_text("age 70–79 y").first).to_be_attached(timeout=60_000)
+    page.shots("patient-age-72-preview")

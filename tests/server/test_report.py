@@ -26,6 +26,8 @@ def test_the_shipped_normative_sets_are_listed_default_first(client: TestClient)
     assert sets[0]["id"] == report.DEFAULT_NORMATIVE.stem
     assert sets[0]["name"] == report.default_normative().name
     assert sets[0]["bands"] == len(report.default_normative().bands) > 0
+    # healthy_adults.yaml has gait-speed bands for age ranges, none for one sex
+    assert sets[0]["stratified_by"] == ["age"]
 
 
 def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, expected) -> None:
@@ -85,6 +87,15 @@ def test_bad_requests_are_one_message(client, gaitwatch, walked) -> None:
     assert r.status_code == 400 and "no set 'nope'" in r.json()["detail"]
     r = client.post(f"/api/sessions/{sid}/report", json={"patient": {"sex": "x"}})
     assert r.status_code == 422
+    # a refused header field is named where it is, with the library's words (the dialog puts
+    # them beside the field)
+    patient = {"birth_date": "2030-01-02", "session_date": "2026-11-30"}
+    r = client.post(f"/api/sessions/{sid}/report/preview", json={"patient": patient})
+    assert r.status_code == 422
+    assert r.json()["problems"] == [{
+        "field": ["patient", "session_date"],
+        "message": "the session (2026-11-30) is before the birth date (2030-01-02)",
+    }]  # fmt: skip
     r = client.post(f"/api/sessions/{sid}/report", json={"format": "docx"})
     assert r.status_code == 422
 

@@ -24,7 +24,7 @@ from gaitscope.server._paths import PathNotAllowedError
 from gaitscope.server._sessions import NotFoundError
 from gaitscope.server._study_run import StudyRunningError
 from gaitscope.server._uploads import UploadTooLargeError
-from gaitscope.server.schemas import ErrorOut
+from gaitscope.server.schemas import ErrorOut, FieldProblemOut
 
 #: Longest run of non-blank characters quoted whole in a message.
 MAX_WORD = 300
@@ -90,6 +90,17 @@ def validation_message(exc: RequestValidationError) -> str:
     return shorten(f"invalid request: {'; '.join(problems)}{more}")
 
 
+def validation_problems(exc: RequestValidationError) -> list[FieldProblemOut]:
+    """Each refused field of the body with pydantic's message (without its "Value error, ")."""
+    return [
+        FieldProblemOut(
+            field=[str(p) for p in e.get("loc", ()) if p != "body"],
+            message=str(e.get("msg", "invalid")).removeprefix("Value error, "),
+        )
+        for e in exc.errors()
+    ]
+
+
 def install_error_handlers(app: FastAPI) -> None:
     """Answer GaitScope errors, invalid requests and OS errors with one message."""
 
@@ -105,7 +116,8 @@ def install_error_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def invalid_request(_: Request, exc: RequestValidationError) -> JSONResponse:
-        return JSONResponse({"detail": validation_message(exc)}, status_code=422)
+        body = ErrorOut(detail=validation_message(exc), problems=validation_problems(exc))
+        return JSONResponse(body.model_dump(exclude_none=True), status_code=422)
 
     @app.exception_handler(OSError)
     async def os_error(_: Request, exc: OSError) -> JSONResponse:

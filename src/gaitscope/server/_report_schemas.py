@@ -20,6 +20,11 @@ class NormativeSetOut(BaseModel):
     bands: int = Field(description="Number of parameter bands in the set.")
     curves: int = Field(default=0, description="Number of cycle-curve bands in the set.")
     uploaded: bool = Field(default=False, description="Uploaded by the user (this run only).")
+    stratified_by: list[Literal["age", "sex"]] = Field(
+        default_factory=list,
+        description="The patient fields some of its bands are for (a band of an age range is "
+        "not applied when the patient's age is not known).",
+    )
 
 
 class ReportSessionOut(BaseModel):

@@ -2325,7 +2325,8 @@ export interface components {
          * ErrorOut
          * @description An error: one message for the user. When a file cannot be opened, also what the app
          *     can offer instead (``kind``: the file is not recognised, or its device's reader refused
-         *     it; ``devices``: the devices to choose from).
+         *     it; ``devices``: the devices to choose from). A refused request body also lists its
+         *     fields' problems (``problems``).
          */
         ErrorOut: {
             /** Detail */
@@ -2336,6 +2337,8 @@ export interface components {
             file_name: string | null;
             /** Kind */
             kind: ("unrecognised" | "unreadable") | null;
+            /** Problems */
+            problems: components["schemas"]["FieldProblemOut"][] | null;
         };
         /**
          * FactOut
@@ -2402,6 +2405,22 @@ export interface components {
             inclination_deg: number | null;
             /** Source */
             source: string;
+        };
+        /**
+         * FieldProblemOut
+         * @description One field of a refused request and why (a form shows it beside the field).
+         */
+        FieldProblemOut: {
+            /**
+             * Field
+             * @description Where the field is in the body: ['patient', 'age'].
+             */
+            field: string[];
+            /**
+             * Message
+             * @description Why it is refused, in words.
+             */
+            message: string;
         };
         /**
          * Figure
@@ -3158,6 +3177,11 @@ export interface components {
             id: string;
             /** Name */
             name: string;
+            /**
+             * Stratified By
+             * @description The patient fields some of its bands are for (a band of an age range is not applied when the patient's age is not known).
+             */
+            stratified_by: ("age" | "sex")[];
             /**
              * Uploaded
              * @description Uploaded by the user (this run only).

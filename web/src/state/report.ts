@@ -4,13 +4,39 @@
  * are made by the dialog that dispatches here.
  */
 
-import type { NormativeSet, PatientFields, ReportRequest, ReportSession } from "../api/client";
+import type { ErrorOut, NormativeSet, PatientFields, ReportRequest, ReportSession } from "../api/client";
 
-/** The header fields the dialog offers (the patient sidecar's, as text). */
-export type HeaderField = "id" | "name" | "session_date" | "condition" | "notes";
+/** The header fields the dialog offers: every field of the library's `PatientInfo` (the patient
+ * sidecar's), as text. */
+export type HeaderField = keyof PatientFields;
+
+/** How the dialog offers a field. Keyed by the generated `PatientInfo` type, so a field the
+ * library adds fails the type check until the dialog offers it. */
+export interface FieldSpec {
+  label: string;
+  input: "text" | "date" | "number" | "sex" | "textarea";
+  placeholder?: string;
+}
+
+export const PATIENT_FIELDS: Record<HeaderField, FieldSpec> = {
+  id: { label: "Patient id", input: "text", placeholder: "P-017" },
+  name: { label: "Name", input: "text", placeholder: "dropped when anonymised" },
+  birth_date: { label: "Birth date", input: "date" },
+  age: { label: "Age (years)", input: "number", placeholder: "or the birth date" },
+  sex: { label: "Sex", input: "sex" },
+  session_date: { label: "Session date", input: "date" },
+  condition: { label: "Condition", input: "text", placeholder: "OFF medication" },
+  clinician: { label: "Clinician", input: "text", placeholder: "dropped when anonymised" },
+  notes: { label: "Notes", input: "textarea" },
+};
+
+/** The sexes `PatientInfo` takes, with their labels (checked against the generated type). */
+export const SEXES: Record<NonNullable<PatientFields["sex"]>, string> = { female: "Female", male: "Male", other: "Other" };
 
 export interface ReportState {
   fields: Record<HeaderField, string>;
+  /** The server's refusal of a field ("the session (…) is before the birth date (…)"). */
+  refused: Partial<Record<HeaderField, string>>;
   anonymise: boolean;
   /** The shipped normative sets (null: not listed yet) and the one chosen. */
   sets: NormativeSet[] | null;
@@ -30,6 +56,7 @@ export interface ReportState {
 export type ReportAction =
   | { type: "listed"; sets: NormativeSet[]; others: ReportSession[] }
   | { type: "field"; field: HeaderField; value: string }
+  | { type: "refused"; problems: NonNullable<ErrorOut["problems"]> }
   | { type: "anonymise"; on: boolean }
   | { type: "normative"; id: string }
   | { type: "compare"; id: string }
@@ -40,7 +67,8 @@ export type ReportAction =
 
 export function initialReport(condition = ""): ReportState {
   return {
-    fields: { id: "", name: "", session_date: "", condition, notes: "" },
+    fields: { ...(Object.fromEntries(Object.keys(PATIENT_FIELDS).map((f) => [f, ""])) as Record<HeaderField, string>), condition },
+    refused: {},
     anonymise: false,
     sets: null,
     normative: "",
@@ -63,8 +91,22 @@ export function reportReducer(state: ReportState, action: ReportAction): ReportS
   switch (action.type) {
     case "listed":
       return { ...state, sets: action.sets, others: action.others, normative: state.normative || (action.sets[0]?.id ?? "") };
-    case "field":
-      return { ...stale(state), fields: { ...state.fields, [action.field]: action.value } };
+    case "field": {
+      // a changed date or age may settle the refusal of another (birth date after the session)
+      const dates: HeaderField[] = ["birth_date", "age", "session_date"];
+      const refused = Object.fromEntries(
+        Object.entries(state.refused).filter(([f]) => f !== action.field && !(dates.includes(action.field) && dates.includes(f as HeaderField))),
+      );
+      return { ...stale(state), fields: { ...state.fields, [action.field]: action.value }, refused };
+    }
+    case "refused": {
+      const refused: Partial<Record<HeaderField, string>> = {};
+      for (const p of action.problems) {
+        const [where, field] = p.field;
+        if (where === "patient" && field !== undefined && field in PATIENT_FIELDS) refused[field as HeaderField] = p.message;
+      }
+      return { ...state, busy: null, refused };
+    }
     case "anonymise":
       return { ...stale(state), anonymise: action.on };
     case "normative":
@@ -90,7 +132,9 @@ export function reportRequest(state: ReportState, format: "html" | "pdf"): Repor
   const patient: PatientFields = {};
   for (const [field, value] of Object.entries(state.fields) as [HeaderField, string][]) {
     const text = value.trim();
-    if (text) patient[field] = text;
+    if (!text) continue;
+    if (field === "age") patient.age = Number(text);
+    else (patient as Record<string, string>)[field] = text;
   }
   return {
     format,
@@ -100,4 +144,18 @@ export function reportRequest(state: ReportState, format: "html" | "pdf"): Repor
     compare_session: state.compare || null,
     ...(state.compare && state.compareId.trim() ? { compare_patient: { id: state.compareId.trim() } } : {}),
   };
+}
+
+/** Why some of the chosen set's bands will not be applied, from what is typed: a band of an
+ * age range needs the age (or the birth and session dates), a band of one sex the sex. Null
+ * when every band can be matched. */
+export function bandsNotApplied(state: ReportState, set: NormativeSet | undefined): string | null {
+  if (!set) return null;
+  const f = state.fields;
+  const out: string[] = [];
+  const ageKnown = f.age.trim() !== "" || (f.birth_date !== "" && f.session_date !== "");
+  if (set.stratified_by.includes("age") && !ageKnown)
+    out.push("Age not known: the set's bands for an age range will not be applied (give the age, or the birth date and session date).");
+  if (set.stratified_by.includes("sex") && f.sex === "") out.push("Sex not known: the set's bands for one sex will not be applied.");
+  return out.length ? out.join(" ") : null;
 }

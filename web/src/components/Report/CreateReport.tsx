@@ -1,17 +1,19 @@
 import { useEffect, useReducer, useRef } from "react";
-import { api, saveDownload, type Session } from "../../api/client";
-import { initialReport, reportReducer, reportRequest, type HeaderField } from "../../state/report";
+import { ApiError, api, saveDownload, type Session } from "../../api/client";
+import {
+  PATIENT_FIELDS,
+  SEXES,
+  bandsNotApplied,
+  initialReport,
+  reportReducer,
+  reportRequest,
+  type HeaderField,
+} from "../../state/report";
 import { Dialog } from "../Dialog/Dialog";
 import "./report.css";
 import { counted as count } from "../../lib/words";
 
-const FIELDS: [HeaderField, string, string][] = [
-  ["id", "Patient id", "P-017"],
-  ["name", "Name", "dropped when anonymised"],
-  ["session_date", "Session date", "YYYY-MM-DD"],
-  ["condition", "Condition", "OFF medication"],
-  ["notes", "Notes", ""],
-];
+const FIELDS = Object.entries(PATIENT_FIELDS) as [HeaderField, (typeof PATIENT_FIELDS)[HeaderField]][];
 
 
 /** "Create report": the clinical gait report of the processed session (header fields,
@@ -34,6 +36,12 @@ export function CreateReport({
   }, [session.id, onError]);
 
   const failed = (e: Error) => {
+    // a refused header field is said beside it (the dialog stays as typed); anything else in the error dialog
+    const problems = e instanceof ApiError ? (e.body?.problems ?? []) : [];
+    if (problems.length > 0 && problems.every((p) => p.field[0] === "patient" && p.field[1] in PATIENT_FIELDS)) {
+      dispatch({ type: "refused", problems });
+      return;
+    }
     dispatch({ type: "busy", what: null });
     onError(e.message);
   };
@@ -87,25 +95,44 @@ export function CreateReport({
             Gait report of <strong>{session.file_name}</strong>: the gait analysis&apos;s numbers against the
             normative bands, with data quality and methods.
           </p>
-          {FIELDS.map(([field, label, placeholder]) => (
-            <label key={field}>
-              {label}
-              {field === "notes" ? (
-                <textarea
-                  value={state.fields[field]}
-                  rows={3}
-                  onChange={(e) => dispatch({ type: "field", field, value: e.target.value })}
-                />
-              ) : (
-                <input
-                  type={field === "session_date" ? "date" : "text"}
-                  value={state.fields[field]}
-                  placeholder={placeholder}
-                  onChange={(e) => dispatch({ type: "field", field, value: e.target.value })}
-                />
-              )}
-            </label>
-          ))}
+          {FIELDS.map(([field, spec]) => {
+            const set = (value: string) => dispatch({ type: "field", field, value });
+            const refused = state.refused[field];
+            const describedBy = refused ? `report-field-${field}-refused` : undefined;
+            const common = { value: state.fields[field], "aria-invalid": refused ? true : undefined, "aria-describedby": describedBy };
+            return (
+              <div key={field} className="report-field">
+                <label>
+                {spec.label}
+                {spec.input === "textarea" ? (
+                  <textarea {...common} rows={3} onChange={(e) => set(e.target.value)} />
+                ) : spec.input === "sex" ? (
+                  <select {...common} onChange={(e) => set(e.target.value)}>
+                    <option value="">not given</option>
+                    {Object.entries(SEXES).map(([value, text]) => (
+                      <option key={value} value={value}>
+                        {text}
+                      </option>
+                    ))}
+                  </select>
+                ) : (
+                  <input
+                    {...common}
+                    type={spec.input}
+                    {...(spec.input === "number" ? { step: "any" } : {})}
+                    placeholder={spec.placeholder}
+                    onChange={(e) => set(e.target.value)}
+                  />
+                )}
+                </label>
+                {refused && (
+                  <span className="field-error" role="alert" id={describedBy}>
+                    {refused}
+                  </span>
+                )}
+              </div>
+            );
+          })}
           <label className="inline">
             <input
               type="checkbox"
@@ -124,6 +151,11 @@ export function CreateReport({
               ))}
             </select>
           </label>
+          {bandsNotApplied(state, chosenSet) && (
+            <p className="hint bands-not-applied" role="note">
+              {bandsNotApplied(state, chosenSet)}
+            </p>
+          )}
           {chosenSet && (
             <p className="hint" title={chosenSet.description}>
               {count(chosenSet.bands, "parameter band")}, {count(chosenSet.curves, "curve band")}, each with its

@@ -36,9 +36,13 @@ def _shipped() -> dict[str, NormativeSet]:
 
 
 def _listed(key: str, norms: NormativeSet, uploaded: bool = False) -> NormativeSetOut:
+    bands = [*norms.bands, *norms.curves]
+    by_age = any(b.age != (None, None) for b in bands)
+    by_sex = any(b.sex != "any" for b in bands)
     return NormativeSetOut(
         id=key, name=norms.name, description=norms.description, bands=len(norms.bands),
         curves=len(norms.curves), uploaded=uploaded,
+        stratified_by=[*(["age"] if by_age else []), *(["sex"] if by_sex else [])],
     )  # fmt: skip
 
 
