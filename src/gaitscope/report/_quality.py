@@ -44,11 +44,17 @@ def _runs(mask: NDArray[np.bool_], time: NDArray[np.float64], min_s: float) -> l
 
 
 def _blocks(x: NDArray[np.float64], n: int) -> list[float | None]:
+    """``x`` as ``n`` means of consecutive blocks covering all of it (block lengths differ by
+    one at most; None where a block holds no finite value), or ``x`` itself when it is not
+    longer than ``n``."""
     if x.shape[0] <= n:
         return [None if not np.isfinite(v) else float(v) for v in x]
-    size = x.shape[0] // n
-    with np.errstate(invalid="ignore"):
-        means = np.nanmean(x[: size * n].reshape(n, size), axis=1) if size else x
+    starts = (np.arange(n) * x.shape[0]) // n
+    finite = np.isfinite(x)
+    sums = np.add.reduceat(np.where(finite, x, 0.0), starts)
+    counts = np.add.reduceat(finite.astype(np.int64), starts)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        means = sums / counts
     return [None if not np.isfinite(v) else round(float(v), 5) for v in means]
 
 
@@ -119,21 +125,6 @@ def _measured_turning(strides: Table) -> int:
     return int(np.sum(turning & ~excluded))
 
 
-def _gait_only(gait: GaitResult, processed: Result | None) -> list[str]:
-    """The gait analysis's own warnings, once each: not those it carries over from the
-    processing (a dead sensor's calibrated values set to NaN, an algorithm not run), which the
-    section already lists."""
-    said: set[str] = set()
-    if processed is not None:
-        said = {w for u in processed.units.values() for w in u.warnings}
-        said |= {m for m, _ in processed.warning_summary()}
-    out: list[str] = []
-    for w in gait.warnings:
-        if w not in said and w not in out:
-            out.append(w)
-    return out
-
-
 def quality(gait: GaitResult, processed: Result | None) -> Quality:
     """The data-quality section of a report."""
     items: list[QualityItem] = []
@@ -166,7 +157,7 @@ def quality(gait: GaitResult, processed: Result | None) -> Quality:
     return Quality(
         items=items,
         signal_warnings=signal_warnings,
-        gait_warnings=_gait_only(gait, processed),
+        gait_warnings=gait.own_warnings(processed),
         magnetic=magnetic,
         excluded=[ExclusionCount(reason=r, count=n) for r, n in reasons.most_common()],
         n_strides=len(strides),
