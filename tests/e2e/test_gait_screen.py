@@ -128,12 +128,31 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     values = [float(v) for v in _column(strides, "Stride length") if v != "—"]
     assert values == sorted(values, reverse=True) and 0.3 < values[-1] <= values[0] < 2.0
     expect(strides).to_contain_text("turning (measured, not in the summary)")
+    # the Status column sorts by the status shown, and the second click reverses it
+    status = strides.get_by_role("columnheader", name=re.compile(r"^Status"))
+    status.get_by_role("button").click()
+    expect(status).to_have_attribute("aria-sort", "ascending")
+    up = _column(strides, "Status")
+    assert up[0] == "measured" and up[-1] != "measured", up
+    status.get_by_role("button").click()
+    expect(status).to_have_attribute("aria-sort", "descending")
+    down = _column(strides, "Status")
+    assert down[0] != "measured" and down[-1] == "measured", down
+    page.shots("gait-strides-by-status")
+    # strides, bouts and turns numbered from 1, as the report numbers them
+    strides.get_by_role("columnheader", name="#").get_by_role("button").click()
+    numbers = _column(strides, "#")
+    assert numbers[:3] == ["1", "2", "3"], numbers[:3]
+    assert "0" not in _column(strides, "Bout") and "1" in _column(strides, "Bout")
     strides.scroll_into_view_if_needed()
     page.shots("gait-strides")
     turns = screen.get_by_role("table", name="Turns")
     expect(turns).to_contain_text("Angle (deg)")
     assert turns.locator("tbody tr").count() >= 3
-    expect(screen.get_by_role("table", name="Walking bouts")).to_contain_text("Cadence (steps/min)")
+    assert _column(turns, "Turn")[:2] == ["1", "2"]
+    bouts = screen.get_by_role("table", name="Walking bouts")
+    expect(bouts).to_contain_text("Cadence (steps/min)")
+    assert _column(bouts, "Bout")[0] == "1"
     turns.scroll_into_view_if_needed()
     page.shots("gait-bouts-turns")
 

@@ -51,9 +51,10 @@ if TYPE_CHECKING:
     from gaitscope.recording import Recording
 
 STRIDE_BASE_COLUMNS: dict[str, tuple[str, str]] = {
-    "stride": ("", "Row number."),
+    "stride": ("", "Row index, from 0 (the app numbers strides from 1)."),
     "side": ("", "left or right."),
-    "bout": ("", "Walking bout number (-1: in no bout)."),
+    "bout": ("", "Walking bout index, from 0; -1: in no bout (the app and the report number "
+             "bouts from 1)."),
     "source": ("", "Event detector and unit the stride's events come from."),
     "ic_s": ("s", "Initial contact starting the stride."),
     "fc_s": ("s", "Final contact (toe off) inside the stride."),

@@ -80,7 +80,10 @@ def turns_table(turns: list[Turn]) -> Table:
         }
         for k, t in enumerate(turns)
     ]  # fmt: skip
-    descriptions = {"angle_deg": "Signed turning angle: positive clockwise seen from above."}
+    descriptions = {
+        "turn": "Turn index, from 0 (the app and the report number turns from 1).",
+        "angle_deg": "Signed turning angle: positive clockwise seen from above.",
+    }
     if not rows:
         return Table(
             {n: np.zeros(0, dtype=object if n in ("direction", "unit", "algorithm") else float)
@@ -119,6 +122,8 @@ EPISODE_DESCRIPTIONS = {
 
 #: What the bouts table's columns hold (the app's and the exports' column help).
 BOUT_DESCRIPTIONS = {
+    "bout": "Walking bout index, from 0 (the strides' bout column; the app and the report "
+    "number bouts from 1).",
     "n_strides": "Measured strides in the bout (0 in a bout of steps whose sides are unknown).",
     "n_steps": "Steps (one initial contact to the next, either side) in the bout: between the "
     "contacts of its measured strides and the other foot's contacts inside them (not known, "

@@ -8,6 +8,7 @@ import {
   eventMarks,
   marksIn,
   sentence,
+  shownIndex,
   sortRows,
   strideStatus,
   warningsAbout,
@@ -70,6 +71,9 @@ describe("stride table", () => {
     expect(sortRows(rows, "reason", "ascending", strideStatus).map((r) => r.stride)).toEqual([0, 3, 1, 2]);
     expect(sortRows(rows, "reason", "descending", strideStatus).map((r) => r.stride)).toEqual([2, 1, 3, 0]);
     expect(strideStatus(rows[1])).toBe("not measured: implausible stride time");
+  });
+  it("numbers strides, bouts and turns from 1, as the report does", () => {
+    expect([shownIndex(0), shownIndex(11), shownIndex(-1), shownIndex(null)]).toEqual(["1", "12", "—", "—"]);
   });
   it("labels columns with their unit", () => {
     expect(columnLabel("start_s", "s")).toBe("Start (s)");

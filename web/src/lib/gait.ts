@@ -66,6 +66,15 @@ export function sentence(text: string): string {
 
 export type SortDirection = "ascending" | "descending";
 
+/** The index columns of the gait tables: from 0 in the library and its exports (they index
+ * arrays), numbered from 1 wherever the app shows them, as the report does. */
+export const INDEX_COLUMNS: readonly string[] = ["stride", "bout", "turn"];
+
+/** An index as the user reads it: from 1 ("—" for none: a stride in no bout has bout -1). */
+export function shownIndex(value: unknown): string {
+  return typeof value === "number" && Number.isInteger(value) && value >= 0 ? String(value + 1) : "—";
+}
+
 /** A stride's status as the stride table shows it: why it is not measured, or whether it
  * overlaps a turn. */
 export function strideStatus(row: Row): string {

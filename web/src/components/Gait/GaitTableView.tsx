@@ -1,5 +1,5 @@
 import type { GaitTable } from "../../api/client";
-import { columnLabel } from "../../lib/gait";
+import { INDEX_COLUMNS, columnLabel, shownIndex } from "../../lib/gait";
 import { fixed } from "../../lib/numbers";
 
 /** Unit ids by their labels; an episode found on several units names each ("right_shank+trunk"
@@ -12,7 +12,8 @@ function unitNames(ids: string, units?: Map<string, string>): string {
 }
 
 /** A small gait table (bouts, turns, episodes) with every column labelled with its unit; the
- * column's description is its header's tooltip; unit ids ("unit" column) shown by their labels. */
+ * column's description is its header's tooltip; unit ids ("unit" column) shown by their labels;
+ * bout and turn numbers from 1, as the report numbers them. */
 export function GaitTableView({
   table,
   label,
@@ -47,7 +48,9 @@ export function GaitTableView({
                 const v = row[c.name];
                 return (
                   <td key={c.name} className={typeof v === "number" ? "num" : undefined}>
-                    {typeof v === "number"
+                    {INDEX_COLUMNS.includes(c.name)
+                      ? shownIndex(v)
+                      : typeof v === "number"
                       ? fixed(v, c.decimals)
                       : c.name === "unit"
                         ? unitNames(String(v), units)

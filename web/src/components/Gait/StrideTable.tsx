@@ -1,6 +1,6 @@
 import { useState } from "react";
 import type { GaitParameter, GaitTable } from "../../api/client";
-import { SIDE_COLOURS, columnLabel, sortRows, strideStatus, type Row, type SortDirection } from "../../lib/gait";
+import { SIDE_COLOURS, columnLabel, shownIndex, sortRows, strideStatus, type Row, type SortDirection } from "../../lib/gait";
 import { fixed } from "../../lib/numbers";
 
 /** Rows shown before "Show all". */
@@ -31,9 +31,9 @@ function columnsOf(strides: GaitTable, parameters: GaitParameter[]): Column[] {
     cell,
   });
   const out: Column[] = [
-    base("stride", "#", (r) => String(r.stride)),
+    base("stride", "#", (r) => shownIndex(r.stride)),
     base("side", "Side", (r) => String(r.side)),
-    base("bout", "Bout", (r) => (typeof r.bout === "number" && r.bout >= 0 ? String(r.bout) : "—")),
+    base("bout", "Bout", (r) => shownIndex(r.bout)),
     base("ic_s", columnLabel("contact", "s"), (r) => fixed(r.ic_s, decimalsOf(strides, "ic_s"))),
     { name: "reason", label: "Status", unit: "", description: "Why a stride is not measured, or whether it overlaps a turn.", cell: strideStatus },
   ];
