@@ -81,7 +81,12 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     # event markers on the time plots, toggled
     gait = page.get_by_role("group", name="Gait")
     gait.get_by_label("Gait events").check()
-    expect(page.get_by_label("Gait event key")).to_contain_text("IC")
+    key = page.get_by_label("Gait event key")
+    expect(key).to_contain_text("IC")
+    # the event lines are neutral (near black left, grey right), never a trace's palette colour
+    expect(key).to_contain_text("L: left")
+    expect(key.locator(".side-key").nth(0)).to_have_css("color", "rgb(33, 33, 33)")
+    expect(key.locator(".side-key").nth(1)).to_have_css("color", "rgb(158, 158, 158)")
     marks = page.locator(".plot-grid .timeplot [data-gait-marks]")
     expect(marks).to_have_count(1)
     page.get_by_role("button", name="Zoom in").click()

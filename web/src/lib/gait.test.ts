@@ -1,7 +1,10 @@
 import { describe, expect, it } from "vitest";
 import cases from "../../../tests/gait/options_cases.json";
 import type { GaitAlgorithm, GaitCycle, GaitTable } from "../api/client";
+import { PALETTE } from "./palette";
 import {
+  EVENT_MARK_COLOURS,
+  SIDE_COLOURS,
   band,
   columnLabel,
   cyclePairs,
@@ -32,6 +35,17 @@ describe("event marks", () => {
     ]);
     expect(marksIn(marks, 1.5, 3)).toEqual([marks[1]]);
     expect(marksIn(marks, 0, 1)).toEqual([marks[0]]);
+  });
+});
+
+describe("event mark colours", () => {
+  const rgb = (hex: string) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  const distance = (a: string, b: string) => Math.hypot(...rgb(a).map((v, i) => v - rgb(b)[i]));
+  it("are neither a trace's colour nor a side colour, and tell the sides apart", () => {
+    for (const mark of Object.values(EVENT_MARK_COLOURS)) {
+      for (const trace of [...PALETTE, ...Object.values(SIDE_COLOURS)]) expect(distance(mark, trace)).toBeGreaterThan(30);
+    }
+    expect(distance(EVENT_MARK_COLOURS.left, EVENT_MARK_COLOURS.right)).toBeGreaterThan(100);
   });
 });
 

@@ -10,7 +10,12 @@ import type { GaitCycle, GaitTable } from "../api/client";
 export type Side = "left" | "right";
 /** Left red, right green (the gait-lab convention). */
 export const SIDE_COLOURS: Record<Side, string> = { left: "#c62828", right: "#2e7d32" };
-/** The same colours, translucent, for the ± SD bands. */
+/** The contacts' lines on the time plots: neutral, near black left and grey right (labelled
+ * "IC L", "FC R"), never a trace's colour: the traces take the plot palette by order, so a
+ * side colour on an event line would contradict the trace it is drawn on (red "Pitch-…-Right
+ * Foot" under green "IC R"). */
+export const EVENT_MARK_COLOURS: Record<Side, string> = { left: "#212121", right: "#9e9e9e" };
+/** The side colours, translucent, for the ± SD bands. */
 export const SIDE_BANDS: Record<Side, string> = { left: "rgba(198, 40, 40, 0.16)", right: "rgba(46, 125, 50, 0.16)" };
 
 export type Row = Record<string, unknown>;

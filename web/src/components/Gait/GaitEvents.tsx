@@ -1,14 +1,15 @@
 import { useEffect, useMemo, useState } from "react";
 import type uPlot from "uplot";
 import { api } from "../../api/client";
-import { SIDE_COLOURS, eventMarks, marksIn, type EventMark } from "../../lib/gait";
+import { EVENT_MARK_COLOURS, eventMarks, marksIn, type EventMark } from "../../lib/gait";
 import "./gait.css";
 
 /** Marks closer than this (CSS pixels) on average get no text label. */
 const LABEL_SPACING_PX = 34;
 
 /** Vertical lines at the contacts inside the plot's x range: initial contact solid, final
- * contact (toe off) dashed, left red, right green; labelled "IC L", "FC R" when they fit. The
+ * contact (toe off) dashed, left near black, right grey (never a trace's colour); labelled
+ * "IC L", "FC R" when they fit. The
  * plot's root carries the number drawn (`data-gait-marks`). */
 export function drawEventMarks(u: uPlot, marks: EventMark[]): void {
   const { min, max } = u.scales.x;
@@ -27,7 +28,7 @@ export function drawEventMarks(u: uPlot, marks: EventMark[]): void {
   for (const m of visible) {
     const x = Math.round(u.valToPos(m.time, "x", true)) + 0.5;
     const contact = m.kind === "initial_contact";
-    ctx.strokeStyle = SIDE_COLOURS[m.side];
+    ctx.strokeStyle = EVENT_MARK_COLOURS[m.side];
     ctx.globalAlpha = 0.8;
     ctx.lineWidth = (contact ? 1.5 : 1.2) * dpr;
     ctx.setLineDash(contact ? [] : [5 * dpr, 3 * dpr]);
@@ -37,7 +38,7 @@ export function drawEventMarks(u: uPlot, marks: EventMark[]): void {
     ctx.stroke();
     if (labelled) {
       ctx.globalAlpha = 1;
-      ctx.fillStyle = SIDE_COLOURS[m.side];
+      ctx.fillStyle = EVENT_MARK_COLOURS[m.side];
       ctx.fillText(`${contact ? "IC" : "FC"} ${m.side === "left" ? "L" : "R"}`, x + 3 * dpr, top + (contact ? 12 : 25) * dpr);
     }
   }
@@ -92,8 +93,12 @@ export function GaitResultsControls({
       {shown && (
         <span className="gait-key" aria-label="Gait event key">
           IC <span className="line solid" /> FC <span className="line dashed" />
-          <span style={{ color: SIDE_COLOURS.left }}>Left</span>
-          <span style={{ color: SIDE_COLOURS.right }}>Right</span>
+          <span className="side-key" style={{ color: EVENT_MARK_COLOURS.left }}>
+            <span className="line solid" style={{ borderColor: EVENT_MARK_COLOURS.left }} /> L: left
+          </span>
+          <span className="side-key" style={{ color: EVENT_MARK_COLOURS.right }}>
+            <span className="line solid" style={{ borderColor: EVENT_MARK_COLOURS.right }} /> R: right
+          </span>
         </span>
       )}
     </div>
