@@ -96,6 +96,15 @@ def test_a_parameter_set_is_an_object_of_optional_properties_and_nothing_else() 
     }
 
 
+def test_the_lower_bound_of_a_range_names_its_upper_one_in_the_schema() -> None:
+    lo = ParamSpec(name="min_stride_s", label="Shortest stride", default=0.5, unit="s")
+    hi = ParamSpec(name="max_stride_s", label="Longest stride", default=3.0, unit="s")
+    alone = ParamSpec(name="min_gap_s", label="Gap", default=1.0, unit="s")  # no max_gap_s
+    props = params_json_schema((lo, alone, hi))["properties"]
+    assert props["min_stride_s"]["x-below"] == "max_stride_s"
+    assert "x-below" not in props["max_stride_s"] and "x-below" not in props["min_gap_s"]
+
+
 def test_a_min_above_its_max_is_refused_naming_both() -> None:
     from gaitscope.params import validate_params
 

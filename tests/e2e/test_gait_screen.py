@@ -189,6 +189,30 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     )
     page.shots("gait-options-error")
     dialog.get_by_label("Shortest bout").fill("100")
+    # a range's two bounds crossed: refused in the dialog by the fields' labels (the
+    # library's check_pairs, served as the schema's x-below), the dialog stays open
+    shortest = dialog.get_by_label("Shortest stride")
+    longest = dialog.get_by_label("Longest stride")
+    shortest.fill("2.5")
+    longest.fill("0.6")
+    crossed = (
+        "Shortest stride (2.5 s) must be below Longest stride (0.6 s): "
+        "the range they bound would hold nothing"
+    )
+    expect(dialog.locator(".param", has_text="Longest stride").get_by_role("alert")).to_have_text(
+        crossed
+    )
+    expect(shortest).to_have_attribute("aria-invalid", "true")
+    expect(longest).to_have_attribute("aria-invalid", "true")
+    dialog.get_by_role("button", name="OK").click()
+    expect(dialog.locator(".dialog-footer").get_by_role("alert")).to_have_text(
+        f"Walking bouts: {crossed}"
+    )
+    expect(shortest).to_have_value("2.5")  # the edits are kept
+    page.shots("gait-options-crossed-range")
+    shortest.fill("0.5")
+    longest.fill("3")
+    expect(dialog.get_by_role("alert")).to_have_count(0)
     dialog.get_by_role("button", name="OK").click()
     expect(dialog).to_be_hidden()
     notes = page.get_by_role("region", name="Gait notes")

@@ -29,7 +29,8 @@ def test_parameters_are_served_as_their_json_schema(components) -> None:
     assert "ParamSpecOut" not in components and "AlgorithmOut" not in components
     keywords = set(components["ParamSchema"]["properties"])
     assert keywords == {"type", "title", "description", "default", "minimum", "maximum", "enum"} | {
-        "x-unit"
+        "x-unit",
+        "x-below",
     }
     algorithm = components["AlgorithmInfo"]
     assert algorithm["properties"]["params_schema"]["$ref"] == _ref("ParamsSchema")["$ref"]

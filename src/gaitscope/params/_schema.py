@@ -6,7 +6,8 @@ their values), and ``openapi-typescript`` generates the front end's type from th
 Only the keywords GaitScope uses are declared: ``type``, ``title`` (the label),
 ``description`` (the help), ``default``, the inclusive bounds ``minimum``/``maximum``
 (``ParamSpec`` has no exclusive ones), ``enum`` (a choice's values) and ``x-unit`` (the unit;
-absent when dimensionless). An absent keyword is left out, never written as ``null``.
+absent when dimensionless), and ``x-below`` (the lower bound of a range names its upper one:
+``min_stride_s`` → ``max_stride_s``). An absent keyword is left out, never written as ``null``.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from typing import TYPE_CHECKING, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 if TYPE_CHECKING:
-    from collections.abc import Sequence
+    from collections.abc import Iterable, Sequence
 
     from gaitscope.params._spec import ParamSpec
 
@@ -31,6 +32,13 @@ JSON_TYPES: dict[str, JsonType] = {
     "bool": "boolean",
     "choice": "string",
 }
+
+
+def range_pairs(names: Iterable[str]) -> dict[str, str]:
+    """The two bounds of each range among ``names``: ``min_X`` → ``max_X`` when both are there
+    (what ``check_pairs`` refuses crossed; :class:`ParamsSchema` gives it as ``x-below``)."""
+    names = list(names)
+    return {n: f"max_{n[4:]}" for n in names if n.startswith("min_") and f"max_{n[4:]}" in names}
 
 
 class _Schema(BaseModel):
@@ -60,6 +68,10 @@ class ParamSchema(_Schema):
     maximum: float | None = _optional("Inclusive upper bound.")
     enum: list[str] | None = _optional("A choice's values.")
     x_unit: str | None = _optional("Unit of the value (absent: dimensionless).", alias="x-unit")
+    x_below: str | None = _optional(
+        "The parameter this one must be below: the two bounds of one range (min_X, max_X).",
+        alias="x-below",
+    )
 
     @classmethod
     def of(cls, spec: ParamSpec) -> ParamSchema:
@@ -89,9 +101,13 @@ class ParamsSchema(_Schema):
     @classmethod
     def of(cls, specs: Sequence[ParamSpec], title: str = "") -> ParamsSchema:
         """The schema of a set of ``specs``' values."""
+        pairs = range_pairs(s.name for s in specs)
         return cls(
             title=title or None,
             type="object",
-            properties={s.name: ParamSchema.of(s) for s in specs},
+            properties={
+                s.name: ParamSchema.of(s).model_copy(update={"x_below": pairs.get(s.name)})
+                for s in specs
+            },
             additionalProperties=False,
         )

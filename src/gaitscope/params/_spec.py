@@ -24,7 +24,7 @@ from typing_extensions import TypeAliasType
 
 from gaitscope._words import word_for
 from gaitscope.exceptions import ParameterError
-from gaitscope.params._schema import ParamSchema, ParamsSchema, ParamValue
+from gaitscope.params._schema import ParamSchema, ParamsSchema, ParamValue, range_pairs
 
 ParamType = Literal["float", "int", "bool", "choice"]
 
@@ -222,10 +222,8 @@ def check_pairs(
     ``min_stride_s`` and ``max_stride_s``), whatever the algorithm: a range whose bounds cross
     would accept nothing. Raises :class:`ParameterError` naming both and their values, and
     which of them is the default (``given``: the names the user set)."""
-    for name, spec in specs.items():
-        upper = f"max_{name[4:]}"
-        if not name.startswith("min_") or upper not in specs:
-            continue
+    for name, upper in range_pairs(specs).items():
+        spec = specs[name]
         lo, hi = values.get(name), values.get(upper)
         if isinstance(lo, int | float) and isinstance(hi, int | float) and not lo < hi:
             unit = f" {spec.unit}" if spec.unit else ""

@@ -3248,6 +3248,11 @@ export interface components {
              */
             type: "number" | "integer" | "boolean" | "string";
             /**
+             * X-Below
+             * @description The parameter this one must be below: the two bounds of one range (min_X, max_X).
+             */
+            "x-below"?: string | null;
+            /**
              * X-Unit
              * @description Unit of the value (absent: dimensionless).
              */

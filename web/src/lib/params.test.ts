@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import paramCases from "../../../tests/core/param_cases.json";
-import { allowedText, changedFromDefaults, checkParam, defaultsFor, formatG, formValues, parseForm, type AlgorithmLike, type ParamSchema, type ParamsSchema } from "./params";
+import { allowedText, changedFromDefaults, checkParam, crossedRange, defaultsFor, formatG, formValues, parseForm, type AlgorithmLike, type ParamSchema, type ParamsSchema } from "./params";
 import { applyEdit, spikeEdit, toggleFlag } from "./spikes";
 import { byGroup, orderIds, type SignalLike } from "./signals";
 
@@ -96,5 +96,24 @@ describe("signal groups", () => {
   it("orders Raw, Calibrated, Orientation", () => {
     expect(orderIds(["o1", "c1", "r2", "r1", "zz"], cat)).toEqual(["r1", "r2", "c1", "o1"]);
     expect(byGroup(cat).Calibrated.map((s) => s.id)).toEqual(["c1"]);
+  });
+});
+
+describe("a range's two bounds (x-below, the library's check_pairs)", () => {
+  const bouts: ParamsSchema = {
+    type: "object",
+    additionalProperties: false,
+    properties: {
+      min_stride_s: { type: "number", title: "Shortest stride", default: 0.5, minimum: 0.1, "x-unit": "s", "x-below": "max_stride_s" },
+      max_stride_s: { type: "number", title: "Longest stride", default: 3, minimum: 0.1, "x-unit": "s" },
+    },
+  };
+  it("refuses crossed bounds by the fields' labels, as the library words it", () => {
+    const values = { min_stride_s: "2.5", max_stride_s: "0.6" };
+    const error = "Shortest stride (2.5 s) must be below Longest stride (0.6 s): the range they bound would hold nothing";
+    expect(parseForm(bouts, values)).toEqual({ error });
+    expect(crossedRange(bouts, { min_stride_s: 2.5 })).toBeNull(); // below the default 3 s
+    expect(crossedRange(bouts, { min_stride_s: 3 })).toMatchObject({ lower: "min_stride_s", upper: "max_stride_s" });
+    expect(parseForm(bouts, { min_stride_s: "0.4", max_stride_s: "0.6" })).toEqual({ values: { min_stride_s: 0.4, max_stride_s: 0.6 } });
   });
 });

@@ -152,7 +152,29 @@ export function parseForm(schema: ParamsSchema, values: FormValues): { values: R
     if (!r.ok) return { error: r.error };
     out[name] = r.value;
   }
-  return { values: out };
+  const crossed = crossedRange(schema, out);
+  return crossed ? { error: crossed.error } : { values: out };
+}
+
+/** The first range whose bounds cross (a parameter's `x-below` not below it), as the library's
+ * `check_pairs` refuses it, by the fields' labels: "Shortest stride (2.5 s) must be below
+ * Longest stride (0.6 s): the range they bound would hold nothing". Null when none does. */
+export function crossedRange(
+  schema: ParamsSchema,
+  values: Record<string, ParamValue | string | boolean | undefined>,
+): { lower: string; upper: string; error: string } | null {
+  for (const [name, p] of paramsOf(schema)) {
+    const upper = p["x-below"];
+    const q = upper ? schema.properties[upper] : undefined;
+    if (!upper || !q) continue;
+    const lo = Number(values[name] ?? p.default);
+    const hi = Number(values[upper] ?? q.default);
+    if (!Number.isFinite(lo) || !Number.isFinite(hi) || lo < hi) continue;
+    const unit = p["x-unit"] ? ` ${p["x-unit"]}` : "";
+    const error = `${p.title} (${formatG(lo)}${unit}) must be below ${q.title} (${formatG(hi)}${unit}): the range they bound would hold nothing`;
+    return { lower: name, upper, error };
+  }
+  return null;
 }
 
 /** Parsed values that differ from the schema's defaults (what a request needs to send). */

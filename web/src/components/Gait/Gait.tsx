@@ -57,6 +57,9 @@ export function Gait({
 }) {
   const { data, error } = useGaitResult(session.id, version);
   const [options, setOptions] = useState(false);
+  /** The options last accepted and the result they were meant to replace: while that result is
+   * still shown (the server refused them), the dialog opens with them, not the result's. */
+  const [tried, setTried] = useState<{ config: GaitConfigJson; instead: unknown } | null>(null);
   const [format, setFormat] = useState("csv");
   const [busy, setBusy] = useState(false);
   const pairs = useMemo(() => (data ? cyclePairs(data.cycles) : []), [data]);
@@ -220,9 +223,10 @@ export function Gait({
         <GaitOptions
           algorithms={data.algorithms}
           segments={summary.units.map((u) => u.segment)}
-          config={summary.config}
+          config={tried && tried.instead === data ? tried.config : summary.config}
           onAccept={(config) => {
             setOptions(false);
+            setTried({ config, instead: data });
             onOptions(config);
           }}
           onCancel={() => setOptions(false)}

@@ -1,4 +1,4 @@
-import { allowedText, checkParam, paramsOf, type FormValues, type ParamsSchema } from "../../lib/params";
+import { allowedText, checkParam, crossedRange, paramsOf, type FormValues, type ParamsSchema } from "../../lib/params";
 
 /** Form fields generated from the JSON Schema of a parameter set: labelled with the unit, the
  * allowed range under a bounded number, range-checked as typed, with the help text; `names` limits them to some parameters (in the
@@ -17,12 +17,20 @@ export function ParamForm({
   idPrefix: string;
 }) {
   const shown = paramsOf(schema).filter(([name]) => !names || names.includes(name));
+  // two bounds of one range that cross: both marked, the message beside the upper one
+  const parsed = Object.fromEntries(paramsOf(schema).map(([name, p]) => {
+    const r = checkParam(p, values[name] ?? String(p.default));
+    return [name, r.ok ? r.value : undefined];
+  }));
+  const crossed = crossedRange(schema, parsed);
   return (
     <div className="param-form">
       {shown.map(([name, p]) => {
         const id = `${idPrefix}-${name}`;
         const raw = values[name] ?? String(p.default);
-        const checked = checkParam(p, raw);
+        const own = checkParam(p, raw);
+        const inCrossed = own.ok && crossed !== null && (crossed.lower === name || crossed.upper === name);
+        const checked = inCrossed ? { ok: false as const, error: crossed.upper === name ? crossed.error : "" } : own;
         const helpId = `${id}-help`;
         const unit = p["x-unit"];
         const allowed = allowedText(p);
@@ -69,7 +77,7 @@ export function ParamForm({
             <small id={helpId} className="help">
               {p.description}
             </small>
-            {!checked.ok && (
+            {!checked.ok && checked.error && (
               <small role="alert" className="field-error">
                 {checked.error}
               </small>
