@@ -48,6 +48,10 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
     value = model.row("cadence").both.mean
     assert value is not None
     assert f"{value:.1f} ±" in html
+    # made in the app: no command line holds its settings (device, units, options, patient),
+    # so the methods say so rather than print a command that makes another report
+    assert "Reproduce this report with" not in html and "gaitscope report" not in html
+    assert "This report was made in the app: no command reproduces its settings" in html
 
     r = client.post(
         f"/api/sessions/{sid}/report", json={**body, "format": "pdf", "anonymise": True}
@@ -60,6 +64,7 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
     text = "".join(page.extract_text() for page in pdf.pages)
     assert len(pdf.pages) >= 1 and "P-017" in text and "Jane Doe" not in text
     assert "sim.mat" not in text and "recording.mat" in text
+    assert "This report was made in the app" in " ".join(text.split())
     r = client.post(f"/api/sessions/{sid}/report", json={**body, "anonymise": True})
     assert "sim.mat" not in r.text and "sim_report" not in r.text
     assert "(removed: it would identify the file)" in r.text
@@ -130,7 +135,7 @@ def test_an_uploaded_normative_file_is_offered_and_used(client, walked) -> None:
     r = client.post("/api/report/normative", files=files)
     assert r.status_code == 201, r.text
     assert r.json() == {"id": "upload:lab", "name": "Our lab", "description": "", "bands": 1,
-                        "curves": 0, "uploaded": True}  # fmt: skip
+                        "curves": 0, "uploaded": True, "stratified_by": []}  # fmt: skip
     listed = client.get("/api/report/normative").json()
     assert listed[0]["id"] == report.DEFAULT_NORMATIVE.stem and listed[-1]["id"] == "upload:lab"
     assert "uniss_unige_elderly" in {s["id"] for s in listed}

@@ -13,7 +13,7 @@ typst). It sits above the gait layer and below studies and the server.
 >>> report.write_report(model, "walk-report.pdf")                       # doctest: +SKIP
 """
 
-from gaitscope.report._build import CORE_PARAMETERS, Session, build, default_command
+from gaitscope.report._build import APP_MADE, CORE_PARAMETERS, Session, build, default_command
 from gaitscope.report._model import ReportModel
 from gaitscope.report._normative import (
     DEFAULT_NORMATIVE,
@@ -36,6 +36,7 @@ from gaitscope.report._render import (
 )
 
 __all__ = [
+    "APP_MADE",
     "CORE_PARAMETERS",
     "DEFAULT_NORMATIVE",
     "REPORT_FORMATS",

@@ -293,6 +293,12 @@ def _one(
     return model, chooser
 
 
+#: The methods' "command" of a report made in the app (`gaitscope open`): its settings (the
+#: device, units, calibrations, processing and gait options, patient fields) are the session's,
+#: which no command line holds; the methods list them instead.
+APP_MADE = "made in the app: no command reproduces its settings, which the methods below list"
+
+
 def default_command(
     file_name: str | None, compare: str | None = None, anonymise: bool = False
 ) -> str:

@@ -242,6 +242,7 @@ def view(model: ReportModel) -> dict[str, Any]:
         },
         "methods": {
             "command": m.command,
+            "reproducible": m.command.startswith("gaitscope "),
             "calibration": m.calibration_set or MISSING,
             "calibration_files": [
                 f"{h.unit_name(u)} {s}: {f}"

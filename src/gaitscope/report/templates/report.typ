@@ -59,7 +59,7 @@
 // ---- header -----------------------------------------------------------------------------
 #text(size: 16pt, weight: "bold", v.title)
 #linebreak()
-#muted[#if v.anonymised [Anonymised: names removed, dates shifted. ]Every number comes from GaitScope's gait analysis of the recording named below; the methods section gives the command that reproduces it.]
+#muted[#if v.anonymised [Anonymised: names removed, dates shifted. ]Every number comes from GaitScope's gait analysis of the recording named below; the methods section gives #if v.methods.reproducible [the command that reproduces it] else [its settings].]
 
 #grid(columns: (1fr, 1fr), column-gutter: 16pt,
   [== Patient and session
@@ -174,8 +174,10 @@
 #plotgrid(plots.quality)
 
 = Methods
+#if v.methods.reproducible [
 Reproduce this report with:
 #block(fill: rgb("#f5f5f5"), inset: 6pt, width: 100%, raw(v.methods.command))
+] else [This report was #v.methods.command.]
 #kv((
   ("Calibration set", v.methods.calibration),
   ..if v.methods.calibration_files.len() > 0 {

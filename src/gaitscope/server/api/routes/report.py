@@ -88,8 +88,8 @@ def report_sessions(state: StateDep) -> list[ReportSessionOut]:
 
 
 def _model(request: ReportRequest, session: Session, state: AppState) -> ReportModel:
+    from gaitscope.report import APP_MADE, build
     from gaitscope.report import Session as ReportSession
-    from gaitscope.report import build
 
     norms = None
     if request.normative is not None:
@@ -112,7 +112,7 @@ def _model(request: ReportRequest, session: Session, state: AppState) -> ReportM
         compare = ReportSession(other.gait, other.result, request.compare_patient)
     return build(
         gait, session.result, patient=request.patient, normative=norms,
-        anonymise=request.anonymise, compare=compare,
+        anonymise=request.anonymise, compare=compare, command=APP_MADE,
     )  # fmt: skip
 
 
