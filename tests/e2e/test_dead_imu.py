@@ -15,6 +15,7 @@ from tests.conftest import require
 from tests.e2e.flows import (
     body_part,
     check_signal,
+    gait_screen,
     load_from_data_root,
     put_signals,
     wait_painted,
@@ -63,3 +64,15 @@ def test_dead_imu_insoles_list_pressure(page, data_dir) -> None:
     expect(warnings).to_contain_text("y (GDX) = 10, z (GDZ) = 0 counts")
     expect(warnings).to_contain_text("not run on this unit (dead inputs): Acc, Gyro, KF, EKF")
     page.shots("results")
+
+    # the Gait screen's notes are the gait analysis's own, each once: not the processing's
+    # (its dead sensors and algorithms not run are in the results' banner and legend), which
+    # made 19 bullets named two ways ("Right_foot: KF not run" beside "Right Foot: …")
+    screen = gait_screen(page)
+    notes = screen.get_by_role("region", name="Gait notes").get_by_role("listitem")
+    expect(notes.first).to_be_visible(timeout=60_000)
+    texts = notes.all_inner_texts()
+    assert len(texts) == len(set(texts)) and len(texts) < 10, texts
+    assert not [t for t in texts if "not run" in t or "set to NaN" in t or "_foot" in t], texts
+    assert any("no events from its IMU" in t for t in texts), texts
+    page.shots("gait-notes")
