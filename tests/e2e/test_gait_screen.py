@@ -81,7 +81,12 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     # event markers on the time plots, toggled
     gait = page.get_by_role("group", name="Gait")
     gait.get_by_label("Gait events").check()
-    expect(page.get_by_label("Gait event key")).to_contain_text("IC")
+    key = page.get_by_label("Gait event key")
+    expect(key).to_contain_text("IC")
+    # the event lines are neutral (near black left, grey right), never a trace's palette colour
+    expect(key).to_contain_text("L: left")
+    expect(key.locator(".side-key").nth(0)).to_have_css("color", "rgb(33, 33, 33)")
+    expect(key.locator(".side-key").nth(1)).to_have_css("color", "rgb(158, 158, 158)")
     marks = page.locator(".plot-grid .timeplot [data-gait-marks]")
     expect(marks).to_have_count(1)
     page.get_by_role("button", name="Zoom in").click()
@@ -128,12 +133,31 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     values = [float(v) for v in _column(strides, "Stride length") if v != "—"]
     assert values == sorted(values, reverse=True) and 0.3 < values[-1] <= values[0] < 2.0
     expect(strides).to_contain_text("turning (measured, not in the summary)")
+    # the Status column sorts by the status shown, and the second click reverses it
+    status = strides.get_by_role("columnheader", name=re.compile(r"^Status"))
+    status.get_by_role("button").click()
+    expect(status).to_have_attribute("aria-sort", "ascending")
+    up = _column(strides, "Status")
+    assert up[0] == "measured" and up[-1] != "measured", up
+    status.get_by_role("button").click()
+    expect(status).to_have_attribute("aria-sort", "descending")
+    down = _column(strides, "Status")
+    assert down[0] != "measured" and down[-1] == "measured", down
+    page.shots("gait-strides-by-status")
+    # strides, bouts and turns numbered from 1, as the report numbers them
+    strides.get_by_role("columnheader", name="#").get_by_role("button").click()
+    numbers = _column(strides, "#")
+    assert numbers[:3] == ["1", "2", "3"], numbers[:3]
+    assert "0" not in _column(strides, "Bout") and "1" in _column(strides, "Bout")
     strides.scroll_into_view_if_needed()
     page.shots("gait-strides")
     turns = screen.get_by_role("table", name="Turns")
     expect(turns).to_contain_text("Angle (deg)")
     assert turns.locator("tbody tr").count() >= 3
-    expect(screen.get_by_role("table", name="Walking bouts")).to_contain_text("Cadence (steps/min)")
+    assert _column(turns, "Turn")[:2] == ["1", "2"]
+    bouts = screen.get_by_role("table", name="Walking bouts")
+    expect(bouts).to_contain_text("Cadence (steps/min)")
+    assert _column(bouts, "Bout")[0] == "1"
     turns.scroll_into_view_if_needed()
     page.shots("gait-bouts-turns")
 
@@ -165,6 +189,30 @@ def test_gait_screen_on_a_simulated_walk(page: Page, sim_folder) -> None:
     )
     page.shots("gait-options-error")
     dialog.get_by_label("Shortest bout").fill("100")
+    # a range's two bounds crossed: refused in the dialog by the fields' labels (the
+    # library's check_pairs, served as the schema's x-below), the dialog stays open
+    shortest = dialog.get_by_label("Shortest stride")
+    longest = dialog.get_by_label("Longest stride")
+    shortest.fill("2.5")
+    longest.fill("0.6")
+    crossed = (
+        "Shortest stride (2.5 s) must be below Longest stride (0.6 s): "
+        "the range they bound would hold nothing"
+    )
+    expect(dialog.locator(".param", has_text="Longest stride").get_by_role("alert")).to_have_text(
+        crossed
+    )
+    expect(shortest).to_have_attribute("aria-invalid", "true")
+    expect(longest).to_have_attribute("aria-invalid", "true")
+    dialog.get_by_role("button", name="OK").click()
+    expect(dialog.locator(".dialog-footer").get_by_role("alert")).to_have_text(
+        f"Walking bouts: {crossed}"
+    )
+    expect(shortest).to_have_value("2.5")  # the edits are kept
+    page.shots("gait-options-crossed-range")
+    shortest.fill("0.5")
+    longest.fill("3")
+    expect(dialog.get_by_role("alert")).to_have_count(0)
     dialog.get_by_role("button", name="OK").click()
     expect(dialog).to_be_hidden()
     notes = page.get_by_role("region", name="Gait notes")

@@ -26,6 +26,8 @@ def test_the_shipped_normative_sets_are_listed_default_first(client: TestClient)
     assert sets[0]["id"] == report.DEFAULT_NORMATIVE.stem
     assert sets[0]["name"] == report.default_normative().name
     assert sets[0]["bands"] == len(report.default_normative().bands) > 0
+    # healthy_adults.yaml has gait-speed bands for age ranges, none for one sex
+    assert sets[0]["stratified_by"] == ["age"]
 
 
 def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, expected) -> None:
@@ -46,6 +48,10 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
     value = model.row("cadence").both.mean
     assert value is not None
     assert f"{value:.1f} ±" in html
+    # made in the app: no command line holds its settings (device, units, options, patient),
+    # so the methods say so rather than print a command that makes another report
+    assert "Reproduce this report with" not in html and "gaitscope report" not in html
+    assert "This report was made in the app: no command reproduces its settings" in html
 
     r = client.post(
         f"/api/sessions/{sid}/report", json={**body, "format": "pdf", "anonymise": True}
@@ -58,6 +64,7 @@ def test_the_html_and_pdf_reports_hold_the_gait_layers_cadence(client, walked, e
     text = "".join(page.extract_text() for page in pdf.pages)
     assert len(pdf.pages) >= 1 and "P-017" in text and "Jane Doe" not in text
     assert "sim.mat" not in text and "recording.mat" in text
+    assert "This report was made in the app" in " ".join(text.split())
     r = client.post(f"/api/sessions/{sid}/report", json={**body, "anonymise": True})
     assert "sim.mat" not in r.text and "sim_report" not in r.text
     assert "(removed: it would identify the file)" in r.text
@@ -92,6 +99,15 @@ def test_bad_requests_are_one_message(client, gaitwatch, walked) -> None:
     assert r.status_code == 400 and "no set 'nope'" in r.json()["detail"]
     r = client.post(f"/api/sessions/{sid}/report", json={"patient": {"sex": "x"}})
     assert r.status_code == 422
+    # a refused header field is named where it is, with the library's words (the dialog puts
+    # them beside the field)
+    patient = {"birth_date": "2030-01-02", "session_date": "2026-11-30"}
+    r = client.post(f"/api/sessions/{sid}/report/preview", json={"patient": patient})
+    assert r.status_code == 422
+    assert r.json()["problems"] == [{
+        "field": ["patient", "session_date"],
+        "message": "the session (2026-11-30) is before the birth date (2030-01-02)",
+    }]  # fmt: skip
     r = client.post(f"/api/sessions/{sid}/report", json={"format": "docx"})
     assert r.status_code == 422
 
@@ -119,7 +135,7 @@ def test_an_uploaded_normative_file_is_offered_and_used(client, walked) -> None:
     r = client.post("/api/report/normative", files=files)
     assert r.status_code == 201, r.text
     assert r.json() == {"id": "upload:lab", "name": "Our lab", "description": "", "bands": 1,
-                        "curves": 0, "uploaded": True}  # fmt: skip
+                        "curves": 0, "uploaded": True, "stratified_by": []}  # fmt: skip
     listed = client.get("/api/report/normative").json()
     assert listed[0]["id"] == report.DEFAULT_NORMATIVE.stem and listed[-1]["id"] == "upload:lab"
     assert "uniss_unige_elderly" in {s["id"] for s in listed}

@@ -2326,7 +2326,8 @@ export interface components {
          * ErrorOut
          * @description An error: one message for the user. When a file cannot be opened, also what the app
          *     can offer instead (``kind``: the file is not recognised, or its device's reader refused
-         *     it; ``devices``: the devices to choose from).
+         *     it; ``devices``: the devices to choose from). A refused request body also lists its
+         *     fields' problems (``problems``).
          */
         ErrorOut: {
             /** Detail */
@@ -2337,6 +2338,8 @@ export interface components {
             file_name: string | null;
             /** Kind */
             kind: ("unrecognised" | "unreadable") | null;
+            /** Problems */
+            problems: components["schemas"]["FieldProblemOut"][] | null;
         };
         /**
          * FactOut
@@ -2403,6 +2406,22 @@ export interface components {
             inclination_deg: number | null;
             /** Source */
             source: string;
+        };
+        /**
+         * FieldProblemOut
+         * @description One field of a refused request and why (a form shows it beside the field).
+         */
+        FieldProblemOut: {
+            /**
+             * Field
+             * @description Where the field is in the body: ['patient', 'age'].
+             */
+            field: string[];
+            /**
+             * Message
+             * @description Why it is refused, in words.
+             */
+            message: string;
         };
         /**
          * Figure
@@ -3173,6 +3192,11 @@ export interface components {
             /** Name */
             name: string;
             /**
+             * Stratified By
+             * @description The patient fields some of its bands are for (a band of an age range is not applied when the patient's age is not known).
+             */
+            stratified_by: ("age" | "sex")[];
+            /**
              * Uploaded
              * @description Uploaded by the user (this run only).
              * @default false
@@ -3236,6 +3260,11 @@ export interface components {
              * @enum {string}
              */
             type: "number" | "integer" | "boolean" | "string";
+            /**
+             * X-Below
+             * @description The parameter this one must be below: the two bounds of one range (min_X, max_X).
+             */
+            "x-below"?: string | null;
             /**
              * X-Unit
              * @description Unit of the value (absent: dimensionless).

@@ -1,14 +1,19 @@
 import { describe, expect, it } from "vitest";
 import cases from "../../../tests/gait/options_cases.json";
 import type { GaitAlgorithm, GaitCycle, GaitTable } from "../api/client";
+import { PALETTE } from "./palette";
 import {
+  EVENT_MARK_COLOURS,
+  SIDE_COLOURS,
   band,
   columnLabel,
   cyclePairs,
   eventMarks,
   marksIn,
   sentence,
+  shownIndex,
   sortRows,
+  strideStatus,
   warningsAbout,
 } from "./gait";
 import { fromDraft, optionTabs, toDraft, toggle, type OptionsDraft } from "./gaitOptions";
@@ -30,6 +35,17 @@ describe("event marks", () => {
     ]);
     expect(marksIn(marks, 1.5, 3)).toEqual([marks[1]]);
     expect(marksIn(marks, 0, 1)).toEqual([marks[0]]);
+  });
+});
+
+describe("event mark colours", () => {
+  const rgb = (hex: string) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+  const distance = (a: string, b: string) => Math.hypot(...rgb(a).map((v, i) => v - rgb(b)[i]));
+  it("are neither a trace's colour nor a side colour, and tell the sides apart", () => {
+    for (const mark of Object.values(EVENT_MARK_COLOURS)) {
+      for (const trace of [...PALETTE, ...Object.values(SIDE_COLOURS)]) expect(distance(mark, trace)).toBeGreaterThan(30);
+    }
+    expect(distance(EVENT_MARK_COLOURS.left, EVENT_MARK_COLOURS.right)).toBeGreaterThan(100);
   });
 });
 
@@ -57,6 +73,21 @@ describe("stride table", () => {
     expect(sortRows(rows, "v", "ascending").map((r) => r.v)).toEqual([1, 2, null]);
     expect(sortRows(rows, "v", "descending").map((r) => r.v)).toEqual([2, 1, null]);
     expect(sortRows(rows, "s", "descending").map((r) => r.s)).toEqual(["c", "b", "a"]);
+  });
+  it("sorts the Status column by the text shown, reversed by the second click", () => {
+    const rows = [
+      { stride: 0, excluded: false, turning: false, reason: "" },
+      { stride: 1, excluded: true, turning: false, reason: "implausible stride time" },
+      { stride: 2, excluded: false, turning: true, reason: "" },
+      { stride: 3, excluded: true, turning: false, reason: "bout edge" },
+    ];
+    // "measured" < "not measured: bout edge" < "not measured: implausible…" < "turning (…)"
+    expect(sortRows(rows, "reason", "ascending", strideStatus).map((r) => r.stride)).toEqual([0, 3, 1, 2]);
+    expect(sortRows(rows, "reason", "descending", strideStatus).map((r) => r.stride)).toEqual([2, 1, 3, 0]);
+    expect(strideStatus(rows[1])).toBe("not measured: implausible stride time");
+  });
+  it("numbers strides, bouts and turns from 1, as the report does", () => {
+    expect([shownIndex(0), shownIndex(11), shownIndex(-1), shownIndex(null)]).toEqual(["1", "12", "—", "—"]);
   });
   it("labels columns with their unit", () => {
     expect(columnLabel("start_s", "s")).toBe("Start (s)");

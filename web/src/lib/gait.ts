@@ -10,7 +10,12 @@ import type { GaitCycle, GaitTable } from "../api/client";
 export type Side = "left" | "right";
 /** Left red, right green (the gait-lab convention). */
 export const SIDE_COLOURS: Record<Side, string> = { left: "#c62828", right: "#2e7d32" };
-/** The same colours, translucent, for the ± SD bands. */
+/** The contacts' lines on the time plots: neutral, near black left and grey right (labelled
+ * "IC L", "FC R"), never a trace's colour: the traces take the plot palette by order, so a
+ * side colour on an event line would contradict the trace it is drawn on (red "Pitch-…-Right
+ * Foot" under green "IC R"). */
+export const EVENT_MARK_COLOURS: Record<Side, string> = { left: "#212121", right: "#9e9e9e" };
+/** The side colours, translucent, for the ± SD bands. */
 export const SIDE_BANDS: Record<Side, string> = { left: "rgba(198, 40, 40, 0.16)", right: "rgba(46, 125, 50, 0.16)" };
 
 export type Row = Record<string, unknown>;
@@ -66,15 +71,36 @@ export function sentence(text: string): string {
 
 export type SortDirection = "ascending" | "descending";
 
+/** The index columns of the gait tables: from 0 in the library and its exports (they index
+ * arrays), numbered from 1 wherever the app shows them, as the report does. */
+export const INDEX_COLUMNS: readonly string[] = ["stride", "bout", "turn"];
+
+/** An index as the user reads it: from 1 ("—" for none: a stride in no bout has bout -1). */
+export function shownIndex(value: unknown): string {
+  return typeof value === "number" && Number.isInteger(value) && value >= 0 ? String(value + 1) : "—";
+}
+
+/** A stride's status as the stride table shows it: why it is not measured, or whether it
+ * overlaps a turn. */
+export function strideStatus(row: Row): string {
+  if (row.excluded === true) return `not measured: ${String(row.reason || "excluded")}`;
+  return row.turning === true ? "turning (measured, not in the summary)" : "measured";
+}
+
 /** `rows` sorted by `column` (numbers by value, text alphabetically; missing values last in
- * both directions). Stable. */
-export function sortRows<T extends Row>(rows: readonly T[], column: string, direction: SortDirection): T[] {
+ * both directions), or by `valueOf(row)` when given (the text a column shows). Stable. */
+export function sortRows<T extends Row>(
+  rows: readonly T[],
+  column: string,
+  direction: SortDirection,
+  valueOf: (row: T) => unknown = (row) => row[column],
+): T[] {
   const sign = direction === "ascending" ? 1 : -1;
   return rows
-    .map((row, i) => ({ row, i }))
+    .map((row, i) => ({ row, i, v: valueOf(row) }))
     .sort((a, b) => {
-      const x = a.row[column];
-      const y = b.row[column];
+      const x = a.v;
+      const y = b.v;
       const xMissing = x === null || x === undefined || x === "";
       const yMissing = y === null || y === undefined || y === "";
       if (xMissing || yMissing) return xMissing === yMissing ? a.i - b.i : xMissing ? 1 : -1;

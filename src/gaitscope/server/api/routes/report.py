@@ -36,9 +36,13 @@ def _shipped() -> dict[str, NormativeSet]:
 
 
 def _listed(key: str, norms: NormativeSet, uploaded: bool = False) -> NormativeSetOut:
+    bands = [*norms.bands, *norms.curves]
+    by_age = any(b.age != (None, None) for b in bands)
+    by_sex = any(b.sex != "any" for b in bands)
     return NormativeSetOut(
         id=key, name=norms.name, description=norms.description, bands=len(norms.bands),
         curves=len(norms.curves), uploaded=uploaded,
+        stratified_by=[*(["age"] if by_age else []), *(["sex"] if by_sex else [])],
     )  # fmt: skip
 
 
@@ -84,8 +88,8 @@ def report_sessions(state: StateDep) -> list[ReportSessionOut]:
 
 
 def _model(request: ReportRequest, session: Session, state: AppState) -> ReportModel:
+    from gaitscope.report import APP_MADE, build
     from gaitscope.report import Session as ReportSession
-    from gaitscope.report import build
 
     norms = None
     if request.normative is not None:
@@ -108,7 +112,7 @@ def _model(request: ReportRequest, session: Session, state: AppState) -> ReportM
         compare = ReportSession(other.gait, other.result, request.compare_patient)
     return build(
         gait, session.result, patient=request.patient, normative=norms,
-        anonymise=request.anonymise, compare=compare,
+        anonymise=request.anonymise, compare=compare, command=APP_MADE,
     )  # fmt: skip
 
 
