@@ -297,13 +297,13 @@ def test_cycle_mean_and_sd_skip_missing_points_without_a_warning() -> None:
 
     values = np.full((3, 101), np.nan)
     values[:, :50] = [[1.0], [2.0], [6.0]]
-    values[0, 50] = 4.0  # one stride only: a mean, no SD
+    values[:2, 50] = [4.0, 6.0]  # two strides of three: a mean and an SD
     cycles = CycleSet("knee_flexion", "left", "Knee flexion", "deg", np.arange(3), values)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         mean, sd = cycles.mean, cycles.sd
     assert mean[0] == 3.0 and sd[0] == pytest.approx(np.sqrt(7.0))  # (4 + 1 + 9) / 2
-    assert mean[50] == 4.0 and np.isnan(sd[50])
+    assert mean[50] == 5.0 and sd[50] == pytest.approx(np.sqrt(2.0))
     assert np.isnan(mean[51:]).all() and np.isnan(sd[51:]).all()
 
 
@@ -326,3 +326,20 @@ def test_overlaps_any_equals_the_pairwise_check() -> None:
         for a, b in zip(starts, ends, strict=True):
             want |= (lo < b) & (hi > a)
         np.testing.assert_array_equal(overlaps_any(lo, hi, starts, ends), want)
+
+
+def test_a_cycle_point_few_strides_reach_has_no_mean() -> None:
+    """gw02.csv's right centre of pressure: from 63 % of the cycle on 1-2 of its 32 strides
+    have a value, and the drawn mean fell from 0.19 to 0.06 m there under "n = 32". A point
+    reached by fewer than half the straight strides has no mean or SD; half or more keeps
+    them (four hand-made strides)."""
+    from gaitscope.gait._types import CycleSet
+
+    values = np.tile(np.arange(101, dtype=float), (4, 1))
+    values[:, 30] = [1.0, 3.0, np.nan, np.nan]  # half the strides: kept
+    values[:, 60] = [5.0, np.nan, np.nan, np.nan]  # a quarter: no mean, no SD
+    cs = CycleSet("cop_forward", "right", "CoP", "m", np.arange(4, dtype=np.int64), values)
+    assert cs.mean[30] == 2.0 and cs.sd[30] == pytest.approx(np.sqrt(2.0))
+    assert np.isnan(cs.mean[60]) and np.isnan(cs.sd[60])
+    assert cs.mean[10] == 10.0 and cs.sd[10] == 0.0
+    assert np.isfinite(cs.mean).sum() == 100

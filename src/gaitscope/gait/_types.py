@@ -423,20 +423,35 @@ class CycleSet:
 
     @property
     def mean(self) -> FloatArray:
-        """(101,) mean curve over the straight-walking strides."""
+        """(101,) mean curve over the straight-walking strides; NaN at a point fewer than
+        :data:`MIN_POINT_SHARE` of them reach (a mean of one or two strides under a legend
+        counting all of them)."""
         values = self.straight
         if values.shape[0] == 0:
             return np.full(101, np.nan)
-        return _column_mean_sd(values, ddof=None)[0]
+        return _thin_points(values, _column_mean_sd(values, ddof=None)[0])
 
     @property
     def sd(self) -> FloatArray:
         """(101,) standard deviation over the straight-walking strides (ddof 1; NaN with
-        one stride)."""
+        one stride, and where :attr:`mean` is)."""
         values = self.straight
         if values.shape[0] < 2:
             return np.full(101, np.nan)
-        return _column_mean_sd(values, ddof=1)[1]
+        return _thin_points(values, _column_mean_sd(values, ddof=1)[1])
+
+
+#: Least share of a cycle set's straight strides with a value at a cycle point for its mean
+#: and SD there: gw02.csv's right centre of pressure reached 63-100 % of the cycle in 1-2 of 32
+#: strides, and its mean "moved back" from 0.19 to 0.06 m there.
+MIN_POINT_SHARE = 0.5
+
+
+def _thin_points(values: FloatArray, curve: FloatArray) -> FloatArray:
+    """``curve`` with NaN at the points fewer than :data:`MIN_POINT_SHARE` of ``values``'
+    rows reach."""
+    reached = np.isfinite(values).sum(axis=0)
+    return np.where(reached >= MIN_POINT_SHARE * values.shape[0], curve, np.nan)
 
 
 def _column_mean_sd(values: FloatArray, ddof: int | None) -> tuple[FloatArray, FloatArray]:
