@@ -49,8 +49,8 @@ def walked(
     if length is None or not np.isfinite(median_length):
         return True
     covering = length[lo:hi][(overlap > 0) & np.isfinite(length[lo:hi])]
-    if covering.shape[0] == 0:
-        return True
+    if covering.shape[0] == 0:  # (True as first written: a side with lengths, none here)
+        return False
     return bool(np.median(covering) >= SHORT_STRIDE_FRACTION * median_length)
 
 

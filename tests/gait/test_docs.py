@@ -15,6 +15,11 @@ def test_every_algorithm_table_is_in_the_document() -> None:
     for info in list_algorithms():
         if info.source == "gaitscope":
             assert algorithm_table(info) in text, f"table of {info.name!r} is stale or missing"
+            # once, and no stale copy of its parameter table after it (a merge left two)
+            start = text.index(algorithm_table(info)) + len(algorithm_table(info))
+            following = text[start:].lstrip("\n")
+            assert not following.startswith("| parameter |"), f"{info.name}: a stale table"
+            assert text.count(f"(`{info.name}`, {info.family}") == 1, f"{info.name}: twice"
 
 
 def test_every_stride_parameter_is_documented(walk_gait: GaitResult) -> None:

@@ -239,6 +239,22 @@ def test_short_strides_one_leg_or_partial_cover_keep_the_freeze() -> None:
     assert len(kept[0].episodes) == 1 and note is None  # right covers 1.5 of 5 s
 
 
+def test_a_freeze_whose_covering_strides_have_no_length_stays() -> None:
+    """Strides covering a freeze whose lengths are not reported (a sagittal shank's turning
+    strides, the stride into a freeze) cannot show whether the walker shuffled: the episode
+    stays. It was dropped as walked through, so a GaitWatch walker's freeze in a turn
+    vanished once turning strides lost their lengths."""
+    walk = {"left": [(t, t + 1.0) for t in np.arange(0.0, 20.0)],
+            "right": [(t + 0.5, t + 1.5) for t in np.arange(0.0, 20.0)]}  # fmt: skip
+    st = _strides(walk)
+    length = np.where((st.ic >= 8.0) & (st.ic < 13.0), np.nan, 1.2)  # 8-13 s: no length
+    kept, note = drop_walked_through(_freezes((9.0, 12.0)), st, ~st.excluded, length)
+    assert len(kept[0].episodes) == 1 and note is None
+    length = np.where((st.ic >= 8.0) & (st.ic < 13.0), 1.1, 1.2)  # lengths there: walking
+    kept, note = drop_walked_through(_freezes((9.0, 12.0)), st, ~st.excluded, length)
+    assert kept[0].episodes == () and note is not None
+
+
 def test_the_walked_through_kernel_equals_the_numpy_statements() -> None:
     """The one-pass check against the NumPy statements it replaces (``freeze_oracle``): strides
     in and out of time order, NaN contacts, excluded rows, a side without strides, lengths

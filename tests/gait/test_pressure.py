@@ -390,8 +390,8 @@ def _two_insoles(unit_name: str) -> gait.GaitResult:
 def test_peak_loads_in_raw_counts_of_two_insoles_have_no_symmetry() -> None:
     """gw02.csv showed "Peak load, hallux 380.9 vs 87.7 counts, SI −125.2 %": two uncalibrated
     insoles' counts are comparable within a cell, not between the insoles. In counts the peak
-    loads have no symmetry index or ratio (nor does the shown summary); in newtons they do,
-    and the timings of either keep theirs."""
+    loads have no symmetry index or ratio (nor does the shown summary), and no statistics of
+    both sides pooled; in newtons they do, and the timings of either keep theirs."""
     for unit_name, has_symmetry in (("counts", False), ("N", True)):
         result = _two_insoles(unit_name)
         st = result.strides
@@ -414,9 +414,14 @@ def test_peak_loads_in_raw_counts_of_two_insoles_have_no_symmetry() -> None:
                     100 * (r - lft) / (0.5 * (r + lft)), rel=1e-9
                 )
                 assert lines[name].symmetry_index_pct is not None
+                pooled = np.asarray(st[name])[use]
+                assert both["mean"] == pytest.approx(float(np.mean(pooled)), rel=1e-12)
             else:
                 assert both["symmetry_index_pct"] is None and both["symmetry_ratio"] is None
                 assert lines[name].symmetry_index_pct is None
                 assert lines[name].symmetry_ratio is None
+                # nor a mean, SD or CV pooling the two insoles' scales (gw02: CV 75 % over
+                # both, 32 % and 44 % within each)
+                assert both["n"] == 0 and both["mean"] is None and both["cv_pct"] is None
             assert rows[(name, "left")]["mean"] == pytest.approx(means["left"], rel=1e-12)
         assert rows[("heel_off_pct", "both")]["symmetry_ratio"] is not None

@@ -132,7 +132,8 @@ def summarise(
     """The summary table of the stride columns ``values`` over the rows ``use``; the columns
     named in ``circular`` (angles wrapped to ±180°) with circular statistics and no CV or
     symmetry, those in ``incomparable`` (each side in its own sensor's raw unit) with no
-    symmetry index or ratio.
+    symmetry index or ratio and no "both" row's statistics (pooling the two sensors' scales:
+    gw02's hallux peak load read CV 75 % over both, 32 % and 44 % within each).
 
     Built column by column (three rows per parameter: left, right, both)."""
     selected = {s: use if s == "both" else use & (side == s) for s in SUMMARY_SIDES}
@@ -149,6 +150,8 @@ def summarise(
                 (np.nan, np.nan) if name in incomparable
                 else symmetry(per_side[1][1], per_side[0][1])
             )  # fmt: skip
+            if name in incomparable:  # two sensors' scales pooled: no "both" statistics
+                per_side[2] = (0, np.nan, np.nan, np.nan, np.nan)
         stats.extend(per_side)
         asym.extend((np.nan, np.nan, si, np.nan, np.nan, ratio))
     names = [name for name in order for _ in selected]

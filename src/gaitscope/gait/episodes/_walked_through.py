@@ -10,9 +10,12 @@ counted in a note; the per-window scores stay as the detector gave them.
 An episode is walked through when, on each side, measured strides cover at least
 :data:`WALKED_COVER` of it and those strides are not short: their median length is at least
 :data:`SHORT_STRIDE_FRACTION` of the side's median measured stride (shuffling with small steps,
-festination, is a freezing subtype and keeps its episode). Without stride lengths the
-coverage decides. Recordings without measured strides (accelerometers only, one leg) keep
-every episode: nothing there tells walking from freezing but the detector.
+festination, is a freezing subtype and keeps its episode). In a recording without stride
+lengths the coverage decides; where a side has lengths but none of its strides covering the
+episode has one (a turning stride of a sagittal shank, the stride into a freeze: their lengths
+are not reported), nothing rules shuffling out and the episode stays. Recordings without
+measured strides (accelerometers only, one leg) keep every episode: nothing there tells walking
+from freezing but the detector.
 """
 
 from __future__ import annotations
@@ -129,8 +132,8 @@ def _walked(
         if overlap[j] > 0 and np.isfinite(v):
             covering[k] = v
             k += 1
-    if k == 0:
-        return True
+    if k == 0:  # the side has lengths but none of these: shuffling is not ruled out
+        return False
     return _median_sorted(covering, k) >= SHORT_STRIDE_FRACTION * median_length
 
 
