@@ -17,6 +17,7 @@ description's unit) is left out, and the orientation's angles with it, with a no
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -94,12 +95,29 @@ def _raw_unusable(result: Result, unit: str) -> BoolArray | None:
         values = rec.raw(unit, sensor).values
         if values.dtype.kind != "f":
             continue  # integer samples: the reader found none impossible
-        rows = ~np.isfinite(values).all(axis=1)
-        bad = rows if bad is None else bad | rows
+        rows, found = _nonfinite_rows(np.ascontiguousarray(values, dtype=np.float64))
+        if found:
+            bad = rows if bad is None else bad | rows
     if bad is None or not bad.any():
         return None
     mask = unusable_mask(bad, rec.time)
     return mask if mask.any() else None
+
+
+@njit(cache=True, nogil=True)
+def _nonfinite_rows(values: NDArray[np.floating]) -> tuple[BoolArray, bool]:
+    """(N,) whether each row of ``values`` (N, k) holds a non-finite value, and whether any
+    does, in one pass (``~np.isfinite(values).all(axis=1)`` made two (N, k) temporaries: 0.1 ms
+    a gaitmap foot's sensor)."""
+    out = np.zeros(values.shape[0], dtype=np.bool_)
+    found = False
+    for i in range(values.shape[0]):
+        for k in range(values.shape[1]):
+            if not math.isfinite(values[i, k]):
+                out[i] = True
+                found = True
+                break
+    return out, found
 
 
 @njit(cache=True, nogil=True)

@@ -16,7 +16,10 @@ ECnsole insoles (2) give at most :data:`MEASURED_SHARE`; the same signals revers
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 
 from gaitscope.gait._types import FloatArray
 
@@ -33,24 +36,44 @@ MEASURED_SHARE = 0.14  # ECnsole gw02's left insole (0.135); gaitmap's feet 0.01
 REVERSED_SHARE = 0.5
 
 
+@njit(cache=True, nogil=True)
+def _edge_signs(
+    rate: FloatArray, still: np.ndarray, change: np.ndarray, w: int, walk_dps: float
+) -> tuple[int, int]:
+    """(walking edges, those whose finite rate sums positive) over the windows of ``w``
+    samples after each change to moving and before each change to still (``change``: the
+    first sample of a new state); an edge walks where its finite rate reaches ``walk_dps``."""
+    n = rate.shape[0]
+    edges, positive = 0, 0
+    for i in change:
+        lo, hi = (i, min(n, i + w)) if not still[i] else (max(0, i - w), i)
+        total, fastest, finite = 0.0, 0.0, 0
+        for j in range(lo, hi):
+            v = rate[j]
+            if math.isfinite(v):
+                total += v
+                finite += 1
+                if abs(v) > fastest:
+                    fastest = abs(v)
+        if finite and fastest >= walk_dps:
+            edges += 1
+            positive += int(total > 0.0)
+    return edges, positive
+
+
 def positive_edge_share(rate: FloatArray, still: np.ndarray, fs: float) -> float | None:
     """Share of the walking edges of the still phases ``still`` (N booleans) over which
-    ``rate`` (°/s, the sagittal rate) sums positive, or None with under :data:`MIN_EDGES`."""
-    n = rate.shape[0]
+    ``rate`` (°/s, the sagittal rate) sums positive, or None with under :data:`MIN_EDGES`
+    (leaving stillness: the window after; entering it: the window before)."""
     w = max(1, round(EDGE_S * fs))
+    still = np.ascontiguousarray(still, dtype=np.bool_)
     change = np.flatnonzero(np.diff(still.view(np.int8))) + 1  # first sample of a new state
-    windows = [
-        (i, min(n, i + w)) if not still[i] else (max(0, i - w), i) for i in change
-    ]  # leaving stillness: the window after; entering it: the window before
-    sums = []
-    for lo, hi in windows:
-        part = rate[lo:hi]
-        part = part[np.isfinite(part)]
-        if part.size and np.max(np.abs(part)) >= WALK_DPS:
-            sums.append(float(part.sum()))
-    if len(sums) < MIN_EDGES:
+    edges, positive = _edge_signs(
+        np.ascontiguousarray(rate, dtype=np.float64), still, change.astype(np.int64), w, WALK_DPS
+    )
+    if edges < MIN_EDGES:
         return None
-    return float(np.mean(np.array(sums) > 0.0))
+    return positive / edges
 
 
 def reversed_foot_note(label: str, rate: FloatArray, still: np.ndarray, fs: float) -> str | None:

@@ -65,8 +65,15 @@ def _held(
     """(W,) per window of ``window`` samples from each of ``starts``: the norm (g) of the mean
     of the accelerometer ``acc`` (N, 3) turned into the sensor's frame at the window's first
     sample by the gyroscope ``gyr`` (N, 3, rad/s; trapezoidal rate, exact rotation per step);
-    NaN where a sample is not ``ok``, or time does not increase."""
+    NaN where a sample is not ``ok`` or not finite on every axis, or time does not increase."""
     out = np.full(starts.shape[0], np.nan)
+    ok = ok.copy()  # and every axis of both sensors finite (NumPy's .all(axis=1): 0.1 ms each)
+    for j in range(ok.shape[0]):
+        if ok[j]:
+            for k in range(3):
+                if not (math.isfinite(gyr[j, k]) and math.isfinite(acc[j, k])):
+                    ok[j] = False
+                    break
     for w in range(starts.shape[0]):
         a = starts[w]
         if not ok[a]:
@@ -82,10 +89,16 @@ def _held(
             gx = 0.5 * (gyr[j, 0] + gyr[j + 1, 0])
             gy = 0.5 * (gyr[j, 1] + gyr[j + 1, 1])
             gz = 0.5 * (gyr[j, 2] + gyr[j + 1, 2])
-            rate = math.sqrt(gx * gx + gy * gy + gz * gz)
-            if rate * dt > 1e-12:
-                s = math.sin(0.5 * rate * dt) / rate
-                c = math.cos(0.5 * rate * dt)
+            rate2 = gx * gx + gy * gy + gz * gz
+            h2 = 0.25 * rate2 * dt * dt  # (half the angle turned)^2
+            if h2 > 1e-24:
+                if h2 < 0.25:  # sin(h)/h and cos(h) by their series: off by < 3e-6 there
+                    s = 0.5 * dt * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0))
+                    c = 1.0 - 0.5 * h2 * (1.0 - h2 / 12.0)
+                else:
+                    rate = math.sqrt(rate2)
+                    s = math.sin(0.5 * rate * dt) / rate
+                    c = math.cos(0.5 * rate * dt)
                 dx, dy, dz = gx * s, gy * s, gz * s
                 ow = qw * c - qx * dx - qy * dy - qz * dz
                 ox = qw * dx + qx * c + qy * dz - qz * dy
@@ -131,8 +144,7 @@ def gravity_held(unit: GaitUnit) -> float:
     at = (pick[:, None] * window + np.arange(window)[None, :]).ravel()
     gyr = np.deg2rad(_stacked(unit, "gyr", at))
     acc = _stacked(unit, "acc", at)
-    ok = np.asarray(unit.valid, dtype=bool)[at] & np.isfinite(gyr).all(axis=1)
-    ok &= np.isfinite(acc).all(axis=1)
+    ok = np.asarray(unit.valid, dtype=bool)[at]  # the kernel adds the axes' finiteness
     time = np.asarray(unit.time, dtype=np.float64)[at]
     starts = np.arange(pick.shape[0], dtype=np.int64) * window
     held = _held(gyr, acc, time, ok, starts, window)
