@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import gaitscope
+from gaitscope.gait import GaitUnit
 from gaitscope.recording import Recording
 from tests.gait.datasets import ROOT, data_root
 
@@ -35,6 +36,20 @@ GAITMAP_FS = 204.8
 MOCAP_FS = 100.0
 GAITPDB_WALKS = ("GaCo01_01", "GaCo02_01", "GaCo03_01")
 DAPHNET_FILES = ("S02R01", "S02R02", "S03R02", "S03R03", "S06R02")
+
+
+def point_sampled(unit: GaitUnit, fs: float, phase: float) -> GaitUnit:
+    """``unit``'s IMU read at ``fs`` Hz from ``phase`` (share of a sample) on, each sample the
+    signal's value at its instant (point-sampled, as the ECnsole insole's firmware reads its
+    IMU)."""
+    t = np.arange(unit.time[0] + phase / fs, unit.time[-1], 1 / fs)
+
+    def at(x: np.ndarray) -> np.ndarray:
+        return np.interp(t, unit.time, x)
+
+    return GaitUnit(unit.unit, unit.label, unit.side, unit.segment, fs, t,
+                    acc={k: at(v) for k, v in (unit.acc or {}).items()},
+                    gyr={k: at(v) for k, v in (unit.gyr or {}).items()})  # fmt: skip
 
 
 def gaitmap_dir() -> Path:

@@ -11,6 +11,7 @@ from gaitscope import gait, process
 from gaitscope.gait import GaitConfig, GaitUnit, analyse_units, get_algorithm
 from gaitscope.gait.parameters._foot_kernel import foot_strides
 from tests.conftest import require
+from tests.gait.foot_datasets import point_sampled
 
 FS = 200.0
 
@@ -65,26 +66,13 @@ def test_contacts_are_the_zero_crossing_and_the_push_off_peak() -> None:
     assert np.all(ev.of("foot_flat") <= ic + 0.12) and np.all(ev.of("foot_flat") > ic)
 
 
-def _read_at(unit: GaitUnit, fs: float, phase: float) -> GaitUnit:
-    """``unit``'s IMU read at ``fs`` from ``phase`` (share of a sample) on, point-sampled as
-    the ECnsole insole's firmware reads its IMU."""
-    t = np.arange(unit.time[0] + phase / fs, unit.time[-1], 1 / fs)
-
-    def at(x: np.ndarray) -> np.ndarray:
-        return np.interp(t, unit.time, x)
-
-    return GaitUnit(unit.unit, unit.label, unit.side, unit.segment, fs, t,
-                    acc={k: at(v) for k, v in (unit.acc or {}).items()},
-                    gyr={k: at(v) for k, v in (unit.gyr or {}).items()})  # fmt: skip
-
-
 @pytest.mark.parametrize("phase", [0.0, 0.2, 0.4, 0.6, 0.8])
 def test_at_20_hz_the_contact_is_interpolated_between_samples(phase: float) -> None:
     """At the insole's 20 Hz (50 ms a sample) the zero crossing stays within 0.15 sample of
     the true contact at every sampling phase (a contact on the nearest sample would be up to
     half a sample, 25 ms, off)."""
     unit, ic, _ = _foot_walk()
-    ev = _detect(_read_at(unit, 20.0, phase))
+    ev = _detect(point_sampled(unit, 20.0, phase))
     np.testing.assert_allclose(ev.of("initial_contact"), ic, atol=0.15 / 20.0)
 
 
@@ -220,7 +208,7 @@ def test_gaitmap_contacts_read_at_20_hz_stay_on_the_mocap_contacts(data_dir: Pat
         ref = np.array(sorted({r.ic_s for r in refs if r.side == side}
                               | {r.pre_ic_s for r in refs if r.side == side}))  # fmt: skip
         for phase in (0.0, 0.2, 0.4, 0.6, 0.8):
-            ic = _detect(_read_at(units[f"{side}_foot"], 20.0, phase)).of("initial_contact")
+            ic = _detect(point_sampled(units[f"{side}_foot"], 20.0, phase)).of("initial_contact")
             e = ic[np.argmin(np.abs(ic[:, None] - ref[None, :]), axis=0)] - ref
             assert np.all(np.abs(e) < 0.15), "every mocap contact has a 20 Hz contact near it"
             errors.append(1000 * e)

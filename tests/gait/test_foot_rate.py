@@ -18,24 +18,12 @@ from gaitscope import gait, process
 from gaitscope.gait import GaitConfig, GaitUnit, analyse_units, units_from_result
 from gaitscope.gait.parameters._foot_rate import MIN_RATE_HZ, low_rate_note
 from tests.conftest import require
+from tests.gait.foot_datasets import point_sampled
 
 #: The per-stride foot trajectory columns the guard withholds.
 TRAJECTORY = ("stride_length", "gait_speed", "foot_clearance", "turning_angle",
               "lateral_excursion", "foot_strike_angle", "toe_off_angle")  # fmt: skip
 FOOT_ONLY: dict[str, Any] = {"disabled": ["pressure_insole"]}
-
-
-def _point_sampled(unit: GaitUnit, fs: float, phase: float) -> GaitUnit:
-    """``unit`` read at ``fs`` Hz from ``phase`` (share of a sample) on, each sample the
-    signal's value at its instant."""
-    t = np.arange(unit.time[0] + phase / fs, unit.time[-1], 1 / fs)
-
-    def at(x: np.ndarray) -> np.ndarray:
-        return np.interp(t, unit.time, x)
-
-    return GaitUnit(unit.unit, unit.label, unit.side, unit.segment, fs, t,
-                    acc={k: at(v) for k, v in (unit.acc or {}).items()},
-                    gyr={k: at(v) for k, v in (unit.gyr or {}).items()})  # fmt: skip
 
 
 def _errors_m(st: Any, refs: list[Any]) -> np.ndarray:
@@ -60,7 +48,7 @@ def gaitmap_units(data_dir: Path) -> dict[str, GaitUnit]:
 
 
 def _analyse(units: dict[str, GaitUnit], fs: float, phase: float, **params: float) -> Any:
-    slow = {k: _point_sampled(u, fs, phase) for k, u in units.items()}
+    slow = {k: point_sampled(u, fs, phase) for k, u in units.items()}
     config = {**FOOT_ONLY, "parameters": {"foot_trajectory": params}} if params else FOOT_ONLY
     return analyse_units(slow, GaitConfig.parse(config).resolve())
 
