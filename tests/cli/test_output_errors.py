@@ -150,3 +150,41 @@ def test_output_checks_come_before_the_work(tmp_path: Path) -> None:
         "is a folder; give the name of the file to write"
     )
     assert stat.S_ISDIR(folder.stat().st_mode)
+
+
+def _digest(path: Path) -> str:
+    import hashlib
+
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ("process", "{rec}", "--out", "{rec}"),
+        ("gait", "{rec}", "--out", "{rec}"),
+        ("convert", "{rec}", "--out", "{rec}"),
+        ("process", "{rec}", "--out", "{alias}"),  # the same file by another name
+        ("gait", "{rec}", "--config", "{cfg}", "--out", "{csv}"),  # the CSV's sidecar
+        ("process", "{rec}", "--layout", "{layout}", "--workspace", "{layout}"),
+    ],
+    ids=["process", "gait", "convert", "alias", "sidecar", "layout"],
+)
+def test_force_never_overwrites_an_input(tmp_path: Path, shared: Path, command: tuple) -> None:
+    """--force replaces an earlier output, not the recording or a file the command reads:
+    the raw data of a mistyped command were lost (a GaitWatch .mat overwritten by its own
+    export could no longer be read)."""
+    rec = tmp_path / "walk.mat"
+    shutil.copy(shared / "walk.mat", rec)
+    (tmp_path / "sub").mkdir()
+    cfg = tmp_path / "strides.json"
+    cfg.write_text("{}")
+    layout = tmp_path / "layout.json"
+    shutil.copy(shared / "layout.json", layout)
+    names = {"rec": rec, "alias": tmp_path / "sub" / ".." / "walk.mat", "cfg": cfg,
+             "csv": tmp_path / "strides.csv", "layout": layout}  # fmt: skip
+    before = {p: _digest(p) for p in (rec, cfg, layout)}
+    args = [part.format(**names) for part in command]
+    message = refused(*args, "--force")
+    assert "is a file this command reads" in message
+    assert {p: _digest(p) for p in (rec, cfg, layout)} == before

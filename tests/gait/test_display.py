@@ -93,6 +93,7 @@ def test_study_columns_follow_the_same_rule() -> None:
         (0.996, 1.0, None, 2, 3),  # "1.00" would sit on the limit it is below
         (9.25, None, 9.22, 1, 2),  # a CV "9.2" would be under the 9.22 it is above
         (1.0504, 0.952, 1.05, 2, 4),  # a ratio "1.05" / "1.050" on its upper limit
+        (1.07186, 1.0745, None, 2, 3),  # "1.07" beside a band written "1.07–" (UNISS S022)
         (0.5, 0.449, None, 2, 2),  # inside the band: the value's own decimals
         (None, 0.449, None, 2, 2),
     ],
@@ -103,3 +104,24 @@ def test_a_flagged_value_keeps_the_decimals_that_put_it_beyond_its_limit(
     from gaitscope.gait import decimals_beyond
 
     assert decimals_beyond(value, low, high, decimals) == expected
+
+
+@pytest.mark.parametrize(
+    ("limit", "decimals", "expected"),
+    [
+        (1.0745, 0, "1.07"),  # three significant digits
+        (1.0745, 3, "1.075"),  # as many decimals as the value flagged against it
+        (1.0008, 0, "1"),
+        (1.0008, 3, "1.001"),
+        (1.0008, 2, "1"),  # nothing hidden at 2 decimals
+        (120.0, 1, "120"),  # a round limit stays round beside "105.1"
+        (120.4, 1, "120.4"),  # not "120" beside a flagged "120.2"
+        (2500.0, 1, "2500"),
+    ],
+)
+def test_a_band_limit_has_the_decimals_of_the_value_flagged_against_it(
+    limit: float, decimals: int, expected: str
+) -> None:
+    from gaitscope.gait import limit_text
+
+    assert limit_text(limit, decimals) == expected

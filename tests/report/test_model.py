@@ -4,6 +4,7 @@ from the stride table and the file), flags and findings follow the bands, anonym
 from __future__ import annotations
 
 import hashlib
+import re
 from datetime import date, datetime, timedelta
 
 import numpy as np
@@ -189,6 +190,25 @@ def test_default_bands_flag_the_slow_simulated_walker(walk: Session, patient) ->
     assert model.findings[0].startswith(f"Gait speed {mean:.2f} m/s (both sides) is below")
 
 
+@pytest.mark.parametrize("age", [70.0, 79.5, 79.99])
+def test_an_age_in_years_and_months_is_within_its_whole_year_band(walk: Session, age) -> None:
+    """Cesari's band is for 70–79 y: at 79.5 y (79 whole years, as its birth date gives) the
+    patient is in it; the fractional age had been compared with 79 and left the band out."""
+    model = build(walk.gait, walk.processed, patient=PatientInfo(id="X", age=age))
+    speed = model.row("gait_speed")
+    assert speed.band is not None and speed.band.source == "cesari2005"
+    assert not any("cesari2005" in n for n in model.normative.not_applied)
+
+
+@pytest.mark.parametrize("age", [69.9, 80.0])
+def test_an_age_outside_the_band_years_is_outside(walk: Session, age) -> None:
+    model = build(walk.gait, walk.processed, patient=PatientInfo(id="X", age=age))
+    assert any(
+        f"age 70–79 y [cesari2005]: the patient's age ({age:g} y) is outside it" in n
+        for n in model.normative.not_applied
+    )
+
+
 def test_a_recording_without_gait_says_so(standing: Session) -> None:
     model = build(standing.gait, standing.processed)
     assert not model.has_gait and model.summary == [] and model.curves == []
@@ -262,3 +282,64 @@ def test_freezing_episodes_are_stated_as_possible_with_what_else_raises_them() -
     words = "episode" if n == 1 else "episodes"
     assert found[0].startswith(f"{n} possible freezing-of-gait {words}, ")
     assert "turns and shuffling also raise: confirm on video or by examination" in found[0]
+
+
+def _norms_near(walk: Session) -> str:
+    """Bands set just beyond the simulated walk's own values: a cadence band starting 0.004
+    steps/min above its mean (flagged low, and "x.x" would read as the limit) and a band on
+    the swing time's signed symmetry index that excludes its SI."""
+    both = next(
+        r for r in walk.gait.summary.rows() if r["parameter"] == "cadence" and r["side"] == "both"
+    )
+    return f"""
+name: near
+sources:
+  lab: Our lab, 2026.
+bands:
+  - parameter: cadence
+    unit: steps/min
+    low: {both["mean"] + 0.004!r}
+    source: lab
+  - parameter: swing_time
+    statistic: symmetry_index_pct
+    unit: "%"
+    low: -0.0001
+    high: 0.0001
+    source: lab
+"""
+
+
+def test_a_flagged_value_never_reads_as_its_printed_limit(walk: Session) -> None:
+    """S022's trunk roll sway read "1.07 ▼" beside the band "1.07–4.04": the limit was
+    written to 3 significant digits, the value with just enough decimals for the exact one."""
+    from gaitscope.report._view import view
+
+    norms = parse_normative(_norms_near(walk), "near.yaml")
+    model = build(walk.gait, walk.processed, normative=norms)
+    cadence = model.row("cadence")
+    assert cadence.both.flag == "low" and cadence.band is not None
+    (row,) = [r for r in view(model)["summary_core"] if r["label"] == cadence.label]
+    shown = float(row["cells"][2]["text"].split(" ")[0])
+    limit = float(row["band"].split("≥ ")[1].split(" ")[0])
+    assert shown < limit  # as printed, the value is below the limit it is flagged below
+    sentence = next(f for f in model.findings if f.startswith("Cadence"))
+    value = re.search(r"([\d.]+) steps/min (?:\(both sides\) is )?below", sentence)
+    printed = re.search(r"the band ≥ ([\d.]+) steps/min", sentence)
+    assert value is not None and printed is not None, sentence
+    assert float(value[1]) < float(printed[1])
+
+
+def test_a_band_on_the_symmetry_index_is_said_as_one(walk: Session) -> None:
+    """A lab's band on the signed SI was labelled "R/L" and its finding quoted the ratio."""
+    from gaitscope.report._view import view
+
+    norms = parse_normative(_norms_near(walk), "near.yaml")
+    model = build(walk.gait, walk.processed, normative=norms)
+    swing = model.row("swing_time")
+    assert swing.symmetry_flag is not None
+    sentence = next(f for f in model.findings if f.startswith(f"{swing.label} is asymmetric"))
+    assert sentence.startswith(f"{swing.label} is asymmetric: symmetry index ")
+    assert "(right/left ratio " in sentence
+    rows = view(model)["summary_core"] + view(model)["summary_other"]
+    (row,) = [r for r in rows if r["label"] == swing.label]
+    assert row["band"].startswith("SI ") and "R/L" not in row["band"]

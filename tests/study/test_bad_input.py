@@ -135,3 +135,22 @@ def test_cli_run_on_an_existing_scheduler_exits_1_naming_the_failures(
     assert len(exports) == 2 and all(name.endswith(".parquet") for name in exports)
     table = pq.read_table(study.parent / "results" / "exports" / exports[0])
     assert "left_foot/pitch/kf" in table.column_names
+
+
+def test_a_moved_study_names_its_failures_where_they_are_now(tmp_path: Path) -> None:
+    """A failed outcome is reused by its hash after the study's folder is copied; its message
+    had named the file of the first run, which a user auditing the copy could not find."""
+    from gaitscope.study import run_study
+
+    write_demo_study(tmp_path / "first", 2, corrupt=1, duration_s=12.0)
+    run_study(plan_study(load_study(tmp_path / "first" / "study.yaml")), workers=1)
+    shutil.copytree(tmp_path / "first", tmp_path / "moved")
+    again = run_study(plan_study(load_study(tmp_path / "moved" / "study.yaml")), workers=1)
+    assert again.submitted == []  # the copy's outcomes are reused, the failure too
+    results = tmp_path / "moved" / "results"
+    failures = (results / "failures.csv").read_text()
+    assert str(tmp_path / "moved" / "data") in failures
+    assert str(tmp_path / "first") not in failures
+    summary = pq.read_table(results / "summary.parquet").to_pandas()
+    (error,) = summary.loc[summary["status"] == "failed", "error"]
+    assert str(tmp_path / "moved" / "data") in error and str(tmp_path / "first") not in error

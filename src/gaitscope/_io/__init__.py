@@ -28,7 +28,7 @@ from gaitscope._io._atomic import (
     write_text_atomic,
     write_whole_atomic,
 )
-from gaitscope._io._checks import check_output, check_target
+from gaitscope._io._checks import check_output, check_target, refuse_overwriting_inputs
 from gaitscope._io._interrupts import raise_if_interrupted
 from gaitscope._io._temporaries import STALE_AFTER_S, TEMP_SUFFIX, remove_stale_temporaries
 from gaitscope._io._user_dirs import user_data_dir
@@ -40,6 +40,7 @@ __all__ = [
     "check_output",
     "check_target",
     "raise_if_interrupted",
+    "refuse_overwriting_inputs",
     "remove_stale_temporaries",
     "user_data_dir",
     "write_bytes_atomic",

@@ -5,6 +5,7 @@ from __future__ import annotations
 import errno
 import os
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 from gaitscope.exceptions import OutputError
@@ -71,3 +72,29 @@ def check_output(target: str | Path) -> None:
         tempfile.TemporaryFile(dir=folder).close()
     except OSError as exc:
         raise OutputError(folder, f"cannot write in this folder ({reason(exc)})") from None
+
+
+def refuse_overwriting_inputs(
+    outputs: Iterable[str | Path | None], inputs: Iterable[str | Path | None]
+) -> None:
+    """Refuse, even when overwriting was allowed, an output that is one of the files the
+    command reads (the recording, its device description, a configuration): ``--force``
+    replaces an earlier output, never the raw data or the user's own files.
+
+    Paths are compared as files (``os.path.samefile``: the same file under another name, a
+    link or a relative path is the same), so only outputs and inputs that exist are compared.
+    """
+    sources = [Path(p) for p in inputs if p is not None and Path(p).is_file()]
+    for out in outputs:
+        if out is None or not Path(out).exists():
+            continue
+        for source in sources:
+            try:
+                same = os.path.samefile(out, source)
+            except OSError:
+                continue
+            if same:
+                raise OutputError(
+                    out,
+                    f"is a file this command reads ({source}); write the output to another file",
+                )

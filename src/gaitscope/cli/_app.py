@@ -220,14 +220,16 @@ console = Console(soft_wrap=True, emoji=False, markup=False)
 err_console = Console(stderr=True, soft_wrap=True, emoji=False, markup=False)
 
 
-def check_outputs(*targets: Path | None) -> None:
+def check_outputs(*targets: Path | None, inputs: Sequence[Path | str | None] = ()) -> None:
     """Refuse, before any work, outputs that cannot be written (a folder given as a file, a
-    parent that is a file, a read-only folder, a name too long): one message naming it."""
-    from gaitscope._io import check_output
+    parent that is a file, a read-only folder, a name too long) or that are one of the
+    command's ``inputs`` (even with ``--force``): one message naming it."""
+    from gaitscope._io import check_output, refuse_overwriting_inputs
 
     for target in targets:
         if target is not None:
             check_output(target)
+    refuse_overwriting_inputs(targets, inputs)
 
 
 def print_table(

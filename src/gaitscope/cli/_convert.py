@@ -23,7 +23,7 @@ def convert(
     from gaitscope.exports import data_format, raw_table, write_table
 
     fmt = data_format(out)
-    check_outputs(out)
+    check_outputs(out, inputs=(file, device))
     rec = load(file, device, recording)
     table = raw_table(rec)
     write_table(out, table, fmt, overwrite=force)

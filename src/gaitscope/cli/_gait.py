@@ -151,10 +151,12 @@ def gait_command(
 
     WriteOptions(csv_metadata=csv_metadata)  # checked before reading
     sidecar = None
-    check_outputs(out)  # a folder, a name too long: before asking whether it exists
+    inputs = (file, config, processing, device)  # never overwritten, even with --force
+    check_outputs(out, inputs=inputs)  # a folder, a name too long: before asking if it exists
     # the format from the suffix, or one message naming the expected ones
     if out is not None:
         sidecar = refuse_existing(out, data_format(out), csv_metadata, force)
+        check_outputs(sidecar, inputs=inputs)
     proc = processing_config(processing, calibration, None)
     where = str(processing) if processing else "processing configuration"  # named in errors
     cfg = GaitConfig.load(config) if config else gait_config(proc, where=where)

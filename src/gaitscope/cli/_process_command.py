@@ -161,9 +161,11 @@ def process_command(
         raise GaitScopeError("--figures needs --layout (the figure layout JSON)")
     # A folder of figures is checked through a file in it (render_layout names them).
     figure_file = figures if figures is None or figures.suffix else figures / f"figure.{fig_fmt}"
-    check_outputs(out, figure_file, workspace)
+    inputs = (file, config, layout, device)  # never overwritten, even with --force
+    check_outputs(out, figure_file, workspace, inputs=inputs)
     if out is not None and data_fmt is not None:
-        refuse_existing(out, data_fmt, csv_metadata, force)  # before reading and processing
+        sidecar = refuse_existing(out, data_fmt, csv_metadata, force)  # before any work
+        check_outputs(sidecar, inputs=inputs)
     the_layout = _load_layout(layout) if layout else None
     cfg = _config(config, calibration, units)  # imports the pipeline
     if data_fmt in _WRITER_MODULES:

@@ -115,7 +115,9 @@ def report_command(
 
     # Everything the user gave is checked before the recordings are read.
     report_format(out)
-    check_outputs(out)
+    check_outputs(
+        out, inputs=(file, compare, normative, patient, compare_patient, config, processing, device)
+    )
     if out.exists() and not force:
         raise GaitScopeError(f"{out} exists; pass --force to overwrite it")
     if compare_patient is not None and compare is None:

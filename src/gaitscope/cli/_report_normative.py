@@ -95,7 +95,7 @@ def build_command(
 
     if out.suffix.lower() not in (".yaml", ".yml"):
         raise GaitScopeError(f"{out}: a normative file is .yaml or .yml")
-    check_outputs(out)
+    check_outputs(out, inputs=(*recordings, config, processing, device))
     if out.exists() and not force:
         raise GaitScopeError(f"{out} exists; pass --force to overwrite it")
     if sex not in ("any", "female", "male"):

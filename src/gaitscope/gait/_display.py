@@ -122,15 +122,30 @@ def decimals_beyond(
     value: float | None, low: float | None, high: float | None, decimals: int, most: int = 4
 ) -> int:
     """The decimals (at least ``decimals``, at most ``most``) that write ``value`` on its side
-    of a band's limit it lies beyond: a speed of 0.447 m/s flagged below a band from 0.449
-    must not read "0.45" (nor 0.996 below 1 read "1.00"). ``decimals`` when it is within
-    the band or unknown."""
+    of a band's limit it lies beyond, the limit written with as many (:func:`limit_text`): a
+    speed of 0.447 m/s flagged below a band from 0.449 must not read "0.45" (nor 0.996 below
+    1 read "1.00"), nor 1.072 below a limit of 1.0745 read "1.07" beside a band "1.07–".
+    ``decimals`` when it is within the band or unknown."""
     if value is None or not math.isfinite(value):
         return decimals
     for d in range(decimals, max(decimals, most) + 1):
         shown = round(value, d)
-        if (low is None or value >= low or shown < low) and (
-            high is None or value <= high or shown > high
+        if (low is None or value >= low or shown < round(low, d)) and (
+            high is None or value <= high or shown > round(high, d)
         ):
             return d
     return max(decimals, most)
+
+
+def limit_text(limit: float, decimals: int = 0, digits: int = 3) -> str:
+    """A band's limit to ``digits`` significant digits (whole numbers from 10**digits on),
+    or with ``decimals`` decimals, those of a value flagged against it
+    (:func:`decimals_beyond`), where the significant digits would hide a difference at that
+    precision: "1.072 ▼" stands beside "1.075", not "1.07"; "105.1 ▼" beside "120"."""
+    text = f"{limit:.0f}" if abs(limit) >= 10**digits else f"{limit:.{digits}g}"
+    if "e" in text or "n" in text:  # an exponent, inf or nan: as it is
+        return text
+    shown = len(text.split(".")[1]) if "." in text else 0
+    if shown < decimals and float(text) != round(limit, decimals):
+        return f"{limit:.{decimals}f}"
+    return text

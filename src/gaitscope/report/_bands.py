@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,7 +38,8 @@ class BandChooser:
             age = self.patient.age_years()
             if age is None:
                 return "the patient's age is not known"
-            if (lo is not None and age < lo) or (hi is not None and age > hi):
+            # An upper limit is a whole year of age, inclusive: 79.5 y is within 70–79 y.
+            if (lo is not None and age < lo) or (hi is not None and math.floor(age) > hi):
                 return f"the patient's age ({age:g} y) is outside it"
         if band.sex != "any":
             if self.patient.sex is None:

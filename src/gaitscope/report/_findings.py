@@ -15,13 +15,17 @@ from gaitscope.report._model import BandUse, OverallValue, SideValue, SummaryRow
 _WORD = {"low": "below", "high": "above"}
 
 
-def _band(band: BandUse) -> str:
-    return f"the band {band.describe()} ({band.stratum}; {band.source})"
+def _band(band: BandUse, decimals: int = 0) -> str:
+    return f"the band {band.describe(decimals)} ({band.stratum}; {band.source})"
+
+
+def _decimals(value: float | None, band: BandUse, decimals: int) -> int:
+    return decimals_beyond(value, band.low, band.high, decimals)
 
 
 def _beyond(value: float | None, band: BandUse, decimals: int, unit: str) -> str:
     """A flagged value written with the decimals that keep it beyond the band's limit."""
-    return value_text(value, decimals_beyond(value, band.low, band.high, decimals), unit)
+    return value_text(value, _decimals(value, band, decimals), unit)
 
 
 def _mean_sentence(row: SummaryRow) -> str | None:
@@ -33,14 +37,16 @@ def _mean_sentence(row: SummaryRow) -> str | None:
     if row.both.flag is not None and (len(flagged) == 2 or not flagged):
         assert row.both.flag is not None
         both = _beyond(row.both.mean, band, row.decimals, row.unit)
-        return f"{row.label} {both} (both sides) is {_WORD[row.both.flag]} {_band(band)}."
+        d = _decimals(row.both.mean, band, row.decimals)
+        return f"{row.label} {both} (both sides) is {_WORD[row.both.flag]} {_band(band, d)}."
     parts = [
         f"{s} {_beyond(v.mean, band, row.decimals, row.unit)} {_WORD[v.flag]}"  # type: ignore[index]
         for s, v in flagged.items()
     ]
     if not parts:
         return None
-    return f"{row.label}: {' and '.join(parts)} {_band(band)}."
+    d = max(_decimals(v.mean, band, row.decimals) for v in flagged.values())
+    return f"{row.label}: {' and '.join(parts)} {_band(band, d)}."
 
 
 def findings(
@@ -61,22 +67,34 @@ def findings(
             out.append(sentence)
         if row.cv_band is not None and row.both.cv_flag is not None:
             cv = _beyond(row.both.cv_pct, row.cv_band, PERCENT_DECIMALS, "%")
+            d = _decimals(row.both.cv_pct, row.cv_band, PERCENT_DECIMALS)
             out.append(
                 f"{row.label} variability (CV {cv}) is "
-                f"{_WORD[row.both.cv_flag]} {_band(row.cv_band)}."
+                f"{_WORD[row.both.cv_flag]} {_band(row.cv_band, d)}."
             )
         if row.symmetry_band is not None and row.symmetry_flag is not None:
-            ratio = row.symmetry_ratio
-            out.append(
-                f"{row.label} is asymmetric: right/left ratio "
-                f"{_beyond(ratio, row.symmetry_band, RATIO, '')} "
-                f"(SI {value_text(row.symmetry_index_pct, PERCENT_DECIMALS, '%')}) is outside "
-                f"{_band(row.symmetry_band)}."
-            )
+            out.append(_symmetry_sentence(row, row.symmetry_band))
     out.extend(_freezing(gait))
     if not out:
         out.append("No parameter with a normative band lies outside it.")
     return out
+
+
+def _symmetry_sentence(row: SummaryRow, band: BandUse) -> str:
+    """The asymmetry outside its band, said in the statistic the band is on: the ratio R/L
+    (no unit) or the signed symmetry index (%), the other in brackets."""
+    ratio, si = row.symmetry_ratio, row.symmetry_index_pct
+    if band.unit == "":
+        d = _decimals(ratio, band, RATIO)
+        return (
+            f"{row.label} is asymmetric: right/left ratio {_beyond(ratio, band, RATIO, '')} "
+            f"(SI {value_text(si, PERCENT_DECIMALS, '%')}) is outside {_band(band, d)}."
+        )
+    d = _decimals(si, band, PERCENT_DECIMALS)
+    return (
+        f"{row.label} is asymmetric: symmetry index {_beyond(si, band, PERCENT_DECIMALS, '%')} "
+        f"(right/left ratio {value_text(ratio, RATIO, '')}) is outside {_band(band, d)}."
+    )
 
 
 def _freezing(gait: GaitResult) -> list[str]:

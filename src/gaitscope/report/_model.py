@@ -13,6 +13,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from gaitscope.devices import unit_display_name
+from gaitscope.gait import limit_text
 from gaitscope.report._format import sig
 from gaitscope.report._patient import PatientInfo
 
@@ -63,16 +64,17 @@ class BandUse(_Model):
     note: str = ""
     reference_only: bool = False
 
-    def describe(self) -> str:
-        """The band in words ("≥ 1 m/s", "0.943–1.06", "ref. 113 steps/min")."""
+    def describe(self, decimals: int = 0) -> str:
+        """The band in words ("≥ 1 m/s", "0.943–1.06", "ref. 113 steps/min"); its limits with
+        at least ``decimals`` decimals, those of a value flagged against it."""
         u = f" {self.unit}" if self.unit and self.unit != "%" else self.unit
         if self.reference_only and self.mean is not None:
             return f"ref. {sig(self.mean)}{u}"
         if self.low is not None and self.high is not None:
-            return f"{sig(self.low)}–{sig(self.high)}{u}"
+            return f"{limit_text(self.low, decimals)}–{limit_text(self.high, decimals)}{u}"
         if self.low is not None:
-            return f"≥ {sig(self.low)}{u}"
-        return f"≤ {sig(self.high or 0.0)}{u}"
+            return f"≥ {limit_text(self.low, decimals)}{u}"
+        return f"≤ {limit_text(self.high or 0.0, decimals)}{u}"
 
 
 class SideValue(_Model):

@@ -45,8 +45,28 @@ def _cell(text: str, flag: Flag | None = None) -> dict[str, Any]:
     return {"text": text + (f" {FLAG_TEXT[flag]}" if flag else ""), "flag": flag or ""}
 
 
-def _band(band: BandUse | None) -> str:
-    return f"{band.describe()} [{band.source}]" if band is not None else ""
+def _band(band: BandUse | None, decimals: int = 0) -> str:
+    return f"{band.describe(decimals)} [{band.source}]" if band is not None else ""
+
+
+def _flagged_decimals(r: SummaryRow) -> int:
+    """The decimals of the row's means flagged against its band (0: none is flagged): the
+    band's limits are written with as many, so a flagged value never reads as its limit."""
+    if r.band is None:
+        return 0
+    flagged = [v for v in (r.left, r.right, r.both) if v.flag is not None and v.n > 0]
+    return max(
+        (decimals_beyond(v.mean, r.band.low, r.band.high, r.decimals) for v in flagged),
+        default=0,
+    )
+
+
+def _symmetry_decimals(r: SummaryRow, sym: float | None) -> int:
+    """The SI's decimals: more when it is flagged against a band on the SI itself."""
+    band = r.symmetry_band
+    if r.symmetry_flag is None or band is None or band.unit == "":
+        return PERCENT_DECIMALS
+    return decimals_beyond(sym, band.low, band.high, PERCENT_DECIMALS)
 
 
 def _summary_row(r: SummaryRow) -> dict[str, Any]:
@@ -56,8 +76,17 @@ def _summary_row(r: SummaryRow) -> dict[str, Any]:
     cv = r.both.cv_pct if cv_means_something(r.both.mean, r.both.sd) else None
     shown = symmetry_means_something(r.left.mean, r.left.sd, r.right.mean, r.right.sd)
     sym = r.symmetry_index_pct if shown else None
-    labelled = (("", r.band), ("CV ", r.cv_band), ("R/L ", r.symmetry_band))
-    bands = [prefix + _band(b) for prefix, b in labelled if b is not None]
+    # a band on the ratio R/L has no unit; one on the signed SI is in %
+    ratio_band = r.symmetry_band is not None and r.symmetry_band.unit == ""
+    sym_decimals = _symmetry_decimals(r, sym)
+    cv_decimals = _cv_decimals(cv, r)
+    labelled = (
+        ("", r.band, _flagged_decimals(r)),
+        ("CV ", r.cv_band, cv_decimals if r.both.cv_flag else 0),
+        ("R/L " if ratio_band else "SI ", r.symmetry_band,
+         sym_decimals if r.symmetry_flag and not ratio_band else 0),
+    )  # fmt: skip
+    bands = [prefix + _band(b, d) for prefix, b, d in labelled if b is not None]
     return {
         "label": r.label,
         "unit": r.unit,
@@ -65,8 +94,8 @@ def _summary_row(r: SummaryRow) -> dict[str, Any]:
             _cell(_mean_sd(r.left, r.decimals, r.band), r.left.flag),
             _cell(_mean_sd(r.right, r.decimals, r.band), r.right.flag),
             _cell(_mean_sd(r.both, r.decimals, r.band), r.both.flag),
-            _cell(number_text(cv, _cv_decimals(cv, r)), r.both.cv_flag),
-            _cell(signed_text(sym, PERCENT_DECIMALS), r.symmetry_flag),
+            _cell(number_text(cv, cv_decimals), r.both.cv_flag),
+            _cell(signed_text(sym, sym_decimals), r.symmetry_flag),
         ],
         "n": f"{r.left.n}/{r.right.n}",
         "band": "; ".join(bands),

@@ -102,6 +102,29 @@ def _failures_csv(rows: list[dict[str, str]]) -> bytes:
     return buf.getvalue().encode("utf-8")
 
 
+def _current_error(meta: dict[str, Any] | None, path: str) -> str:
+    """A failure's message naming the recording where it is now: an outcome reused after the
+    study's folder was copied or moved named the path of its first run."""
+    meta = meta or {}
+    error = str(meta.get("error", "") or "")
+    then = meta.get("path")
+    if then and str(then) != str(path):
+        error = error.replace(str(then), str(path))
+    return error
+
+
+def _summary_of(meta: dict[str, Any] | None, path: str) -> dict[str, Any]:
+    """The outcome's stored summary rows, their error cells naming the current path."""
+    summary = (meta or {})["summary"]
+    if "error" not in summary["columns"] or not (meta or {}).get("error"):
+        return summary
+    j = summary["columns"].index("error")
+    error = _current_error(meta, path)
+    rows = [[error if k == j and cell else cell for k, cell in enumerate(row)]
+            for row in summary["rows"]]  # fmt: skip
+    return {**summary, "rows": rows}
+
+
 def read_summary(plan: StudyPlan) -> Any:
     """The summary rows (``summary.parquet``'s) of the recordings done or failed with their
     current inputs, from their outcomes (read by planning): a pyarrow table, or None when
@@ -109,7 +132,7 @@ def read_summary(plan: StudyPlan) -> Any:
     return summary_table(
         (
             front_values(t.rid, t.path, t.device, t.sha256, t.columns),
-            (r.meta or {})["summary"],
+            _summary_of(r.meta, t.path),
         )
         for r in plan.recordings
         if r.status in ("done", "failed")
@@ -143,7 +166,7 @@ def write_results(plan: StudyPlan, lost: list[Lost] = ()) -> dict[str, Any]:  # 
     lost_ids = {x.recording for x in lost}
     failures = [
         {"recording": r.task.rid, "path": r.task.path, "source": r.task.source,
-         **r.task.columns, "error": str((r.meta or {}).get("error", ""))}
+         **r.task.columns, "error": _current_error(r.meta, r.task.path)}
         for r in plan.recordings if r.status == "failed" and r.task.rid not in lost_ids
     ]  # fmt: skip
     failures += [{"recording": x.recording, "path": x.path, "error": x.error} for x in lost]
