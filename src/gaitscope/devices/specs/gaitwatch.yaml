@@ -15,6 +15,7 @@ calibration_set: gaitwatch-lab-2014
 # The lab's shank units sit mid-shank, 16 cm below the knee: about 27 cm above the ankle.
 gait:
   shank_stride_length: {ankle_distance_m: 0.27}
+  leg_angles: {ankle_distance_m: 0.27}
 orientation_defaults:
   shank: [acc, gyro, kf]
   thigh: [acc, gyro, kf]

@@ -17,9 +17,14 @@ Where the angles come from (``angle_source``):
   to the accelerometer's pitch at the next (:func:`~._strapdown_kernel.anchored_pitch`; the
   shank stride length's integration). The accelerometer is trusted only at mid-stance, where
   the leg moves slowly, so the swing's accelerations do not pull the angle and the result
-  does not depend on the sampling rate. Simulated GaitWatch walks (VALIDATION.md, "Knee
-  angles"): the peak knee flexion in swing within 0.4° on average at 50–400 Hz, where the
-  lab's KF reads it 1.4–14.4° low, the lower the faster it samples (its gains are per sample).
+  does not depend on the sampling rate. Its tilt there is gravity's once the leg's rotation
+  over the still ankle is taken out (``anchor_rotation: remove``, :mod:`._anchor_gravity`:
+  the shank about the ankle, ``ankle_distance_m`` below its unit; the thigh about the knee
+  riding on that shank, ``shank_length_m`` and ``knee_distance_m``); left in, it read the
+  shank's pitch up to 3.2° and the thigh's up to 4.1° high on simulated walks. Simulated
+  GaitWatch walks (VALIDATION.md, "Knee angles"): the peak knee flexion in swing within 0.6°
+  on average at 50–400 Hz, where the lab's KF reads it 1.4–14.4° low, the lower the faster
+  it samples (its gains are per sample).
 * ``orientation``: the gait configuration's ``orientation`` algorithm (default the unit's KF,
   else the first of its algorithms), as before. A unit without accelerometer X, Z and
   gyroscope Y uses it too, as does a side whose strides have no final contact to place a
@@ -42,6 +47,7 @@ from gaitscope.gait._types import (
     ParameterOutput,
     StrideColumn,
 )
+from gaitscope.gait.parameters._anchor_gravity import corrected_shank, corrected_thigh
 from gaitscope.gait.parameters._plausible import implausible_note
 from gaitscope.gait.parameters._strapdown_kernel import anchored_pitch
 from gaitscope.gait.parameters._stride_kernels import window_extremes
@@ -90,6 +96,25 @@ PARAMS = (
         "gait configuration's orientation algorithm (e.g. the lab's KF).",
     ),
     *(p for p in STRIDE_PARAMS if p.name in ("mid_stance_fraction", "tilt_window_s")),
+    ParamSpec(
+        name="anchor_rotation", label="Leg rotation at mid-stance", type="choice",
+        default="remove", choices=("remove", "keep"),
+        help="remove: the acceleration of the leg's rotation over the still ankle is taken out "
+        "of the accelerometer's tilt at mid-stance (it read the segments' pitch up to 6 deg "
+        "high on simulated walks); keep: the tilt as the accelerometer reads it.",
+    ),
+    *(p for p in STRIDE_PARAMS if p.name == "ankle_distance_m"),
+    ParamSpec(
+        name="shank_length_m", label="Shank length", default=0.43, min=0.2, max=0.7, unit="m",
+        help="Ankle to knee joint (Winter's 0.246 x height: 0.43 m at 1.75 m); the knee's "
+        "motion over the planted shank, removed from the thigh's tilt at mid-stance.",
+    ),
+    ParamSpec(
+        name="knee_distance_m", label="Thigh sensor above knee", default=0.21, min=0.0,
+        max=0.6, unit="m",
+        help="Distance along the thigh from the knee joint up to the thigh sensor (mid-thigh: "
+        "half of Winter's 0.245 x height, 0.21 m at 1.75 m).",
+    ),
 )  # fmt: skip
 #: Consecutive mid-stances further apart than this (s; the walking bouts' longest stride) are
 #: not joined: the walk stopped between them.
@@ -104,12 +129,43 @@ def _pitch(unit: GaitUnit | None) -> FloatArray | None:
     return np.asarray(unit.angles["pitch"], dtype=np.float64)
 
 
+def _sagittal(unit: GaitUnit | None) -> bool:
+    return unit is not None and unit.has("acc", ("x", "z")) and unit.has("gyr", ("y",))
+
+
+def _gravity(
+    unit: GaitUnit, shank: GaitUnit | None, anchors: np.ndarray, half: int,
+    params: dict[str, Any],
+) -> tuple[FloatArray, FloatArray, FloatArray]:  # fmt: skip
+    """(pitch rate rad/s, acc X g, acc Z g) the anchored pitch reads: the accelerometer at the
+    anchors' windows with the leg's rotation over the still ankle removed
+    (:mod:`._anchor_gravity`; ``shank`` is None for a shank unit, else the thigh's side's
+    shank, without which a thigh keeps its accelerometer)."""
+    rate, acc_x, acc_z = sagittal_signals(unit)
+    if params["anchor_rotation"] == "keep":
+        return rate, acc_x, acc_z
+    if shank is None:
+        if unit.segment != "shank":
+            return rate, acc_x, acc_z
+        x, z = corrected_shank(rate, acc_x, acc_z, unit.time, anchors, half,
+                               params["ankle_distance_m"])  # fmt: skip
+        return rate, x, z
+    x, z = corrected_thigh(
+        (rate, acc_x, acc_z, unit.time), (*sagittal_signals(shank), shank.time), shank.sample,
+        anchors, half, params["ankle_distance_m"], params["shank_length_m"],
+        params["knee_distance_m"],
+    )  # fmt: skip
+    return rate, x, z
+
+
 def _anchored(
-    ctx: GaitContext, unit: GaitUnit, side: str, params: dict[str, Any]
-) -> FloatArray | None:
+    ctx: GaitContext, unit: GaitUnit, side: str, params: dict[str, Any],
+    shank: GaitUnit | None = None,
+) -> FloatArray | None:  # fmt: skip
     """``unit``'s pitch (deg) from its rate anchored at the mid-stances of ``side``'s stances
-    (NaN away from walking), or None without accelerometer X, Z and gyroscope Y."""
-    if not (unit.has("acc", ("x", "z")) and unit.has("gyr", ("y",))):
+    (NaN away from walking), or None without accelerometer X, Z and gyroscope Y (``shank``:
+    a thigh's side's shank unit, :func:`_gravity`)."""
+    if not _sagittal(unit):
         return None
     st = ctx.strides
     rows = st.of_side(side)
@@ -123,10 +179,10 @@ def _anchored(
         return None
     anchors = np.unique(unit.sample(times)).astype(np.int64)
     time = np.ascontiguousarray(unit.time, dtype=np.float64)
+    half = max(0, round(params["tilt_window_s"] * unit.fs / 2))
     rad = anchored_pitch(
-        *sagittal_signals(unit), time, _broken(unit), anchors,
-        round(MAX_ANCHOR_GAP_S * unit.fs), round(REACH_S * unit.fs),
-        max(0, round(params["tilt_window_s"] * unit.fs / 2)),
+        *_gravity(unit, shank, anchors, half, params), time, _broken(unit), anchors,
+        round(MAX_ANCHOR_GAP_S * unit.fs), round(REACH_S * unit.fs), half,
     )  # fmt: skip
     return np.rad2deg(rad)
 
@@ -141,13 +197,15 @@ def _broken(unit: GaitUnit) -> np.ndarray:
 
 
 def _leg_pitch(
-    ctx: GaitContext, unit: GaitUnit | None, side: str, params: dict[str, Any]
-) -> FloatArray | None:
-    """The pitch (deg) the angle parameters use for ``unit`` (see the module docstring)."""
+    ctx: GaitContext, unit: GaitUnit | None, side: str, params: dict[str, Any],
+    shank: GaitUnit | None = None,
+) -> FloatArray | None:  # fmt: skip
+    """The pitch (deg) the angle parameters use for ``unit`` (see the module docstring;
+    ``shank``: a thigh's side's shank unit)."""
     if unit is None:
         return None
     if params["angle_source"] == "mid_stance":
-        anchored = _anchored(ctx, unit, side, params)
+        anchored = _anchored(ctx, unit, side, params, shank if _sagittal(shank) else None)
         if anchored is not None:
             return anchored
     return _pitch(unit)
@@ -173,7 +231,7 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         shank, thigh = ctx.unit_for(side, "shank"), ctx.unit_for(side, "thigh")
         s_pitch, t_pitch = (
             _leg_pitch(ctx, shank, side, params),
-            _leg_pitch(ctx, thigh, side, params),
+            _leg_pitch(ctx, thigh, side, params, shank),
         )
         for unit, pitch in ((shank, s_pitch), (thigh, t_pitch)):
             if unit is not None and pitch is None:
