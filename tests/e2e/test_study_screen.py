@@ -19,6 +19,8 @@ from tests.e2e.flows import load_from_data_root, menu
 pytestmark = pytest.mark.browser
 
 N, CORRUPT = 8, 2
+#: The scatter plot's name by default (its values' served labels).
+SCATTER = "Stride length vs Cadence (from mean stride time)"
 #: The walks' rate: at the insoles' own 20 Hz their foot trajectory is withheld, and the
 #: cohort plots of gait speed and stride length would have nothing to show.
 FS_HZ = 100.0
@@ -82,7 +84,7 @@ def test_open_study_lists_filters_plots_and_opens_a_recording(
     box = screen.get_by_role("figure", name="Gait speed by group and condition")
     expect(box.locator("g.box")).to_have_count(4)
     expect(box).to_contain_text("Gait speed (m/s)")
-    scatter = screen.get_by_role("figure", name="Stride length vs cadence")
+    scatter = screen.get_by_role("figure", name=SCATTER)
     expect(scatter.locator("circle.point")).to_have_count(N - CORRUPT)
     expect(scatter).to_contain_text("Cadence (from mean stride time) (steps/min)")
     expect(scatter).to_contain_text("Stride length (m)")
@@ -132,7 +134,7 @@ def test_a_study_never_run_labels_its_empty_plots_and_hides_the_recording_s_warn
     box = screen.get_by_role("figure", name="Gait speed by group and condition")
     expect(box).to_contain_text("Gait speed (m/s)")
     expect(box).to_contain_text("No recording shown is analysed yet: Run stale and pending")
-    scatter = screen.get_by_role("figure", name="Stride length vs cadence")
+    scatter = screen.get_by_role("figure", name=SCATTER)
     expect(scatter).to_contain_text("Cadence (from mean stride time) (steps/min)")
     expect(scatter).to_contain_text("Stride length (m)")
     headers = " ".join(screen.get_by_role("table").locator("thead th").all_inner_texts())
@@ -140,6 +142,62 @@ def test_a_study_never_run_labels_its_empty_plots_and_hides_the_recording_s_warn
     page.shots("study-never-run")
     screen.get_by_role("button", name="Close study").click()
     expect(warnings).to_contain_text("multiplexed values in no axis range were dropped")
+
+
+def test_a_20_hz_insole_study_plots_what_it_has_and_says_why_stride_length_is_missing(
+    page: Page, sim_folder: Path
+) -> None:
+    """ECnsole insoles at their own 20 Hz: stride times, no stride length nor gait speed (the
+    foot trajectory needs 100 Hz). The plots show the cadence and the stance, not empty
+    speed and stride-length axes; the values offered are those the results have; choosing
+    stride length says, in the recordings' own words, why it has no value; the table leaves
+    out the empty columns and says so; the choice stays after a reload."""
+    path = write_demo_study(sim_folder / "insoles20", 4, corrupt=0, duration_s=20.0, seed=4)
+    for r in plan_study(load_study(path)).recordings:
+        run_recording(r.task)
+    _open_study(page, sim_folder.name, "insoles20")
+    screen = page.get_by_role("region", name="Study")
+    expect(screen.locator("tbody tr.status-done")).to_have_count(4)
+    box = screen.locator("figure.cohort-plot").nth(0)
+    scatter = screen.locator("figure.cohort-plot").nth(1)
+    cadence = "Cadence (from mean stride time)"
+    expect(box).to_have_attribute("aria-label", f"{cadence} by group and condition")
+    expect(box.locator("g.box circle")).to_have_count(4)
+    expect(scatter).to_have_attribute("aria-label", f"Stance vs {cadence}")
+    expect(scatter.locator("circle.point")).to_have_count(4)
+    expect(screen.locator("figure p.hint")).to_have_count(0)
+    picker = box.get_by_label("Value shown", exact=True)
+    offered = picker.locator("option").all_inner_texts()
+    assert "Stride time (s)" in offered and "Stride length (m)" in offered, offered
+    assert "Knee range of motion (deg)" not in offered  # no knee in an insole's results
+    table = screen.get_by_role("table", name="Study recordings")
+    headers = " ".join(table.locator("thead th").all_inner_texts())
+    assert "Stride length" not in headers and "Gait speed" not in headers, headers
+    assert "Stride time (s)" in headers and "Stance (%)" in headers, headers
+    expect(screen.get_by_label("Values without a value")).to_contain_text(
+        "“Gait speed” and “Stride length” have no value in any recording shown. Why: "
+    )
+    expect(screen.get_by_label("Values without a value")).to_contain_text("sampled at 20 Hz")
+    page.shots("insole-study")
+
+    picker.select_option(label="Stride length (m)")
+    expect(box).to_have_attribute("aria-label", "Stride length by group and condition")
+    expect(box.locator("p.hint")).to_contain_text(
+        "“Stride length” has no value in any recording shown. Why: "
+    )
+    expect(box.locator("p.hint")).to_contain_text("below the 100 Hz the foot trajectory needs")
+    expect(box).to_contain_text("Stride length (m)")  # the axis keeps its label and unit
+    scatter.get_by_label("Vertical axis", exact=True).select_option(label="Double support (%)")
+    expect(scatter).to_have_attribute(
+        "aria-label", "Double support vs Cadence (from mean stride time)"
+    )
+    expect(scatter.locator("circle.point")).to_have_count(4)
+    page.shots("insole-study-stride-length-chosen")
+    page.reload()  # the choice is kept with the open study
+    expect(box).to_have_attribute("aria-label", "Stride length by group and condition")
+    expect(scatter).to_have_attribute(
+        "aria-label", "Double support vs Cadence (from mean stride time)"
+    )
 
 
 def test_status_filter_and_a_reload_keep_the_open_study(
@@ -155,7 +213,7 @@ def test_status_filter_and_a_reload_keep_the_open_study(
     statuses.get_by_label(f"done ({N - CORRUPT})").uncheck()
     expect(rows).to_have_count(CORRUPT)
     expect(table.locator("tbody tr.status-failed")).to_have_count(CORRUPT)
-    scatter = screen.get_by_role("figure", name="Stride length vs cadence")
+    scatter = screen.get_by_role("figure", name=SCATTER)
     expect(scatter.locator("circle.point")).to_have_count(0)  # failed ones have no values
     page.shots("failed-only")
 
@@ -212,7 +270,7 @@ def test_run_a_study_from_the_app_shows_progress_and_the_statuses_become_done(
     expect(table.locator("tbody tr.status-done")).to_have_count(n - corrupt)
     expect(table.locator("tbody tr.status-failed")).to_have_count(corrupt)
     expect(table.locator("tbody tr.status-pending")).to_have_count(0)
-    scatter = screen.get_by_role("figure", name="Stride length vs cadence")
+    scatter = screen.get_by_role("figure", name=SCATTER)
     expect(scatter.locator("circle.point")).to_have_count(n - corrupt)
     page.shots("study-run-ended")
 

@@ -84,6 +84,37 @@ def test_a_study_never_run_names_its_values_units_and_labels(
     assert decimals["walking_time_s"] == 1 and decimals["cadence_spm"] == 1
 
 
+def test_a_20_hz_insole_study_says_why_it_has_no_stride_length_and_labels_every_value(
+    client: TestClient, root: Path
+) -> None:
+    """ECnsole insoles at their own 20 Hz: stride times but no foot trajectory. The results
+    have stride length (no value in any recording) and each recording says why (its foot
+    units' note); every column the results have is labelled in words, the pressure cells'
+    peak loads (named per recording, not in the catalogue) with the results' own labels."""
+    path = write_demo_study(root / "insoles", 2, corrupt=0, duration_s=15.0, seed=5)
+    for r in plan_study(load_study(path)).recordings:
+        run_recording(r.task)
+    body = client.post("/api/studies/open", json={"root": 0, "path": "insoles/study.yaml"}).json()
+    values = {v["name"]: v for v in body["values"]}
+    assert values["stride_length_mean"]["in_results"] is True
+    assert values["stride_length_mean"]["statistic"] == "mean"
+    assert values["cadence_spm"]["statistic"] == "value"
+    assert values["stride_length_cv_pct"]["statistic"] == "cv_pct"
+    assert values["knee_rom_mean"]["in_results"] is False  # the catalogue's only
+    assert values["duration_s"]["label"] == "Recording duration"
+    in_results = [v for v in body["values"] if v["in_results"]]
+    assert [v["name"] for v in in_results if v["label"] == v["name"]] == []
+    peaks = [v for v in in_results if v["name"].startswith("peak_") and v["statistic"] == "mean"]
+    assert peaks and all(v["label"].startswith("Peak load, ") for v in peaks), peaks
+    for rec in body["recordings"]:
+        assert rec["status"] == "done"
+        assert rec["values"]["both"]["stride_length_mean"] is None
+        assert rec["values"]["both"]["stride_time_mean"] > 0
+        why = rec["why"]["stride_length_mean"]
+        assert "20 Hz" in why and "stride length" in why, why
+        assert "stride_time_mean" not in rec["why"]
+
+
 def test_a_study_recording_opens_through_the_normal_load(
     client: TestClient, study_in_root: Path
 ) -> None:

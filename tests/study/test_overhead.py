@@ -19,6 +19,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from gaitscope._io import TEMP_SUFFIX
+from gaitscope.gait import STRIDE_PARAMETERS
 from gaitscope.simulate import write_demo_study
 from gaitscope.study import load_study, plan_study, run_recording, run_study
 from gaitscope.study._file import StudyError
@@ -80,8 +81,11 @@ def _summary_by_rows(gait: Any, status: str, error: str, duration_s: float) -> d
     rows = {s: {"side": s, "status": status, "error": error, "duration_s": duration_s}
             for s in sides}  # fmt: skip
     units = {"duration_s": "s"}
+    labels = {}  # of the parameters the gait value catalogue does not name
     if gait is not None:
         for r in gait.summary.rows():
+            if r["parameter"] not in STRIDE_PARAMETERS and r["label"] != r["parameter"]:
+                labels.setdefault(r["parameter"], r["label"])
             if r["side"] not in rows:
                 continue
             row = rows[r["side"]]
@@ -99,7 +103,8 @@ def _summary_by_rows(gait: Any, status: str, error: str, duration_s: float) -> d
     text = ("side", "status", "error")
     values = [[row.get(n) if n in text else _json_float(row.get(n)) for n in names]
               for row in rows.values()]  # fmt: skip
-    return {"columns": names, "units": [units.get(n, "") for n in names], "rows": values}
+    record = {"columns": names, "units": [units.get(n, "") for n in names], "rows": values}
+    return {**record, "labels": labels} if labels else record
 
 
 def _strides_by_values(task: Any, gait: Any) -> pa.Table:

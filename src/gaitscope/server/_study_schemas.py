@@ -33,6 +33,15 @@ class StudyValueOut(_Out):
     label: str
     unit: str
     decimals: int
+    statistic: str = Field(
+        description="What it holds (gaitscope.study.value_statistic): 'value' (a "
+        "recording-level value), else the statistic of a stride parameter ('mean', 'n', "
+        "'sd', 'cv_pct', 'median', 'si_pct')."
+    )
+    in_results: bool = Field(
+        description="Whether the study's results have this column (False: only the "
+        "catalogue names it, no recording analysed has it)."
+    )
 
 
 class StudyRecordingOut(_Out):
@@ -48,6 +57,12 @@ class StudyRecordingOut(_Out):
     columns: dict[str, str] = Field(description="The manifest's columns (subject, group, …).")
     values: dict[str, dict[str, float | None]] = Field(
         description="Per side (left, right, both) the summary values, by column name."
+    )
+    why: dict[str, str] = Field(
+        default_factory=dict,
+        description="Per recording-level value or parameter mean the recording has no value "
+        "of, the recording's warning that says why (gaitscope.study.missing_value_reasons), "
+        "when one does.",
     )
 
 

@@ -29,7 +29,13 @@ from gaitscope.study._run import (
     run_study,
     run_tasks,
 )
-from gaitscope.study._summary import ID_COLUMNS, summary_value_catalogue, value_decimals
+from gaitscope.study._summary import (
+    ID_COLUMNS,
+    missing_value_reasons,
+    summary_value_catalogue,
+    value_decimals,
+    value_statistic,
+)
 from gaitscope.study._task import analyse_recording, run_recording
 
 __all__ = [
@@ -53,6 +59,7 @@ __all__ = [
     "default_workers",
     "list_entries",
     "load_study",
+    "missing_value_reasons",
     "open_client",
     "plan_study",
     "provenance",
@@ -63,5 +70,6 @@ __all__ = [
     "run_tasks",
     "summary_value_catalogue",
     "value_decimals",
+    "value_statistic",
     "write_results",
 ]

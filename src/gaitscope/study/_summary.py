@@ -5,17 +5,21 @@ The worker stores its rows in the outcome it writes anyway (no Parquet part of t
 planning reads every outcome to know the statuses, so gathering the summary table reads
 nothing more. In the outcome they are ``{"columns": [...], "units": [...], "rows": [[...]]}``
 (JSON keeps the column order, and every float exactly; a missing value is ``null``, an
-infinite one the string ``"inf"`` or ``"-inf"``).
+infinite one the string ``"inf"`` or ``"-inf"``), and ``"labels"`` (by parameter) when the
+gait result has parameters the value catalogue does not name.
 
 The table (:func:`summary_table`): the recording's id and manifest columns in front (text),
 then the summary columns in order of first appearance — ``side``, ``status`` and ``error``
 as text, every other one float64 with its unit in the field metadata (``unit``). A value a
-recording has no column for is null; a missing value of a column it has is NaN.
+recording has no column for is null; a missing value of a column it has is NaN. A column of
+a parameter the gait value catalogue does not name (a pressure cell's ``peak_<cell>``) has
+its label in the field metadata too (``label``), from the records' ``labels``.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Mapping
 from typing import Any
 
@@ -37,19 +41,77 @@ def stat_unit(stat: str, unit: str) -> str:
     return "" if stat == "n" else "%" if stat in ("cv_pct", "si_pct") else unit
 
 
+#: The recording's duration, a column of every summary row: its label and unit.
+DURATION_VALUE = ("duration_s", "Recording duration", "s")
+
+
+def stat_label(stat: str, label: str) -> str:
+    """The label of a parameter's summary statistic ``stat`` from the parameter's ``label``
+    (``"Stride length CV"``, ``"Stride length: strides"``; the mean is the parameter's)."""
+    return _STAT_LABELS[stat].format(label)
+
+
 def summary_value_catalogue() -> dict[str, tuple[str, str]]:
     """Every value column a study's summary can have, as ``name -> (label, unit)``, from
-    the gait value catalogue: the recording-level values, then each stride parameter's
-    statistics (``<parameter>_mean``…; the count has no unit, CV and symmetry index are in
-    %) — known before any recording is done."""
+    the gait value catalogue: the recording-level values and the duration, then each stride
+    parameter's statistics (``<parameter>_mean``…; the count has no unit, CV and symmetry
+    index are in %) — known before any recording is done. (Parameters an estimator names
+    per recording, such as a pressure cell's ``peak_<cell>``, carry their labels in the
+    results instead: the records' ``labels``.)"""
     from gaitscope.gait import RECORDING_VALUES, STRIDE_PARAMETERS
 
     catalogue = {name: (info.label, info.unit) for name, info in RECORDING_VALUES.items()}
+    catalogue[DURATION_VALUE[0]] = DURATION_VALUE[1:]
     for parameter, info in STRIDE_PARAMETERS.items():
         for stat in (*SUMMARY_STATS, "si_pct"):
-            label = _STAT_LABELS[stat].format(info.label)
+            label = stat_label(stat, info.label)
             catalogue.setdefault(f"{parameter}_{stat}", (label, stat_unit(stat, info.unit)))
     return catalogue
+
+
+def value_statistic(name: str) -> str:
+    """What a summary column ``name`` holds: ``"value"`` for a recording-level value
+    (``gait_speed_m_s``, ``duration_s``…), else the statistic of a stride parameter it is
+    (``stride_length_mean`` → ``"mean"``; ``"n"``, ``"sd"``, ``"cv_pct"``, ``"median"``,
+    ``"si_pct"``)."""
+    from gaitscope.gait import RECORDING_VALUES
+
+    if name in RECORDING_VALUES or name == "duration_s":
+        return "value"
+    for stat in (*SUMMARY_STATS, "si_pct"):
+        if name.endswith(f"_{stat}"):
+            return stat
+    return "value"
+
+
+def missing_value_reasons(
+    values: Mapping[str, float | None], labels: Mapping[str, str], warnings: Iterable[str]
+) -> dict[str, str]:
+    """Why a recording has no value of some summary columns, in its own words: for each
+    column of ``values`` (the recording's ``both`` row) that is missing (None or NaN) and
+    whose label in ``labels`` (its parameter's, ``"Stride length"``; a statistic's suffix
+    " CV"… ignored) a warning of the recording names (the whole words, case-insensitive),
+    that warning — e.g. the foot trajectory's note that a 20 Hz insole's stride length and
+    gait speed are not reported. Columns no warning names are left out (the result does not
+    say why)."""
+    notes = [(w, w.casefold()) for w in warnings]
+    if not notes:
+        return {}
+    suffixes = tuple(_STAT_LABELS[s].format("") for s in ("sd", "cv_pct", "median", "si_pct"))
+    out: dict[str, str] = {}
+    for name, value in values.items():
+        if value is not None and not math.isnan(value):
+            continue
+        label = labels.get(name)
+        if not label or name.endswith("_n"):
+            continue
+        for suffix in suffixes:
+            label = label.removesuffix(suffix)
+        words = re.compile(rf"(?<!\w){re.escape(label.casefold())}(?!\w)")
+        said = next((w for w, folded in notes if words.search(folded)), None)
+        if said is not None:
+            out[name] = said
+    return out
 
 
 def value_decimals(name: str, unit: str) -> int:
@@ -111,7 +173,7 @@ def json_floats(values: Any) -> list[float | None]:
 
 #: A record's layout (:func:`_record_layout`) by the gait tables' column set (bounded:
 #: cleared when full): a study's recordings share a few.
-_LAYOUTS: dict[tuple[Any, ...], tuple[list[str], list[str], Any]] = {}
+_LAYOUTS: dict[tuple[Any, ...], tuple[list[str], list[str], Any, dict[str, str]]] = {}
 #: Where a record's per-recording values go (side, status, error, duration), in a layout.
 _SIDE, _STATUS, _ERROR, _DURATION = -1, -2, -3, -4
 
@@ -154,6 +216,18 @@ def _record_layout(
     return names, [named.get(n, "") for n in names], sources
 
 
+def _own_labels(table: Any) -> dict[str, str]:
+    """The labels of the gait summary ``table``'s parameters the value catalogue does not
+    name (a pressure cell's ``peak_hallux``: "Peak load, hallux"), by parameter."""
+    from gaitscope.gait import STRIDE_PARAMETERS
+
+    return {
+        p: label
+        for p, label in zip(table["parameter"].tolist(), table["label"].tolist(), strict=True)
+        if p not in STRIDE_PARAMETERS and label and label != p
+    }
+
+
 def summary_record(gait: Any, status: str, error: str, duration_s: float) -> dict[str, Any]:
     """One row per side (left, right, both; one row with an empty side without ``gait``):
     every parameter's statistics, and on the ``both`` row the symmetry index and the
@@ -173,12 +247,13 @@ def summary_record(gait: Any, status: str, error: str, duration_s: float) -> dic
     shape = (table["side"].tolist(), table["parameter"].tolist(), table["unit"].tolist(), si,
              overall["name"].tolist(), overall["unit"].tolist())  # fmt: skip
     key = tuple(tuple(x) if isinstance(x, list) else x for x in shape)
+    key = (*key, tuple(table["label"].tolist()))
     layout = _LAYOUTS.get(key)
     if layout is None:
         if len(_LAYOUTS) >= 64:
             _LAYOUTS.clear()
-        layout = _LAYOUTS[key] = _record_layout(*shape)
-    names, units, sources = layout
+        layout = _LAYOUTS[key] = (*_record_layout(*shape), _own_labels(table))
+    names, units, sources = layout[:3]
     columns = [table[stat] for stat in SUMMARY_STATS]
     if si:
         columns.append(table["symmetry_index_pct"])
@@ -197,7 +272,10 @@ def summary_record(gait: Any, status: str, error: str, duration_s: float) -> dic
             source = int(sources[r, j])
             row[j] = side if source == _SIDE else fixed[source]
         out.append(row)
-    return {"columns": list(names), "units": list(units), "rows": out}  # the layout's own kept
+    record = {"columns": list(names), "units": list(units), "rows": out}  # the layout's kept
+    if layout[3]:
+        record["labels"] = dict(layout[3])
+    return record
 
 
 def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any]]]) -> Any:
@@ -214,9 +292,12 @@ def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any
     names: dict[str, int] = {}  # summary columns → their index, in order of first appearance
     units: dict[str, str] = {}
     runs: list[tuple[int, list[str], list[Any]]] = []  # (first row, columns, rows)
+    own: dict[str, str] = {}  # labels of parameters the value catalogue does not name
     n = 0
     for front, record in recordings:
         rows = record["rows"]
+        for p, label in (record.get("labels") or {}).items():
+            own.setdefault(p, label)
         k = len(rows)
         for name, value in front.items():
             column = fronts.get(name)
@@ -266,5 +347,19 @@ def summary_table(recordings: Iterable[tuple[Mapping[str, str], Mapping[str, Any
         else:
             arrays.append(pa.array(values[:, j], pa.float64(), mask=~valid[:, j]))
             kind = pa.float64()
-        fields.append(pa.field(name, kind, metadata={"unit": units[name]}))
+        meta = {"unit": units[name]}
+        label = _own_label(name, own) if own else None
+        if label is not None:
+            meta["label"] = label
+        fields.append(pa.field(name, kind, metadata=meta))
     return pa.Table.from_arrays(arrays, schema=pa.schema(fields))
+
+
+def _own_label(name: str, own: Mapping[str, str]) -> str | None:
+    """The label of the summary column ``name`` (``peak_hallux_cv_pct``) of a parameter
+    labelled in ``own`` ("Peak load, hallux CV"), else None."""
+    for stat in (*SUMMARY_STATS, "si_pct"):
+        parameter = name.removesuffix(f"_{stat}")
+        if parameter != name and parameter in own:
+            return stat_label(stat, own[parameter])
+    return None

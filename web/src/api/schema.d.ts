@@ -4249,6 +4249,13 @@ export interface components {
                     [key: string]: number | null;
                 };
             };
+            /**
+             * Why
+             * @description Per recording-level value or parameter mean the recording has no value of, the recording's warning that says why (gaitscope.study.missing_value_reasons), when one does.
+             */
+            why: {
+                [key: string]: string;
+            };
         };
         /**
          * StudyRunProgressOut
@@ -4306,10 +4313,20 @@ export interface components {
         StudyValueOut: {
             /** Decimals */
             decimals: number;
+            /**
+             * In Results
+             * @description Whether the study's results have this column (False: only the catalogue names it, no recording analysed has it).
+             */
+            in_results: boolean;
             /** Label */
             label: string;
             /** Name */
             name: string;
+            /**
+             * Statistic
+             * @description What it holds (gaitscope.study.value_statistic): 'value' (a recording-level value), else the statistic of a stride parameter ('mean', 'n', 'sd', 'cv_pct', 'median', 'si_pct').
+             */
+            statistic: string;
             /** Unit */
             unit: string;
         };

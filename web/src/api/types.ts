@@ -34,6 +34,7 @@ export type GaitEntry = S["GaitEntryOut"];
 export type GaitExport = S["GaitExportRequest"];
 export type Study = S["StudyOut"];
 export type StudyRecording = S["StudyRecordingOut"];
+export type StudyValue = S["StudyValueOut"];
 /** The tables of a gait result (`GET .../gait/tables/{name}`). */
 export type GaitTableName = "strides" | "events" | "bouts" | "turns" | "episodes";
 export type SerialPorts = S["PortsOut"];

@@ -11,6 +11,7 @@ function rec(id: string, group: string, condition: string, speed: number | null,
     error: status === "failed" ? "unreadable" : "",
     columns: { group, condition },
     values: speed === null ? {} : { both: { gait_speed_m_s: speed } },
+    why: {},
   };
 }
 
@@ -21,7 +22,7 @@ const study: Study = {
   results: "/x/results",
   counts: { done: 3, failed: 1, stale: 0, pending: 0 },
   columns: ["group", "condition"],
-  values: [{ name: "gait_speed_m_s", label: "Gait speed", unit: "m/s", decimals: 2 }],
+  values: [{ name: "gait_speed_m_s", label: "Gait speed", unit: "m/s", decimals: 2, statistic: "value", in_results: true }],
   recordings: [rec("a", "PD", "normal", 0.9), rec("b", "PD", "fast", 1.1), rec("c", "control", "normal", 1.2), rec("d", "control", "fast", null, "failed")],
 };
 
@@ -30,8 +31,8 @@ describe("study table columns", () => {
     const withSteps: Study = {
       ...study,
       values: [
-        { name: "cadence_spm", label: "Cadence (from mean stride time)", unit: "steps/min", decimals: 1 },
-        { name: "step_cadence_spm", label: "Cadence (from steps, sides unknown)", unit: "steps/min", decimals: 1 },
+        { name: "cadence_spm", label: "Cadence (from mean stride time)", unit: "steps/min", decimals: 1, statistic: "value", in_results: true },
+        { name: "step_cadence_spm", label: "Cadence (from steps, sides unknown)", unit: "steps/min", decimals: 1, statistic: "value", in_results: true },
       ],
     };
     const strides = rec("a", "PD", "normal", 0.9);

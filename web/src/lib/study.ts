@@ -3,7 +3,7 @@
  * groups and box statistics (pure functions; the components draw them).
  */
 
-import type { Study, StudyRecording } from "../api/client";
+import type { Study, StudyRecording, StudyValue } from "../api/client";
 
 /** Per manifest column, the values kept (a column absent: every value); the recordings'
  * statuses under the key {@link STATUS_FILTER}. */
@@ -151,4 +151,99 @@ export function extent(values: number[], margin = 0.08): [number, number] {
  * failed, of all those the run computes (`done` counts both). */
 export function runCounts(s: { done: number; total: number; failures: number }): string {
   return `${s.done - s.failures} done · ${s.failures} failed of ${s.total}`;
+}
+
+/** The values the cohort plots offer: the recording-level values and the stride
+ * parameters' means the study's results have (those the server's catalogue names, when no
+ * recording is analysed yet), in the server's order. */
+export function plottableValues(study: Study): StudyValue[] {
+  const offered = study.values.filter((v) => v.statistic === "value" || v.statistic === "mean");
+  const inResults = offered.filter((v) => v.in_results);
+  return inResults.length > 0 ? inResults : offered;
+}
+
+/** Whether a recording of `recordings` has a value of `name`. */
+export function hasValues(recordings: StudyRecording[], name: string): boolean {
+  return recordings.some((r) => Number.isFinite(bothSides(r)[name]));
+}
+
+/** The values a cohort plot shows first: the first of these that has values. */
+export const PREFERRED_VALUES = ["gait_speed_m_s", "stride_length_mean", "cadence_spm", "stride_time_mean"];
+/** The scatter plot's vertical value first: the first of these that has values (not its
+ * horizontal value, the cadence, nor the stride time: the cadence is 120 / the stride time). */
+const PREFERRED_Y = ["stride_length_mean", "gait_speed_m_s", "stance_pct_mean", "double_support_pct_mean"];
+
+/** Which values the cohort plots show: the box plot's, the scatter plot's horizontal and
+ * vertical ones (summary column names). */
+export interface CohortChoice {
+  box: string;
+  x: string;
+  y: string;
+}
+
+/** The cohort plots' values: those chosen (`chosen`, when the study offers them), else
+ * the defaults — the box plot the first of gait speed, stride length, cadence and stride
+ * time with values (a 20 Hz insole study has no stride length nor speed: its cadence); the
+ * scatter plot the cadence across and the stride length (else the speed, the stance, the
+ * double support) up, each else the first value offered that has values. */
+export function cohortChoice(study: Study, chosen: Partial<CohortChoice> = {}): CohortChoice {
+  const offered = plottableValues(study).map((v) => v.name);
+  const valued = offered.filter((n) => hasValues(study.recordings, n));
+  // the first of `names` with values, else the first value offered with values (the
+  // recording's duration is no cohort measure)
+  const first = (names: string[], not: string[] = []) =>
+    names.find((n) => valued.includes(n) && !not.includes(n)) ?? valued.find((n) => !not.includes(n) && n !== "duration_s");
+  const known = (n: string | undefined) => (n !== undefined && offered.includes(n) ? n : undefined);
+  // nothing has values (no recording analysed): the first of `names` the study knows
+  const fallback = (names: string[]) => names.find((n) => offered.includes(n)) ?? offered[0] ?? names[0];
+  const x = known(chosen.x) ?? first(["cadence_spm"]) ?? fallback(["cadence_spm"]);
+  return {
+    box: known(chosen.box) ?? first(PREFERRED_VALUES) ?? fallback(PREFERRED_VALUES),
+    x,
+    y: known(chosen.y) ?? first(PREFERRED_Y, [x, "stride_time_mean", "cadence_mean"]) ?? fallback(PREFERRED_Y),
+  };
+}
+
+/** The distinct reasons the recordings give for having no value of `names` (their
+ * warnings, served as `why`). */
+export function reasonsFor(recordings: StudyRecording[], names: string[]): string[] {
+  return [...new Set(recordings.flatMap((r) => names.map((n) => r.why[n]).filter((w): w is string => !!w)))];
+}
+
+/** One reason, and how many more there are ("Left Foot: sampled at 20 Hz… (and 1 more
+ * note like it)"). */
+function why(reasons: string[]): string {
+  if (reasons.length === 0) return "";
+  const more = reasons.length - 1;
+  return ` Why: ${reasons[0]}${more > 0 ? ` (and ${more} more note${more > 1 ? "s" : ""} like it)` : ""}.`;
+}
+
+/** What a plot of `names` says instead of points when none of `recordings` has values
+ * of them: that nothing shown is analysed yet, or which value has none and why (the
+ * recordings' own warning, when one says); null when there is something to draw. */
+export function emptyNote(study: Study, recordings: StudyRecording[], names: string[]): string | null {
+  const empty = names.filter((n) => !hasValues(recordings, n));
+  if (empty.length === 0) return null;
+  if (!recordings.some((r) => r.status === "done")) return "No recording shown is analysed yet: Run stale and pending computes them.";
+  const labels = [...new Set(empty.map((n) => `“${labelOf(study, n)}”`))].join(" and ");
+  return `${labels} ${empty.length > 1 ? "have" : "has"} no value in any recording shown.${why(reasonsFor(recordings, empty))}`;
+}
+
+/** The summary columns the study's table shows: those of `always` the study knows — once a
+ * recording shown is analysed, only those with a value in one (the others are `empty`, said
+ * in a note, not shown as columns of blanks) — then the plotted values not among them, then
+ * those of `ifAny` a recording has (see {@link shownValues}). */
+export function tableValues(
+  study: Study,
+  recordings: StudyRecording[],
+  always: string[],
+  plotted: string[],
+  ifAny: string[],
+): { shown: string[]; empty: string[] } {
+  const analysed = recordings.some((r) => r.status === "done");
+  const known = shownValues(study, recordings, always, []);
+  const empty = analysed ? known.filter((n) => !hasValues(recordings, n)) : [];
+  const kept = known.filter((n) => !empty.includes(n));
+  const more = shownValues(study, recordings, plotted, ifAny).filter((n) => !kept.includes(n) && (!plotted.includes(n) || !empty.includes(n)));
+  return { shown: [...kept, ...new Set(more)], empty };
 }

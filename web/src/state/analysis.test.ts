@@ -4,7 +4,7 @@ import { addFigure, addSignals, deleteFigure, resetLayout, setDimensions, type L
 import { figureDisplay } from "../lib/plotData";
 import { canShow, initialState, planRequest, recordingWarnings, reducer, type Action, type AnalysisState } from "./analysis";
 import { historyStep } from "./history";
-import { parseSaved, toSaved } from "./persist";
+import { parseSaved, parseSavedStudy, toSaved, toSavedStudy } from "./persist";
 
 const session = { id: "s1", device: "gaitwatch", file_name: "walk.mat" } as Session;
 const spikes = [{ unit: "trunk", sensor: "mag", axes: ["x"], flagged: { x: [3] } }] as Spikes[];
@@ -278,6 +278,18 @@ describe("a study", () => {
     expect(recordingWarnings(s)).toEqual([]);
     s = reducer(s, { type: "studyClosed" });
     expect(recordingWarnings(s)).toEqual(["clock reset at 12 s", "right_shank: gyro saturated"]);
+  });
+  it("keeps the values its cohort plots show, across a refresh and a reload", () => {
+    let s = reducer(initialState(), { type: "studyOpened", study });
+    expect(s.study?.plots).toBeUndefined();
+    s = reducer(s, { type: "studyPlotted", plot: "box", value: "cadence_spm" });
+    s = reducer(s, { type: "studyPlotted", plot: "y", value: "stance_pct_mean" });
+    s = reducer(s, { type: "studyRefreshed", study });
+    expect(s.study?.plots).toEqual({ box: "cadence_spm", y: "stance_pct_mean" });
+    const saved = parseSavedStudy(JSON.stringify(toSavedStudy(s)));
+    expect(saved?.plots).toEqual({ box: "cadence_spm", y: "stance_pct_mean" });
+    expect(parseSavedStudy(JSON.stringify({ ...saved, plots: { box: 3, z: "x", x: "cadence_spm" } }))?.plots).toEqual({ x: "cadence_spm" });
+    expect(reducer(initialState(), { type: "studyPlotted", plot: "x", value: "cadence_spm" }).study).toBeNull();
   });
   it("is refreshed after a run with its filters kept", () => {
     let s = reducer(initialState(), { type: "studyOpened", study });

@@ -10,7 +10,7 @@ import type { OrientationChoice } from "../components/OrientationOptions/Orienta
 import { isEmpty, keepKnown, resetLayout, signalIds, type Layout } from "../lib/layout";
 import { DEFAULT_DISPLAY, type PlotDisplay, type Range } from "../lib/plotData";
 import type { SpikeEdit } from "../lib/spikes";
-import type { StudyFilters } from "../lib/study";
+import type { CohortChoice, StudyFilters } from "../lib/study";
 import { firstScreen, isRecordingScreen, previousScreen, type Screen } from "./flow";
 
 /** What the user chose before processing. */
@@ -63,7 +63,7 @@ export interface AnalysisState {
   gaitEvents: boolean;
   /** The study open (File › Open study) and its filters; kept while its recordings are
    * analysed, so that the study screen can be shown again. */
-  study: { data: Study; filters: StudyFilters } | null;
+  study: { data: Study; filters: StudyFilters; plots?: Partial<CohortChoice> } | null;
 }
 
 /** What a reload keeps (sessionStorage): the server still holds the session itself. */
@@ -113,6 +113,8 @@ export type Action =
   | { type: "warningsShown"; open: boolean }
   | { type: "studyOpened"; study: Study }
   | { type: "studyFiltered"; column: string; values: string[] | null }
+  /** A cohort plot shows another value (`plot`: the box plot's, the scatter's x or y). */
+  | { type: "studyPlotted"; plot: keyof CohortChoice; value: string }
   | { type: "studyRefreshed"; study: Study }
   | { type: "toStudy" }
   | { type: "studyClosed" };
@@ -369,6 +371,8 @@ export function reducer(state: AnalysisState, action: Action): AnalysisState {
       return state.study ? { ...state, study: { ...state.study, data: action.study } } : state;
     case "studyFiltered":
       return state.study ? { ...state, study: filter(state.study, action.column, action.values) } : state;
+    case "studyPlotted":
+      return state.study ? { ...state, study: { ...state.study, plots: { ...state.study.plots, [action.plot]: action.value } } } : state;
     case "toStudy":
       return state.study && state.screen !== "processing" ? { ...state, screen: "study" } : state;
     case "studyClosed":

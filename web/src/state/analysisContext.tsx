@@ -114,7 +114,7 @@ export function AnalysisProvider({ children }: { children: ReactNode }) {
     if (!kept) return null;
     try {
       const data = await api.openStudy(kept.root, kept.path);
-      return { study: { data, filters: kept.filters }, shown: kept.shown };
+      return { study: { data, filters: kept.filters, plots: kept.plots }, shown: kept.shown };
     } catch (e) {
       dispatch({ type: "notice", message: `${STUDY_GONE} (${(e as Error).message})` });
       return null;

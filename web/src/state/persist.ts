@@ -6,7 +6,7 @@
 
 import { parseLayout } from "../lib/layout";
 import { DEFAULT_DISPLAY, type PlotDisplay, type Range } from "../lib/plotData";
-import type { StudyFilters } from "../lib/study";
+import type { CohortChoice, StudyFilters } from "../lib/study";
 import { isProcessed, type AnalysisState, type Choices, type Saved } from "./analysis";
 import { SCREENS, type Screen } from "./flow";
 
@@ -119,13 +119,15 @@ export interface SavedStudy {
   path: string;
   filters: StudyFilters;
   shown: boolean;
+  /** The values the cohort plots show, when chosen. */
+  plots?: Partial<CohortChoice>;
 }
 
 /** The study to keep, or null when none is open. */
 export function toSavedStudy(state: AnalysisState): SavedStudy | null {
   if (!state.study) return null;
-  const { data, filters } = state.study;
-  return { version: 1, root: data.root, path: data.path, filters, shown: state.screen === "study" };
+  const { data, filters, plots } = state.study;
+  return { version: 1, root: data.root, path: data.path, filters, shown: state.screen === "study", ...(plots ? { plots } : {}) };
 }
 
 /** The kept study read back; null when there is none or it is not one this app wrote. */
@@ -139,7 +141,10 @@ export function parseSavedStudy(text: string | null): SavedStudy | null {
           Object.entries(x.filters).filter((e): e is [string, string[]] => Array.isArray(e[1]) && e[1].every((v) => typeof v === "string")),
         )
       : {};
-    return { version: 1, root: x.root, path: x.path, filters, shown: x.shown === true };
+    const plots = isRecord(x.plots)
+      ? Object.fromEntries(Object.entries(x.plots).filter((e): e is [keyof CohortChoice, string] => ["box", "x", "y"].includes(e[0]) && typeof e[1] === "string"))
+      : undefined;
+    return { version: 1, root: x.root, path: x.path, filters, shown: x.shown === true, ...(plots ? { plots } : {}) };
   } catch {
     return null;
   }

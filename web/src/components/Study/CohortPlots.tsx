@@ -1,7 +1,7 @@
 import type { Study, StudyRecording } from "../../api/client";
 import { significant } from "../../lib/numbers";
 import { PALETTE } from "../../lib/palette";
-import { bothSides, boxStats, extent, groupedValues, labelWithUnit, ticks, valueWithUnit } from "../../lib/study";
+import { bothSides, boxStats, emptyNote, extent, groupedValues, labelOf, labelWithUnit, plottableValues, ticks, valueWithUnit } from "../../lib/study";
 
 const W = 460;
 const H = 300;
@@ -9,17 +9,34 @@ const M = { left: 58, right: 16, top: 14, bottom: 62 };
 const PW = W - M.left - M.right;
 const PH = H - M.top - M.bottom;
 
-/** The summary columns the plots show (their labels and units are the server's). */
-const SPEED = "gait_speed_m_s";
-const CADENCE = "cadence_spm";
-const STRIDE_LENGTH = "stride_length_mean";
-
 const fmt = (v: number) => significant(v, 4);
 
-/** Why a plot is empty: nothing analysed yet among the recordings shown (say how to get
- * values), else `none` (analysed, without this value). */
-function emptyText(recordings: StudyRecording[], none: string): string {
-  return recordings.some((r) => r.status === "done") ? none : "No recording shown is analysed yet: Run stale and pending computes them.";
+/** A choice of the value a plot shows, among those the study's results have (the server's
+ * names, labels and units): the recording-level values, then the strides' means. */
+export function ValuePicker({ study, label, name, value, onChange }: { study: Study; label: string; name: string; value: string; onChange: (name: string) => void }) {
+  const offered = plottableValues(study);
+  const groups: [string, typeof offered][] = [
+    ["Per recording", offered.filter((v) => v.statistic === "value")],
+    ["Mean of the strides", offered.filter((v) => v.statistic === "mean")],
+  ];
+  return (
+    <label className="value-picker">
+      {label}{" "}
+      <select aria-label={name} value={value} onChange={(e) => onChange(e.target.value)}>
+        {groups
+          .filter(([, values]) => values.length > 0)
+          .map(([group, values]) => (
+            <optgroup key={group} label={group}>
+              {values.map((v) => (
+                <option key={v.name} value={v.name}>
+                  {v.unit ? `${v.label} (${v.unit})` : v.label}
+                </option>
+              ))}
+            </optgroup>
+          ))}
+      </select>
+    </label>
+  );
 }
 
 /** Ticks of an axis over [lo, hi]; none when there is nothing to show (an empty plot has its
@@ -48,34 +65,37 @@ function YAxis({ lo, hi, label, empty }: { lo: number; hi: number; label: string
   );
 }
 
-/** Gait speed by group and condition: one box per combination (quartiles, 1.5 IQR whiskers)
- * with every recording's value as a point (outliers ringed), and the number of recordings
- * under each. */
-export function SpeedBoxPlot({ study, recordings }: { study: Study; recordings: StudyRecording[] }) {
+/** A value (`name`, gait speed by default) by group and condition: one box per combination
+ * (quartiles, 1.5 IQR whiskers) with every recording's value as a point (outliers ringed),
+ * and the number of recordings under each; `onChoose` picks another value. */
+export function ValueBoxPlot({ study, recordings, name, onChoose }: { study: Study; recordings: StudyRecording[]; name: string; onChoose?: (name: string) => void }) {
   const by = ["group", "condition"].filter((c) => study.columns.includes(c));
-  const groups = groupedValues(recordings, SPEED, by);
+  const groups = groupedValues(recordings, name, by);
   const [lo, hi] = extent(groups.flatMap(([, v]) => v));
   const y = (v: number) => M.top + PH - ((v - lo) / (hi - lo)) * PH;
   const slot = PW / Math.max(groups.length, 1);
   // coloured by the first column (the group), as the scatter plot is
-  const firsts = [...new Set(groups.map(([name]) => name.split(" · ")[0]))];
-  const colourOf = (name: string) => PALETTE[firsts.indexOf(name.split(" · ")[0]) % PALETTE.length];
+  const firsts = [...new Set(groups.map(([g]) => g.split(" · ")[0]))];
+  const colourOf = (g: string) => PALETTE[firsts.indexOf(g.split(" · ")[0]) % PALETTE.length];
+  const caption = `${labelOf(study, name)} by ${by.join(" and ") || "recording"}`;
+  const note = groups.length === 0 ? emptyNote(study, recordings, [name]) : null;
   return (
-    <figure className="cohort-plot" aria-label="Gait speed by group and condition">
-      <figcaption>Gait speed by {by.join(" and ") || "recording"}</figcaption>
+    <figure className="cohort-plot" aria-label={caption}>
+      <figcaption>{caption}</figcaption>
+      {onChoose && <ValuePicker study={study} label="Value" name="Value shown" value={name} onChange={onChoose} />}
       <svg viewBox={`0 0 ${W} ${H}`} width={W} height={H} role="img">
-        <YAxis lo={lo} hi={hi} label={labelWithUnit(study, SPEED)} empty={groups.length === 0} />
-        {groups.map(([name, values], i) => {
+        <YAxis lo={lo} hi={hi} label={labelWithUnit(study, name)} empty={groups.length === 0} />
+        {groups.map(([group, values], i) => {
           const b = boxStats(values);
           if (!b) return null;
           const cx = M.left + slot * (i + 0.5);
           const half = Math.min(28, slot * 0.3);
           return (
-            <g key={name} className="box" data-group={name}>
+            <g key={group} className="box" data-group={group}>
               <line x1={cx} x2={cx} y1={y(b.low)} y2={y(b.high)} className="whisker" />
               <line x1={cx - half / 2} x2={cx + half / 2} y1={y(b.low)} y2={y(b.low)} className="whisker" />
               <line x1={cx - half / 2} x2={cx + half / 2} y1={y(b.high)} y2={y(b.high)} className="whisker" />
-              <rect x={cx - half} width={half * 2} y={y(b.q3)} height={Math.max(1, y(b.q1) - y(b.q3))} fill={colourOf(name)} fillOpacity={0.35} stroke={colourOf(name)} />
+              <rect x={cx - half} width={half * 2} y={y(b.q3)} height={Math.max(1, y(b.q1) - y(b.q3))} fill={colourOf(group)} fillOpacity={0.35} stroke={colourOf(group)} />
               <line x1={cx - half} x2={cx + half} y1={y(b.median)} y2={y(b.median)} className="median" />
               {values.map((v, k) => (
                 <circle
@@ -84,13 +104,13 @@ export function SpeedBoxPlot({ study, recordings }: { study: Study; recordings: 
                   cy={y(v)}
                   r={3.5}
                   className={b.outliers.includes(v) ? "outlier" : "value"}
-                  fill={colourOf(name)}
+                  fill={colourOf(group)}
                 >
-                  <title>{valueWithUnit(study, SPEED, fmt(v))}</title>
+                  <title>{valueWithUnit(study, name, fmt(v))}</title>
                 </circle>
               ))}
               <text x={cx} y={M.top + PH + 18} textAnchor="middle">
-                {name}
+                {group}
               </text>
               <text x={cx} y={M.top + PH + 34} textAnchor="middle" className="count">
                 n = {b.n}
@@ -101,28 +121,48 @@ export function SpeedBoxPlot({ study, recordings }: { study: Study; recordings: 
         <line x1={M.left} x2={M.left + PW} y1={M.top + PH} y2={M.top + PH} className="frame" />
         <line x1={M.left} x2={M.left} y1={M.top} y2={M.top + PH} className="frame" />
       </svg>
-      {groups.length === 0 && <p className="hint">{emptyText(recordings, "No gait speed among the recordings shown.")}</p>}
+      {note && <p className="hint">{note}</p>}
     </figure>
   );
 }
 
-/** Stride length against cadence, one point per recording (both sides' means), coloured by
- * group. */
-export function StrideCadenceScatter({ study, recordings }: { study: Study; recordings: StudyRecording[] }) {
+/** One value against another (`y` against `x`: stride length against cadence by default),
+ * one point per recording (both sides' means), coloured by group; `onChoose` picks others. */
+export function ValueScatter({
+  study,
+  recordings,
+  x: xName,
+  y: yName,
+  onChoose,
+}: {
+  study: Study;
+  recordings: StudyRecording[];
+  x: string;
+  y: string;
+  onChoose?: (axis: "x" | "y", name: string) => void;
+}) {
   const points = recordings
-    .map((r) => ({ r, x: bothSides(r)[CADENCE], y: bothSides(r)[STRIDE_LENGTH] }))
-    .filter((p): p is { r: StudyRecording; x: number; y: number } => typeof p.x === "number" && typeof p.y === "number");
+    .map((r) => ({ r, x: bothSides(r)[xName], y: bothSides(r)[yName] }))
+    .filter((p): p is { r: StudyRecording; x: number; y: number } => Number.isFinite(p.x) && Number.isFinite(p.y));
   const groups = [...new Set(points.map((p) => p.r.columns["group"] ?? ""))].sort((a, b) => a.localeCompare(b));
   const [xlo, xhi] = extent(points.map((p) => p.x));
   const [ylo, yhi] = extent(points.map((p) => p.y));
   const x = (v: number) => M.left + ((v - xlo) / (xhi - xlo)) * PW;
   const y = (v: number) => M.top + PH - ((v - ylo) / (yhi - ylo)) * PH;
   const colour = (g: string) => PALETTE[groups.indexOf(g) % PALETTE.length];
+  const caption = `${labelOf(study, yName)} vs ${labelOf(study, xName)}`;
+  const note = points.length === 0 ? (emptyNote(study, recordings, [yName, xName]) ?? "No recording shown has both values.") : null;
   return (
-    <figure className="cohort-plot" aria-label="Stride length vs cadence">
-      <figcaption>Stride length vs cadence</figcaption>
+    <figure className="cohort-plot" aria-label={caption}>
+      <figcaption>{caption}</figcaption>
+      {onChoose && (
+        <div className="value-pickers">
+          <ValuePicker study={study} label="Up" name="Vertical axis" value={yName} onChange={(n) => onChoose("y", n)} />
+          <ValuePicker study={study} label="Across" name="Horizontal axis" value={xName} onChange={(n) => onChoose("x", n)} />
+        </div>
+      )}
       <svg viewBox={`0 0 ${W} ${H}`} width={W} height={H} role="img">
-        <YAxis lo={ylo} hi={yhi} label={labelWithUnit(study, STRIDE_LENGTH)} empty={points.length === 0} />
+        <YAxis lo={ylo} hi={yhi} label={labelWithUnit(study, yName)} empty={points.length === 0} />
         {axisTicks(xlo, xhi, points.length === 0).map((t) => (
           <g key={t} className="axis">
             <line x1={x(t)} x2={x(t)} y1={M.top} y2={M.top + PH} className="grid" />
@@ -132,13 +172,13 @@ export function StrideCadenceScatter({ study, recordings }: { study: Study; reco
           </g>
         ))}
         <text x={M.left + PW / 2} y={M.top + PH + 36} textAnchor="middle" className="axis-label">
-          {labelWithUnit(study, CADENCE)}
+          {labelWithUnit(study, xName)}
         </text>
         <line x1={M.left} x2={M.left + PW} y1={M.top + PH} y2={M.top + PH} className="frame" />
         <line x1={M.left} x2={M.left} y1={M.top} y2={M.top + PH} className="frame" />
         {points.map((p) => (
           <circle key={p.r.recording} cx={x(p.x)} cy={y(p.y)} r={4.5} fill={colour(p.r.columns["group"] ?? "")} className="point">
-            <title>{`${p.r.recording}: ${valueWithUnit(study, CADENCE, fmt(p.x))}, ${valueWithUnit(study, STRIDE_LENGTH, fmt(p.y))}`}</title>
+            <title>{`${p.r.recording}: ${valueWithUnit(study, xName, fmt(p.x))}, ${valueWithUnit(study, yName, fmt(p.y))}`}</title>
           </circle>
         ))}
         <g className="legend" transform={`translate(${M.left} ${H - 10})`}>
@@ -152,7 +192,7 @@ export function StrideCadenceScatter({ study, recordings }: { study: Study; reco
           ))}
         </g>
       </svg>
-      {points.length === 0 && <p className="hint">{emptyText(recordings, "No stride length and cadence among the recordings shown.")}</p>}
+      {note && <p className="hint">{note}</p>}
     </figure>
   );
 }

@@ -1,9 +1,9 @@
 import { useState } from "react";
 import { api, type StudyRecording } from "../../api/client";
-import { filtered } from "../../lib/study";
+import { cohortChoice, filtered } from "../../lib/study";
 import { useAnalysis } from "../../state/analysisContext";
 import { useFail } from "../../state/errors";
-import { SpeedBoxPlot, StrideCadenceScatter } from "./CohortPlots";
+import { ValueBoxPlot, ValueScatter } from "./CohortPlots";
 import { StudyFilters } from "./StudyFilters";
 import { StudyRun } from "./StudyRun";
 import { StudyTable } from "./StudyTable";
@@ -16,8 +16,9 @@ export function StudyScreen() {
   const fail = useFail();
   const [busy, setBusy] = useState(false);
   if (!state.study) return null;
-  const { data: study, filters } = state.study;
+  const { data: study, filters, plots } = state.study;
   const shown = filtered(study, filters);
+  const chosen = cohortChoice(study, plots);
   const openRecording = (rec: StudyRecording) => {
     if (rec.path === null) return;
     setBusy(true);
@@ -46,10 +47,10 @@ export function StudyScreen() {
       <StudyRun study={study} onEnded={refresh} />
       <StudyFilters study={study} filters={filters} onChange={(column, values) => dispatch({ type: "studyFiltered", column, values })} />
       <div className="cohort-plots">
-        <SpeedBoxPlot study={study} recordings={shown} />
-        <StrideCadenceScatter study={study} recordings={shown} />
+        <ValueBoxPlot study={study} recordings={shown} name={chosen.box} onChoose={(value) => dispatch({ type: "studyPlotted", plot: "box", value })} />
+        <ValueScatter study={study} recordings={shown} x={chosen.x} y={chosen.y} onChoose={(plot, value) => dispatch({ type: "studyPlotted", plot, value })} />
       </div>
-      <StudyTable study={study} recordings={shown} busy={busy} onOpen={openRecording} />
+      <StudyTable study={study} recordings={shown} plotted={[chosen.box, chosen.y, chosen.x]} busy={busy} onOpen={openRecording} />
       {busy && <p role="status">Reading the recording…</p>}
     </section>
   );

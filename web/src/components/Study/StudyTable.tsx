@@ -1,6 +1,6 @@
 import type { Study, StudyRecording } from "../../api/client";
 import { fixed } from "../../lib/numbers";
-import { bothSides, decimalsOf, labelOf, shownValues, unitOf } from "../../lib/study";
+import { bothSides, decimalsOf, emptyNote, labelOf, tableValues, unitOf } from "../../lib/study";
 
 /** Summary values shown per recording (both sides), when the study has them. */
 export const TABLE_VALUES = ["gait_speed_m_s", "cadence_spm", "stride_length_mean", "stride_time_mean", "n_strides"];
@@ -9,19 +9,24 @@ export const TABLE_VALUES = ["gait_speed_m_s", "cadence_spm", "stride_length_mea
 export const STEP_VALUES = ["step_cadence_spm", "n_steps"];
 
 /** The study's recordings (those the filters keep): status, error, manifest columns and
- * summary values with their units; a done recording opens in the normal screens. */
+ * summary values with their units (those of {@link TABLE_VALUES} with values, and the
+ * values the cohort plots show, `plotted`); a note says which have no value and why; a done
+ * recording opens in the normal screens. */
 export function StudyTable({
   study,
   recordings,
+  plotted = [],
   busy,
   onOpen,
 }: {
   study: Study;
   recordings: StudyRecording[];
+  plotted?: string[];
   busy: boolean;
   onOpen: (rec: StudyRecording) => void;
 }) {
-  const values = shownValues(study, recordings, TABLE_VALUES, STEP_VALUES);
+  const { shown: values, empty } = tableValues(study, recordings, TABLE_VALUES, plotted, STEP_VALUES);
+  const note = empty.length > 0 ? emptyNote(study, recordings, empty) : null;
   return (
     <div className="study-table-wrap">
       <table className="study-table" aria-label="Study recordings">
@@ -75,6 +80,11 @@ export function StudyTable({
         </tbody>
       </table>
       {recordings.length === 0 && <p className="hint">No recording matches the filters.</p>}
+      {note && (
+        <p className="hint" aria-label="Values without a value">
+          {note}
+        </p>
+      )}
     </div>
   );
 }

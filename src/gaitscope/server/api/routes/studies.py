@@ -41,13 +41,17 @@ def _finite(value: Any) -> float | None:
     return None if value is None or not math.isfinite(value) else float(value)
 
 
-def _values(table: Any, front: set[str]) -> tuple[list[tuple[str, str]], dict[str, Any]]:
-    """The summary's numeric columns (name, unit), and per recording its rows by side."""
+def _values(
+    table: Any, front: set[str]
+) -> tuple[list[tuple[str, str, str | None]], dict[str, Any]]:
+    """The summary's numeric columns (name, unit, label when the results carry one), and per
+    recording its rows by side."""
     names = [n for n in table.column_names if n not in front and n not in _TEXT]
     units = []
     for name in names:
         meta = table.schema.field(name).metadata or {}
-        units.append((name, meta.get(b"unit", b"").decode()))
+        label = meta.get(b"label")
+        units.append((name, meta.get(b"unit", b"").decode(), label.decode() if label else None))
     by_recording: dict[str, dict[str, dict[str, float | None]]] = {}
     for row in table.select(["recording", "side", *names]).to_pylist():
         values = {n: _finite(row[n]) for n in names}
@@ -55,21 +59,43 @@ def _values(table: Any, front: set[str]) -> tuple[list[tuple[str, str]], dict[st
     return units, by_recording
 
 
-def _catalogue_values(known: list[tuple[str, str]]) -> list[StudyValueOut]:
-    """The summary columns: ``known`` (the results' names and units), then those the study
-    layer's catalogue names that the results do not have yet, each with its label — so the
-    app labels its axes and columns with their units before any recording is done."""
-    from gaitscope.study import summary_value_catalogue, value_decimals
+def _catalogue_values(known: list[tuple[str, str, str | None]]) -> list[StudyValueOut]:
+    """The summary columns: ``known`` (the results' names, units and labels), then those the
+    study layer's catalogue names that the results do not have yet, each with its label (the
+    results', else the catalogue's) — so the app labels its axes and columns with their
+    units before any recording is done."""
+    from gaitscope.study import summary_value_catalogue, value_decimals, value_statistic
 
     catalogue = summary_value_catalogue()
-    seen = {n for n, _ in known}
-    every = [*known, *((n, u) for n, (_, u) in catalogue.items() if n not in seen)]
+    seen = {n for n, _, _ in known}
+    every = [*known, *((n, u, None) for n, (_, u) in catalogue.items() if n not in seen)]
     return [
         StudyValueOut(
-            name=n, label=catalogue.get(n, (n, ""))[0], unit=u, decimals=value_decimals(n, u)
+            name=n,
+            label=label or catalogue.get(n, (n, ""))[0],
+            unit=u,
+            decimals=value_decimals(n, u),
+            statistic=value_statistic(n),
+            in_results=n in seen,
         )
-        for n, u in every
+        for n, u, label in every
     ]
+
+
+#: The statistics whose missing values the study says why of (those the cohort plots offer
+#: besides the recording-level values).
+_EXPLAINED = ("value", "mean")
+
+
+def _why(
+    values: dict[str, dict[str, float | None]], labels: dict[str, str], warnings: Any
+) -> dict[str, str]:
+    """Why the recording's ``both`` row lacks a value of a column the plots offer (its
+    warning naming it), by column."""
+    from gaitscope.study import missing_value_reasons
+
+    both = {n: v for n, v in values.get("both", {}).items() if n in labels}
+    return missing_value_reasons(both, labels, warnings or []) if both else {}
 
 
 def _study_file(state: StateDep, root_index: int, relative: str) -> tuple[Path, Path]:
@@ -118,6 +144,8 @@ def open_study(request: StudyOpenRequest, state: StateDep) -> StudyOut:
     units, by_recording = _values(table, front) if table is not None else ([], {})
     columns = list(dict.fromkeys(k for r in plan.recordings for k in r.task.columns))
     columns.sort(key=lambda c: c not in STANDARD_COLUMNS)  # stable: manifest order otherwise
+    values = _catalogue_values(units)
+    labels = {v.name: v.label for v in values if v.in_results and v.statistic in _EXPLAINED}
     return StudyOut(
         name=plan.study.name,
         root=request.root,
@@ -125,7 +153,7 @@ def open_study(request: StudyOpenRequest, state: StateDep) -> StudyOut:
         results=plan.out,
         counts=plan.counts(),
         columns=columns,
-        values=_catalogue_values(units),
+        values=values,
         recordings=[
             StudyRecordingOut(
                 recording=r.task.rid,
@@ -136,8 +164,12 @@ def open_study(request: StudyOpenRequest, state: StateDep) -> StudyOut:
                 if r.status == "failed"
                 else "",
                 columns=r.task.columns,
-                values=by_recording.get(r.task.rid, {}) if r.status != "stale" else {},
+                values=shown,
+                why=_why(shown, labels, (r.meta or {}).get("warnings"))
+                if r.status == "done"
+                else {},
             )
             for r in plan.recordings
+            for shown in (by_recording.get(r.task.rid, {}) if r.status != "stale" else {},)
         ],
     )
