@@ -155,10 +155,13 @@ def test_process_prints_each_signal_warning_once(tmp_path: Path, capsys) -> None
     simulate("ecnsole", 20.0, seed=2, dead_imu="left").write(path)
     assert run(["process", str(path)]) == 0
     err = capsys.readouterr().err
-    nominal = "right_foot gyr calibrated with the nominal calibration set 'ecnsole-default'"
+    # the units named by their labels, the sensors in words (not "right_foot gyr")
+    nominal = "Right Foot gyroscope calibrated with the nominal calibration set 'ecnsole-default'"
     assert err.count(nominal) == 1
-    assert "left_foot: EKF not run: its accelerometer and gyroscope are dead" in err
-    assert "dead channel: left_foot gyr x/y/z: constant over the whole recording" in err
+    assert "Left Foot: EKF not run: its accelerometer and gyroscope are dead" in err
+    assert "dead channel: Left Foot gyroscope x/y/z: constant over the whole recording" in err
+    messages = [line.split(" [")[0] for line in err.splitlines()]  # without the signal ids
+    assert messages and not [m for m in messages if "_foot" in m]
 
 
 def test_orientation_parameters_are_options(

@@ -43,7 +43,9 @@ def test_g_declared_as_m_s2_is_flagged_and_not_used() -> None:
     assert set(flags) == {"left_shank", "right_shank", "lower_back"}
     assert {f.sensor for f in flags.values()} == {"acc"}
     back = flags["lower_back"].message
-    assert back.startswith("lower_back acc: the vector's median length is 0.9")
+    # the unit by its label in the description ("Lower Back") and the sensor as a word; the
+    # ids where the description is to be checked
+    assert back.startswith("Lower Back accelerometer: the vector's median length is 0.9")
     assert back.endswith(
         "m/s^2: g, not m/s^2? Check raw_unit of lower_back acc in the device description (its "
         "values are read as m/s^2); the gait analysis does not use this accelerometer"

@@ -177,6 +177,9 @@ def test_nominal_set_warns_on_every_signal_it_calibrates(insoles_random) -> None
             assert "calibration" in _kinds(s), s.id
     msg = result.signal("right_foot/pitch/kf").warnings
     assert any("nominal calibration set 'ecnsole-default'" in w.message for w in msg)
+    said = [w.message for w in result.signal("right_foot/gyr/y/cal").warnings]
+    named = "Right Foot gyroscope calibrated with the nominal calibration set"
+    assert any(m.startswith(named) for m in said), said
 
 
 def test_gyroscope_bias_is_read_on_the_standing_rests(insoles_random) -> None:
@@ -197,6 +200,10 @@ def test_gyroscope_bias_is_read_on_the_standing_rests(insoles_random) -> None:
         np.testing.assert_allclose(bias.rests[0].bias, expected, atol=0.1)
         gyr = result.signal(f"{unit}/gyr/y/cal")
         assert "bias_estimated" in _kinds(gyr)
+        # the unit named by its label (ecnsole.yaml: "Right Foot"), not its id
+        (said,) = [w.message for w in gyr.warnings if w.kind == "bias_estimated"]
+        label = {"right_foot": "Right Foot", "left_foot": "Left Foot"}[unit]
+        assert said.startswith(f"{label} gyroscope bias read on the standing rests at "), said
         # at rest the corrected rate is zero
         still = rec.time < 3.0
         assert abs(np.mean(gyr.values[still])) < 0.1

@@ -26,6 +26,7 @@ from gaitscope.calibration.models.model import Calibration
 from gaitscope.calibration.models.two_point import TwoPointCalibration
 from gaitscope.calibration.storage.sets import CalibrationSet, load_set
 from gaitscope.constants import UNIT_TO_SI
+from gaitscope.devices import sensor_display_name
 from gaitscope.exceptions import CalibrationError
 from gaitscope.recording import Recording
 
@@ -242,7 +243,8 @@ def calibrate_unit(
             for a in nan_axes:
                 values[:, raw.axes.index(a)] = np.nan
             out.warnings.append(
-                f"{unit} {sensor}: raw {word_for(len(dead_axes), 'channel')} "
+                f"{sensor_display_name(recording.device, unit, sensor)}: raw "
+                f"{word_for(len(dead_axes), 'channel')} "
                 f"{'/'.join(dead_axes)} constant over the whole "
                 "recording (dead); calibrated "
                 f"{'/'.join(nan_axes)} set to NaN"

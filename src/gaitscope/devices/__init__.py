@@ -4,10 +4,11 @@ Built-in descriptions (``gaitwatch``, ``ecnsole``, ``wagyromag``, ``generic-csv`
 ``specs/*.yaml``; users pass their own YAML file. See ``docs/devices.md`` for the schema.
 """
 
-from gaitscope.devices._labels import unit_display_name
+from gaitscope.devices._labels import sensor_display_name, unit_display_name
 from gaitscope.devices._registry import builtin_devices, list_devices, load_device, parse_device
 from gaitscope.devices._spec import (
     SENSOR_LABELS,
+    SENSOR_NOUNS,
     AxisSource,
     BinaryFormat,
     BodyPosition,
@@ -33,6 +34,7 @@ from gaitscope.devices._user import (
 
 __all__ = [
     "SENSOR_LABELS",
+    "SENSOR_NOUNS",
     "USER_DEVICE_DIR_ENV",
     "AxisSource",
     "BinaryFormat",
@@ -54,6 +56,7 @@ __all__ = [
     "load_device",
     "parse_device",
     "save_user_device",
+    "sensor_display_name",
     "unit_display_name",
     "user_device_dir",
     "user_devices",

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gaitscope.devices._spec import DeviceSpec
+from gaitscope.devices._spec import SENSOR_NOUNS, DeviceSpec
 
 
 def unit_display_name(device: DeviceSpec | None, unit_id: str) -> str:
@@ -13,3 +13,10 @@ def unit_display_name(device: DeviceSpec | None, unit_id: str) -> str:
         return device.unit(unit_id).label
     words = unit_id.replace("_", " ").strip()
     return words[:1].upper() + words[1:]
+
+
+def sensor_display_name(device: DeviceSpec | None, unit_id: str, sensor: str) -> str:
+    """A unit's sensor as a message for a person names it: the unit's label
+    (:func:`unit_display_name`) and the sensor kind as a word ("Right Shank gyroscope" for
+    ``right_shank`` ``gyr``; an unknown kind by its id)."""
+    return f"{unit_display_name(device, unit_id)} {SENSOR_NOUNS.get(sensor, sensor)}"

@@ -26,6 +26,7 @@ from gaitscope.calibration import (
     estimate_rest_bias,
     load_set,
 )
+from gaitscope.devices import sensor_display_name, unit_display_name
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.orientation import SegmentOrientation, apply, get_algorithm
 from gaitscope.pipeline._cache import ResultCache
@@ -210,7 +211,8 @@ def _calibration_warnings(
         out[sensor].append(
             SignalWarning(
                 "calibration",
-                f"{plan.unit} {sensor} calibrated with the {cal_set.status} calibration set "
+                f"{sensor_display_name(rec.device, plan.unit, sensor)} calibrated with the "
+                f"{cal_set.status} calibration set "
                 f"{cal_set.id!r} ({what}); calibrate the unit (gaitscope calibrate) for "
                 "trustworthy values",
             )
@@ -245,12 +247,14 @@ def _subtract_rest_bias(
     if bias is None:
         return None, SignalWarning(
             "bias_estimated",
-            f"{plan.unit} gyroscope bias not re-estimated {why}: no standing rest of 2 s or more "
+            f"{sensor_display_name(rec.device, plan.unit, 'gyr')} bias not re-estimated {why}: no "
+            "standing rest of 2 s or more "
             "at the recording's start or end; the calibration's bias is used",
         )
     calibrated["gyr"] = dataclasses.replace(gyr, values=gyr.values - bias.at(rec.time))
     return bias, SignalWarning(
-        "bias_estimated", f"{plan.unit} {bias.describe()}, {why} (subtracted)"
+        "bias_estimated",
+        f"{unit_display_name(rec.device, plan.unit)} {bias.describe()}, {why} (subtracted)",
     )
 
 
@@ -346,7 +350,8 @@ def _calibrate_and_queue(
     return _Queued(cal, outputs, moving)
 
 
-def _unit_result(unit: str, queued: _Queued) -> UnitResult:
+def _unit_result(unit: str, queued: _Queued, label: str) -> UnitResult:
+    """The unit `unit`'s result from its queued tasks; its warnings name it by `label`."""
     cal = queued.cal
     orientation: dict[str, SegmentOrientation] = {}
     skipped: dict[str, str] = {}
@@ -370,7 +375,7 @@ def _unit_result(unit: str, queued: _Queued) -> UnitResult:
         moving = functools.partial(_given, mask)
     return UnitResult(
         unit, cal.calibrated, orientation, cal.spikes,
-        warnings=(*cal.warnings, *(f"{unit}: {r}" for r in skipped.values())),
+        warnings=(*cal.warnings, *(f"{label}: {r}" for r in skipped.values())),
         skipped=skipped, sensor_warnings=cal.sensor_warnings, algorithm_warnings=notes,
         gyro_bias=cal.gyro_bias, moving_source=moving,
     )  # fmt: skip
@@ -477,7 +482,8 @@ def process(
                 for u in sorted(todo, key=lambda u: -priority[u])
             }  # fmt: skip
             for unit, (_, key) in todo.items():
-                result = _unit_result(unit, stage1[unit].result())
+                label = unit_display_name(recording.device, unit)
+                result = _unit_result(unit, stage1[unit].result(), label)
                 cache.put(key, result)
                 results[unit] = result
         except BaseException:

@@ -18,11 +18,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gaitscope.calibration import CalibratedArray
+from gaitscope.devices import SENSOR_NOUNS
 from gaitscope.orientation import AlgorithmInfo, SegmentSignals
 from gaitscope.pipeline._config import UnitPlan
 from gaitscope.recording import Recording
-
-_SENSOR_NAMES = {"acc": "accelerometer", "gyr": "gyroscope", "mag": "magnetometer"}
 
 
 @dataclass(frozen=True)
@@ -86,7 +85,7 @@ def dead_axes(cal: CalibratedArray) -> tuple[str, ...]:
 
 def dead_sentence(rec: Recording, unit: str, sensor: str, axes: tuple[str, ...]) -> str:
     """Why ``axes`` of ``sensor`` are left out, with the values the raw channels are stuck at."""
-    name = _SENSOR_NAMES.get(sensor, sensor)
+    name = SENSOR_NOUNS.get(sensor, sensor)
     flagged = rec.dead_channels()
     raw = rec.raw(unit, sensor)
     stuck = [a for a in axes if (unit, sensor, a) in flagged]
@@ -141,7 +140,7 @@ def skip_reason(info: AlgorithmInfo, inputs: UnitInputs) -> str | None:
         dead = [s for s in info.requires if s in inputs.dead and not inputs.signals.axes(s)]
     if not dead:
         return None
-    names = " and ".join(_SENSOR_NAMES.get(s, s) for s in dead)
+    names = " and ".join(SENSOR_NOUNS.get(s, s) for s in dead)
     return f"{info.label} not run: its {names} {'is' if len(dead) == 1 else 'are'} dead"
 
 

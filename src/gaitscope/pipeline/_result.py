@@ -8,6 +8,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from gaitscope.devices import unit_display_name
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.exports import Column, SignalTable, recording_metadata
 from gaitscope.pipeline import _naming as naming
@@ -101,8 +102,9 @@ class Result:
             for w in s.warnings:
                 by_message.setdefault(w.message, []).append(s.id)
         for result in self.units.values():
+            label = unit_display_name(self.recording.device, result.unit)
             for reason in result.skipped.values():
-                by_message.setdefault(f"{result.unit}: {reason}", [])
+                by_message.setdefault(f"{label}: {reason}", [])
         return list(by_message.items())
 
     def groups(self) -> dict[str, list[Signal]]:

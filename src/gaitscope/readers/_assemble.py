@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from concurrent.futures import Executor, Future, ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from datetime import datetime
 from pathlib import Path
 
@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from gaitscope._threads import max_threads
 from gaitscope._words import counted, word_for
-from gaitscope.devices import DeviceSpec, SensorSpec
+from gaitscope.devices import DeviceSpec, SensorSpec, sensor_display_name
 from gaitscope.exceptions import ReadError
 from gaitscope.readers._multiplex import axis_spikes, demultiplex, spikes_on_grid
 from gaitscope.readers._refs import sensor_in_file
@@ -214,6 +214,20 @@ def _read_sensor(
     return _SensorResult(array=array, flags=flags, spikes=mask, native=native)
 
 
+def in_words(flag: QualityFlag, device: DeviceSpec) -> QualityFlag:
+    """``flag`` with the channel its message starts with (``"trunk mag: …"``, ``"trunk mag
+    x/y: …"``: the unit's id and the sensor's, as the checks write them) named as a person
+    reads it: the unit's label in ``device`` and the sensor as a word (``"Center Trunk
+    magnetometer: …"``). A message that does not start so is kept."""
+    if flag.unit is None or flag.sensor is None:
+        return flag
+    prefix = f"{flag.unit} {flag.sensor}"
+    if not flag.message.startswith((f"{prefix}:", f"{prefix} ")):
+        return flag
+    named = sensor_display_name(device, flag.unit, flag.sensor)
+    return replace(flag, message=named + flag.message.removeprefix(prefix))
+
+
 def assemble(
     path: Path,
     device: DeviceSpec,
@@ -259,7 +273,7 @@ def assemble(
         if result is None:
             continue
         sensors[(unit, sensor)] = result.array
-        all_flags.extend(result.flags)
+        all_flags.extend(in_words(f, device) for f in result.flags)
         if result.spikes is not None:
             spikes[(unit, sensor)] = result.spikes
         for axis, samples in result.native.items():
