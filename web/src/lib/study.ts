@@ -133,8 +133,14 @@ export function ticks(lo: number, hi: number, count = 5): number[] {
   return out;
 }
 
-/** An axis range with a margin, from the values it must show. */
-export function extent(values: number[], margin = 0.08): [number, number] {
+/** How many of a value's shown steps (its last decimal) an axis spans at least: values
+ * equal as the table writes them lie within a tenth of the axis, not across it. */
+export const MIN_AXIS_STEPS = 10;
+
+/** An axis range with a margin, from the values it must show; at least
+ * {@link MIN_AXIS_STEPS} times `step` wide (`step`: the value's shown precision, 0.1 for
+ * one decimal), so that differences below what is written do not fill the plot. */
+export function extent(values: number[], margin = 0.08, step = 0): [number, number] {
   const v = values.filter((x) => Number.isFinite(x));
   if (v.length === 0) return [0, 1];
   let lo = Math.min(...v);
@@ -144,7 +150,16 @@ export function extent(values: number[], margin = 0.08): [number, number] {
     hi += Math.abs(hi) * 0.1 || 1;
   }
   const pad = (hi - lo) * margin;
-  return [lo - pad, hi + pad];
+  [lo, hi] = [lo - pad, hi + pad];
+  const short = MIN_AXIS_STEPS * step - (hi - lo);
+  return short > 0 ? [lo - short / 2, hi + short / 2] : [lo, hi];
+}
+
+/** The shown precision of a summary column: one step of its last decimal (0.01 for two
+ * decimals; 0 when the study does not say). */
+export function shownStep(study: Study, name: string): number {
+  const d = decimalsOf(study, name);
+  return d === null ? 0 : 10 ** -d;
 }
 
 /** A study run's counts, "5 done · 1 failed of 6": the recordings finished well, those that

@@ -90,6 +90,20 @@ describe("cohort plots", () => {
     expect(axisNumbers(root)).toEqual([]);
     expect(labels(root)).toEqual(["Stride (cm)", "Walking speed (km/h)", "Step rate (1/min)"]);
   });
+  it("values equal as written (trunk sway 2.4 deg in each group) lie flat, not spread over the axis", () => {
+    // 2.4117–2.4139 deg: the 0.002 deg between them filled the plot, ticks 2.412 to 2.414
+    const sway = { ...value("trunk_roll_sway_mean", "Trunk roll sway", "deg"), decimals: 1 };
+    const recordings = [2.4135, 2.4139, 2.4117].map((v, i) => ({ ...rec(`r${i}`, { trunk_roll_sway_mean: v }), columns: { group: ["HC", "PD", "PD"][i] } }));
+    const s = study(recordings, [...values, sway]);
+    const root = document.createElement("div");
+    root.innerHTML = renderToStaticMarkup(createElement(ValueBoxPlot, { study: s, recordings, name: "trunk_roll_sway_mean" }));
+    const ticks = axisNumbers(root).map(Number);
+    expect(Math.max(...ticks) - Math.min(...ticks)).toBeGreaterThanOrEqual(0.5); // a span a clinician reads, in tenths of a degree
+    for (const t of axisNumbers(root)) expect(t).toMatch(/^-?\d+(\.\d)?$/); // no tick finer than the written 0.1 deg
+    const heights = [...root.querySelectorAll("g.box circle")].map((c) => Number(c.getAttribute("cy")));
+    expect(heights).toHaveLength(3);
+    expect(Math.max(...heights) - Math.min(...heights)).toBeLessThan(224 / 10); // within a tenth of the plot's height
+  });
   it("a choice is kept when the study offers it, else the default", () => {
     const s = study([walk("a", 4.1, 101, 120)]);
     expect(cohortChoice(s, { box: "stance_pct_mean", y: "stride_time_mean" })).toEqual({ box: "stance_pct_mean", x: "cadence_spm", y: "stride_time_mean" });

@@ -1,7 +1,7 @@
 import type { Study, StudyRecording } from "../../api/client";
 import { significant } from "../../lib/numbers";
 import { PALETTE } from "../../lib/palette";
-import { bothSides, boxStats, emptyNote, extent, groupedValues, labelOf, labelWithUnit, plottableValues, ticks, valueWithUnit } from "../../lib/study";
+import { bothSides, boxStats, emptyNote, extent, groupedValues, labelOf, labelWithUnit, plottableValues, shownStep, ticks, valueWithUnit } from "../../lib/study";
 
 const W = 460;
 const H = 300;
@@ -71,7 +71,7 @@ function YAxis({ lo, hi, label, empty }: { lo: number; hi: number; label: string
 export function ValueBoxPlot({ study, recordings, name, onChoose }: { study: Study; recordings: StudyRecording[]; name: string; onChoose?: (name: string) => void }) {
   const by = ["group", "condition"].filter((c) => study.columns.includes(c));
   const groups = groupedValues(recordings, name, by);
-  const [lo, hi] = extent(groups.flatMap(([, v]) => v));
+  const [lo, hi] = extent(groups.flatMap(([, v]) => v), undefined, shownStep(study, name));
   const y = (v: number) => M.top + PH - ((v - lo) / (hi - lo)) * PH;
   const slot = PW / Math.max(groups.length, 1);
   // coloured by the first column (the group), as the scatter plot is
@@ -145,8 +145,8 @@ export function ValueScatter({
     .map((r) => ({ r, x: bothSides(r)[xName], y: bothSides(r)[yName] }))
     .filter((p): p is { r: StudyRecording; x: number; y: number } => Number.isFinite(p.x) && Number.isFinite(p.y));
   const groups = [...new Set(points.map((p) => p.r.columns["group"] ?? ""))].sort((a, b) => a.localeCompare(b));
-  const [xlo, xhi] = extent(points.map((p) => p.x));
-  const [ylo, yhi] = extent(points.map((p) => p.y));
+  const [xlo, xhi] = extent(points.map((p) => p.x), undefined, shownStep(study, xName));
+  const [ylo, yhi] = extent(points.map((p) => p.y), undefined, shownStep(study, yName));
   const x = (v: number) => M.left + ((v - xlo) / (xhi - xlo)) * PW;
   const y = (v: number) => M.top + PH - ((v - ylo) / (yhi - ylo)) * PH;
   const colour = (g: string) => PALETTE[groups.indexOf(g) % PALETTE.length];
