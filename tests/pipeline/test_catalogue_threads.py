@@ -46,8 +46,9 @@ def test_the_checks_run_off_the_calling_thread_and_give_the_one_thread_catalogue
     )
     np.testing.assert_array_equal(knee.values, expected)
     check = check_range(expected, physical_range("knee", "flexion"), None)  # type: ignore[arg-type]
-    assert [w for w in knee.warnings if w.kind == "implausible"] == (
-        [] if check is None else [check]
+    # its warning names the knee ("Right Knee: flexion outside …")
+    assert [w.message for w in knee.warnings if w.kind == "implausible"] == (
+        [] if check is None else [f"Right Knee: {check.message}"]
     )
     pitch = shared["trunk/pitch/kf"]
     trunk = check_range(
@@ -55,6 +56,6 @@ def test_the_checks_run_off_the_calling_thread_and_give_the_one_thread_catalogue
         physical_range("trunk", "pitch"),
         result.units["trunk"].moving,  # type: ignore[arg-type]
     )
-    assert [w for w in pitch.warnings if w.kind == "implausible"] == (
-        [] if trunk is None else [trunk]
+    assert [w.message for w in pitch.warnings if w.kind == "implausible"] == (
+        [] if trunk is None else [f"Center Trunk: {trunk.message}"]
     )

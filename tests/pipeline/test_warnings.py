@@ -150,6 +150,8 @@ def test_drifting_gyroscope_pitch_is_flagged_implausible(gaitwatch: Recording) -
     assert np.nanmax(np.abs(gyro.values)) > 300
     (warning,) = [w for w in gyro.warnings if w.kind == "implausible"]
     assert "shank's physical range −90…+90°" in warning.message
+    # the unit named by its label (gaitwatch.yaml), as the CLI and the report list it
+    assert warning.message.startswith("Right Shank: pitch outside the shank's"), warning.message
     assert "implausible" not in _kinds(result.signal("right_shank/pitch/kf"))
 
 

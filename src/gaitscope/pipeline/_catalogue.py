@@ -109,11 +109,13 @@ def input_warnings(result: UnitResult, name: str) -> tuple[SignalWarning, ...]:
 
 
 def _plausible(
-    values: np.ndarray, segment: str, angle: str, moving: np.ndarray | None
+    values: np.ndarray, segment: str, angle: str, moving: np.ndarray | None, where: str
 ) -> tuple[SignalWarning, ...]:
+    """The range check of an angle of the ``segment``; its warning names the unit (or the
+    knee) by ``where``, its label ("Right Foot: roll outside the foot's physical range …")."""
     rng = physical_range(segment, angle)
     warning = None if rng is None else check_range(values, rng, moving)
-    return () if warning is None else (warning,)
+    return () if warning is None else (SignalWarning(warning.kind, f"{where}: {warning.message}"),)
 
 
 #: Plausibility checks not yet done: signal id → the future of its checks' warnings (put
@@ -133,7 +135,9 @@ def _orientation_signals(
         for angle in sorted(orientation.angles, key=lambda a: ANGLE_ORDER.index(a)):
             sid = naming.angle_id(unit, angle, name)
             values = orientation.angles[angle]
-            pending[sid] = jobs.submit(_plausible, values, spec.segment, angle, result.moving)
+            pending[sid] = jobs.submit(
+                _plausible, values, spec.segment, angle, result.moving, label
+            )
             out[sid] = Signal(
                 sid, naming.angle_name(label, angle, algo_label), "Orientation", "deg",
                 rec.time, values, unit, notes,
@@ -147,11 +151,12 @@ def _orientation_signals(
 
 
 def _knee_flexion(
-    thigh_pitch: np.ndarray, shank_pitch: np.ndarray
+    thigh_pitch: np.ndarray, shank_pitch: np.ndarray, where: str
 ) -> tuple[np.ndarray, tuple[SignalWarning, ...]]:
-    """Knee flexion (deg: thigh pitch − shank pitch) and its plausibility check."""
+    """Knee flexion (deg: thigh pitch − shank pitch) and its plausibility check (its warning
+    naming the knee by ``where``, "Right Knee")."""
     flexion = thigh_pitch - shank_pitch
-    return flexion, _plausible(flexion, "knee", "flexion", None)
+    return flexion, _plausible(flexion, "knee", "flexion", None, where)
 
 
 #: A knee angle being computed: id, display name, unit id, its inputs' warnings, the job.
@@ -171,14 +176,15 @@ def _knee_signals(rec: Recording, results: Mapping[str, UnitResult], jobs: Execu
         for name in t_res:
             if name in s_res and "pitch" in t_res[name].angles and "pitch" in s_res[name].angles:
                 sid = f"{side}_knee/flexion/{name}"
+                knee = f"{side.capitalize()} Knee"
                 job = jobs.submit(
-                    _knee_flexion, t_res[name].angles["pitch"], s_res[name].angles["pitch"]
+                    _knee_flexion, t_res[name].angles["pitch"], s_res[name].angles["pitch"], knee
                 )
                 notes = dict.fromkeys(
                     (*input_warnings(results[thigh.id], name),
                      *input_warnings(results[shank.id], name))
                 )  # fmt: skip
-                label = f"Flexion-{get_algorithm(name).label}-{side.capitalize()} Knee"
+                label = f"Flexion-{get_algorithm(name).label}-{knee}"
                 made.append((sid, label, f"{side}_knee", tuple(notes), job))
     return made
 
