@@ -26,6 +26,9 @@ from tests.e2e.flows import (
 
 pytestmark = pytest.mark.browser
 
+#: The app's muted text and alarm colours (web/src/styles.css --muted, --danger).
+MUTED, DANGER = "rgb(91, 104, 119)", "rgb(179, 38, 30)"
+
 
 def _load_and_review(page, sim_folder) -> None:
     expect(page.get_by_role("heading", name="GaitWatch Manager")).to_be_visible()
@@ -35,10 +38,13 @@ def _load_and_review(page, sim_folder) -> None:
     expect(page.get_by_role("heading", name="Magnetometer review")).to_be_visible()
     count = page.get_by_label("X flagged samples")
     before = int(count.inner_text().split()[0])
+    # the count in the alarm colour only when samples are flagged ("0 flagged" was red)
+    expect(count).to_have_css("color", MUTED if before == 0 else DANGER)
     plot = page.get_by_role("figure", name="Magnetometer X")
     expect(plot).to_have_attribute("data-state", "ready")
     plot.locator(".u-over").click(position={"x": 300, "y": 50})
     expect(count).to_have_text(f"{before + 1} flagged")
+    expect(count).to_have_css("color", DANGER)
     page.shots("mag-review-flagged")
     plot.locator(".u-over").click(position={"x": 300, "y": 50})  # the same sample: unflag
     expect(count).to_have_text(f"{before} flagged")

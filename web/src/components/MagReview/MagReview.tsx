@@ -51,7 +51,7 @@ export function MagReview({ session, spikes, edits, onApply, onBack, onError }: 
             <div key={key} className="mag-axis">
               <h3>
                 {axis.toUpperCase()} axis{" "}
-                <span className="flag-count" aria-label={`${axis.toUpperCase()} flagged samples`}>
+                <span className={set.size > 0 ? "flag-count" : "flag-count none"} aria-label={`${axis.toUpperCase()} flagged samples`}>
                   {set.size} flagged
                 </span>
               </h3>
