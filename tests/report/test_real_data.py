@@ -62,8 +62,9 @@ def test_a_dead_sensor_is_said_once_in_the_data_quality_section(data_dir: Path) 
     processed = gaitscope.process(gaitscope.read(path))
     q = build(analyse(processed), processed).quality
     lines = [i.message for i in q.items] + q.signal_warnings + q.gait_warnings
-    for foot in ("left_foot", "right_foot"):
-        for sensor in ("acc", "gyr", "mag"):
+    # the feet by their labels (ecnsole.yaml), the sensors in words
+    for foot in ("Left Foot", "Right Foot"):
+        for sensor in ("accelerometer", "gyroscope", "magnetometer"):
             said = [m for m in lines if f"{foot} {sensor}" in m]
             assert len(said) == 1, said
         for algorithm in ("Acc", "Gyro", "KF", "EKF"):
