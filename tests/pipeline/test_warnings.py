@@ -150,6 +150,8 @@ def test_drifting_gyroscope_pitch_is_flagged_implausible(gaitwatch: Recording) -
     assert np.nanmax(np.abs(gyro.values)) > 300
     (warning,) = [w for w in gyro.warnings if w.kind == "implausible"]
     assert "shank's physical range −90…+90°" in warning.message
+    # the unit named by its label (gaitwatch.yaml), as the CLI and the report list it
+    assert warning.message.startswith("Right Shank: pitch outside the shank's"), warning.message
     assert "implausible" not in _kinds(result.signal("right_shank/pitch/kf"))
 
 
@@ -177,6 +179,9 @@ def test_nominal_set_warns_on_every_signal_it_calibrates(insoles_random) -> None
             assert "calibration" in _kinds(s), s.id
     msg = result.signal("right_foot/pitch/kf").warnings
     assert any("nominal calibration set 'ecnsole-default'" in w.message for w in msg)
+    said = [w.message for w in result.signal("right_foot/gyr/y/cal").warnings]
+    named = "Right Foot gyroscope calibrated with the nominal calibration set"
+    assert any(m.startswith(named) for m in said), said
 
 
 def test_gyroscope_bias_is_read_on_the_standing_rests(insoles_random) -> None:
@@ -197,6 +202,10 @@ def test_gyroscope_bias_is_read_on_the_standing_rests(insoles_random) -> None:
         np.testing.assert_allclose(bias.rests[0].bias, expected, atol=0.1)
         gyr = result.signal(f"{unit}/gyr/y/cal")
         assert "bias_estimated" in _kinds(gyr)
+        # the unit named by its label (ecnsole.yaml: "Right Foot"), not its id
+        (said,) = [w.message for w in gyr.warnings if w.kind == "bias_estimated"]
+        label = {"right_foot": "Right Foot", "left_foot": "Left Foot"}[unit]
+        assert said.startswith(f"{label} gyroscope bias read on the standing rests at "), said
         # at rest the corrected rate is zero
         still = rec.time < 3.0
         assert abs(np.mean(gyr.values[still])) < 0.1
