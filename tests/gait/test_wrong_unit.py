@@ -46,7 +46,7 @@ def test_g_declared_as_m_s2_is_flagged_and_not_used() -> None:
     assert back.startswith("lower_back acc: the vector's median length is 0.9")
     assert back.endswith(
         "m/s^2: g, not m/s^2? Check raw_unit of lower_back acc in the device description (its "
-        "values are read as m/s^2); the gait analysis does not use this accelerometer"
+        "values are read as m/s^2)"
     )
     gait = analyse(process(rec))
     st = gait.strides
@@ -69,3 +69,26 @@ def test_m_s2_declared_as_g_is_flagged_and_not_used() -> None:
     for name in ("stride_length", "lateral_excursion", "max_clearance"):
         if name in st:
             assert np.isnan(st[name]).all(), name
+
+
+def test_a_lower_back_in_the_wrong_unit_keeps_its_turns_from_its_gyroscope() -> None:
+    """Only the lower back's accelerometer declared m/s^2 (its data are g): its steps and sway
+    go, its 6 turns stay (the gyroscope's own vertical), within 1 % of the turns the
+    accelerometer's vertical gives, said in the one line about that accelerometer."""
+    good = load_device(UNISS_DEVICE_FILE)
+    units = [
+        u.model_copy(update={"sensors": {**u.sensors, "acc": u.sensors["acc"].model_copy(
+            update={"raw_unit": "m/s^2"})}}) if u.id == "lower_back" else u
+        for u in good.units
+    ]  # fmt: skip
+    file = require(uniss_dir() / "S001-dataMIMU.mat")
+    ref = analyse(process(gaitscope.read(file, good)))
+    gait = analyse(process(gaitscope.read(file, good.model_copy(update={"units": units}))))
+    assert len(ref.turns) == len(gait.turns) == 6
+    np.testing.assert_allclose(gait.turns["angle_deg"], ref.turns["angle_deg"], rtol=0.01)
+    np.testing.assert_allclose(gait.turns["start_s"], ref.turns["start_s"], atol=0.05)
+    assert gait.strides["turning"].sum() == ref.strides["turning"].sum() > 0
+    (note,) = [w for w in gait.warnings if w.startswith("Lower Back:")]
+    assert "its turns come from its gyroscope alone" in note
+    assert "no trunk steps (vertical acceleration)" in note
+    assert not [w for w in gait.warnings if "which the unit lacks" in w or "shows the walker" in w]

@@ -15,6 +15,7 @@ from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate
 from gaitscope.gait._bout_rows import apply_bouts
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
+from gaitscope.gait._dropped import dropped_note
 from gaitscope.gait._inputs import units_from_result
 from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
 from gaitscope.gait._registry import GaitAlgorithmInfo
@@ -148,9 +149,10 @@ def _run_events(
         # needs no word about its missing gyroscope: its events come from pressure)
         for info, params in plan.events.get(unit.segment, ()):
             missing = [s for s in info.requires if not unit.has(s)]
-            if missing:
+            if missing and not set(missing) <= set(unit.dropped):  # (a drop is said once)
                 needs = " and ".join(SENSOR_WORDS.get(m, m) for m in missing)
                 lacking.append(f"{unit.label}: {info.label} need {needs}, which the unit lacks")
+            if missing:
                 continue
             jobs[(unit.unit, info.name)] = submit(pool, info.run, unit, dict(params))  # type: ignore[arg-type]
             infos[info.name] = info
@@ -169,6 +171,13 @@ TURN_BLIND = (
 )
 
 
+#: Said when no event detector can run because checks left out the sensors they need.
+NOTHING_LEFT = (
+    "no stride, step or walking bout can be found: the sensors the event detectors need were "
+    "left out of every unit (see the notes above); nothing is measured"
+)
+
+
 #: Said when the configuration disables every walking-bout detector.
 BOUTS_NOT_ASSESSED = (
     "walking bouts not assessed (the walking-bout detector is disabled): no walking time, "
@@ -179,10 +188,11 @@ BOUTS_NOT_ASSESSED = (
 def _submit_turns(
     units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
 ) -> list[Job[list[Turn]]]:
-    """Each turn detector on the first trunk unit it suits, or on every foot unit it suits."""
+    """Each turn detector on the first trunk unit it suits (one with an accelerometer first:
+    gravity gives its vertical), or on every foot unit it suits."""
     jobs = []
     for info, params in plan.turns:
-        for unit in units.values():
+        for unit in sorted(units.values(), key=lambda u: not u.has("acc")):
             if not info.applies_to(unit.segment) or not all(unit.has(s) for s in info.requires):
                 continue
             jobs.append(submit(pool, info.run, unit, dict(params)))  # type: ignore[arg-type]
@@ -373,22 +383,20 @@ def _median_duration(
     return float(duration[half] if m % 2 else (duration[half - 1] + duration[half]) / 2.0)
 
 
-def _without_implausible_gyroscopes(
-    units: Mapping[str, GaitUnit], warnings: list[str]
-) -> Mapping[str, GaitUnit]:
+def _without_implausible_gyroscopes(units: Mapping[str, GaitUnit]) -> Mapping[str, GaitUnit]:
     """``units`` with every gyroscope whose rates no walking gives, or whose rotation does not
     keep its accelerometer's gravity still (a wrong scale under any rate limit), dropped, the
-    reason added to ``warnings`` (its unit's algorithms that need it do not run: no value,
-    not a wrong one)."""
+    reason in its ``dropped`` (its unit's algorithms that need it do not run: no value, not a
+    wrong one)."""
     out = dict(units)
     for name, unit in units.items():
         note = implausible_rate(unit.label, dict(unit.gyr) if unit.gyr else None)
         if note is None:
             note = gravity_not_held(unit)
         if note is not None:
-            warnings.append(note)
             # its orientation integrated the same rates: its angles go too
-            out[name] = dataclasses.replace(unit, gyr=None, angles={})
+            dropped = {**unit.dropped, "gyr": note}
+            out[name] = dataclasses.replace(unit, gyr=None, angles={}, dropped=dropped)
     return out
 
 
@@ -398,7 +406,10 @@ def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
     out: :func:`~gaitscope.gait.parameters._plausible.implausible_rate`,
     :func:`~gaitscope.gait.parameters._gravity_held.gravity_not_held`)."""
     warnings: list[str] = [w for u in units.values() for w in u.warnings]
-    units = _without_implausible_gyroscopes(units, warnings)
+    units = _without_implausible_gyroscopes(units)
+    warnings += [
+        dropped_note(u, s, why, plan) for u in units.values() for s, why in u.dropped.items()
+    ]
     workers = max_threads(4)
     if workers == 1 or sum(u.n_samples for u in units.values()) < INLINE_SAMPLES:
         return _analyse_with(units, plan, warnings, InlineExecutor())
@@ -480,7 +491,10 @@ def _analyse_events(
     turns = walker_turns(turns, units, _stride_time_s(strides))
     ctx = dataclasses.replace(ctx, turns=tuple(turns))
     warnings.extend(step_notes(events, units, steps, len(bouts)))
-    if not events:
+    nothing_left = not events and any(u.dropped for u in units.values())
+    if nothing_left:
+        warnings.append(NOTHING_LEFT)
+    elif not events:
         warnings.append("no unit of this recording has an event detector (shank, trunk...)")
     elif not plan.bouts:
         warnings.append(BOUTS_NOT_ASSESSED)
@@ -555,7 +569,10 @@ def _analyse_events(
     used = {s.label for s in sources.values()}
 
     def overall() -> Table:
-        return overall_table(strides, result.bouts, turns, values, steps, bool(plan.bouts))
+        return overall_table(
+            strides, result.bouts, turns, values, steps, bool(plan.bouts) and not nothing_left,
+            turns_assessed=not (turn_blind or nothing_left), strides_assessed=not nothing_left,
+        )  # fmt: skip
 
     result = GaitResult(
         strides=table,

@@ -12,7 +12,8 @@ computed only for the sensors the reader flagged as saturated. The angles come f
 orientation algorithm chosen in the configuration, else the first available of
 :data:`ANGLE_PREFERENCE`; a unit whose orientation failed (NaN angles) gets no angles and a
 warning. An accelerometer the reader flagged ``wrong_unit`` (its values do not look like the
-description's unit) is left out, and the orientation's angles with it, with a note.
+description's unit) is left out, and the orientation's angles with it (``GaitUnit.dropped``:
+the analysis says so once, with what it costs).
 """
 
 from __future__ import annotations
@@ -171,13 +172,12 @@ def _angles(
 
 
 def wrong_unit_note(label: str, raw_unit: str) -> str:
-    """``Lower Back: its accelerometer's values do not look like m/s^2 …``."""
+    """``Lower Back: its accelerometer's values do not look like m/s^2 … is not used`` (the
+    analysis adds what that costs: :func:`~gaitscope.gait._dropped.dropped_note`)."""
     return (
         f"{label}: its accelerometer's values do not look like {raw_unit}, the unit the device "
         "description gives (see the recording's wrong_unit warning); the accelerometer is not "
-        "used, nor the orientation's angles made with it: what is measured from them (stride "
-        "length, gait speed, clearance, the trunk's steps and sway, the orientation's leg "
-        "angles) is not"
+        "used"
     )
 
 
@@ -217,11 +217,12 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
         angles, algorithm, notes = _angles(result, unit_id, orientation)
         unusable = _raw_unusable(result, unit_id)
         warnings = [*unit_result.warnings, *notes]
+        dropped = {}
         if (unit_id, "acc") in wrong_unit:
             # the orientation took its gravity from the same values: its angles go too
             sensors.pop("acc", None)
             angles, algorithm = {}, None
-            warnings.append(wrong_unit_note(spec.label, spec.sensors["acc"].raw_unit))
+            dropped["acc"] = wrong_unit_note(spec.label, spec.sensors["acc"].raw_unit)
         out[unit_id] = GaitUnit(
             unit=unit_id,
             label=spec.label,
@@ -242,5 +243,6 @@ def units_from_result(result: Result, orientation: str | None = None) -> dict[st
             pressure_unit=unit_result.calibrated["pressure"].unit
             if "pressure" in unit_result.calibrated
             else "",
+            dropped=dropped,
         )
     return out

@@ -209,10 +209,13 @@ def _step_bout_row(k: int, bout: Any, steps: StepBouts) -> dict[str, Any]:
 
 def overall_table(
     strides: StrideFrame, bouts: Table, turns: list[Turn], values: Mapping[str, Any],
-    steps: StepBouts | None = None, bouts_assessed: bool = True,
+    steps: StepBouts | None = None, bouts_assessed: bool = True, turns_assessed: bool = True,
+    strides_assessed: bool = True,
 ) -> Table:  # fmt: skip
     """The recording's values; without ``bouts_assessed`` (no bout detector ran) no walking
-    bouts, walking time or distance, which would read 0 for what nobody looked for."""
+    bouts, walking time or distance, which would read 0 for what nobody looked for; without
+    ``turns_assessed`` (no turn detector suited a unit) no turn count, without
+    ``strides_assessed`` (every unit's event sensors left out) no stride count."""
     straight = ~strides.excluded & ~strides.turning
     walking = float(np.sum(bouts["duration_s"])) if len(bouts) else 0.0
     distances = bouts["distance_m"] if len(bouts) else np.zeros(0)
@@ -228,6 +231,10 @@ def overall_table(
     if not bouts_assessed:
         for name in ("n_bouts", "walking_time_s", "distance_m"):
             del found[name]
+    if not turns_assessed:
+        del found["n_turns"]
+    if not strides_assessed:
+        del found["n_strides"], found["n_excluded"]
     if straight.any():
         found["cadence_spm"] = 120.0 / float(np.mean(strides.duration[straight]))
     speed = values.get("gait_speed")
@@ -235,7 +242,7 @@ def overall_table(
         found["gait_speed_m_s"] = float(np.nanmean(speed[straight]))
     if steps is not None:  # bouts of steps whose sides are unknown: steps and their cadence
         if not turns:  # turns were not assessed: every built-in turn detector needs a gyroscope
-            del found["n_turns"]  # (or strides), so "0 turns" would claim what nobody saw
+            found.pop("n_turns", None)  # (or strides): "0 turns" would claim what nobody saw
         dt = steps.intervals()
         found["n_steps"] = float(dt.shape[0])
         if dt.shape[0]:

@@ -98,6 +98,9 @@ class GaitUnit:
         heel, y to the body's right), from the device description; empty when not given.
     pressure_unit
         Unit of :attr:`pressure` (``N``, ``counts``...), empty when unknown.
+    dropped
+        Sensor → the sentence saying why a check left it out (``acc`` in a wrong unit, a
+        ``gyr`` no walking explains); said once by the analysis (``gait/_dropped.py``).
     """
 
     unit: str
@@ -117,6 +120,7 @@ class GaitUnit:
     warnings: tuple[str, ...] = ()
     cell_positions: Mapping[str, tuple[float, float]] = field(default_factory=dict)
     pressure_unit: str = ""
+    dropped: Mapping[str, str] = field(default_factory=dict)
     _derived: dict[str, Any] = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def derived(self, key: str, compute: Callable[[], T]) -> T:

@@ -165,8 +165,7 @@ def check_sensor(
             kind="wrong_unit",
             message=(
                 f"{hint} Check raw_unit of {unit} {sensor} in the device description (its values "
-                f"are read as {spec.raw_unit})"
-                + ("; the gait analysis does not use this accelerometer" if sensor == "acc" else "")
+                f"are read as {spec.raw_unit})"  # (the gait analysis says what it leaves out)
             ),
             unit=unit,
             sensor=sensor,

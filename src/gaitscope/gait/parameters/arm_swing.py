@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from gaitscope.gait._dropped import unless_dropped
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import GaitContext, ParameterOutput, StrideColumn
 from gaitscope.gait.parameters._stride_kernels import detrended_angles
@@ -36,7 +37,9 @@ def arm_swing(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         if arm is None or rows.shape[0] == 0:
             continue
         if not arm.has("gyr", ("y",)):
-            notes.append(f"{arm.label}: arm swing needs gyroscope Y; not measured")
+            notes += unless_dropped(
+                arm, f"{arm.label}: arm swing needs gyroscope Y; not measured", "gyr"
+            )
             continue
         a, b = window_indices(arm, st.ic[rows], st.next_ic[rows])
         ptp, t_max, _ = detrended_angles(arm.axis("gyr", "y"), arm.time, a, b)

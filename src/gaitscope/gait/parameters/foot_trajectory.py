@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 from gaitscope.gait._cycles import unit_cycles
+from gaitscope.gait._dropped import unless_dropped
 from gaitscope.gait._registry import register
 from gaitscope.gait._signal import fill_gaps
 from gaitscope.gait._types import (
@@ -253,7 +254,9 @@ def foot_trajectory(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput
         if not unit.has("acc") and not unit.has("gyr"):
             continue  # a pressure-only insole: nothing to integrate, nothing to say
         if not unit.has("acc", ("x", "y", "z")):
-            notes.append(f"{unit.label}: the foot trajectory needs a 3-axis accelerometer")
+            notes += unless_dropped(
+                unit, f"{unit.label}: the foot trajectory needs a 3-axis accelerometer", "acc"
+            )
             continue
         dead = dead_gyroscope(unit)
         if dead is not None:

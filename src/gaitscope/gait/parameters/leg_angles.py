@@ -33,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from gaitscope.gait._cycles import unit_cycles
+from gaitscope.gait._dropped import unless_dropped
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import (
     CycleSet,
@@ -177,8 +178,11 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
         )
         for unit, pitch in ((shank, s_pitch), (thigh, t_pitch)):
             if unit is not None and pitch is None:
-                notes.append(f"{unit.label}: no pitch angle (orientation not computed or failed); "
-                             "its angle parameters are not measured")  # fmt: skip
+                notes += unless_dropped(
+                    unit,
+                    f"{unit.label}: no pitch angle (orientation not "
+                    "computed or failed); its angle parameters are not measured",
+                )
         ic, nxt, fc = st.ic[rows], st.next_ic[rows], st.fc[rows]
         curves: dict[str, tuple[GaitUnit, FloatArray, str]] = {}
         ok = np.ones(rows.shape[0], dtype=bool)  # strides whose knee stays plausible

@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from gaitscope.gait._dropped import unless_dropped
 from gaitscope.gait._registry import register
 from gaitscope.gait._signal import fill_gaps
 from gaitscope.gait._types import FloatArray, GaitContext, GaitUnit, ParameterOutput, StrideColumn
@@ -181,10 +182,14 @@ def stride_length(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             continue
         three_d = unit.has("acc", ("x", "y", "z")) and unit.has("gyr", ("x", "y", "z"))
         if params["stride_model"] == "3d" and not three_d:
-            notes.append(f"{unit.label}: 3-D stride length needs 3-axis acc and gyr; not measured")
+            notes += unless_dropped(
+                unit, f"{unit.label}: 3-D stride length needs 3-axis acc and gyr; not measured"
+            )
             continue
         if not three_d and not (unit.has("acc", ("x", "z")) and unit.has("gyr", ("y",))):
-            notes.append(f"{unit.label}: stride length needs acc X, Z and gyr Y; not measured")
+            notes += unless_dropped(
+                unit, f"{unit.label}: stride length needs acc X, Z and gyr Y; not measured"
+            )
             continue
         ic, fc, nxt = st.ic[rows], st.fc[rows], st.next_ic[rows]
         fc_next = following_fc(ctx, unit, side, nxt)

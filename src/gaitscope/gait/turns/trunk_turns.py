@@ -6,7 +6,9 @@ is low-passed at ``turn_filter_hz``; a turn is a stretch where its magnitude exc
 ``peak_rate_dps``, widened to where it falls below ``edge_rate_dps``; neighbouring stretches
 turning the same way and less than ``merge_s`` apart are one turn. A turn is kept when its
 angle (the integrated rate) reaches ``min_angle_deg`` and it lasts at most ``max_duration_s``.
-The angle is signed: positive clockwise seen from above (a right turn).
+The angle is signed: positive clockwise seen from above (a right turn). A trunk unit whose
+accelerometer is not used (a ``wrong_unit`` flag) turns about the axis its gyroscope turns
+fastest about (:mod:`gaitscope.gait.turns.gyro_vertical`).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from gaitscope.gait._signal import (
 )
 from gaitscope.gait._trunk_frame import trunk_frame
 from gaitscope.gait._types import FloatArray, GaitUnit, Turn
+from gaitscope.gait.turns.gyro_vertical import gyro_yaw_rate
 from gaitscope.params import ParamSpec
 
 PARAMS = (
@@ -173,8 +176,13 @@ def _turns_kernel(
 
 def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
     """Turns of the walker from one trunk unit (see the module docstring)."""
-    frame = trunk_frame(unit)
-    if frame.yaw_rate is None:
+    if unit.has("acc", ("x", "y", "z")):
+        frame_yaw = trunk_frame(unit).yaw_rate
+    elif unit.has("gyr", ("x", "y", "z")):  # no accelerometer: the gyroscope's own vertical
+        frame_yaw = gyro_yaw_rate(unit, params["turn_filter_hz"], params["peak_rate_dps"])
+    else:
+        return []
+    if frame_yaw is None:
         return []
     spans = (
         float(params["peak_rate_dps"]),
@@ -182,7 +190,7 @@ def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
         float(params["merge_s"]),
     )
     kept_if = (float(params["min_angle_deg"]), float(params["max_duration_s"]))
-    yaw, time = np.ascontiguousarray(frame.yaw_rate), unit.time
+    yaw, time = np.ascontiguousarray(frame_yaw), unit.time
     done = False
     if yaw.shape[0] <= ONE_CALL_SAMPLES:
         done, starts, stops, kept, angles, peaks = _turns_kernel(
@@ -190,7 +198,7 @@ def detect_turns(unit: GaitUnit, params: dict[str, Any]) -> list[Turn]:
             *spans, float(unit.fs), *kept_if,
         )  # fmt: skip
     if not done:  # a rate not finite (bridged by the low-pass) or a long one: kernel by kernel
-        rate = smooth_lowpass(frame.yaw_rate, params["turn_filter_hz"], unit.fs)
+        rate = smooth_lowpass(frame_yaw, params["turn_filter_hz"], unit.fs)
         starts, stops = _spans(rate, time, *spans)
         if not starts.shape[0]:
             return []
@@ -213,11 +221,12 @@ register(
     label="Turns (trunk heading)",
     family="turns",
     segments=("trunk",),
-    requires=("acc", "gyr"),
+    requires=("gyr",),
     params=PARAMS,
     outputs=("turns",),
     help="Turns where the trunk's rotation rate about the vertical stays high, with their "
-    "duration and integrated angle.",
+    "duration and integrated angle (the vertical from the accelerometer, or without it the "
+    "axis the gyroscope turns about).",
     references=(
         "El-Gohary M et al. (2014) Sensors 14:356-369",
         "Pham MH et al. (2017) Front Neurol 8:135",
