@@ -173,8 +173,8 @@ TURN_BLIND = (
 
 #: Said when no event detector can run because checks left out the sensors they need.
 NOTHING_LEFT = (
-    "no stride, step or walking bout can be found: the sensors the event detectors need were "
-    "left out of every unit (see the notes above); nothing is measured"
+    "nothing is measured: the checks left out, on every unit, the sensors needed to find steps "
+    "(see the notes above), so no stride, step, turn or walking bout could be looked for"
 )
 
 

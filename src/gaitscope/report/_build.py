@@ -258,7 +258,8 @@ def _one(
     summary = _summary(gait, chooser)
     curves = _curves(gait, chooser)  # before the normative section lists what applied
     has_gait = len(gait.strides) > 0
-    has_steps = not has_gait and "n_steps" in set(gait.overall["name"]) and len(gait.bouts) > 0
+    assessed = set(gait.overall["name"])  # (a value nobody could measure is not listed)
+    has_steps = not has_gait and "n_steps" in assessed and len(gait.bouts) > 0
     model = ReportModel(
         header=_header(processed, patient, shift, created),
         summary=summary,
@@ -289,6 +290,9 @@ def _one(
         methods=_methods(gait, processed, command),
         has_gait=has_gait,
         has_steps=has_steps,
+        turns_assessed="n_turns" in assessed or len(gait.turns) > 0,
+        bouts_assessed="n_bouts" in assessed,
+        strides_assessed=has_gait or has_steps or "n_strides" in assessed,
     )
     return model, chooser
 

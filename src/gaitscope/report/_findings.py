@@ -57,6 +57,10 @@ def findings(
     unknown, what was and was not measured)."""
     if has_steps:
         return [_steps_sentence(overall), *_freezing(gait)]
+    if not has_gait and "n_strides" not in {o.name for o in overall}:  # nothing assessable
+        return ["No gait could be assessed in this recording: the data checks left out the "
+                "sensors needed to find steps on every unit (the data quality section says "
+                "why); nothing is measured."]  # fmt: skip
     if not has_gait:
         reasons = "; ".join(gait.warnings) or "no strides were detected"
         return [f"No walking was found in this recording ({reasons}); no gait parameters."]

@@ -334,6 +334,19 @@ class ReportModel(_Model):
         "were found (a trunk unit without a gyroscope: cadence and walking time, no stride "
         "parameters).",
     )
+    turns_assessed: bool = Field(
+        default=True,
+        description="Whether a turn detector suited a unit (else no turn count: 'not assessed').",
+    )
+    bouts_assessed: bool = Field(
+        default=True,
+        description="Whether walking bouts were looked for (a bout detector ran on events).",
+    )
+    strides_assessed: bool = Field(
+        default=True,
+        description="Whether strides could be looked for (else the checks left out every sensor "
+        "the event detectors need: 'not measured', not '0 strides').",
+    )
 
     def row(self, parameter: str) -> SummaryRow:
         """The summary row of one parameter."""

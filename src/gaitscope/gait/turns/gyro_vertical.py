@@ -10,11 +10,11 @@ the gyroscope projected on it (°/s, positive clockwise seen from above, as
 :mod:`gaitscope.gait._trunk_frame` gives it). One axis for the whole recording: the sensor is
 taken as fixed on the back. Without such samples there is no turn to see, and body Z is used.
 
-On the 7 UNISS-UNIGE lower backs (mounted 4-26° from the vertical) this axis lies 3-9°
-from the accelerometer's vertical and finds the same 29 turns, their angles within 5.4 % (the
-mean per recording within 2.0 %) and their durations within 0.45 s of those made with the
-accelerometer's vertical; body Z alone is off by 9 % on the most tilted mounting (mean per
-recording). Nothing here was fitted to them (VALIDATION.md, "Trunk turns without the
+On the 7 UNISS-UNIGE lower backs, read with the lower back's accelerometer flagged
+``wrong_unit``, this axis lies 3.0-8.5° from the accelerometer's mean vertical and finds the
+same 29 turns as the accelerometer's vertical, their angles within 5.4 % (median 0.2 %),
+their starts within 0.02 s and durations within 0.45 s. Nothing here was fitted to them
+(``benchmarks/gait_trunk_turns_gyro.py``; VALIDATION.md, "Trunk turns without the
 accelerometer").
 """
 

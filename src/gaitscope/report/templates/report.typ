@@ -147,12 +147,12 @@
 #if v.turns.len() > 0 {
   simple(([Turn], [Start \[s\]], [Duration \[s\]], [Angle \[deg\]], [Direction], [Unit]),
     v.turns, columns: 6)
-} else if v.has_steps [Turns were not assessed (they need a gyroscope).] else [No turns found.]
+} else if v.has_steps [Turns were not assessed (they need a gyroscope).] else if not v.turns_assessed [Turns were not assessed (no unit here shows them).] else [No turns found.]
 #if v.bouts.len() > 0 {
   simple(([Bout], [Start \[s\]], [Duration \[s\]], [Strides], [Steps], [Left/right],
     [Turning], [Cadence \[steps/min\]], [Gait speed \[m/s\]], [Distance \[m\]]), v.bouts,
     columns: 10)
-} else [No walking bouts found.]
+} else if not v.bouts_assessed [Walking bouts were not assessed.] else [No walking bouts found.]
 #if v.episodes.len() > 0 [
   == Episodes
   #simple(([Kind], [Start \[s\]], [Duration \[s\]], [Unit]), v.episodes, columns: 4)
@@ -169,7 +169,7 @@
 == Strides not measured
 #if v.quality.excluded.len() > 0 {
   simple(([Reason], [Strides]), v.quality.excluded, columns: (1fr, auto))
-} else if v.quality.n_strides == 0 [No strides were detected.] else [All #v.quality.n_strides strides were measured.]
+} else if not v.strides_assessed [Strides were not measured (the sensors needed to find them were left out, see above).] else if v.quality.n_strides == 0 [No strides were detected.] else [All #v.quality.n_strides strides were measured.]
 #if v.quality.n_turning > 0 [#muted[#v.quality.n_turning turning strides are measured but left out of the statistics.]]
 #plotgrid(plots.quality)
 
