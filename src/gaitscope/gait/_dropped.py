@@ -45,6 +45,16 @@ def dropped_note(unit: GaitUnit, sensor: str, why: str, plan: GaitPlan) -> str:
     if lost:
         listed = lost[0] if len(lost) == 1 else f"{', '.join(lost[:-1])} or {lost[-1]}"
         note += f": no {listed} from this unit"
+    if sensor == "acc":  # a detector that takes it optionally (the shank's heel-strike impact)
+        # runs on, its contacts from the gyroscope alone (UNISS S001's right shank: stride
+        # times 17 ms off the walkway, 5 ms with it; the gyroscope's optional use, the trunk
+        # steps' sides, is said by the step notes)
+        helped = [
+            _plain(info.label) for info, _ in plan.events.get(unit.segment, ())
+            if sensor in info.optional and all(unit.has(s) for s in info.requires)
+        ]  # fmt: skip
+        if helped:
+            note += f"; its {' and '.join(helped)} run without it: its contacts are less precise"
     turns_here = any(info.applies_to(unit.segment) for info, _ in plan.turns)
     if sensor == "acc" and unit.side not in ("left", "right") and turns_here and unit.has("gyr"):
         note += (

@@ -177,7 +177,11 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             _leg_pitch(ctx, thigh, side, params),
         )
         for unit, pitch in ((shank, s_pitch), (thigh, t_pitch)):
-            if unit is not None and pitch is None:
+            # (a failed or missing orientation is said once, by the unit's own note)
+            said = unit is not None and any(
+                w.startswith(f"{unit.label}: orientation ") for w in unit.warnings
+            )
+            if unit is not None and pitch is None and not said:
                 notes += unless_dropped(
                     unit,
                     f"{unit.label}: no pitch angle (orientation not "
