@@ -97,7 +97,7 @@ def test_a_scaled_gyroscope_on_a_simulated_walk_is_not_used(gain: float) -> None
             and ("is the gyroscope's range right" in w or "is the gyroscope's unit right" in w)
         ]
         assert len(said) == 1, (label, said)
-        assert said[0].endswith("Its gyroscope is not used")
+        assert "Its gyroscope is not used, nor the orientation's angles made with it" in said[0]
     thighs = [w for w in result.warnings if NOT_HELD in w and "Thigh" in w]
     assert len(thighs) == 2
     assert not [w for w in result.warnings if NOT_HELD in w and "Trunk" in w]  # not checked

@@ -255,7 +255,7 @@ def test_trunk_turns_are_the_numpy_statement_s(case: str, monkeypatch: pytest.Mo
     if case == "still":
         rate *= 0.01
     params = {s.name: s.default for s in trunk_turns.PARAMS}
-    unit = SimpleNamespace(fs=fs, time=time, unit="trunk")
+    unit = SimpleNamespace(fs=fs, time=time, unit="trunk", has=lambda *_: True)  # acc and gyr
     frame = SimpleNamespace(yaw_rate=rate)
     monkeypatch.setattr(trunk_turns, "trunk_frame", lambda u: frame)
     got = trunk_turns.detect_turns(unit, params)  # type: ignore[arg-type]
