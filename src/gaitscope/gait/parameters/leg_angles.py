@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 from gaitscope.gait._cycles import unit_cycles
+from gaitscope.gait._dropped import unless_dropped
 from gaitscope.gait._registry import register
 from gaitscope.gait._types import (
     CycleSet,
@@ -234,9 +235,16 @@ def leg_angles(ctx: GaitContext, params: dict[str, Any]) -> ParameterOutput:
             _leg_pitch(ctx, thigh, side, params, shank),
         )
         for unit, pitch in ((shank, s_pitch), (thigh, t_pitch)):
-            if unit is not None and pitch is None:
-                notes.append(f"{unit.label}: no pitch angle (orientation not computed or failed); "
-                             "its angle parameters are not measured")  # fmt: skip
+            # (a failed or missing orientation is said once, by the unit's own note)
+            said = unit is not None and any(
+                w.startswith(f"{unit.label}: orientation ") for w in unit.warnings
+            )
+            if unit is not None and pitch is None and not said:
+                notes += unless_dropped(
+                    unit,
+                    f"{unit.label}: no pitch angle (orientation not "
+                    "computed or failed); its angle parameters are not measured",
+                )
         ic, nxt, fc = st.ic[rows], st.next_ic[rows], st.fc[rows]
         curves: dict[str, tuple[GaitUnit, FloatArray, str]] = {}
         ok = np.ones(rows.shape[0], dtype=bool)  # strides whose knee stays plausible
