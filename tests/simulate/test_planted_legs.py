@@ -106,15 +106,19 @@ def test_planted_shank_end_moves_by_the_stride_length() -> None:
         assert checked >= 6
 
 
-def test_planted_signals_stay_physical() -> None:
-    """No singular spikes: noise-free shank rates and accelerations within the range real
-    shank units show (UNISS-UNIGE elderly: swing peaks 320-420 deg/s, |acc| up to ~10 g)."""
+@pytest.mark.parametrize(("seed", "duration_s"), [(2, 40.0), (1, 120.0)])
+def test_planted_signals_stay_physical(seed: int, duration_s: float) -> None:
+    """No singular spikes: noise-free shank and thigh rates and accelerations within the range
+    real shank units show (UNISS-UNIGE elderly: swing peaks 320-420 deg/s, |acc| up to ~10 g).
+    Seed 1 over 120 s has the turns where a leg plane turning with the heading through a
+    stance (the foot staying put) had the toes' solve reach past the foot at toe off: 26-40 g
+    and 640-880 deg/s at the shanks and thighs."""
     truth = simulate(
-        "gaitwatch", 40, seed=2, leg_model="planted", noise_scale=0.0, impact_g=0.0
+        "gaitwatch", duration_s, seed=seed, leg_model="planted", noise_scale=0.0, impact_g=0.0
     ).truth
-    for side in ("left", "right"):
-        gyr = truth.signals[f"{side}_shank"]["gyr"]
-        acc = truth.signals[f"{side}_shank"]["acc"]
+    for unit in ("left_shank", "right_shank", "left_thigh", "right_thigh"):
+        gyr = truth.signals[unit]["gyr"]
+        acc = truth.signals[unit]["acc"]
         assert np.isfinite(gyr).all() and np.isfinite(acc).all()
         assert np.abs(gyr).max() < 800.0
         assert np.linalg.norm(acc, axis=1).max() < 12.0

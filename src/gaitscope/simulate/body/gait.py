@@ -34,6 +34,7 @@ from typing import Any, TypeVar
 
 import numpy as np
 
+from gaitscope.simulate.body.curves import smoothstep
 from gaitscope.simulate.body.gait_constants import (
     HIP_HALF_WIDTH_M,
     PELVIS_BOB_M,
@@ -41,10 +42,11 @@ from gaitscope.simulate.body.gait_constants import (
     PELVIS_ROTATION_DEG,
     PELVIS_SURGE_M,
     PELVIS_SWAY_M,
+    TOE_OFF,
     side_phase_offset,
     side_sign,
 )
-from gaitscope.simulate.body.jets import FloatArray, Jet
+from gaitscope.simulate.body.jets import FloatArray, Jet, blend
 from gaitscope.simulate.body.rotations import Motion, attach, euler_motion
 from gaitscope.simulate.body.walk_plan import GaitSettings, WalkPlan
 
@@ -68,7 +70,7 @@ class Gait:
     pelvis
         (N, 3) pelvis (mid-hip) point (NED, m).
     pelvis_yaw
-        Pelvis yaw (rad): heading plus pelvic rotation (the legs' yaw: :attr:`leg_yaw`).
+        Pelvis yaw (rad): heading plus pelvic rotation (the hanging legs' yaw: :meth:`leg_yaw`).
     pelvis_motion
         Pelvis orientation (yaw only).
     """
@@ -102,18 +104,40 @@ class Gait:
         """Gait phase (cycles) of one leg."""
         return self.phase + side_phase_offset(side)
 
-    @property
-    def leg_yaw(self) -> Jet:
-        """Yaw (rad) of the legs' sagittal plane: the pelvis yaw for the hanging legs; the
-        walking heading for the planted legs, whose stance foot holds the leg's yaw while the
-        pelvis rotates over the hip (a leg turning with the pelvis would swing its planted
-        lower end sideways round the hip, a forward slide of about 1 cm/s at mid-stance)."""
-        return self.heading if self.settings.leg_model == "planted" else self.pelvis_yaw
+    def leg_yaw(self, side: str) -> Jet:
+        """Yaw (rad) of one leg's sagittal plane: the pelvis yaw for the hanging legs; for the
+        planted legs the heading at the leg's landing, held through its stance (the planted
+        foot holds the leg's yaw while the pelvis rotates over the hip) and turned to the next
+        landing's heading over the swing (:func:`_stance_held_yaw`)."""
+        if self.settings.leg_model != "planted":
+            return self.pelvis_yaw
+        return self.cached(("leg_yaw", side), lambda: _stance_held_yaw(self, side))
 
     def hip(self, side: str) -> Jet:
         """(N, 3) position jet of one hip joint (NED, m)."""
         lever = np.array([0.0, side_sign(side) * HIP_HALF_WIDTH_M, 0.0])
         return self.cached(("hip", side), lambda: attach(self.pelvis, self.pelvis_motion, lever))
+
+
+def _stance_held_yaw(gait: Gait, side: str) -> Jet:
+    """The heading at each leg cycle's landing (:meth:`WalkPlan.landing_points`, the planted
+    foot's yaw without its toe out) from initial contact to toe off, then a ``smoothstep`` of
+    the swing's progress to the next landing's heading (the foot's own swing yaw, C² at both
+    ends); blended with the heading by the gait envelope (standing: the heading).
+
+    On straight walking it equals the heading. In a turn the heading keeps rotating through a
+    stance whose foot stays put: a leg plane turning with it (65° from its foot by toe off at
+    the end of a 180° turn) made the toes' push-off solve reach past the foot (noise-free peaks
+    up to 40 g and 890 °/s at the shanks and thighs, default walker, seeds 1–5 of 120 s; now
+    at most 12.3 g and 486 °/s)."""
+    phase = gait.leg_phase(side)
+    cycle = np.floor(phase.v).astype(np.int64)
+    k0 = int(cycle.min())
+    _, headings = gait.plan.landing_points(side, np.arange(k0, int(cycle.max()) + 2))
+    j = cycle - k0
+    swing = ((phase - cycle) - TOE_OFF) * (1.0 / (1.0 - TOE_OFF))
+    yaw = swing.apply(smoothstep) * (headings[j + 1] - headings[j]) + headings[j]
+    return blend(gait.envelope, yaw, gait.heading)
 
 
 def evaluate_gait(plan: WalkPlan, time: FloatArray) -> Gait:

@@ -52,10 +52,10 @@ def soft_limit(d: Jet, d_max: float) -> Jet:
     return d.compose(f, df, ddf)
 
 
-def leg_plane(gait: Gait, hip: Jet, point: Jet) -> tuple[Jet, Jet]:
-    """Forward and downward components (m) of ``point − hip`` in the frame of the legs' yaw
-    (:attr:`Gait.leg_yaw`)."""
+def leg_plane(gait: Gait, side: str, hip: Jet, point: Jet) -> tuple[Jet, Jet]:
+    """Forward and downward components (m) of ``point − hip`` in the frame of one leg's yaw
+    (:meth:`Gait.leg_yaw`)."""
     rel = point - hip
-    psi = gait.leg_yaw
+    psi = gait.leg_yaw(side)
     fwd = scalar(rel, 0) * psi.cos() + scalar(rel, 1) * psi.sin()
     return fwd, scalar(rel, 2)

@@ -2,8 +2,9 @@
 
 The feet (:mod:`.feet`) are planted on their landing points. This module stands the legs on
 them with a planar (sagittal) two-segment inverse kinematics, hip → knee → ankle, in the
-vertical plane of the walking heading (:attr:`.gait.Gait.leg_yaw`: the planted foot holds
-the leg's yaw while the pelvis rotates over the hip):
+vertical plane of the leg's yaw (:meth:`.gait.Gait.leg_yaw`: the heading at the leg's
+landing, held by the planted foot through the stance while the pelvis rotates over the hip,
+turned to the next landing's heading over the swing):
 
 * **ankle**: the point ``ANKLE_FROM_HEEL_M`` of the foot (the same planted feet the insoles
   and the pressure cells use). In stance it moves only as the foot rolls over its heel, its
@@ -105,9 +106,11 @@ def _hanging_ankle(gait: Gait, side: str, thigh: Jet, knee: Jet) -> Jet:
 
     zero = Jet.constant(np.zeros_like(thigh.v))
     knee_joint = attach(
-        gait.hip(side), euler_motion(gait.leg_yaw, thigh, zero), np.array([0, 0, THIGH_LENGTH_M])
+        gait.hip(side),
+        euler_motion(gait.leg_yaw(side), thigh, zero),
+        np.array([0, 0, THIGH_LENGTH_M]),
     )
-    shank = euler_motion(gait.leg_yaw, thigh - knee, zero)
+    shank = euler_motion(gait.leg_yaw(side), thigh - knee, zero)
     return attach(knee_joint, shank, np.array([0.0, 0.0, SHANK_LENGTH_M]))
 
 
@@ -202,7 +205,7 @@ def planted_leg_angles(gait: Gait, side: str) -> tuple[Jet, Jet]:
     from gaitscope.simulate.body.legs import THIGH_LENGTH_M
 
     l1, l2 = THIGH_LENGTH_M, SHANK_LENGTH_M
-    fwd, down = leg_plane(gait, gait.hip(side), ankle_target(gait, side))
+    fwd, down = leg_plane(gait, side, gait.hip(side), ankle_target(gait, side))
     d_max = float(np.sqrt(l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * np.cos(np.deg2rad(MIN_KNEE_DEG))))
     dist = soft_limit(sqrt(fwd * fwd + down * down), d_max)
     knee = arccos((dist * dist - (l1 * l1 + l2 * l2)) * (1.0 / (2.0 * l1 * l2)))

@@ -13,11 +13,12 @@ root of stride/1.25 m, the knee with its 0.3 power), and with the gait amplitude
 stop, turns).
 
 The leg chain: hip joint (pelvis ± half the hip width) → thigh (length ``THIGH_LENGTH_M``)
-→ knee → shank. The legs' yaw is the pelvis yaw (the heading with planted legs); they have
-no roll. Each heel strike shakes the sensors briefly (:mod:`.impacts`). The chain hangs
-from the prescribed pelvis path, so the shank's lower end is not planted in stance: it
-slides backwards by a few decimetres per second (the feet, modelled on their own in
-:mod:`.feet`, are planted).
+→ knee → shank, with no roll; its yaw is :meth:`.gait.Gait.leg_yaw`. Each heel strike shakes
+the sensors briefly (:mod:`.impacts`). With ``leg_model="planted"`` the angles
+are solved from the planted feet (:mod:`.leg_chain`); with ``"hanging"`` the chain hangs from
+the prescribed pelvis path on the normative curves, so the shank's lower end is not planted
+in stance: it slides backwards by a few decimetres per second (the feet, modelled on their own
+in :mod:`.feet`, are planted).
 """
 
 from __future__ import annotations
@@ -118,7 +119,9 @@ def _lever(base: np.ndarray, side: str) -> np.ndarray:
 def _thigh_motion(gait: Gait, side: str) -> Motion:
     thigh, _ = leg_angles(gait, side)
     zero = Jet.constant(np.zeros_like(thigh.v))
-    return gait.cached(("thigh_motion", side), lambda: euler_motion(gait.leg_yaw, thigh, zero))
+    return gait.cached(
+        ("thigh_motion", side), lambda: euler_motion(gait.leg_yaw(side), thigh, zero)
+    )
 
 
 def thigh_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinematics:
@@ -128,7 +131,7 @@ def thigh_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinema
     motion = _thigh_motion(gait, side)
     lever = with_offset(_lever(THIGH_SENSOR_M, side), impact_offset(gait, side, "thigh", impact_g))
     sensor = attach(gait.hip(side), motion, lever)
-    return from_euler(gait.leg_yaw, thigh, zero, sensor, motion, knee_flexion=knee.v)
+    return from_euler(gait.leg_yaw(side), thigh, zero, sensor, motion, knee_flexion=knee.v)
 
 
 def shank_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinematics:
@@ -140,7 +143,7 @@ def shank_kinematics(gait: Gait, side: str, impact_g: float = 0.0) -> UnitKinema
     knee_joint = attach(
         gait.hip(side), _thigh_motion(gait, side), np.array([0.0, 0.0, THIGH_LENGTH_M])
     )
-    motion = euler_motion(gait.leg_yaw, shank, zero)
+    motion = euler_motion(gait.leg_yaw(side), shank, zero)
     lever = with_offset(_lever(SHANK_SENSOR_M, side), impact_offset(gait, side, "shank", impact_g))
     sensor = attach(knee_joint, motion, lever)
-    return from_euler(gait.leg_yaw, shank, zero, sensor, motion, knee_flexion=knee.v)
+    return from_euler(gait.leg_yaw(side), shank, zero, sensor, motion, knee_flexion=knee.v)

@@ -79,7 +79,7 @@ def solved_toe_pitch(
     r = sqrt(c_fwd * c_fwd + c_up * c_up)
     gamma = atan2(c_up, c_fwd * -1.0)
     hip = gait.hip(side).take(idx)
-    psi = gait.leg_yaw.take(idx)
+    psi = gait.leg_yaw(side).take(idx)
     knee_n = hanging_leg_angles(gait, side)[1].take(idx)
     # The hip–ankle distance at which the knee has its normative flexion (m).
     normative = sqrt(knee_n.cos() * (2.0 * l1 * l2) + (l1 * l1 + l2 * l2))
