@@ -80,8 +80,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--section", choices=list(SECTIONS), action="append")
     parser.add_argument(
-        "--leg-model", choices=("hanging", "planted"), default="hanging",
-        help="the simulator's leg model for --section simulator (default hanging)",
+        "--leg-model", choices=("planted", "hanging"), default="planted",
+        help="the simulator's leg model for --section simulator (default planted)",
     )  # fmt: skip
     args = parser.parse_args()
     SIM_LEG_MODEL["leg_model"] = args.leg_model

@@ -10,7 +10,7 @@ SIM_WALKERS = {"default walker": {}, "Parkinsonian preset": {"preset": "parkinso
 
 
 #: The simulator's leg model for the simulator section (``--leg-model``).
-SIM_LEG_MODEL = {"leg_model": "hanging"}
+SIM_LEG_MODEL = {"leg_model": "planted"}
 
 
 def section_simulator() -> None:

@@ -39,6 +39,20 @@ def walk(walk_file: Path) -> Session:
     return Session(walk_file, processed, analyse(processed))
 
 
+#: The slow simulated walker's prescribed gait speed (m/s) and cadence (steps/min).
+SLOW_SPEED_M_S, SLOW_CADENCE_SPM = 0.6, 90.0
+
+
+@pytest.fixture(scope="session")
+def slow_walk() -> Session:
+    """A 50 s simulated GaitWatch walk at ``SLOW_SPEED_M_S`` (0.8 m strides)."""
+    sim = simulate(
+        "gaitwatch", 50.0, seed=3, speed_m_s=SLOW_SPEED_M_S, cadence_spm=SLOW_CADENCE_SPM
+    )
+    processed = gaitscope.process(sim.recording())
+    return Session(None, processed, analyse(processed))
+
+
 @pytest.fixture(scope="session")
 def standing(walk: Session) -> Session:
     """The first 4 s of the walk: the walker stands (no gait)."""

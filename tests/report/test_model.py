@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from gaitscope.report import PatientInfo, build, parse_normative
-from tests.report.conftest import Session
+from tests.report.conftest import SLOW_SPEED_M_S, Session
 
 
 def _measured(session: Session, column: str, side: str) -> np.ndarray:
@@ -180,14 +180,26 @@ def test_bands_with_an_age_need_the_patients_age(walk: Session) -> None:
     assert model.row("stance_pct").both.flag is None
 
 
-def test_default_bands_flag_the_slow_simulated_walker(walk: Session, patient) -> None:
+def test_default_bands_flag_the_slow_simulated_walker(slow_walk: Session, patient) -> None:
     older = patient.model_copy(update={"birth_date": date(1950, 1, 1)})  # 76: Cesari's 70-79
-    model = build(walk.gait, walk.processed, patient=older)
+    model = build(slow_walk.gait, slow_walk.processed, patient=older)
     speed = model.row("gait_speed")
     assert speed.band is not None and speed.band.low == 1.0 and speed.band.source == "cesari2005"
     mean = speed.both.mean
-    assert mean is not None and mean < 1.0 and speed.both.flag == "low"
+    # the walker was simulated at 0.6 m/s (straight strides; stride length within a few %)
+    assert mean == pytest.approx(SLOW_SPEED_M_S, rel=0.05) and speed.both.flag == "low"
     assert model.findings[0].startswith(f"Gait speed {mean:.2f} m/s (both sides) is below")
+
+
+def test_default_bands_do_not_flag_the_normal_simulated_walker(walk: Session, patient) -> None:
+    """The default simulated walker walks at 1.1 m/s, above Cesari's 1.0 m/s for 70-79 y: no
+    flag (with the hanging legs the shank stride length was 29 % short, 0.79 m/s, "low")."""
+    older = patient.model_copy(update={"birth_date": date(1950, 1, 1)})
+    model = build(walk.gait, walk.processed, patient=older)
+    speed = model.row("gait_speed")
+    assert speed.band is not None and speed.band.source == "cesari2005"
+    assert speed.both.mean == pytest.approx(1.1, rel=0.05) and speed.both.flag is None
+    assert not any(f.startswith("Gait speed") for f in model.findings)
 
 
 @pytest.mark.parametrize("age", [70.0, 79.5, 79.99])

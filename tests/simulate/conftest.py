@@ -17,6 +17,12 @@ def clean_walk() -> Simulation:
 
 
 @pytest.fixture(scope="session")
+def clean_hanging_walk() -> Simulation:
+    """``clean_walk`` with the hanging legs (the normative thigh and knee curves unchanged)."""
+    return simulate("gaitwatch", 60.0, seed=3, leg_model="hanging", **CLEAN)
+
+
+@pytest.fixture(scope="session")
 def noisy_walk() -> Simulation:
     """60 s of GaitWatch walking with the default sensor errors."""
     return simulate("gaitwatch", 60.0, seed=4, mag_spikes_per_min=6.0)

@@ -10,9 +10,9 @@ import pytest
 from gaitscope.constants import MUNICH_FIELD_GAUSS
 from gaitscope.devices import load_device
 from gaitscope.simulate import Simulation
-from gaitscope.simulate.body.gait import evaluate_gait
 from gaitscope.simulate.body.impacts import _wavelet
 from gaitscope.simulate.body.jets import Jet
+from gaitscope.simulate.body.motions import _evaluate as evaluate_walk
 from gaitscope.simulate.body.rotations import specific_force_g
 from gaitscope.simulate.body.units import BodySettings, body_kinematics
 from gaitscope.simulate.body.walk_plan import GaitSettings, plan_walk
@@ -73,7 +73,7 @@ def test_foot_gyro_integrates_to_the_true_orientation_on_a_fine_grid() -> None:
     gait_settings = GaitSettings()
     plan = plan_walk(gait_settings, 2.0, 28.0, (0.0, 30.0), np.random.default_rng(0))
     time = np.arange(0.0, 30.0, 0.001)
-    gait = evaluate_gait(plan, time)
+    gait = evaluate_walk(plan, time)
     device = load_device("ecnsole")
     kin = body_kinematics(device.unit("left_foot"), gait, BodySettings())
     from gaitscope.simulate.body.rotations import quaternion_from_matrix
@@ -125,10 +125,12 @@ def test_magnetometer_sees_the_local_field(clean_walk: Simulation, insole_walk: 
 
 @pytest.mark.parametrize("unit", ["right_shank", "left_thigh", "right_arm", "trunk"])
 def test_walking_acceleration_is_the_trajectory_second_derivative(unit: str) -> None:
-    h = 0.00025  # fine enough for the 15 Hz heel-strike shocks
+    # fine enough for the 15 Hz heel-strike shocks, and for the O(h) error of the finite
+    # differences at the planted legs' C² joins (their jerk jumps)
+    h = 0.000125
     plan = plan_walk(GaitSettings(), 2.0, 38.0, (0.0, 40.0), np.random.default_rng(1))
     time = np.arange(4.0, 16.0, h)  # walking start, straight walking and the first turn
-    gait = evaluate_gait(plan, time)
+    gait = evaluate_walk(plan, time)
     kin = body_kinematics(load_device("gaitwatch").unit(unit), gait, BodySettings(impact_g=2.0))
     p = kin.position
     fd = np.gradient(np.gradient(p.v, h, axis=0), h, axis=0)
@@ -145,7 +147,7 @@ def test_foot_acceleration_is_its_trajectory_second_derivative() -> None:
     h = 0.00025
     plan = plan_walk(GaitSettings(), 2.0, 18.0, (0.0, 20.0), np.random.default_rng(2))
     time = np.arange(1.0, 11.0, h)
-    gait = evaluate_gait(plan, time)
+    gait = evaluate_walk(plan, time)
     kin = body_kinematics(
         load_device("ecnsole").unit("right_foot"), gait, BodySettings(impact_g=2.0)
     )
@@ -171,7 +173,7 @@ def test_heel_strike_shock_derivatives_are_exact() -> None:
 def test_heel_strike_shock_has_the_requested_peak() -> None:
     h = 0.0005
     plan = plan_walk(GaitSettings(), 2.0, 28.0, (0.0, 30.0), np.random.default_rng(3))
-    gait = evaluate_gait(plan, np.arange(0.0, 30.0, h))
+    gait = evaluate_walk(plan, np.arange(0.0, 30.0, h))
     shank = load_device("gaitwatch").unit("left_shank")
     smooth = body_kinematics(shank, gait, BodySettings(impact_g=0.0)).position.d2
     shaken = body_kinematics(shank, gait, BodySettings(impact_g=3.0)).position.d2

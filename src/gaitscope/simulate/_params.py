@@ -84,7 +84,7 @@ SIMULATION_PARAMS: tuple[ParamSpec, ...] = (
         "sensor (thigh 0.35x, foot 1.2x); 0 for perfectly smooth accelerations.",
     ),
     ParamSpec(
-        name="leg_model", label="Leg model", type="choice", default="hanging",
+        name="leg_model", label="Leg model", type="choice", default="planted",
         choices=("hanging", "planted"),
         help="hanging: thighs and shanks follow normative angle curves from the prescribed "
         "pelvis path (the shanks' lower ends slide in stance); planted: the legs are solved "

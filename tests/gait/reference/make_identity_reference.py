@@ -113,8 +113,10 @@ def result_json(result: Any, rec: Any) -> dict[str, Any]:
     }
 
 
-#: The simulated case's walk: ``simulate("gaitwatch", **SIMULATED_WALK)``.
-SIMULATED_WALK: dict[str, Any] = {"duration_s": 40.0, "seed": 3}
+#: The simulated case's walk: ``simulate("gaitwatch", **SIMULATED_WALK)``. Its legs are the
+#: ``hanging`` model, the simulator's default when the reference was made (the case checks
+#: that the analysis did not change, not the simulator; planted legs became the default later).
+SIMULATED_WALK: dict[str, Any] = {"duration_s": 40.0, "seed": 3, "leg_model": "hanging"}
 
 
 def cases(

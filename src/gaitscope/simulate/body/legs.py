@@ -14,7 +14,7 @@ stop, turns).
 
 The leg chain: hip joint (pelvis ± half the hip width) → thigh (length ``THIGH_LENGTH_M``)
 → knee → shank, with no roll; its yaw is :meth:`.gait.Gait.leg_yaw`. Each heel strike shakes
-the sensors briefly (:mod:`.impacts`). With ``leg_model="planted"`` the angles
+the sensors briefly (:mod:`.impacts`). With ``leg_model="planted"`` (the default) the angles
 are solved from the planted feet (:mod:`.leg_chain`); with ``"hanging"`` the chain hangs from
 the prescribed pelvis path on the normative curves, so the shank's lower end is not planted
 in stance: it slides backwards by a few decimetres per second (the feet, modelled on their own

@@ -55,8 +55,9 @@ class GaitSettings:
     freezes, freeze_s
         Number and duration (s) of freezing-of-gait episodes.
     leg_model
-        ``hanging``: the legs hang from the prescribed pelvis path; ``planted``: they stand
-        on the planted feet and the pelvis height follows them (:mod:`.leg_chain`).
+        ``planted`` (the default): the legs stand on the planted feet and the pelvis height
+        follows them (:mod:`.leg_chain`); ``hanging``: they hang from the prescribed pelvis path
+        on the normative angle curves (the shanks' lower ends slide in stance).
     """
 
     cadence_spm: float = 105.0
@@ -70,7 +71,7 @@ class GaitSettings:
     pause_s: float = 4.0
     freezes: int = 0
     freeze_s: float = 3.0
-    leg_model: str = "hanging"
+    leg_model: str = "planted"
 
     @property
     def stride_hz(self) -> float:
