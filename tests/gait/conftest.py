@@ -8,6 +8,7 @@ from gaitscope import process
 from gaitscope.gait import GaitResult
 from gaitscope.pipeline import Result
 from gaitscope.simulate import GroundTruth, simulate
+from tests.gait.simulated import HANGING
 
 
 @pytest.fixture(scope="session")
@@ -21,6 +22,27 @@ def walk() -> tuple[GroundTruth, Result]:
 def parkinson() -> tuple[GroundTruth, Result]:
     """A 100 s Parkinsonian walker (freezes, a standing pause, reduced left arm swing)."""
     sim = simulate("gaitwatch", 100.0, seed=2, preset="parkinson")
+    return sim.truth, process(sim.recording())
+
+
+@pytest.fixture(scope="session")
+def hanging_walk() -> tuple[GroundTruth, Result]:
+    """``walk`` with the hanging legs."""
+    sim = simulate("gaitwatch", 50.0, seed=3, **HANGING)
+    return sim.truth, process(sim.recording())
+
+
+@pytest.fixture(scope="session")
+def hanging_walk_gait(hanging_walk: tuple[GroundTruth, Result]) -> GaitResult:
+    from gaitscope.gait import analyse
+
+    return analyse(hanging_walk[1])
+
+
+@pytest.fixture(scope="session")
+def hanging_parkinson() -> tuple[GroundTruth, Result]:
+    """``parkinson`` with the hanging legs."""
+    sim = simulate("gaitwatch", 100.0, seed=2, preset="parkinson", **HANGING)
     return sim.truth, process(sim.recording())
 
 

@@ -21,6 +21,11 @@ from gaitscope.simulate import GroundTruth, simulate
 
 MATCH_S = 0.15
 
+#: The hanging legs (``leg_model="hanging"``), the simulator's default these tests were written
+#: on: for the tests whose expected behaviour was found on those recordings and has not been
+#: re-examined on the planted legs (each names what the planted recording does instead).
+HANGING = {"leg_model": "hanging"}
+
 
 @dataclass(frozen=True)
 class SimulationScore:

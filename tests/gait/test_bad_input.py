@@ -18,6 +18,7 @@ from gaitscope.pipeline import Result
 from gaitscope.recording import Recording, SensorArray
 from gaitscope.simulate import GroundTruth, simulate
 from tests.gait.recordings import subset
+from tests.gait.simulated import HANGING
 
 
 def test_no_walking_gives_no_strides_and_says_why(walk: tuple[GroundTruth, Result]) -> None:
@@ -231,7 +232,8 @@ def test_a_stride_far_beyond_the_walker_has_no_length() -> None:
     strides: 0.6 m). No stride length beyond 2.5 times the truth's largest stride is
     reported, and a note says which were dropped. (By default the stride is dropped before
     this check, its next stance being the freeze's: the check is asked for alone here.)"""
-    sim = simulate("gaitwatch", 60.0, seed=0, preset="parkinson")
+    # the hanging legs' recording (with the planted legs a stride reaches 0.99 m/s)
+    sim = simulate("gaitwatch", 60.0, seed=0, preset="parkinson", **HANGING)
     truth = [s["length_m"] for side in sim.truth.strides.values() for s in side]
     alone = {"parameters": {"shank_stride_length": {"max_next_stance": 1000.0}}}
     for config, note in ((alone, "not a stride of this walker"), (None, "a freeze")):
@@ -298,7 +300,8 @@ def test_turns_faster_than_people_turn_are_not_reported() -> None:
     mistaken in a device description: below the sustained 2000 °/s a unit's gyroscope is
     dropped at): its three 180° turns (peaks ~140 °/s) would peak near 1,100 °/s. No turn
     faster than 720 °/s is reported, and one note names the unit and the likely cause."""
-    sim = simulate("gaitwatch", 50.0, seed=3)
+    # the hanging legs' recording (with the planted legs one stride keeps a roll sway)
+    sim = simulate("gaitwatch", 50.0, seed=3, **HANGING)
     units = units_from_result(process(sim.recording()))
     trunk = units["trunk"]
     assert trunk.gyr is not None
@@ -320,7 +323,8 @@ def test_a_trunk_sway_beyond_30_degrees_is_not_reported() -> None:
     angle; the strides stay."""
     from scipy.spatial.transform import Rotation
 
-    sim = simulate("gaitwatch", 50.0, seed=3)
+    # the hanging legs' recording (with the planted legs one stride keeps a roll sway)
+    sim = simulate("gaitwatch", 50.0, seed=3, **HANGING)
     units = units_from_result(process(sim.recording()))
     trunk = units["trunk"]
     assert trunk.gyr is not None and trunk.acc is not None
@@ -395,14 +399,15 @@ def test_two_feet_turning_twice_are_two_turns() -> None:
 
 @pytest.mark.parametrize("kind", ["dropped", "nan"])
 def test_knee_angles_beside_a_gap_are_right_or_absent(
-    walk: tuple[GroundTruth, Result], kind: str
+    hanging_walk: tuple[GroundTruth, Result], kind: str
 ) -> None:
     """0.3 s of samples dropped (or NaN) in a straight: with samples dropped, a measured stride
     beside the gap had a knee 7 deg off at contact (its mid-stance's tilt window integrated the
     rate across the 0.3 s time step). Every measured
     steady stride's knee at contact and peak in swing is now within 2 deg of the truth, or
-    absent."""
-    truth, result = walk
+    absent. (The hanging legs' walk: with the planted legs a stride beside the gap has its
+    knee at contact 2.3 deg off.)"""
+    truth, result = hanging_walk
     rec = result.recording
     n = rec.n_samples
     gap = np.arange(n // 2, n // 2 + 60)

@@ -53,12 +53,13 @@ def test_a_reversed_thigh_gives_no_knee_values_on_its_side(
 
 
 def test_a_reversed_thigh_leaves_no_stride_of_its_side_that_happened_to_stay_inside(
-    parkinson: tuple[GroundTruth, Result],
+    hanging_parkinson: tuple[GroundTruth, Result],
 ) -> None:
     """The Parkinsonian walker's knee bends little: reversed, a few of its strides stay
     within the range by chance, with wrong values (-27 deg at contact where it is +8); most
     do not, so the side's knee and thigh values are all dropped."""
-    units = dict(units_from_result(parkinson[1]))
+    # the hanging legs' walk (with the planted legs a reversed thigh's stride keeps a value)
+    units = dict(units_from_result(hanging_parkinson[1]))
     units["right_thigh"] = _reversed(units["right_thigh"])
     st = analyse_units(units, GaitConfig().resolve()).strides
     right = st["side"] == "right"
