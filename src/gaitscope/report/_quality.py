@@ -125,6 +125,12 @@ def _measured_turning(strides: Table) -> int:
     return int(np.sum(turning & ~excluded))
 
 
+def _signal_name(processed: Result, signal_id: str) -> str:
+    """A signal's name ("Pitch-Acc-Right Shank"): the report names units by their labels."""
+    signal = processed.signals.get(signal_id)
+    return signal.name if signal is not None else signal_id
+
+
 def quality(gait: GaitResult, processed: Result | None) -> Quality:
     """The data-quality section of a report."""
     items: list[QualityItem] = []
@@ -142,7 +148,8 @@ def quality(gait: GaitResult, processed: Result | None) -> Quality:
         for message, ids in processed.warning_summary():
             if any(f in message for f in flagged):
                 continue  # a reader's flag restated (a dead channel): its table row says it
-            which = f" ({', '.join(ids[:4])}{' …' if len(ids) > 4 else ''})" if ids else ""
+            names = [_signal_name(processed, i) for i in ids[:4]]
+            which = f" ({', '.join(names)}{' …' if len(ids) > 4 else ''})" if ids else ""
             signal_warnings.append(message + which)
         for unit in processed.units:
             trace = magnetic_trace(processed, unit)
