@@ -64,16 +64,36 @@ def test_a_thigh_over_a_planted_shank_tilts_as_it_is_pitched() -> None:
     x, z = _specific_force(knee + 0.21 * _up(thigh), thigh, 1.0 / FS)
     anchors = np.arange(200, 1800, 100, dtype=np.int64)
 
-    def same_clock(times: np.ndarray) -> np.ndarray:
-        return np.rint(times * FS).astype(np.intp)
-
     cx, cz = corrected_thigh(
-        (np.gradient(thigh, t), x, z, t), (np.gradient(shank, t), s_x, s_z, t), same_clock,
+        np.gradient(thigh, t), x, z, t, np.gradient(shank, t), s_x, s_z, t,
         anchors, 5, 0.27, 0.43, 0.21,
     )  # fmt: skip
     w = anchors[:, None] + np.arange(-5, 6)
     assert np.abs(np.rad2deg(np.arctan2(x[w], -z[w]) - thigh[w])).max() > 2.0
     assert np.abs(np.rad2deg(np.arctan2(cx[w], -cz[w]) - thigh[w])).max() < 0.01
+    outside = np.setdiff1d(np.arange(t.shape[0]), w.ravel())
+    assert np.array_equal(cx[outside], x[outside]) and np.array_equal(cz[outside], z[outside])
+
+
+def test_a_thigh_reads_its_shank_on_the_shank_s_own_clock() -> None:
+    """The shank sampled at 200 Hz from 3 ms after the thigh's 1 kHz start, the two links
+    as above (the knee accelerating at up to 0.6 g, the thigh's tilt as read 20° or more
+    off): read at the shank's nearest samples, the thigh tilts within 1° of its pitch (up
+    to 2 ms apart, the knee's acceleration differs by about 0.01 g: 0.6° at most)."""
+    t = np.arange(0.0, 2.0, 1.0 / FS)
+    shank = _angle(t, -0.1, 0.35, 1.0, 0.3)
+    thigh = _angle(t, 0.1, 0.3, 1.0, 1.1)
+    s_x, s_z = _specific_force(0.27 * _up(shank), shank, 1.0 / FS)
+    x, z = _specific_force(0.43 * _up(shank) + 0.21 * _up(thigh), thigh, 1.0 / FS)
+    own = np.arange(3, t.shape[0], 5)
+    anchors = np.arange(200, 1800, 100, dtype=np.int64)
+    cx, cz = corrected_thigh(
+        np.gradient(thigh, t), x, z, t, np.gradient(shank, t)[own], s_x[own], s_z[own],
+        t[own], anchors, 5, 0.27, 0.43, 0.21,
+    )  # fmt: skip
+    w = anchors[:, None] + np.arange(-5, 6)
+    assert np.abs(np.rad2deg(np.arctan2(x[w], -z[w]) - thigh[w])).max() > 20.0
+    assert np.abs(np.rad2deg(np.arctan2(cx[w], -cz[w]) - thigh[w])).max() < 1.0
 
 
 @pytest.fixture(scope="module")
@@ -109,8 +129,9 @@ def _levels(truth: GroundTruth, result: GaitResult, segment: str) -> np.ndarray:
 def test_simulated_segment_pitch_level(planted: tuple[GroundTruth, object], segment: str) -> None:
     """Planted legs (seeds 1-3 of 60 s, VALIDATION.md "Shank and thigh pitch level"): the
     accelerometer as read put the shank 3.1-3.2° and the thigh 4.1-4.2° above the truth over
-    the cycle; with the rotation removed −0.4° and +0.1° (the shank's remaining −0.4° is its
-    unit's 3 cm forward of the shank's axis, which the correction does not model)."""
+    the cycle; with the rotation removed −0.4° both (about −0.25° of it is the units' 3-4 cm
+    forward of the segment's axis, whose ω²·offset the correction does not model). The
+    accelerometer as read is main's code before the correction."""
     truth, processed = planted
     kept = _levels(truth, gait.analyse(processed, GaitConfig.model_validate(
         {"parameters": {"leg_angles": {"anchor_rotation": "keep"}}})), segment)  # fmt: skip

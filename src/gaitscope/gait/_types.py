@@ -42,17 +42,22 @@ def other_side(side: str) -> str:
 
 
 @njit(cache=True, nogil=True)
-def _nearest(time: FloatArray, t: FloatArray, i: NDArray[np.intp]) -> NDArray[np.intp]:
-    """:meth:`GaitUnit.sample` after its ``np.searchsorted`` (``i``): the index kept between
-    ``i - 1`` and ``i`` (clipped to ``1..N-1``) is the nearer one, the earlier on a tie, the
-    later when the distance is NaN: NumPy's ``np.where(|t - left| <= |right - t|, i - 1, i)``."""
+def nearer_sample(time: FloatArray, t: float, i: int) -> int:
+    """Of the samples ``i - 1`` and ``i`` of ``time`` (``i``: ``np.searchsorted(time, t)``,
+    clipped to ``1..N-1``; ``N ≥ 1``) the one nearer ``t``, the earlier on a tie, the later
+    when the distance is NaN: NumPy's ``np.where(|t - left| <= |right - t|, i - 1, i)``."""
     n = time.shape[0]
-    top = max(n - 1, 1)
+    j = min(max(i, 1), max(n - 1, 1))
+    return j - 1 if abs(t - time[j - 1]) <= abs(time[min(j, n - 1)] - t) else j
+
+
+@njit(cache=True, nogil=True)
+def _nearest(time: FloatArray, t: FloatArray, i: NDArray[np.intp]) -> NDArray[np.intp]:
+    """:meth:`GaitUnit.sample` after its ``np.searchsorted`` (``i``): :func:`nearer_sample`
+    of each time."""
     out = np.empty(t.shape[0], dtype=np.intp)
     for k in range(t.shape[0]):
-        j = min(max(i[k], 1), top)
-        left, right = time[j - 1], time[min(j, n - 1)]
-        out[k] = j - 1 if abs(t[k] - left) <= abs(right - t[k]) else j
+        out[k] = nearer_sample(time, t[k], i[k])
     return out
 
 

@@ -13,110 +13,114 @@ its rate of change α the rate's central difference):
 * **Shank**, rotating about the still ankle, its unit ``d`` (``ankle_distance_m``) up the
   shank: the sensor's acceleration in body axes is ``(−α d, ω² d)``.
 * **Thigh**, rotating about the knee, which rides on the shank rotating about the still
-  ankle: the knee's acceleration ``(−α_s L, ω_s² L)`` in the shank's axes (``L``: the
-  shank's length, ``shank_length_m``) turned into the thigh's by the knee flexion κ (the two
-  units' tilts), plus ``(−α_t d_t, ω_t² d_t)`` for the thigh unit ``d_t`` above the knee
-  (``knee_distance_m``), κ read from the thigh's corrected tilt (:data:`FLEXION_PASSES`).
-  A thigh without a shank unit on its side keeps its accelerometer as
-  it is: about the hip, whose own acceleration is not known, the correction made the
+  ankle: the knee's acceleration is ``(−α_s L, ω_s² L)`` in the shank's axes (``L``: the
+  shank's length, ``shank_length_m``), known in the earth's axes (forward ``k_f``, down
+  ``k_d``) from the shank alone, and the thigh unit ``d_t`` above the knee
+  (``knee_distance_m``) adds ``(−α_t d_t, ω_t² d_t)`` in the thigh's. What the thigh's unit
+  reads less its own rotation, ``v`` (size ``r``, direction ``φ = atan2(v_z, v_x)``), turned
+  into the earth's axes by the thigh's pitch θ, is the knee's acceleration plus gravity's
+  specific force ``λ`` straight up (its size, as the shank's, left to the accelerometer):
+  its forward part ``r cos(θ − φ) = k_f``, so ``θ = φ + acos(k_f / r)`` (the root whose
+  remainder points up) and gravity's share reads ``λ (sin θ, −cos θ)``,
+  ``λ = k_d + √(r² − k_f²)``. Solved exactly: the value the knee flexion's fixed-point
+  passes (the flexion turning the knee's acceleration read from the thigh's corrected tilt)
+  converged on. A thigh without a shank unit on its side keeps its accelerometer as it
+  is: about the hip, whose own acceleration is not known, the correction made the
   simulated Parkinsonian walker's thigh worse.
 
 Only the samples of the anchors' tilt windows are corrected (the anchored pitch reads no
-other accelerometer sample); everything is in g.
+other accelerometer sample); everything is in g. numba kernels: one pass over those samples
+(NumPy's fancy indexing over them cost 10-30 ms a unit on an hour's recording).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import math
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from gaitscope.constants import STANDARD_GRAVITY as GRAVITY
+from gaitscope.gait._types import nearer_sample
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
-#: Passes of the thigh's correction: the knee flexion that turns the knee's acceleration into
-#: the thigh's axes is read from the thigh's tilt, corrected by the previous pass (the first
-#: from the tilt as read); each pass shrinks its error about fivefold even at 14 rad/s², many
-#: times a mid-stance's (tests/gait/test_segment_pitch.py).
-FLEXION_PASSES = 6
 
 
-def window_samples(anchors: IntArray, half: int, n: int) -> IntArray:
-    """Sorted unique samples within ``half`` of any anchor (clipped to ``0 … n − 1``)."""
-    if anchors.shape[0] == 0:
-        return np.zeros(0, dtype=np.int64)
-    idx = (anchors[:, None] + np.arange(-half, half + 1)[None, :]).ravel()
-    return np.unique(np.clip(idx, 0, n - 1)).astype(np.int64)
-
-
-def rate_and_slope(
-    rate: FloatArray, time: FloatArray, idx: IntArray
-) -> tuple[FloatArray, FloatArray]:
-    """(ω rad/s, α rad/s²) at samples ``idx``: the rate, and its central difference (one-sided
-    at the recording's ends). Averaged over a tilt window the differences telescope to the
+@njit(cache=True, nogil=True)
+def _slope(rate: FloatArray, time: FloatArray, i: int) -> float:
+    """The rate's central difference at sample ``i`` (rad/s²; one-sided at the recording's
+    ends, 0 across no time). Averaged over a tilt window the differences telescope to the
     rate's change across it, so the gyroscope's noise is divided by the window's length."""
-    lo = np.clip(idx - 1, 0, rate.shape[0] - 1)
-    hi = np.clip(idx + 1, 0, rate.shape[0] - 1)
+    lo, hi = max(i - 1, 0), min(i + 1, rate.shape[0] - 1)
     span = time[hi] - time[lo]
-    slope = np.divide(rate[hi] - rate[lo], span, out=np.zeros(idx.shape[0]), where=span > 0)
-    return rate[idx], slope
+    return (rate[hi] - rate[lo]) / span if span > 0.0 else 0.0
 
 
-def shank_acceleration(
-    omega: FloatArray, alpha: FloatArray, distance: float
-) -> tuple[FloatArray, FloatArray]:
-    """(X, Z) body-axis acceleration (g) of a point ``distance`` (m) up a shank rotating
-    at ``omega`` (rad/s), ``alpha`` (rad/s²) about its still lower end."""
-    return -alpha * distance / GRAVITY, omega * omega * distance / GRAVITY
+@njit(cache=True, nogil=True)
+def _less_rotation(
+    rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray, i: int,
+    distance: float,
+) -> tuple[float, float]:  # fmt: skip
+    """Sample ``i``'s accelerometer X, Z (g) less the acceleration ``(−α d, ω² d)`` of a
+    point ``d = distance`` (m) up a segment rotating at ``ω`` (rad/s), ``α`` (rad/s²) about
+    its lower end."""
+    d = distance / GRAVITY
+    return acc_x[i] + _slope(rate, time, i) * d, acc_z[i] - rate[i] * rate[i] * d
 
 
+@njit(cache=True, nogil=True)
 def corrected_shank(
     rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray,
     anchors: IntArray, half: int, ankle_distance: float,
 ) -> tuple[FloatArray, FloatArray]:  # fmt: skip
     """Copies of a shank unit's ``acc_x``, ``acc_z`` (g) whose samples within ``half`` of an
-    anchor hold gravity alone (the rotation about the still ankle removed)."""
+    anchor hold gravity alone (the rotation about the still ankle, ``ankle_distance`` m below
+    the unit, removed)."""
     x, z = acc_x.copy(), acc_z.copy()
-    idx = window_samples(anchors, half, rate.shape[0])
-    omega, alpha = rate_and_slope(rate, time, idx)
-    ax, az = shank_acceleration(omega, alpha, ankle_distance)
-    x[idx] -= ax
-    z[idx] -= az
+    n = rate.shape[0]
+    for a in anchors:
+        for i in range(max(a - half, 0), min(a + half, n - 1) + 1):
+            x[i], z[i] = _less_rotation(rate, acc_x, acc_z, time, i, ankle_distance)
     return x, z
 
 
+@njit(cache=True, nogil=True)
 def corrected_thigh(
-    thigh: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
-    shank: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
-    shank_sample: Callable[[FloatArray], NDArray[np.intp]], anchors: IntArray, half: int,
+    rate: FloatArray, acc_x: FloatArray, acc_z: FloatArray, time: FloatArray,
+    s_rate: FloatArray, s_x: FloatArray, s_z: FloatArray, s_time: FloatArray,
+    anchors: IntArray, half: int,
     ankle_distance: float, shank_length: float, knee_distance: float,
 ) -> tuple[FloatArray, FloatArray]:  # fmt: skip
     """Copies of a thigh unit's accelerometer X, Z (g) whose samples within ``half`` of an
     anchor hold gravity alone: the knee's acceleration over the planted shank and the
-    thigh's rotation about the knee removed.
+    thigh's rotation about the knee removed (the module's docstring).
 
-    ``thigh`` and ``shank`` are each (pitch rate rad/s, acc X g, acc Z g, time s); the
-    shank is read at its samples nearest the thigh's (``shank_sample``: times → the shank's
-    nearest samples; the same samples when the two share a clock).
+    ``rate``, ``acc_x``, ``acc_z``, ``time``: the thigh's pitch rate (rad/s), accelerometer
+    (g) and clock (s); ``s_…`` the same of its side's shank, read at its samples nearest the
+    thigh's (:meth:`~gaitscope.gait.GaitUnit.sample`; the same samples when the two share a
+    clock). Distances in m.
     """
-    rate, acc_x, acc_z, time = thigh
-    s_rate, s_x, s_z, s_time = shank
     x, z = acc_x.copy(), acc_z.copy()
-    idx = window_samples(anchors, half, rate.shape[0])
-    j = np.asarray(shank_sample(time[idx]), dtype=np.int64)
-    omega_t, alpha_t = rate_and_slope(rate, time, idx)
-    omega_s, alpha_s = rate_and_slope(s_rate, s_time, j)
-    sx, sz = shank_acceleration(omega_s, alpha_s, ankle_distance)
-    shank_pitch = np.arctan2(s_x[j] - sx, -(s_z[j] - sz))
-    kx, kz = shank_acceleration(omega_s, alpha_s, shank_length)  # the knee, shank axes
-    tx, tz = shank_acceleration(omega_t, alpha_t, knee_distance)
-    gx, gz = acc_x[idx], acc_z[idx]
-    for _ in range(FLEXION_PASSES):  # the knee flexion turns the knee's acceleration
-        flexion = np.arctan2(gx, -gz) - shank_pitch
-        c, s = np.cos(flexion), np.sin(flexion)
-        gx = acc_x[idx] - (kx * c - kz * s + tx)
-        gz = acc_z[idx] - (kx * s + kz * c + tz)
-    x[idx], z[idx] = gx, gz
+    n, n_shank = rate.shape[0], s_time.shape[0]
+    if n_shank == 0:
+        return x, z
+    knee = shank_length / GRAVITY
+    for a in anchors:
+        for i in range(max(a - half, 0), min(a + half, n - 1) + 1):
+            j = nearer_sample(s_time, time[i], np.searchsorted(s_time, time[i]))
+            gx, gz = _less_rotation(s_rate, s_x, s_z, s_time, j, ankle_distance)
+            shank_pitch = math.atan2(gx, -gz)
+            c, s = math.cos(shank_pitch), math.sin(shank_pitch)
+            kx, kz = -_slope(s_rate, s_time, j) * knee, s_rate[j] * s_rate[j] * knee
+            forward, down = kx * c + kz * s, -kx * s + kz * c  # shank X, Z: (c, −s), (s, c)
+            vx, vz = _less_rotation(rate, acc_x, acc_z, time, i, knee_distance)
+            r2 = vx * vx + vz * vz
+            h2 = r2 - forward * forward
+            h = math.sqrt(h2) if h2 > 0.0 else 0.0  # r sin(θ − φ)
+            share = (down + h) / r2 if r2 != 0.0 else 0.0  # λ / r²
+            # r² sin θ = r² sin(φ + (θ − φ)) = v_z k_f + v_x h; r² cos θ = v_x k_f − v_z h
+            x[i] = share * (vz * forward + vx * h)
+            z[i] = -share * (vx * forward - vz * h)
     return x, z

@@ -133,6 +133,10 @@ def _sagittal(unit: GaitUnit | None) -> bool:
     return unit is not None and unit.has("acc", ("x", "z")) and unit.has("gyr", ("y",))
 
 
+def _clock(unit: GaitUnit) -> FloatArray:
+    return np.ascontiguousarray(unit.time, dtype=np.float64)
+
+
 def _gravity(
     unit: GaitUnit, shank: GaitUnit | None, anchors: np.ndarray, half: int,
     params: dict[str, Any],
@@ -147,13 +151,13 @@ def _gravity(
     if shank is None:
         if unit.segment != "shank":
             return rate, acc_x, acc_z
-        x, z = corrected_shank(rate, acc_x, acc_z, unit.time, anchors, half,
+        x, z = corrected_shank(rate, acc_x, acc_z, _clock(unit), anchors, half,
                                params["ankle_distance_m"])  # fmt: skip
         return rate, x, z
+    s_rate, s_x, s_z = sagittal_signals(shank)
     x, z = corrected_thigh(
-        (rate, acc_x, acc_z, unit.time), (*sagittal_signals(shank), shank.time), shank.sample,
-        anchors, half, params["ankle_distance_m"], params["shank_length_m"],
-        params["knee_distance_m"],
+        rate, acc_x, acc_z, _clock(unit), s_rate, s_x, s_z, _clock(shank), anchors, half,
+        params["ankle_distance_m"], params["shank_length_m"], params["knee_distance_m"],
     )  # fmt: skip
     return rate, x, z
 
