@@ -107,12 +107,19 @@ def corrected_thigh(
     if n_shank == 0:
         return x, z
     knee = shank_length / GRAVITY
+    after = 0  # np.searchsorted(s_time, time[i]), walked on along the window
     for a in anchors:
-        for i in range(max(a - half, 0), min(a + half, n - 1) + 1):
-            j = nearer_sample(s_time, time[i], np.searchsorted(s_time, time[i]))
+        lo = max(a - half, 0)
+        after = int(np.searchsorted(s_time, time[lo]))
+        for i in range(lo, min(a + half, n - 1) + 1):
+            if after > 0 and not s_time[after - 1] < time[i]:  # the clock stepped back
+                after = int(np.searchsorted(s_time, time[i]))
+            while after < n_shank and s_time[after] < time[i]:
+                after += 1
+            j = nearer_sample(s_time, time[i], after)
             gx, gz = _less_rotation(s_rate, s_x, s_z, s_time, j, ankle_distance)
-            shank_pitch = math.atan2(gx, -gz)
-            c, s = math.cos(shank_pitch), math.sin(shank_pitch)
+            size = math.sqrt(gx * gx + gz * gz)  # the shank's pitch: (sin, −cos) = (gx, gz)/size
+            c, s = (-gz / size, gx / size) if size > 0.0 else (1.0, 0.0)
             kx, kz = -_slope(s_rate, s_time, j) * knee, s_rate[j] * s_rate[j] * knee
             forward, down = kx * c + kz * s, -kx * s + kz * c  # shank X, Z: (c, −s), (s, c)
             vx, vz = _less_rotation(rate, acc_x, acc_z, time, i, knee_distance)
