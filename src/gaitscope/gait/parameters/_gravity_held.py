@@ -57,39 +57,50 @@ UNCHECKED_SEGMENTS = ("trunk",)
 MIN_GRAVITY_HELD_G = 0.75
 
 
+#: π / 180 as NumPy's ``deg2rad`` multiplies by it.
+_RADIANS = math.pi / 180.0
+
+
 @njit(cache=True, nogil=True)
-def _held(
-    gyr: NDArray[np.float64], acc: NDArray[np.float64], time: NDArray[np.float64],
-    ok: NDArray[np.bool_], starts: NDArray[np.int64], window: int,
-) -> NDArray[np.float64]:  # fmt: skip
-    """(W,) per window of ``window`` samples from each of ``starts``: the norm (g) of the mean
-    of the accelerometer ``acc`` (N, 3) turned into the sensor's frame at the window's first
-    sample by the gyroscope ``gyr`` (N, 3, rad/s; trapezoidal rate, exact rotation per step);
-    NaN where a sample is not ``ok`` or not finite on every axis, or time does not increase."""
-    out = np.full(starts.shape[0], np.nan)
-    ok = ok.copy()  # and every axis of both sensors finite (NumPy's .all(axis=1): 0.1 ms each)
-    for j in range(ok.shape[0]):
-        if ok[j]:
-            for k in range(3):
-                if not (math.isfinite(gyr[j, k]) and math.isfinite(acc[j, k])):
-                    ok[j] = False
-                    break
+def _held_median(
+    gx: NDArray[np.float64], gy: NDArray[np.float64], gz: NDArray[np.float64],
+    ax: NDArray[np.float64], ay: NDArray[np.float64], az: NDArray[np.float64],
+    time: NDArray[np.float64], ok: NDArray[np.bool_], starts: NDArray[np.int64], window: int,
+    fewest: int,
+) -> float:  # fmt: skip
+    """The median (``np.median``'s: the middle value sorted, or the two middle ones' sum
+    halved) over the windows of ``window`` samples from each of ``starts`` of the norm (g)
+    of the mean of the accelerometer (``ax, ay, az``, g) turned into the sensor's frame at
+    the window's first sample by the gyroscope (``gx, gy, gz``, °/s, turned to rad/s as
+    NumPy's ``deg2rad``; trapezoidal rate, exact rotation per step), read in place (no
+    gathered copy); a window with a sample not ``ok`` or not finite on every axis, or whose
+    time does not increase, is left out; NaN with fewer than ``fewest`` windows left."""
+    held = np.empty(starts.shape[0])
+    m = 0
     for w in range(starts.shape[0]):
         a = starts[w]
-        if not ok[a]:
+        usable = True  # checked before the integration (checks inside its loop: 3x slower)
+        for j in range(a, a + window):
+            if not (
+                ok[j] and math.isfinite(gx[j]) and math.isfinite(gy[j])
+                and math.isfinite(gz[j]) and math.isfinite(ax[j]) and math.isfinite(ay[j])
+                and math.isfinite(az[j]) and (j == a or time[j] - time[j - 1] > 0.0)
+            ):  # fmt: skip
+                usable = False
+                break
+        if not usable:
             continue
         qw, qx, qy, qz = 1.0, 0.0, 0.0, 0.0
-        sx, sy, sz = acc[a, 0], acc[a, 1], acc[a, 2]
-        good = True
+        sx, sy, sz = ax[a], ay[a], az[a]
+        rx, ry, rz = gx[a] * _RADIANS, gy[a] * _RADIANS, gz[a] * _RADIANS
         for j in range(a, a + window - 1):
             dt = time[j + 1] - time[j]
-            if not ok[j + 1] or not dt > 0.0:
-                good = False
-                break
-            gx = 0.5 * (gyr[j, 0] + gyr[j + 1, 0])
-            gy = 0.5 * (gyr[j, 1] + gyr[j + 1, 1])
-            gz = 0.5 * (gyr[j, 2] + gyr[j + 1, 2])
-            rate2 = gx * gx + gy * gy + gz * gz
+            nx, ny, nz = gx[j + 1] * _RADIANS, gy[j + 1] * _RADIANS, gz[j + 1] * _RADIANS
+            wx = 0.5 * (rx + nx)
+            wy = 0.5 * (ry + ny)
+            wz = 0.5 * (rz + nz)
+            rx, ry, rz = nx, ny, nz
+            rate2 = wx * wx + wy * wy + wz * wz
             h2 = 0.25 * rate2 * dt * dt  # (half the angle turned)^2
             if h2 > 1e-24:
                 if h2 < 0.25:  # sin(h)/h and cos(h) by their series: off by < 3e-6 there
@@ -99,14 +110,14 @@ def _held(
                     rate = math.sqrt(rate2)
                     s = math.sin(0.5 * rate * dt) / rate
                     c = math.cos(0.5 * rate * dt)
-                dx, dy, dz = gx * s, gy * s, gz * s
+                dx, dy, dz = wx * s, wy * s, wz * s
                 ow = qw * c - qx * dx - qy * dy - qz * dz
                 ox = qw * dx + qx * c + qy * dz - qz * dy
                 oy = qw * dy - qx * dz + qy * c + qz * dx
                 oz = qw * dz + qx * dy - qy * dx + qz * c
                 norm = math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz)
                 qw, qx, qy, qz = ow / norm, ox / norm, oy / norm, oz / norm
-            vx, vy, vz = acc[j + 1, 0], acc[j + 1, 1], acc[j + 1, 2]
+            vx, vy, vz = ax[j + 1], ay[j + 1], az[j + 1]
             tx = 2.0 * (qy * vz - qz * vy)
             ty = 2.0 * (qz * vx - qx * vz)
             tz = 2.0 * (qx * vy - qy * vx)
@@ -114,19 +125,33 @@ def _held(
             sy += vy + qw * ty + (qz * tx - qx * tz)
             sz += vz + qw * tz + (qx * ty - qy * tx)
         total = sx * sx + sy * sy + sz * sz
-        if good and math.isfinite(total):
-            out[w] = math.sqrt(total) / window
-    return out
+        if math.isfinite(total):
+            held[m] = math.sqrt(total) / window
+            m += 1
+    if m < fewest or m == 0:
+        return math.nan
+    held[:m].sort()
+    half = m // 2
+    return float(held[half] if m % 2 else (held[half - 1] + held[half]) / 2.0)
 
 
-def _stacked(unit: GaitUnit, sensor: str, at: NDArray[np.int64]) -> NDArray[np.float64]:
-    """(len(at), 3) the sensor's x, y, z at samples ``at`` (a missing axis reads zero)."""
+def _axes(unit: GaitUnit, sensor: str) -> list[NDArray[np.float64]]:
+    """The sensor's x, y, z as float64 arrays (views where they are; a missing axis reads
+    zero)."""
     given = getattr(unit, sensor) or {}
-    out = np.zeros((at.shape[0], 3))
-    for k, axis in enumerate("xyz"):
-        if axis in given:
-            out[:, k] = np.asarray(given[axis], dtype=np.float64)[at]
-    return out
+    return [
+        np.asarray(given[axis], dtype=np.float64) if axis in given else np.zeros(unit.n_samples)
+        for axis in "xyz"
+    ]
+
+
+def _window_starts(count: int, window: int) -> NDArray[np.int64]:
+    """The first samples of the windows read: all ``count`` of them up to
+    :data:`MAX_WINDOWS`, else that many spread evenly (``linspace`` rounded)."""
+    if count <= MAX_WINDOWS:  # linspace(0, count - 1, count) is 0, 1, ... exactly
+        return np.arange(count, dtype=np.int64) * window
+    pick = np.unique(np.linspace(0, count - 1, MAX_WINDOWS).round().astype(np.int64))
+    return pick * window
 
 
 def gravity_held(unit: GaitUnit) -> float:
@@ -139,19 +164,15 @@ def gravity_held(unit: GaitUnit) -> float:
     count = unit.n_samples // window if window >= 2 else 0
     if count < MIN_WINDOWS:
         return float("nan")
-    pick = np.unique(np.linspace(0, count - 1, min(count, MAX_WINDOWS)).round().astype(np.int64))
-    # only the picked windows' samples, one after the other (an hour's axes are not copied)
-    at = (pick[:, None] * window + np.arange(window)[None, :]).ravel()
-    gyr = np.deg2rad(_stacked(unit, "gyr", at))
-    acc = _stacked(unit, "acc", at)
-    ok = np.asarray(unit.valid, dtype=bool)[at]  # the kernel adds the axes' finiteness
-    time = np.asarray(unit.time, dtype=np.float64)[at]
-    starts = np.arange(pick.shape[0], dtype=np.int64) * window
-    held = _held(gyr, acc, time, ok, starts, window)
-    held = held[np.isfinite(held)]
-    if held.shape[0] < MIN_WINDOWS:
-        return float("nan")
-    return float(np.median(held))
+    gx, gy, gz = _axes(unit, "gyr")
+    ax, ay, az = _axes(unit, "acc")
+    return float(
+        _held_median(
+            gx, gy, gz, ax, ay, az, np.asarray(unit.time, dtype=np.float64),
+            np.asarray(unit.valid, dtype=bool), _window_starts(count, window), window,
+            MIN_WINDOWS,
+        )
+    )  # fmt: skip
 
 
 def gravity_not_held(unit: GaitUnit) -> str | None:
