@@ -43,12 +43,37 @@ def beyond_walker(
     measured finite values, and that median (NaN, and no stride flagged, with fewer than
     :data:`WALKER_MIN_STRIDES` of them); ``factor`` :data:`WALKER_FACTOR` unless given."""
     factor = WALKER_FACTOR if factor is None else factor
-    ok = measured & np.isfinite(values)
-    if int(ok.sum()) < WALKER_MIN_STRIDES:
-        return np.zeros(values.shape[0], dtype=bool), float("nan")
-    median = float(np.median(values[ok]))
-    with np.errstate(invalid="ignore"):
-        return np.isfinite(values) & (values > factor * median), median
+    beyond, median = _beyond(
+        np.ascontiguousarray(values, dtype=np.float64),
+        np.ascontiguousarray(measured, dtype=np.bool_), float(factor), WALKER_MIN_STRIDES,
+    )  # fmt: skip
+    return beyond, float(median)
+
+
+@njit(cache=True, nogil=True)
+def _beyond(
+    values: NDArray[np.float64], measured: NDArray[np.bool_], factor: float, fewest: int
+) -> tuple[NDArray[np.bool_], float]:
+    """:func:`beyond_walker` in one pass: the median of the measured finite values as
+    ``np.median`` takes it (the middle one sorted, or the two middle ones' sum halved; NaN
+    and nothing flagged with fewer than ``fewest``), then the finite values above ``factor``
+    times it (NumPy's median and masks: 0.1 ms a side)."""
+    out = np.zeros(values.shape[0], dtype=np.bool_)
+    kept = np.empty(values.shape[0])
+    m = 0
+    for i in range(values.shape[0]):
+        if measured[i] and math.isfinite(values[i]):
+            kept[m] = values[i]
+            m += 1
+    if m < fewest or m == 0:
+        return out, math.nan
+    kept[:m].sort()
+    half = m // 2
+    median = kept[half] if m % 2 else (kept[half - 1] + kept[half]) / 2.0
+    limit = factor * median
+    for i in range(values.shape[0]):
+        out[i] = math.isfinite(values[i]) and values[i] > limit
+    return out, median
 
 
 def beyond_walker_note(
@@ -102,7 +127,8 @@ def implausible_rate(label: str, gyr: dict[str, NDArray[np.float64]] | None) -> 
     device description? Its gyroscope is not used``."""
     if not gyr:
         return None
-    axes = [np.ascontiguousarray(v, dtype=np.float64) for v in gyr.values()][:3]
+    # the axes as they are (a column of the calibrated (N, 3) array: no contiguous copies)
+    axes = [np.asarray(v, dtype=np.float64) for v in gyr.values()][:3]
     while len(axes) < 3:  # a 1- or 2-axis gyroscope: the missing axes read nothing
         axes.append(axes[0])
     weights = np.array([1.0 if k < len(gyr) else 0.0 for k in range(3)])
