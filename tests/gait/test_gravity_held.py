@@ -59,6 +59,38 @@ def test_a_scaled_gyroscope_keeps_the_mean_of_its_extra_swing(gain: float) -> No
     assert gravity_held(slow) == pytest.approx(expected, abs=2e-3)
 
 
+def _standing_then_swinging(gain: float, standing_s: float, swinging_s: float) -> GaitUnit:
+    """A sensor standing still (gravity only, its gyroscope reading 0) for ``standing_s``,
+    then swinging as :func:`_swinging` (40° every second, ``gain`` times the pitch rate)."""
+    t = np.arange(0.0, standing_s + swinging_s, 1 / FS)
+    moving = t >= standing_s
+    w = 2 * np.pi
+    pitch = np.where(moving, np.deg2rad(40.0) * np.sin(w * (t - standing_s)), 0.0)
+    rate = np.where(moving, np.deg2rad(40.0) * w * np.cos(w * (t - standing_s)), 0.0)
+    acc = {"x": np.sin(pitch), "y": np.zeros_like(t), "z": -np.cos(pitch)}
+    gyr = {"x": np.zeros_like(t), "y": gain * np.rad2deg(rate), "z": np.zeros_like(t)}
+    return GaitUnit("right_shank", "Right Shank", "right", "shank", FS, t, acc=acc, gyr=gyr)
+
+
+def test_standing_windows_do_not_outvote_the_moving_ones() -> None:
+    """28 s standing (7 windows, which keep 1 g whatever the scale: nothing turns), then 12 s
+    swinging with a 4x gyroscope (3 windows): only the swinging windows vote, and they keep
+    |J0(3 * 40 deg)| of gravity (the median over all ten would be 1 g: not caught)."""
+    from scipy.special import j0
+
+    unit = _standing_then_swinging(4.0, 28.0, 12.0)
+    assert gravity_held(unit) == pytest.approx(abs(j0(3 * np.deg2rad(40.0))), abs=2e-3)
+    assert gravity_not_held(unit) is not None
+    assert gravity_held(_standing_then_swinging(1.0, 28.0, 12.0)) == pytest.approx(1.0, abs=1e-6)
+
+
+def test_a_still_recording_is_not_judged() -> None:
+    """Two minutes standing and 8 s of swinging (two windows, under the three a verdict
+    needs): nothing to judge, whatever the gyroscope's scale."""
+    assert np.isnan(gravity_held(_standing_then_swinging(8.0, 120.0, 8.0)))
+    assert gravity_not_held(_standing_then_swinging(8.0, 120.0, 8.0)) is None
+
+
 def test_too_short_or_without_an_accelerometer_is_not_judged() -> None:
     unit = _swinging(8.0)
     short = dataclasses.replace(unit, time=unit.time[:700], valid=None,
@@ -157,4 +189,4 @@ def test_broad_trials_are_not_flagged(data_dir: Path) -> None:
         unit = GaitUnit("imu", "IMU", "center", "trunk", trial.fs, t,
                         acc={a: acc[:, k] for k, a in enumerate("xyz")},
                         gyr={a: gyr[:, k] for k, a in enumerate("xyz")})  # fmt: skip
-        assert gravity_held(unit) > 0.99, trial.name  # they measure 1.001–1.010
+        assert gravity_held(unit) > 0.99, trial.name  # they measure 0.994–1.008

@@ -9,11 +9,13 @@ the sensor's frame at the window's start with it gives such a frame when the gyr
 right. A gyroscope reading k times the true rotation (a wrong full-scale range in the device
 description: 8× is 250 °/s declared for 2000 °/s, and stays under any rate limit) turns the
 samples by k times the segment's tilt swings, and their mean loses part of gravity: on a
-simulated walk 4× keeps 0.32–0.33 g of it on a shank, 0.67 g on a thigh, 0.26 g on a foot. This
+simulated walk 4× keeps 0.32–0.33 g of it on a shank, 0.67 g on a thigh, 0.25 g on a foot. This
 does not depend on how fast the segment rotates, only on whether the rotation the gyroscope
 reports is the one the accelerometer sees.
 
-:func:`gravity_held` is the median over consecutive 4-s windows (at most
+:func:`gravity_held` is the median over consecutive 4-s windows in which the gyroscope turns
+through at least :data:`MIN_TURN_DEG` (a still unit keeps 1 g whatever its gyroscope's scale:
+its windows cannot disprove it, and would outvote those that can; at most
 :data:`MAX_WINDOWS`, spread over the recording) of that mean's norm (g);
 :func:`gravity_not_held` is the note of a unit below :data:`MIN_GRAVITY_HELD_G`.
 
@@ -38,22 +40,31 @@ from gaitscope.gait._types import GaitUnit
 
 #: Window (s) over which the specific force is averaged (consecutive windows).
 WINDOW_S = 4.0
-#: Fewest windows a unit needs for a verdict (a shorter recording is not judged), and the
-#: most it reads (a longer one's windows spread evenly over it: an hour costs as 2 minutes).
+#: Fewest windows (turning :data:`MIN_TURN_DEG`) a unit needs for a verdict (a shorter or a
+#: still recording is not judged), and the most it reads (a longer one's spread evenly over
+#: it first: an hour of walking costs as 2 minutes).
 MIN_WINDOWS = 3
 MAX_WINDOWS = 32
 #: Segments not checked: a trunk tilts by a few degrees while walking and turns about
-#: gravity, which no gyroscope scale changes (4× keeps 0.99 g, 8× 0.88–0.95 g on simulated
-#: walks): the check could not fire on one, and would cost the lower-back pipeline a third.
+#: gravity, which no gyroscope scale changes (4× keeps 0.99 g, 8× 0.88 g on a simulated walk;
+#: a slow Parkinsonian walk's trunk turns too little to be judged): the check could not fire
+#: on one, and would cost the lower-back pipeline a third.
 UNCHECKED_SEGMENTS = ("trunk",)
-#: A unit whose gyroscope keeps less of gravity than this (g, the median over its windows)
+#: Least angle (°, the sum of the rate norms times the steps) the gyroscope turns through in
+#: a window that counts: a standing unit cannot disprove its gyroscope's scale (nothing
+#: turns, whatever the scale: it keeps 1 g) and would outvote the walking windows that can.
+#: A standing unit's gyroscope turns by 1–4° in 4 s (its noise and bias: BROAD's still
+#: parts, ECnsole's standing), a walking leg by 150–250° a stride (UNISS-UNIGE's shanks
+#: 400–790° and gaitmap's feet 480–880° over 4 s; the lower backs 90–240°).
+MIN_TURN_DEG = 90.0
+#: A unit whose gyroscope keeps less than this (g, the median over its turning windows)
 #: disagrees with its accelerometer. Real recordings (VALIDATION.md, "A gyroscope's scale
 #: against gravity"): UNISS-UNIGE's shanks 1.005–1.025 (lower backs 0.9999–1.007), gaitmap's
-#: feet 0.987–0.997, ECnsole's feet (gw02) 1.009–1.017, BROAD's 10 trials 1.001–1.009; the
-#: lowest, the Wagyromag pitch rig's 8 files, 0.842–0.924 (its gyroscope's pitch sign as read
+#: feet 0.987–0.997, ECnsole's feet (gw02) 1.011–1.026, BROAD's 10 trials 0.994–1.008; the
+#: lowest, the Wagyromag pitch rig's 8 files, 0.776–0.888 (its gyroscope's pitch sign as read
 #: disagrees with its accelerometer: reversed, they keep 0.97–1.01 g). Simulated walks'
-#: gyroscopes at 4× keep 0.26–0.67 g on feet, shanks and thighs (a slow Parkinsonian walk's
-#: thighs 0.89 g: not caught; at 8× 0.52–0.54 g).
+#: gyroscopes at 4× keep 0.24–0.67 g on feet, shanks and thighs (a slow Parkinsonian walk's
+#: thighs 0.87 g: not caught; at 8× 0.46–0.48 g).
 MIN_GRAVITY_HELD_G = 0.75
 
 
@@ -66,20 +77,25 @@ def _held_median(
     gx: NDArray[np.float64], gy: NDArray[np.float64], gz: NDArray[np.float64],
     ax: NDArray[np.float64], ay: NDArray[np.float64], az: NDArray[np.float64],
     time: NDArray[np.float64], ok: NDArray[np.bool_], starts: NDArray[np.int64], window: int,
-    fewest: int,
+    fewest: int, most: int, least_turn_deg: float,
 ) -> float:  # fmt: skip
     """The median (``np.median``'s: the middle value sorted, or the two middle ones' sum
-    halved) over the windows of ``window`` samples from each of ``starts`` of the norm (g)
-    of the mean of the accelerometer (``ax, ay, az``, g) turned into the sensor's frame at
-    the window's first sample by the gyroscope (``gx, gy, gz``, °/s, turned to rad/s as
-    NumPy's ``deg2rad``; trapezoidal rate, exact rotation per step), read in place (no
-    gathered copy); a window with a sample not ``ok`` or not finite on every axis, or whose
-    time does not increase, is left out; NaN with fewer than ``fewest`` windows left."""
-    held = np.empty(starts.shape[0])
+    halved) over the windows of ``window`` samples from ``starts`` (in that order, the first
+    ``most`` that count) of the norm (g) of the mean of the accelerometer (``ax, ay, az``, g)
+    turned into the sensor's frame at the window's first sample by the gyroscope (``gx, gy,
+    gz``, °/s, turned to rad/s as NumPy's ``deg2rad``; trapezoidal rate, exact rotation per
+    step), read in place (no gathered copy). A window counts when every sample is ``ok`` and
+    finite on every axis, its time increases and its gyroscope turns through at least
+    ``least_turn_deg`` (°, the sum of its rate norms times the steps): NaN with fewer than
+    ``fewest`` windows counted."""
+    held = np.empty(min(starts.shape[0], most))
     m = 0
     for w in range(starts.shape[0]):
+        if m == most:
+            break
         a = starts[w]
         usable = True  # checked before the integration (checks inside its loop: 3x slower)
+        turned = 0.0
         for j in range(a, a + window):
             if not (
                 ok[j] and math.isfinite(gx[j]) and math.isfinite(gy[j])
@@ -88,7 +104,11 @@ def _held_median(
             ):  # fmt: skip
                 usable = False
                 break
-        if not usable:
+            if j > a:
+                turned += math.sqrt(gx[j] * gx[j] + gy[j] * gy[j] + gz[j] * gz[j]) * (
+                    time[j] - time[j - 1]
+                )
+        if not usable or turned < least_turn_deg:
             continue
         qw, qx, qy, qz = 1.0, 0.0, 0.0, 0.0
         sx, sy, sz = ax[a], ay[a], az[a]
@@ -110,13 +130,19 @@ def _held_median(
                     rate = math.sqrt(rate2)
                     s = math.sin(0.5 * rate * dt) / rate
                     c = math.cos(0.5 * rate * dt)
+                # the step's rotation made unit (to second order: no square root, no
+                # division), so that the orientation, its product, stays unit without being
+                # normalised at every step (that normalisation's latency set the loop's pace)
+                unit = 1.5 - 0.5 * (c * c + rate2 * s * s)
+                c *= unit
+                s *= unit
                 dx, dy, dz = wx * s, wy * s, wz * s
-                ow = qw * c - qx * dx - qy * dy - qz * dz
-                ox = qw * dx + qx * c + qy * dz - qz * dy
-                oy = qw * dy - qx * dz + qy * c + qz * dx
-                oz = qw * dz + qx * dy - qy * dx + qz * c
-                norm = math.sqrt(ow * ow + ox * ox + oy * oy + oz * oz)
-                qw, qx, qy, qz = ow / norm, ox / norm, oy / norm, oz / norm
+                qw, qx, qy, qz = (
+                    qw * c - qx * dx - qy * dy - qz * dz,
+                    qw * dx + qx * c + qy * dz - qz * dy,
+                    qw * dy - qx * dz + qy * c + qz * dx,
+                    qw * dz + qx * dy - qy * dx + qz * c,
+                )  # fmt: skip
             vx, vy, vz = ax[j + 1], ay[j + 1], az[j + 1]
             tx = 2.0 * (qy * vz - qz * vy)
             ty = 2.0 * (qz * vx - qx * vz)
@@ -146,12 +172,16 @@ def _axes(unit: GaitUnit, sensor: str) -> list[NDArray[np.float64]]:
 
 
 def _window_starts(count: int, window: int) -> NDArray[np.int64]:
-    """The first samples of the windows read: all ``count`` of them up to
-    :data:`MAX_WINDOWS`, else that many spread evenly (``linspace`` rounded)."""
+    """The first samples of the ``count`` windows in the order they are read: all of them up
+    to :data:`MAX_WINDOWS`, else that many spread evenly (``linspace`` rounded) first, then
+    the others in time order (read while fewer than :data:`MAX_WINDOWS` of the spread ones
+    turn enough to count)."""
     if count <= MAX_WINDOWS:  # linspace(0, count - 1, count) is 0, 1, ... exactly
         return np.arange(count, dtype=np.int64) * window
     pick = np.unique(np.linspace(0, count - 1, MAX_WINDOWS).round().astype(np.int64))
-    return pick * window
+    rest = np.ones(count, dtype=bool)
+    rest[pick] = False
+    return np.concatenate((pick, np.flatnonzero(rest))).astype(np.int64) * window
 
 
 def gravity_held(unit: GaitUnit) -> float:
@@ -170,7 +200,7 @@ def gravity_held(unit: GaitUnit) -> float:
         _held_median(
             gx, gy, gz, ax, ay, az, np.asarray(unit.time, dtype=np.float64),
             np.asarray(unit.valid, dtype=bool), _window_starts(count, window), window,
-            MIN_WINDOWS,
+            MIN_WINDOWS, MAX_WINDOWS, MIN_TURN_DEG,
         )
     )  # fmt: skip
 
