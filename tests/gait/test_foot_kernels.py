@@ -223,3 +223,22 @@ def test_gaps_in_the_accelerometer_are_bridged_as_fill_gaps_bridges_them() -> No
     acc[40:45, 2] = np.nan
     got = foot_acc(_foot_unit(rng.normal(0, 100, (300, 3)), acc))
     np.testing.assert_array_equal(got, np.column_stack([fill_gaps(acc[:, i]) for i in range(3)]))
+
+
+@pytest.mark.parametrize(("rate_dps", "fs"), [(90.0, 200.0), (700.0, 204.8), (3000.0, 100.0)])
+def test_a_turn_about_gravity_integrates_to_its_angle(rate_dps: float, fs: float) -> None:
+    """A foot standing level (1 g along body z, down) turning about z at a constant rate for
+    0.8 s: its heading turns by rate x time (positive clockwise seen from above), whether the
+    step's sine and cosine are taken by their series (a half-step angle under 0.1 rad: 90 and
+    700 deg/s) or by ``sin``/``cos`` (3000 deg/s at 100 Hz: 0.26 rad), and it does not move."""
+    n = round(0.8 * fs) + 1
+    t = np.arange(n) / fs
+    gyr = np.zeros((n, 3))
+    gyr[:, 2] = np.deg2rad(rate_dps)
+    acc = np.tile([0.0, 0.0, -1.0], (n, 1))
+    row = foot_strides(gyr, acc, t, 4.0, np.array([0]), np.array([n - 1]), 2, NONE, NONE,
+                       np.zeros((0, 6)))[0]  # fmt: skip
+    turned = np.deg2rad(rate_dps) * t[-1]
+    expected = math.atan2(math.sin(turned), math.cos(turned))  # wrapped to (-pi, pi]
+    assert row[4] == pytest.approx(expected, abs=1e-12)
+    np.testing.assert_allclose(row[:4], 0.0, atol=1e-12)
