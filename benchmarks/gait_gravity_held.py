@@ -21,7 +21,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tests.gait.datasets import UNISS_DEVICE_FILE, UNISS_SUBJECTS, data_root, uniss_dir
+from tests.gait.datasets import (
+    UNISS_DEVICE_FILE,
+    UNISS_SUBJECTS,
+    broad_unit,
+    data_root,
+    uniss_dir,
+)
 from tests.gait.foot_datasets import DEVICES, gaitmap_dir
 
 import gaitscope
@@ -66,12 +72,7 @@ def main() -> None:
     from gaitscope.validation import load_broad
 
     for trial in load_broad(root):
-        t = np.arange(trial.n_samples) / trial.fs
-        gyr, acc = np.rad2deg(np.asarray(trial.gyr)), np.asarray(trial.acc) / 9.80665
-        unit = GaitUnit("imu", "IMU", "center", "trunk", trial.fs, t,
-                        acc={a: acc[:, k] for k, a in enumerate("xyz")},
-                        gyr={a: gyr[:, k] for k, a in enumerate("xyz")})  # fmt: skip
-        rows.append((f"BROAD {trial.name}", {"imu": gravity_held(unit)}))
+        rows.append((f"BROAD {trial.name}", {"imu": gravity_held(broad_unit(trial))}))
     for name, held in rows:
         for unit, value in held.items():
             print(f"| {name} | {unit} | {value:.4f} |")

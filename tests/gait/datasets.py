@@ -10,13 +10,19 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 import gaitscope
 from gaitscope.calibration import calibrate_recording
+from gaitscope.constants import STANDARD_GRAVITY
+from gaitscope.gait import GaitUnit
 from gaitscope.recording import Recording
+
+if TYPE_CHECKING:
+    from gaitscope.validation import BroadTrial
 
 ROOT = Path(__file__).resolve().parents[2]
 UNISS_ELDERLY = ("S001", "S002", "S003", "S004")
@@ -46,6 +52,16 @@ UNISS_DEVICE_FILE = ROOT / "benchmarks" / "devices" / "uniss-unige-opal.yaml"
 def uniss_recording(subject: str) -> Recording:
     """``<subject>-dataMIMU.mat`` read through :data:`UNISS_DEVICE_FILE`."""
     return gaitscope.read(uniss_dir() / f"{subject}-dataMIMU.mat", UNISS_DEVICE_FILE)
+
+
+def broad_unit(trial: BroadTrial) -> GaitUnit:
+    """A BROAD trial's IMU as a gait unit ``imu`` at the centre of the trunk: its gyroscope
+    in deg/s and its accelerometer in g (BROAD's rad/s and m/s²), the trial's axes kept."""
+    t = np.arange(trial.n_samples) / trial.fs
+    gyr, acc = np.rad2deg(np.asarray(trial.gyr)), np.asarray(trial.acc) / STANDARD_GRAVITY
+    return GaitUnit("imu", "IMU", "center", "trunk", trial.fs, t,
+                    acc={a: acc[:, k] for k, a in enumerate("xyz")},
+                    gyr={a: gyr[:, k] for k, a in enumerate("xyz")})  # fmt: skip
 
 
 def body_signal(rec: Recording, unit: str, sensor: str) -> NDArray[np.float64]:

@@ -149,12 +149,8 @@ def test_gaitmap_and_ecnsole_feet_and_the_wagyromag_rig_are_not_flagged(data_dir
 
 def test_broad_trials_are_not_flagged(data_dir: Path) -> None:
     from gaitscope.validation import load_broad
+    from tests.gait.datasets import broad_unit
 
     require(data_dir / "broad" / "data_mat")
     for trial in load_broad(data_dir):
-        t = np.arange(trial.n_samples) / trial.fs
-        gyr, acc = np.rad2deg(np.asarray(trial.gyr)), np.asarray(trial.acc) / 9.80665
-        unit = GaitUnit("imu", "IMU", "center", "trunk", trial.fs, t,
-                        acc={a: acc[:, k] for k, a in enumerate("xyz")},
-                        gyr={a: gyr[:, k] for k, a in enumerate("xyz")})  # fmt: skip
-        assert gravity_held(unit) > 0.99, trial.name  # they measure 1.001–1.010
+        assert gravity_held(broad_unit(trial)) > 0.99, trial.name  # they measure 1.001–1.010
