@@ -10,11 +10,18 @@ from pathlib import Path
 
 import pypdf
 import pytest
-from playwright.sync_api import Page, expect
+from playwright.sync_api import Locator, Page, expect
 
 from tests.conftest import require
 from tests.e2e.conftest import SIM_NAME, load_over_api
-from tests.e2e.flows import check_signal, download, gait_screen, menu, to_results
+from tests.e2e.flows import (
+    check_signal,
+    download,
+    gait_screen,
+    menu,
+    to_results,
+    to_signal_lists,
+)
 from tests.e2e.test_gait_screen import gw02_feet_to_results
 
 pytestmark = pytest.mark.browser
@@ -29,10 +36,23 @@ def _app_cadence(page: Page) -> float:
     return float(row.locator("td").nth(6).inner_text().split(" ± ")[0])
 
 
+def _simulated_walk_to_results(page: Page, sim_folder: Path) -> None:
+    """The simulated GaitWatch walk's shanks processed (their Kalman pitch) up to the Gait
+    screen."""
+    to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
+    check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
+    to_results(page, ["Pitch-KF-Right Shank"])
+
+
+def _open_report_dialog(page: Page) -> Locator:
+    """File → Create report…: the dialog."""
+    menu(page, "File", "Create report…")
+    return page.get_by_role("dialog", name="Create report")
+
+
 def _create_report(page: Page, patient_id: str, condition: str, shot: str) -> tuple[Path, Path]:
     """Fill the dialog, preview, download the PDF and the HTML; return both files."""
-    menu(page, "File", "Create report…")
-    dialog = page.get_by_role("dialog", name="Create report")
+    dialog = _open_report_dialog(page)
     normative = dialog.get_by_label("Normative set")
     expect(normative).to_contain_text("Healthy adults")
     expect(dialog.get_by_label("Compare with")).to_have_value("")
@@ -93,11 +113,7 @@ def _processed_over_api(server) -> dict:
 
 
 def test_create_report_for_a_simulated_walk(page: Page, sim_folder, server) -> None:
-    from tests.e2e.flows import to_signal_lists
-
-    to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
-    check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
-    to_results(page, ["Pitch-KF-Right Shank"])
+    _simulated_walk_to_results(page, sim_folder)
     cadence = _app_cadence(page)
     assert 80 < cadence < 140, cadence
     pdf, html = _create_report(page, "P-017", "OFF medication", "gaitwatch")
@@ -105,8 +121,7 @@ def test_create_report_for_a_simulated_walk(page: Page, sim_folder, server) -> N
 
     # a second processed session is offered and put beside the first
     other = _processed_over_api(server)
-    menu(page, "File", "Create report…")
-    dialog = page.get_by_role("dialog", name="Create report")
+    dialog = _open_report_dialog(page)
     choice = dialog.get_by_label("Compare with")
     expect(choice.locator("option")).to_have_count(2)
     choice.select_option(other["id"])
@@ -149,14 +164,9 @@ OWN_NORMS = BAD_NORMS.replace("sd: -5", "sd: 5")
 
 
 def test_create_report_with_your_own_normative_file(page: Page, sim_folder, tmp_path) -> None:
-    from tests.e2e.flows import to_signal_lists
-
     page.set_viewport_size({"width": 1366, "height": 768})  # a common clinic laptop
-    to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
-    check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
-    to_results(page, ["Pitch-KF-Right Shank"])
-    menu(page, "File", "Create report…")
-    dialog = page.get_by_role("dialog", name="Create report")
+    _simulated_walk_to_results(page, sim_folder)
+    dialog = _open_report_dialog(page)
     expect(dialog.get_by_label("Normative set")).to_contain_text("UNISS-UNIGE elderly walkers")
     bad, own = tmp_path / "ours-bad.yaml", tmp_path / "ours.yaml"
     bad.write_text(BAD_NORMS)
@@ -194,13 +204,8 @@ def test_create_report_patient_fields_age_and_refusal(page: Page, sim_folder) ->
     """Every patient field of the library is offered; without an age the dialog says the
     age-stratified bands will not be applied; a birth date after the session is refused beside
     the field (the dialog keeps what was typed); with the age the age band is used."""
-    from tests.e2e.flows import to_signal_lists
-
-    to_signal_lists(page, sim_folder.name, SIM_NAME, ["Right Shank", "Left Shank"])
-    check_signal(page, "Orientation", re.compile(r"^Pitch-KF-Right Shank"))
-    to_results(page, ["Pitch-KF-Right Shank"])
-    menu(page, "File", "Create report…")
-    dialog = page.get_by_role("dialog", name="Create report")
+    _simulated_walk_to_results(page, sim_folder)
+    dialog = _open_report_dialog(page)
     expect(dialog.get_by_label("Normative set")).to_contain_text("Healthy adults")
     for label in ("Birth date", "Age (years)", "Session date", "Clinician"):
         expect(dialog.get_by_label(label, exact=True)).to_be_visible()
