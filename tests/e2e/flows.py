@@ -103,8 +103,13 @@ def wait_painted(page: Page, figure: str, n_cells: int) -> None:
     page.wait_for_function(script, arg=n_cells)
 
 
+#: Milliseconds a download may take to start: a PDF report is rendered first (the real
+#: ECnsole insoles' took over Playwright's default 20 s at load ~16, 2026-12-25).
+DOWNLOAD_TIMEOUT_MS = 60_000
+
+
 def download(page: Page, action) -> Path:
-    with page.expect_download() as info:
+    with page.expect_download(timeout=DOWNLOAD_TIMEOUT_MS) as info:
         action()
     d = info.value
     path = Path(d.path())
