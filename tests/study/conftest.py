@@ -13,6 +13,18 @@ from gaitscope.simulate import write_demo_study
 
 N_RECORDINGS = 20
 N_CORRUPT = 2
+#: Seconds a study test may take, its fixtures' setup and teardown included (a cluster
+#: started or closed): a hang in Dask fails that test with every thread's stack
+#: (pytest-timeout) instead of stalling the suite. The slowest took 307 s at load ~25
+#: (2026-12-25: 16 ten-minute recordings), most under 60 s.
+STUDY_TEST_TIMEOUT_S = 600
+HERE = Path(__file__).parent
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    for item in items:
+        if item.path.is_relative_to(HERE):
+            item.add_marker(pytest.mark.timeout(STUDY_TEST_TIMEOUT_S))
 
 
 @pytest.fixture(scope="session")
@@ -31,14 +43,30 @@ def demo_study(demo_template: Path, tmp_path: Path) -> Path:
     return folder / "study.yaml"
 
 
+def worker_restarts_awaited() -> Any:
+    """Dask's setting under which a local cluster waits for a worker its nanny restarts as
+    long as a study's own cluster does (:data:`gaitscope.study._run.LOCAL_CLUSTER_CONFIG`):
+    with Dask's 15 s, a restart slower than that under load left the shared cluster without
+    that worker for every later test."""
+    import dask
+    import distributed  # noqa: F401 - its defaults loaded first, kept when the setting ends
+
+    from gaitscope.study._run import LOCAL_CLUSTER_CONFIG
+
+    key = "distributed.deploy.lost-worker-timeout"
+    return dask.config.set({key: LOCAL_CLUSTER_CONFIG[key]})
+
+
 @pytest.fixture(scope="session")
 def cluster() -> Iterator[Any]:
     """A real LocalCluster: 2 single-threaded worker processes."""
     from distributed import LocalCluster
 
-    with LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=40
-    ) as c:
+    with (
+        worker_restarts_awaited(),
+        LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
+                     silence_logs=40) as c,
+    ):  # fmt: skip
         yield c
 
 

@@ -27,6 +27,7 @@ from gaitscope.study._store import Store
 from gaitscope.study._summary import SUMMARY_STATS, front_values, summary_record
 from gaitscope.study._task import analyse_safely
 from gaitscope.study._warm import warm_workers
+from tests.study.conftest import worker_restarts_awaited
 
 
 def _stale_temporary(folder: Path, name: str) -> Path:
@@ -195,6 +196,7 @@ def own_client() -> Iterator[Any]:
     from distributed import Client, LocalCluster
 
     with (
+        worker_restarts_awaited(),
         LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
                      dashboard_address=":0", silence_logs=40) as cluster,
         Client(cluster, set_as_default=False) as client,

@@ -27,6 +27,12 @@ from typing import Any
 from gaitscope.study._file import StudyError
 from gaitscope.study._plan import StudyPlan, Task, meta_name, plan_study, status_of
 from gaitscope.study._results import Lost, write_results
+from gaitscope.study._scheduler import (
+    ANSWER_TIMEOUT_S,
+    SchedulerWatch,
+    scheduler_address,
+    worker_threads,
+)
 from gaitscope.study._store import Store
 from gaitscope.study._task import run_recordings
 from gaitscope.study._warm import warm_workers
@@ -37,6 +43,9 @@ LEGACY_SUMMARIES = "summaries"
 
 #: Seconds to wait for a scheduler given by address before saying it is unreachable.
 CONNECT_TIMEOUT_S = 5.0
+#: Seconds a local cluster may take to close (its worker processes ending) before the run
+#: says so.
+LOCAL_CLUSTER_TIMEOUT_S = 120.0
 
 
 @dataclass
@@ -89,8 +98,13 @@ class RunReport:
 #: queued): Dask counts a worker's death against every task it holds, so a task queued behind
 #: one that kills its worker would be given up with it (``allowed-failures``) without ever
 #: having run; the next task then waits for the scheduler's reply once per task (a batch of
-#: up to 16 recordings).
+#: up to 16 recordings). A worker whose process died (a recording killed it) and that its
+#: nanny restarts has 120 s to be back (``lost-worker-timeout``; Dask's 15 s), past which the
+#: cluster closes the nanny for good: at load ~25 (2026-12-25) restarts took longer, a
+#: 1-worker cluster was left with no worker and its run waited for one (forever, before
+#: :class:`~gaitscope.study._scheduler.SchedulerWatch`; then it stopped after 120 s).
 LOCAL_CLUSTER_CONFIG: dict[str, Any] = {
+    "distributed.deploy.lost-worker-timeout": "120s",
     "distributed.admin.tick.interval": "1s",
     "distributed.scheduler.work-stealing": False,
     "distributed.admin.system-monitor.interval": "5s",
@@ -171,7 +185,8 @@ def open_client(workers: int | None = None, scheduler: str | None = None) -> Ite
     Raises
     ------
     StudyError
-        When the scheduler cannot be reached within :data:`CONNECT_TIMEOUT_S`.
+        When the scheduler cannot be reached within :data:`CONNECT_TIMEOUT_S`, or the local
+        cluster does not close within :data:`LOCAL_CLUSTER_TIMEOUT_S`.
     """
     import dask
     from distributed import Client, LocalCluster
@@ -193,18 +208,37 @@ def open_client(workers: int | None = None, scheduler: str | None = None) -> Ite
     n = workers or default_workers()
     if n < 1:
         raise StudyError(f"--workers must be at least 1; got {n}")
-    with (
-        dask.config.set(LOCAL_CLUSTER_CONFIG),
-        LocalCluster(
+    with dask.config.set(LOCAL_CLUSTER_CONFIG), contextlib.ExitStack() as stack:
+        cluster = LocalCluster(
             n_workers=n,
             threads_per_worker=1,
             processes=True,
             dashboard_address=":0",
             silence_logs=40,  # logging.ERROR: a worker's death is reported by the study
-        ) as cluster,
-        Client(cluster, set_as_default=False) as client,
-    ):
+        )
+        stack.enter_context(_closed_in_time(cluster))
+        client = stack.enter_context(Client(cluster, set_as_default=False))
         yield client
+
+
+@contextlib.contextmanager
+def _closed_in_time(cluster: Any) -> Iterator[None]:
+    """Close a local cluster on leaving, within :data:`LOCAL_CLUSTER_TIMEOUT_S` (Dask's own
+    close waits without a limit for its worker processes to end): a StudyError when it does
+    not, unless the block is already raising."""
+    try:
+        yield
+    except BaseException:
+        with contextlib.suppress(TimeoutError):
+            cluster.close(timeout=LOCAL_CLUSTER_TIMEOUT_S)
+        raise
+    try:
+        cluster.close(timeout=LOCAL_CLUSTER_TIMEOUT_S)
+    except TimeoutError:
+        raise StudyError(
+            f"the local Dask cluster (scheduler {cluster.scheduler_address}) did not close "
+            f"within {LOCAL_CLUSTER_TIMEOUT_S:g} s; the results are written"
+        ) from None
 
 
 def _probe(address: str) -> None:
@@ -226,13 +260,14 @@ def _probe(address: str) -> None:
 
 
 def host_threads(client: Any) -> dict[str, int]:
-    """Task slots per host: the threads of every Dask worker on it, summed."""
+    """Task slots per host: the threads of every Dask worker on it, summed (asked within
+    :data:`~gaitscope.study._scheduler.ANSWER_TIMEOUT_S`)."""
     from urllib.parse import urlsplit
 
     out: dict[str, int] = {}
-    for address, info in client.scheduler_info().get("workers", {}).items():
+    for address, threads in worker_threads(client).items():
         host = urlsplit(address).hostname or ""
-        out[host] = out.get(host, 0) + int(info.get("nthreads", 1))
+        out[host] = out.get(host, 0) + int(threads)
     return out
 
 
@@ -274,6 +309,12 @@ def run_tasks(
     later run computes only them; a batch already running finishes the recording in hand,
     Dask does not interrupt it, and leaves the rest). ``on_progress`` is called once before
     the first result and after each recording's.
+
+    The wait for completions stops with a :class:`StudyError` naming the scheduler when it
+    stops answering, the client loses it, or it has no worker for long
+    (:class:`~gaitscope.study._scheduler.SchedulerWatch`); a done task's result comes within
+    :data:`~gaitscope.study._scheduler.ANSWER_TIMEOUT_S` or its recordings are decided from
+    the output folder. The recordings not finished then stay pending.
 
     A task that ends without its outcomes (its workers kept dying: ``KilledWorker``; it was
     cancelled while the run goes on; any exception) is decided recording by recording from
@@ -345,7 +386,7 @@ def run_tasks(
         if len(group) == 1:
             for task in unwritten:
                 lose(task, error)
-        elif unwritten and not stop.is_set():  # cancelled: they stay pending
+        elif unwritten and not stop.is_set() and watch.problem is None:  # they stay pending
             # one per task: the retry limit then counts per recording
             again = submit([[t] for t in unwritten])
             with lock:
@@ -355,17 +396,23 @@ def run_tasks(
                     futures.update(again)
                     completions.update(again)
 
-    with _cancelling(client, unfinished, cancel):
-        completions = as_completed(list(futures), with_results=False, loop=client.loop)
+    completions = as_completed(list(futures), with_results=False, loop=client.loop)
+    # a problem found by the watch empties the completions: the loop below ends at once
+    with (
+        _cancelling(client, unfinished, cancel),
+        SchedulerWatch(client, completions.clear) as watch,
+    ):
         for future in completions:
-            if stop.is_set():
+            if stop.is_set() or watch.problem is not None:
                 break
             with lock:
                 group = futures.pop(future)
             try:
-                results = future.result()
+                results = future.result(timeout=ANSWER_TIMEOUT_S)
             except Exception as exc:  # KilledWorker, cancelled: no outcome returned
                 future.release()
+                if client.status != "running":  # the connection to the scheduler is lost
+                    break  # its tasks were cancelled by the client, not computed
                 recover(group, group, f"{type(exc).__name__}: {exc}")
                 continue
             # the outcomes are on disk and here: a worker dying later must not recompute
@@ -376,6 +423,17 @@ def run_tasks(
             if len(returned) < len(group):  # a batch stopped early (its task cancelled)
                 missing = [t for t in group if t.rid not in returned]
                 recover(group, missing, "its task ended before analysing it")
+    if watch.problem is not None:
+        # none of its tasks is to run later, on a worker that joins while the study runs again
+        with contextlib.suppress(Exception):
+            client.cancel(unfinished())
+        raise watch.problem
+    if client.status != "running" and len(outcomes) + len(lost) < len(tasks):
+        raise StudyError(
+            f"lost the connection to the Dask scheduler at {scheduler_address(client)} "
+            f"after {len(outcomes) + len(lost)} of {len(tasks)} recordings; the others stay "
+            "pending: run the study again"
+        )
     return outcomes, lost
 
 

@@ -18,6 +18,7 @@ from typing import Any
 
 from gaitscope._version import __version__
 from gaitscope.study._file import StudyError
+from gaitscope.study._scheduler import within
 
 
 def warm_up_worker() -> dict[str, Any]:
@@ -44,9 +45,11 @@ def warm_workers(client: Any) -> dict[str, float]:
     Raises
     ------
     StudyError
-        Naming the workers that could not (the error, or their other GaitScope version).
+        Naming the workers that could not (the error, or their other GaitScope version), or
+        the scheduler when the answers did not come within
+        :data:`~gaitscope.study._scheduler.ANSWER_TIMEOUT_S`.
     """
-    answers = client.run(warm_up_worker, on_error="return")
+    answers = within(client, "warming its workers", client.run, warm_up_worker, on_error="return")
     problems = []
     for worker, answer in sorted(answers.items()):
         if isinstance(answer, BaseException):
