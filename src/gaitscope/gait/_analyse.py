@@ -260,18 +260,57 @@ def walking_turns(turns: list[Turn], strides: StrideFrame, bouts: Any) -> list[T
     stride (contact to next contact) — each clipped to the walking it overlaps (from the
     first such span's start to the last one's end; its angle and peak rate are the whole
     turn's): a turn in calibration manoeuvres or while standing is no walker's turn."""
-    measured = ~strides.excluded
-    lo = np.concatenate([[b.start_s for b in bouts], strides.ic[measured]]).astype(np.float64)
-    hi = np.concatenate([[b.end_s for b in bouts], strides.next_ic[measured]]).astype(np.float64)
+    if not turns:
+        return []
+    hit, first, last = _walking_reach(
+        np.array([b.start_s for b in bouts], dtype=np.float64),
+        np.array([b.end_s for b in bouts], dtype=np.float64),
+        *(np.ascontiguousarray(v, dtype=np.float64) for v in (strides.ic, strides.next_ic)),
+        np.ascontiguousarray(strides.excluded, dtype=np.bool_),
+        np.array([t.start_s for t in turns], dtype=np.float64),
+        np.array([t.end_s for t in turns], dtype=np.float64),
+    )  # fmt: skip
     out = []
-    for turn in turns:
-        hit = (lo < turn.end_s) & (hi > turn.start_s)
-        if not hit.any():
+    for turn, overlaps, lo, hi in zip(
+        turns, hit.tolist(), first.tolist(), last.tolist(), strict=True
+    ):
+        if not overlaps:
             continue
-        start = max(turn.start_s, float(lo[hit].min()))
-        end = min(turn.end_s, float(hi[hit].max()))
-        out.append(dataclasses.replace(turn, start_s=start, end_s=end))
+        start = lo if lo > turn.start_s else turn.start_s  # max(turn.start_s, lo)
+        end = hi if hi < turn.end_s else turn.end_s  # min(turn.end_s, hi)
+        out.append(
+            turn if start is turn.start_s and end is turn.end_s
+            else dataclasses.replace(turn, start_s=start, end_s=end)
+        )  # fmt: skip
     return out
+
+
+@njit(cache=True, nogil=True)
+def _walking_reach(
+    bout_start: np.ndarray, bout_end: np.ndarray, ic: np.ndarray, next_ic: np.ndarray,
+    excluded: np.ndarray, start: np.ndarray, end: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """For each turn ``(start[j], end[j])``: whether a walking span overlaps it (a bout, or a
+    stride not ``excluded`` from its contact to its next; ``lo < end[j]`` and ``hi > start[j]``,
+    a NaN overlapping nothing), and the smallest start and largest end of those that do."""
+    n = start.shape[0]
+    hit = np.zeros(n, dtype=np.bool_)
+    first = np.full(n, np.inf)
+    last = np.full(n, -np.inf)
+    for j in range(n):
+        for k in range(bout_start.shape[0] + ic.shape[0]):
+            if k < bout_start.shape[0]:
+                lo, hi = bout_start[k], bout_end[k]
+            else:
+                i = k - bout_start.shape[0]
+                if excluded[i]:
+                    continue
+                lo, hi = ic[i], next_ic[i]
+            if lo < end[j] and hi > start[j]:
+                hit[j] = True
+                first[j] = min(first[j], lo)
+                last[j] = max(last[j], hi)
+    return hit, first, last
 
 
 #: Largest gap (s) between two feet's turns of one walker that are one turn when the walker's
