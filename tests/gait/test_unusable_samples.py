@@ -129,3 +129,20 @@ def test_a_nan_run_in_a_simulated_shank_excludes_the_strides_across_it(
     rows = np.flatnonzero((rec.time >= t0) & (rec.time < t0 + 0.4))
     damaged = analyse(process(_with_nan(rec, "right_shank", rows)))
     _compare(walk_gait, damaged, rec.time[rows[0]], rec.time[rows[-1]], "right")
+
+
+def test_the_raw_rows_scan_finds_every_non_finite_row() -> None:
+    """``_nonfinite_rows`` (its all-finite pass first, then the rows) against NumPy's
+    ``~isfinite(v).all(axis=1)``: none, one, many, NaN, ±inf, empty and one-column arrays."""
+    from gaitscope.gait._inputs import _nonfinite_rows
+
+    rng = np.random.default_rng(5)
+    for n, k in ((0, 3), (1, 3), (7, 1), (500, 3), (8_600, 3), (33, 6)):
+        for bad in (0, 1, 5, n):
+            v = rng.normal(size=(n, k))
+            if n:
+                rows, cols = rng.integers(0, n, bad), rng.integers(0, k, bad)
+                v[rows, cols] = rng.choice([np.nan, np.inf, -np.inf], bad)
+            out, found = _nonfinite_rows(np.ascontiguousarray(v))
+            want = ~np.isfinite(v).all(axis=1)
+            assert np.array_equal(out, want) and found == bool(want.any())

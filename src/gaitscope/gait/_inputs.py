@@ -108,8 +108,15 @@ def _raw_unusable(result: Result, unit: str) -> BoolArray | None:
 def _nonfinite_rows(values: NDArray[np.floating]) -> tuple[BoolArray, bool]:
     """(N,) whether each row of ``values`` (N, k) holds a non-finite value, and whether any
     does, in one pass (``~np.isfinite(values).all(axis=1)`` made two (N, k) temporaries: 0.1 ms
-    a gaitmap foot's sensor)."""
+    a gaitmap foot's sensor); all finite, as usual, is found first by one branch-free pass
+    (and-ing ``|v| < inf``: 2 µs for a UNISS unit's 7,769 x 3 values, the rows' 11 µs)."""
     out = np.zeros(values.shape[0], dtype=np.bool_)
+    flat = values.reshape(-1)  # (C-contiguous: the callers' copy)
+    finite = True
+    for i in range(flat.shape[0]):
+        finite &= abs(flat[i]) < math.inf
+    if finite:
+        return out, False
     found = False
     for i in range(values.shape[0]):
         for k in range(values.shape[1]):

@@ -102,7 +102,7 @@ def implausible_rate(label: str, gyr: dict[str, NDArray[np.float64]] | None) -> 
     device description? Its gyroscope is not used``."""
     if not gyr:
         return None
-    axes = [np.ascontiguousarray(v, dtype=np.float64) for v in gyr.values()][:3]
+    axes = [np.asarray(v, dtype=np.float64) for v in gyr.values()][:3]  # (strided: no copies)
     while len(axes) < 3:  # a 1- or 2-axis gyroscope: the missing axes read nothing
         axes.append(axes[0])
     weights = np.array([1.0 if k < len(gyr) else 0.0 for k in range(3)])
