@@ -15,7 +15,6 @@ from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate
 from gaitscope.gait._bout_rows import apply_bouts
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
-from gaitscope.gait._deferred_episodes import DeferredEpisodes
 from gaitscope.gait._inputs import units_from_result
 from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
 from gaitscope.gait._registry import GaitAlgorithmInfo
@@ -44,6 +43,7 @@ from gaitscope.gait._types import (
     Turn,
 )
 from gaitscope.gait._value_catalogue import parameter_decimals
+from gaitscope.gait.episodes._walked_through import drop_walked_through
 from gaitscope.gait.parameters._gravity_held import gravity_not_held
 from gaitscope.gait.parameters._plausible import implausible_rate, plausible_turns
 
@@ -188,6 +188,22 @@ def _submit_turns(
             jobs.append(submit(pool, info.run, unit, dict(params)))  # type: ignore[arg-type]
             if unit.side not in SIDES:
                 break  # a trunk unit sees the walker's turns: the first suitable one is enough
+    return jobs
+
+
+def _submit_episodes(
+    units: Mapping[str, GaitUnit], plan: GaitPlan, pool: Executor
+) -> list[Job[Episodes]]:
+    """Each episode detector on every unit it suits (or once on all of them when it fuses
+    units): they need the units alone, so they run beside the event detectors."""
+    jobs: list[Job[Episodes]] = []
+    for info, params in plan.episodes:
+        suited = [
+            u for u in units.values()
+            if info.applies_to(u.segment) and all(u.has(s) for s in info.requires)
+        ]  # fmt: skip
+        calls = [suited] if info.multi_unit and suited else suited
+        jobs.extend(submit(pool, info.run, arg, dict(params)) for arg in calls)  # type: ignore[arg-type]
     return jobs
 
 
@@ -434,14 +450,14 @@ def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
 def _analyse_with(
     units: Mapping[str, GaitUnit], plan: GaitPlan, warnings: list[str], pool: Executor
 ) -> GaitResult:
-    episodes = DeferredEpisodes(units, plan)  # run when read
+    episode_jobs = _submit_episodes(units, plan, pool)
     turn_jobs = _submit_turns(units, plan, pool)
     events, infos = _run_events(units, plan, warnings, pool)
     turns = sorted((t for job in turn_jobs for t in job.result()), key=lambda t: t.start_s)
     turns, turn_notes = plausible_turns(turns, {k: u.label for k, u in units.items()})
     warnings.extend(turn_notes)
     return _analyse_events(
-        units, plan, events, infos, turns, warnings, pool, episodes,
+        units, plan, events, infos, turns, warnings, pool, episode_jobs,
         turn_blind=bool(plan.turns) and not turn_jobs,
     )  # fmt: skip
 
@@ -460,13 +476,15 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     return list(stacked)
 
 
-def _freezes(found: list[Episodes]) -> tuple[tuple[float, float], ...]:
-    """``(start_s, end_s)`` of every freezing-of-gait episode: the walking bouts of steps
-    whose sides are unknown leave them out."""
+def _freezes(episode_jobs: list[Job[Episodes]]) -> tuple[tuple[float, float], ...]:
+    """``(start_s, end_s)`` of every freezing-of-gait episode (waiting for the detectors): the
+    walking bouts of steps whose sides are unknown leave them out."""
     return tuple(
-        (e.start_s, e.end_s) for episodes in found for e in episodes.episodes
+        (e.start_s, e.end_s)
+        for job in episode_jobs
+        for e in job.result().episodes
         if e.kind == "freezing"
-    )  # fmt: skip
+    )
 
 
 def _analyse_events(
@@ -477,7 +495,7 @@ def _analyse_events(
     turns: list[Turn],
     warnings: list[str],
     pool: Executor,
-    deferred: DeferredEpisodes,
+    episode_jobs: list[Job[Episodes]],
     turn_blind: bool = False,
 ) -> GaitResult:
     """Strides, bouts, parameters and the result from the events, turns and episodes
@@ -487,7 +505,7 @@ def _analyse_events(
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
-        _freezes(deferred.found()) if not sources and len(strides) == 0 else (),
+        _freezes(episode_jobs) if not sources and len(strides) == 0 else (),
     )  # fmt: skip
     bouts: tuple[Any, ...] = ()
     steps: StepBouts | None = None  # bouts of steps whose sides are unknown (no strides)
@@ -546,10 +564,12 @@ def _analyse_events(
                 cyc.algorithm or info.name, dict(params), strides.turning[rows].copy(),
             )  # fmt: skip
         warnings.extend(output.notes)
-    said, stride_length = tuple(warnings), values.get("stride_length")
-
-    def episodes() -> tuple[list[Episodes], tuple[str, ...]]:  # the detectors' run when read
-        return deferred.checked(strides, measured, stride_length)
+    episodes = [job.result() for job in episode_jobs]
+    for found in episodes:
+        warnings.extend(found.warnings)
+    episodes, walked = drop_walked_through(episodes, strides, measured, values.get("stride_length"))
+    if walked:
+        warnings.append(walked)
 
     base: dict[str, np.ndarray] = {
         "stride": np.arange(len(strides)), "side": strides.side.astype(object),
@@ -586,12 +606,12 @@ def _analyse_events(
                 values, labels, col_units, strides.side, straight, list(values), circular, one_sided
             ),
             "overall": overall,
-            "episodes": lambda: episodes_table(episodes()[0]),
+            "episodes": lambda: episodes_table(episodes),
         },
         cycles=cycles,
         parameters=parameters,
         sources={s: src.label for s, src in sources.items()},
-        warning_source=lambda: tuple(dict.fromkeys((*said, *episodes()[1]))),
+        warnings=tuple(dict.fromkeys(warnings)),
         plan=plan,
     )
     return result

@@ -111,9 +111,7 @@ class GaitResult:
     sources
         Side → the detector and unit its strides come from (``shank_gyro@right_shank``).
     warnings
-        Sentences about what could not be measured and why (given as ``warning_source``: the
-        sentences, or a function returning them, called when first read: the episode
-        detectors' run then, see :mod:`gaitscope.gait._deferred_episodes`).
+        Sentences about what could not be measured and why.
     plan
         The resolved configuration (every algorithm and parameter).
 
@@ -127,20 +125,9 @@ class GaitResult:
     cycles: dict[str, CycleSet]
     parameters: dict[str, ParameterInfo]
     sources: dict[str, str]
-    warning_source: tuple[str, ...] | Callable[[], tuple[str, ...]] = field(repr=False)
+    warnings: tuple[str, ...]
     plan: GaitPlan
     _built: dict[str, Table] = field(default_factory=dict, init=False, repr=False, compare=False)
-    _said: list[tuple[str, ...]] = field(
-        default_factory=list, init=False, repr=False, compare=False
-    )
-
-    @property
-    def warnings(self) -> tuple[str, ...]:
-        """Sentences about what could not be measured and why (made on first read)."""
-        if not self._said:
-            source = self.warning_source
-            self._said.append(source if isinstance(source, tuple) else source())
-        return self._said[0]
 
     def table(self, name: str) -> Table:
         """One of :data:`LAZY_TABLES`, built on first use (two threads reading it at once may
@@ -160,11 +147,10 @@ class GaitResult:
     episodes = _LazyTable()
 
     def __getstate__(self) -> dict[str, Any]:
-        """Pickled with every table and the warnings built (the builders are closures)."""
+        """Pickled with every table built (the builders are closures)."""
         state = dict(self.__dict__)
         state["tables"] = {name: self.table(name) for name in LAZY_TABLES}
         state["_built"] = {}
-        state["warning_source"], state["_said"] = self.warnings, []
         return state
 
     def to_json(self, *, strides: bool = True) -> dict[str, Any]:
