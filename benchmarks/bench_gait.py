@@ -14,8 +14,8 @@ Run from the project root (mobgap's side needs the peers environment, see VALIDA
    events, StrideLevelTrajectory, spatial parameters), both warm, interleaved
    (target: GaitScope at least 100x faster).
 3. The lower-back pipeline on the same UNISS-UNIGE recordings: GaitScope (reading done,
-   processing + gait analysis of the lower-back unit alone) vs mobgap's
-   ``MobilisedPipelineHealthy`` (target: GaitScope at least 100x faster).
+   processing + gait analysis of the lower-back unit alone, every table and the warnings
+   read) vs mobgap's ``MobilisedPipelineHealthy`` (target: GaitScope at least 100x faster).
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ sys.path.insert(0, str(ROOT))
 
 import gaitscope  # noqa: E402
 from gaitscope import gait, process  # noqa: E402
+from gaitscope.gait._result import LAZY_TABLES  # noqa: E402
 from gaitscope.pipeline import ResultCache  # noqa: E402
 from gaitscope.simulate import simulate  # noqa: E402
 
@@ -134,6 +135,17 @@ def _report(
           f"range {min(cpu):.0f}-{max(cpu):.0f}x; target >= 100x)")  # fmt: skip
 
 
+def read_everything(result: gait.GaitResult) -> None:
+    """Every output of ``result`` read (its tables are built when first read): mobgap's
+    pipeline gives contacts, strides, turns, per-walking-bout parameters, their flags and the
+    aggregated parameters, so GaitScope's time holds the strides, events, bouts, turns,
+    summaries and warnings (the flags' counterpart), and the freezing episodes the user gets
+    (mobgap finds none) too."""
+    len(result.strides), len(result.warnings)
+    for name in LAZY_TABLES:
+        len(result.table(name))
+
+
 def bench_lower_back() -> None:
     from tests.gait.datasets import UNISS_SUBJECTS, uniss_dir, uniss_recording
     from tests.gait.recordings import subset
@@ -149,9 +161,8 @@ def bench_lower_back() -> None:
     config = {"orientation": {"lower_back": {}}}
 
     def ours() -> None:
-        for r in recs.values():  # read what mobgap gives: contacts and per-stride parameters
-            result = gait.analyse(process(r, config, cache=ResultCache()))
-            len(result.strides), len(result.events)
+        for r in recs.values():
+            read_everything(gait.analyse(process(r, config, cache=ResultCache())))
 
     # both sides' inputs made before the clock starts: GaitScope's recordings read, mobgap's
     # datasets built from the same calibrated signals (reading and converting them is not
