@@ -104,11 +104,16 @@ def _ekf_on_si_copies() -> None:
 
 
 def _gait(rec: Recording) -> int:
-    """The gait layer's kernels (events, strides, parameters) on the default processing."""
+    """The gait layer's kernels (events, strides, parameters, and the tables' built when
+    read: the summary's, the bouts') on the default processing."""
     from gaitscope.gait import analyse
+    from gaitscope.gait._result import LAZY_TABLES
     from gaitscope.pipeline import ResultCache, process
 
-    return len(analyse(process(rec, cache=ResultCache())).strides)
+    result = analyse(process(rec, cache=ResultCache()))
+    for name in LAZY_TABLES:
+        result.table(name)
+    return len(result.strides)
 
 
 def compile_bytecode(root: Path | None = None) -> bool:

@@ -281,7 +281,8 @@ def walking_turns(turns: list[Turn], strides: StrideFrame, bouts: Any) -> list[T
     hit, first, last = _walking_reach(
         np.array([b.start_s for b in bouts], dtype=np.float64),
         np.array([b.end_s for b in bouts], dtype=np.float64),
-        *(np.ascontiguousarray(v, dtype=np.float64) for v in (strides.ic, strides.next_ic)),
+        np.ascontiguousarray(strides.ic, dtype=np.float64),
+        np.ascontiguousarray(strides.next_ic, dtype=np.float64),
         np.ascontiguousarray(strides.excluded, dtype=np.bool_),
         np.array([t.start_s for t in turns], dtype=np.float64),
         np.array([t.end_s for t in turns], dtype=np.float64),

@@ -32,6 +32,7 @@ from collections.abc import Collection, Mapping, Sequence
 import numpy as np
 
 from gaitscope.gait._display import RATIO
+from gaitscope.gait._summary_kernel import MAX_VALUES, side_stats
 from gaitscope.gait._table import Table
 from gaitscope.gait._types import FloatArray
 
@@ -87,6 +88,27 @@ def _stats(x: FloatArray) -> tuple[int, float, float, float, float]:
     return int(n), mean, sd, cv, median
 
 
+def _linear_stats(
+    values: Mapping[str, FloatArray], names: list[str], selected: Mapping[str, np.ndarray]
+) -> dict[str, list[tuple[int, float, float, float, float]]]:
+    """:func:`_stats` of each column ``names`` over each side's rows ``selected``: float64
+    columns in one numba call (:func:`~gaitscope.gait._summary_kernel.side_stats`: one call,
+    not three NumPy reductions a parameter and side), others and more than
+    :data:`~gaitscope.gait._summary_kernel.MAX_VALUES` strides by :func:`_stats`."""
+    rows = list(selected.values())
+    columns = [values[n] for n in names]
+    if (
+        not names or any(c.dtype != np.float64 for c in columns)
+        or max(int(np.count_nonzero(r)) for r in rows) > MAX_VALUES
+    ):  # fmt: skip
+        return {n: [_stats(c[r]) for r in rows] for n, c in zip(names, columns, strict=True)}
+    found = side_stats(np.stack(columns), np.stack(rows)).tolist()
+    return {
+        n: [(int(st[0]), st[1], st[2], st[3], st[4]) for st in per_side]
+        for n, per_side in zip(names, found, strict=True)
+    }
+
+
 def _circular_stats(x: FloatArray) -> tuple[int, float, float, float, float]:
     """(n, circular mean, circular SD, NaN, median) in degrees of the finite angles of ``x``
     (degrees; module docstring); the mean NaN where the angles cancel (R̄ = 0), the SD NaN
@@ -137,6 +159,7 @@ def summarise(
 
     Built column by column (three rows per parameter: left, right, both)."""
     selected = {s: use if s == "both" else use & (side == s) for s in SUMMARY_SIDES}
+    linear = _linear_stats(values, [n for n in order if n not in circular], selected)
     stats: list[tuple[int, float, float, float, float]] = []
     asym: list[float] = []
     for name in order:
@@ -145,7 +168,7 @@ def summarise(
             per_side = [_circular_stats(column[rows_s]) for rows_s in selected.values()]
             si, ratio = np.nan, np.nan
         else:
-            per_side = [_stats(column[rows_s]) for rows_s in selected.values()]
+            per_side = linear[name]
             si, ratio = (
                 (np.nan, np.nan) if name in incomparable
                 else symmetry(per_side[1][1], per_side[0][1])

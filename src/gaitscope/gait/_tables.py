@@ -11,7 +11,9 @@ from typing import Any
 
 import numpy as np
 
+from gaitscope.gait._bouts_kernel import bout_values
 from gaitscope.gait._display import CLOCK_DECIMALS, DISTANCE, FRACTION
+from gaitscope.gait._summary_kernel import MAX_VALUES
 from gaitscope.gait._table import Table, table_from_rows
 from gaitscope.gait._types import Episodes, Events, StepBouts, StrideFrame, Turn
 from gaitscope.gait._value_catalogue import RECORDING_VALUES, recording_value_decimals
@@ -148,7 +150,9 @@ def bouts_table(
         rows = [_step_bout_row(k, bout, steps) for k, bout in enumerate(bouts)]
         return _bouts_of(rows, names, units)
     speed = values.get("gait_speed")
-    rows = []
+    if bouts and len(strides) <= MAX_VALUES:
+        return _bouts_of_strides(strides, bouts, speed, names, units)
+    rows = []  # (a bout of more strides than the kernel sums in NumPy's order)
     for k, bout in enumerate(bouts):
         inside = strides.bout == k
         duration = float(np.mean(strides.duration[inside])) if inside.any() else np.nan
@@ -171,6 +175,38 @@ def bouts_table(
             }
         )  # fmt: skip
     return _bouts_of(rows, names, units)
+
+
+def _bouts_of_strides(
+    strides: StrideFrame, bouts: tuple[Any, ...], speed: Any, names: list[str],
+    units: dict[str, str],
+) -> Table:  # fmt: skip
+    """The bouts table of bouts of strides, their values in one numba pass
+    (:func:`~gaitscope.gait._bouts_kernel.bout_values`; the columns' types those
+    :func:`table_from_rows` gives the rows)."""
+    counts, found = bout_values(
+        np.ascontiguousarray(strides.bout, dtype=np.int64), len(bouts),
+        np.ascontiguousarray(strides.ic, dtype=np.float64),
+        np.ascontiguousarray(strides.next_ic, dtype=np.float64),
+        np.ascontiguousarray(strides.opposite_ic, dtype=np.float64),
+        np.ascontiguousarray(strides.side == "left"), np.ascontiguousarray(strides.side == "right"),
+        np.ascontiguousarray(strides.turning, dtype=np.bool_),
+        np.zeros(0) if speed is None else np.ascontiguousarray(speed, dtype=np.float64),
+    )  # fmt: skip
+    start = np.array([b.start_s for b in bouts], dtype=np.float64)
+    end = np.array([b.end_s for b in bouts], dtype=np.float64)
+    duration, mean_stride, v = end - start, found[:, 0], found[:, 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cadence = np.where(mean_stride > 0, 120.0 / mean_stride, np.nan)
+    columns = {
+        "bout": np.arange(len(bouts), dtype=np.int64), "start_s": start, "end_s": end,
+        "duration_s": duration, "n_strides": counts[:, 0].copy(), "n_steps": found[:, 2].copy(),
+        "n_left": counts[:, 1].copy(), "n_right": counts[:, 2].copy(),
+        "n_turning": counts[:, 3].copy(), "cadence_spm": cadence, "gait_speed_m_s": v.copy(),
+        "distance_m": v * duration,
+    }  # fmt: skip
+    decimals: dict[str, int | None] = {**CLOCK_DECIMALS, "distance_m": DISTANCE}
+    return Table({n: columns[n] for n in names}, units, dict(BOUT_DESCRIPTIONS), decimals=decimals)
 
 
 def _bouts_of(rows: list[dict[str, Any]], names: list[str], units: dict[str, str]) -> Table:
