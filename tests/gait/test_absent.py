@@ -102,3 +102,23 @@ def test_the_template_key_is_the_parameters_values_and_types() -> None:
     assert key({"a": 0.0}) != key({"a": -0.0})  # written apart ("0.0", "-0.0")
     assert key({"a": float("nan")}) == key({"a": float("nan")})  # a NaN finds its template
     assert key({"a": [1, 2]}) == repr([("a", [1, 2])]) != key({"a": [1, 3]})
+
+
+def test_a_parameter_nobody_estimated_names_no_estimator() -> None:
+    """A 20 Hz insole recording (feet only): the foot trajectory is withheld below its 100 Hz
+    and no shank exists, so the stride length is measured by nobody and names nobody (it
+    named shank_stride_length with its parameters); at 100 Hz the foot trajectory measures
+    it and is named."""
+    from gaitscope.simulate import simulate
+
+    slow = analyse(process(simulate("ecnsole", 30.0, seed=1).recording()))
+    for column in ("stride_length", "gait_speed", "arm_swing"):
+        info = slow.parameters[column]
+        assert info.algorithm == "" and info.params == {}, (column, info)
+        assert info.description.startswith("Not measured: no "), info.description
+        assert np.isnan(slow.strides[column]).all()
+    assert slow.parameters["stride_time"].algorithm == "temporal"
+    fast = analyse(process(simulate("ecnsole", 30.0, seed=1, fs_hz=100.0).recording()))
+    assert fast.parameters["stride_length"].algorithm == "foot_trajectory"
+    measured = ~fast.strides["excluded"]
+    assert np.isfinite(fast.strides["stride_length"][measured]).mean() > 0.8

@@ -12,7 +12,7 @@ from numba import njit
 
 from gaitscope._threads import InlineExecutor, max_threads
 from gaitscope.exceptions import GaitScopeError
-from gaitscope.gait._absent import estimate
+from gaitscope.gait._absent import estimate, lacks_its_units
 from gaitscope.gait._bout_rows import apply_bouts
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
 from gaitscope.gait._inputs import units_from_result
@@ -39,6 +39,7 @@ from gaitscope.gait._types import (
     GaitContext,
     GaitUnit,
     StepBouts,
+    StrideColumn,
     StrideFrame,
     Turn,
 )
@@ -437,6 +438,16 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     return list(stacked)
 
 
+def _not_estimated(col: StrideColumn, info: GaitAlgorithmInfo) -> ParameterInfo:
+    """The provenance of a column no estimator measured: ``info`` lacked its units (a shank
+    estimator on a recording without shanks), so it names no algorithm and no parameters."""
+    return ParameterInfo(
+        col.name, col.label, col.unit, "", {},
+        f"Not measured: no {' or '.join(sorted(info.segments))} unit ({info.name} needs one).",
+        col.circular, col.sides_comparable,
+    )  # fmt: skip
+
+
 def _freezes(episode_jobs: list[Job[Episodes]]) -> tuple[tuple[float, float], ...]:
     """``(start_s, end_s)`` of every freezing-of-gait episode (waiting for the detectors): the
     walking bouts of steps whose sides are unknown leave them out."""
@@ -504,10 +515,16 @@ def _analyse_events(
     outputs = [(info, params, job.result()) for info, params, job in estimates]
     blanked = iter(_blanked([c.values for _, _, out in outputs for c in out.columns], unmeasured))
     for info, params, output in outputs:
+        lacking = lacks_its_units(info, ctx)  # its NaN columns: nobody estimated them
         for col in output.columns:
             v = next(blanked)
             algorithm = info.name
             earlier = values.get(col.name)
+            if lacking:
+                if earlier is None:
+                    values[col.name], labels[col.name], col_units[col.name] = v, col.label, col.unit
+                    parameters[col.name] = _not_estimated(col, info)
+                continue
             if earlier is not None and np.isfinite(earlier[~np.isfinite(v)]).any():
                 # two estimators of one parameter (a shank and a foot unit): each fills its rows
                 v = np.where(np.isfinite(v), v, earlier)
@@ -542,7 +559,10 @@ def _analyse_events(
     }  # fmt: skip
     stride_units = {**_BASE_UNITS, **col_units}
     descriptions = dict(_BASE_DESCRIPTIONS)
-    descriptions |= {k: f"{p.description} [{p.algorithm}]".strip() for k, p in parameters.items()}
+    descriptions |= {
+        k: f"{p.description} [{p.algorithm}]".strip() if p.algorithm else p.description
+        for k, p in parameters.items()
+    }  # fmt: skip
     table = Table(
         {**base, **values}, stride_units, descriptions,
         {"sources": {s: src.label for s, src in sources.items()}},
