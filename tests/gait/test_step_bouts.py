@@ -21,6 +21,7 @@ from gaitscope.gait import (
     get_algorithm,
     units_from_result,
 )
+from gaitscope.gait._config import plan_of_mapping
 from gaitscope.gait._strides import build_strides
 from gaitscope.gait._types import Events, GaitContext
 from gaitscope.pipeline import Result
@@ -280,3 +281,34 @@ def test_a_unit_copied_without_its_gyroscope_forgets_what_was_derived_from_it(
     without = {u: dataclasses.replace(g, gyr=None, mag=None) for u, g in units.items()}
     gait = analyse_units(without, GaitConfig().resolve())
     assert len(gait.strides) == 0 and len(gait.bouts) >= 1
+
+
+@pytest.mark.parametrize("with_shanks", [False, True])
+def test_a_false_freeze_of_an_unchecked_detector_cuts_no_walking(with_shanks: bool) -> None:
+    """UNISS-UNIGE S022 (post-stroke, no freezing of gait), its lower-back unit without the
+    gyroscope and no shank strides (the shanks' event detectors off, or no shanks): the
+    freezing detector scores this slow walking as freezing (8 episodes), and with no stride
+    to check them each cut the steps' bouts (IC sensitivity 87.0 % against the walkway).
+    Those detectors (trunk alone; leg units with gyroscopes) are not the ones validated on
+    Daphnet, so now every walkway pass (first to last GAITRite contact) lies inside one bout
+    and nearly all its contacts are found there."""
+    from tests.gait.datasets import uniss_dir, uniss_passes, uniss_recording
+
+    require(uniss_dir())
+    res = process(uniss_recording("S022"))
+    plan = plan_of_mapping({"events": {"shank": {}}}, res.recording.device.gait, "test")
+    units = {
+        u: dataclasses.replace(g, gyr=None, mag=None) if u == "lower_back" else g
+        for u, g in units_from_result(res, plan.orientation).items()
+        if with_shanks or u == "lower_back"
+    }
+    gait = analyse_units(units, plan)
+    assert len(gait.episodes) >= 1  # the detector's false episodes are still reported
+    ev = gait.events
+    ic = np.asarray(ev["time_s"][(ev["unit"] == "lower_back") & (ev["kind"] == "initial_contact")])
+    starts, ends = np.asarray(gait.bouts["start_s"]), np.asarray(gait.bouts["end_s"])
+    for p in uniss_passes("S022"):
+        a, b = float(p.contacts[0]), float(p.contacts[-1])
+        assert ((starts <= a) & (ends >= b)).any(), (a, b, list(zip(starts, ends, strict=True)))
+        inside = ic[(ic >= a - 0.3) & (ic <= b + 0.3)]
+        assert inside.shape[0] >= len(p.contacts) - 2, (a, b, inside.shape[0], len(p.contacts))

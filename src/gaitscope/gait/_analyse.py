@@ -448,14 +448,39 @@ def _not_estimated(col: StrideColumn, info: GaitAlgorithmInfo) -> ParameterInfo:
     )  # fmt: skip
 
 
-def _freezes(episode_jobs: list[Job[Episodes]]) -> tuple[tuple[float, float], ...]:
-    """``(start_s, end_s)`` of every freezing-of-gait episode (waiting for the detectors): the
-    walking bouts of steps whose sides are unknown leave them out."""
+#: The segment a freezing detector's units must include for its episodes to cut walking bouts
+#: of steps: the configurations validated on Daphnet (VALIDATION.md) all have a shank.
+FREEZE_VALIDATED_SEGMENT = "shank"
+
+
+def _freezes(
+    episode_jobs: list[Job[Episodes]], units: Mapping[str, GaitUnit]
+) -> tuple[tuple[float, float], ...]:
+    """``(start_s, end_s)`` of every freezing-of-gait episode credible without strides
+    (waiting for the detectors): the walking bouts of steps whose sides are unknown leave them
+    out. Without strides the walked-through check cannot reject a false episode, so only a
+    detector run on what it was validated on counts: Daphnet's accelerometers (a shank among
+    its units, none with a gyroscope). Its episodes on a trunk alone (never validated; more
+    false episodes on UNISS-UNIGE's walkers, and blind to the simulated freezes), or beside
+    leg units whose gyroscopes could have given the strides that check them, cut no walking.
+    """
     return tuple(
         (e.start_s, e.end_s)
         for job in episode_jobs
+        if _validated_freezing(job.result().unit.split("+"), units)
         for e in job.result().episodes
         if e.kind == "freezing"
+    )
+
+
+def _validated_freezing(names: list[str], units: Mapping[str, GaitUnit]) -> bool:
+    """Whether the units ``names`` of a freezing detector are the kind it was validated on:
+    a shank among them and no gyroscope (accelerometers only, as Daphnet's)."""
+    found = [units[n] for n in names if n in units]
+    return (
+        len(found) == len(names)
+        and any(u.segment == FREEZE_VALIDATED_SEGMENT for u in found)
+        and all(u.gyr is None for u in found)
     )
 
 
@@ -477,7 +502,7 @@ def _analyse_events(
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
-        _freezes(episode_jobs) if not sources and len(strides) == 0 else (),
+        _freezes(episode_jobs, units) if not sources and len(strides) == 0 else (),
     )  # fmt: skip
     bouts: tuple[Any, ...] = ()
     steps: StepBouts | None = None  # bouts of steps whose sides are unknown (no strides)

@@ -10,7 +10,9 @@ intervals implausible. Consecutive plausible intervals form runs; runs less than
 ``2 × min_bout_strides`` step intervals (the steps of the shortest bout of strides). A
 freezing-of-gait episode is not walking, although its trembling and shuffling pass for steps
 (on Daphnet's recordings 97–100 % of the labelled freezing time did): no step interval
-overlapping one is walking, and no bout spans one.
+overlapping one is walking, and no bout spans one. Only the episodes credible without strides
+are given here (``gaitscope.gait._analyse._freezes``: a detector run on Daphnet's kind of
+units, a shank among them and no gyroscope); the others cut no walking.
 """
 
 from __future__ import annotations
