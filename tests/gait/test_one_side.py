@@ -30,13 +30,13 @@ def test_a_lone_shank_does_not_measure_strides_across_pauses_and_freezes(
             assert not measured[i]
             assert st["reason"][i].startswith("a pause or freeze within it"), st["reason"][i]
     times = st["stride_time"][measured]
-    assert times.max() <= 1.68 * np.median(times)
+    assert times.max() <= 1.54 * np.median(times)
 
 
 @pytest.mark.skipif(not uniss_dir().is_dir(), reason=f"UNISS-UNIGE data not found at {uniss_dir()}")
 def test_a_lone_real_shank_leaves_out_the_stops_between_walkway_passes() -> None:
     """S001's right shank alone: between passes the walker stops and turns; the strides of
-    over 1.68 times the median (1.9 and 2.2 s against 0.93 s) were measured before."""
+    over 1.54 times the median (1.9 and 2.2 s against 0.93 s) were measured before."""
     from gaitscope import process
 
     rec = subset(uniss_recording("S001"), units=("right_shank",))
@@ -44,6 +44,6 @@ def test_a_lone_real_shank_leaves_out_the_stops_between_walkway_passes() -> None
     measured = ~st["excluded"]
     times = st["stride_time"][measured]
     assert measured.sum() >= 50
-    assert times.max() <= 1.68 * np.median(times)
+    assert times.max() <= 1.54 * np.median(times)
     paused = [r for r in st["reason"] if r.startswith("a pause or freeze within it")]
     assert len(paused) >= 2

@@ -272,18 +272,18 @@ def test_only_long_strides_whose_feet_do_not_alternate_are_pauses() -> None:
 
 def test_a_side_without_the_other_calls_its_long_measured_strides_pauses() -> None:
     """With no events of the other foot nothing can say the feet did not alternate: a
-    measured stride of over 1.68 times the side's median is a pause (or a missed swing)."""
+    measured stride of over 1.54 times the side's median is a pause (or a missed swing)."""
     from gaitscope.gait._stride_kernel import NO_FINAL_CONTACT, NOT_EXCLUDED
     from gaitscope.gait._strides import PAUSED_ALONE, _mark_pauses
 
-    d = np.array([1.0, 1.0, 1.0, 1.0, 1.7, 1.0, 1.65, 2.5])  # against a median 1 s
+    d = np.array([1.0, 1.0, 1.0, 1.0, 1.6, 1.0, 1.5, 2.5])  # against a median 1 s
     ic = np.concatenate(([0.0], np.cumsum(d)[:-1]))
     cols = np.zeros((6, d.shape[0]))
     cols[0], cols[2] = ic, ic + d
     code = np.array([0, 0, 0, 0, 0, 0, 0, NO_FINAL_CONTACT], np.int8)
     alone = code.copy()
     _mark_pauses(cols, alone, alone=True)
-    # 1.65 s is not over 1.68 times 1 s; an already excluded stride keeps its reason
+    # 1.5 s is not over 1.54 times 1 s; an already excluded stride keeps its reason
     assert list(alone) == [0, 0, 0, 0, PAUSED_ALONE, 0, 0, NO_FINAL_CONTACT]
     _mark_pauses(cols, code, alone=False)  # with the other side, measured strides stay
     assert list(code) == [NOT_EXCLUDED] * 7 + [NO_FINAL_CONTACT]

@@ -24,7 +24,7 @@ A stride is *excluded* (kept in the table with its reason, never measured) when
   stride is judged as a side without the other's events (below), with no other contact;
 * the other side has no events at all, or both sides' contacts are one trunk unit's steps
   (whose sides alternate by construction), and the stride lasts more than
-  ``ALONE_PAUSE_FACTOR`` (1.68) times its side's median stride: a pause, a freeze or a missed
+  ``ALONE_PAUSE_FACTOR`` (1.54) times its side's median stride: a pause, a freeze or a missed
   swing, which the other foot cannot show (a trunk's steps through quiet standing: the
   simulated stride 3.79 → 6.11 s into the first walk);
 * the bout detector leaves it out of every walking bout (with the detector's reason).
@@ -181,9 +181,10 @@ PAUSE_FACTOR = 2.0
 #: merged, about twice the median) is caught whichever way its strides varied. Chosen on the
 #: 14 real UNISS-UNIGE shanks analysed alone by the largest smaller share of strides the two
 #: shanks together measure kept and of merged stride pairs left out (the median of the tied
-#: factors); chosen so leaving one subject out: 1.60-1.69, held-out 98.7 % kept, 99.0 %
-#: caught (``benchmarks/gait_lone_shank_pause.py``, VALIDATION.md).
-ALONE_PAUSE_FACTOR = 1.68
+#: factors; 1.54 on all seven, re-run after the stride rules changed: it had chosen 1.68);
+#: chosen so leaving one subject out: 1.53-1.64, held-out 99.6 % kept, 99.3 % caught
+#: (``benchmarks/gait_lone_shank_pause.py``, VALIDATION.md).
+ALONE_PAUSE_FACTOR = 1.54
 #: Exclusion code of such a stride of a side without the other's events.
 PAUSED_ALONE = PAUSED + 1
 
