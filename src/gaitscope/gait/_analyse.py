@@ -12,7 +12,7 @@ from numba import njit
 
 from gaitscope._threads import InlineExecutor, max_threads
 from gaitscope.exceptions import GaitScopeError
-from gaitscope.gait._absent import estimate
+from gaitscope.gait._absent import estimate, lacks_its_units
 from gaitscope.gait._bout_rows import apply_bouts
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
 from gaitscope.gait._dropped import dropped_note
@@ -40,6 +40,7 @@ from gaitscope.gait._types import (
     GaitContext,
     GaitUnit,
     StepBouts,
+    StrideColumn,
     StrideFrame,
     Turn,
 )
@@ -488,14 +489,49 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     return list(stacked)
 
 
-def _freezes(episode_jobs: list[Job[Episodes]]) -> tuple[tuple[float, float], ...]:
-    """``(start_s, end_s)`` of every freezing-of-gait episode (waiting for the detectors): the
-    walking bouts of steps whose sides are unknown leave them out."""
+def _not_estimated(col: StrideColumn, info: GaitAlgorithmInfo) -> ParameterInfo:
+    """The provenance of a column no estimator measured: ``info`` lacked its units (a shank
+    estimator on a recording without shanks), so it names no algorithm and no parameters."""
+    return ParameterInfo(
+        col.name, col.label, col.unit, "", {},
+        f"Not measured: no {' or '.join(sorted(info.segments))} unit ({info.name} needs one).",
+        col.circular, col.sides_comparable,
+    )  # fmt: skip
+
+
+#: The segment a freezing detector's units must include for its episodes to cut walking bouts
+#: of steps: the configurations validated on Daphnet (VALIDATION.md) all have a shank.
+FREEZE_VALIDATED_SEGMENT = "shank"
+
+
+def _freezes(
+    episode_jobs: list[Job[Episodes]], units: Mapping[str, GaitUnit]
+) -> tuple[tuple[float, float], ...]:
+    """``(start_s, end_s)`` of every freezing-of-gait episode credible without strides
+    (waiting for the detectors): the walking bouts of steps whose sides are unknown leave them
+    out. Without strides the walked-through check cannot reject a false episode, so only a
+    detector run on what it was validated on counts: Daphnet's accelerometers (a shank among
+    its units, none with a gyroscope). Its episodes on a trunk alone (never validated; more
+    false episodes on UNISS-UNIGE's walkers, and blind to the simulated freezes), or beside
+    leg units whose gyroscopes could have given the strides that check them, cut no walking.
+    """
     return tuple(
         (e.start_s, e.end_s)
         for job in episode_jobs
+        if _validated_freezing(job.result().unit.split("+"), units)
         for e in job.result().episodes
         if e.kind == "freezing"
+    )
+
+
+def _validated_freezing(names: list[str], units: Mapping[str, GaitUnit]) -> bool:
+    """Whether the units ``names`` of a freezing detector are the kind it was validated on:
+    a shank among them and no gyroscope (accelerometers only, as Daphnet's)."""
+    found = [units[n] for n in names if n in units]
+    return (
+        len(found) == len(names)
+        and any(u.segment == FREEZE_VALIDATED_SEGMENT for u in found)
+        and all(u.gyr is None for u in found)
     )
 
 
@@ -517,7 +553,7 @@ def _analyse_events(
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
-        _freezes(episode_jobs) if not sources and len(strides) == 0 else (),
+        _freezes(episode_jobs, units) if not sources and len(strides) == 0 else (),
     )  # fmt: skip
     bouts: tuple[Any, ...] = ()
     steps: StepBouts | None = None  # bouts of steps whose sides are unknown (no strides)
@@ -558,10 +594,16 @@ def _analyse_events(
     outputs = [(info, params, job.result()) for info, params, job in estimates]
     blanked = iter(_blanked([c.values for _, _, out in outputs for c in out.columns], unmeasured))
     for info, params, output in outputs:
+        lacking = lacks_its_units(info, ctx)  # its NaN columns: nobody estimated them
         for col in output.columns:
             v = next(blanked)
             algorithm = info.name
             earlier = values.get(col.name)
+            if lacking:
+                if earlier is None:
+                    values[col.name], labels[col.name], col_units[col.name] = v, col.label, col.unit
+                    parameters[col.name] = _not_estimated(col, info)
+                continue
             if earlier is not None and np.isfinite(earlier[~np.isfinite(v)]).any():
                 # two estimators of one parameter (a shank and a foot unit): each fills its rows
                 v = np.where(np.isfinite(v), v, earlier)
@@ -596,7 +638,10 @@ def _analyse_events(
     }  # fmt: skip
     stride_units = {**_BASE_UNITS, **col_units}
     descriptions = dict(_BASE_DESCRIPTIONS)
-    descriptions |= {k: f"{p.description} [{p.algorithm}]".strip() for k, p in parameters.items()}
+    descriptions |= {
+        k: f"{p.description} [{p.algorithm}]".strip() if p.algorithm else p.description
+        for k, p in parameters.items()
+    }  # fmt: skip
     table = Table(
         {**base, **values}, stride_units, descriptions,
         {"sources": {s: src.label for s, src in sources.items()}},
