@@ -21,10 +21,11 @@ Where the angles come from (``angle_source``):
   over the still ankle is taken out (``anchor_rotation: remove``, :mod:`._anchor_gravity`:
   the shank about the ankle, ``ankle_distance_m`` below its unit; the thigh about the knee
   riding on that shank, ``shank_length_m`` and ``knee_distance_m``); left in, it read the
-  shank's pitch up to 3.2° and the thigh's up to 4.1° high on simulated walks. Simulated
-  GaitWatch walks (VALIDATION.md, "Knee angles"): the peak knee flexion in swing within 0.6°
-  on average at 50–400 Hz, where the lab's KF reads it 1.4–14.4° low, the lower the faster
-  it samples (its gains are per sample).
+  shank's pitch 3.2° and the thigh's 4.1° high on average on simulated walks (VALIDATION.md,
+  "Shank and thigh pitch level"). Simulated GaitWatch walks with hanging legs (VALIDATION.md,
+  "Knee angles", before the anchor rotation): the peak knee flexion in swing within 0.4°
+  (mean absolute 0.2–0.7°) at 50–400 Hz, where the lab's KF reads it 1.4–14.4° low, the lower
+  the faster it samples (its gains are per sample).
 * ``orientation``: the gait configuration's ``orientation`` algorithm (default the unit's KF,
   else the first of its algorithms), as before. A unit without accelerometer X, Z and
   gyroscope Y uses it too, as does a side whose strides have no final contact to place a
@@ -101,8 +102,9 @@ PARAMS = (
         name="anchor_rotation", label="Leg rotation at mid-stance", type="choice",
         default="remove", choices=("remove", "keep"),
         help="remove: the acceleration of the leg's rotation over the still ankle is taken out "
-        "of the accelerometer's tilt at mid-stance (it read the segments' pitch up to 6 deg "
-        "high on simulated walks); keep: the tilt as the accelerometer reads it.",
+        "of the accelerometer's tilt at mid-stance (left in, it read the shank's pitch 3.2 deg "
+        "and the thigh's 4.1 deg high on average on simulated walks); keep: the tilt as the "
+        "accelerometer reads it.",
     ),
     *(p for p in STRIDE_PARAMS if p.name == "ankle_distance_m"),
     ParamSpec(
