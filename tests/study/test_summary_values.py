@@ -43,6 +43,17 @@ def test_a_missing_value_is_explained_by_the_warning_that_names_it() -> None:
     assert missing_value_reasons(values, LABELS, []) == {}
 
 
+def test_the_warning_saying_a_value_is_absent_comes_before_one_merely_naming_it() -> None:
+    mention = "Right Shank: 2 strides beyond the walker's stride length limit are flagged"
+    absent = "Right Shank: 5 turning strides have no stride length (not measured in a turn)"
+    values = {"stride_length_mean": None}
+    assert missing_value_reasons(values, LABELS, [mention, absent]) == {
+        "stride_length_mean": absent
+    }
+    # with only a mention, the mention is still the best the recording says
+    assert missing_value_reasons(values, LABELS, [mention]) == {"stride_length_mean": mention}
+
+
 def test_the_statistic_a_column_holds() -> None:
     assert [
         value_statistic(n)

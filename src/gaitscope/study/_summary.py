@@ -84,6 +84,10 @@ def value_statistic(name: str) -> str:
     return "value"
 
 
+#: Words of a warning that says a value is absent (not reported, not measured, no value…).
+_SAYS_ABSENT = re.compile(r"\bnot (?:reported|measured|assessed|estimated)\b|\bno (?:value|stride)")
+
+
 def missing_value_reasons(
     values: Mapping[str, float | None], labels: Mapping[str, str], warnings: Iterable[str]
 ) -> dict[str, str]:
@@ -92,8 +96,9 @@ def missing_value_reasons(
     whose label in ``labels`` (its parameter's, ``"Stride length"``; a statistic's suffix
     " CV"… ignored) a warning of the recording names (the whole words, case-insensitive),
     that warning — e.g. the foot trajectory's note that a 20 Hz insole's stride length and
-    gait speed are not reported. Columns no warning names are left out (the result does not
-    say why)."""
+    gait speed are not reported; a warning saying the value is absent ("not reported", "not
+    measured", "no value") before one that merely names it. Columns no warning names are left
+    out (the result does not say why)."""
     notes = [(w, w.casefold()) for w in warnings]
     if not notes:
         return {}
@@ -108,7 +113,11 @@ def missing_value_reasons(
         for suffix in suffixes:
             label = label.removesuffix(suffix)
         words = re.compile(rf"(?<!\w){re.escape(label.casefold())}(?!\w)")
-        said = next((w for w, folded in notes if words.search(folded)), None)
+        naming = [(w, folded) for w, folded in notes if words.search(folded)]
+        # a note saying the value is absent before one that merely mentions it (a
+        # beyond-walker note about stride lengths that are still reported)
+        said = next((w for w, folded in naming if _SAYS_ABSENT.search(folded)), None)
+        said = said if said is not None else next((w for w, _ in naming), None)
         if said is not None:
             out[name] = said
     return out
