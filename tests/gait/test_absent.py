@@ -107,17 +107,30 @@ def test_the_template_key_is_the_parameters_values_and_types() -> None:
 def test_a_parameter_nobody_estimated_names_no_estimator() -> None:
     """A 20 Hz insole recording (feet only): the foot trajectory is withheld below its 100 Hz
     and no shank exists, so the stride length is measured by nobody and names nobody (it
-    named shank_stride_length with its parameters); at 100 Hz the foot trajectory measures
-    it and is named."""
+    named shank_stride_length with its parameters, then blamed the missing shank: the feet's
+    rate is why, which the notes say)."""
     from gaitscope.simulate import simulate
 
     slow = analyse(process(simulate("ecnsole", 30.0, seed=1).recording()))
-    for column in ("stride_length", "gait_speed", "arm_swing"):
+    # the feet's rate is why (said in the notes), not a missing shank; no arm is why
+    why = {"stride_length": "Not measured (see the recording's notes).",
+           "gait_speed": "Not measured (see the recording's notes).",
+           "arm_swing": "Not measured: no arm unit."}  # fmt: skip
+    for column, description in why.items():
         info = slow.parameters[column]
         assert info.algorithm == "" and info.params == {}, (column, info)
-        assert info.description.startswith("Not measured: no "), info.description
+        assert info.description == description, (column, info.description)
         assert np.isnan(slow.strides[column]).all()
+    assert any("sampled at 20 Hz, below the 100 Hz the foot trajectory needs" in w
+               for w in slow.warnings), slow.warnings  # fmt: skip
     assert slow.parameters["stride_time"].algorithm == "temporal"
+
+
+def test_a_fast_insole_recording_names_the_foot_trajectory() -> None:
+    """The same insole recording at 100 Hz: the foot trajectory measures the stride length
+    and is named."""
+    from gaitscope.simulate import simulate
+
     fast = analyse(process(simulate("ecnsole", 30.0, seed=1, fs_hz=100.0).recording()))
     assert fast.parameters["stride_length"].algorithm == "foot_trajectory"
     measured = ~fast.strides["excluded"]

@@ -116,7 +116,7 @@ def test_a_saturating_gyroscope_on_a_shank_whose_accelerometer_is_in_the_wrong_u
     gait = analyse(process(rec))
     (about,) = [w for w in gait.warnings if w.startswith("Right Shank:")]
     assert "the accelerometer is not used" in about and "no stride length (shank)" in about
-    assert "its shank gyroscope events run without it: its contacts are less precise" in about
+    assert "its steps are still timed from its gyroscope, less precisely" in about
     st = gait.strides
     _every_row_measured_or_said(st)
     right = st["side"] == "right"

@@ -54,7 +54,7 @@ def test_a_trunk_without_its_accelerometer_keeps_its_turns(
     assert gait.strides["turning"].sum() == walk_gait.strides["turning"].sum()
     assert TURN_BLIND not in gait.warnings
     (note,) = [w for w in gait.warnings if w.startswith("Center Trunk:")]
-    assert "its turns come from its gyroscope alone" in note
+    assert "its turns are measured from its gyroscope alone" in note
     assert "no trunk steps (vertical acceleration)" in note and "trunk sway" in note
     assert not [w for w in gait.warnings if any(k in w for k in LACKING)]
 
@@ -138,3 +138,33 @@ def test_an_undropped_unit_still_says_what_it_lacks(segment: str) -> None:
     unit = GaitUnit("u", "U", "center", segment, 100.0, t)
     assert unless_dropped(unit, "U: needs acc") == ["U: needs acc"]
     assert unless_dropped(dataclasses.replace(unit, dropped={"acc": "x"}), "U: needs acc") == []
+
+
+def test_no_event_detector_is_said_as_such_when_a_unit_also_lost_a_sensor(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """Thighs and arms (no unit any event detector runs on), the right thigh's accelerometer
+    dropped: the reason is still that no unit has an event detector, not the drop."""
+    rec = subset(walk[1].recording, units=("right_thigh", "left_thigh", "left_arm", "right_arm"))
+    units = dict(units_from_result(process(rec)))
+    units["right_thigh"] = _without_acc(units["right_thigh"])
+    gait = analyse_units(units, PLAN)
+    assert "no unit of this recording has an event detector (shank, trunk...)" in gait.warnings
+    assert NOTHING_LEFT not in gait.warnings
+
+
+def test_a_shank_without_its_accelerometer_says_its_angles_are_lost(
+    walk: tuple[GroundTruth, Result],
+) -> None:
+    """The right shank's accelerometer dropped: its knee angles go (the left ones stay), and
+    its one note says so (leg_angles' own "no pitch angle" note is silenced by the drop)."""
+    units = dict(units_from_result(walk[1]))
+    units["right_shank"] = _without_acc(units["right_shank"])
+    gait = analyse_units(units, PLAN)
+    (note,) = [w for w in gait.warnings if w.startswith("Right Shank:")]
+    assert "shank and knee angles" in note, note
+    assert "its steps are still timed from its gyroscope, less precisely" in note
+    st = gait.strides
+    right, left = st["side"] == "right", st["side"] == "left"
+    assert not np.isfinite(st["knee_rom"][right]).any()
+    assert np.isfinite(st["knee_rom"][left]).mean() > 0.5

@@ -314,3 +314,30 @@ def test_a_false_freeze_of_an_unchecked_detector_cuts_no_walking(with_shanks: bo
         assert ((starts <= a) & (ends >= b)).any(), (a, b, list(zip(starts, ends, strict=True)))
         inside = ic[(ic >= a - 0.3) & (ic <= b + 0.3)]
         assert inside.shape[0] >= len(p.contacts) - 2, (a, b, inside.shape[0], len(p.contacts))
+
+
+def test_unchecked_freezing_from_the_lower_back_alone_is_said_and_not_put_on_the_legs() -> None:
+    """UNISS-UNIGE S022 (post-stroke, no freezing of gait), its lower-back unit alone without
+    the gyroscope: the freezing detector marks its slow walking as 8 freezing episodes, which
+    no stride can check and which no leg unit found. One note says they are unchecked; the
+    report's sentence names the trunk, not the legs' trembling."""
+    from gaitscope.report import build
+    from tests.gait.datasets import uniss_dir, uniss_recording
+
+    require(uniss_dir())
+    res = process(uniss_recording("S022"))
+    plan = plan_of_mapping({"events": {"shank": {}}}, res.recording.device.gait, "test")
+    units = {
+        u: dataclasses.replace(g, gyr=None, mag=None)
+        for u, g in units_from_result(res, plan.orientation).items()
+        if u == "lower_back"
+    }
+    gait = analyse_units(units, plan)
+    assert int((gait.episodes["kind"] == "freezing").sum()) == 8
+    assert [w for w in gait.warnings if w.startswith("Freezing of gait")] == [
+        "Freezing of gait from the trunk alone is not validated (it marks ordinary slow "
+        "walking as freezing): the 8 episodes found are unchecked"
+    ]
+    (sentence,) = [f for f in build(gait, res).findings if "freezing-of-gait" in f]
+    assert sentence.startswith("8 possible freezing-of-gait episodes")
+    assert "from the trunk's trembling frequency" in sentence and "legs" not in sentence

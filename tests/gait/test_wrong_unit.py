@@ -91,6 +91,6 @@ def test_a_lower_back_in_the_wrong_unit_keeps_its_turns_from_its_gyroscope() -> 
     np.testing.assert_allclose(gait.turns["start_s"], ref.turns["start_s"], atol=0.05)
     assert gait.strides["turning"].sum() == ref.strides["turning"].sum() > 0
     (note,) = [w for w in gait.warnings if w.startswith("Lower Back:")]
-    assert "its turns come from its gyroscope alone" in note
+    assert "its turns are measured from its gyroscope alone" in note
     assert "no trunk steps (vertical acceleration)" in note
     assert not [w for w in gait.warnings if "which the unit lacks" in w or "shows the walker" in w]

@@ -294,6 +294,7 @@ def test_freezing_episodes_are_stated_as_possible_with_what_else_raises_them() -
     words = "episode" if n == 1 else "episodes"
     assert found[0].startswith(f"{n} possible freezing-of-gait {words}, ")
     assert "turns and shuffling also raise: confirm on video or by examination" in found[0]
+    assert "(from the legs' trembling frequency" in found[0]  # (the shanks were among them)
 
 
 def _norms_near(walk: Session) -> str:

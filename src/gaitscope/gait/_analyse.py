@@ -11,6 +11,7 @@ import numpy as np
 from numba import njit
 
 from gaitscope._threads import InlineExecutor, max_threads
+from gaitscope._words import counted
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate, lacks_its_units
 from gaitscope.gait._bout_rows import apply_bouts
@@ -489,13 +490,16 @@ def _blanked(columns: list[Any], unmeasured: np.ndarray) -> list[np.ndarray]:
     return list(stacked)
 
 
-def _not_estimated(col: StrideColumn, info: GaitAlgorithmInfo) -> ParameterInfo:
+def _not_estimated(col: StrideColumn, info: GaitAlgorithmInfo, ran: bool) -> ParameterInfo:
     """The provenance of a column no estimator measured: ``info`` lacked its units (a shank
-    estimator on a recording without shanks), so it names no algorithm and no parameters."""
+    estimator on a recording without shanks), so it names no algorithm and no parameters.
+    ``ran``: an estimator of the column whose units are here ran and measured nothing (20 Hz
+    feet: the foot trajectory withheld), which its notes say; the lacking unit is not why."""
+    segments = " or ".join(sorted(info.segments))
+    why = " (see the recording's notes)" if ran else f": no {segments} unit"
     return ParameterInfo(
-        col.name, col.label, col.unit, "", {},
-        f"Not measured: no {' or '.join(sorted(info.segments))} unit ({info.name} needs one).",
-        col.circular, col.sides_comparable,
+        col.name, col.label, col.unit, "", {}, f"Not measured{why}.", col.circular,
+        col.sides_comparable,
     )  # fmt: skip
 
 
@@ -535,6 +539,39 @@ def _validated_freezing(names: list[str], units: Mapping[str, GaitUnit]) -> bool
     )
 
 
+def _unchecked_freezing(episodes: list[Episodes], units: Mapping[str, GaitUnit]) -> list[str]:
+    """One note when freezing episodes came, without strides to check them, from units the
+    detector was not validated on (:func:`_validated_freezing`): the trunk alone, or units
+    with gyroscopes."""
+    groups = [g for g in episodes if not _validated_freezing(g.unit.split("+"), units)]
+    n = sum(e.kind == "freezing" for g in groups for e in g.episodes)
+    if n == 0:
+        return []
+    used = [units[name] for g in groups for name in g.unit.split("+") if name in units]
+    found = counted(n, "episode")
+    if all(u.segment == "trunk" for u in used):
+        return [
+            "Freezing of gait from the trunk alone is not validated (it marks ordinary slow "
+            f"walking as freezing): the {found} found are unchecked"
+        ]
+    names = list(dict.fromkeys(u.label for u in used))
+    labels = names[0] if len(names) == 1 else f"{', '.join(names[:-1])} and {names[-1]}"
+    return [
+        f"Freezing of gait from {labels} without strides to check it is not validated: the "
+        f"{found} found are unchecked"
+    ]
+
+
+def _detectors_dropped(units: Mapping[str, GaitUnit], plan: GaitPlan) -> bool:
+    """Whether a check left out, on some unit, a sensor one of the plan's event detectors for
+    its segment requires (not merely any sensor of a recording no detector suits)."""
+    return any(
+        set(info.requires) & set(u.dropped)
+        for u in units.values()
+        for info, _ in plan.events.get(u.segment, ())
+    )
+
+
 def _analyse_events(
     units: Mapping[str, GaitUnit],
     plan: GaitPlan,
@@ -567,7 +604,7 @@ def _analyse_events(
     turns = walker_turns(turns, units, _stride_time_s(strides))
     ctx = dataclasses.replace(ctx, turns=tuple(turns))
     warnings.extend(step_notes(events, units, steps, len(bouts)))
-    nothing_left = not events and any(u.dropped for u in units.values())
+    nothing_left = not events and _detectors_dropped(units, plan)
     if nothing_left:
         warnings.append(NOTHING_LEFT)
     elif not events:
@@ -592,6 +629,7 @@ def _analyse_events(
         for info, params in plan.parameters
     ]
     outputs = [(info, params, job.result()) for info, params, job in estimates]
+    ran = {n for info, _, _ in outputs if not lacks_its_units(info, ctx) for n in info.outputs}
     blanked = iter(_blanked([c.values for _, _, out in outputs for c in out.columns], unmeasured))
     for info, params, output in outputs:
         lacking = lacks_its_units(info, ctx)  # its NaN columns: nobody estimated them
@@ -602,7 +640,7 @@ def _analyse_events(
             if lacking:
                 if earlier is None:
                     values[col.name], labels[col.name], col_units[col.name] = v, col.label, col.unit
-                    parameters[col.name] = _not_estimated(col, info)
+                    parameters[col.name] = _not_estimated(col, info, col.name in ran)
                 continue
             if earlier is not None and np.isfinite(earlier[~np.isfinite(v)]).any():
                 # two estimators of one parameter (a shank and a foot unit): each fills its rows
@@ -627,6 +665,8 @@ def _analyse_events(
     episodes, walked = drop_walked_through(episodes, strides, measured, values.get("stride_length"))
     if walked:
         warnings.append(walked)
+    if len(strides) == 0:  # (no stride to check them: only the validated units' count)
+        warnings.extend(_unchecked_freezing(episodes, units))
 
     base: dict[str, np.ndarray] = {
         "stride": np.arange(len(strides)), "side": strides.side.astype(object),

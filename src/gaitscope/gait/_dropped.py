@@ -24,12 +24,20 @@ def _plain(label: str) -> str:
     return label if first.isupper() else label[:1].lower() + label[1:]
 
 
+#: What an estimator of two segments loses with one unit, where its label names both (the
+#: knee's angles need the thigh and the shank; the other unit keeps its own pitch).
+_LOST_ON_SEGMENT = {
+    ("leg_angles", "shank"): "shank and knee angles",
+    ("leg_angles", "thigh"): "thigh and knee angles",
+}
+
+
 def lost_to(unit: GaitUnit, sensor: str, plan: GaitPlan) -> list[str]:
     """Labels of the plan's algorithms for the unit's segment that require ``sensor``, in
     the plan's order (event detectors, turns, parameters, episodes), each once."""
     families = (*plan.events.get(unit.segment, ()), *plan.turns, *plan.parameters, *plan.episodes)
     labels = [
-        _plain(info.label) for info, _ in families
+        _LOST_ON_SEGMENT.get((info.name, unit.segment), _plain(info.label)) for info, _ in families
         if info.applies_to(unit.segment) and sensor in info.requires
     ]  # fmt: skip
     return list(dict.fromkeys(labels))
@@ -39,28 +47,25 @@ def dropped_note(unit: GaitUnit, sensor: str, why: str, plan: GaitPlan) -> str:
     """``why`` (ending "… is not used"), then ", nor the orientation's angles made with it"
     and what the plan loses: "Lower Back: … is not used, nor the orientation's angles made
     with it: no trunk steps (vertical acceleration) or trunk sway from this unit; its turns
-    come from its gyroscope alone (about the axis it turns about)"."""
+    are measured from its gyroscope alone"."""
     lost = lost_to(unit, sensor, plan)
     note = f"{why}, nor the orientation's angles made with it"
     if lost:
         listed = lost[0] if len(lost) == 1 else f"{', '.join(lost[:-1])} or {lost[-1]}"
         note += f": no {listed} from this unit"
-    if sensor == "acc":  # a detector that takes it optionally (the shank's heel-strike impact)
-        # runs on, its contacts from the gyroscope alone (UNISS S001's right shank: stride
-        # times 17 ms off the walkway, 5 ms with it; the gyroscope's optional use, the trunk
-        # steps' sides, is said by the step notes)
-        helped = [
-            _plain(info.label) for info, _ in plan.events.get(unit.segment, ())
-            if sensor in info.optional and all(unit.has(s) for s in info.requires)
-        ]  # fmt: skip
-        if helped:
-            note += f"; its {' and '.join(helped)} run without it: its contacts are less precise"
+    # a detector that takes it optionally (the shank's heel-strike impact) runs on, its
+    # contacts from the gyroscope alone (UNISS S001's right shank: stride times 17 ms off the
+    # walkway, 5 ms with it; the gyroscope's optional use, the trunk steps' sides, is said by
+    # the step notes)
+    if sensor == "acc" and any(
+        sensor in info.optional and "gyr" in info.requires
+        and all(unit.has(s) for s in info.requires)
+        for info, _ in plan.events.get(unit.segment, ())
+    ):  # fmt: skip
+        note += "; its steps are still timed from its gyroscope, less precisely"
     turns_here = any(info.applies_to(unit.segment) for info, _ in plan.turns)
     if sensor == "acc" and unit.side not in ("left", "right") and turns_here and unit.has("gyr"):
-        note += (
-            "; its turns come from its gyroscope alone (about the axis it turns about, the "
-            "vertical)"
-        )
+        note += "; its turns are measured from its gyroscope alone"
     return note
 
 

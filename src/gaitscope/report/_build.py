@@ -64,6 +64,14 @@ def _num(x: Any) -> float | None:
     return v if math.isfinite(v) else None
 
 
+def _segments(processed: Result | None) -> dict[str, str] | None:
+    """Each unit's segment (``shank``, ``trunk``...), or None without the recording."""
+    if processed is None:
+        return None
+    rec = processed.recording
+    return {u: rec.device.unit(u).segment for u in rec.units}
+
+
 def _header(
     processed: Result | None, patient: PatientInfo, shift: int | None, created: datetime
 ) -> Header:
@@ -272,7 +280,7 @@ def _one(
             applied=chooser.applied,
             not_applied=chooser.not_applied,
         ),
-        findings=findings(summary, overall, gait, has_gait, has_steps),
+        findings=findings(summary, overall, gait, has_gait, has_steps, _segments(processed)),
         curves=curves,
         strides=_strides(gait),
         turns=_rows(gait.turns, TurnRow),

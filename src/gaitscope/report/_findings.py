@@ -8,6 +8,8 @@ the report, the band and its source key.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from gaitscope._words import counted
 from gaitscope.gait import PERCENT_DECIMALS, RATIO, GaitResult, decimals_beyond, value_text
 from gaitscope.report._model import BandUse, OverallValue, SideValue, SummaryRow
@@ -51,12 +53,12 @@ def _mean_sentence(row: SummaryRow) -> str | None:
 
 def findings(
     summary: list[SummaryRow], overall: list[OverallValue], gait: GaitResult, has_gait: bool,
-    has_steps: bool = False,
+    has_steps: bool = False, segments: Mapping[str, str] | None = None,
 ) -> list[str]:  # fmt: skip
     """Plain-language findings outside the normative bands (or, from steps whose sides are
-    unknown, what was and was not measured)."""
+    unknown, what was and was not measured; ``segments``: each unit's segment)."""
     if has_steps:
-        return [_steps_sentence(overall), *_freezing(gait)]
+        return [_steps_sentence(overall), *_freezing(gait, segments)]
     if not has_gait and "n_strides" not in {o.name for o in overall}:  # nothing assessable
         return ["No gait could be assessed in this recording: the data checks left out the "
                 "sensors needed to find steps on every unit (the data quality section says "
@@ -78,7 +80,7 @@ def findings(
             )
         if row.symmetry_band is not None and row.symmetry_flag is not None:
             out.append(_symmetry_sentence(row, row.symmetry_band))
-    out.extend(_freezing(gait))
+    out.extend(_freezing(gait, segments))
     if not out:
         out.append("No parameter with a normative band lies outside it.")
     return out
@@ -101,16 +103,30 @@ def _symmetry_sentence(row: SummaryRow, band: BandUse) -> str:
     )
 
 
-def _freezing(gait: GaitResult) -> list[str]:
-    """How many freezing-of-gait episodes, and their time (none: no sentence)."""
+#: Segments whose units are the legs, for the freezing sentence (Daphnet's shanks and thighs).
+_LEGS = frozenset(("shank", "thigh", "foot"))
+
+
+def _freezing(gait: GaitResult, segments: Mapping[str, str] | None = None) -> list[str]:
+    """How many freezing-of-gait episodes, and their time (none: no sentence), said as coming
+    from the legs only when a leg unit was among the units that found them (``segments``:
+    each unit's segment; unknown: the units' movement)."""
     freezing = [e for e in gait.episodes.rows() if e["kind"] == "freezing"]
     if not freezing:
         return []
     total = sum(float(e["duration_s"]) for e in freezing)
     seconds = value_text(total, gait.episodes.decimals_of("duration_s") or 0, "s")
     episodes = counted(len(freezing), "possible freezing-of-gait episode")
-    return [f"{episodes}, {seconds} in all (from the legs' trembling frequency, which turns "
-            "and shuffling also raise: confirm on video or by examination)."]  # fmt: skip
+    used = {segments.get(n, "") for e in freezing for n in str(e["unit"]).split("+")} \
+        if segments is not None else set()  # fmt: skip
+    if used & _LEGS:
+        source = "the legs' trembling frequency"
+    elif used and "" not in used:
+        source = f"the {' and '.join(sorted(used))}'s trembling frequency"
+    else:
+        source = "the trembling frequency of the units' movement"
+    return [f"{episodes}, {seconds} in all (from {source}, which turns and shuffling also "
+            "raise: confirm on video or by examination)."]  # fmt: skip
 
 
 def _steps_sentence(overall: list[OverallValue]) -> str:

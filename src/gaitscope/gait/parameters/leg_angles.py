@@ -297,6 +297,7 @@ register(
     label="Knee and thigh angles",
     family="parameters",
     segments=("shank", "thigh"),
+    requires=("acc", "gyr"),
     params=PARAMS,
     outputs=tuple(DESCRIBED),
     help="Knee flexion at contact, its peak in swing and its range; the thigh's "
