@@ -117,6 +117,9 @@ def test_a_saturating_gyroscope_on_a_shank_whose_accelerometer_is_in_the_wrong_u
     (about,) = [w for w in gait.warnings if w.startswith("Right Shank:")]
     assert "the accelerometer is not used" in about and "no stride length (shank)" in about
     assert "its steps are still timed from its gyroscope, less precisely" in about
+    # its shank angle curve goes (no thigh unit: no knee to lose), and the note says so
+    assert "shank angles" in about and "knee" not in about
+    assert {c.side for c in gait.cycles.values() if c.name == "shank_pitch"} == {"left"}
     st = gait.strides
     _every_row_measured_or_said(st)
     right = st["side"] == "right"

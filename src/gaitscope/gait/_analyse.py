@@ -449,8 +449,11 @@ def analyse_units(units: Mapping[str, GaitUnit], plan: GaitPlan) -> GaitResult:
     :func:`~gaitscope.gait.parameters._gravity_held.gravity_not_held`)."""
     warnings: list[str] = [w for u in units.values() for w in u.warnings]
     units = _without_implausible_gyroscopes(units)
+    present = {(u.side, u.segment) for u in units.values()}
     warnings += [
-        dropped_note(u, s, why, plan) for u in units.values() for s, why in u.dropped.items()
+        dropped_note(u, s, why, plan, present)
+        for u in units.values()
+        for s, why in u.dropped.items()
     ]
     workers = max_threads(4)
     if workers == 1 or sum(u.n_samples for u in units.values()) < INLINE_SAMPLES:

@@ -10,6 +10,7 @@ algorithms that then lack the sensor on that unit say nothing of their own
 
 from __future__ import annotations
 
+from collections.abc import Set
 from typing import TYPE_CHECKING
 
 from gaitscope.gait._types import GaitUnit
@@ -24,31 +25,44 @@ def _plain(label: str) -> str:
     return label if first.isupper() else label[:1].lower() + label[1:]
 
 
-#: What an estimator of two segments loses with one unit, where its label names both (the
-#: knee's angles need the thigh and the shank; the other unit keeps its own pitch).
-_LOST_ON_SEGMENT = {
-    ("leg_angles", "shank"): "shank and knee angles",
-    ("leg_angles", "thigh"): "thigh and knee angles",
-}
+#: The knee's other segment: a shank's or a thigh's lost angles include the knee's when the
+#: same side has a unit of it (the leg angles' label names both segments).
+_KNEE_PARTNER = {"shank": "thigh", "thigh": "shank"}
 
 
-def lost_to(unit: GaitUnit, sensor: str, plan: GaitPlan) -> list[str]:
+def _label_on(info_name: str, label: str, unit: GaitUnit, present: Set[tuple[str, str]]) -> str:
+    """``label`` in a sentence, the leg angles said as what this unit's loss costs: "shank
+    angles", "shank and knee angles" when its side has a thigh unit too."""
+    partner = _KNEE_PARTNER.get(unit.segment)
+    if info_name != "leg_angles" or partner is None:
+        return _plain(label)
+    knee = " and knee" if (unit.side, partner) in present else ""
+    return f"{unit.segment}{knee} angles"
+
+
+def lost_to(
+    unit: GaitUnit, sensor: str, plan: GaitPlan, present: Set[tuple[str, str]] = frozenset()
+) -> list[str]:
     """Labels of the plan's algorithms for the unit's segment that require ``sensor``, in
-    the plan's order (event detectors, turns, parameters, episodes), each once."""
+    the plan's order (event detectors, turns, parameters, episodes), each once (``present``:
+    the recording's units as (side, segment))."""
     families = (*plan.events.get(unit.segment, ()), *plan.turns, *plan.parameters, *plan.episodes)
     labels = [
-        _LOST_ON_SEGMENT.get((info.name, unit.segment), _plain(info.label)) for info, _ in families
+        _label_on(info.name, info.label, unit, present) for info, _ in families
         if info.applies_to(unit.segment) and sensor in info.requires
     ]  # fmt: skip
     return list(dict.fromkeys(labels))
 
 
-def dropped_note(unit: GaitUnit, sensor: str, why: str, plan: GaitPlan) -> str:
+def dropped_note(
+    unit: GaitUnit, sensor: str, why: str, plan: GaitPlan,
+    present: Set[tuple[str, str]] = frozenset(),
+) -> str:  # fmt: skip
     """``why`` (ending "… is not used"), then ", nor the orientation's angles made with it"
     and what the plan loses: "Lower Back: … is not used, nor the orientation's angles made
     with it: no trunk steps (vertical acceleration) or trunk sway from this unit; its turns
     are measured from its gyroscope alone"."""
-    lost = lost_to(unit, sensor, plan)
+    lost = lost_to(unit, sensor, plan, present)
     note = f"{why}, nor the orientation's angles made with it"
     if lost:
         listed = lost[0] if len(lost) == 1 else f"{', '.join(lost[:-1])} or {lost[-1]}"
