@@ -10,6 +10,7 @@ algorithms that then lack the sensor on that unit say nothing of their own
 
 from __future__ import annotations
 
+from collections.abc import Set
 from typing import TYPE_CHECKING
 
 from gaitscope.gait._types import GaitUnit
@@ -24,43 +25,61 @@ def _plain(label: str) -> str:
     return label if first.isupper() else label[:1].lower() + label[1:]
 
 
-def lost_to(unit: GaitUnit, sensor: str, plan: GaitPlan) -> list[str]:
+#: The knee's other segment: a shank's or a thigh's lost angles include the knee's when the
+#: same side has a unit of it (the leg angles' label names both segments).
+_KNEE_PARTNER = {"shank": "thigh", "thigh": "shank"}
+
+
+def _label_on(info_name: str, label: str, unit: GaitUnit, present: Set[tuple[str, str]]) -> str:
+    """``label`` in a sentence, the leg angles said as what this unit's loss costs: "shank
+    angles", "shank and knee angles" when its side has a thigh unit too."""
+    partner = _KNEE_PARTNER.get(unit.segment)
+    if info_name != "leg_angles" or partner is None:
+        return _plain(label)
+    knee = " and knee" if (unit.side, partner) in present else ""
+    return f"{unit.segment}{knee} angles"
+
+
+def lost_to(
+    unit: GaitUnit, sensor: str, plan: GaitPlan, present: Set[tuple[str, str]] = frozenset()
+) -> list[str]:
     """Labels of the plan's algorithms for the unit's segment that require ``sensor``, in
-    the plan's order (event detectors, turns, parameters, episodes), each once."""
+    the plan's order (event detectors, turns, parameters, episodes), each once (``present``:
+    the recording's units as (side, segment))."""
     families = (*plan.events.get(unit.segment, ()), *plan.turns, *plan.parameters, *plan.episodes)
     labels = [
-        _plain(info.label) for info, _ in families
+        _label_on(info.name, info.label, unit, present) for info, _ in families
         if info.applies_to(unit.segment) and sensor in info.requires
     ]  # fmt: skip
     return list(dict.fromkeys(labels))
 
 
-def dropped_note(unit: GaitUnit, sensor: str, why: str, plan: GaitPlan) -> str:
+def dropped_note(
+    unit: GaitUnit, sensor: str, why: str, plan: GaitPlan,
+    present: Set[tuple[str, str]] = frozenset(),
+) -> str:  # fmt: skip
     """``why`` (ending "… is not used"), then ", nor the orientation's angles made with it"
     and what the plan loses: "Lower Back: … is not used, nor the orientation's angles made
     with it: no trunk steps (vertical acceleration) or trunk sway from this unit; its turns
-    come from its gyroscope alone (about the axis it turns about)"."""
-    lost = lost_to(unit, sensor, plan)
+    are measured from its gyroscope alone"."""
+    lost = lost_to(unit, sensor, plan, present)
     note = f"{why}, nor the orientation's angles made with it"
     if lost:
         listed = lost[0] if len(lost) == 1 else f"{', '.join(lost[:-1])} or {lost[-1]}"
         note += f": no {listed} from this unit"
-    if sensor == "acc":  # a detector that takes it optionally (the shank's heel-strike impact)
-        # runs on, its contacts from the gyroscope alone (UNISS S001's right shank: stride
-        # times 17 ms off the walkway, 5 ms with it; the gyroscope's optional use, the trunk
-        # steps' sides, is said by the step notes)
-        helped = [
-            _plain(info.label) for info, _ in plan.events.get(unit.segment, ())
-            if sensor in info.optional and all(unit.has(s) for s in info.requires)
-        ]  # fmt: skip
-        if helped:
-            note += f"; its {' and '.join(helped)} run without it: its contacts are less precise"
+    # a detector that takes it optionally (the shank's heel-strike impact) runs on, its
+    # contacts from the gyroscope alone (UNISS S001's right shank: stride times 17 ms off the
+    # walkway, 5 ms with it; the gyroscope's optional use, the trunk steps' sides, is said by
+    # the step notes)
+    if sensor == "acc" and any(
+        sensor in info.optional and "gyr" in info.requires
+        and all(unit.has(s) for s in info.requires)
+        for info, _ in plan.events.get(unit.segment, ())
+    ):  # fmt: skip
+        note += "; its steps are still timed from its gyroscope, less precisely"
     turns_here = any(info.applies_to(unit.segment) for info, _ in plan.turns)
     if sensor == "acc" and unit.side not in ("left", "right") and turns_here and unit.has("gyr"):
-        note += (
-            "; its turns come from its gyroscope alone (about the axis it turns about, the "
-            "vertical)"
-        )
+        note += "; its turns are measured from its gyroscope alone"
     return note
 
 
