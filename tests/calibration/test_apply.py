@@ -119,7 +119,9 @@ def test_dead_channels_give_nan_and_a_warning() -> None:
     sig = cal.signal("left_arm", "gyr")
     assert np.isnan(sig["x"]).all() and np.isfinite(sig["y"]).all()
     assert sig.dead_axes == ("x",)
-    assert any("left_arm gyr" in w and "NaN" in w for w in cal.warnings)
+    assert any(
+        w.startswith("Left Arm gyroscope: raw channel x") and "NaN" in w for w in cal.warnings
+    )
 
 
 def test_missing_calibration_names_unit_sensor_and_set(tmp_path: Path) -> None:

@@ -229,7 +229,11 @@ def test_results_plot_what_each_cell_holds_and_read_one_time(
         names = _cell(page, k).locator(".u-legend .u-label").all_inner_texts()[1:]
         for name, shown in zip(names, _legend(page, k)[1:], strict=True):
             time, values = _series(
-                server, session_id, IDS[name.rstrip(":")], t0=t - 0.05, t1=t + 0.05
+                server,
+                session_id,
+                IDS[name.rstrip(":").removesuffix(" ⚠")],
+                t0=t - 0.05,
+                t1=t + 0.05,
             )
             expected = np.interp(t, time, values)
             assert float(shown) == pytest.approx(expected, rel=1e-3, abs=1e-3), name

@@ -131,7 +131,10 @@ def test_a_fast_insole_recording_names_the_foot_trajectory() -> None:
     and is named."""
     from gaitscope.simulate import simulate
 
-    fast = analyse(process(simulate("ecnsole", 30.0, seed=1, fs_hz=100.0).recording()))
+    # hanging legs: the planted feet's push-off turns past the insoles' 500 deg/s, so every
+    # stride's swing saturates (a known limit of the simulator, docs/simulator.md)
+    sim = simulate("ecnsole", 30.0, seed=1, fs_hz=100.0, leg_model="hanging")
+    fast = analyse(process(sim.recording()))
     assert fast.parameters["stride_length"].algorithm == "foot_trajectory"
     measured = ~fast.strides["excluded"]
     assert np.isfinite(fast.strides["stride_length"][measured]).mean() > 0.8

@@ -171,7 +171,9 @@ def test_a_lone_shank_whose_orientation_failed() -> None:
     )
     config = {"parameters": {"leg_angles": {"angle_source": "orientation"}}}
     gait = analyse(failed_result, config)
-    (failed,) = [w for w in gait.warnings if w.startswith("Right Shank:")]
+    # the stride-length notes (a pause, the turns) are the intact unit's too: not the failure's
+    intact_notes = set(analyse(result, config).warnings)
+    (failed,) = [w for w in gait.warnings if w.startswith("Right Shank:") and w not in intact_notes]
     assert failed.startswith("Right Shank: orientation (kf) failed on 100 % of the samples")
     assert "are not measured for it" in failed
     st = gait.strides

@@ -58,16 +58,18 @@ def test_the_explicit_config_writes_every_default_out(walk: tuple[GroundTruth, R
         if info.family == "events" or not info.default:
             continue
         params = section[info.family][info.name]
+        mounted = rec.device.gait.get(info.name, {})  # the device's own values (below)
         for spec in info.params:
-            if (info.name, spec.name) != ("shank_stride_length", "ankle_distance_m"):
+            if spec.name not in mounted:
                 assert params[spec.name] == spec.default, (info.name, spec.name)
     for segment in ("shank", "trunk"):
         for info in gait.list_algorithms("events", segment):
             if info.default and info.segments:
                 assert set(section["events"][segment][info.name]) == {p.name for p in info.params}
     # the device's mounting (GaitWatch shank units 0.27 m above the ankle) is in it
-    mounting = rec.device.gait["shank_stride_length"]["ankle_distance_m"]
-    assert section["parameters"]["shank_stride_length"]["ankle_distance_m"] == mounting
+    for name in ("shank_stride_length", "leg_angles"):
+        assert rec.device.gait[name] == {"ankle_distance_m": 0.27}
+        assert section["parameters"][name]["ankle_distance_m"] == 0.27
     assert explicit.orientation["right_shank"]  # the processing part is explicit too
 
 
