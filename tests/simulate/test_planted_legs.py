@@ -283,7 +283,7 @@ def test_planted_foot_rate_is_that_of_real_feet() -> None:
     """The foot's rate stays above 500 °/s about as rarely as real feet's: the real foot units
     of the gaitmap example walk (204.8 Hz, both feet) are above it 0.5 % and 0.6 % of the
     time (raw gyroscope, any axis); 2 % allows for another walker."""
-    truth = simulate("ecnsole", 90, seed=5, noise_scale=0.0).truth
+    truth = simulate("ecnsole", 90, seed=5, noise_scale=0.0, leg_model="planted").truth
     for unit in ("left_foot", "right_foot"):
         rate = np.abs(truth.signals[unit]["gyr"]).max(axis=1)
         assert np.mean(rate > 500.0) < 0.02, unit

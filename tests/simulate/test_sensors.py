@@ -151,11 +151,9 @@ def test_insole_counts_invert_their_random_calibration(insole_walk: Simulation) 
         for sensor in ("acc", "gyr", "mag"):
             c = _calibration(truth.calibration[unit][sensor])
             err = np.abs(c.apply(np.asarray(rec.raw(unit, sensor))) - truth.signals[unit][sensor])
-            # the +-500 °/s gyroscope saturates where the foot turns faster (the truth says
-            # where): in the sharpest turns and, with the planted legs' push-off, after each toe
-            # off (9.7 % of these samples; a known limit, test_planted_legs.py)
+            # the +-500 °/s gyroscope saturates in the walk's sharpest turns (the truth says where)
             clipped = truth.saturation.get(unit, {}).get(sensor, {"samples": []})["samples"]
-            assert len(clipped) < 0.15 * err.shape[0]
+            assert len(clipped) < 0.01 * err.shape[0]
             err[clipped] = 0.0
             assert np.all(err <= _quantum(c, c.model))
         assert np.array_equal(
