@@ -12,7 +12,14 @@ any stride, in degrees. Knee = thigh − shank, the same way.
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from tests.gait.simulated import curve_errors
 
 from gaitscope import gait, process
 from gaitscope.gait import GaitConfig
@@ -23,32 +30,6 @@ WALKERS = {"default walker": {}, "Parkinsonian preset": {"preset": "parkinson"}}
 MODELS = ("planted", "hanging")
 MODES = {"remove": "rotation removed (default)", "keep": "accelerometer as read"}
 SEGMENTS = ("shank", "thigh", "knee")
-MATCH_S = 0.15
-
-
-def _errors(truth: object, result: gait.GaitResult, segment: str) -> tuple[list[float], float]:
-    st = result.strides
-    levels, worst = [], 0.0
-    for side in ("left", "right"):
-        if segment == "knee":
-            cyc = result.cycles[f"{side}/knee_flexion"]
-            pitch = np.asarray(truth.knee_flexion[side])  # type: ignore[attr-defined]
-        else:
-            cyc = result.cycles[f"{side}/{segment}_pitch"]
-            pitch = np.asarray(truth.angles[f"{side}_{segment}"]["pitch"])  # type: ignore[attr-defined]
-        steady = [s for s in truth.strides[side] if s["steady"]]  # type: ignore[attr-defined]
-        starts = np.array([s["start_s"] for s in steady])
-        stops = np.array([s["stop_s"] for s in steady])
-        for k, row in enumerate(cyc.stride):
-            ic, nxt = st["ic_s"][row], st["next_ic_s"][row]
-            j = int(np.argmin(np.abs(starts - ic)))
-            if abs(starts[j] - ic) > MATCH_S or abs(stops[j] - nxt) > MATCH_S:
-                continue
-            grid = np.linspace(ic, nxt, 101)
-            e = cyc.values[k] - np.interp(grid, truth.time, pitch)  # type: ignore[attr-defined]
-            levels.append(float(e.mean()))
-            worst = max(worst, float(np.abs(e).max()))
-    return levels, worst
 
 
 def main() -> None:
@@ -67,7 +48,7 @@ def main() -> None:
                     )
                     result = gait.analyse(processed, config)
                     for seg in SEGMENTS:
-                        levels, worst = _errors(sim.truth, result, seg)
+                        levels, worst = curve_errors(sim.truth, result, seg)
                         old_levels, old_worst = got[mode][seg]
                         got[mode][seg] = (old_levels + levels, max(old_worst, worst))
             for mode, label in MODES.items():

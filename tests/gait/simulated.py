@@ -165,3 +165,31 @@ def trunk_sides(truth: GroundTruth, result: GaitResult, within_s: float = 0.1) -
     correct = steps["side"][matched] == side[nearest[matched]]
     median = float(1000 * np.median(delay[matched])) if matched.any() else float("nan")
     return TrunkSides(len(steps), int(matched.sum()), int(correct.sum()), len(contacts), median)
+
+
+def curve_errors(truth: GroundTruth, result: GaitResult, segment: str) -> tuple[list[float], float]:
+    """GaitScope's cycle curves of ``segment`` ("shank", "thigh": their pitch; "knee": its
+    flexion) against the truth over the same contacts (deg): for each measured stride whose
+    contacts both match a steady true stride's within :data:`MATCH_S`, the mean over its 101
+    points of curve − truth; and the largest absolute error at any point of any such stride."""
+    st = result.strides
+    levels, worst = [], 0.0
+    for side in ("left", "right"):
+        if segment == "knee":
+            cyc = result.cycles[f"{side}/knee_flexion"]
+            curve = np.asarray(truth.knee_flexion[side])
+        else:
+            cyc = result.cycles[f"{side}/{segment}_pitch"]
+            curve = np.asarray(truth.angles[f"{side}_{segment}"]["pitch"])
+        steady = [s for s in truth.strides[side] if s["steady"]]
+        starts = np.array([s["start_s"] for s in steady])
+        stops = np.array([s["stop_s"] for s in steady])
+        for k, row in enumerate(cyc.stride):
+            ic, nxt = st["ic_s"][row], st["next_ic_s"][row]
+            j = int(np.argmin(np.abs(starts - ic)))
+            if abs(starts[j] - ic) > MATCH_S or abs(stops[j] - nxt) > MATCH_S:
+                continue
+            e = cyc.values[k] - np.interp(np.linspace(ic, nxt, 101), truth.time, curve)
+            levels.append(float(e.mean()))
+            worst = max(worst, float(np.abs(e).max()))
+    return levels, worst

@@ -10,7 +10,7 @@ from gaitscope import gait, process
 from gaitscope.gait import GaitConfig, GaitResult
 from gaitscope.gait.parameters._anchor_gravity import corrected_shank, corrected_thigh
 from gaitscope.simulate import GroundTruth, simulate
-from tests.gait.simulated import MATCH_S
+from tests.gait.simulated import curve_errors
 
 G = 9.80665
 FS = 1000.0
@@ -107,22 +107,7 @@ def planted() -> tuple[GroundTruth, object]:
 def _levels(truth: GroundTruth, result: GaitResult, segment: str) -> np.ndarray:
     """Per steady stride, the mean over the cycle of GaitScope's pitch curve − the truth's
     pitch over the same contacts (deg)."""
-    st = result.strides
-    out = []
-    for side in ("left", "right"):
-        cyc = result.cycles[f"{side}/{segment}_pitch"]
-        pitch = np.asarray(truth.angles[f"{side}_{segment}"]["pitch"])
-        steady = [s for s in truth.strides[side] if s["steady"]]
-        starts = np.array([s["start_s"] for s in steady])
-        stops = np.array([s["stop_s"] for s in steady])
-        for k, row in enumerate(cyc.stride):
-            ic, nxt = st["ic_s"][row], st["next_ic_s"][row]
-            j = int(np.argmin(np.abs(starts - ic)))
-            if abs(starts[j] - ic) > MATCH_S or abs(stops[j] - nxt) > MATCH_S:
-                continue
-            truth_curve = np.interp(np.linspace(ic, nxt, 101), truth.time, pitch)
-            out.append(float(np.mean(cyc.values[k] - truth_curve)))
-    return np.asarray(out)
+    return np.asarray(curve_errors(truth, result, segment)[0])
 
 
 @pytest.mark.parametrize("segment", ["shank", "thigh"])
