@@ -380,8 +380,8 @@ def test_a_unit_whose_gyroscope_is_dropped_reports_no_angle_from_its_orientation
 def test_two_feet_turning_twice_are_two_turns() -> None:
     """Each foot turns twice, the feet overlapping: two turns of about 90 deg, not one turn
     holding all four (a merged turn took the same foot's next turn, averaging the angles)."""
-    from gaitscope.gait._analyse import walker_turns
     from gaitscope.gait._types import Turn
+    from gaitscope.gait._walker_turns import walker_turns
 
     t = np.arange(0.0, 20.0, 0.01)
     feet = {s: GaitUnit(f"{s}_foot", f"{s.title()} Foot", s, "foot", 100.0, t,

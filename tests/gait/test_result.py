@@ -310,7 +310,7 @@ def test_cycle_mean_and_sd_skip_missing_points_without_a_warning() -> None:
 def test_overlaps_any_equals_the_pairwise_check() -> None:
     """The turning strides are found with one sorted pass: the same as checking every stride
     against every turn (NaN times overlap nothing)."""
-    from gaitscope.gait._analyse import overlaps_any
+    from gaitscope.gait._walker_turns import overlaps_any
 
     rng = np.random.default_rng(4)
     lo = np.sort(rng.uniform(0, 100, 400))

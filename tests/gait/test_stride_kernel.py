@@ -336,8 +336,8 @@ def test_the_pause_kernel_is_the_numpy_statements(alone: bool) -> None:
 def test_the_stride_time_is_numpys_median() -> None:
     """The turn-merge gap's stride time: NumPy's median of the finite durations of the
     measured strides (even and odd counts, ties, NaN contacts), the default without any."""
-    from gaitscope.gait._analyse import TURN_MERGE_GAP_S, _stride_time_s
     from gaitscope.gait._types import StrideFrame
+    from gaitscope.gait._walker_turns import TURN_MERGE_GAP_S, stride_time_s
 
     rng = np.random.default_rng(12)
     for trial in range(300):
@@ -356,4 +356,4 @@ def test_the_stride_time_is_numpys_median() -> None:
         duration = (nxt - ic)[~excluded]
         duration = duration[np.isfinite(duration)]
         want = float(np.median(duration)) if duration.shape[0] else TURN_MERGE_GAP_S
-        assert _stride_time_s(st) == want
+        assert stride_time_s(st) == want

@@ -1,5 +1,5 @@
 """The walker's turns are those overlapping walking, clipped to it: the one-pass search
-(``_analyse._walking_reach``) gives what the NumPy statement of the rule gives, on random
+(``_walker_turns._walking_reach``) gives what the NumPy statement of the rule gives, on random
 turns, bouts and strides (excluded ones, NaN contacts, none at all)."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ import dataclasses
 
 import numpy as np
 
-from gaitscope.gait._analyse import walking_turns
 from gaitscope.gait._types import Bout, StrideFrame, Turn
+from gaitscope.gait._walker_turns import walking_turns
 
 
 def _oracle(turns: list[Turn], strides: StrideFrame, bouts: list[Bout]) -> list[Turn]:

@@ -8,15 +8,14 @@ from concurrent.futures import Executor, ThreadPoolExecutor
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numba import njit
 
 from gaitscope._threads import InlineExecutor, max_threads
-from gaitscope._words import counted
 from gaitscope.exceptions import GaitScopeError
 from gaitscope.gait._absent import estimate, lacks_its_units
 from gaitscope.gait._bout_rows import apply_bouts
 from gaitscope.gait._config import GaitConfig, GaitPlan, plan_of_mapping
 from gaitscope.gait._dropped import dropped_note
+from gaitscope.gait._freezing_use import freezes_cutting_bouts, unchecked_freezing
 from gaitscope.gait._inputs import units_from_result
 from gaitscope.gait._pool import SHARED_WORKERS, Job, shared_pool, submit
 from gaitscope.gait._registry import GaitAlgorithmInfo
@@ -42,10 +41,16 @@ from gaitscope.gait._types import (
     GaitUnit,
     StepBouts,
     StrideColumn,
-    StrideFrame,
     Turn,
 )
 from gaitscope.gait._value_catalogue import parameter_decimals
+from gaitscope.gait._walker_turns import (
+    WALKING_TURNS_ONLY,
+    mark_turning,
+    stride_time_s,
+    walker_turns,
+    walking_turns,
+)
 from gaitscope.gait.episodes._walked_through import drop_walked_through
 from gaitscope.gait.parameters._gravity_held import gravity_not_held
 from gaitscope.gait.parameters._plausible import implausible_rate, plausible_turns
@@ -219,212 +224,6 @@ def _submit_episodes(
     return jobs
 
 
-def _mark_turning(strides: StrideFrame, turns: list[Turn], units: Mapping[str, GaitUnit]) -> None:
-    """Strides overlapping a turn turn; a turn seen by one foot's unit marks that foot's
-    strides whose next contact falls inside it (start < next contact <= end: the strides
-    whose mid-stance-to-mid-stance heading makes up its angle, not the one whose loading
-    phase its last mid-stance ends)."""
-    groups: dict[str, list[Turn]] = {}
-    for turn in turns:
-        side = units[turn.unit].side if turn.unit in units else "center"
-        groups.setdefault(side if side in SIDES else "", []).append(turn)
-    for side, group in groups.items():
-        starts = np.array([t.start_s for t in group])
-        ends = np.array([t.end_s for t in group])
-        if side:
-            nxt = strides.next_ic
-            hit = overlaps_any(nxt, nxt, starts, ends) | np.isin(nxt, ends)
-            strides.turning[hit & (strides.side == side)] = True
-        else:
-            strides.turning[overlaps_any(strides.ic, strides.next_ic, starts, ends)] = True
-
-
-def overlaps_any(
-    lo: np.ndarray, hi: np.ndarray, starts: np.ndarray, ends: np.ndarray
-) -> np.ndarray:
-    """Whether each span ``(lo, hi)`` overlaps some interval ``(starts[j], ends[j])``
-    (``lo < ends[j]`` and ``hi > starts[j]``; NaN overlaps nothing): the intervals sorted by
-    start, the latest end among those starting before ``hi`` compared with ``lo``."""
-    if starts.shape[0] == 0:
-        return np.zeros(lo.shape[0], dtype=bool)
-    if starts.shape[0] <= FEW_INTERVALS:  # a few turns: every pair, in one numba pass
-        return _overlaps_pairwise(
-            *(np.ascontiguousarray(v, dtype=np.float64) for v in (lo, hi, starts, ends))
-        )
-    order = np.argsort(starts, kind="stable")
-    reach = np.fmax.accumulate(ends[order])  # NaN ends reach nothing
-    k = np.searchsorted(starts[order], hi, side="left")  # intervals starting before hi
-    out = (k > 0) & (reach[np.maximum(k - 1, 0)] > lo)
-    return np.asarray(out & ~np.isnan(hi))
-
-
-#: Up to this many intervals :func:`overlaps_any` checks every pair (fewer operations than
-#: its sort and search for the few turns of a recording).
-FEW_INTERVALS = 16
-
-
-@njit(cache=True, nogil=True)
-def _overlaps_pairwise(
-    lo: np.ndarray, hi: np.ndarray, starts: np.ndarray, ends: np.ndarray
-) -> np.ndarray:
-    """:func:`overlaps_any` by its definition: ``lo < ends[j]`` and ``hi > starts[j]`` for
-    some ``j`` (a NaN compares False: it overlaps nothing)."""
-    out = np.zeros(lo.shape[0], dtype=np.bool_)
-    for i in range(lo.shape[0]):
-        for j in range(starts.shape[0]):
-            if lo[i] < ends[j] and hi[i] > starts[j]:
-                out[i] = True
-                break
-    return out
-
-
-#: Whether the walker's turns are only those that overlap walking, clipped to it (False: every
-#: turn found, in calibration manoeuvres and standing too, as before issue 14 §6).
-WALKING_TURNS_ONLY = True
-
-
-def walking_turns(turns: list[Turn], strides: StrideFrame, bouts: Any) -> list[Turn]:
-    """The turns that overlap walking — a walking bout (``start_s``, ``end_s``) or a measured
-    stride (contact to next contact) — each clipped to the walking it overlaps (from the
-    first such span's start to the last one's end; its angle and peak rate are the whole
-    turn's): a turn in calibration manoeuvres or while standing is no walker's turn."""
-    if not turns:
-        return []
-    hit, first, last = _walking_reach(
-        np.array([b.start_s for b in bouts], dtype=np.float64),
-        np.array([b.end_s for b in bouts], dtype=np.float64),
-        np.ascontiguousarray(strides.ic, dtype=np.float64),
-        np.ascontiguousarray(strides.next_ic, dtype=np.float64),
-        np.ascontiguousarray(strides.excluded, dtype=np.bool_),
-        np.array([t.start_s for t in turns], dtype=np.float64),
-        np.array([t.end_s for t in turns], dtype=np.float64),
-    )  # fmt: skip
-    out = []
-    for turn, overlaps, lo, hi in zip(
-        turns, hit.tolist(), first.tolist(), last.tolist(), strict=True
-    ):
-        if not overlaps:
-            continue
-        start = lo if lo > turn.start_s else turn.start_s  # max(turn.start_s, lo)
-        end = hi if hi < turn.end_s else turn.end_s  # min(turn.end_s, hi)
-        out.append(
-            turn if start is turn.start_s and end is turn.end_s
-            else dataclasses.replace(turn, start_s=start, end_s=end)
-        )  # fmt: skip
-    return out
-
-
-@njit(cache=True, nogil=True)
-def _walking_reach(
-    bout_start: np.ndarray, bout_end: np.ndarray, ic: np.ndarray, next_ic: np.ndarray,
-    excluded: np.ndarray, start: np.ndarray, end: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
-    """For each turn ``(start[j], end[j])``: whether a walking span overlaps it (a bout, or a
-    stride not ``excluded`` from its contact to its next; ``lo < end[j]`` and ``hi > start[j]``,
-    a NaN overlapping nothing), and the smallest start and largest end of those that do."""
-    n = start.shape[0]
-    hit = np.zeros(n, dtype=np.bool_)
-    first = np.full(n, np.inf)
-    last = np.full(n, -np.inf)
-    for j in range(n):
-        for k in range(bout_start.shape[0] + ic.shape[0]):
-            if k < bout_start.shape[0]:
-                lo, hi = bout_start[k], bout_end[k]
-            else:
-                i = k - bout_start.shape[0]
-                if excluded[i]:
-                    continue
-                lo, hi = ic[i], next_ic[i]
-            if lo < end[j] and hi > start[j]:
-                hit[j] = True
-                first[j] = min(first[j], lo)
-                last[j] = max(last[j], hi)
-    return hit, first, last
-
-
-#: Largest gap (s) between two feet's turns of one walker that are one turn when the walker's
-#: stride time is unknown (no measured stride): about one stride.
-TURN_MERGE_GAP_S = 1.0
-
-
-def _same_turn(a: Turn, b: Turn, gap_s: float) -> bool:
-    """Two feet's turns that are one: one detector, no unit in common (a merged turn holds
-    each foot's once), and overlapping, or turning
-    the same way less than ``gap_s`` apart (the feet alternate: one foot's last turning
-    stride can end before the other's first one starts)."""
-    if a.algorithm != b.algorithm or set(a.unit.split("+")) & set(b.unit.split("+")):
-        return False  # a unit's next turn is another turn, even after a merge
-    if a.start_s < b.end_s and b.start_s < a.end_s:
-        return True
-    return bool(
-        np.sign(a.angle_deg) == np.sign(b.angle_deg)
-        and a.start_s < b.end_s + gap_s and b.start_s < a.end_s + gap_s
-    )  # fmt: skip
-
-
-def _union(a: Turn, b: Turn) -> Turn:
-    angles = [x for x in (a.angle_deg, b.angle_deg) if np.isfinite(x)]
-    units = list(dict.fromkeys(a.unit.split("+") + b.unit.split("+")))
-    return Turn(
-        min(a.start_s, b.start_s), max(a.end_s, b.end_s),
-        float(np.mean(angles)) if angles else float("nan"),
-        float(np.fmax(a.peak_rate_dps, b.peak_rate_dps)), "+".join(units), b.algorithm,
-    )  # fmt: skip
-
-
-def walker_turns(
-    turns: list[Turn], units: Mapping[str, GaitUnit], gap_s: float = TURN_MERGE_GAP_S
-) -> list[Turn]:
-    """The walker's turns: the turns one detector found on the two feet's units that are the
-    same turn (overlapping, or the same direction less than ``gap_s`` apart: a stride) are one
-    turn (their union, the mean of the feet's angles and the larger peak rate)."""
-    out: list[Turn] = []
-    for turn in sorted(turns, key=lambda t: t.start_s):
-        side = units[turn.unit].side if turn.unit in units else "center"
-        if side not in SIDES:  # a trunk unit's turn joins none (no pass over the others)
-            out.append(turn)
-            continue
-        for k, seen in enumerate(out):
-            first = units.get(seen.unit.split("+")[0])
-            if first is not None and first.side in SIDES and _same_turn(seen, turn, gap_s):
-                out[k] = _union(seen, turn)
-                break
-        else:
-            out.append(turn)
-    return out
-
-
-def _stride_time_s(strides: StrideFrame) -> float:
-    """The median time (s) of the measured strides, :data:`TURN_MERGE_GAP_S` without any."""
-    return float(
-        _median_duration(
-            np.ascontiguousarray(strides.ic, dtype=np.float64),
-            np.ascontiguousarray(strides.next_ic, dtype=np.float64),
-            np.ascontiguousarray(strides.excluded, dtype=np.bool_), TURN_MERGE_GAP_S,
-        )
-    )  # fmt: skip
-
-
-@njit(cache=True, nogil=True)
-def _median_duration(
-    ic: np.ndarray, next_ic: np.ndarray, excluded: np.ndarray, default: float
-) -> float:
-    """``np.median`` of the finite ``next_ic - ic`` of the rows not ``excluded`` (the middle
-    one sorted, or the two middle ones' sum halved), ``default`` without any."""
-    duration = np.empty(ic.shape[0])
-    m = 0
-    for k in range(ic.shape[0]):
-        d = next_ic[k] - ic[k]
-        if not excluded[k] and np.isfinite(d):
-            duration[m] = d
-            m += 1
-    if m == 0:
-        return default
-    duration[:m].sort()
-    half = m // 2
-    return float(duration[half] if m % 2 else (duration[half - 1] + duration[half]) / 2.0)
-
-
 def _without_implausible_gyroscopes(units: Mapping[str, GaitUnit]) -> Mapping[str, GaitUnit]:
     """``units`` with every gyroscope whose rates no walking gives, or whose rotation does not
     keep its accelerometer's gravity still (a wrong scale under any rate limit), dropped, the
@@ -506,65 +305,6 @@ def _not_estimated(col: StrideColumn, info: GaitAlgorithmInfo, ran: bool) -> Par
     )  # fmt: skip
 
 
-#: The segment a freezing detector's units must include for its episodes to cut walking bouts
-#: of steps: the configurations validated on Daphnet (VALIDATION.md) all have a shank.
-FREEZE_VALIDATED_SEGMENT = "shank"
-
-
-def _freezes(
-    episode_jobs: list[Job[Episodes]], units: Mapping[str, GaitUnit]
-) -> tuple[tuple[float, float], ...]:
-    """``(start_s, end_s)`` of every freezing-of-gait episode credible without strides
-    (waiting for the detectors): the walking bouts of steps whose sides are unknown leave them
-    out. Without strides the walked-through check cannot reject a false episode, so only a
-    detector run on what it was validated on counts: Daphnet's accelerometers (a shank among
-    its units, none with a gyroscope). Its episodes on a trunk alone (never validated; more
-    false episodes on UNISS-UNIGE's walkers, and blind to the simulated freezes), or beside
-    leg units whose gyroscopes could have given the strides that check them, cut no walking.
-    """
-    return tuple(
-        (e.start_s, e.end_s)
-        for job in episode_jobs
-        if _validated_freezing(job.result().unit.split("+"), units)
-        for e in job.result().episodes
-        if e.kind == "freezing"
-    )
-
-
-def _validated_freezing(names: list[str], units: Mapping[str, GaitUnit]) -> bool:
-    """Whether the units ``names`` of a freezing detector are the kind it was validated on:
-    a shank among them and no gyroscope (accelerometers only, as Daphnet's)."""
-    found = [units[n] for n in names if n in units]
-    return (
-        len(found) == len(names)
-        and any(u.segment == FREEZE_VALIDATED_SEGMENT for u in found)
-        and all(u.gyr is None for u in found)
-    )
-
-
-def _unchecked_freezing(episodes: list[Episodes], units: Mapping[str, GaitUnit]) -> list[str]:
-    """One note when freezing episodes came, without strides to check them, from units the
-    detector was not validated on (:func:`_validated_freezing`): the trunk alone, or units
-    with gyroscopes."""
-    groups = [g for g in episodes if not _validated_freezing(g.unit.split("+"), units)]
-    n = sum(e.kind == "freezing" for g in groups for e in g.episodes)
-    if n == 0:
-        return []
-    used = [units[name] for g in groups for name in g.unit.split("+") if name in units]
-    found = counted(n, "episode")
-    if all(u.segment == "trunk" for u in used):
-        return [
-            "Freezing of gait from the trunk alone is not validated (it marks ordinary slow "
-            f"walking as freezing): the {found} found are unchecked"
-        ]
-    names = list(dict.fromkeys(u.label for u in used))
-    labels = names[0] if len(names) == 1 else f"{', '.join(names[:-1])} and {names[-1]}"
-    return [
-        f"Freezing of gait from {labels} without strides to check it is not validated: the "
-        f"{found} found are unchecked"
-    ]
-
-
 def _detectors_dropped(units: Mapping[str, GaitUnit], plan: GaitPlan) -> bool:
     """Whether a check left out, on some unit, a sensor one of the plan's event detectors for
     its segment requires (not merely any sensor of a recording no detector suits)."""
@@ -593,7 +333,7 @@ def _analyse_events(
     ctx = GaitContext(
         dict(units), strides, dict(events), tuple(turns),
         {side: (s.events.unit, s.events.algorithm) for side, s in sources.items()},
-        _freezes(episode_jobs, units) if not sources and len(strides) == 0 else (),
+        freezes_cutting_bouts(episode_jobs, units) if not sources and len(strides) == 0 else (),
     )  # fmt: skip
     bouts: tuple[Any, ...] = ()
     steps: StepBouts | None = None  # bouts of steps whose sides are unknown (no strides)
@@ -603,8 +343,8 @@ def _analyse_events(
         apply_bouts(strides, out)
     if WALKING_TURNS_ONLY:
         turns = walking_turns(turns, strides, bouts)
-    _mark_turning(strides, turns, units)
-    turns = walker_turns(turns, units, _stride_time_s(strides))
+    mark_turning(strides, turns, units)
+    turns = walker_turns(turns, units, stride_time_s(strides))
     ctx = dataclasses.replace(ctx, turns=tuple(turns))
     warnings.extend(step_notes(events, units, steps, len(bouts)))
     nothing_left = not events and _detectors_dropped(units, plan)
@@ -669,7 +409,7 @@ def _analyse_events(
     if walked:
         warnings.append(walked)
     if len(strides) == 0:  # (no stride to check them: only the validated units' count)
-        warnings.extend(_unchecked_freezing(episodes, units))
+        warnings.extend(unchecked_freezing(episodes, units))
 
     base: dict[str, np.ndarray] = {
         "stride": np.arange(len(strides)), "side": strides.side.astype(object),

@@ -11,8 +11,8 @@ intervals implausible. Consecutive plausible intervals form runs; runs less than
 freezing-of-gait episode is not walking, although its trembling and shuffling pass for steps
 (on Daphnet's recordings 97–100 % of the labelled freezing time did): no step interval
 overlapping one is walking, and no bout spans one. Only the episodes credible without strides
-are given here (``gaitscope.gait._analyse._freezes``: a detector run on Daphnet's kind of
-units, a shank among them and no gyroscope); the others cut no walking.
+are given here (``gaitscope.gait._freezing_use.freezes_cutting_bouts``: a detector run on
+Daphnet's kind of units, a shank among them and no gyroscope); the others cut no walking.
 """
 
 from __future__ import annotations
