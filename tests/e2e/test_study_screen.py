@@ -24,19 +24,13 @@ SCATTER = "Stride length vs Cadence (from mean stride time)"
 #: The walks' rate: at the insoles' own 20 Hz their foot trajectory is withheld, and the
 #: cohort plots of gait speed and stride length would have nothing to show.
 FS_HZ = 100.0
-#: The walks' legs: these tests are about the screen, so every walk must give strides at
-#: every speed. The simulator's default planted feet spin faster than real ones (9.7 % of the
-#: samples over 500 deg/s, real 0.5 %): they saturate the insoles' ±500 deg/s gyroscope in
-#: swing from 1.1 m/s, and the library rightly leaves those strides out (no values at all).
-LEGS = "hanging"
 
 
 @pytest.fixture(scope="session")
 def analysed_study(sim_folder: Path) -> Path:
     path = write_demo_study(
-        sim_folder / "cohort", N, corrupt=CORRUPT, duration_s=20.0, seed=3, fs_hz=FS_HZ,
-        leg_model=LEGS,
-    )  # fmt: skip
+        sim_folder / "cohort", N, corrupt=CORRUPT, duration_s=20.0, seed=3, fs_hz=FS_HZ
+    )
     for r in plan_study(load_study(path)).recordings:
         run_recording(r.task)
     write_results(plan_study(load_study(path)))
@@ -158,9 +152,7 @@ def test_a_20_hz_insole_study_plots_what_it_has_and_says_why_stride_length_is_mi
     speed and stride-length axes; the values offered are those the results have; choosing
     stride length says, in the recordings' own words, why it has no value; the table leaves
     out the empty columns and says so; the choice stays after a reload."""
-    path = write_demo_study(
-        sim_folder / "insoles20", 4, corrupt=0, duration_s=20.0, seed=4, leg_model=LEGS
-    )
+    path = write_demo_study(sim_folder / "insoles20", 4, corrupt=0, duration_s=20.0, seed=4)
     for r in plan_study(load_study(path)).recordings:
         run_recording(r.task)
     _open_study(page, sim_folder.name, "insoles20")
@@ -257,10 +249,7 @@ def test_run_a_study_from_the_app_shows_progress_and_the_statuses_become_done(
     """A study never analysed (6 walks, 1 unreadable): Run → a progress bar with done/total,
     the failure listed with its error at the end, the table's statuses current."""
     n, corrupt = 6, 1
-    write_demo_study(
-        sim_folder / "torun", n, corrupt=corrupt, duration_s=20.0, seed=5, fs_hz=FS_HZ,
-        leg_model=LEGS,
-    )  # fmt: skip
+    write_demo_study(sim_folder / "torun", n, corrupt=corrupt, duration_s=20.0, seed=5, fs_hz=FS_HZ)
     screen, table, run, progress = _start_run(page, sim_folder.name, "torun", n)
     expect(progress).to_have_attribute("max", str(n))
     expect(run.get_by_role("status")).to_contain_text(

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
-from typing import Any
 
 GROUPS = ("PD", "HC")
 CONDITIONS = ("normal", "fast")
@@ -26,7 +25,6 @@ def write_demo_study(
     device: str = "ecnsole",
     seed: int = 0,
     fs_hz: float = 0.0,
-    **params: Any,
 ) -> Path:
     """Write ``n_recordings`` simulated recordings (the last ``corrupt`` of them unreadable),
     ``manifest.csv`` (path, subject, session, condition, group, site) and ``study.yaml``.
@@ -34,8 +32,7 @@ def write_demo_study(
     Subjects walk at speeds and cadences that differ by group and condition, so the cohort
     plots have something to show. ``fs_hz`` the sampling rate (0: the device's own; the
     ECnsole's 20 Hz gives stride times but no foot trajectory — no stride length or gait
-    speed — below the 100 Hz it needs). ``params``: further :func:`~gaitscope.simulate.simulate`
-    parameters for every walk (e.g. ``leg_model="hanging"``). Returns the study file's path.
+    speed — below the 100 Hz it needs). Returns the study file's path.
     """
     from gaitscope.devices import load_device
     from gaitscope.simulate import format_for, simulate
@@ -57,7 +54,7 @@ def write_demo_study(
             cadence = (100.0 if group == "PD" else 110.0) * (1.1 if condition == "fast" else 1.0)
             sim = simulate(
                 spec, seed=seed + i, duration_s=duration_s, speed_m_s=speed,
-                cadence_spm=cadence, fs_hz=fs_hz, **params,
+                cadence_spm=cadence, fs_hz=fs_hz,
             )  # fmt: skip
             sim.write(path, format_for(path, spec, None), truth=False)
         rows.append(
